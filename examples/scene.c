@@ -1,0 +1,86 @@
+/* scene - the main example: builds the procedural parallax scene, runs the
+   whole CPU pipeline of ambshadow.h and writes the seed's five stage images:
+       scene_colour.png  scene_depth.png  scene_raw_ambient.png
+       scene_blurred_ambient.png  scene_final.png
+   usage: scene [output-directory] [width height]    (default . 800 600) */
+#define AMBSHADOW_IMPLEMENTATION
+#include "../ambshadow.h"
+#include "image_io.h"
+#include "scene_build.h"
+
+#include <stdio.h>
+
+static int write_stage(const char *dir, const char *name, const unsigned char *px, int w, int h,
+                       int channels)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    if (!img_write_png(path, px, w, h, channels)) {
+        fprintf(stderr, "scene: cannot write %s\n", path);
+        return 0;
+    }
+    printf("wrote %s\n", path);
+    return 1;
+}
+
+static int check(ambs_result r, const char *what)
+{
+    if (r != AMBS_OK) fprintf(stderr, "scene: %s: %s\n", what, ambs_result_string(r));
+    return r == AMBS_OK;
+}
+
+int main(int argc, char **argv)
+{
+    const char *dir = argc > 1 ? argv[1] : ".";
+    int w = argc > 3 ? atoi(argv[2]) : 800, h = argc > 3 ? atoi(argv[3]) : 600, ok;
+    ambs_ambient_params ap;
+    ambs_ambient_plan plan;
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan blur;
+    ambs_composite_params cp = ambs_composite_default();
+    unsigned char *colour, *depth, *raw, *tmp, *blurred, *final_rgba;
+    scene s;
+    size_t n;
+    if (w < 16 || h < 16 || w > 8192 || h > 8192) {
+        fprintf(stderr, "usage: scene [output-directory] [width height] (16..8192)\n");
+        return 2;
+    }
+    /* The default parameters are the seed's at 800x600; scale them with the screen. */
+    ap = ambs_ambient_seed_shader(w, h);
+    if (!scene_build(&s, w, h)) {
+        fprintf(stderr, "scene: out of memory\n");
+        return 1;
+    }
+    n = (size_t)w * (size_t)h;
+    colour = (unsigned char *)malloc(n * 4);
+    final_rgba = (unsigned char *)malloc(n * 4);
+    depth = (unsigned char *)malloc(n);
+    raw = (unsigned char *)malloc(n);
+    tmp = (unsigned char *)malloc(n);
+    blurred = (unsigned char *)malloc(n);
+    ok = colour && final_rgba && depth && raw && tmp && blurred;
+    if (!ok) fprintf(stderr, "scene: out of memory\n");
+    ok = ok && check(ambs_ambient_plan_init(&plan, &ap), "ambient parameters") &&
+         check(ambs_blur_plan_init(&blur, &bp), "blur parameters");
+    if (ok) {
+        scene_scroll(&s, 0.0);
+        scene_clear(&s, colour, depth);
+        ok = check(ambs_draw_sprites(colour, 0, depth, 0, w, h, s.sprite, s.count), "sprites") &&
+             check(ambs_ambient_u8(&plan, depth, w, h, 0, raw, 0), "ambient") &&
+             check(ambs_blur_u8(&blur, raw, w, h, 0, depth, 0, tmp, 0, blurred, 0), "blur") &&
+             check(ambs_composite(&cp, colour, w, h, 0, blurred, 0, final_rgba, 0), "composite");
+    }
+    ok = ok && write_stage(dir, "scene_colour.png", colour, w, h, 4) &&
+         write_stage(dir, "scene_depth.png", depth, w, h, 1) &&
+         write_stage(dir, "scene_raw_ambient.png", raw, w, h, 1) &&
+         write_stage(dir, "scene_blurred_ambient.png", blurred, w, h, 1) &&
+         write_stage(dir, "scene_final.png", final_rgba, w, h, 4);
+    free(colour);
+    free(final_rgba);
+    free(depth);
+    free(raw);
+    free(tmp);
+    free(blurred);
+    scene_free(&s);
+    return ok ? 0 : 1;
+}

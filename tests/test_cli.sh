@@ -1,0 +1,112 @@
+#!/bin/sh
+# test_cli.sh - ambshadow_cli against good and bad files and flags.
+# A bad case passes when the CLI exits 1 or 2 (not a crash), prints exactly
+# one line on stderr and writes no output file.
+# usage: tests/test_cli.sh path/to/ambshadow_cli
+cli=${1:-build/ambshadow_cli}
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+pass=0
+fail=0
+
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+
+# expect_error NAME ARGS...: a clean one-line failure, nothing written
+expect_error() {
+    name=$1
+    shift
+    rm -f "$dir/out.pgm"
+    "$cli" "$@" >"$dir/stdout" 2>"$dir/stderr"
+    rc=$?
+    lines=$(wc -l <"$dir/stderr")
+    if [ "$rc" -ne 1 ] && [ "$rc" -ne 2 ]; then bad "$name: exit $rc"; return; fi
+    if [ "$lines" -ne 1 ]; then bad "$name: $lines lines on stderr"; cat "$dir/stderr" >&2; return; fi
+    if [ -e "$dir/out.pgm" ]; then bad "$name: wrote an output"; return; fi
+    ok
+}
+
+# Files. A 2x1 depth map: 100 then 110.
+printf 'P5\n2 1\n255\n\144\156' >"$dir/d.pgm"
+printf 'P5\n# a comment\n2 1\n255\n\144\156' >"$dir/comment.pgm"
+printf 'P6\n2 1\n255\n\310\310\310\310\310\310' >"$dir/c.ppm"
+printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n\310\310\310\101\310\310\310\377' >"$dir/c.pam"
+printf 'P6\n3 1\n255\n\310\310\310\310\310\310\310\310\310' >"$dir/wide.ppm"
+printf 'P2\n2 1\n255\n100 110\n' >"$dir/ascii.pgm"
+printf 'GIF89a' >"$dir/gif.pgm"
+: >"$dir/empty.pgm"
+printf 'P5\n2 1\n255\n\144' >"$dir/short.pgm"
+printf 'P5\n2 1\n' >"$dir/nohead.pgm"
+printf 'P5\n99999 99999\n255\n' >"$dir/huge.pgm"
+printf 'P5\n9999999999 1\n255\n' >"$dir/overflow.pgm"
+printf 'P5\n0 1\n255\n' >"$dir/zero.pgm"
+printf 'P5\n-2 1\n255\n' >"$dir/negative.pgm"
+printf 'P5\n2 1\n65535\n\000\144\000\156' >"$dir/deep.pgm"
+printf 'P5\n2 1\n1\n\000\001' >"$dir/maxval1.pgm"
+printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 2\nMAXVAL 255\n' >"$dir/noend.pam"
+printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 2\nMAXVAL 255\nENDHDR\n\001\002\003\004' >"$dir/depth2.pam"
+printf 'P7\nWIDTH 2\nHEIGHT 1\nBOGUS 1\nENDHDR\n' >"$dir/bogus.pam"
+
+one="--samples 1 --spread 0 --offset 1,0 --blur 0"
+
+# Good runs: the raw map of a hand-computed case (x=0 sees L=10: 255 - 10.4 -> 245).
+if "$cli" $one --raw "$dir/raw.pgm" "$dir/d.pgm" && printf 'P5\n2 1\n255\n\365\377' | cmp -s - "$dir/raw.pgm"; then ok; else bad "raw map of the hand case"; fi
+if "$cli" $one --raw "$dir/raw2.pgm" "$dir/comment.pgm" && cmp -s "$dir/raw.pgm" "$dir/raw2.pgm"; then ok; else bad "PGM with a comment"; fi
+if "$cli" $one --float --raw "$dir/rawf.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$dir/rawf.pgm"; then ok; else bad "--float on the hand case"; fi
+# Composite: 200 * 245 / 255 = 192.2 -> 192, alpha kept from the PAM.
+if "$cli" $one --out "$dir/o.ppm" "$dir/d.pgm" "$dir/c.ppm" && printf 'P6\n2 1\n255\n\300\300\300\310\310\310' | cmp -s - "$dir/o.ppm"; then ok; else bad "PPM composite"; fi
+if "$cli" $one --out "$dir/o.png" --ambient "$dir/a.png" "$dir/d.pgm" "$dir/c.pam" && [ "$(head -c 4 "$dir/o.png" | od -An -c | tr -d ' ')" = "211PNG" ]; then ok; else bad "PNG outputs"; fi
+if "$cli" --seed-shader --depth-aware --blur 1.5 --ambient "$dir/a.pgm" "$dir/d.pgm" && [ -s "$dir/a.pgm" ]; then ok; else bad "seed shader + depth-aware"; fi
+if "$cli" --help | grep -q -- '--seed-shader'; then ok; else bad "--help"; fi
+
+o="--raw $dir/out.pgm"
+# Bad files.
+expect_error "missing file" $o "$dir/none.pgm"
+expect_error "empty file" $o "$dir/empty.pgm"
+expect_error "wrong magic" $o "$dir/gif.pgm"
+expect_error "ascii PGM" $o "$dir/ascii.pgm"
+expect_error "truncated data" $o "$dir/short.pgm"
+expect_error "truncated header" $o "$dir/nohead.pgm"
+expect_error "absurd size" $o "$dir/huge.pgm"
+expect_error "overflowing size" $o "$dir/overflow.pgm"
+expect_error "zero size" $o "$dir/zero.pgm"
+expect_error "negative size" $o "$dir/negative.pgm"
+expect_error "maxval 65535" $o "$dir/deep.pgm"
+expect_error "maxval 1" $o "$dir/maxval1.pgm"
+expect_error "PAM without ENDHDR" $o "$dir/noend.pam"
+expect_error "PAM depth 2" $o "$dir/depth2.pam"
+expect_error "PAM unknown field" $o "$dir/bogus.pam"
+expect_error "colour as depth" $o "$dir/c.ppm"
+expect_error "colour of another size" --out "$dir/out.pgm" "$dir/d.pgm" "$dir/wide.ppm"
+expect_error "grey colour image" --out "$dir/out.pgm" "$dir/d.pgm" "$dir/d.pgm"
+expect_error "truncated colour" --out "$dir/out.pgm" "$dir/d.pgm" "$dir/short.pgm"
+# Bad flags.
+expect_error "unknown flag" --bogus $o "$dir/d.pgm"
+expect_error "no input" $o
+expect_error "no output" "$dir/d.pgm"
+expect_error "out without colour" --out "$dir/out.pgm" "$dir/d.pgm"
+expect_error "three inputs" $o "$dir/d.pgm" "$dir/c.ppm" "$dir/c.ppm"
+expect_error "missing value" "$dir/d.pgm" --raw
+expect_error "samples 0" --samples 0 $o "$dir/d.pgm"
+expect_error "samples 17" --samples 17 $o "$dir/d.pgm"
+expect_error "samples text" --samples many $o "$dir/d.pgm"
+expect_error "threshold nan" --threshold nan $o "$dir/d.pgm"
+expect_error "threshold inf" --threshold inf $o "$dir/d.pgm"
+expect_error "threshold junk" --threshold 0.01x $o "$dir/d.pgm"
+expect_error "threshold negative" --threshold -0.1 $o "$dir/d.pgm"
+expect_error "cutoff above 1" --cutoff 2 $o "$dir/d.pgm"
+expect_error "cutoff below threshold" --threshold 0.2 --cutoff 0.1 $o "$dir/d.pgm"
+expect_error "spread negative" --spread -1 $o "$dir/d.pgm"
+expect_error "spread triple" --spread 1,2,3 $o "$dir/d.pgm"
+expect_error "spread huge" --spread 1e9 $o "$dir/d.pgm"
+expect_error "offset single" --offset 1 $o "$dir/d.pgm"
+expect_error "blur negative" --blur -1 $o "$dir/d.pgm"
+expect_error "blur huge" --blur 1000 $o "$dir/d.pgm"
+expect_error "tolerance" --tolerance 3 $o "$dir/d.pgm"
+expect_error "strength" --strength 2 --out "$dir/out.pgm" "$dir/d.pgm" "$dir/c.ppm"
+expect_error "tint pair" --tint 1,2 $o "$dir/d.pgm"
+expect_error "tint range" --tint 1,2,300 $o "$dir/d.pgm"
+expect_error "unwritable output" --raw "$dir/no/such/dir/x.pgm" "$dir/d.pgm"
+
+echo "test_cli: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,761 @@
+/* test_cpu.c - the CPU reference pipeline against hand-computed cases,
+   independent re-derivations (brute force, double arithmetic, a per-pixel
+   transliteration of the seed's GLSL) and invariants. */
+#define AMBSHADOW_IMPLEMENTATION
+#include "../ambshadow.h"
+#include "test.h"
+
+#include <limits.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- helpers ------------------------------------------------------------- */
+
+static unsigned hash2(unsigned x, unsigned y)
+{
+    unsigned h = x * 2654435761u ^ (y + 0x9E3779B9u) * 40503u;
+    h ^= h >> 15;
+    h *= 2246822519u;
+    return h ^ (h >> 13);
+}
+
+/* A layered depth map: blocks of depths chosen so that neighbouring levels
+   differ by amounts on both sides of threshold and cutoff. */
+static void layered_depth(unsigned char *d, int w, int h, unsigned seed)
+{
+    static const unsigned char levels[] = {0, 60, 62, 63, 70, 80, 81, 83, 100, 120, 121, 140, 200, 255};
+    int x, y;
+    for (y = 0; y < h; ++y)
+        for (x = 0; x < w; ++x)
+            d[(size_t)y * (size_t)w + (size_t)x] =
+                levels[hash2((unsigned)(x / 5) + seed, (unsigned)(y / 4)) % sizeof levels];
+}
+
+/* One sample at a fixed pixel offset: plans whose offsets are known exactly. */
+static ambs_ambient_plan one_offset_plan(int count, float dx, float dy)
+{
+    static const float zeros[2 * AMBS_MAX_SAMPLES];
+    ambs_ambient_params p = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    p.sample_count = count;
+    p.samples = zeros;
+    p.spread_x = p.spread_y = 0.0f;
+    p.offset_x = dx;
+    p.offset_y = dy;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    return plan;
+}
+
+/* ---- result strings ------------------------------------------------------- */
+
+static void test_result_strings(void)
+{
+    int i, j;
+    for (i = 0; i < AMBS_RESULT_COUNT; ++i) {
+        const char *s = ambs_result_string((ambs_result)i);
+        CHECK(s != NULL && s[0] != 0);
+        for (j = 0; j < i; ++j) CHECK(strcmp(s, ambs_result_string((ambs_result)j)) != 0);
+    }
+    CHECK(strstr(ambs_result_string(AMBS_RESULT_COUNT), "unknown") != NULL);
+}
+
+/* ---- plan ------------------------------------------------------------------ */
+
+static void test_offset_rounding_half_up(void)
+{
+    static const float off[][2] = {{0.5f, 1}, {-0.5f, 0}, {1.49f, 1}, {-1.5f, -1}, {-1.51f, -2}, {2.5f, 3}};
+    size_t i;
+    for (i = 0; i < sizeof off / sizeof off[0]; ++i) {
+        ambs_ambient_plan plan = one_offset_plan(1, off[i][0], -off[i][0]);
+        CHECK_EQ_INT(plan.dx[0], (int)off[i][1]);
+        /* -v rounds half up too: -0.5 -> 0, 0.5 -> 1, ... */
+        CHECK_EQ_INT(plan.dy[0], (int)floor(-(double)off[i][0] + 0.5));
+    }
+    {
+        static const float s[2] = {1.0f, -1.0f};
+        ambs_ambient_params p = ambs_ambient_default();
+        ambs_ambient_plan plan;
+        p.sample_count = 1;
+        p.samples = s;
+        p.spread_x = 2.25f;
+        p.spread_y = 3.75f;
+        p.offset_x = p.offset_y = 0.0f;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        CHECK_EQ_INT(plan.dx[0], 2);  /* floor(2.25 + 0.5) */
+        CHECK_EQ_INT(plan.dy[0], -4); /* floor(-3.75 + 0.5) = floor(-3.25) */
+    }
+}
+
+/* level_min/level_max against a brute-force scan of every level difference
+   with the model's comparison threshold*255 < L < cutoff*255 in double. */
+static void test_level_bounds_brute_force(void)
+{
+    int k, d;
+    for (k = 0; k < 255; ++k)
+        for (d = -1; d <= 1; ++d) {
+            float t = (float)k / 255.0f, c;
+            ambs_ambient_params p = ambs_ambient_default();
+            ambs_ambient_plan plan;
+            int L;
+            if (d < 0) t = nextafterf(t, 0.0f);
+            if (d > 0) t = nextafterf(t, 1.0f);
+            c = t + 0.08f > 1.0f ? 1.0f : t + 0.08f;
+            if (t < 0.0f || t >= 1.0f || c <= t) continue;
+            p.threshold = t;
+            p.cutoff = c;
+            CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+            for (L = -255; L <= 255; ++L)
+                CHECK_EQ_INT((double)t * 255.0 < L && L < (double)c * 255.0,
+                             plan.level_min <= L && L <= plan.level_max);
+        }
+    {
+        ambs_ambient_plan plan;
+        ambs_ambient_params p = ambs_ambient_default();
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        CHECK_EQ_INT(plan.level_min, 3);     /* 0.01 * 255 = 2.55   */
+        CHECK_EQ_INT(plan.level_max, 20);    /* 0.08 * 255 = 20.4   */
+        CHECK_EQ_INT(plan.cutoff_q, 5222);   /* 20.4 * 256 = 5222.4 */
+        p.threshold = 0.2f;                  /* 0.2f * 255 = 51.0000008 */
+        p.cutoff = 0.3f;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        CHECK_EQ_INT(plan.level_min, 52);
+    }
+}
+
+/* ---- ambient, 8-bit ----------------------------------------------------------- */
+
+static void test_ambient_u8_hand(void)
+{
+    /* One sample one pixel to the right; threshold 0.01 (L >= 3 casts),
+       cutoff 0.08 (L <= 20 casts, each casting 20.4 - L levels). */
+    static const unsigned char depth[10] = {100, 103, 100, 102, 100, 120, 100, 121, 110, 100};
+    /* x=0 sees L=3: 255 - 17.4 = 237.6 -> 238.  x=1 sees L=-3: 255.
+       x=2 sees L=2 (not above 2.55): 255.  x=4 sees L=20: 255 - 0.4 -> 255.
+       x=6 sees L=21 (not below 20.4): 255.  x=7 sees L=-11: 255.
+       x=8 sees L=-10: 255.  x=9 clamps to itself: 255.
+       x=3 sees L=-2, x=5 sees L=-20: 255. */
+    static const unsigned char want[10] = {238, 255, 255, 255, 255, 255, 255, 255, 255, 255};
+    /* With L = 10 (x=6 of the second row): 255 - 10.4 = 244.6 -> 245. */
+    static const unsigned char depth2[3] = {100, 110, 110};
+    unsigned char out[10];
+    ambs_ambient_plan plan = one_offset_plan(1, 1.0f, 0.0f);
+    int x;
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 10, 1, 0, out, 0), AMBS_OK);
+    for (x = 0; x < 10; ++x) CHECK_EQ_INT(out[x], want[x]);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth2, 3, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(out[0], 245);
+    CHECK_EQ_INT(out[1], 255);
+}
+
+static void test_ambient_u8_clamps_at_zero(void)
+{
+    static const unsigned char depth[2] = {0, 3};
+    unsigned char out[2];
+    ambs_ambient_plan plan;
+    /* 16 maximal casters: 16 * 17.4 = 278.4 > 255 -> 0; 14: 255 - 243.6 -> 11 */
+    plan = one_offset_plan(16, 1.0f, 0.0f);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 2, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(out[0], 0);
+    plan = one_offset_plan(14, 1.0f, 0.0f);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 2, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(out[0], 11);
+    plan = one_offset_plan(AMBS_MAX_SAMPLES, 1.0f, 0.0f);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 2, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(out[0], 0);
+}
+
+static void test_ambient_u8_edge_clamp(void)
+{
+    /* Offset (-5, +5) reads past the bottom-left corner: clamped to (0, 2). */
+    unsigned char depth[9], out[9];
+    ambs_ambient_plan plan = one_offset_plan(1, -5.0f, 5.0f);
+    int i;
+    memset(depth, 100, sizeof depth);
+    depth[2 * 3 + 0] = 110;
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 3, 3, 0, out, 0), AMBS_OK);
+    for (i = 0; i < 9; ++i) CHECK_EQ_INT(out[i], i == 6 ? 255 : 245);
+}
+
+static void test_ambient_u8_stride(void)
+{
+    /* The same 3x3 case in padded rows: padding is never read or written. */
+    unsigned char depth[3 * 7], out[3 * 5];
+    ambs_ambient_plan plan = one_offset_plan(1, -5.0f, 5.0f);
+    int x, y;
+    memset(depth, 250, sizeof depth);
+    memset(out, 7, sizeof out);
+    for (y = 0; y < 3; ++y)
+        for (x = 0; x < 3; ++x) depth[y * 7 + x] = (x == 0 && y == 2) ? 110 : 100;
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 3, 3, 7, out, 5), AMBS_OK);
+    for (y = 0; y < 3; ++y)
+        for (x = 0; x < 5; ++x)
+            CHECK_EQ_INT(out[y * 5 + x], x >= 3 ? 7 : (x == 0 && y == 2) ? 255 : 245);
+}
+
+/* ---- ambient, float ------------------------------------------------------------ */
+
+static void test_ambient_f32_hand(void)
+{
+    float depth[4] = {100 / 255.0f, 110 / 255.0f, 110 / 255.0f, 110 / 255.0f}, out[4];
+    ambs_ambient_plan plan = one_offset_plan(1, 1.0f, 0.0f);
+    double want = 1.0 - (0.08 - (double)(110 / 255.0f - 100 / 255.0f));
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, depth, 4, 1, 0, out, 0), AMBS_OK);
+    CHECK(fabs(out[0] - want) < 1e-6);
+    CHECK(out[1] == 1.0f && out[2] == 1.0f && out[3] == 1.0f);
+    plan = one_offset_plan(16, 1.0f, 0.0f);
+    depth[1] = depth[0] + 0.011f;
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, depth, 4, 1, 0, out, 0), AMBS_OK);
+    CHECK(out[0] == 0.0f); /* 16 * 0.069 > 1: clamped */
+}
+
+static void test_ambient_f32_non_finite(void)
+{
+    float depth[6], out[6];
+    ambs_ambient_plan plan = one_offset_plan(1, 1.0f, 0.0f);
+    int i;
+    depth[0] = 0.5f;
+    depth[1] = NAN;       /* NaN caster: no shadow on x=0 */
+    depth[2] = INFINITY;  /* NaN base at x=1, inf caster for it */
+    depth[3] = -INFINITY;
+    depth[4] = 1e-40f;    /* denormal */
+    depth[5] = 2.0f;      /* outside [0, 1]: plain arithmetic */
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, depth, 6, 1, 0, out, 0), AMBS_OK);
+    for (i = 0; i < 6; ++i) CHECK(out[i] == out[i] && out[i] >= 0.0f && out[i] <= 1.0f);
+    CHECK(out[0] == 1.0f && out[1] == 1.0f && out[2] == 1.0f && out[3] == 1.0f);
+}
+
+/* ---- the seed shader, transliterated --------------------------------------- */
+
+/* The seed's GLSL, per pixel, in single precision, as a GL full-screen pass
+   runs it: gl_TexCoord at the pixel centre, GL rows from the bottom, nearest
+   sampling with clamp to edge, the seed's own sample table (+y up). */
+static float seed_glsl_pixel(const float *depth, int w, int h, int x, int y_screen)
+{
+    static const float samples[16][2] = {
+        {0.007937789f, 0.73124397f}, {-0.10177308f, -0.6509396f}, {-0.9906806f, -0.63400936f},
+        {-0.5583586f, -0.3614012f},  {0.7163085f, 0.22836149f},   {-0.65210974f, 0.37117887f},
+        {-0.12714535f, 0.112056136f}, {0.48898065f, -0.66669613f}, {-0.9744036f, 0.9155904f},
+        {0.9274436f, -0.9896486f},   {0.9782181f, 0.90990245f},   {0.96427417f, -0.25506377f},
+        {-0.5021933f, -0.9712455f},  {0.3091557f, -0.17652994f},  {0.4665941f, 0.96454906f},
+        {-0.461774f, 0.9360856f}};
+    const float spread = 0.007f, offset_u = 0.001f, offset_v = 0.003f;
+    const float cutoff = 0.08f, threshold = 0.01f;
+    int gl_row = h - 1 - y_screen, i;
+    float u = ((float)x + 0.5f) / (float)w, v = ((float)gl_row + 0.5f) / (float)h;
+    float base = depth[(size_t)y_screen * (size_t)w + (size_t)x], ambient = 1.0f;
+    for (i = 0; i < 16; ++i) {
+        float su = (u + offset_u) + samples[i][0] * spread;
+        float sv = (v + offset_v) + samples[i][1] * spread;
+        int tx = (int)floorf(su * (float)w), ty = (int)floorf(sv * (float)h);
+        float diff;
+        tx = tx < 0 ? 0 : tx > w - 1 ? w - 1 : tx;
+        ty = ty < 0 ? 0 : ty > h - 1 ? h - 1 : ty;
+        diff = depth[(size_t)(h - 1 - ty) * (size_t)w + (size_t)tx] - base;
+        if (diff < cutoff && diff > threshold) {
+            diff = diff < 0.0f ? 0.0f : diff > cutoff ? cutoff : diff;
+            ambient -= cutoff - diff;
+        }
+    }
+    return ambient < 0.0f ? 0.0f : ambient > 1.0f ? 1.0f : ambient;
+}
+
+static void test_seed_shader_preset(void)
+{
+    static const int sizes[][2] = {{800, 600}, {640, 480}, {320, 200}, {97, 61}, {1, 1}, {3, 500}, {1280, 720}};
+    size_t k;
+    for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k) {
+        int w = sizes[k][0], h = sizes[k][1], x, y;
+        size_t n = (size_t)w * (size_t)h, i, f32_mismatch = 0, u8_off = 0;
+        unsigned char *d8 = (unsigned char *)malloc(n), *a8 = (unsigned char *)malloc(n);
+        float *df = (float *)malloc(n * sizeof(float)), *af = (float *)malloc(n * sizeof(float));
+        ambs_ambient_params p = ambs_ambient_seed_shader(w, h);
+        ambs_ambient_plan plan;
+        CHECK(d8 && a8 && df && af);
+        if (!d8 || !a8 || !df || !af) return;
+        layered_depth(d8, w, h, (unsigned)k);
+        for (i = 0; i < n; ++i) df[i] = (float)d8[i] / 255.0f;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_f32(&plan, df, w, h, 0, af, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, d8, w, h, 0, a8, 0), AMBS_OK);
+        for (y = 0; y < h; ++y)
+            for (x = 0; x < w; ++x) {
+                size_t at = (size_t)y * (size_t)w + (size_t)x;
+                float want = seed_glsl_pixel(df, w, h, x, y);
+                int want8 = (int)floor((double)want * 255.0 + 0.5);
+                f32_mismatch += af[at] != want;
+                /* 8-bit: the same model in 1/256-level fixed point. */
+                u8_off += abs(a8[at] - want8) > 1;
+            }
+        if (f32_mismatch || u8_off)
+            fprintf(stderr, "  seed preset %dx%d: %zu float pixels differ, %zu 8-bit pixels off by >1\n",
+                    w, h, f32_mismatch, u8_off);
+        CHECK_EQ_INT(f32_mismatch, 0);
+        CHECK_EQ_INT(u8_off, 0);
+        free(d8);
+        free(a8);
+        free(df);
+        free(af);
+    }
+}
+
+/* ---- translation equivariance -------------------------------------------------- */
+
+static void test_scroll_shifts_ambient(void)
+{
+    enum { W = 120, H = 90, SX = 7, SY = -3 };
+    static unsigned char a[W * H], b[W * H], ra[W * H], rb[W * H];
+    ambs_ambient_params p = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    int x, y, margin = 12, bad = 0;
+    layered_depth(a, W, H, 99);
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x) {
+            int sx = x - SX, sy = y - SY;
+            sx = sx < 0 ? 0 : sx >= W ? W - 1 : sx;
+            sy = sy < 0 ? 0 : sy >= H ? H - 1 : sy;
+            b[y * W + x] = a[sy * W + sx];
+        }
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, a, W, H, 0, ra, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, b, W, H, 0, rb, 0), AMBS_OK);
+    for (y = margin; y < H - margin; ++y)
+        for (x = margin; x < W - margin; ++x) bad += rb[y * W + x] != ra[(y - SY) * W + (x - SX)];
+    CHECK_EQ_INT(bad, 0);
+}
+
+/* ---- row ranges ------------------------------------------------------------------ */
+
+static void test_row_splits_match_whole(void)
+{
+    enum { W = 37, H = 23 };
+    static unsigned char depth[W * H], whole[W * H], split[W * H], t1[W * H], t2[W * H],
+        bw[W * H], bs[W * H];
+    ambs_ambient_params p = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan blur;
+    static const int cuts[] = {0, 1, 2, 9, 10, 22, 23};
+    int k, aware;
+    layered_depth(depth, W, H, 5);
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, whole, 0), AMBS_OK);
+    for (k = 0; k + 1 < (int)(sizeof cuts / sizeof cuts[0]); ++k)
+        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, depth, W, H, 0, split, 0, cuts[k], cuts[k + 1]),
+                     AMBS_OK);
+    CHECK(memcmp(whole, split, sizeof whole) == 0);
+    for (aware = 0; aware < 2; ++aware) {
+        bp.depth_aware = aware;
+        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&blur, whole, W, H, 0, depth, 0, t1, 0, bw, 0), AMBS_OK);
+        for (k = 0; k + 1 < (int)(sizeof cuts / sizeof cuts[0]); ++k)
+            CHECK_EQ_INT(ambs_blur_u8_h_rows(&blur, whole, W, H, 0, depth, 0, t2, 0, cuts[k],
+                                             cuts[k + 1]), AMBS_OK);
+        for (k = (int)(sizeof cuts / sizeof cuts[0]) - 2; k >= 0; --k)
+            CHECK_EQ_INT(ambs_blur_u8_v_rows(&blur, t2, W, H, 0, depth, 0, bs, 0, cuts[k],
+                                             cuts[k + 1]), AMBS_OK);
+        CHECK(memcmp(bw, bs, sizeof bw) == 0);
+    }
+}
+
+/* ---- blur ----------------------------------------------------------------------------- */
+
+static void test_blur_weights(void)
+{
+    static const float sigmas[] = {0.0f, 0.01f, 0.3f, 0.5f, 1.0f, 1.5f, 2.0f, 3.3f, 7.0f, 21.3f};
+    size_t i;
+    for (i = 0; i < sizeof sigmas / sizeof sigmas[0]; ++i) {
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_blur_plan plan;
+        double total = 0, s = sigmas[i];
+        int k, sum = 0, r;
+        bp.sigma = sigmas[i];
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        r = plan.radius;
+        CHECK_EQ_INT(r, (int)ceil(3.0 * s));
+        for (k = -r; k <= r; ++k) {
+            sum += plan.weight[k + r];
+            CHECK_EQ_INT(plan.weight[k + r], plan.weight[r - k]);
+            if (k > 0) CHECK(plan.weight[k + r] <= plan.weight[k + r - 1]);
+            if (r) total += exp(-(double)k * k / (2 * s * s));
+        }
+        CHECK_EQ_INT(sum, 65536);
+        for (k = 1; k <= r; ++k) /* off-centre weights: plain rounding */
+            CHECK(fabs(plan.weight[k + r] - exp(-(double)k * k / (2 * s * s)) / total * 65536) <= 0.5);
+    }
+}
+
+static void test_blur_hand(void)
+{
+    /* sigma 0.3f: R = 1, q = {251, 65034, 251} (the centre takes the 1 the
+       rounding lost). Impulse 255: sides 255*251/65536 = 0.98 -> 1, centre
+       255*65034/65536 = 253.05 -> 253. Edge pixel 255 of {255, 0, 0}: the
+       clamped left tap is 255 again: 255*65285/65536 = 254.02 -> 254. */
+    static const unsigned char impulse[5] = {0, 0, 255, 0, 0}, edge[3] = {255, 0, 0};
+    unsigned char tmp[5], out[5];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    bp.sigma = 0.3f;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(plan.radius, 1);
+    CHECK_EQ_INT(plan.weight[0], 251);
+    CHECK_EQ_INT(plan.weight[1], 65034);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, impulse, 5, 1, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+    CHECK(out[0] == 0 && out[1] == 1 && out[2] == 253 && out[3] == 1 && out[4] == 0);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, edge, 3, 1, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(out[0], 254);
+    /* The vertical pass does the same down a column. */
+    CHECK_EQ_INT(ambs_blur_u8(&plan, impulse, 1, 5, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+    CHECK(out[0] == 0 && out[1] == 1 && out[2] == 253 && out[3] == 1 && out[4] == 0);
+}
+
+static void test_blur_constant_and_identity(void)
+{
+    enum { W = 19, H = 11 };
+    unsigned char src[W * H], tmp[W * H], out[W * H];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    int i, v;
+    for (v = 0; v < 256; v += 51) {
+        memset(src, v, sizeof src);
+        bp.sigma = 5.0f;
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+        for (i = 0; i < W * H; ++i) CHECK_EQ_INT(out[i], v);
+    }
+    for (i = 0; i < W * H; ++i) src[i] = (unsigned char)hash2((unsigned)i, 3);
+    bp.sigma = 0.0f;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+    CHECK(memcmp(src, out, sizeof src) == 0);
+}
+
+static void test_blur_depth_aware(void)
+{
+    enum { W = 12, H = 3 };
+    unsigned char amb[W * H], depth[W * H], tmp[W * H], plain[W * H], aware[W * H];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    int x, y;
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x) {
+            amb[y * W + x] = x < 6 ? 100 : 200;
+            depth[y * W + x] = x < 6 ? 10 : 50;
+        }
+    bp.sigma = 1.0f;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, plain, 0), AMBS_OK);
+    CHECK(plain[5] > 100 && plain[6] < 200); /* the plain blur bleeds across */
+    bp.depth_aware = 1;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(plan.tolerance_levels, 2);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, aware, 0), AMBS_OK);
+    CHECK(memcmp(aware, amb, sizeof amb) == 0); /* each side keeps its value */
+    /* Within tolerance (2 levels) every tap counts: the plain blur's bytes. */
+    for (x = 0; x < W * H; ++x) depth[x] = (unsigned char)(10 + (x % W >= 6) * 2);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, aware, 0), AMBS_OK);
+    CHECK(memcmp(aware, plain, sizeof amb) == 0);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, NULL, 0, tmp, 0, aware, 0),
+                 AMBS_ERR_NULL_POINTER);
+}
+
+/* ---- composite ------------------------------------------------------------------------ */
+
+static void test_composite_rounding_exhaustive(void)
+{
+    static unsigned char rgba[256 * 256 * 4], amb[256 * 256], out[256 * 256 * 4];
+    ambs_composite_params cp = ambs_composite_default();
+    int c, a, bad = 0;
+    for (a = 0; a < 256; ++a)
+        for (c = 0; c < 256; ++c) {
+            unsigned char *p = rgba + 4 * (a * 256 + c);
+            p[0] = (unsigned char)c;
+            p[1] = (unsigned char)(255 - c);
+            p[2] = (unsigned char)(c ^ 0x5A);
+            p[3] = (unsigned char)(a ^ c);
+            amb[a * 256 + c] = (unsigned char)a;
+        }
+    CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, out, 0), AMBS_OK);
+    for (a = 0; a < 256; ++a)
+        for (c = 0; c < 256 * 4; ++c) {
+            int i = a * 256 * 4 + c;
+            int want = c % 4 == 3 ? rgba[i] : (int)floor(rgba[i] * a / 255.0 + 0.5);
+            bad += out[i] != want;
+        }
+    CHECK_EQ_INT(bad, 0);
+    /* strength 0: the colour unchanged; in place gives the same bytes. */
+    cp.strength = 0.0f;
+    CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, out, 0), AMBS_OK);
+    CHECK(memcmp(out, rgba, sizeof rgba) == 0);
+    cp.strength = 1.0f;
+    CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, rgba, 0), AMBS_OK);
+    CHECK(memcmp(out, rgba, sizeof rgba) == 0);
+}
+
+static void test_composite_strength_tint(void)
+{
+    /* strength 0.5 -> s = 128; a = 0: ae = 255 - 128 = 127.
+       tint 255: f = 127 + 128 = 255 -> c;  tint 128: f = 127 + 64 = 191
+       -> 200*191/255 = 149.8 -> 150;  tint 0: f = 127 -> 99.6 -> 100. */
+    unsigned char rgba[4] = {200, 200, 200, 77}, amb[1] = {0}, out[4];
+    ambs_composite_params cp = ambs_composite_default();
+    cp.strength = 0.5f;
+    cp.tint[0] = 255;
+    cp.tint[1] = 128;
+    cp.tint[2] = 0;
+    CHECK_EQ_INT(ambs_composite(&cp, rgba, 1, 1, 0, amb, 0, out, 0), AMBS_OK);
+    CHECK(out[0] == 200 && out[1] == 150 && out[2] == 100 && out[3] == 77);
+    amb[0] = 255; /* no shadow: colour unchanged whatever the tint */
+    CHECK_EQ_INT(ambs_composite(&cp, rgba, 1, 1, 0, amb, 0, out, 0), AMBS_OK);
+    CHECK(memcmp(out, rgba, 4) == 0);
+}
+
+/* ---- sprites ---------------------------------------------------------------------------- */
+
+static void test_draw_sprites(void)
+{
+    static const unsigned char px[16] = {200, 100, 50, 0, 200, 100, 50, 127,
+                                         200, 100, 50, 128, 200, 100, 50, 255};
+    unsigned char colour[16], depth[4];
+    ambs_sprite s;
+    int x, c;
+    memset(&s, 0, sizeof s);
+    s.rgba = px;
+    s.width = 4;
+    s.height = 1;
+    s.depth = 77;
+    for (x = 0; x < 4; ++x) {
+        colour[4 * x] = 10;
+        colour[4 * x + 1] = 20;
+        colour[4 * x + 2] = 30;
+        colour[4 * x + 3] = 255;
+    }
+    memset(depth, 0, 4);
+    CHECK_EQ_INT(ambs_draw_sprites(colour, 0, depth, 0, 4, 1, &s, 1), AMBS_OK);
+    CHECK(depth[0] == 0 && depth[1] == 0 && depth[2] == 77 && depth[3] == 77); /* alpha test */
+    for (x = 0; x < 4; ++x) {
+        int a = px[4 * x + 3];
+        static const int dst[3] = {10, 20, 30};
+        for (c = 0; c < 3; ++c)
+            CHECK_EQ_INT(colour[4 * x + c], (int)floor((px[4 * x + c] * a + dst[c] * (255 - a)) / 255.0 + 0.5));
+        CHECK_EQ_INT(colour[4 * x + 3], 255);
+    }
+    /* Clipping: half off the left edge, far off screen, a huge negative y. */
+    memset(depth, 0, 4);
+    s.x = -2;
+    CHECK_EQ_INT(ambs_draw_sprites(NULL, 0, depth, 0, 4, 1, &s, 1), AMBS_OK);
+    CHECK(depth[0] == 77 && depth[1] == 77 && depth[2] == 0 && depth[3] == 0);
+    memset(depth, 0, 4);
+    s.x = INT_MAX - 1;
+    CHECK_EQ_INT(ambs_draw_sprites(NULL, 0, depth, 0, 4, 1, &s, 1), AMBS_OK);
+    s.x = 0;
+    s.y = INT_MIN;
+    CHECK_EQ_INT(ambs_draw_sprites(NULL, 0, depth, 0, 4, 1, &s, 1), AMBS_OK);
+    CHECK(depth[0] == 0 && depth[1] == 0 && depth[2] == 0 && depth[3] == 0);
+}
+
+/* ---- bad input: the code, and nothing written --------------------------------------------- */
+
+static int untouched(const unsigned char *p, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i)
+        if (p[i] != 0xAB) return 0;
+    return 1;
+}
+
+static void test_bad_ambient_params(void)
+{
+    static const float far_sample[2] = {1.5f, 0.0f}, nan_sample[2] = {NAN, 0.0f};
+    struct { int field; float value; ambs_result want; } cases[] = {
+        {0, NAN, AMBS_ERR_NOT_FINITE},        {0, -0.01f, AMBS_ERR_BAD_THRESHOLD},
+        {0, 1.0f, AMBS_ERR_BAD_THRESHOLD},    {1, INFINITY, AMBS_ERR_NOT_FINITE},
+        {1, 0.01f, AMBS_ERR_BAD_CUTOFF},      {1, 0.005f, AMBS_ERR_BAD_CUTOFF},
+        {1, 1.01f, AMBS_ERR_BAD_CUTOFF},      {2, -1.0f, AMBS_ERR_BAD_SPREAD},
+        {2, 1e6f, AMBS_ERR_BAD_SPREAD},       {2, NAN, AMBS_ERR_NOT_FINITE},
+        {3, 1e6f, AMBS_ERR_BAD_OFFSET},       {3, -INFINITY, AMBS_ERR_NOT_FINITE},
+        {4, 0, AMBS_ERR_BAD_SAMPLE_COUNT},    {4, 17, AMBS_ERR_BAD_SAMPLE_COUNT},
+        {4, -3, AMBS_ERR_BAD_SAMPLE_COUNT},   {5, 0, AMBS_ERR_BAD_SAMPLES},
+        {6, 0, AMBS_ERR_NOT_FINITE},          {7, 65, AMBS_ERR_BAD_SAMPLE_COUNT},
+    };
+    size_t i;
+    ambs_ambient_plan plan;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        ambs_ambient_params p = ambs_ambient_default();
+        static const float many[2 * 65];
+        switch (cases[i].field) {
+        case 0: p.threshold = cases[i].value; break;
+        case 1: p.cutoff = cases[i].value; break;
+        case 2: p.spread_y = cases[i].value; break;
+        case 3: p.offset_x = cases[i].value; break;
+        case 4: p.sample_count = (int)cases[i].value; break;
+        case 5: p.samples = far_sample; p.sample_count = 1; break;
+        case 6: p.samples = nan_sample; p.sample_count = 1; break;
+        default: p.samples = many; p.sample_count = (int)cases[i].value; break;
+        }
+        memset(&plan, 0xAB, sizeof plan);
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), cases[i].want);
+        CHECK(untouched((const unsigned char *)&plan, sizeof plan));
+    }
+    CHECK_EQ_INT(ambs_ambient_plan_init(NULL, NULL), AMBS_ERR_NULL_POINTER);
+}
+
+static void test_bad_images(void)
+{
+    enum { W = 8, H = 4 };
+    static unsigned char depth[W * H], out[W * H * 4 + 8];
+    float fbuf[W * H + 2], fout[W * H];
+    ambs_ambient_params p = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    const unsigned char *top = (const unsigned char *)(UINTPTR_MAX - 16);
+    memset(depth, 9, sizeof depth);
+    memset(fbuf, 0, sizeof fbuf);
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+#define EXPECT_U8(call, want)                                                      \
+    do {                                                                           \
+        memset(out, 0xAB, sizeof out);                                             \
+        CHECK_EQ_INT(call, want);                                                  \
+        CHECK(untouched(out, sizeof out));                                         \
+    } while (0)
+    EXPECT_U8(ambs_ambient_u8(NULL, depth, W, H, 0, out, 0), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_ambient_u8(&plan, NULL, W, H, 0, out, 0), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_ambient_u8(&plan, depth, W, H, 0, NULL, 0), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_ambient_u8(&plan, depth, 0, H, 0, out, 0), AMBS_ERR_BAD_SIZE);
+    EXPECT_U8(ambs_ambient_u8(&plan, depth, W, -1, 0, out, 0), AMBS_ERR_BAD_SIZE);
+    EXPECT_U8(ambs_ambient_u8(&plan, depth, AMBSHADOW_MAX_DIMENSION + 1, 1, 0, out, 0), AMBS_ERR_BAD_SIZE);
+    EXPECT_U8(ambs_ambient_u8(&plan, depth, INT_MAX, INT_MAX, 0, out, 0), AMBS_ERR_BAD_SIZE);
+    EXPECT_U8(ambs_ambient_u8(&plan, depth, W, H, W - 1, out, 0), AMBS_ERR_BAD_STRIDE);
+    EXPECT_U8(ambs_ambient_u8(&plan, depth, W, H, -W, out, 0), AMBS_ERR_BAD_STRIDE);
+    EXPECT_U8(ambs_ambient_u8(&plan, depth, W, H, 0, out, -1), AMBS_ERR_BAD_STRIDE);
+    EXPECT_U8(ambs_ambient_u8(&plan, top, 100, 1, 0, out, 0), AMBS_ERR_TOO_LARGE);
+    EXPECT_U8(ambs_ambient_u8_rows(&plan, depth, W, H, 0, out, 0, 2, 1), AMBS_ERR_BAD_ROWS);
+    EXPECT_U8(ambs_ambient_u8_rows(&plan, depth, W, H, 0, out, 0, -1, 1), AMBS_ERR_BAD_ROWS);
+    EXPECT_U8(ambs_ambient_u8_rows(&plan, depth, W, H, 0, out, 0, 0, H + 1), AMBS_ERR_BAD_ROWS);
+    EXPECT_U8(ambs_ambient_u8(&plan, out, W, H, 0, out + W, 0), AMBS_ERR_OVERLAP);
+    {
+        ambs_ambient_plan broken = plan;
+        broken.count = 0;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_SAMPLE_COUNT);
+    }
+    /* float: alignment of the pointer and of the stride */
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, (const float *)(const void *)((const char *)fbuf + 1), W, H,
+                                  0, fout, 0), AMBS_ERR_MISALIGNED);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, fbuf, W, H, W * 4 + 2, fout, 0), AMBS_ERR_BAD_STRIDE);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, fbuf, W, H, 0, fbuf + 1, 0), AMBS_ERR_OVERLAP);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, fbuf, W, H, 0, fout, W * 4), AMBS_OK);
+}
+
+static void test_bad_blur(void)
+{
+    enum { W = 8, H = 4 };
+    static unsigned char src[W * H], depth[W * H], tmp[W * H], out[W * H];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    struct { float sigma, tol; ambs_result want; } cases[] = {
+        {-1.0f, 0.01f, AMBS_ERR_BAD_SIGMA}, {NAN, 0.01f, AMBS_ERR_NOT_FINITE},
+        {21.4f, 0.01f, AMBS_ERR_BAD_SIGMA}, {1.0f, -0.5f, AMBS_ERR_BAD_TOLERANCE},
+        {1.0f, 1.5f, AMBS_ERR_BAD_TOLERANCE}, {1.0f, INFINITY, AMBS_ERR_NOT_FINITE}};
+    size_t i;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        bp.sigma = cases[i].sigma;
+        bp.depth_tolerance = cases[i].tol;
+        memset(&plan, 0xAB, sizeof plan);
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), cases[i].want);
+        CHECK(untouched((const unsigned char *)&plan, sizeof plan));
+    }
+    bp = ambs_blur_default();
+    bp.depth_aware = 1;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+#define EXPECT_BLUR(call, want)                                                    \
+    do {                                                                           \
+        memset(out, 0xAB, sizeof out);                                             \
+        memset(tmp, 0xAB, sizeof tmp);                                             \
+        CHECK_EQ_INT(call, want);                                                  \
+        CHECK(untouched(out, sizeof out) && untouched(tmp, sizeof tmp));           \
+    } while (0)
+    EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, NULL, 0, tmp, 0, out, 0), AMBS_ERR_NULL_POINTER);
+    EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, depth, 0, NULL, 0, out, 0), AMBS_ERR_NULL_POINTER);
+    EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, depth, 0, tmp, 0, tmp, 0), AMBS_ERR_OVERLAP);
+    EXPECT_BLUR(ambs_blur_u8(&plan, tmp, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_OVERLAP);
+    EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, out, 0, tmp, 0, out, 0), AMBS_ERR_OVERLAP);
+    EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, depth, 3, tmp, 0, out, 0), AMBS_ERR_BAD_STRIDE);
+    EXPECT_BLUR(ambs_blur_u8_h_rows(&plan, src, W, H, 0, depth, 0, out, 0, 3, 2), AMBS_ERR_BAD_ROWS);
+    EXPECT_BLUR(ambs_blur_u8_v_rows(NULL, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_NULL_POINTER);
+}
+
+static void test_bad_composite_and_sprites(void)
+{
+    enum { W = 4, H = 2 };
+    static unsigned char rgba[W * H * 4], amb[W * H], out[W * H * 4], depth[W * H];
+    ambs_composite_params cp = ambs_composite_default();
+    ambs_sprite s;
+    memset(&s, 0, sizeof s);
+    s.rgba = rgba;
+    s.width = 2;
+    s.height = 2;
+#undef EXPECT_U8
+#define EXPECT_U8(call, want)                                                      \
+    do {                                                                           \
+        memset(out, 0xAB, sizeof out);                                             \
+        memset(depth, 0xAB, sizeof depth);                                         \
+        CHECK_EQ_INT(call, want);                                                  \
+        CHECK(untouched(out, sizeof out) && untouched(depth, sizeof depth));       \
+    } while (0)
+    cp.strength = 1.5f;
+    EXPECT_U8(ambs_composite(&cp, rgba, W, H, 0, amb, 0, out, 0), AMBS_ERR_BAD_STRENGTH);
+    cp.strength = NAN;
+    EXPECT_U8(ambs_composite(&cp, rgba, W, H, 0, amb, 0, out, 0), AMBS_ERR_NOT_FINITE);
+    cp.strength = 1.0f;
+    EXPECT_U8(ambs_composite(NULL, rgba, W, H, 0, amb, 0, out, 0), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_composite(&cp, rgba, W, H, W * 4 - 1, amb, 0, out, 0), AMBS_ERR_BAD_STRIDE);
+    EXPECT_U8(ambs_composite(&cp, rgba, W, H, 0, out + 3, 0, out, 0), AMBS_ERR_OVERLAP);
+    EXPECT_U8(ambs_composite(&cp, out, W, H, 0, amb, 0, out + 4, 0), AMBS_ERR_OVERLAP);
+    EXPECT_U8(ambs_draw_sprites(NULL, 0, NULL, 0, W, H, &s, 1), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, NULL, 1), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, &s, -1), AMBS_ERR_BAD_SPRITE);
+    EXPECT_U8(ambs_draw_sprites(out, 0, out + 2, 0, W, H, &s, 1), AMBS_ERR_OVERLAP);
+    EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, 0, H, &s, 1), AMBS_ERR_BAD_SIZE);
+    {
+        ambs_sprite two[2];
+        two[0] = s;
+        two[1] = s;
+        two[1].width = 0; /* a bad sprite after a good one: still nothing drawn */
+        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, two, 2), AMBS_ERR_BAD_SPRITE);
+        two[1] = s;
+        two[1].rgba = NULL;
+        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, two, 2), AMBS_ERR_BAD_SPRITE);
+        two[1] = s;
+        two[1].stride = 7;
+        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, two, 2), AMBS_ERR_BAD_SPRITE);
+    }
+}
+
+int main(void)
+{
+    TEST(test_result_strings);
+    TEST(test_offset_rounding_half_up);
+    TEST(test_level_bounds_brute_force);
+    TEST(test_ambient_u8_hand);
+    TEST(test_ambient_u8_clamps_at_zero);
+    TEST(test_ambient_u8_edge_clamp);
+    TEST(test_ambient_u8_stride);
+    TEST(test_ambient_f32_hand);
+    TEST(test_ambient_f32_non_finite);
+    TEST(test_seed_shader_preset);
+    TEST(test_scroll_shifts_ambient);
+    TEST(test_row_splits_match_whole);
+    TEST(test_blur_weights);
+    TEST(test_blur_hand);
+    TEST(test_blur_constant_and_identity);
+    TEST(test_blur_depth_aware);
+    TEST(test_composite_rounding_exhaustive);
+    TEST(test_composite_strength_tint);
+    TEST(test_draw_sprites);
+    TEST(test_bad_ambient_params);
+    TEST(test_bad_images);
+    TEST(test_bad_blur);
+    TEST(test_bad_composite_and_sprites);
+    return test_summary("test_cpu");
+}
