@@ -8,7 +8,7 @@ B       := build
 HDR     := ambshadow.h
 EX_HDR  := examples/image_io.h examples/scene_build.h
 
-.PHONY: all test docs clean
+.PHONY: all test docs clean examples
 
 all: $(B)/scene $(B)/ambshadow_cli
 	$(B)/scene $(B)
@@ -33,7 +33,26 @@ $(B)/test_cpu_san: tests/test_cpu.c tests/test.h $(HDR) | $(B)
 $(B)/ambshadow_cli_san: examples/ambshadow_cli.c $(HDR) $(EX_HDR) | $(B)
 	$(CC) -std=c99 $(SAN) -Wall -Wextra -Werror $< -o $@ -lm
 
-TEST_BINS := $(B)/test_cpu $(B)/test_cpu_san $(B)/ambshadow_cli $(B)/ambshadow_cli_san $(B)/scene
+$(B)/dump_glsl: tests/dump_glsl.c $(HDR) | $(B)
+	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lm
+
+# The GL tests and examples link libEGL (Mesa's llvmpipe where there is no GPU).
+$(B)/test_gl: tests/test_gl.c tests/test.h $(HDR) examples/egl_headless.h examples/scene_build.h | $(B)
+	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lEGL -lm
+
+$(B)/gl_headless: examples/gl_headless.c $(HDR) $(EX_HDR) examples/egl_headless.h | $(B)
+	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lEGL -lm
+
+# The windowed demo, where pkg-config finds GLFW.
+GLFW_LIBS := $(shell pkg-config --libs glfw3 2>/dev/null)
+GL_DEMO   := $(if $(GLFW_LIBS),$(B)/gl_demo)
+$(B)/gl_demo: examples/gl_demo.c $(HDR) examples/scene_build.h | $(B)
+	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $(shell pkg-config --cflags glfw3) $< -o $@ $(GLFW_LIBS) -lm
+
+examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(GL_DEMO)
+
+TEST_BINS := $(B)/test_cpu $(B)/test_cpu_san $(B)/ambshadow_cli $(B)/ambshadow_cli_san $(B)/scene \
+             $(B)/dump_glsl $(B)/test_gl $(B)/gl_headless $(GL_DEMO)
 
 test: $(TEST_BINS)
 	@sh tests/run_all.sh \
@@ -41,7 +60,10 @@ test: $(TEST_BINS)
 	    "$(B)/test_cpu_san | sed 's/^test_cpu/test_cpu (asan+ubsan)/'" \
 	    "sh tests/compile_matrix.sh" \
 	    "sh tests/test_cli.sh $(B)/ambshadow_cli_san" \
-	    "sh tests/test_scene.sh $(B)/scene"
+	    "sh tests/test_scene.sh $(B)/scene" \
+	    "sh tests/test_glsl.sh $(B)/dump_glsl" \
+	    "$(B)/test_gl" \
+	    "sh tests/test_gl_headless.sh $(B)/gl_headless"
 
 docs: $(B)/scene
 	mkdir -p docs

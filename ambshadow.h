@@ -210,6 +210,13 @@ typedef enum ambs_result {
     AMBS_ERR_BAD_TOLERANCE,
     AMBS_ERR_BAD_STRENGTH,
     AMBS_ERR_BAD_SPRITE,
+    AMBS_ERR_BAD_ARGUMENT,
+    AMBS_ERR_OUT_OF_MEMORY,
+    AMBS_ERR_GL_LOAD,
+    AMBS_ERR_GL_COMPILE,
+    AMBS_ERR_GL_LINK,
+    AMBS_ERR_GL_FRAMEBUFFER,
+    AMBS_ERR_GL_NOT_SIZED,
     AMBS_RESULT_COUNT
 } ambs_result;
 
@@ -340,6 +347,102 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
     unsigned char *depth, int depth_stride,
     int width, int height, const ambs_sprite *sprites, int count);
 
+/* ---- GL helpers (section 9) ---------------------------------------------- */
+#ifndef AMBSHADOW_NO_GL
+
+/* What glfwGetProcAddress and eglGetProcAddress are (wrap SDL's). */
+typedef void (*ambs_gl_proc)(void);
+typedef ambs_gl_proc (*ambs_gl_loader)(const char *name);
+
+typedef struct ambs_gl ambs_gl; /* opaque: programs, textures, FBOs */
+
+typedef struct ambs_gl_desc {
+    ambs_gl_loader get_proc_address; /* required unless AMBSHADOW_GL_DIRECT */
+    const char    *glsl_version;     /* NULL: "#version 330 core", or
+                                        "#version 300 es" on a GLES context */
+} ambs_gl_desc;
+
+/* The context's screen-sized textures (GL convention: row 0 = bottom). */
+typedef enum ambs_gl_texture_id {
+    AMBS_GL_COLOUR = 0,  /* RGBA8: the colour pass                      */
+    AMBS_GL_DEPTH,       /* R8: the depth pass                          */
+    AMBS_GL_DEPTH_F32,   /* R32F: float depth, filled by ambs_gl_upload */
+    AMBS_GL_RAW_AMBIENT, /* R8: the ambient pass                        */
+    AMBS_GL_BLUR_TMP,    /* R8: the horizontal blur pass                */
+    AMBS_GL_AMBIENT,     /* R8: the blurred ambient                     */
+    AMBS_GL_TEXTURE_COUNT
+} ambs_gl_texture_id;
+
+typedef struct ambs_gl_sprite {
+    unsigned int texture; /* RGBA8, complete, row 0 = TOP of the sprite
+                             (as glTexImage2D of an image file's rows)   */
+    int width, height;    /* its size in texels                          */
+    int x, y;             /* top-left on screen, pixels, +y down         */
+    unsigned char depth;  /* layer depth level                           */
+} ambs_gl_sprite;
+
+/* The embedded GLSL. */
+typedef enum ambs_gl_shader_id {
+    AMBS_GL_VS_FULLSCREEN = 0, AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_DEPTH,
+    AMBS_GL_FS_SPRITE_COLOUR_DEPTH, AMBS_GL_FS_AMBIENT_U8, AMBS_GL_FS_AMBIENT_F32,
+    AMBS_GL_FS_BLUR, AMBS_GL_FS_COMPOSITE, AMBS_GL_FS_SHOW, AMBS_GL_SHADER_COUNT
+} ambs_gl_shader_id;
+
+/* The whole source of one shader for a "#version ..." line: writes at most
+   size bytes (NUL included) and returns the full length, or -1 for a bad
+   id. Needs no GL context (glslangValidator checks run on it). */
+AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_line,
+                                      char *buf, int size);
+
+/* Compiles and links every program in the current GL context. On failure
+   returns the code, *out = NULL, and (if log) the shader's #version line and
+   compile log in log[0..log_size-1]. */
+AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc,
+                                         char *log, int log_size);
+AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *gl);
+/* (Re)creates the screen-sized textures and FBOs. */
+AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *gl, int width, int height);
+AMBSHADOW_DEF unsigned int ambs_gl_texture(const ambs_gl *gl, ambs_gl_texture_id id);
+
+/* CPU <-> GL copies of the context's textures, in the CPU convention (row
+   0 = top; the helpers flip). DEPTH_F32 takes floats, COLOUR RGBA8, the
+   rest one byte a pixel. Not per-frame calls: they go row by row. */
+AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *gl, ambs_gl_texture_id id,
+                                         const void *pixels, int stride);
+AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *gl, ambs_gl_texture_id id,
+                                       void *pixels, int stride);
+/* An RGBA8 sprite texture from CPU pixels (row 0 = top); delete it with
+   glDeleteTextures or ambs_gl_delete_texture. */
+AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *gl, const unsigned char *rgba,
+    int width, int height, int stride, unsigned int *texture);
+AMBSHADOW_DEF void ambs_gl_delete_texture(ambs_gl *gl, unsigned int texture);
+
+/* The passes. Each saves and restores the GL state it touches. */
+AMBSHADOW_DEF ambs_result ambs_gl_clear(ambs_gl *gl, const unsigned char rgba[4],
+                                        unsigned char depth);
+/* with_colour: "over" into COLOUR too (one draw, two targets); else depth only. */
+AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *gl, const ambs_gl_sprite *sprites,
+                                               int count, int with_colour);
+/* depth_texture 0 = the context's DEPTH (or DEPTH_F32 when depth_is_float);
+   else the caller's R8 (or float) texture of the context's size. */
+AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *gl, const ambs_ambient_plan *plan,
+                                          unsigned int depth_texture, int depth_is_float);
+/* RAW_AMBIENT -> BLUR_TMP -> AMBIENT; depth-aware plans read depth_texture
+   (0 = the context's DEPTH; always an 8-bit texture). */
+AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *gl, const ambs_blur_plan *plan,
+                                       unsigned int depth_texture);
+/* colour_texture x AMBIENT into framebuffer (0 = default) at the viewport
+   (x, y, w, h) (w = 0: the context's size at 0, 0); nearest scaling. */
+AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *gl, const ambs_composite_params *params,
+    unsigned int colour_texture, unsigned int framebuffer, int x, int y, int w, int h);
+/* Draws one of the context's textures as it is (one-channel maps as grey,
+   alpha 1) into framebuffer at the viewport, like ambs_gl_composite: for
+   looking at a stage. Not for DEPTH_F32. */
+AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id,
+    unsigned int framebuffer, int x, int y, int w, int h);
+
+#endif /* AMBSHADOW_NO_GL */
+
 #ifdef __cplusplus
 }
 #endif
@@ -406,6 +509,13 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_BAD_TOLERANCE:    return "depth_tolerance is not in [0, 1]";
     case AMBS_ERR_BAD_STRENGTH:     return "strength is not in [0, 1]";
     case AMBS_ERR_BAD_SPRITE:       return "a sprite has no pixels, a bad size or a bad stride";
+    case AMBS_ERR_BAD_ARGUMENT:     return "an enum argument is out of range";
+    case AMBS_ERR_OUT_OF_MEMORY:    return "out of memory";
+    case AMBS_ERR_GL_LOAD:          return "a required GL function could not be loaded (GL 3.3 or GLES 3.0 needed)";
+    case AMBS_ERR_GL_COMPILE:       return "a shader failed to compile (see the log)";
+    case AMBS_ERR_GL_LINK:          return "a program failed to link (see the log)";
+    case AMBS_ERR_GL_FRAMEBUFFER:   return "a framebuffer is incomplete";
+    case AMBS_ERR_GL_NOT_SIZED:     return "ambs_gl_resize has not been called";
     case AMBS_RESULT_COUNT:         break;
     }
     return "unknown ambshadow result code";
@@ -910,6 +1020,957 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
         ambs__draw_sprite(colour, cs, depth, ds, width, height, &sprites[i]);
     return AMBS_OK;
 }
+
+
+/* ======================================================================== */
+/* GL helpers                                                                */
+#ifndef AMBSHADOW_NO_GL
+
+#if defined(_WIN32) && !defined(__CYGWIN__)
+#define AMBS__APIENTRY __stdcall
+#else
+#define AMBS__APIENTRY
+#endif
+
+/* The GL functions the helpers call: return type, name without "gl",
+   parameter list. One list makes the pointer types, the table and both
+   ways of filling it. GL types are spelled out (GLuint = unsigned int,
+   GLenum = unsigned int, GLsizei = int, GLboolean = unsigned char). */
+#define AMBS__GL_FUNCTIONS(X)                                                              \
+    X(void, ActiveTexture, (unsigned int texture))                                         \
+    X(void, AttachShader, (unsigned int program, unsigned int shader))                     \
+    X(void, BindFramebuffer, (unsigned int target, unsigned int fb))                       \
+    X(void, BindSampler, (unsigned int unit, unsigned int sampler))                        \
+    X(void, BindTexture, (unsigned int target, unsigned int texture))                      \
+    X(void, BindVertexArray, (unsigned int vao))                                           \
+    X(void, BindBuffer, (unsigned int target, unsigned int buffer))                        \
+    X(void, BlendEquationSeparate, (unsigned int rgb, unsigned int alpha))                 \
+    X(void, BlendFuncSeparate, (unsigned int sr, unsigned int dr, unsigned int sa, unsigned int da)) \
+    X(unsigned int, CheckFramebufferStatus, (unsigned int target))                         \
+    X(void, ClearBufferfv, (unsigned int buffer, int drawbuffer, const float *value))      \
+    X(void, ColorMask, (unsigned char r, unsigned char g, unsigned char b, unsigned char a)) \
+    X(void, CompileShader, (unsigned int shader))                                          \
+    X(unsigned int, CreateProgram, (void))                                                 \
+    X(unsigned int, CreateShader, (unsigned int type))                                     \
+    X(void, DeleteFramebuffers, (int n, const unsigned int *fbs))                          \
+    X(void, DeleteProgram, (unsigned int program))                                         \
+    X(void, DeleteShader, (unsigned int shader))                                           \
+    X(void, DeleteTextures, (int n, const unsigned int *textures))                         \
+    X(void, DeleteVertexArrays, (int n, const unsigned int *vaos))                         \
+    X(void, Disable, (unsigned int cap))                                                   \
+    X(void, DrawArrays, (unsigned int mode, int first, int count))                         \
+    X(void, DrawBuffers, (int n, const unsigned int *bufs))                                \
+    X(void, Enable, (unsigned int cap))                                                    \
+    X(void, FramebufferTexture2D, (unsigned int target, unsigned int attachment,           \
+                                   unsigned int textarget, unsigned int texture, int level)) \
+    X(void, GenFramebuffers, (int n, unsigned int *fbs))                                   \
+    X(void, GenTextures, (int n, unsigned int *textures))                                  \
+    X(void, GenVertexArrays, (int n, unsigned int *vaos))                                  \
+    X(void, GetBooleanv, (unsigned int pname, unsigned char *data))                        \
+    X(void, GetIntegerv, (unsigned int pname, int *data))                                  \
+    X(void, GetProgramInfoLog, (unsigned int program, int size, int *len, char *log))      \
+    X(void, GetProgramiv, (unsigned int program, unsigned int pname, int *value))          \
+    X(void, GetShaderInfoLog, (unsigned int shader, int size, int *len, char *log))        \
+    X(void, GetShaderiv, (unsigned int shader, unsigned int pname, int *value))            \
+    X(const unsigned char *, GetString, (unsigned int name))                               \
+    X(int, GetUniformLocation, (unsigned int program, const char *name))                   \
+    X(unsigned char, IsBuffer, (unsigned int buffer))                                      \
+    X(unsigned char, IsEnabled, (unsigned int cap))                                        \
+    X(unsigned char, IsFramebuffer, (unsigned int fb))                                     \
+    X(unsigned char, IsProgram, (unsigned int program))                                    \
+    X(unsigned char, IsSampler, (unsigned int sampler))                                    \
+    X(unsigned char, IsTexture, (unsigned int texture))                                    \
+    X(unsigned char, IsVertexArray, (unsigned int vao))                                    \
+    X(void, LinkProgram, (unsigned int program))                                           \
+    X(void, PixelStorei, (unsigned int pname, int param))                                  \
+    X(void, ReadBuffer, (unsigned int mode))                                               \
+    X(void, ReadPixels, (int x, int y, int w, int h, unsigned int format, unsigned int type, void *px)) \
+    X(void, ShaderSource, (unsigned int shader, int count, const char *const *src, const int *len)) \
+    X(void, TexImage2D, (unsigned int target, int level, int internal, int w, int h, int border, \
+                         unsigned int format, unsigned int type, const void *px))          \
+    X(void, TexParameteri, (unsigned int target, unsigned int pname, int param))           \
+    X(void, TexSubImage2D, (unsigned int target, int level, int x, int y, int w, int h,    \
+                            unsigned int format, unsigned int type, const void *px))       \
+    X(void, Uniform1f, (int loc, float v))                                                 \
+    X(void, Uniform1i, (int loc, int v))                                                   \
+    X(void, Uniform1iv, (int loc, int n, const int *v))                                    \
+    X(void, Uniform2i, (int loc, int a, int b))                                            \
+    X(void, Uniform2iv, (int loc, int n, const int *v))                                    \
+    X(void, Uniform3i, (int loc, int a, int b, int c))                                     \
+    X(void, Uniform4i, (int loc, int a, int b, int c, int d))                              \
+    X(void, UseProgram, (unsigned int program))                                            \
+    X(void, Viewport, (int x, int y, int w, int h))
+
+#define AMBS__GL_MEMBER(ret, name, args) ret (AMBS__APIENTRY *name) args;
+typedef struct ambs__gl_table { AMBS__GL_FUNCTIONS(AMBS__GL_MEMBER) } ambs__gl_table;
+#undef AMBS__GL_MEMBER
+
+/* GL enum values (from the GL registry; the same in GL 3.3 and GLES 3.0). */
+enum {
+    AMBS__GL_ZERO = 0, AMBS__GL_ONE = 1, AMBS__GL_TRIANGLES = 0x0004, AMBS__GL_TRIANGLE_STRIP = 0x0005,
+    AMBS__GL_SRC_ALPHA = 0x0302, AMBS__GL_ONE_MINUS_SRC_ALPHA = 0x0303, AMBS__GL_CULL_FACE = 0x0B44,
+    AMBS__GL_DEPTH_TEST = 0x0B71, AMBS__GL_STENCIL_TEST = 0x0B90, AMBS__GL_VIEWPORT = 0x0BA2,
+    AMBS__GL_DITHER = 0x0BD0, AMBS__GL_BLEND = 0x0BE2, AMBS__GL_SCISSOR_TEST = 0x0C11,
+    AMBS__GL_COLOR_WRITEMASK = 0x0C23, AMBS__GL_UNPACK_ROW_LENGTH = 0x0CF2,
+    AMBS__GL_UNPACK_SKIP_ROWS = 0x0CF3, AMBS__GL_UNPACK_SKIP_PIXELS = 0x0CF4,
+    AMBS__GL_UNPACK_ALIGNMENT = 0x0CF5, AMBS__GL_PACK_ROW_LENGTH = 0x0D02,
+    AMBS__GL_PACK_SKIP_ROWS = 0x0D03, AMBS__GL_PACK_SKIP_PIXELS = 0x0D04,
+    AMBS__GL_PACK_ALIGNMENT = 0x0D05, AMBS__GL_TEXTURE_2D = 0x0DE1, AMBS__GL_UNSIGNED_BYTE = 0x1401,
+    AMBS__GL_FLOAT = 0x1406, AMBS__GL_COLOR = 0x1800, AMBS__GL_RED = 0x1903, AMBS__GL_RGBA = 0x1908,
+    AMBS__GL_VERSION = 0x1F02, AMBS__GL_NEAREST = 0x2600, AMBS__GL_TEXTURE_MAG_FILTER = 0x2800,
+    AMBS__GL_TEXTURE_MIN_FILTER = 0x2801, AMBS__GL_TEXTURE_WRAP_S = 0x2802,
+    AMBS__GL_TEXTURE_WRAP_T = 0x2803, AMBS__GL_FUNC_ADD = 0x8006, AMBS__GL_BLEND_EQUATION_RGB = 0x8009,
+    AMBS__GL_RGBA8 = 0x8058, AMBS__GL_TEXTURE_BINDING_2D = 0x8069, AMBS__GL_SKIP_IMAGES = 0x806D,
+    AMBS__GL_IMAGE_HEIGHT = 0x806E, AMBS__GL_BLEND_DST_RGB = 0x80C8, AMBS__GL_BLEND_SRC_RGB = 0x80C9,
+    AMBS__GL_BLEND_DST_ALPHA = 0x80CA, AMBS__GL_BLEND_SRC_ALPHA = 0x80CB,
+    AMBS__GL_CLAMP_TO_EDGE = 0x812F, AMBS__GL_R8 = 0x8229, AMBS__GL_R32F = 0x822E,
+    AMBS__GL_TEXTURE0 = 0x84C0, AMBS__GL_ACTIVE_TEXTURE = 0x84E0, AMBS__GL_VERTEX_ARRAY_BINDING = 0x85B5,
+    AMBS__GL_BLEND_EQUATION_ALPHA = 0x883D, AMBS__GL_ARRAY_BUFFER = 0x8892,
+    AMBS__GL_ARRAY_BUFFER_BINDING = 0x8894, AMBS__GL_PIXEL_PACK_BUFFER = 0x88EB,
+    AMBS__GL_PIXEL_UNPACK_BUFFER = 0x88EC, AMBS__GL_PIXEL_PACK_BUFFER_BINDING = 0x88ED,
+    AMBS__GL_PIXEL_UNPACK_BUFFER_BINDING = 0x88EF, AMBS__GL_SAMPLER_BINDING = 0x8919,
+    AMBS__GL_FRAGMENT_SHADER = 0x8B30, AMBS__GL_VERTEX_SHADER = 0x8B31,
+    AMBS__GL_COMPILE_STATUS = 0x8B81, AMBS__GL_LINK_STATUS = 0x8B82, AMBS__GL_INFO_LOG_LENGTH = 0x8B84,
+    AMBS__GL_CURRENT_PROGRAM = 0x8B8D, AMBS__GL_DRAW_FRAMEBUFFER_BINDING = 0x8CA6,
+    AMBS__GL_READ_FRAMEBUFFER = 0x8CA8, AMBS__GL_DRAW_FRAMEBUFFER = 0x8CA9,
+    AMBS__GL_READ_FRAMEBUFFER_BINDING = 0x8CAA, AMBS__GL_FRAMEBUFFER_COMPLETE = 0x8CD5,
+    AMBS__GL_COLOR_ATTACHMENT0 = 0x8CE0, AMBS__GL_COLOR_ATTACHMENT1 = 0x8CE1,
+    AMBS__GL_FRAMEBUFFER = 0x8D40, AMBS__GL_RASTERIZER_DISCARD = 0x8C89
+};
+
+/* ---- the shaders -------------------------------------------------------- */
+/* Every fragment shader works on whole texels (texelFetch at integer
+   coordinates, clamped to the edge) and on 8-bit levels as ints, so the
+   arithmetic is the CPU reference's, operation for operation. */
+
+static const char ambs__glsl_common[] =
+    "int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }\n"
+    "int ambs_div255(int x) { return (x + 127) / 255; }\n";
+
+static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
+    /* AMBS_GL_VS_FULLSCREEN: one triangle over the viewport, no buffers. */
+    "void main() {\n"
+    "    vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));\n"
+    "    gl_Position = vec4(p, 0.0, 1.0);\n"
+    "}\n",
+    /* AMBS_GL_VS_SPRITE: the visible rectangle, screen pixels with +y down.
+       Edges lie on pixel boundaries, so coverage of pixel centres is exact. */
+    "uniform ivec4 u_rect;\n"
+    "uniform ivec2 u_target;\n"
+    "void main() {\n"
+    "    ivec2 corner = ivec2(gl_VertexID & 1, gl_VertexID >> 1);\n"
+    "    vec2 px = vec2(u_rect.xy + corner * u_rect.zw);\n"
+    "    gl_Position = vec4(px.x * 2.0 / float(u_target.x) - 1.0,\n"
+    "                       1.0 - px.y * 2.0 / float(u_target.y), 0.0, 1.0);\n"
+    "}\n",
+    /* AMBS_GL_FS_SPRITE_DEPTH: alpha >= 128 writes the layer depth. */
+    "uniform sampler2D u_sprite;\n"
+    "uniform ivec2 u_origin;\n"
+    "uniform ivec2 u_target;\n"
+    "uniform float u_layer;\n"
+    "out vec4 o_depth;\n"
+    "void main() {\n"
+    "    ivec2 screen = ivec2(int(gl_FragCoord.x), u_target.y - 1 - int(gl_FragCoord.y));\n"
+    "    vec4 c = texelFetch(u_sprite, screen - u_origin, 0);\n"
+    "    if (ambs_level(c.a) < 128) discard;\n"
+    "    o_depth = vec4(u_layer, 0.0, 0.0, 1.0);\n"
+    "}\n",
+    /* AMBS_GL_FS_SPRITE_COLOUR_DEPTH: colour "over" (by blending) and depth
+       in one draw; the depth target blends with alpha 1 (write) or 0 (keep). */
+    "uniform sampler2D u_sprite;\n"
+    "uniform ivec2 u_origin;\n"
+    "uniform ivec2 u_target;\n"
+    "uniform float u_layer;\n"
+    "layout(location = 0) out vec4 o_colour;\n"
+    "layout(location = 1) out vec4 o_depth;\n"
+    "void main() {\n"
+    "    ivec2 screen = ivec2(int(gl_FragCoord.x), u_target.y - 1 - int(gl_FragCoord.y));\n"
+    "    vec4 c = texelFetch(u_sprite, screen - u_origin, 0);\n"
+    "    o_colour = c;\n"
+    "    o_depth = vec4(u_layer, 0.0, 0.0, ambs_level(c.a) >= 128 ? 1.0 : 0.0);\n"
+    "}\n",
+    /* AMBS_GL_FS_AMBIENT_U8: the 8-bit model of section 6, in ints. */
+    "uniform sampler2D u_depth;\n"
+    "uniform int u_count;\n"
+    "uniform ivec2 u_offset[" "64" "];\n"
+    "uniform int u_level_min;\n"
+    "uniform int u_level_max;\n"
+    "uniform int u_cutoff_q;\n"
+    "out vec4 o_ambient;\n"
+    "void main() {\n"
+    "    ivec2 size = textureSize(u_depth, 0);\n"
+    "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    "    int base = ambs_level(texelFetch(u_depth, p, 0).r);\n"
+    "    int sum = 0;\n"
+    "    for (int i = 0; i < u_count; ++i) {\n"
+    "        ivec2 q = clamp(p + u_offset[i], ivec2(0), size - 1);\n"
+    "        int level = ambs_level(texelFetch(u_depth, q, 0).r) - base;\n"
+    "        if (level >= u_level_min && level <= u_level_max) sum += u_cutoff_q - 256 * level;\n"
+    "    }\n"
+    "    int a = max(0, 255 * 256 - sum);\n"
+    "    o_ambient = vec4(float((a + 128) >> 8) / 255.0);\n"
+    "}\n",
+    /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions. */
+    "uniform sampler2D u_depth;\n"
+    "uniform int u_count;\n"
+    "uniform ivec2 u_offset[" "64" "];\n"
+    "uniform float u_threshold;\n"
+    "uniform float u_cutoff;\n"
+    "out vec4 o_ambient;\n"
+    "void main() {\n"
+    "    ivec2 size = textureSize(u_depth, 0);\n"
+    "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    "    float base = texelFetch(u_depth, p, 0).r;\n"
+    "    float ambient = 1.0;\n"
+    "    for (int i = 0; i < u_count; ++i) {\n"
+    "        ivec2 q = clamp(p + u_offset[i], ivec2(0), size - 1);\n"
+    "        float diff = texelFetch(u_depth, q, 0).r - base;\n"
+    "        if (diff < u_cutoff && diff > u_threshold) ambient -= u_cutoff - diff;\n"
+    "    }\n"
+    "    o_ambient = vec4(clamp(ambient, 0.0, 1.0));\n"
+    "}\n",
+    /* AMBS_GL_FS_BLUR: one separable pass along u_dir, plain or depth-aware. */
+    "uniform sampler2D u_src;\n"
+    "uniform sampler2D u_depth;\n"
+    "uniform ivec2 u_dir;\n"
+    "uniform int u_radius;\n"
+    "uniform int u_weight[" "129" "];\n"
+    "uniform int u_aware;\n"
+    "uniform int u_tolerance;\n"
+    "out vec4 o_value;\n"
+    "void main() {\n"
+    "    ivec2 size = textureSize(u_src, 0);\n"
+    "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    "    int centre = u_aware != 0 ? ambs_level(texelFetch(u_depth, p, 0).r) : 0;\n"
+    "    int sum = 0;\n"
+    "    int wsum = 0;\n"
+    "    for (int k = -u_radius; k <= u_radius; ++k) {\n"
+    "        ivec2 q = clamp(p + k * u_dir, ivec2(0), size - 1);\n"
+    "        int w = u_weight[k + u_radius];\n"
+    "        if (u_aware != 0) {\n"
+    "            if (abs(ambs_level(texelFetch(u_depth, q, 0).r) - centre) > u_tolerance) continue;\n"
+    "            wsum += w;\n"
+    "        }\n"
+    "        sum += w * ambs_level(texelFetch(u_src, q, 0).r);\n"
+    "    }\n"
+    "    int v = u_aware != 0 ? (2 * sum + wsum) / (2 * wsum) : (sum + 32768) >> 16;\n"
+    "    o_value = vec4(float(v) / 255.0);\n"
+    "}\n",
+    /* AMBS_GL_FS_COMPOSITE: section 6's composite, nearest-scaled to the
+       viewport. */
+    "uniform sampler2D u_colour;\n"
+    "uniform sampler2D u_ambient;\n"
+    "uniform ivec4 u_view;\n"
+    "uniform int u_strength;\n"
+    "uniform ivec3 u_tint;\n"
+    "out vec4 o_colour;\n"
+    "void main() {\n"
+    "    ivec2 size = textureSize(u_ambient, 0);\n"
+    "    ivec2 p = clamp((ivec2(gl_FragCoord.xy) - u_view.xy) * size / u_view.zw, ivec2(0), size - 1);\n"
+    "    vec4 cf = texelFetch(u_colour, p, 0);\n"
+    "    ivec4 c = ivec4(floor(cf * 255.0 + 0.5));\n"
+    "    int a = ambs_level(texelFetch(u_ambient, p, 0).r);\n"
+    "    int ae = 255 - ambs_div255((255 - a) * u_strength);\n"
+    "    ivec3 f = ivec3(ae) + ivec3(ambs_div255((255 - ae) * u_tint.r),\n"
+    "                                ambs_div255((255 - ae) * u_tint.g),\n"
+    "                                ambs_div255((255 - ae) * u_tint.b));\n"
+    "    ivec3 o = ivec3(ambs_div255(c.r * f.r), ambs_div255(c.g * f.g), ambs_div255(c.b * f.b));\n"
+    "    o_colour = vec4(vec3(o), float(c.a)) / 255.0;\n"
+    "}\n",
+    /* AMBS_GL_FS_SHOW: a texture as it is, or its red channel as grey. */
+    "uniform sampler2D u_src;\n"
+    "uniform ivec4 u_view;\n"
+    "uniform int u_grey;\n"
+    "out vec4 o_colour;\n"
+    "void main() {\n"
+    "    ivec2 size = textureSize(u_src, 0);\n"
+    "    ivec2 p = clamp((ivec2(gl_FragCoord.xy) - u_view.xy) * size / u_view.zw, ivec2(0), size - 1);\n"
+    "    vec4 c = texelFetch(u_src, p, 0);\n"
+    "    o_colour = u_grey != 0 ? vec4(c.rrr, 1.0) : c;\n"
+    "}\n"};
+
+static int ambs__is_es_version(const char *version_line)
+{
+    return strstr(version_line, " es") != NULL;
+}
+
+AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_line,
+                                      char *buf, int size)
+{
+    static const char precision[] =
+        "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\n";
+    const char *parts[5];
+    size_t len = 0, i;
+    int is_fragment = id >= AMBS_GL_FS_SPRITE_DEPTH;
+    if ((int)id < 0 || id >= AMBS_GL_SHADER_COUNT || !version_line) return -1;
+    parts[0] = version_line;
+    parts[1] = "\n";
+    parts[2] = ambs__is_es_version(version_line) ? precision : "";
+    parts[3] = is_fragment ? ambs__glsl_common : "";
+    parts[4] = ambs__glsl[id];
+    for (i = 0; i < 5; ++i) {
+        size_t n = strlen(parts[i]);
+        if (buf && size > 0 && len < (size_t)size - 1) {
+            size_t room = (size_t)size - 1 - len;
+            memcpy(buf + len, parts[i], n < room ? n : room);
+        }
+        len += n;
+    }
+    if (buf && size > 0) buf[len < (size_t)size - 1 ? len : (size_t)size - 1] = 0;
+    return (int)len;
+}
+
+/* ---- the context --------------------------------------------------------- */
+
+enum { AMBS__PROG_SPRITE_DEPTH, AMBS__PROG_SPRITE_BOTH, AMBS__PROG_AMBIENT_U8,
+       AMBS__PROG_AMBIENT_F32, AMBS__PROG_BLUR, AMBS__PROG_COMPOSITE, AMBS__PROG_SHOW,
+       AMBS__PROG_COUNT };
+
+enum { AMBS__U_RECT, AMBS__U_TARGET, AMBS__U_SPRITE, AMBS__U_ORIGIN, AMBS__U_LAYER,
+       AMBS__U_DEPTH, AMBS__U_COUNT, AMBS__U_OFFSET, AMBS__U_LEVEL_MIN, AMBS__U_LEVEL_MAX,
+       AMBS__U_CUTOFF_Q, AMBS__U_THRESHOLD, AMBS__U_CUTOFF, AMBS__U_SRC, AMBS__U_DIR,
+       AMBS__U_RADIUS, AMBS__U_WEIGHT, AMBS__U_AWARE, AMBS__U_TOLERANCE, AMBS__U_COLOUR,
+       AMBS__U_AMBIENT, AMBS__U_VIEW, AMBS__U_STRENGTH, AMBS__U_TINT, AMBS__U_GREY, AMBS__U_NAMES };
+
+static const char *const ambs__uniform_names[AMBS__U_NAMES] = {
+    "u_rect", "u_target", "u_sprite", "u_origin", "u_layer", "u_depth", "u_count", "u_offset",
+    "u_level_min", "u_level_max", "u_cutoff_q", "u_threshold", "u_cutoff", "u_src", "u_dir",
+    "u_radius", "u_weight", "u_aware", "u_tolerance", "u_colour", "u_ambient", "u_view",
+    "u_strength", "u_tint", "u_grey"};
+
+struct ambs_gl {
+    ambs__gl_table gl;
+    unsigned int program[AMBS__PROG_COUNT];
+    int uniform[AMBS__PROG_COUNT][AMBS__U_NAMES]; /* -1 where a program lacks it */
+    unsigned int vao;
+    int width, height;
+    unsigned int texture[AMBS_GL_TEXTURE_COUNT];
+    unsigned int fbo[AMBS_GL_TEXTURE_COUNT]; /* COLOUR's holds COLOUR + DEPTH */
+    unsigned char *row;                      /* one RGBA row for read-back  */
+};
+
+/* The caller's state that a helper may change, saved on entry. */
+typedef struct ambs__gl_state {
+    int program, draw_fbo, read_fbo, viewport[4], active, texture[3], sampler[3];
+    int vao, array_buffer, unpack_buffer, pack_buffer, unpack[6], pack[4];
+    int blend_func[4], blend_eq[2];
+    unsigned char enabled[7], mask[4];
+} ambs__gl_state;
+
+static const unsigned int ambs__gl_caps[7] = {
+    AMBS__GL_BLEND, AMBS__GL_DEPTH_TEST, AMBS__GL_SCISSOR_TEST, AMBS__GL_STENCIL_TEST,
+    AMBS__GL_CULL_FACE, AMBS__GL_DITHER, AMBS__GL_RASTERIZER_DISCARD};
+static const unsigned int ambs__gl_unpack[6] = {
+    AMBS__GL_UNPACK_ALIGNMENT, AMBS__GL_UNPACK_ROW_LENGTH, AMBS__GL_UNPACK_SKIP_ROWS,
+    AMBS__GL_UNPACK_SKIP_PIXELS, AMBS__GL_IMAGE_HEIGHT, AMBS__GL_SKIP_IMAGES};
+static const unsigned int ambs__gl_pack[4] = {
+    AMBS__GL_PACK_ALIGNMENT, AMBS__GL_PACK_ROW_LENGTH, AMBS__GL_PACK_SKIP_ROWS,
+    AMBS__GL_PACK_SKIP_PIXELS};
+
+/* Saves the caller's state, then sets the neutral state every pass starts
+   from: no blending, tests, culling, dithering (it may change bytes) or
+   discard; full colour mask; no pixel buffers; tight pixel rows; our VAO. */
+static void ambs__gl_begin(ambs_gl *g, ambs__gl_state *s)
+{
+    const ambs__gl_table *gl = &g->gl;
+    int i;
+    gl->GetIntegerv(AMBS__GL_CURRENT_PROGRAM, &s->program);
+    gl->GetIntegerv(AMBS__GL_DRAW_FRAMEBUFFER_BINDING, &s->draw_fbo);
+    gl->GetIntegerv(AMBS__GL_READ_FRAMEBUFFER_BINDING, &s->read_fbo);
+    gl->GetIntegerv(AMBS__GL_VIEWPORT, s->viewport);
+    gl->GetIntegerv(AMBS__GL_ACTIVE_TEXTURE, &s->active);
+    for (i = 0; i < 3; ++i) {
+        gl->ActiveTexture((unsigned int)(AMBS__GL_TEXTURE0 + i));
+        gl->GetIntegerv(AMBS__GL_TEXTURE_BINDING_2D, &s->texture[i]);
+        gl->GetIntegerv(AMBS__GL_SAMPLER_BINDING, &s->sampler[i]);
+        gl->BindSampler((unsigned int)i, 0);
+    }
+    gl->GetIntegerv(AMBS__GL_VERTEX_ARRAY_BINDING, &s->vao);
+    gl->GetIntegerv(AMBS__GL_ARRAY_BUFFER_BINDING, &s->array_buffer);
+    gl->GetIntegerv(AMBS__GL_PIXEL_UNPACK_BUFFER_BINDING, &s->unpack_buffer);
+    gl->GetIntegerv(AMBS__GL_PIXEL_PACK_BUFFER_BINDING, &s->pack_buffer);
+    for (i = 0; i < 6; ++i) gl->GetIntegerv(ambs__gl_unpack[i], &s->unpack[i]);
+    for (i = 0; i < 4; ++i) gl->GetIntegerv(ambs__gl_pack[i], &s->pack[i]);
+    gl->GetIntegerv(AMBS__GL_BLEND_SRC_RGB, &s->blend_func[0]);
+    gl->GetIntegerv(AMBS__GL_BLEND_DST_RGB, &s->blend_func[1]);
+    gl->GetIntegerv(AMBS__GL_BLEND_SRC_ALPHA, &s->blend_func[2]);
+    gl->GetIntegerv(AMBS__GL_BLEND_DST_ALPHA, &s->blend_func[3]);
+    gl->GetIntegerv(AMBS__GL_BLEND_EQUATION_RGB, &s->blend_eq[0]);
+    gl->GetIntegerv(AMBS__GL_BLEND_EQUATION_ALPHA, &s->blend_eq[1]);
+    gl->GetBooleanv(AMBS__GL_COLOR_WRITEMASK, s->mask);
+    for (i = 0; i < 7; ++i) {
+        s->enabled[i] = gl->IsEnabled(ambs__gl_caps[i]);
+        gl->Disable(ambs__gl_caps[i]);
+    }
+    gl->ColorMask(1, 1, 1, 1);
+    gl->BindBuffer(AMBS__GL_PIXEL_UNPACK_BUFFER, 0);
+    gl->BindBuffer(AMBS__GL_PIXEL_PACK_BUFFER, 0);
+    for (i = 0; i < 6; ++i) gl->PixelStorei(ambs__gl_unpack[i], i == 0 ? 1 : 0);
+    for (i = 0; i < 4; ++i) gl->PixelStorei(ambs__gl_pack[i], i == 0 ? 1 : 0);
+    gl->BindVertexArray(g->vao);
+}
+
+/* Restores what ambs__gl_begin saved. A name the caller deleted while it
+   was bound (a program is only really deleted once it stops being current)
+   is not rebound: binding it again would be an error. */
+static void ambs__gl_end(ambs_gl *g, const ambs__gl_state *s)
+{
+    const ambs__gl_table *gl = &g->gl;
+    int i;
+    gl->UseProgram(s->program && gl->IsProgram((unsigned int)s->program) ? (unsigned int)s->program : 0);
+    gl->BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER,
+                        s->draw_fbo && gl->IsFramebuffer((unsigned int)s->draw_fbo) ? (unsigned int)s->draw_fbo : 0);
+    gl->BindFramebuffer(AMBS__GL_READ_FRAMEBUFFER,
+                        s->read_fbo && gl->IsFramebuffer((unsigned int)s->read_fbo) ? (unsigned int)s->read_fbo : 0);
+    gl->Viewport(s->viewport[0], s->viewport[1], s->viewport[2], s->viewport[3]);
+    for (i = 0; i < 3; ++i) {
+        unsigned int t = (unsigned int)s->texture[i], smp = (unsigned int)s->sampler[i];
+        gl->ActiveTexture((unsigned int)(AMBS__GL_TEXTURE0 + i));
+        gl->BindTexture(AMBS__GL_TEXTURE_2D, t && gl->IsTexture(t) ? t : 0);
+        gl->BindSampler((unsigned int)i, smp && gl->IsSampler(smp) ? smp : 0);
+    }
+    gl->ActiveTexture((unsigned int)s->active);
+    gl->BindVertexArray(s->vao && gl->IsVertexArray((unsigned int)s->vao) ? (unsigned int)s->vao : 0);
+    gl->BindBuffer(AMBS__GL_ARRAY_BUFFER, s->array_buffer && gl->IsBuffer((unsigned int)s->array_buffer) ? (unsigned int)s->array_buffer : 0);
+    gl->BindBuffer(AMBS__GL_PIXEL_UNPACK_BUFFER, s->unpack_buffer && gl->IsBuffer((unsigned int)s->unpack_buffer) ? (unsigned int)s->unpack_buffer : 0);
+    gl->BindBuffer(AMBS__GL_PIXEL_PACK_BUFFER, s->pack_buffer && gl->IsBuffer((unsigned int)s->pack_buffer) ? (unsigned int)s->pack_buffer : 0);
+    for (i = 0; i < 6; ++i) gl->PixelStorei(ambs__gl_unpack[i], s->unpack[i]);
+    for (i = 0; i < 4; ++i) gl->PixelStorei(ambs__gl_pack[i], s->pack[i]);
+    gl->BlendFuncSeparate((unsigned int)s->blend_func[0], (unsigned int)s->blend_func[1],
+                          (unsigned int)s->blend_func[2], (unsigned int)s->blend_func[3]);
+    gl->BlendEquationSeparate((unsigned int)s->blend_eq[0], (unsigned int)s->blend_eq[1]);
+    gl->ColorMask(s->mask[0], s->mask[1], s->mask[2], s->mask[3]);
+    for (i = 0; i < 7; ++i) {
+        if (s->enabled[i]) gl->Enable(ambs__gl_caps[i]);
+        else gl->Disable(ambs__gl_caps[i]);
+    }
+}
+
+static ambs_result ambs__gl_load(ambs__gl_table *t, ambs_gl_loader get)
+{
+#ifdef AMBSHADOW_GL_DIRECT
+#define AMBS__GL_DIRECT(ret, name, args) t->name = gl##name;
+    AMBS__GL_FUNCTIONS(AMBS__GL_DIRECT)
+#undef AMBS__GL_DIRECT
+    (void)get;
+    return AMBS_OK;
+#else
+    /* A function pointer cast between two function pointer types is valid
+       C; the loader returns the address as a generic one. */
+#define AMBS__GL_GET(ret, name, args)                                   \
+    t->name = (ret (AMBS__APIENTRY *) args)get("gl" #name);             \
+    if (!t->name) return AMBS_ERR_GL_LOAD;
+    if (!get) return AMBS_ERR_NULL_POINTER;
+    AMBS__GL_FUNCTIONS(AMBS__GL_GET)
+#undef AMBS__GL_GET
+    return AMBS_OK;
+#endif
+}
+
+static void ambs__gl_log(char *log, int log_size, const char *version, const char *what,
+                         const char *detail)
+{
+    size_t n;
+    if (!log || log_size <= 0) return;
+    n = (size_t)log_size;
+    log[0] = 0;
+    strncat(log, what, n - 1);
+    strncat(log, " (", n - 1 - strlen(log));
+    strncat(log, version, n - 1 - strlen(log));
+    strncat(log, "):\n", n - 1 - strlen(log));
+    strncat(log, detail, n - 1 - strlen(log));
+}
+
+/* Compiles one shader; on failure writes its log (with the version) and
+   returns 0. */
+static unsigned int ambs__gl_shader(ambs_gl *g, ambs_gl_shader_id id, const char *version,
+                                    char *log, int log_size)
+{
+    const ambs__gl_table *gl = &g->gl;
+    char text[4096], info[2048];
+    const char *src = text;
+    int ok = 0, len;
+    unsigned int sh;
+    len = ambs_gl_shader_text(id, version, text, (int)sizeof text);
+    AMBSHADOW_ASSERT(len > 0 && len < (int)sizeof text);
+    sh = gl->CreateShader(id <= AMBS_GL_VS_SPRITE ? AMBS__GL_VERTEX_SHADER : AMBS__GL_FRAGMENT_SHADER);
+    gl->ShaderSource(sh, 1, &src, &len);
+    gl->CompileShader(sh);
+    gl->GetShaderiv(sh, AMBS__GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        info[0] = 0;
+        gl->GetShaderInfoLog(sh, (int)sizeof info, NULL, info);
+        ambs__gl_log(log, log_size, version, "ambshadow: shader compile failed", info);
+        gl->DeleteShader(sh);
+        return 0;
+    }
+    return sh;
+}
+
+static ambs_result ambs__gl_program(ambs_gl *g, int prog, ambs_gl_shader_id vs_id,
+                                    ambs_gl_shader_id fs_id, const char *version, char *log,
+                                    int log_size)
+{
+    const ambs__gl_table *gl = &g->gl;
+    unsigned int vs = ambs__gl_shader(g, vs_id, version, log, log_size), fs, p;
+    int ok = 0, u;
+    if (!vs) return AMBS_ERR_GL_COMPILE;
+    fs = ambs__gl_shader(g, fs_id, version, log, log_size);
+    if (!fs) {
+        gl->DeleteShader(vs);
+        return AMBS_ERR_GL_COMPILE;
+    }
+    p = gl->CreateProgram();
+    gl->AttachShader(p, vs);
+    gl->AttachShader(p, fs);
+    gl->LinkProgram(p);
+    gl->DeleteShader(vs); /* flagged: freed with the program */
+    gl->DeleteShader(fs);
+    gl->GetProgramiv(p, AMBS__GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char info[2048];
+        info[0] = 0;
+        gl->GetProgramInfoLog(p, (int)sizeof info, NULL, info);
+        ambs__gl_log(log, log_size, version, "ambshadow: program link failed", info);
+        gl->DeleteProgram(p);
+        return AMBS_ERR_GL_LINK;
+    }
+    g->program[prog] = p;
+    for (u = 0; u < AMBS__U_NAMES; ++u)
+        g->uniform[prog][u] = gl->GetUniformLocation(p, ambs__uniform_names[u]);
+    return AMBS_OK;
+}
+
+static void ambs__gl_free_targets(ambs_gl *g)
+{
+    g->gl.DeleteFramebuffers(AMBS_GL_TEXTURE_COUNT, g->fbo);
+    g->gl.DeleteTextures(AMBS_GL_TEXTURE_COUNT, g->texture);
+    memset(g->fbo, 0, sizeof g->fbo);
+    memset(g->texture, 0, sizeof g->texture);
+    AMBSHADOW_FREE(g->row);
+    g->row = NULL;
+    g->width = g->height = 0;
+}
+
+AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *g)
+{
+    int i;
+    if (!g) return;
+    ambs__gl_free_targets(g);
+    for (i = 0; i < AMBS__PROG_COUNT; ++i)
+        if (g->program[i]) g->gl.DeleteProgram(g->program[i]);
+    if (g->vao) g->gl.DeleteVertexArrays(1, &g->vao);
+    AMBSHADOW_FREE(g);
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc, char *log,
+                                         int log_size)
+{
+    static const int programs[AMBS__PROG_COUNT][2] = {
+        {AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_DEPTH}, {AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_COLOUR_DEPTH},
+        {AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_U8}, {AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_F32},
+        {AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_BLUR}, {AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_COMPOSITE},
+        {AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_SHOW}};
+    ambs_gl *g;
+    ambs_result r;
+    const char *version;
+    int i;
+    if (log && log_size > 0) log[0] = 0;
+    if (!out || !desc) return AMBS_ERR_NULL_POINTER;
+    *out = NULL;
+    g = (ambs_gl *)AMBSHADOW_MALLOC(sizeof *g);
+    if (!g) return AMBS_ERR_OUT_OF_MEMORY;
+    memset(g, 0, sizeof *g);
+    if ((r = ambs__gl_load(&g->gl, desc->get_proc_address)) != AMBS_OK) {
+        AMBSHADOW_FREE(g);
+        return r;
+    }
+    version = desc->glsl_version;
+    if (!version) {
+        const char *v = (const char *)g->gl.GetString(AMBS__GL_VERSION);
+        version = v && strstr(v, "OpenGL ES") ? "#version 300 es" : "#version 330 core";
+    }
+    for (i = 0; i < AMBS__PROG_COUNT; ++i) {
+        r = ambs__gl_program(g, i, (ambs_gl_shader_id)programs[i][0],
+                             (ambs_gl_shader_id)programs[i][1], version, log, log_size);
+        if (r != AMBS_OK) {
+            ambs_gl_destroy(g);
+            return r;
+        }
+    }
+    g->gl.GenVertexArrays(1, &g->vao);
+    *out = g;
+    return AMBS_OK;
+}
+
+static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id, int internal, unsigned int format,
+                            unsigned int type)
+{
+    const ambs__gl_table *gl = &g->gl;
+    gl->GenTextures(1, &g->texture[id]);
+    gl->BindTexture(AMBS__GL_TEXTURE_2D, g->texture[id]);
+    /* NEAREST: no mipmaps needed for completeness (texelFetch needs it). */
+    gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MIN_FILTER, AMBS__GL_NEAREST);
+    gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
+    gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_WRAP_S, AMBS__GL_CLAMP_TO_EDGE);
+    gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_WRAP_T, AMBS__GL_CLAMP_TO_EDGE);
+    gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, internal, g->width, g->height, 0, format, type, NULL);
+}
+
+static ambs_result ambs__gl_make_targets(ambs_gl *g)
+{
+    static const unsigned int both[2] = {AMBS__GL_COLOR_ATTACHMENT0, AMBS__GL_COLOR_ATTACHMENT1};
+    const ambs__gl_table *gl = &g->gl;
+    int i;
+    ambs__gl_target(g, AMBS_GL_COLOUR, AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE);
+    ambs__gl_target(g, AMBS_GL_DEPTH_F32, AMBS__GL_R32F, AMBS__GL_RED, AMBS__GL_FLOAT);
+    for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i)
+        if (i != AMBS_GL_COLOUR && i != AMBS_GL_DEPTH_F32)
+            ambs__gl_target(g, (ambs_gl_texture_id)i, AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE);
+    for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i) {
+        if (i == AMBS_GL_DEPTH_F32) continue; /* R32F need not be renderable (GLES 3.0) */
+        gl->GenFramebuffers(1, &g->fbo[i]);
+        gl->BindFramebuffer(AMBS__GL_FRAMEBUFFER, g->fbo[i]);
+        gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT0,
+                                 AMBS__GL_TEXTURE_2D, g->texture[i], 0);
+        if (i == AMBS_GL_COLOUR) {
+            gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT1,
+                                     AMBS__GL_TEXTURE_2D, g->texture[AMBS_GL_DEPTH], 0);
+            gl->DrawBuffers(2, both);
+        }
+        gl->ReadBuffer(AMBS__GL_COLOR_ATTACHMENT0);
+        if (gl->CheckFramebufferStatus(AMBS__GL_FRAMEBUFFER) != AMBS__GL_FRAMEBUFFER_COMPLETE)
+            return AMBS_ERR_GL_FRAMEBUFFER;
+    }
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *g, int width, int height)
+{
+    ambs__gl_state s;
+    ambs_result r;
+    if (!g) return AMBS_ERR_NULL_POINTER;
+    if (width <= 0 || height <= 0 || width > AMBSHADOW_MAX_DIMENSION || height > AMBSHADOW_MAX_DIMENSION)
+        return AMBS_ERR_BAD_SIZE;
+    ambs__gl_begin(g, &s);
+    ambs__gl_free_targets(g);
+    g->row = (unsigned char *)AMBSHADOW_MALLOC((size_t)width * 4);
+    if (!g->row) {
+        ambs__gl_end(g, &s);
+        return AMBS_ERR_OUT_OF_MEMORY;
+    }
+    g->width = width;
+    g->height = height;
+    g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
+    r = ambs__gl_make_targets(g);
+    if (r != AMBS_OK) ambs__gl_free_targets(g);
+    ambs__gl_end(g, &s);
+    return r;
+}
+
+AMBSHADOW_DEF unsigned int ambs_gl_texture(const ambs_gl *g, ambs_gl_texture_id id)
+{
+    if (!g || (int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return 0;
+    return g->texture[id];
+}
+
+static ambs_result ambs__gl_check(const ambs_gl *g)
+{
+    if (!g) return AMBS_ERR_NULL_POINTER;
+    return g->width ? AMBS_OK : AMBS_ERR_GL_NOT_SIZED;
+}
+
+/* Bytes per pixel and GL format/type of a context texture. */
+static int ambs__gl_pixel_bytes(ambs_gl_texture_id id, unsigned int *format, unsigned int *type)
+{
+    *format = id == AMBS_GL_COLOUR ? AMBS__GL_RGBA : AMBS__GL_RED;
+    *type = id == AMBS_GL_DEPTH_F32 ? AMBS__GL_FLOAT : AMBS__GL_UNSIGNED_BYTE;
+    return id == AMBS_GL_COLOUR || id == AMBS_GL_DEPTH_F32 ? 4 : 1;
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *g, ambs_gl_texture_id id, const void *pixels,
+                                         int stride)
+{
+    ambs__gl_state s;
+    unsigned int format, type;
+    size_t st;
+    ambs_result r;
+    int bytes, y;
+    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return AMBS_ERR_BAD_ARGUMENT;
+    bytes = ambs__gl_pixel_bytes(id, &format, &type);
+    r = ambs__check_image(pixels, g->width, g->height, stride, bytes,
+                          id == AMBS_GL_DEPTH_F32 ? 4 : 1, &st);
+    if (r != AMBS_OK) return r;
+    ambs__gl_begin(g, &s);
+    g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
+    g->gl.BindTexture(AMBS__GL_TEXTURE_2D, g->texture[id]);
+    for (y = 0; y < g->height; ++y) /* CPU row y is GL row height-1-y */
+        g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, g->height - 1 - y, g->width, 1, format, type,
+                            (const unsigned char *)pixels + (size_t)y * st);
+    ambs__gl_end(g, &s);
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *g, ambs_gl_texture_id id, void *pixels, int stride)
+{
+    ambs__gl_state s;
+    unsigned int format, type;
+    size_t st;
+    ambs_result r;
+    int bytes, x, y;
+    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT || id == AMBS_GL_DEPTH_F32)
+        return AMBS_ERR_BAD_ARGUMENT;
+    bytes = ambs__gl_pixel_bytes(id, &format, &type);
+    if ((r = ambs__check_image(pixels, g->width, g->height, stride, bytes, 1, &st)) != AMBS_OK) return r;
+    ambs__gl_begin(g, &s);
+    /* DEPTH is read through its own FBO; COLOUR's FBO reads attachment 0. */
+    g->gl.BindFramebuffer(AMBS__GL_READ_FRAMEBUFFER, g->fbo[id]);
+    for (y = 0; y < g->height; ++y) {
+        unsigned char *dst = (unsigned char *)pixels + (size_t)y * st;
+        /* RGBA/UNSIGNED_BYTE is the one read format every GLES 3.0 accepts. */
+        g->gl.ReadPixels(0, g->height - 1 - y, g->width, 1, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, g->row);
+        if (bytes == 4) memcpy(dst, g->row, (size_t)g->width * 4);
+        else for (x = 0; x < g->width; ++x) dst[x] = g->row[4 * x];
+    }
+    ambs__gl_end(g, &s);
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *g, const unsigned char *rgba,
+    int width, int height, int stride, unsigned int *texture)
+{
+    ambs__gl_state s;
+    size_t st;
+    ambs_result r;
+    int y;
+    if (!g || !texture) return AMBS_ERR_NULL_POINTER;
+    if ((r = ambs__check_image(rgba, width, height, stride, 4, 1, &st)) != AMBS_OK) return r;
+    ambs__gl_begin(g, &s);
+    g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
+    g->gl.GenTextures(1, texture);
+    g->gl.BindTexture(AMBS__GL_TEXTURE_2D, *texture);
+    g->gl.TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MIN_FILTER, AMBS__GL_NEAREST);
+    g->gl.TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
+    g->gl.TexImage2D(AMBS__GL_TEXTURE_2D, 0, AMBS__GL_RGBA8, width, height, 0, AMBS__GL_RGBA,
+                     AMBS__GL_UNSIGNED_BYTE, NULL);
+    for (y = 0; y < height; ++y) /* sprite textures keep row 0 = top */
+        g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, y, width, 1, AMBS__GL_RGBA,
+                            AMBS__GL_UNSIGNED_BYTE, rgba + (size_t)y * st);
+    ambs__gl_end(g, &s);
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF void ambs_gl_delete_texture(ambs_gl *g, unsigned int texture)
+{
+    if (g && texture) g->gl.DeleteTextures(1, &texture);
+}
+
+/* Binds a program and a target FBO with the viewport over the context. */
+static void ambs__gl_pass(ambs_gl *g, int prog, unsigned int fbo)
+{
+    g->gl.UseProgram(g->program[prog]);
+    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, fbo);
+    g->gl.Viewport(0, 0, g->width, g->height);
+}
+
+static void ambs__gl_bind(ambs_gl *g, int prog, int uniform, int unit, unsigned int texture)
+{
+    g->gl.ActiveTexture((unsigned int)(AMBS__GL_TEXTURE0 + unit));
+    g->gl.BindTexture(AMBS__GL_TEXTURE_2D, texture);
+    g->gl.Uniform1i(g->uniform[prog][uniform], unit);
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_clear(ambs_gl *g, const unsigned char rgba[4], unsigned char depth)
+{
+    ambs__gl_state s;
+    float c[4], d[4];
+    ambs_result r;
+    int i;
+    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if (!rgba) return AMBS_ERR_NULL_POINTER;
+    for (i = 0; i < 4; ++i) c[i] = (float)rgba[i] / 255.0f;
+    d[0] = d[1] = d[2] = d[3] = (float)depth / 255.0f;
+    ambs__gl_begin(g, &s);
+    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->fbo[AMBS_GL_COLOUR]);
+    g->gl.ClearBufferfv(AMBS__GL_COLOR, 0, c);
+    g->gl.ClearBufferfv(AMBS__GL_COLOR, 1, d);
+    ambs__gl_end(g, &s);
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_gl_sprite *sprites,
+                                               int count, int with_colour)
+{
+    ambs__gl_state s;
+    ambs_result r;
+    int prog = with_colour ? AMBS__PROG_SPRITE_BOTH : AMBS__PROG_SPRITE_DEPTH, i;
+    const int *u;
+    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if (count < 0) return AMBS_ERR_BAD_SPRITE;
+    if (count > 0 && !sprites) return AMBS_ERR_NULL_POINTER;
+    for (i = 0; i < count; ++i)
+        if (!sprites[i].texture || sprites[i].width <= 0 || sprites[i].height <= 0)
+            return AMBS_ERR_BAD_SPRITE;
+    u = g->uniform[prog];
+    ambs__gl_begin(g, &s);
+    ambs__gl_pass(g, prog, g->fbo[with_colour ? AMBS_GL_COLOUR : AMBS_GL_DEPTH]);
+    if (with_colour) {
+        /* Straight-alpha "over" for colour; on the depth target the fragment
+           alpha is exactly 1 (write) or 0 (keep). */
+        g->gl.Enable(AMBS__GL_BLEND);
+        g->gl.BlendEquationSeparate(AMBS__GL_FUNC_ADD, AMBS__GL_FUNC_ADD);
+        g->gl.BlendFuncSeparate(AMBS__GL_SRC_ALPHA, AMBS__GL_ONE_MINUS_SRC_ALPHA, AMBS__GL_ONE,
+                                AMBS__GL_ONE_MINUS_SRC_ALPHA);
+    }
+    g->gl.Uniform2i(u[AMBS__U_TARGET], g->width, g->height);
+    for (i = 0; i < count; ++i) {
+        const ambs_gl_sprite *sp = &sprites[i];
+        /* Clip on the CPU in long long so no shader int can overflow. */
+        long long x0 = sp->x < 0 ? 0 : sp->x, y0 = sp->y < 0 ? 0 : sp->y;
+        long long x1 = (long long)sp->x + sp->width, y1 = (long long)sp->y + sp->height;
+        if (x1 > g->width) x1 = g->width;
+        if (y1 > g->height) y1 = g->height;
+        if (x0 >= x1 || y0 >= y1) continue;
+        ambs__gl_bind(g, prog, AMBS__U_SPRITE, 0, sp->texture);
+        g->gl.Uniform4i(u[AMBS__U_RECT], (int)x0, (int)y0, (int)(x1 - x0), (int)(y1 - y0));
+        g->gl.Uniform2i(u[AMBS__U_ORIGIN], sp->x, sp->y);
+        g->gl.Uniform1f(u[AMBS__U_LAYER], (float)sp->depth / 255.0f);
+        g->gl.DrawArrays(AMBS__GL_TRIANGLE_STRIP, 0, 4);
+    }
+    ambs__gl_end(g, &s);
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *g, const ambs_ambient_plan *plan,
+                                          unsigned int depth_texture, int depth_is_float)
+{
+    ambs__gl_state s;
+    ambs_result r;
+    int offsets[2 * AMBS_MAX_SAMPLES], i;
+    int prog = depth_is_float ? AMBS__PROG_AMBIENT_F32 : AMBS__PROG_AMBIENT_U8;
+    const int *u;
+    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if ((r = ambs__check_plan(plan)) != AMBS_OK) return r;
+    if (!depth_texture) depth_texture = g->texture[depth_is_float ? AMBS_GL_DEPTH_F32 : AMBS_GL_DEPTH];
+    /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
+    for (i = 0; i < plan->count; ++i) {
+        offsets[2 * i] = plan->dx[i];
+        offsets[2 * i + 1] = -plan->dy[i];
+    }
+    u = g->uniform[prog];
+    ambs__gl_begin(g, &s);
+    ambs__gl_pass(g, prog, g->fbo[AMBS_GL_RAW_AMBIENT]);
+    ambs__gl_bind(g, prog, AMBS__U_DEPTH, 0, depth_texture);
+    g->gl.Uniform1i(u[AMBS__U_COUNT], plan->count);
+    g->gl.Uniform2iv(u[AMBS__U_OFFSET], plan->count, offsets);
+    if (depth_is_float) {
+        g->gl.Uniform1f(u[AMBS__U_THRESHOLD], plan->threshold);
+        g->gl.Uniform1f(u[AMBS__U_CUTOFF], plan->cutoff);
+    } else {
+        g->gl.Uniform1i(u[AMBS__U_LEVEL_MIN], plan->level_min);
+        g->gl.Uniform1i(u[AMBS__U_LEVEL_MAX], plan->level_max);
+        g->gl.Uniform1i(u[AMBS__U_CUTOFF_Q], plan->cutoff_q);
+    }
+    g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+    ambs__gl_end(g, &s);
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *g, const ambs_blur_plan *plan,
+                                       unsigned int depth_texture)
+{
+    ambs__gl_state s;
+    ambs_result r;
+    const int *u = g ? g->uniform[AMBS__PROG_BLUR] : NULL;
+    int pass;
+    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    if (plan->radius < 0 || plan->radius > AMBS_MAX_BLUR_RADIUS) return AMBS_ERR_BAD_SIGMA;
+    if (!depth_texture) depth_texture = g->texture[AMBS_GL_DEPTH];
+    ambs__gl_begin(g, &s);
+    for (pass = 0; pass < 2; ++pass) {
+        ambs_gl_texture_id src = pass ? AMBS_GL_BLUR_TMP : AMBS_GL_RAW_AMBIENT;
+        ambs__gl_pass(g, AMBS__PROG_BLUR, g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP]);
+        ambs__gl_bind(g, AMBS__PROG_BLUR, AMBS__U_SRC, 0, g->texture[src]);
+        ambs__gl_bind(g, AMBS__PROG_BLUR, AMBS__U_DEPTH, 1, depth_texture);
+        g->gl.Uniform2i(u[AMBS__U_DIR], pass ? 0 : 1, pass ? 1 : 0);
+        g->gl.Uniform1i(u[AMBS__U_RADIUS], plan->radius);
+        g->gl.Uniform1iv(u[AMBS__U_WEIGHT], 2 * plan->radius + 1, plan->weight);
+        g->gl.Uniform1i(u[AMBS__U_AWARE], plan->depth_aware);
+        g->gl.Uniform1i(u[AMBS__U_TOLERANCE], plan->tolerance_levels);
+        g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+    }
+    ambs__gl_end(g, &s);
+    return AMBS_OK;
+}
+
+/* The viewport of a pass into the caller's framebuffer: w = h = 0 means the
+   context's size at (x, y). */
+static ambs_result ambs__gl_viewport(const ambs_gl *g, int *w, int *h)
+{
+    if (*w == 0 && *h == 0) {
+        *w = g->width;
+        *h = g->height;
+    }
+    if (*w <= 0 || *h <= 0 || *w > AMBSHADOW_MAX_DIMENSION || *h > AMBSHADOW_MAX_DIMENSION)
+        return AMBS_ERR_BAD_SIZE;
+    return AMBS_OK;
+}
+
+/* Binds a program drawing into the caller's framebuffer at a viewport. */
+static void ambs__gl_pass_out(ambs_gl *g, int prog, unsigned int framebuffer, int x, int y, int w,
+                              int h)
+{
+    g->gl.UseProgram(g->program[prog]);
+    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, framebuffer);
+    g->gl.Viewport(x, y, w, h);
+    g->gl.Uniform4i(g->uniform[prog][AMBS__U_VIEW], x, y, w, h);
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *g, const ambs_composite_params *params,
+    unsigned int colour_texture, unsigned int framebuffer, int x, int y, int w, int h)
+{
+    ambs__gl_state s;
+    ambs_result r;
+    const int *u = g ? g->uniform[AMBS__PROG_COMPOSITE] : NULL;
+    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if (!params) return AMBS_ERR_NULL_POINTER;
+    if (!ambs__finite(params->strength)) return AMBS_ERR_NOT_FINITE;
+    if (params->strength < 0.0f || params->strength > 1.0f) return AMBS_ERR_BAD_STRENGTH;
+    if ((r = ambs__gl_viewport(g, &w, &h)) != AMBS_OK) return r;
+    if (!colour_texture) colour_texture = g->texture[AMBS_GL_COLOUR];
+    ambs__gl_begin(g, &s);
+    ambs__gl_pass_out(g, AMBS__PROG_COMPOSITE, framebuffer, x, y, w, h);
+    ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_COLOUR, 0, colour_texture);
+    ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_AMBIENT, 1, g->texture[AMBS_GL_AMBIENT]);
+    g->gl.Uniform1i(u[AMBS__U_STRENGTH], (int)floor((double)params->strength * 255.0 + 0.5));
+    g->gl.Uniform3i(u[AMBS__U_TINT], params->tint[0], params->tint[1], params->tint[2]);
+    g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+    ambs__gl_end(g, &s);
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *g, ambs_gl_texture_id id,
+    unsigned int framebuffer, int x, int y, int w, int h)
+{
+    ambs__gl_state s;
+    ambs_result r;
+    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT || id == AMBS_GL_DEPTH_F32)
+        return AMBS_ERR_BAD_ARGUMENT;
+    if ((r = ambs__gl_viewport(g, &w, &h)) != AMBS_OK) return r;
+    ambs__gl_begin(g, &s);
+    ambs__gl_pass_out(g, AMBS__PROG_SHOW, framebuffer, x, y, w, h);
+    ambs__gl_bind(g, AMBS__PROG_SHOW, AMBS__U_SRC, 0, g->texture[id]);
+    g->gl.Uniform1i(g->uniform[AMBS__PROG_SHOW][AMBS__U_GREY], id != AMBS_GL_COLOUR);
+    g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+    ambs__gl_end(g, &s);
+    return AMBS_OK;
+}
+
+#endif /* AMBSHADOW_NO_GL */
 
 #ifdef __cplusplus
 }

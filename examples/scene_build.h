@@ -1,7 +1,8 @@
 /* scene_build.h - the examples' procedural parallax scene, after the seed's
    test scene: a sky, far mountains, six tightly packed hill layers, trees
-   and the letters "AMBIENT" between them. Every element is an RGBA8 sprite
-   with a layer depth, drawn back to front with ambs_draw_sprites.
+   and the letters "AMBIENT" between them. Every element, the sky too, is an
+   RGBA8 sprite with a layer depth, drawn back to front with
+   ambs_draw_sprites (or ambs_gl_draw_sprites).
    Needs ambshadow.h included first (declarations only). */
 #ifndef SCENE_BUILD_H
 #define SCENE_BUILD_H
@@ -17,8 +18,8 @@ typedef struct scene {
     ambs_sprite sprite[SCENE_MAX_SPRITES];
     unsigned char *pixels[SCENE_MAX_SPRITES]; /* owned sprite pixels        */
     int home_x[SCENE_MAX_SPRITES];            /* x at scroll 0              */
-    int wrap[SCENE_MAX_SPRITES];              /* x repeats with this period */
-    unsigned char *sky;                       /* width * height RGBA8       */
+    int wrap[SCENE_MAX_SPRITES];              /* x repeats with this period,
+                                                 0 = fixed (the sky)        */
 } scene;
 
 static inline unsigned scene__hash(unsigned x, unsigned y)
@@ -139,7 +140,6 @@ static inline void scene_free(scene *s)
 {
     int i;
     for (i = 0; i < s->count; ++i) free(s->pixels[i]);
-    free(s->sky);
     memset(s, 0, sizeof *s);
 }
 
@@ -148,16 +148,17 @@ static inline int scene_build(scene *s, int width, int height)
 {
     static const int tree_x[6] = {90, 260, 430, 610, 700, 150};
     int i, x, y, ok = 1;
+    unsigned char *sky;
     double u = height / 600.0; /* designed at the seed's 800x600 */
     memset(s, 0, sizeof *s);
     s->width = width;
     s->height = height;
-    s->sky = (unsigned char *)malloc((size_t)width * (size_t)height * 4);
-    if (!s->sky) return 0;
+    sky = scene__add(s, width, height, 0, 0, 0, 0);
+    if (!sky) return 0;
     for (y = 0; y < height; ++y)
         for (x = 0; x < width; ++x) {
             double t = (double)y / height;
-            scene__put(s->sky + 4 * ((size_t)y * (size_t)width + (size_t)x), 120 + 110 * t,
+            scene__put(sky + 4 * ((size_t)y * (size_t)width + (size_t)x), 120 + 110 * t,
                        170 + 70 * t, 235, 255);
         }
     ok &= scene__hill(s, 7, (int)(180 * u), 50 * u, 30, 120, 135, 170); /* mountains */
@@ -184,17 +185,19 @@ static inline void scene_scroll(scene *s, double scroll)
         int shift = (int)floor(scroll * (0.2 + s->sprite[i].depth / 128.0));
         int x = s->home_x[i] - shift;
         int p = s->wrap[i], span = p + s->sprite[i].width;
+        if (!p) continue;
         if (s->sprite[i].width >= 2 * s->width) x = -(((shift % p) + p) % p);
         else x = ((x + s->sprite[i].width) % span + span) % span - s->sprite[i].width;
         s->sprite[i].x = x;
     }
 }
 
-/* The frame's starting point: sky colour, background depth 0. */
+/* The frame's starting point: everything transparent at depth 0 (the sky
+   sprite then covers it all). */
 static inline void scene_clear(const scene *s, unsigned char *colour, unsigned char *depth)
 {
     size_t n = (size_t)s->width * (size_t)s->height;
-    memcpy(colour, s->sky, n * 4);
+    memset(colour, 0, n * 4);
     memset(depth, 0, n);
 }
 

@@ -1,7 +1,8 @@
 #!/bin/sh
 # compile_matrix.sh - ambshadow.h compiled by every compiler found (gcc,
 # clang) in C99, C11, C++11 and C++17 with every warning we hold it to,
-# from two translation units (implementation in one), and AMBSHADOW_STATIC.
+# from two translation units (implementation in one), AMBSHADOW_STATIC,
+# AMBSHADOW_NO_GL, and AMBSHADOW_GL_DIRECT (linked against libOpenGL).
 # Each configuration is one test: it compiles, links and runs.
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -16,7 +17,10 @@ for cc in gcc clang; do
            $cc "$dir/impl.o" "$dir/main.o" -o "$dir/two" -lstdc++ -lm &&
            "$dir/two" >/dev/null &&
            $cc $std $warn tests/static_tu.c -o "$dir/static" -lstdc++ -lm &&
-           "$dir/static"; then
+           "$dir/static" &&
+           $cc $std $warn tests/no_gl_tu.c -o "$dir/nogl" -lstdc++ -lm &&
+           "$dir/nogl" &&
+           $cc $std $warn tests/gl_direct_tu.c -o "$dir/direct" -lOpenGL -lstdc++ -lm; then
             pass=$((pass + 1))
         else
             echo "FAIL: $cc $std" >&2

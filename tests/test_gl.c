@@ -1,0 +1,707 @@
+/* test_gl.c - the GL helpers on a real GL (headless EGL: a GPU driver's
+   EGL device, or Mesa's llvmpipe on the surfaceless platform), once on a
+   GL 3.3 core context and once on GLES 3.0. Every pass is read back and
+   compared with the CPU reference: 8-bit passes byte for byte, the float
+   ambient pass within a stated bound, the colour "over" blend within one
+   level. The helpers must leave the caller's GL state as they found it.
+   No EGL display: the test says so and fails (CI must run it). */
+#define AMBSHADOW_IMPLEMENTATION
+#include "../ambshadow.h"
+#include "../examples/egl_headless.h"
+#include "../examples/scene_build.h"
+#include "test.h"
+
+#include <GL/glcorearb.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- the test's own GL calls ------------------------------------------------ */
+#define TEST_GL_FUNCTIONS(X)                                                                  \
+    X(PFNGLGETERRORPROC, GetError) X(PFNGLGETSTRINGPROC, GetString)                           \
+    X(PFNGLGETINTEGERVPROC, GetIntegerv) X(PFNGLGETBOOLEANVPROC, GetBooleanv)                 \
+    X(PFNGLGETFLOATVPROC, GetFloatv) X(PFNGLISENABLEDPROC, IsEnabled) X(PFNGLENABLEPROC, Enable) \
+    X(PFNGLDISABLEPROC, Disable) X(PFNGLVIEWPORTPROC, Viewport) X(PFNGLSCISSORPROC, Scissor)   \
+    X(PFNGLACTIVETEXTUREPROC, ActiveTexture) X(PFNGLBINDTEXTUREPROC, BindTexture)             \
+    X(PFNGLGENTEXTURESPROC, GenTextures) X(PFNGLDELETETEXTURESPROC, DeleteTextures)           \
+    X(PFNGLTEXIMAGE2DPROC, TexImage2D) X(PFNGLTEXPARAMETERIPROC, TexParameteri)               \
+    X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers) X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers) \
+    X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                                              \
+    X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)                                    \
+    X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus) X(PFNGLREADPIXELSPROC, ReadPixels) \
+    X(PFNGLPIXELSTOREIPROC, PixelStorei) X(PFNGLGENBUFFERSPROC, GenBuffers)                   \
+    X(PFNGLDELETEBUFFERSPROC, DeleteBuffers) X(PFNGLBINDBUFFERPROC, BindBuffer)               \
+    X(PFNGLBUFFERDATAPROC, BufferData) X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)           \
+    X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays) X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray) \
+    X(PFNGLGENSAMPLERSPROC, GenSamplers) X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)           \
+    X(PFNGLBINDSAMPLERPROC, BindSampler) X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri)     \
+    X(PFNGLCREATESHADERPROC, CreateShader) X(PFNGLSHADERSOURCEPROC, ShaderSource)             \
+    X(PFNGLCOMPILESHADERPROC, CompileShader) X(PFNGLCREATEPROGRAMPROC, CreateProgram)         \
+    X(PFNGLATTACHSHADERPROC, AttachShader) X(PFNGLLINKPROGRAMPROC, LinkProgram)               \
+    X(PFNGLUSEPROGRAMPROC, UseProgram) X(PFNGLDELETEPROGRAMPROC, DeleteProgram)               \
+    X(PFNGLDELETESHADERPROC, DeleteShader) X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)   \
+    X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate) X(PFNGLCOLORMASKPROC, ColorMask) \
+    X(PFNGLGETPROGRAMIVPROC, GetProgramiv)
+
+#define TEST_GL_MEMBER(type, name) type name;
+static struct { TEST_GL_FUNCTIONS(TEST_GL_MEMBER) } gl;
+
+static int load_test_gl(void)
+{
+#define TEST_GL_LOAD(type, name)                                 \
+    gl.name = (type)eglGetProcAddress("gl" #name);               \
+    if (!gl.name) {                                              \
+        fprintf(stderr, "test_gl: cannot load gl" #name "\n");   \
+        return 0;                                                \
+    }
+    TEST_GL_FUNCTIONS(TEST_GL_LOAD)
+    return 1;
+}
+
+static ambs_gl_proc loader(const char *name) { return (ambs_gl_proc)eglGetProcAddress(name); }
+
+#define CHECK_NO_GL_ERROR() CHECK_EQ_INT(gl.GetError(), GL_NO_ERROR)
+
+/* ---- comparison helpers ------------------------------------------------------- */
+
+static size_t count_diff(const unsigned char *a, const unsigned char *b, size_t n, int *max_diff)
+{
+    size_t i, c = 0;
+    *max_diff = 0;
+    for (i = 0; i < n; ++i) {
+        int d = abs(a[i] - b[i]);
+        if (d) ++c;
+        if (d > *max_diff) *max_diff = d;
+    }
+    return c;
+}
+
+#define CHECK_SAME_BYTES(what, gpu, cpu, n)                                                  \
+    do {                                                                                     \
+        int test__max;                                                                       \
+        size_t test__c = count_diff(gpu, cpu, n, &test__max);                                \
+        if (test__c) fprintf(stderr, "  %s: %zu bytes differ (max %d)\n", what, test__c, test__max); \
+        CHECK_EQ_INT(test__c, 0);                                                            \
+    } while (0)
+
+/* A caller-owned RGBA8 render target, read back in CPU row order. */
+typedef struct target { GLuint tex, fbo; int w, h; } target;
+
+static target target_make(int w, int h)
+{
+    target t;
+    t.w = w;
+    t.h = h;
+    gl.GenTextures(1, &t.tex);
+    gl.BindTexture(GL_TEXTURE_2D, t.tex);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    gl.GenFramebuffers(1, &t.fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.tex, 0);
+    CHECK_EQ_INT(gl.CheckFramebufferStatus(GL_FRAMEBUFFER), GL_FRAMEBUFFER_COMPLETE);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    return t;
+}
+
+static void target_read(const target *t, unsigned char *rgba)
+{
+    int y;
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, t->fbo);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    for (y = 0; y < t->h; ++y)
+        gl.ReadPixels(0, t->h - 1 - y, t->w, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba + (size_t)y * (size_t)t->w * 4);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+}
+
+static void target_free(target *t)
+{
+    gl.DeleteFramebuffers(1, &t->fbo);
+    gl.DeleteTextures(1, &t->tex);
+}
+
+static unsigned hash2(unsigned x, unsigned y)
+{
+    unsigned h = x * 2654435761u ^ (y + 0x9E3779B9u) * 40503u;
+    h ^= h >> 15;
+    h *= 2246822519u;
+    return h ^ (h >> 13);
+}
+
+/* ---- one depth map through ambient, blur and composite ------------------------- */
+
+typedef struct pipeline_case {
+    const char *name;
+    int w, h;
+    const unsigned char *depth, *colour; /* CPU order */
+    ambs_ambient_params ambient;
+    ambs_blur_params blur;
+    ambs_composite_params composite;
+} pipeline_case;
+
+/* Uploads depth and colour, runs each GL pass and compares each with the
+   CPU reference byte for byte. */
+static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
+{
+    size_t n = (size_t)c->w * (size_t)c->h;
+    unsigned char *raw = (unsigned char *)malloc(n), *tmp = (unsigned char *)malloc(n);
+    unsigned char *blurred = (unsigned char *)malloc(n), *final_rgba = (unsigned char *)malloc(4 * n);
+    unsigned char *gpu = (unsigned char *)malloc(4 * n);
+    ambs_ambient_plan plan;
+    ambs_blur_plan blur;
+    target t;
+    char what[128];
+    size_t i;
+    CHECK(raw && tmp && blurred && final_rgba && gpu);
+    if (!raw || !tmp || !blurred || !final_rgba || !gpu) return;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &c->ambient), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_plan_init(&blur, &c->blur), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, c->depth, c->w, c->h, 0, raw, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&blur, raw, c->w, c->h, 0, c->depth, 0, tmp, 0, blurred, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&c->composite, c->colour, c->w, c->h, 0, blurred, 0, final_rgba, 0), AMBS_OK);
+
+    CHECK_EQ_INT(ambs_gl_resize(ctx, c->w, c->h), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, c->depth, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_COLOUR, c->colour, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, &plan, 0, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, gpu, 0), AMBS_OK);
+    snprintf(what, sizeof what, "%s %dx%d raw ambient", c->name, c->w, c->h);
+    CHECK_SAME_BYTES(what, gpu, raw, n);
+    CHECK_EQ_INT(ambs_gl_blur(ctx, &blur, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_AMBIENT, gpu, 0), AMBS_OK);
+    snprintf(what, sizeof what, "%s %dx%d blurred ambient", c->name, c->w, c->h);
+    CHECK_SAME_BYTES(what, gpu, blurred, n);
+    t = target_make(c->w, c->h);
+    CHECK_EQ_INT(ambs_gl_composite(ctx, &c->composite, 0, t.fbo, 0, 0, 0, 0), AMBS_OK);
+    target_read(&t, gpu);
+    snprintf(what, sizeof what, "%s %dx%d composite", c->name, c->w, c->h);
+    CHECK_SAME_BYTES(what, gpu, final_rgba, 4 * n);
+    /* ambs_gl_show: a one-channel map as grey with alpha 1. */
+    CHECK_EQ_INT(ambs_gl_show(ctx, AMBS_GL_DEPTH, t.fbo, 0, 0, 0, 0), AMBS_OK);
+    target_read(&t, gpu);
+    for (i = 0; i < 4 * n; ++i) final_rgba[i] = i % 4 == 3 ? 255 : c->depth[i / 4];
+    snprintf(what, sizeof what, "%s %dx%d show depth", c->name, c->w, c->h);
+    CHECK_SAME_BYTES(what, gpu, final_rgba, 4 * n);
+    target_free(&t);
+    CHECK_NO_GL_ERROR();
+    free(raw);
+    free(tmp);
+    free(blurred);
+    free(final_rgba);
+    free(gpu);
+}
+
+/* Depth maps that sit on the model's edges: level steps of 2, 3, 20 and 21
+   around a base (just below/above threshold 2.55 and cutoff 20.4), dense
+   casters (clamp at 0), and noise. */
+static void hard_depth(unsigned char *d, int w, int h, int kind)
+{
+    static const int steps[] = {0, 2, 3, 20, 21, 1, 19, -3};
+    int x, y;
+    for (y = 0; y < h; ++y)
+        for (x = 0; x < w; ++x) {
+            unsigned r = hash2((unsigned)x, (unsigned)y + 77u * (unsigned)kind);
+            int v;
+            if (kind == 0) v = 100 + steps[(x / 3 + y / 2) % 8];
+            else if (kind == 1) v = (x + y) % 7 == 0 ? 0 : 3; /* nearly every sample a maximal caster */
+            else v = (int)(r % 256);
+            d[(size_t)y * (size_t)w + (size_t)x] = (unsigned char)v;
+        }
+}
+
+static void test_hard_cases(ambs_gl *ctx)
+{
+    static const int sizes[][2] = {{1, 1}, {2, 1}, {1, 9}, {17, 5}, {64, 64}, {333, 77}, {5, 300}};
+    size_t k;
+    int kind;
+    for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k)
+        for (kind = 0; kind < 3; ++kind) {
+            int w = sizes[k][0], h = sizes[k][1];
+            size_t n = (size_t)w * (size_t)h, i;
+            unsigned char *d = (unsigned char *)malloc(n), *c = (unsigned char *)malloc(4 * n);
+            pipeline_case pc;
+            static const float dense[2 * AMBS_MAX_SAMPLES] = {0};
+            if (!d || !c) return;
+            hard_depth(d, w, h, kind);
+            for (i = 0; i < 4 * n; ++i) c[i] = (unsigned char)hash2((unsigned)i, 5u);
+            pc.name = kind == 0 ? "threshold/cutoff steps" : kind == 1 ? "dense casters" : "noise";
+            pc.w = w;
+            pc.h = h;
+            pc.depth = d;
+            pc.colour = c;
+            pc.ambient = ambs_ambient_default();
+            if (kind == 1) { /* 64 samples, all one pixel right: sums far past 255 */
+                pc.ambient.sample_count = AMBS_MAX_SAMPLES;
+                pc.ambient.samples = dense;
+                pc.ambient.offset_x = 1.0f;
+                pc.ambient.offset_y = 0.0f;
+            }
+            if (kind == 2) { /* offsets larger than the image: border clamping */
+                pc.ambient.spread_x = 40.0f;
+                pc.ambient.spread_y = 25.0f;
+                pc.ambient.threshold = 0.2f; /* 0.2f*255 lands just above level 51 */
+                pc.ambient.cutoff = 0.6f;
+            }
+            pc.blur = ambs_blur_default();
+            pc.blur.sigma = kind == 2 ? 4.5f : 1.3f;
+            pc.blur.depth_aware = kind != 1;
+            pc.composite = ambs_composite_default();
+            if (kind == 2) {
+                pc.composite.strength = 0.6f;
+                pc.composite.tint[0] = 30;
+                pc.composite.tint[1] = 0;
+                pc.composite.tint[2] = 90;
+            }
+            check_pipeline(ctx, &pc);
+            free(d);
+            free(c);
+        }
+}
+
+/* ---- the scene: sprites on the GPU, then the whole chain ------------------------ */
+
+static void test_scene(ambs_gl *ctx)
+{
+    enum { W = 800, H = 600 };
+    scene s;
+    size_t n = (size_t)W * H;
+    unsigned char *colour = (unsigned char *)malloc(4 * n), *depth = (unsigned char *)malloc(n);
+    unsigned char *gpu = (unsigned char *)malloc(4 * n);
+    ambs_gl_sprite sprites[SCENE_MAX_SPRITES];
+    int k, max_diff;
+    size_t diff;
+    pipeline_case pc;
+    static const unsigned char black[4] = {0, 0, 0, 0};
+    CHECK(colour && depth && gpu && scene_build(&s, W, H));
+    if (!colour || !depth || !gpu) return;
+    scene_scroll(&s, 37.0);
+    scene_clear(&s, colour, depth);
+    CHECK_EQ_INT(ambs_draw_sprites(colour, 0, depth, 0, W, H, s.sprite, s.count), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+    for (k = 0; k < s.count; ++k) {
+        const ambs_sprite *sp = &s.sprite[k];
+        CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, sp->rgba, sp->width, sp->height, sp->stride,
+                                               &sprites[k].texture), AMBS_OK);
+        sprites[k].width = sp->width;
+        sprites[k].height = sp->height;
+        sprites[k].x = sp->x;
+        sprites[k].y = sp->y;
+        sprites[k].depth = sp->depth;
+    }
+    /* Colour and depth in one draw a sprite. */
+    CHECK_EQ_INT(ambs_gl_clear(ctx, black, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sprites, s.count, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH, gpu, 0), AMBS_OK);
+    CHECK_SAME_BYTES("scene depth (colour+depth draw)", gpu, depth, n);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, gpu, 0), AMBS_OK);
+    diff = count_diff(gpu, colour, 4 * n, &max_diff);
+    printf("  scene colour: GPU blending vs CPU div255: %zu of %zu bytes differ, max %d\n", diff, 4 * n, max_diff);
+    CHECK(max_diff <= 1);
+    /* Depth only. */
+    CHECK_EQ_INT(ambs_gl_clear(ctx, black, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sprites, s.count, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH, gpu, 0), AMBS_OK);
+    CHECK_SAME_BYTES("scene depth (depth-only draw)", gpu, depth, n);
+    for (k = 0; k < s.count; ++k) ambs_gl_delete_texture(ctx, sprites[k].texture);
+    CHECK_NO_GL_ERROR();
+    /* The rest of the chain on the CPU's depth and colour. */
+    pc.name = "scene";
+    pc.w = W;
+    pc.h = H;
+    pc.depth = depth;
+    pc.colour = colour;
+    pc.ambient = ambs_ambient_seed_shader(W, H);
+    pc.blur = ambs_blur_default();
+    pc.composite = ambs_composite_default();
+    check_pipeline(ctx, &pc);
+    pc.blur.depth_aware = 1;
+    pc.composite.strength = 0.75f;
+    pc.composite.tint[2] = 120;
+    check_pipeline(ctx, &pc);
+    scene_free(&s);
+    free(colour);
+    free(depth);
+    free(gpu);
+}
+
+/* ---- float depth: within rounding of the CPU float path --------------------------- */
+
+static void test_float_path(ambs_gl *ctx)
+{
+    enum { W = 257, H = 131 };
+    static float fd[W * H], fa[W * H];
+    static unsigned char want[W * H], gpu[W * H];
+    ambs_ambient_params p = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    int i, max_diff;
+    size_t diff;
+    for (i = 0; i < W * H; ++i) {
+        unsigned r = hash2((unsigned)i, 9u);
+        /* layers with jitter: differences near threshold and cutoff in float */
+        fd[i] = (float)((r >> 4) % 6) * 0.03f + (float)(r % 1000) * 1e-5f;
+    }
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, fd, W, H, 0, fa, 0), AMBS_OK);
+    for (i = 0; i < W * H; ++i) want[i] = (unsigned char)floor((double)fa[i] * 255.0 + 0.5);
+    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fd, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, &plan, 0, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, gpu, 0), AMBS_OK);
+    diff = count_diff(gpu, want, (size_t)W * H, &max_diff);
+    printf("  float path: %zu of %d pixels differ from the CPU float path rounded to 8 bits, max %d\n",
+           diff, W * H, max_diff);
+    /* The bound: GPU float arithmetic and its float-to-unorm rounding may
+       differ from the CPU's only within rounding of a level or of the
+       threshold/cutoff comparisons: at most one level, on at most 1% of
+       pixels. */
+    CHECK(max_diff <= 1);
+    CHECK(diff * 100 <= (size_t)W * H);
+    CHECK_NO_GL_ERROR();
+}
+
+/* ---- the caller's GL state -------------------------------------------------------- */
+
+typedef struct gl_snapshot { GLint v[64]; GLboolean mask[4]; GLfloat clear[4]; int n; } gl_snapshot;
+
+static void snapshot(gl_snapshot *s)
+{
+    static const GLenum single[] = {
+        GL_CURRENT_PROGRAM, GL_DRAW_FRAMEBUFFER_BINDING, GL_READ_FRAMEBUFFER_BINDING, GL_ACTIVE_TEXTURE,
+        GL_VERTEX_ARRAY_BINDING, GL_ARRAY_BUFFER_BINDING, GL_ELEMENT_ARRAY_BUFFER_BINDING,
+        GL_PIXEL_UNPACK_BUFFER_BINDING, GL_PIXEL_PACK_BUFFER_BINDING, GL_UNPACK_ALIGNMENT,
+        GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_IMAGE_HEIGHT,
+        GL_UNPACK_SKIP_IMAGES, GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS,
+        GL_PACK_SKIP_PIXELS, GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA, GL_BLEND_DST_ALPHA,
+        GL_BLEND_EQUATION_RGB, GL_BLEND_EQUATION_ALPHA};
+    static const GLenum caps[] = {GL_BLEND, GL_DEPTH_TEST, GL_SCISSOR_TEST, GL_STENCIL_TEST,
+                                  GL_CULL_FACE, GL_DITHER, GL_RASTERIZER_DISCARD};
+    GLint active;
+    size_t i;
+    int u;
+    memset(s, 0, sizeof *s);
+    for (i = 0; i < sizeof single / sizeof single[0]; ++i) gl.GetIntegerv(single[i], &s->v[s->n++]);
+    for (i = 0; i < sizeof caps / sizeof caps[0]; ++i) s->v[s->n++] = gl.IsEnabled(caps[i]);
+    gl.GetIntegerv(GL_VIEWPORT, &s->v[s->n]);
+    s->n += 4;
+    gl.GetIntegerv(GL_SCISSOR_BOX, &s->v[s->n]);
+    s->n += 4;
+    gl.GetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    for (u = 0; u < 4; ++u) {
+        gl.ActiveTexture((GLenum)(GL_TEXTURE0 + u));
+        gl.GetIntegerv(GL_TEXTURE_BINDING_2D, &s->v[s->n++]);
+        gl.GetIntegerv(GL_SAMPLER_BINDING, &s->v[s->n++]);
+    }
+    gl.ActiveTexture((GLenum)active);
+    gl.GetBooleanv(GL_COLOR_WRITEMASK, s->mask);
+    gl.GetFloatv(GL_COLOR_CLEAR_VALUE, s->clear);
+}
+
+static GLuint tiny_program(int es)
+{
+    const char *vs = es ? "#version 300 es\nvoid main() { gl_Position = vec4(0.0); }\n"
+                        : "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n";
+    const char *fs = es ? "#version 300 es\nprecision mediump float;\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n"
+                        : "#version 330 core\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n";
+    GLuint p = gl.CreateProgram(), v = gl.CreateShader(GL_VERTEX_SHADER), f = gl.CreateShader(GL_FRAGMENT_SHADER);
+    GLint ok = 0;
+    gl.ShaderSource(v, 1, &vs, NULL);
+    gl.ShaderSource(f, 1, &fs, NULL);
+    gl.CompileShader(v);
+    gl.CompileShader(f);
+    gl.AttachShader(p, v);
+    gl.AttachShader(p, f);
+    gl.LinkProgram(p);
+    gl.DeleteShader(v);
+    gl.DeleteShader(f);
+    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
+    CHECK(ok);
+    return p;
+}
+
+/* The state a game might have when it calls the helpers: everything away
+   from the defaults, including what would break a pass (a mipmapping
+   sampler, a bound unpack buffer, colour writes masked, rasterizer discard). */
+typedef struct caller_state { GLuint program, tex[4], sampler, vao, vbo, ebo, unpack, pack; target draw, read; } caller_state;
+
+static void set_caller_state(caller_state *c, int es)
+{
+    int u;
+    c->program = tiny_program(es);
+    gl.UseProgram(c->program);
+    c->draw = target_make(8, 8);
+    c->read = target_make(8, 8);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c->draw.fbo);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->read.fbo);
+    gl.Viewport(3, 5, 17, 19);
+    gl.Scissor(1, 2, 3, 4);
+    gl.GenTextures(4, c->tex);
+    for (u = 0; u < 4; ++u) {
+        gl.ActiveTexture((GLenum)(GL_TEXTURE0 + u));
+        gl.BindTexture(GL_TEXTURE_2D, c->tex[u]);
+    }
+    gl.GenSamplers(1, &c->sampler);
+    gl.SamplerParameteri(c->sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl.BindSampler(0, c->sampler);
+    gl.BindSampler(1, c->sampler);
+    gl.ActiveTexture(GL_TEXTURE3);
+    gl.GenVertexArrays(1, &c->vao);
+    gl.BindVertexArray(c->vao);
+    gl.GenBuffers(1, &c->vbo);
+    gl.GenBuffers(1, &c->ebo);
+    gl.GenBuffers(1, &c->unpack);
+    gl.GenBuffers(1, &c->pack);
+    gl.BindBuffer(GL_ARRAY_BUFFER, c->vbo);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, c->ebo);
+    gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, c->unpack);
+    gl.BufferData(GL_PIXEL_UNPACK_BUFFER, 64, NULL, GL_STREAM_DRAW);
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, c->pack);
+    gl.BufferData(GL_PIXEL_PACK_BUFFER, 64, NULL, GL_STREAM_READ);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 7);
+    gl.PixelStorei(GL_UNPACK_SKIP_ROWS, 1);
+    gl.PixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 8);
+    gl.PixelStorei(GL_PACK_ROW_LENGTH, 5);
+    gl.PixelStorei(GL_PACK_SKIP_ROWS, 2);
+    gl.BlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_DST_ALPHA);
+    gl.BlendEquationSeparate(GL_FUNC_REVERSE_SUBTRACT, GL_FUNC_SUBTRACT);
+    gl.ColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+    gl.Enable(GL_BLEND);
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.Enable(GL_STENCIL_TEST);
+    gl.Enable(GL_CULL_FACE);
+    gl.Disable(GL_DITHER);
+    gl.Enable(GL_RASTERIZER_DISCARD);
+}
+
+static void clear_caller_state(caller_state *c)
+{
+    gl.UseProgram(0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    gl.BindVertexArray(0);
+    gl.BindSampler(0, 0);
+    gl.BindSampler(1, 0);
+    gl.DeleteProgram(c->program);
+    gl.DeleteTextures(4, c->tex);
+    gl.DeleteSamplers(1, &c->sampler);
+    gl.DeleteVertexArrays(1, &c->vao);
+    gl.DeleteBuffers(1, &c->vbo);
+    gl.DeleteBuffers(1, &c->ebo);
+    gl.DeleteBuffers(1, &c->unpack);
+    gl.DeleteBuffers(1, &c->pack);
+    target_free(&c->draw);
+    target_free(&c->read);
+    gl.Disable(GL_BLEND);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.Disable(GL_CULL_FACE);
+    gl.Disable(GL_RASTERIZER_DISCARD);
+    gl.Enable(GL_DITHER);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.BlendFuncSeparate(GL_ONE, GL_ZERO, GL_ONE, GL_ZERO);
+    gl.BlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    gl.PixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    gl.PixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
+    gl.PixelStorei(GL_PACK_SKIP_ROWS, 0);
+    gl.Viewport(0, 0, 8, 8);
+    gl.ActiveTexture(GL_TEXTURE0);
+}
+
+static void check_state_kept(const char *what, const gl_snapshot *before)
+{
+    gl_snapshot after;
+    int i, same = 1;
+    snapshot(&after);
+    for (i = 0; i < before->n; ++i)
+        if (before->v[i] != after.v[i]) {
+            fprintf(stderr, "  %s: state item %d was %d, now %d\n", what, i, before->v[i], after.v[i]);
+            same = 0;
+        }
+    for (i = 0; i < 4; ++i) same &= before->mask[i] == after.mask[i] && before->clear[i] == after.clear[i];
+    if (!same) fprintf(stderr, "  %s changed the caller's GL state\n", what);
+    CHECK(same);
+    CHECK_NO_GL_ERROR();
+}
+
+static void test_state_restored(ambs_gl *ctx, int es)
+{
+    enum { W = 61, H = 37 };
+    static unsigned char depth[W * H], colour[W * H * 4], raw[W * H], got[W * H * 4];
+    ambs_ambient_params ap = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan blur;
+    ambs_composite_params cp = ambs_composite_default();
+    static const unsigned char rgba[4] = {1, 2, 3, 4}, sprite_px[4 * 4] = {255, 0, 0, 255, 0, 255, 0, 255,
+                                                                           0, 0, 255, 255, 9, 9, 9, 0};
+    ambs_gl_sprite sprite;
+    caller_state c;
+    gl_snapshot before;
+    int i;
+    float fdepth[W * H];
+    hard_depth(depth, W, H, 0);
+    for (i = 0; i < W * H * 4; ++i) colour[i] = (unsigned char)hash2((unsigned)i, 1u);
+    for (i = 0; i < W * H; ++i) fdepth[i] = depth[i] / 255.0f;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
+
+    set_caller_state(&c, es);
+    snapshot(&before);
+#define KEPT(call)                               \
+    do {                                         \
+        CHECK_EQ_INT(call, AMBS_OK);             \
+        check_state_kept(#call, &before);        \
+    } while (0)
+    KEPT(ambs_gl_resize(ctx, W, H));
+    KEPT(ambs_gl_texture_from_rgba(ctx, sprite_px, 2, 2, 0, &sprite.texture));
+    sprite.width = sprite.height = 2;
+    sprite.x = 3;
+    sprite.y = 4;
+    sprite.depth = 200;
+    KEPT(ambs_gl_clear(ctx, rgba, 7));
+    KEPT(ambs_gl_draw_sprites(ctx, &sprite, 1, 1));
+    KEPT(ambs_gl_draw_sprites(ctx, &sprite, 1, 0));
+    KEPT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, depth, 0));
+    KEPT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fdepth, 0));
+    KEPT(ambs_gl_upload(ctx, AMBS_GL_COLOUR, colour, 0));
+    KEPT(ambs_gl_ambient(ctx, &plan, 0, 1));
+    KEPT(ambs_gl_ambient(ctx, &plan, 0, 0));
+    KEPT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, got, 0));
+    /* Even from this hostile state the pass gave the reference's bytes. */
+    CHECK_SAME_BYTES("ambient under caller state", got, raw, (size_t)W * H);
+    KEPT(ambs_gl_blur(ctx, &blur, 0));
+    KEPT(ambs_gl_composite(ctx, &cp, 0, c.draw.fbo, 1, 1, 5, 5));
+    KEPT(ambs_gl_show(ctx, AMBS_GL_AMBIENT, c.draw.fbo, 2, 0, 3, 3));
+    KEPT(ambs_gl_read(ctx, AMBS_GL_COLOUR, got, 0));
+    CHECK_SAME_BYTES("colour upload under caller state", got, colour, (size_t)W * H * 4);
+    ambs_gl_delete_texture(ctx, sprite.texture);
+    /* A program deleted while current lives until it stops being current;
+       the helper must then leave 0 bound rather than fail to rebind it. */
+    gl.DeleteProgram(c.program);
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, &plan, 0, 0), AMBS_OK);
+    {
+        GLint cur = -1;
+        gl.GetIntegerv(GL_CURRENT_PROGRAM, &cur);
+        CHECK_EQ_INT(cur, 0);
+    }
+    CHECK_NO_GL_ERROR();
+    c.program = 0;
+    clear_caller_state(&c);
+    CHECK_NO_GL_ERROR();
+}
+
+/* ---- errors ----------------------------------------------------------------------- */
+
+static void test_errors(int es)
+{
+    ambs_gl *ctx = NULL;
+    ambs_gl_desc desc;
+    ambs_ambient_params ap = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    char log[4096];
+    unsigned char px[4];
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    memset(&desc, 0, sizeof desc);
+    CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, log, sizeof log), AMBS_ERR_NULL_POINTER);
+    CHECK(ctx == NULL);
+    /* A version without these features: the compile log names the version. */
+    desc.get_proc_address = loader;
+    desc.glsl_version = es ? "#version 100" : "#version 120";
+    CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, log, sizeof log), AMBS_ERR_GL_COMPILE);
+    CHECK(ctx == NULL);
+    CHECK(strstr(log, desc.glsl_version) != NULL);
+    gl.GetError(); /* a failed compile may leave no error, or one: start clean */
+    desc.glsl_version = NULL;
+    CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, NULL, 0), AMBS_OK);
+    if (!ctx) return;
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, &plan, 0, 0), AMBS_ERR_GL_NOT_SIZED);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH, px, 0), AMBS_ERR_GL_NOT_SIZED);
+    CHECK_EQ_INT(ambs_gl_resize(ctx, 0, 5), AMBS_ERR_BAD_SIZE);
+    CHECK_EQ_INT(ambs_gl_resize(ctx, 1, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, NULL, 0, 0), AMBS_ERR_NULL_POINTER);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH_F32, px, 0), AMBS_ERR_BAD_ARGUMENT);
+    CHECK_EQ_INT(ambs_gl_read(ctx, (ambs_gl_texture_id)99, px, 0), AMBS_ERR_BAD_ARGUMENT);
+    CHECK_EQ_INT(ambs_gl_show(ctx, AMBS_GL_DEPTH_F32, 0, 0, 0, 0, 0), AMBS_ERR_BAD_ARGUMENT);
+    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, NULL, 0), AMBS_ERR_NULL_POINTER);
+    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, NULL, 1, 0), AMBS_ERR_NULL_POINTER);
+    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, NULL, -1, 0), AMBS_ERR_BAD_SPRITE);
+    {
+        ambs_composite_params cp = ambs_composite_default();
+        cp.strength = 2.0f;
+        CHECK_EQ_INT(ambs_gl_composite(ctx, &cp, 0, 0, 0, 0, 0, 0), AMBS_ERR_BAD_STRENGTH);
+        cp.strength = 1.0f;
+        CHECK_EQ_INT(ambs_gl_composite(ctx, &cp, 0, 0, 0, 0, -4, 5), AMBS_ERR_BAD_SIZE);
+    }
+    CHECK_NO_GL_ERROR();
+    ambs_gl_destroy(ctx);
+    ambs_gl_destroy(NULL);
+    CHECK_NO_GL_ERROR();
+}
+
+/* ---- main --------------------------------------------------------------------------- */
+
+static ambs_gl *suite_ctx;
+static int suite_es;
+static void suite_scene(void) { test_scene(suite_ctx); }
+static void suite_hard_cases(void) { test_hard_cases(suite_ctx); }
+static void suite_float_path(void) { test_float_path(suite_ctx); }
+static void suite_state_restored(void) { test_state_restored(suite_ctx, suite_es); }
+static void suite_errors(void) { test_errors(suite_es); }
+
+static int run_api(int es)
+{
+    egl_headless e;
+    ambs_gl_desc desc;
+    char err[1024], log[4096];
+    ambs_result r;
+    if (!egl_headless_open(&e, es, err, sizeof err)) {
+        fprintf(stderr,
+                "test_gl: *** NO GL: %s.\n"
+                "test_gl: *** The GL tests cannot run here; install libegl-mesa0 libgl1-mesa-dri.\n", err);
+        return 0;
+    }
+    if (!load_test_gl()) {
+        egl_headless_close(&e);
+        return 0;
+    }
+    printf("test_gl: %s on EGL %s: %s | %s\n", es ? "GLES 3.0" : "GL 3.3 core", e.platform,
+           (const char *)gl.GetString(GL_RENDERER), (const char *)gl.GetString(GL_VERSION));
+    memset(&desc, 0, sizeof desc);
+    desc.get_proc_address = loader;
+    r = ambs_gl_create(&suite_ctx, &desc, log, sizeof log);
+    if (r != AMBS_OK) {
+        fprintf(stderr, "test_gl: ambs_gl_create: %s\n%s\n", ambs_result_string(r), log);
+        egl_headless_close(&e);
+        return 0;
+    }
+    suite_es = es;
+    TEST(suite_scene);
+    TEST(suite_hard_cases);
+    TEST(suite_float_path);
+    TEST(suite_state_restored);
+    TEST(suite_errors);
+    ambs_gl_destroy(suite_ctx);
+    egl_headless_close(&e);
+    return 1;
+}
+
+int main(void)
+{
+    int api, opened = 0;
+    for (api = 0; api < 2; ++api) {
+        if (run_api(api)) ++opened;
+        else ++test__failed;
+    }
+    if (!opened) fprintf(stderr, "test_gl: *** NO GL CONTEXT COULD BE OPENED: 0 GL tests ran ***\n");
+    return test_summary("test_gl");
+}
