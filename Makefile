@@ -1,5 +1,6 @@
 # ambshadow - `make` builds and runs the scene example (PNGs into build/),
-# `make test` builds and runs every test, `make docs` refreshes docs/*.png.
+# `make test` builds and runs every test, `make docs` refreshes docs/*.png,
+# `make fuzz` fuzzes for longer, `make examples` builds every example.
 CC      ?= cc
 CFLAGS  ?= -std=c99 -O2
 WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror
@@ -8,7 +9,7 @@ B       := build
 HDR     := ambshadow.h
 EX_HDR  := examples/image_io.h examples/scene_build.h
 
-.PHONY: all test docs clean examples
+.PHONY: all test docs clean examples fuzz
 
 all: $(B)/scene $(B)/ambshadow_cli
 	$(B)/scene $(B)
@@ -40,6 +41,18 @@ $(B)/dump_glsl: tests/dump_glsl.c $(HDR) | $(B)
 $(B)/test_gl: tests/test_gl.c tests/test.h $(HDR) examples/egl_headless.h examples/scene_build.h | $(B)
 	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lEGL -lm
 
+# Under ASan + UBSan too. Leak checking is off for this one only: Mesa
+# frees some of its own memory from a module it has unloaded by exit, which
+# LeakSanitizer cannot attribute; valgrind (tests/valgrind.supp) covers leaks.
+$(B)/test_gl_san: tests/test_gl.c tests/test.h $(HDR) examples/egl_headless.h examples/scene_build.h | $(B)
+	$(CC) -std=c99 $(SAN) -Wall -Wextra -Werror $< -o $@ -lEGL -lm
+
+$(B)/test_cpu_vg: tests/test_cpu.c tests/test.h $(HDR) | $(B)
+	$(CC) -std=c99 -O1 -g -Wall -Wextra -Werror $< -o $@ -lm
+
+$(B)/test_gl_vg: tests/test_gl.c tests/test.h $(HDR) examples/egl_headless.h examples/scene_build.h | $(B)
+	$(CC) -std=c99 -O1 -g -Wall -Wextra -Werror $< -o $@ -lEGL -lm
+
 $(B)/gl_headless: examples/gl_headless.c $(HDR) $(EX_HDR) examples/egl_headless.h | $(B)
 	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lEGL -lm
 
@@ -52,18 +65,30 @@ $(B)/gl_demo: examples/gl_demo.c $(HDR) examples/scene_build.h | $(B)
 examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(GL_DEMO)
 
 TEST_BINS := $(B)/test_cpu $(B)/test_cpu_san $(B)/ambshadow_cli $(B)/ambshadow_cli_san $(B)/scene \
-             $(B)/dump_glsl $(B)/test_gl $(B)/gl_headless $(GL_DEMO)
+             $(B)/dump_glsl $(B)/test_gl $(B)/test_gl_san $(B)/test_cpu_vg $(B)/test_gl_vg $(B)/gl_headless $(GL_DEMO)
+VALGRIND := valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible
 
 test: $(TEST_BINS)
 	@sh tests/run_all.sh \
 	    "$(B)/test_cpu" \
-	    "$(B)/test_cpu_san | sed 's/^test_cpu/test_cpu (asan+ubsan)/'" \
+	    "$(B)/test_cpu_san test_cpu_asan_ubsan" \
 	    "sh tests/compile_matrix.sh" \
 	    "sh tests/test_cli.sh $(B)/ambshadow_cli_san" \
 	    "sh tests/test_scene.sh $(B)/scene" \
 	    "sh tests/test_glsl.sh $(B)/dump_glsl" \
 	    "$(B)/test_gl" \
-	    "sh tests/test_gl_headless.sh $(B)/gl_headless"
+	    "ASAN_OPTIONS=detect_leaks=0 $(B)/test_gl_san test_gl_asan_ubsan" \
+	    "$(VALGRIND) $(B)/test_cpu_vg test_cpu_valgrind" \
+	    "sh tests/test_cli.sh tests/valgrind_cli.sh test_cli_valgrind" \
+	    "$(VALGRIND) --keep-debuginfo=yes --suppressions=tests/valgrind.supp $(B)/test_gl_vg test_gl_valgrind" \
+	    "sh tests/test_gl_headless.sh $(B)/gl_headless" \
+	    "sh tests/test_fuzz.sh $(B) 10"
+
+# Longer fuzzing (FUZZ_SECONDS per target); new finds stay in build/corpus_*;
+# merge the interesting ones into tests/corpus/ with -merge=1.
+FUZZ_SECONDS ?= 300
+fuzz: | $(B)
+	sh tests/test_fuzz.sh $(B) $(FUZZ_SECONDS)
 
 docs: $(B)/scene
 	mkdir -p docs

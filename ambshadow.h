@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.1 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.2 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -66,6 +66,9 @@
                                define both or neither (only the GL context
                                allocates; the CPU calls never do)
      AMBSHADOW_MAX_DIMENSION   largest accepted width or height (1 << 15)
+     AMBSHADOW_NO_GL           leave out the GL helpers and shaders
+     AMBSHADOW_GL_DIRECT       call the gl* functions the caller declares
+                               instead of loading them (section 8)
 
    ======================================================================
    5. CONVENTIONS
@@ -151,11 +154,63 @@
    count outside 1..AMBS_MAX_SAMPLES (1..16 with the seed table), sample
    points outside [-1, 1], spread < 0, |offset| or spread above
    AMBS_MAX_SHIFT pixels, sigma outside 0..AMBS_MAX_BLUR_RADIUS/3,
-   strength or depth_tolerance outside [0, 1], bad sprites.
+   strength or depth_tolerance outside [0, 1], bad sprites. The GL
+   helpers add: a GL function missing, a shader that does not compile
+   (the log is returned with its #version line), an incomplete FBO,
+   passes before ambs_gl_resize.
 
    ======================================================================
-   8. REVISIONS
+   8. THE GL PATH
    ======================================================================
+   The same passes as GLSL, run by small helpers, for GL 3.3 core and
+   GLES 3.0 / WebGL2 (GLSL "#version 330 core" and "#version 300 es"; any
+   later version line works too). GLSL 1.20 / ES 1.00 are not offered:
+   the passes rely on texelFetch and exact int arithmetic (the depth-aware
+   blur divides ints), which those versions lack or leave to mediump.
+   No GL header and no loader: hand over a getProcAddress, e.g.
+
+       ambs_gl *gl;
+       ambs_gl_desc desc = {0};
+       desc.get_proc_address = (ambs_gl_loader)glfwGetProcAddress;
+       if (ambs_gl_create(&gl, &desc, log, sizeof log) != AMBS_OK) ... log
+       ambs_gl_resize(gl, W, H);                     // and on every resize
+       // per frame:
+       ambs_gl_clear(gl, rgba0, 0);
+       ambs_gl_draw_sprites(gl, sprites, n, 1);      // colour + depth
+       ambs_gl_ambient(gl, &plan, 0, 0);             // the same plans as
+       ambs_gl_blur(gl, &blur, 0);                   // the CPU path
+       ambs_gl_composite(gl, &cp, 0, 0, 0, 0, fb_w, fb_h);  // to the screen
+
+   or define AMBSHADOW_GL_DIRECT where the gl* functions are already
+   declared (a loader's header, glcorearb.h with GL_GLEXT_PROTOTYPES).
+   AMBSHADOW_NO_GL leaves the GL part out.
+
+   Textures: the context's screen-sized maps follow GL (row 0 = bottom);
+   ambs_gl_upload / ambs_gl_read flip to and from the CPU convention, so
+   the same parameters give the same picture on screen in both paths.
+   Sprite textures are images as loaded (row 0 = the sprite's top). A
+   caller's own depth or colour texture must be complete (e.g. NEAREST
+   min filter) and of the context's size.
+
+   Exactness: the 8-bit ambient, both blurs, the composite and the depth
+   pass give the CPU reference's bytes (tests/test_gl.c reads every pass
+   back, on llvmpipe in CI). The colour "over" of ambs_gl_draw_sprites is
+   GPU blending: within 1 level of the CPU's. The float ambient pass is
+   written to R8: within 1 level of the CPU float path rounded to 8 bits.
+
+   State: every helper saves and restores what it touches: program, draw
+   and read framebuffers, viewport, active texture unit and the 2D texture
+   and sampler bound on units 0..2, VAO, array, pixel-pack and pixel-unpack
+   buffers, all pack/unpack pixel-store values, blend enable, functions and
+   equations, depth/stencil/scissor/cull/dither/rasterizer-discard enables
+   and the colour mask. A name the caller deleted meanwhile (e.g. a program
+   deleted while current) is left unbound. The helpers never call
+   glGetError (that would eat the caller's errors).
+
+   ======================================================================
+   9. REVISIONS
+   ======================================================================
+     0.2 (2026-12-12)  GL path: embedded GLSL, GL helpers.
      0.1 (2026-12-12)  CPU reference pipeline.
 
    LICENSE: MIT, see end of file.
@@ -347,7 +402,7 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
     unsigned char *depth, int depth_stride,
     int width, int height, const ambs_sprite *sprites, int count);
 
-/* ---- GL helpers (section 9) ---------------------------------------------- */
+/* ---- GL helpers (section 8) ---------------------------------------------- */
 #ifndef AMBSHADOW_NO_GL
 
 /* What glfwGetProcAddress and eglGetProcAddress are (wrap SDL's). */

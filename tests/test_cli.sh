@@ -2,8 +2,9 @@
 # test_cli.sh - ambshadow_cli against good and bad files and flags.
 # A bad case passes when the CLI exits 1 or 2 (not a crash), prints exactly
 # one line on stderr and writes no output file.
-# usage: tests/test_cli.sh path/to/ambshadow_cli
+# usage: tests/test_cli.sh path/to/ambshadow_cli [suite-name]
 cli=${1:-build/ambshadow_cli}
+suite=${2:-test_cli}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 pass=0
@@ -108,5 +109,5 @@ expect_error "tint pair" --tint 1,2 $o "$dir/d.pgm"
 expect_error "tint range" --tint 1,2,300 $o "$dir/d.pgm"
 expect_error "unwritable output" --raw "$dir/no/such/dir/x.pgm" "$dir/d.pgm"
 
-echo "test_cli: $pass passed, $fail failed"
+echo "$suite: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

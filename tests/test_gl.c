@@ -695,7 +695,7 @@ static int run_api(int es)
     return 1;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     int api, opened = 0;
     for (api = 0; api < 2; ++api) {
@@ -703,5 +703,5 @@ int main(void)
         else ++test__failed;
     }
     if (!opened) fprintf(stderr, "test_gl: *** NO GL CONTEXT COULD BE OPENED: 0 GL tests ran ***\n");
-    return test_summary("test_gl");
+    return test_summary(argc > 1 ? argv[1] : "test_gl");
 }

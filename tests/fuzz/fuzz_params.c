@@ -1,0 +1,117 @@
+/* fuzz_params.c - libFuzzer target: arbitrary bytes as every parameter of
+   the library (ambient, blur, composite, image sizes and strides). Each
+   call either rejects them with a code and writes nothing, or runs and
+   keeps the model's invariants (ambient in 0..255 with 255 on flat depth,
+   blur output within the input's range, composite no brighter than its
+   input). Builds without libFuzzer too (fuzz_main.c). */
+#define AMBSHADOW_IMPLEMENTATION
+#define AMBSHADOW_NO_GL
+#include "../../ambshadow.h"
+
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+typedef struct reader { const uint8_t *p; size_t n; } reader;
+
+static void take(reader *r, void *out, size_t k)
+{
+    memset(out, 0, k);
+    if (r->n < k) k = r->n;
+    memcpy(out, r->p, k);
+    r->p += k;
+    r->n -= k;
+}
+
+static float take_float(reader *r) { float v; take(r, &v, sizeof v); return v; }
+static int take_int(reader *r) { int v; take(r, &v, sizeof v); return v; }
+
+enum { MAXW = 24, MAXH = 20, MAXSTRIDE = MAXW + 4 };
+
+/* A size the buffers hold, or the raw value where the library must reject
+   it anyway (zero, negative, above AMBSHADOW_MAX_DIMENSION). */
+static int fit(int raw, int max)
+{
+    if (raw <= 0 || raw > AMBSHADOW_MAX_DIMENSION) return raw;
+    return 1 + (raw - 1) % max;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    static float samples[2 * AMBS_MAX_SAMPLES];
+    static unsigned char depth[MAXSTRIDE * MAXH], out[MAXSTRIDE * MAXH + 64], tmp[MAXW * MAXH];
+    static unsigned char rgba[MAXW * MAXH * 4], final_rgba[MAXW * MAXH * 4 + 64];
+    reader r;
+    ambs_ambient_params ap;
+    ambs_ambient_plan plan;
+    ambs_blur_params bp;
+    ambs_blur_plan blur;
+    ambs_composite_params cp;
+    int w, h, stride, i, use_custom;
+    size_t k;
+    r.p = data;
+    r.n = size;
+    ap.sample_count = take_int(&r);
+    use_custom = take_int(&r) & 1;
+    for (i = 0; i < 2 * AMBS_MAX_SAMPLES; ++i) samples[i] = take_float(&r);
+    ap.samples = use_custom ? samples : NULL;
+    ap.spread_x = take_float(&r);
+    ap.spread_y = take_float(&r);
+    ap.offset_x = take_float(&r);
+    ap.offset_y = take_float(&r);
+    ap.threshold = take_float(&r);
+    ap.cutoff = take_float(&r);
+    bp.sigma = take_float(&r);
+    bp.depth_aware = take_int(&r);
+    bp.depth_tolerance = take_float(&r);
+    cp.strength = take_float(&r);
+    take(&r, cp.tint, 3);
+    w = fit(take_int(&r), MAXW);
+    h = fit(take_int(&r), MAXH);
+    stride = take_int(&r);
+    stride = stride < 0 ? stride : stride % (MAXSTRIDE + 1); /* 0 = packed; < w is rejected */
+    take(&r, depth, sizeof depth);
+    take(&r, rgba, sizeof rgba);
+
+    memset(&plan, 0xAB, sizeof plan);
+    if (ambs_ambient_plan_init(&plan, &ap) != AMBS_OK) {
+        for (k = 0; k < sizeof plan; ++k)
+            if (((unsigned char *)&plan)[k] != 0xAB) abort(); /* wrote on failure */
+        return 0;
+    }
+    if (plan.level_min < 1) abort(); /* threshold >= 0: a pixel never shadows itself */
+    memset(out, 0xCD, sizeof out);
+    if (ambs_ambient_u8(&plan, depth, w, h, stride, out, stride) != AMBS_OK) {
+        for (k = 0; k < sizeof out; ++k)
+            if (out[k] != 0xCD) abort();
+        return 0;
+    }
+    if (w < 1 || h < 1 || w > MAXW || h > MAXH || (stride && stride < w)) abort(); /* accepted a bad size */
+    /* Flat depth casts nothing. */
+    {
+        static unsigned char flat[MAXSTRIDE * MAXH];
+        memset(flat, depth[0], sizeof flat);
+        if (ambs_ambient_u8(&plan, flat, w, h, stride, out, stride) != AMBS_OK) abort();
+        for (i = 0; i < h; ++i)
+            for (k = 0; k < (size_t)w; ++k)
+                if (out[(size_t)i * (size_t)(stride ? stride : w) + k] != 255) abort();
+    }
+    if (ambs_blur_plan_init(&blur, &bp) == AMBS_OK && w <= MAXW && h * w <= MAXW * MAXH) {
+        unsigned char lo = 255, hi = 0;
+        if (ambs_ambient_u8(&plan, depth, w, h, 0, tmp, 0) != AMBS_OK) abort();
+        for (k = 0; k < (size_t)(w * h); ++k) {
+            if (tmp[k] < lo) lo = tmp[k];
+            if (tmp[k] > hi) hi = tmp[k];
+        }
+        if (ambs_blur_u8(&blur, tmp, w, h, 0, depth, 0, out + 64, 0, out, 0) == AMBS_OK) {
+            for (k = 0; k < (size_t)(w * h); ++k)
+                if (out[k] < lo || out[k] > hi) abort(); /* weights >= 0, sum 1 */
+        }
+        if (ambs_composite(&cp, rgba, w, h, 0, tmp, 0, final_rgba, 0) == AMBS_OK)
+            for (k = 0; k < (size_t)(w * h * 4); ++k)
+                if (final_rgba[k] > rgba[k]) abort(); /* shade only darkens (tint <= 255) */
+    }
+    return 0;
+}
