@@ -854,22 +854,23 @@ AMBSHADOW_DEF ambs_result ambs_blur_plan_init(ambs_blur_plan *plan,
     return AMBS_OK;
 }
 
-/* One output pixel of a blur pass along a line of n pixels: v[i * step] are
-   the values, d[i * step] the depths (NULL = plain blur). */
+/* One output pixel of a blur pass along a line of n pixels: v[i * vstep]
+   are the values, d[i * dstep] the depths (d NULL: the plain blur). */
 static int ambs__blur_tap_line(const ambs_blur_plan *plan, const unsigned char *v,
-                               const unsigned char *d, ptrdiff_t step, int n, int i)
+                               ptrdiff_t vstep, const unsigned char *d, ptrdiff_t dstep, int n,
+                               int i)
 {
     int r = plan->radius, k, sum = 0, wsum = 0;
-    int centre = d ? d[(ptrdiff_t)i * step] : 0;
+    int centre = d ? d[(ptrdiff_t)i * dstep] : 0;
     for (k = -r; k <= r; ++k) {
-        ptrdiff_t j = (ptrdiff_t)ambs__clamp(i + k, 0, n - 1) * step;
+        ptrdiff_t j = (ptrdiff_t)ambs__clamp(i + k, 0, n - 1);
         int q = plan->weight[k + r];
         if (d) {
-            int dd = d[j] - centre;
+            int dd = d[j * dstep] - centre;
             if (dd > plan->tolerance_levels || -dd > plan->tolerance_levels) continue;
             wsum += q;
         }
-        sum += q * v[j];
+        sum += q * v[j * vstep];
     }
     if (!d) return (sum + 32768) >> 16;
     return (2 * sum + wsum) / (2 * wsum);
@@ -896,30 +897,11 @@ static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_blur_u8_h_rows(const ambs_blur_plan *plan,
+/* One separable pass over rows y0..y1-1, along x or along y. */
+static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     const unsigned char *src, int width, int height, int src_stride,
     const unsigned char *depth, int depth_stride,
-    unsigned char *dst, int dst_stride, int y0, int y1)
-{
-    size_t ss, ds = 0, os;
-    int x, y;
-    ambs_result r = ambs__check_blur(plan, src, width, height, src_stride, depth, depth_stride,
-                                     dst, dst_stride, y0, y1, &ss, &ds, &os);
-    if (r != AMBS_OK) return r;
-    for (y = y0; y < y1; ++y) {
-        const unsigned char *v = src + (size_t)y * ss;
-        const unsigned char *d = plan->depth_aware ? depth + (size_t)y * ds : NULL;
-        for (x = 0; x < width; ++x)
-            dst[(size_t)y * os + (size_t)x] =
-                (unsigned char)ambs__blur_tap_line(plan, v, d, 1, width, x);
-    }
-    return AMBS_OK;
-}
-
-AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(const ambs_blur_plan *plan,
-    const unsigned char *src, int width, int height, int src_stride,
-    const unsigned char *depth, int depth_stride,
-    unsigned char *dst, int dst_stride, int y0, int y1)
+    unsigned char *dst, int dst_stride, int y0, int y1, int vertical)
 {
     size_t ss, ds = 0, os;
     int x, y;
@@ -928,11 +910,34 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(const ambs_blur_plan *plan,
     if (r != AMBS_OK) return r;
     for (y = y0; y < y1; ++y)
         for (x = 0; x < width; ++x) {
-            const unsigned char *d = plan->depth_aware ? depth + x : NULL;
-            dst[(size_t)y * os + (size_t)x] = (unsigned char)ambs__blur_tap_line(
-                plan, src + x, d, (ptrdiff_t)ss, height, y);
+            /* the line through (x, y): its start, steps, length, our index */
+            const unsigned char *v = vertical ? src + x : src + (size_t)y * ss;
+            const unsigned char *d = !plan->depth_aware ? NULL
+                                     : vertical ? depth + x : depth + (size_t)y * ds;
+            int value = vertical
+                ? ambs__blur_tap_line(plan, v, (ptrdiff_t)ss, d, (ptrdiff_t)ds, height, y)
+                : ambs__blur_tap_line(plan, v, 1, d, 1, width, x);
+            dst[(size_t)y * os + (size_t)x] = (unsigned char)value;
         }
     return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_blur_u8_h_rows(const ambs_blur_plan *plan,
+    const unsigned char *src, int width, int height, int src_stride,
+    const unsigned char *depth, int depth_stride,
+    unsigned char *dst, int dst_stride, int y0, int y1)
+{
+    return ambs__blur_pass(plan, src, width, height, src_stride, depth, depth_stride, dst,
+                           dst_stride, y0, y1, 0);
+}
+
+AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(const ambs_blur_plan *plan,
+    const unsigned char *src, int width, int height, int src_stride,
+    const unsigned char *depth, int depth_stride,
+    unsigned char *dst, int dst_stride, int y0, int y1)
+{
+    return ambs__blur_pass(plan, src, width, height, src_stride, depth, depth_stride, dst,
+                           dst_stride, y0, y1, 1);
 }
 
 AMBSHADOW_DEF ambs_result ambs_blur_u8(const ambs_blur_plan *plan,

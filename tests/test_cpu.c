@@ -460,6 +460,31 @@ static void test_blur_depth_aware(void)
                  AMBS_ERR_NULL_POINTER);
 }
 
+/* Every buffer of the blur with its own stride: the bytes of the packed run. */
+static void test_blur_strides(void)
+{
+    enum { W = 13, H = 11 };
+    static unsigned char amb[W * H], depth[W * H], tmp[W * H], want[W * H];
+    static unsigned char amb_s[H * 17], depth_s[H * 29], tmp_s[H * 19], out_s[H * 23];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    int x, y, aware;
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x) {
+            amb[y * W + x] = amb_s[y * 17 + x] = (unsigned char)hash2((unsigned)x, (unsigned)y);
+            depth[y * W + x] = depth_s[y * 29 + x] = (unsigned char)((x + 2 * y) / 5 * 9);
+        }
+    for (aware = 0; aware < 2; ++aware) {
+        bp.sigma = 1.7f;
+        bp.depth_aware = aware;
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, want, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, amb_s, W, H, 17, depth_s, 29, tmp_s, 19, out_s, 23), AMBS_OK);
+        for (y = 0; y < H; ++y)
+            for (x = 0; x < W; ++x) CHECK_EQ_INT(out_s[y * 23 + x], want[y * W + x]);
+    }
+}
+
 /* ---- composite ------------------------------------------------------------------------ */
 
 static void test_composite_rounding_exhaustive(void)
@@ -885,6 +910,7 @@ int main(int argc, char **argv)
     TEST(test_blur_hand);
     TEST(test_blur_constant_and_identity);
     TEST(test_blur_depth_aware);
+    TEST(test_blur_strides);
     TEST(test_composite_rounding_exhaustive);
     TEST(test_composite_strength_tint);
     TEST(test_draw_sprites);
