@@ -90,9 +90,10 @@ FUZZ_SECONDS ?= 300
 fuzz: | $(B)
 	sh tests/test_fuzz.sh $(B) $(FUZZ_SECONDS)
 
-docs: $(B)/scene
+docs: $(B)/scene $(B)/gl_headless
 	mkdir -p docs
 	$(B)/scene docs
+	$(B)/gl_headless docs/gl_final.png
 
 clean:
 	rm -rf $(B)

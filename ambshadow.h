@@ -180,6 +180,7 @@
        ambs_gl_ambient(gl, &plan, 0, 0);             // the same plans as
        ambs_gl_blur(gl, &blur, 0);                   // the CPU path
        ambs_gl_composite(gl, &cp, 0, 0, 0, 0, fb_w, fb_h);  // to the screen
+       // (ambs_gl_run_passes does the last three in one call)
 
    or define AMBSHADOW_GL_DIRECT where the gl* functions are already
    declared (a loader's header, glcorearb.h with GL_GLEXT_PROTOTYPES).
@@ -490,6 +491,13 @@ AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *gl, const ambs_blur_plan *plan,
    (x, y, w, h) (w = 0: the context's size at 0, 0); nearest scaling. */
 AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *gl, const ambs_composite_params *params,
     unsigned int colour_texture, unsigned int framebuffer, int x, int y, int w, int h);
+/* The whole chain after the sprites, in one call: ambient (8-bit depth),
+   blur, composite; the textures and viewport as for the three calls. All
+   input is checked first, so on an error nothing is drawn. */
+AMBSHADOW_DEF ambs_result ambs_gl_run_passes(ambs_gl *gl, const ambs_ambient_plan *plan,
+    const ambs_blur_plan *blur, const ambs_composite_params *params,
+    unsigned int depth_texture, unsigned int colour_texture,
+    unsigned int framebuffer, int x, int y, int w, int h);
 /* Draws one of the context's textures as it is (one-channel maps as grey,
    alpha 1) into framebuffer at the viewport, like ambs_gl_composite: for
    looking at a stage. Not for DEPTH_F32. */
@@ -1938,6 +1946,14 @@ AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *g, const ambs_ambient_plan *p
     return AMBS_OK;
 }
 
+static ambs_result ambs__gl_check_blur(const ambs_gl *g, const ambs_blur_plan *plan)
+{
+    ambs_result r;
+    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    return plan->radius < 0 || plan->radius > AMBS_MAX_BLUR_RADIUS ? AMBS_ERR_BAD_SIGMA : AMBS_OK;
+}
+
 AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *g, const ambs_blur_plan *plan,
                                        unsigned int depth_texture)
 {
@@ -1945,9 +1961,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *g, const ambs_blur_plan *plan,
     ambs_result r;
     const int *u = g ? g->uniform[AMBS__PROG_BLUR] : NULL;
     int pass;
-    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
-    if (!plan) return AMBS_ERR_NULL_POINTER;
-    if (plan->radius < 0 || plan->radius > AMBS_MAX_BLUR_RADIUS) return AMBS_ERR_BAD_SIGMA;
+    if ((r = ambs__gl_check_blur(g, plan)) != AMBS_OK) return r;
     if (!depth_texture) depth_texture = g->texture[AMBS_GL_DEPTH];
     ambs__gl_begin(g, &s);
     for (pass = 0; pass < 2; ++pass) {
@@ -1989,17 +2003,24 @@ static void ambs__gl_pass_out(ambs_gl *g, int prog, unsigned int framebuffer, in
     g->gl.Uniform4i(g->uniform[prog][AMBS__U_VIEW], x, y, w, h);
 }
 
+static ambs_result ambs__gl_check_composite(const ambs_gl *g, const ambs_composite_params *params,
+                                            int *w, int *h)
+{
+    ambs_result r;
+    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if (!params) return AMBS_ERR_NULL_POINTER;
+    if (!ambs__finite(params->strength)) return AMBS_ERR_NOT_FINITE;
+    if (params->strength < 0.0f || params->strength > 1.0f) return AMBS_ERR_BAD_STRENGTH;
+    return ambs__gl_viewport(g, w, h);
+}
+
 AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *g, const ambs_composite_params *params,
     unsigned int colour_texture, unsigned int framebuffer, int x, int y, int w, int h)
 {
     ambs__gl_state s;
     ambs_result r;
     const int *u = g ? g->uniform[AMBS__PROG_COMPOSITE] : NULL;
-    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
-    if (!params) return AMBS_ERR_NULL_POINTER;
-    if (!ambs__finite(params->strength)) return AMBS_ERR_NOT_FINITE;
-    if (params->strength < 0.0f || params->strength > 1.0f) return AMBS_ERR_BAD_STRENGTH;
-    if ((r = ambs__gl_viewport(g, &w, &h)) != AMBS_OK) return r;
+    if ((r = ambs__gl_check_composite(g, params, &w, &h)) != AMBS_OK) return r;
     if (!colour_texture) colour_texture = g->texture[AMBS_GL_COLOUR];
     ambs__gl_begin(g, &s);
     ambs__gl_pass_out(g, AMBS__PROG_COMPOSITE, framebuffer, x, y, w, h);
@@ -2010,6 +2031,22 @@ AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *g, const ambs_composite_par
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
     ambs__gl_end(g, &s);
     return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_run_passes(ambs_gl *g, const ambs_ambient_plan *plan,
+    const ambs_blur_plan *blur, const ambs_composite_params *params,
+    unsigned int depth_texture, unsigned int colour_texture,
+    unsigned int framebuffer, int x, int y, int w, int h)
+{
+    ambs_result r;
+    int cw = w, ch = h;
+    if ((r = ambs__gl_check(g)) != AMBS_OK || (r = ambs__check_plan(plan)) != AMBS_OK ||
+        (r = ambs__gl_check_blur(g, blur)) != AMBS_OK ||
+        (r = ambs__gl_check_composite(g, params, &cw, &ch)) != AMBS_OK)
+        return r;
+    if ((r = ambs_gl_ambient(g, plan, depth_texture, 0)) != AMBS_OK) return r;
+    if ((r = ambs_gl_blur(g, blur, depth_texture)) != AMBS_OK) return r;
+    return ambs_gl_composite(g, params, colour_texture, framebuffer, x, y, w, h);
 }
 
 AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *g, ambs_gl_texture_id id,

@@ -153,6 +153,7 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     target t;
     char what[128];
     size_t i;
+    static const unsigned char zero4[4] = {0, 0, 0, 0};
     CHECK(raw && tmp && blurred && final_rgba && gpu);
     if (!raw || !tmp || !blurred || !final_rgba || !gpu) return;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &c->ambient), AMBS_OK);
@@ -176,6 +177,16 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     CHECK_EQ_INT(ambs_gl_composite(ctx, &c->composite, 0, t.fbo, 0, 0, 0, 0), AMBS_OK);
     target_read(&t, gpu);
     snprintf(what, sizeof what, "%s %dx%d composite", c->name, c->w, c->h);
+    CHECK_SAME_BYTES(what, gpu, final_rgba, 4 * n);
+    /* The three passes in one call give the same frame. */
+    CHECK_EQ_INT(ambs_gl_clear(ctx, zero4, 0), AMBS_OK); /* the raw and blurred maps are */
+    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, c->depth, 0), AMBS_OK); /* recomputed */
+    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_COLOUR, c->colour, 0), AMBS_OK);
+    memset(gpu, 0, 4 * n);
+    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_AMBIENT, gpu, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_run_passes(ctx, &plan, &blur, &c->composite, 0, 0, t.fbo, 0, 0, 0, 0), AMBS_OK);
+    target_read(&t, gpu);
+    snprintf(what, sizeof what, "%s %dx%d run_passes", c->name, c->w, c->h);
     CHECK_SAME_BYTES(what, gpu, final_rgba, 4 * n);
     /* ambs_gl_show: a one-channel map as grey with alpha 1. */
     CHECK_EQ_INT(ambs_gl_show(ctx, AMBS_GL_DEPTH, t.fbo, 0, 0, 0, 0), AMBS_OK);
@@ -582,6 +593,7 @@ static void test_state_restored(ambs_gl *ctx, int es)
     KEPT(ambs_gl_blur(ctx, &blur, 0));
     KEPT(ambs_gl_composite(ctx, &cp, 0, c.draw.fbo, 1, 1, 5, 5));
     KEPT(ambs_gl_show(ctx, AMBS_GL_AMBIENT, c.draw.fbo, 2, 0, 3, 3));
+    KEPT(ambs_gl_run_passes(ctx, &plan, &blur, &cp, 0, 0, c.draw.fbo, 0, 0, 8, 8));
     KEPT(ambs_gl_read(ctx, AMBS_GL_COLOUR, got, 0));
     CHECK_SAME_BYTES("colour upload under caller state", got, colour, (size_t)W * H * 4);
     ambs_gl_delete_texture(ctx, sprite.texture);
@@ -637,7 +649,19 @@ static void test_errors(int es)
     CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, NULL, -1, 0), AMBS_ERR_BAD_SPRITE);
     {
         ambs_composite_params cp = ambs_composite_default();
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_blur_plan blur;
+        static const unsigned char grey[4] = {9, 9, 9, 9};
+        unsigned char before[4], after[4];
+        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+        /* run_passes checks everything first: a bad composite draws nothing */
+        CHECK_EQ_INT(ambs_gl_clear(ctx, grey, 9), AMBS_OK);
+        CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, before, 0), AMBS_OK);
         cp.strength = 2.0f;
+        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &plan, &blur, &cp, 0, 0, 0, 0, 0, 0, 0), AMBS_ERR_BAD_STRENGTH);
+        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &plan, NULL, &cp, 0, 0, 0, 0, 0, 0, 0), AMBS_ERR_NULL_POINTER);
+        CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, after, 0), AMBS_OK);
+        CHECK(memcmp(before, after, 1) == 0);
         CHECK_EQ_INT(ambs_gl_composite(ctx, &cp, 0, 0, 0, 0, 0, 0), AMBS_ERR_BAD_STRENGTH);
         cp.strength = 1.0f;
         CHECK_EQ_INT(ambs_gl_composite(ctx, &cp, 0, 0, 0, 0, -4, 5), AMBS_ERR_BAD_SIZE);
