@@ -1,6 +1,7 @@
 # ambshadow - `make` builds and runs the scene example (PNGs into build/),
 # `make test` builds and runs every test, `make docs` refreshes docs/*.png,
-# `make fuzz` fuzzes for longer, `make examples` builds every example.
+# `make fuzz` fuzzes for longer, `make bench` times the fast paths,
+# `make examples` builds every example.
 CC      ?= cc
 CFLAGS  ?= -std=c99 -O2
 WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror
@@ -9,7 +10,7 @@ B       := build
 HDR     := ambshadow.h
 EX_HDR  := examples/image_io.h examples/scene_build.h
 
-.PHONY: all test docs clean examples fuzz
+.PHONY: all test docs clean examples fuzz bench
 
 all: $(B)/scene $(B)/ambshadow_cli
 	$(B)/scene $(B)
@@ -27,6 +28,9 @@ $(B)/ambshadow_cli: examples/ambshadow_cli.c $(HDR) $(EX_HDR) | $(B)
 
 $(B)/test_cpu: tests/test_cpu.c tests/test.h $(HDR) | $(B)
 	$(CC) $(CFLAGS) $(WARN) -Wno-conversion $< -o $@ -lm
+
+$(B)/test_cpu_nosimd: tests/test_cpu.c tests/test.h $(HDR) | $(B)
+	$(CC) $(CFLAGS) -DAMBSHADOW_NO_SIMD $(WARN) -Wno-conversion $< -o $@ -lm
 
 $(B)/test_cpu_san: tests/test_cpu.c tests/test.h $(HDR) | $(B)
 	$(CC) -std=c99 $(SAN) -Wall -Wextra -Werror $< -o $@ -lm
@@ -64,13 +68,14 @@ $(B)/gl_demo: examples/gl_demo.c $(HDR) examples/scene_build.h | $(B)
 
 examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(GL_DEMO)
 
-TEST_BINS := $(B)/test_cpu $(B)/test_cpu_san $(B)/ambshadow_cli $(B)/ambshadow_cli_san $(B)/scene \
+TEST_BINS := $(B)/test_cpu $(B)/test_cpu_nosimd $(B)/test_cpu_san $(B)/ambshadow_cli $(B)/ambshadow_cli_san $(B)/scene \
              $(B)/dump_glsl $(B)/test_gl $(B)/test_gl_san $(B)/test_cpu_vg $(B)/test_gl_vg $(B)/gl_headless $(GL_DEMO)
 VALGRIND := valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible
 
 test: $(TEST_BINS)
 	@sh tests/run_all.sh \
 	    "$(B)/test_cpu" \
+	    "$(B)/test_cpu_nosimd test_cpu_no_simd" \
 	    "$(B)/test_cpu_san test_cpu_asan_ubsan" \
 	    "sh tests/compile_matrix.sh" \
 	    "sh tests/test_cli.sh $(B)/ambshadow_cli_san" \
@@ -89,6 +94,15 @@ test: $(TEST_BINS)
 FUZZ_SECONDS ?= 300
 fuzz: | $(B)
 	sh tests/test_fuzz.sh $(B) $(FUZZ_SECONDS)
+
+# Benchmarks (not tests): the fast paths against the reference, medians.
+$(B)/bench_ambient: bench/bench_ambient.c $(HDR) examples/scene_build.h | $(B)
+	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lm
+$(B)/bench_ambient_scalar: bench/bench_ambient.c $(HDR) examples/scene_build.h | $(B)
+	$(CC) $(CFLAGS) -DAMBSHADOW_NO_SIMD -Wall -Wextra -Wpedantic -Werror $< -o $@ -lm
+bench: $(B)/bench_ambient $(B)/bench_ambient_scalar
+	$(B)/bench_ambient
+	$(B)/bench_ambient_scalar
 
 docs: $(B)/scene $(B)/gl_headless
 	mkdir -p docs

@@ -300,6 +300,52 @@ static void test_seed_shader_preset(void)
     }
 }
 
+/* ---- the fast path against the reference --------------------------------------- */
+
+/* ambs_ambient_u8 (interior loops, SSE2 where built in) must give the
+   reference's bytes for every size, stride, split, sample set and range,
+   at the borders, in the interior and where no interior exists. */
+static void test_fast_matches_reference(void)
+{
+    static const int sizes[][2] = {{1, 1}, {15, 3}, {16, 16}, {17, 9}, {33, 40}, {100, 7}, {257, 63}};
+    static unsigned char d[300 * 70], fast[300 * 70], ref[300 * 70];
+    float samples[2 * AMBS_MAX_SAMPLES];
+    size_t k;
+    int trial, bad = 0, i;
+    for (trial = 0; trial < 40; ++trial)
+        for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k) {
+            int w = sizes[k][0], h = sizes[k][1], stride = w + (trial % 3) * 5, y;
+            unsigned r = hash2((unsigned)trial, (unsigned)k);
+            ambs_ambient_params p = ambs_ambient_default();
+            ambs_ambient_plan plan;
+            for (i = 0; i < 2 * AMBS_MAX_SAMPLES; ++i)
+                samples[i] = (float)((int)(hash2((unsigned)i, r) % 2001) - 1000) / 1000.0f;
+            if (trial % 4) { /* custom sets of 1..64 samples, spreads up to 40 px */
+                p.samples = samples;
+                p.sample_count = 1 + (int)(r % AMBS_MAX_SAMPLES);
+                p.spread_x = (float)(r % 400) / 10.0f;
+                p.spread_y = (float)((r >> 9) % 400) / 10.0f;
+                p.offset_x = (float)((int)((r >> 3) % 21) - 10);
+                p.offset_y = (float)((int)((r >> 5) % 21) - 10);
+            }
+            p.threshold = (float)(r % 50) / 1000.0f;
+            p.cutoff = p.threshold + 0.001f + (float)((r >> 7) % 300) / 1000.0f;
+            if (p.cutoff > 1.0f || trial % 5 == 0) p.cutoff = 1.0f; /* cutoff_q 65280: 16 bits unsigned */
+            CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+            for (y = 0; y < h; ++y)
+                for (i = 0; i < stride; ++i)
+                    d[y * stride + i] = (unsigned char)(trial % 2 ? hash2((unsigned)i, (unsigned)y + r) % 256
+                                                                  : 100 + hash2((unsigned)i / 3, (unsigned)y / 2 + r) % 25);
+            memset(fast, 1, sizeof fast);
+            memset(ref, 1, sizeof ref);
+            CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, d, w, h, stride, fast, stride, 0, h / 3), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, d, w, h, stride, fast, stride, h / 3, h), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, w, h, stride, ref, stride, 0, h), AMBS_OK);
+            bad += memcmp(fast, ref, (size_t)(stride * h)) != 0;
+        }
+    CHECK_EQ_INT(bad, 0);
+}
+
 /* ---- translation equivariance -------------------------------------------------- */
 
 static void test_scroll_shifts_ambient(void)
@@ -904,6 +950,7 @@ int main(int argc, char **argv)
     TEST(test_ambient_f32_hand);
     TEST(test_ambient_f32_non_finite);
     TEST(test_seed_shader_preset);
+    TEST(test_fast_matches_reference);
     TEST(test_scroll_shifts_ambient);
     TEST(test_row_splits_match_whole);
     TEST(test_blur_weights);

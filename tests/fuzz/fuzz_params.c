@@ -1,7 +1,8 @@
 /* fuzz_params.c - libFuzzer target: arbitrary bytes as every parameter of
    the library (ambient, blur, composite, image sizes and strides). Each
    call either rejects them with a code and writes nothing, or runs and
-   keeps the model's invariants (ambient in 0..255 with 255 on flat depth,
+   keeps the model's invariants (the fast ambient path equal to the
+   reference, 255 on flat depth,
    blur output within the input's range, composite no brighter than its
    input). Builds without libFuzzer too (fuzz_main.c). */
 #define AMBSHADOW_IMPLEMENTATION
@@ -89,6 +90,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     }
     if (w < 1 || h < 1 || w > MAXW || h > MAXH || (stride && stride < w)) abort(); /* accepted a bad size */
+    /* The fast path gives the reference's bytes. */
+    {
+        static unsigned char ref[MAXSTRIDE * MAXH + 64];
+        memcpy(ref, out, sizeof ref);
+        if (ambs_ambient_u8_reference_rows(&plan, depth, w, h, stride, ref, stride, 0, h) != AMBS_OK ||
+            memcmp(ref, out, sizeof ref) != 0)
+            abort();
+    }
     /* Flat depth casts nothing. */
     {
         static unsigned char flat[MAXSTRIDE * MAXH];
