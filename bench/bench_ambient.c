@@ -1,5 +1,5 @@
-/* bench_ambient.c - the fast 8-bit ambient pass against the scalar
-   reference on the scene's depth map: median time of repeated runs, the
+/* bench_ambient.c - the fast 8-bit ambient pass and blur against their
+   scalar references on the scene's depth map: median time of repeated runs, the
    ratio to the reference measured in the same run, and the error the
    speed-up costs (bytes that differ from the reference: must be 0).
    usage: bench_ambient [runs]    (build with -DAMBSHADOW_NO_SIMD for the
@@ -73,17 +73,23 @@ int main(int argc, char **argv)
         printf("%4dx%-4d 16 samples: reference %8.2f ms   fast %7.2f ms   %5.1fx   bytes differing %zu\n",
                w, h, t_ref, t_fast, t_ref / t_fast, differ);
         {
-            /* the rest of a CPU frame, for where the time goes next (no fast path yet) */
+            /* the rest of a CPU frame: the blur's fast path and reference, the composite */
             unsigned char *tmp = (unsigned char *)malloc(n), *blurred = (unsigned char *)malloc(n);
+            unsigned char *blurred_ref = (unsigned char *)malloc(n);
+            size_t blur_differ = 0;
             unsigned char *final_rgba = (unsigned char *)malloc(4 * n);
             ambs_blur_params bp = ambs_blur_default();
             ambs_blur_plan blur;
             ambs_composite_params cp = ambs_composite_default();
-            double tb[101], tc[101];
+            double tb[101], tbr[101], tc[101];
             int r;
-            if (!tmp || !blurred || !final_rgba || ambs_blur_plan_init(&blur, &bp) != AMBS_OK) return 1;
+            if (!tmp || !blurred || !blurred_ref || !final_rgba || ambs_blur_plan_init(&blur, &bp) != AMBS_OK)
+                return 1;
             for (r = 0; r < runs; ++r) {
                 double t0 = now();
+                ambs_blur_u8_reference(&blur, fast, w, h, 0, depth, 0, tmp, 0, blurred_ref, 0);
+                tbr[r] = (now() - t0) * 1e3;
+                t0 = now();
                 ambs_blur_u8(&blur, fast, w, h, 0, depth, 0, tmp, 0, blurred, 0);
                 tb[r] = (now() - t0) * 1e3;
                 t0 = now();
@@ -91,9 +97,13 @@ int main(int argc, char **argv)
                 tc[r] = (now() - t0) * 1e3;
             }
             qsort(tb, (size_t)runs, sizeof tb[0], by_value);
+            qsort(tbr, (size_t)runs, sizeof tbr[0], by_value);
             qsort(tc, (size_t)runs, sizeof tc[0], by_value);
-            printf("          blur sigma 2 (reference) %7.2f ms   composite (reference) %6.2f ms\n",
-                   tb[runs / 2], tc[runs / 2]);
+            for (i = 0; i < n; ++i) blur_differ += blurred[i] != blurred_ref[i];
+            printf("          blur sigma 2:      reference %8.2f ms   fast %7.2f ms   %5.1fx   bytes differing %zu\n",
+                   tbr[runs / 2], tb[runs / 2], tbr[runs / 2] / tb[runs / 2], blur_differ);
+            printf("          composite (reference only) %6.2f ms\n", tc[runs / 2]);
+            free(blurred_ref);
             free(tmp);
             free(blurred);
             free(final_rgba);

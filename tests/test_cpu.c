@@ -531,6 +531,68 @@ static void test_blur_strides(void)
     }
 }
 
+/* Exact halves round up, in every path: with weights {1/4, 1/2, 1/4} a
+   row 1,0,1,0,... sums to exactly half a level everywhere inside, so
+   (sum + 32768) >> 16 gives 1 (and 0 if a path rounded halves down). The
+   plan is made by hand: its fields are public. */
+static void test_blur_ties_round_up(void)
+{
+    enum { N = 40 };
+    unsigned char line[N], tmp[N], out[N], ref[N];
+    ambs_blur_plan plan;
+    int i;
+    memset(&plan, 0, sizeof plan);
+    plan.radius = 1;
+    plan.weight[0] = 16384;
+    plan.weight[1] = 32768;
+    plan.weight[2] = 16384;
+    for (i = 0; i < N; ++i) line[i] = (unsigned char)(i % 2 == 0);
+    /* as a row (horizontal pass), then as a column (vertical pass) */
+    CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, line, N, 1, 0, NULL, 0, out, 0, 0, 1), AMBS_OK);
+    for (i = 1; i < N - 1; ++i) CHECK_EQ_INT(out[i], 1);
+    CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, line, 1, N, 0, NULL, 0, out, 0, 0, N), AMBS_OK);
+    for (i = 1; i < N - 1; ++i) CHECK_EQ_INT(out[i], 1);
+    CHECK_EQ_INT(ambs_blur_u8_reference(&plan, line, N, 1, 0, NULL, 0, tmp, 0, ref, 0), AMBS_OK);
+    for (i = 1; i < N - 1; ++i) CHECK_EQ_INT(ref[i], 1);
+}
+
+/* The fast blur (unclamped interior, SSE2 for the plain blur) against the
+   reference: every sigma class (identity weights of 65536, R = 1, wide
+   kernels wider than the image), plain and depth-aware, strides, splits. */
+static void test_blur_fast_matches_reference(void)
+{
+    static const float sigmas[] = {0.0f, 0.01f, 0.3f, 1.0f, 2.0f, 5.0f, 21.3f};
+    static const int sizes[][2] = {{1, 1}, {7, 3}, {16, 16}, {17, 40}, {90, 33}, {300, 5}};
+    static unsigned char src[310 * 50], depth[310 * 50], tmp[310 * 50], fast[310 * 50], ref[310 * 50];
+    size_t a, k;
+    int aware, bad = 0, i;
+    for (a = 0; a < sizeof sigmas / sizeof sigmas[0]; ++a)
+        for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k)
+            for (aware = 0; aware < 2; ++aware) {
+                int w = sizes[k][0], h = sizes[k][1], stride = w + (int)(a % 3) * 3, half = h / 2;
+                ambs_blur_params bp = ambs_blur_default();
+                ambs_blur_plan plan;
+                bp.sigma = sigmas[a];
+                bp.depth_aware = aware;
+                bp.depth_tolerance = 0.02f;
+                CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+                for (i = 0; i < stride * h; ++i) {
+                    src[i] = (unsigned char)hash2((unsigned)i, (unsigned)a);
+                    depth[i] = (unsigned char)(((i % stride) / 4 + (i / stride) / 3) * 3 % 40);
+                }
+                memset(fast, 7, sizeof fast);
+                memset(ref, 7, sizeof ref);
+                CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, w, h, stride, depth, stride, tmp, stride, ref, stride), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, w, h, stride, depth, stride, tmp, stride, half, h), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, w, h, stride, depth, stride, tmp, stride, 0, half), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, w, h, stride, depth, stride, fast, stride, 0, h), AMBS_OK);
+                bad += memcmp(fast, ref, (size_t)(stride * h)) != 0;
+                CHECK_EQ_INT(ambs_blur_u8(&plan, src, w, h, stride, depth, stride, tmp, stride, fast, stride), AMBS_OK);
+                bad += memcmp(fast, ref, (size_t)(stride * h)) != 0;
+            }
+    CHECK_EQ_INT(bad, 0);
+}
+
 /* ---- composite ------------------------------------------------------------------------ */
 
 static void test_composite_rounding_exhaustive(void)
@@ -958,6 +1020,8 @@ int main(int argc, char **argv)
     TEST(test_blur_constant_and_identity);
     TEST(test_blur_depth_aware);
     TEST(test_blur_strides);
+    TEST(test_blur_fast_matches_reference);
+    TEST(test_blur_ties_round_up);
     TEST(test_composite_rounding_exhaustive);
     TEST(test_composite_strength_tint);
     TEST(test_draw_sprites);
