@@ -597,7 +597,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_BAD_OFFSET:       return "offset is above AMBS_MAX_SHIFT pixels";
     case AMBS_ERR_BAD_THRESHOLD:    return "threshold is not in [0, 1)";
     case AMBS_ERR_BAD_CUTOFF:       return "cutoff is not in (threshold, 1]";
-    case AMBS_ERR_BAD_SIGMA:        return "blur sigma is not in 0..AMBS_MAX_BLUR_RADIUS/3 pixels";
+    case AMBS_ERR_BAD_SIGMA:        return "blur sigma is not in 0..AMBS_MAX_BLUR_RADIUS/3 pixels (or a blur plan's weights do not sum to 65536)";
     case AMBS_ERR_BAD_TOLERANCE:    return "depth_tolerance is not in [0, 1]";
     case AMBS_ERR_BAD_STRENGTH:     return "strength is not in [0, 1]";
     case AMBS_ERR_BAD_SPRITE:       return "a sprite has no pixels, a bad size or a bad stride";
@@ -746,11 +746,22 @@ AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
     return AMBS_OK;
 }
 
+/* A plan is the caller's struct: check what the passes rely on, as
+   ambs_ambient_plan_init makes it (offsets within reach, levels 1..254 at
+   most, so no int overflows and the 16-bit SIMD sums hold). */
 static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
 {
+    const int reach = 2 * (int)AMBS_MAX_SHIFT + 1;
+    int i;
     if (!plan) return AMBS_ERR_NULL_POINTER;
-    return (plan->count < 1 || plan->count > AMBS_MAX_SAMPLES) ? AMBS_ERR_BAD_SAMPLE_COUNT
-                                                                : AMBS_OK;
+    if (plan->count < 1 || plan->count > AMBS_MAX_SAMPLES) return AMBS_ERR_BAD_SAMPLE_COUNT;
+    for (i = 0; i < plan->count; ++i)
+        if (plan->dx[i] < -reach || plan->dx[i] > reach || plan->dy[i] < -reach || plan->dy[i] > reach)
+            return AMBS_ERR_BAD_OFFSET;
+    if (plan->level_min < 1) return AMBS_ERR_BAD_THRESHOLD;
+    if (plan->level_max > 254 || plan->cutoff_q < 0 || plan->cutoff_q > 255 * 256)
+        return AMBS_ERR_BAD_CUTOFF;
+    return AMBS_OK;
 }
 
 static int ambs__ambient_u8_pixel(const ambs_ambient_plan *plan, const unsigned char *depth,
@@ -1047,6 +1058,21 @@ static int ambs__blur_tap_line(const ambs_blur_plan *plan, const unsigned char *
     return (2 * sum + wsum) / (2 * wsum);
 }
 
+/* A blur plan is the caller's struct too: weights in 0..65536 summing to
+   65536 (so sums stay below 2^25), a radius the weight array holds. */
+static ambs_result ambs__check_blur_plan(const ambs_blur_plan *plan)
+{
+    int k, sum = 0;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    if (plan->radius < 0 || plan->radius > AMBS_MAX_BLUR_RADIUS) return AMBS_ERR_BAD_SIGMA;
+    for (k = 0; k <= 2 * plan->radius; ++k) {
+        if (plan->weight[k] < 0 || plan->weight[k] > 65536) return AMBS_ERR_BAD_SIGMA;
+        sum += plan->weight[k];
+    }
+    if (sum != 65536) return AMBS_ERR_BAD_SIGMA;
+    return plan->tolerance_levels < 0 ? AMBS_ERR_BAD_TOLERANCE : AMBS_OK;
+}
+
 static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
     const unsigned char *src, int width, int height, int src_stride,
     const unsigned char *depth, int depth_stride,
@@ -1054,8 +1080,7 @@ static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
     size_t *ss, size_t *ds, size_t *os)
 {
     ambs_result r;
-    if (!plan) return AMBS_ERR_NULL_POINTER;
-    if (plan->radius < 0 || plan->radius > AMBS_MAX_BLUR_RADIUS) return AMBS_ERR_BAD_SIGMA;
+    if ((r = ambs__check_blur_plan(plan)) != AMBS_OK) return r;
     if ((r = ambs__check_image(src, width, height, src_stride, 1, 1, ss)) != AMBS_OK) return r;
     if (plan->depth_aware &&
         (r = ambs__check_image(depth, width, height, depth_stride, 1, 1, ds)) != AMBS_OK)
@@ -1132,8 +1157,10 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     if (res != AMBS_OK) return res;
     r = plan->radius;
 #if defined(__SSE2__) && !defined(AMBSHADOW_NO_SIMD)
-    /* only the plain blur, and only while every weight fits 16 bits */
-    simd = !plan->depth_aware && plan->weight[r] < 65536;
+    /* only the plain blur, and only while every weight fits 16 bits (one
+       weight of 65536 means all the others are 0: the identity) */
+    simd = !plan->depth_aware;
+    for (x = 0; x <= 2 * r; ++x) simd &= plan->weight[x] < 65536;
 #endif
     for (y = y0; y < y1; ++y) {
         const unsigned char *row = src + (size_t)y * ss;
@@ -2206,8 +2233,7 @@ static ambs_result ambs__gl_check_blur(const ambs_gl *g, const ambs_blur_plan *p
 {
     ambs_result r;
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
-    if (!plan) return AMBS_ERR_NULL_POINTER;
-    return plan->radius < 0 || plan->radius > AMBS_MAX_BLUR_RADIUS ? AMBS_ERR_BAD_SIGMA : AMBS_OK;
+    return ambs__check_blur_plan(plan);
 }
 
 AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *g, const ambs_blur_plan *plan,

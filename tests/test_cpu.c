@@ -903,9 +903,23 @@ static void test_bad_images(void)
     EXPECT_U8(ambs_ambient_u8_rows(&plan, depth, W, H, 0, out, 0, 0, H + 1), AMBS_ERR_BAD_ROWS);
     EXPECT_U8(ambs_ambient_u8(&plan, out, W, H, 0, out + W, 0), AMBS_ERR_OVERLAP);
     {
+        /* plans are caller-owned structs: a corrupted one is refused */
         ambs_ambient_plan broken = plan;
         broken.count = 0;
         EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_SAMPLE_COUNT);
+        broken = plan;
+        broken.dx[3] = INT_MAX;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_OFFSET);
+        EXPECT_U8(ambs_ambient_u8_reference_rows(&broken, depth, W, H, 0, out, 0, 0, H), AMBS_ERR_BAD_OFFSET);
+        broken = plan;
+        broken.level_min = 0;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_THRESHOLD);
+        broken = plan;
+        broken.level_max = 255;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_CUTOFF);
+        broken = plan;
+        broken.cutoff_q = -1;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_CUTOFF);
     }
     /* float: alignment of the pointer and of the stride */
     CHECK_EQ_INT(ambs_ambient_f32(&plan, (const float *)(const void *)((const char *)fbuf + 1), W, H,
@@ -951,6 +965,21 @@ static void test_bad_blur(void)
     EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, depth, 3, tmp, 0, out, 0), AMBS_ERR_BAD_STRIDE);
     EXPECT_BLUR(ambs_blur_u8_h_rows(&plan, src, W, H, 0, depth, 0, out, 0, 3, 2), AMBS_ERR_BAD_ROWS);
     EXPECT_BLUR(ambs_blur_u8_v_rows(NULL, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_NULL_POINTER);
+    {
+        ambs_blur_plan broken = plan;
+        broken.weight[0] += 1; /* no longer sums to 65536 */
+        EXPECT_BLUR(ambs_blur_u8(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_SIGMA);
+        broken = plan;
+        broken.weight[0] = -broken.weight[0];
+        broken.weight[1] += 2 * plan.weight[0];
+        EXPECT_BLUR(ambs_blur_u8_reference(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_SIGMA);
+        broken = plan;
+        broken.radius = AMBS_MAX_BLUR_RADIUS + 1;
+        EXPECT_BLUR(ambs_blur_u8_h_rows(&broken, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_BAD_SIGMA);
+        broken = plan;
+        broken.tolerance_levels = -1;
+        EXPECT_BLUR(ambs_blur_u8_v_rows(&broken, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_BAD_TOLERANCE);
+    }
 }
 
 static void test_bad_composite_and_sprites(void)
