@@ -1170,24 +1170,27 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         int lo = vertical ? (y >= r && y < height - r ? 0 : width) : (r < width ? r : width);
         int hi = vertical ? width : (width - r > lo ? width - r : lo);
         if (reference) lo = hi = width;
-        for (x = 0; x < lo; ++x)
-            out[x] = (unsigned char)(vertical
-                ? ambs__blur_tap_line(plan, src + x, (ptrdiff_t)ss, drow ? depth + x : NULL, (ptrdiff_t)ds, height, y)
-                : ambs__blur_tap_line(plan, row, 1, drow, 1, width, x));
+        for (x = 0; x < width;) {
+            int value;
+            if (x >= lo && x < hi) {
 #if defined(__SSE2__) && !defined(AMBSHADOW_NO_SIMD)
-        if (simd)
-            for (; x + 8 <= hi; x += 8)
-                ambs__blur_sse2_8(plan, vertical ? row - (ptrdiff_t)r * (ptrdiff_t)ss + x : row + x - r,
-                                  vertical ? (ptrdiff_t)ss : 1, out + x);
+                if (simd && x + 8 <= hi) {
+                    ambs__blur_sse2_8(plan, vertical ? row - (ptrdiff_t)r * (ptrdiff_t)ss + x : row + x - r,
+                                      vertical ? (ptrdiff_t)ss : 1, out + x);
+                    x += 8;
+                    continue;
+                }
 #endif
-        for (; x < hi; ++x)
-            out[x] = (unsigned char)(vertical
-                ? ambs__blur_tap_interior(plan, row + x, (ptrdiff_t)ss, drow ? drow + x : NULL, (ptrdiff_t)ds)
-                : ambs__blur_tap_interior(plan, row + x, 1, drow ? drow + x : NULL, 1));
-        for (; x < width; ++x)
-            out[x] = (unsigned char)(vertical
-                ? ambs__blur_tap_line(plan, src + x, (ptrdiff_t)ss, drow ? depth + x : NULL, (ptrdiff_t)ds, height, y)
-                : ambs__blur_tap_line(plan, row, 1, drow, 1, width, x));
+                value = ambs__blur_tap_interior(plan, row + x, vertical ? (ptrdiff_t)ss : 1,
+                                                drow ? drow + x : NULL, vertical ? (ptrdiff_t)ds : 1);
+            } else if (vertical) {
+                value = ambs__blur_tap_line(plan, src + x, (ptrdiff_t)ss, drow ? depth + x : NULL,
+                                            (ptrdiff_t)ds, height, y);
+            } else {
+                value = ambs__blur_tap_line(plan, row, 1, drow, 1, width, x);
+            }
+            out[x++] = (unsigned char)value;
+        }
     }
     return AMBS_OK;
 }
