@@ -210,6 +210,10 @@
    back, on llvmpipe in CI). The colour "over" of ambs_gl_draw_sprites is
    GPU blending: within 1 level of the CPU's. The float ambient pass is
    written to R8: within 1 level of the CPU float path rounded to 8 bits.
+   GLSL does not promise IEEE NaN or denormals: NaN or infinite float
+   depths give the driver's answer on the GPU (the CPU's rule, section 6,
+   is only promised by ambs_ambient_f32), and a GPU that flushes
+   denormals to zero may differ where a difference is below 2^-126.
 
    State: every helper saves and restores what it touches: program, draw
    and read framebuffers, viewport, active texture unit and the 2D texture
@@ -1273,7 +1277,7 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
 {
     size_t cs, as, os;
     ambs_result r;
-    int x, y, c, strength_q;
+    int x, y, c, strength_q, factor[3][256];
     if (!params) return AMBS_ERR_NULL_POINTER;
     if (!ambs__finite(params->strength)) return AMBS_ERR_NOT_FINITE;
     if (params->strength < 0.0f || params->strength > 1.0f) return AMBS_ERR_BAD_STRENGTH;
@@ -1287,16 +1291,18 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
         return AMBS_ERR_OVERLAP;
     if (ambs__overlap(ambient, as, 1, out, os, 4, width, height)) return AMBS_ERR_OVERLAP;
     strength_q = (int)floor((double)params->strength * 255.0 + 0.5);
+    /* f depends on the ambient byte and the channel only: 3 x 256 values */
+    for (x = 0; x < 256; ++x) {
+        int ae = 255 - ambs__div255((255 - x) * strength_q);
+        for (c = 0; c < 3; ++c) factor[c][x] = ae + ambs__div255((255 - ae) * params->tint[c]);
+    }
     for (y = y0; y < y1; ++y) {
         const unsigned char *src = rgba + (size_t)y * cs;
         const unsigned char *amb = ambient + (size_t)y * as;
         unsigned char *dst = out + (size_t)y * os;
         for (x = 0; x < width; ++x) {
-            int ae = 255 - ambs__div255((255 - amb[x]) * strength_q);
-            for (c = 0; c < 3; ++c) {
-                int f = ae + ambs__div255((255 - ae) * params->tint[c]);
-                dst[4 * x + c] = (unsigned char)ambs__div255(src[4 * x + c] * f);
-            }
+            for (c = 0; c < 3; ++c)
+                dst[4 * x + c] = (unsigned char)ambs__div255(src[4 * x + c] * factor[c][amb[x]]);
             dst[4 * x + 3] = src[4 * x + 3];
         }
     }

@@ -102,7 +102,7 @@ int main(int argc, char **argv)
             for (i = 0; i < n; ++i) blur_differ += blurred[i] != blurred_ref[i];
             printf("          blur sigma 2:      reference %8.2f ms   fast %7.2f ms   %5.1fx   bytes differing %zu\n",
                    tbr[runs / 2], tb[runs / 2], tbr[runs / 2] / tb[runs / 2], blur_differ);
-            printf("          composite (reference only) %6.2f ms\n", tc[runs / 2]);
+            printf("          composite          %6.2f ms\n", tc[runs / 2]);
             free(blurred_ref);
             free(tmp);
             free(blurred);

@@ -645,6 +645,38 @@ static void test_composite_strength_tint(void)
     CHECK(memcmp(out, rgba, 4) == 0);
 }
 
+/* The composite against the header's per-pixel formula written out here
+   for every ambient byte, several colours, strengths and tints. */
+static void test_composite_formula(void)
+{
+    static const float strengths[] = {0.0f, 0.2f, 0.5f, 0.77f, 1.0f};
+    static const unsigned char tints[][3] = {{0, 0, 0}, {255, 255, 255}, {30, 140, 255}, {1, 128, 254}};
+    unsigned char rgba[256 * 4], amb[256], out[256 * 4];
+    size_t s, t;
+    int a, c, bad = 0;
+    for (a = 0; a < 256; ++a) {
+        amb[a] = (unsigned char)a;
+        for (c = 0; c < 4; ++c) rgba[4 * a + c] = (unsigned char)hash2((unsigned)a, (unsigned)c);
+    }
+    for (s = 0; s < sizeof strengths / sizeof strengths[0]; ++s)
+        for (t = 0; t < sizeof tints / sizeof tints[0]; ++t) {
+            ambs_composite_params cp = ambs_composite_default();
+            int sq = (int)floor(strengths[s] * 255.0 + 0.5);
+            cp.strength = strengths[s];
+            memcpy(cp.tint, tints[t], 3);
+            CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 1, 0, amb, 0, out, 0), AMBS_OK);
+            for (a = 0; a < 256; ++a) {
+                int ae = 255 - ((255 - a) * sq + 127) / 255;
+                for (c = 0; c < 3; ++c) {
+                    int f = ae + ((255 - ae) * tints[t][c] + 127) / 255;
+                    bad += out[4 * a + c] != (rgba[4 * a + c] * f + 127) / 255;
+                }
+                bad += out[4 * a + 3] != rgba[4 * a + 3];
+            }
+        }
+    CHECK_EQ_INT(bad, 0);
+}
+
 /* ---- sprites ---------------------------------------------------------------------------- */
 
 static void test_draw_sprites(void)
@@ -1053,6 +1085,7 @@ int main(int argc, char **argv)
     TEST(test_blur_ties_round_up);
     TEST(test_composite_rounding_exhaustive);
     TEST(test_composite_strength_tint);
+    TEST(test_composite_formula);
     TEST(test_draw_sprites);
     TEST(test_threshold_on_a_level);
     TEST(test_flat_and_thin_images);
