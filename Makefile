@@ -38,6 +38,9 @@ $(B)/test_cpu_san: tests/test_cpu.c tests/test.h $(HDR) | $(B)
 $(B)/ambshadow_cli_san: examples/ambshadow_cli.c $(HDR) $(EX_HDR) | $(B)
 	$(CC) -std=c99 $(SAN) -Wall -Wextra -Werror $< -o $@ -lm
 
+$(B)/test_image_io: tests/test_image_io.c tests/test.h examples/image_io.h | $(B)
+	$(CC) -std=c99 $(SAN) -Wall -Wextra -Werror $< -o $@
+
 $(B)/dump_glsl: tests/dump_glsl.c $(HDR) | $(B)
 	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lm
 
@@ -45,9 +48,10 @@ $(B)/dump_glsl: tests/dump_glsl.c $(HDR) | $(B)
 $(B)/test_gl: tests/test_gl.c tests/test.h $(HDR) examples/egl_headless.h examples/scene_build.h | $(B)
 	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lEGL -lm
 
-# Under ASan + UBSan too. Leak checking is off for this one only: Mesa
-# frees some of its own memory from a module it has unloaded by exit, which
-# LeakSanitizer cannot attribute; valgrind (tests/valgrind.supp) covers leaks.
+# Under ASan + UBSan too. Leak checking is off for this one only: Mesa's
+# driver leaks a few small blocks of its own (224 bytes here) and is unloaded
+# by exit, so LeakSanitizer can neither name nor suppress them; valgrind
+# (tests/valgrind.supp) checks the GL tests for leaks instead.
 $(B)/test_gl_san: tests/test_gl.c tests/test.h $(HDR) examples/egl_headless.h examples/scene_build.h | $(B)
 	$(CC) -std=c99 $(SAN) -Wall -Wextra -Werror $< -o $@ -lEGL -lm
 
@@ -68,7 +72,7 @@ $(B)/gl_demo: examples/gl_demo.c $(HDR) examples/scene_build.h | $(B)
 
 examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(GL_DEMO)
 
-TEST_BINS := $(B)/test_cpu $(B)/test_cpu_nosimd $(B)/test_cpu_san $(B)/ambshadow_cli $(B)/ambshadow_cli_san $(B)/scene \
+TEST_BINS := $(B)/test_cpu $(B)/test_cpu_nosimd $(B)/test_image_io $(B)/test_cpu_san $(B)/ambshadow_cli $(B)/ambshadow_cli_san $(B)/scene \
              $(B)/dump_glsl $(B)/test_gl $(B)/test_gl_san $(B)/test_cpu_vg $(B)/test_gl_vg $(B)/gl_headless $(GL_DEMO)
 VALGRIND := valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible
 
@@ -80,6 +84,7 @@ test: $(TEST_BINS)
 	    "sh tests/compile_matrix.sh" \
 	    "sh tests/test_cli.sh $(B)/ambshadow_cli_san" \
 	    "sh tests/test_scene.sh $(B)/scene" \
+	    "$(B)/test_image_io" \
 	    "sh tests/test_glsl.sh $(B)/dump_glsl" \
 	    "$(B)/test_gl" \
 	    "ASAN_OPTIONS=detect_leaks=0 $(B)/test_gl_san test_gl_asan_ubsan" \
