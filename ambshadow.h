@@ -109,8 +109,8 @@
    x86-64 unless AMBSHADOW_NO_SIMD), ambs_ambient_u8_reference_rows the
    scalar transcription above; the tests and the fuzzer hold them to the
    same bytes. Measured by bench/bench_ambient.c on a 2-core Xeon, gcc 12
-   -O2, the 800x600 scene, 16 samples: 10.0 ms reference, 1.22 ms fast
-   (8.2x; 5.5 ms without SSE2), 0 bytes differing.
+   -O2, the 800x600 scene, 16 samples: 10.4 ms reference, 1.23 ms fast
+   (8.5x; 5.4 ms without SSE2), 0 bytes differing.
 
    Float ambient (ambs_ambient_f32) runs the seed's expressions in single
    precision, in sample order:  a = 1; diff = d_i - b;
@@ -2127,12 +2127,16 @@ AMBSHADOW_DEF void ambs_gl_delete_texture(ambs_gl *g, unsigned int texture)
     if (g && texture) g->gl.DeleteTextures(1, &texture);
 }
 
-/* Binds a program and a target FBO with the viewport over the context. */
-static void ambs__gl_pass(ambs_gl *g, int prog, unsigned int fbo)
+/* Binds a program and the framebuffer it draws into at a viewport; the
+   programs that scale to the viewport (composite, show) also get it as
+   u_view. */
+static void ambs__gl_pass(ambs_gl *g, int prog, unsigned int framebuffer, int x, int y, int w,
+                          int h)
 {
     g->gl.UseProgram(g->program[prog]);
-    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, fbo);
-    g->gl.Viewport(0, 0, g->width, g->height);
+    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, framebuffer);
+    g->gl.Viewport(x, y, w, h);
+    if (g->uniform[prog][AMBS__U_VIEW] >= 0) g->gl.Uniform4i(g->uniform[prog][AMBS__U_VIEW], x, y, w, h);
 }
 
 static void ambs__gl_bind(ambs_gl *g, int prog, int uniform, int unit, unsigned int texture)
@@ -2175,7 +2179,8 @@ AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_gl_sprite 
             return AMBS_ERR_BAD_SPRITE;
     u = g->uniform[prog];
     ambs__gl_begin(g, &s);
-    ambs__gl_pass(g, prog, g->fbo[with_colour ? AMBS_GL_COLOUR : AMBS_GL_DEPTH]);
+    ambs__gl_pass(g, prog, g->fbo[with_colour ? AMBS_GL_COLOUR : AMBS_GL_DEPTH], 0, 0, g->width,
+                  g->height);
     if (with_colour) {
         /* Straight-alpha "over" for colour; on the depth target the fragment
            alpha is exactly 1 (write) or 0 (keep). */
@@ -2221,7 +2226,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *g, const ambs_ambient_plan *p
     }
     u = g->uniform[prog];
     ambs__gl_begin(g, &s);
-    ambs__gl_pass(g, prog, g->fbo[AMBS_GL_RAW_AMBIENT]);
+    ambs__gl_pass(g, prog, g->fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->width, g->height);
     ambs__gl_bind(g, prog, AMBS__U_DEPTH, 0, depth_texture);
     g->gl.Uniform1i(u[AMBS__U_COUNT], plan->count);
     g->gl.Uniform2iv(u[AMBS__U_OFFSET], plan->count, offsets);
@@ -2257,7 +2262,8 @@ AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *g, const ambs_blur_plan *plan,
     ambs__gl_begin(g, &s);
     for (pass = 0; pass < 2; ++pass) {
         ambs_gl_texture_id src = pass ? AMBS_GL_BLUR_TMP : AMBS_GL_RAW_AMBIENT;
-        ambs__gl_pass(g, AMBS__PROG_BLUR, g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP]);
+        ambs__gl_pass(g, AMBS__PROG_BLUR, g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP], 0, 0,
+                      g->width, g->height);
         ambs__gl_bind(g, AMBS__PROG_BLUR, AMBS__U_SRC, 0, g->texture[src]);
         ambs__gl_bind(g, AMBS__PROG_BLUR, AMBS__U_DEPTH, 1, depth_texture);
         g->gl.Uniform2i(u[AMBS__U_DIR], pass ? 0 : 1, pass ? 1 : 0);
@@ -2284,16 +2290,6 @@ static ambs_result ambs__gl_viewport(const ambs_gl *g, int *w, int *h)
     return AMBS_OK;
 }
 
-/* Binds a program drawing into the caller's framebuffer at a viewport. */
-static void ambs__gl_pass_out(ambs_gl *g, int prog, unsigned int framebuffer, int x, int y, int w,
-                              int h)
-{
-    g->gl.UseProgram(g->program[prog]);
-    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, framebuffer);
-    g->gl.Viewport(x, y, w, h);
-    g->gl.Uniform4i(g->uniform[prog][AMBS__U_VIEW], x, y, w, h);
-}
-
 static ambs_result ambs__gl_check_composite(const ambs_gl *g, const ambs_composite_params *params,
                                             int *w, int *h)
 {
@@ -2314,7 +2310,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *g, const ambs_composite_par
     if ((r = ambs__gl_check_composite(g, params, &w, &h)) != AMBS_OK) return r;
     if (!colour_texture) colour_texture = g->texture[AMBS_GL_COLOUR];
     ambs__gl_begin(g, &s);
-    ambs__gl_pass_out(g, AMBS__PROG_COMPOSITE, framebuffer, x, y, w, h);
+    ambs__gl_pass(g, AMBS__PROG_COMPOSITE, framebuffer, x, y, w, h);
     ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_COLOUR, 0, colour_texture);
     ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_AMBIENT, 1, g->texture[AMBS_GL_AMBIENT]);
     g->gl.Uniform1i(u[AMBS__U_STRENGTH], (int)floor((double)params->strength * 255.0 + 0.5));
@@ -2350,7 +2346,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *g, ambs_gl_texture_id id,
         return AMBS_ERR_BAD_ARGUMENT;
     if ((r = ambs__gl_viewport(g, &w, &h)) != AMBS_OK) return r;
     ambs__gl_begin(g, &s);
-    ambs__gl_pass_out(g, AMBS__PROG_SHOW, framebuffer, x, y, w, h);
+    ambs__gl_pass(g, AMBS__PROG_SHOW, framebuffer, x, y, w, h);
     ambs__gl_bind(g, AMBS__PROG_SHOW, AMBS__U_SRC, 0, g->texture[id]);
     g->gl.Uniform1i(g->uniform[AMBS__PROG_SHOW][AMBS__U_GREY], id != AMBS_GL_COLOUR);
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
