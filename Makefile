@@ -1,113 +1,106 @@
-# ambshadow - `make` builds and runs the scene example (PNGs into build/),
-# `make test` builds and runs every test, `make docs` refreshes docs/*.png,
-# `make fuzz` fuzzes for longer, `make bench` times the fast paths,
-# `make examples` builds every example.
+# ambshadow
+#   make            builds and runs the scene example (PNGs into build/)
+#   make test       the tests that prove the library, in under a minute; a
+#                   suite whose tool is missing is reported as skipped
+#   make check      everything: + sanitizers, valgrind, compile matrix, fuzz
+#                   replay and a short fuzz run, the AArch64 build under qemu
+#   make examples   every example;  make docs  refreshes docs/*.png
+#   make bench      times the fast paths;  make fuzz  fuzzes for longer
 CC      ?= cc
 CFLAGS  ?= -std=c99 -O2
-WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror
-SAN     := -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all
+# The header itself is held to -Wshadow -Wconversion as well (the compile
+# matrix); tests and examples leave out -Wconversion, their pixel arithmetic
+# is not the library's to hold to it.
+WARN    := -Wall -Wextra -Wpedantic -Wshadow -Werror
+SAN     := -std=c99 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all
+VGFLAGS := -std=c99 -O1 -g
 B       := build
-HDR     := ambshadow.h
-EX_HDR  := examples/image_io.h examples/scene_build.h
+DEPS    := ambshadow.h $(wildcard examples/*.h) tests/test.h
+LIBS     = -lm
+EGL_PROGRAMS := test_gl gl_headless
+$(foreach v,/ /san/ /vg/,$(foreach p,$(EGL_PROGRAMS),$(B)$(v)$(p))): LIBS = -lEGL -lm
 
-.PHONY: all test docs clean examples fuzz bench
+.PHONY: all test check docs clean examples fuzz bench
 
 all: $(B)/scene $(B)/ambshadow_cli
 	$(B)/scene $(B)
 
-$(B):
-	mkdir -p $(B)
+# Every test and example program, from tests/NAME.c or examples/NAME.c, in
+# four builds: build/NAME (CFLAGS), build/nosimd/NAME (scalar fast path),
+# build/san/NAME (ASan + UBSan), build/vg/NAME (for valgrind).
+define program_rules
+$(B)/$(1)%: $(2)/%.c $(DEPS)
+	@mkdir -p $$(@D)
+	$$(CC) $(3) $$(WARN) $$< -o $$@ $$(LIBS)
+endef
+$(foreach d,tests examples,$(eval $(call program_rules,,$(d),$$(CFLAGS))))
+$(foreach d,tests examples,$(eval $(call program_rules,nosimd/,$(d),$$(CFLAGS) -DAMBSHADOW_NO_SIMD)))
+$(foreach d,tests examples,$(eval $(call program_rules,san/,$(d),$$(SAN))))
+$(foreach d,tests examples,$(eval $(call program_rules,vg/,$(d),$$(VGFLAGS))))
 
-# The examples use the header's strict warnings too, minus -Wconversion
-# (their pixel arithmetic is not the library's to hold to it).
-$(B)/scene: examples/scene.c $(HDR) $(EX_HDR) | $(B)
-	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lm
-
-$(B)/ambshadow_cli: examples/ambshadow_cli.c $(HDR) $(EX_HDR) | $(B)
-	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lm
-
-$(B)/test_cpu: tests/test_cpu.c tests/test.h $(HDR) | $(B)
-	$(CC) $(CFLAGS) $(WARN) -Wno-conversion $< -o $@ -lm
-
-$(B)/test_cpu_nosimd: tests/test_cpu.c tests/test.h $(HDR) | $(B)
-	$(CC) $(CFLAGS) -DAMBSHADOW_NO_SIMD $(WARN) -Wno-conversion $< -o $@ -lm
-
-$(B)/test_cpu_san: tests/test_cpu.c tests/test.h $(HDR) | $(B)
-	$(CC) -std=c99 $(SAN) -Wall -Wextra -Werror $< -o $@ -lm
-
-$(B)/ambshadow_cli_san: examples/ambshadow_cli.c $(HDR) $(EX_HDR) | $(B)
-	$(CC) -std=c99 $(SAN) -Wall -Wextra -Werror $< -o $@ -lm
-
-$(B)/test_image_io: tests/test_image_io.c tests/test.h examples/image_io.h | $(B)
-	$(CC) -std=c99 $(SAN) -Wall -Wextra -Werror $< -o $@
-
-$(B)/dump_glsl: tests/dump_glsl.c $(HDR) | $(B)
-	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lm
-
-# The GL tests and examples link libEGL (Mesa's llvmpipe where there is no GPU).
-$(B)/test_gl: tests/test_gl.c tests/test.h $(HDR) examples/egl_headless.h examples/scene_build.h | $(B)
-	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lEGL -lm
-
-# Under ASan + UBSan too. Leak checking is off for this one only: Mesa's
-# driver leaks a few small blocks of its own (224 bytes here) and is unloaded
-# by exit, so LeakSanitizer can neither name nor suppress them; valgrind
-# (tests/valgrind.supp) checks the GL tests for leaks instead.
-$(B)/test_gl_san: tests/test_gl.c tests/test.h $(HDR) examples/egl_headless.h examples/scene_build.h | $(B)
-	$(CC) -std=c99 $(SAN) -Wall -Wextra -Werror $< -o $@ -lEGL -lm
-
-$(B)/test_cpu_vg: tests/test_cpu.c tests/test.h $(HDR) | $(B)
-	$(CC) -std=c99 -O1 -g -Wall -Wextra -Werror $< -o $@ -lm
-
-$(B)/test_gl_vg: tests/test_gl.c tests/test.h $(HDR) examples/egl_headless.h examples/scene_build.h | $(B)
-	$(CC) -std=c99 -O1 -g -Wall -Wextra -Werror $< -o $@ -lEGL -lm
-
-$(B)/gl_headless: examples/gl_headless.c $(HDR) $(EX_HDR) examples/egl_headless.h | $(B)
-	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lEGL -lm
+# The same CPU tests cross-compiled for AArch64, run under qemu-user.
+$(B)/aarch64/test_cpu: tests/test_cpu.c $(DEPS)
+	@mkdir -p $(@D)
+	aarch64-linux-gnu-gcc $(CFLAGS) $(WARN) $< -o $@ -lm
 
 # The windowed demo, where pkg-config finds GLFW.
-GLFW_LIBS := $(shell pkg-config --libs glfw3 2>/dev/null)
-GL_DEMO   := $(if $(GLFW_LIBS),$(B)/gl_demo)
-$(B)/gl_demo: examples/gl_demo.c $(HDR) examples/scene_build.h | $(B)
-	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $(shell pkg-config --cflags glfw3) $< -o $@ $(GLFW_LIBS) -lm
+$(B)/gl_demo: examples/gl_demo.c $(DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(WARN) $$(pkg-config --cflags glfw3) $< -o $@ $$(pkg-config --libs glfw3) -lm
 
-examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(GL_DEMO)
+examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(if $(shell pkg-config --libs glfw3 2>/dev/null),$(B)/gl_demo)
 
-TEST_BINS := $(B)/test_cpu $(B)/test_cpu_nosimd $(B)/test_image_io $(B)/test_cpu_san $(B)/ambshadow_cli $(B)/ambshadow_cli_san $(B)/scene \
-             $(B)/dump_glsl $(B)/test_gl $(B)/test_gl_san $(B)/test_cpu_vg $(B)/test_gl_vg $(B)/gl_headless $(GL_DEMO)
+# Suites: "NAME|PROBES|COMMAND" (tests/run_all.sh). A suite needing an
+# optional tool builds its program itself, so `make test` never fails for
+# want of a library; tests/have.sh names the package that brings it.
+SUB      := $(MAKE) -s --no-print-directory MAKEFLAGS=
 VALGRIND := valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible
+CORE     := $(B)/test_cpu $(B)/nosimd/test_cpu $(B)/test_image_io $(B)/ambshadow_cli $(B)/scene $(B)/dump_glsl
+TEST_SUITES := \
+    "test_cpu||$(B)/test_cpu" \
+    "test_cpu_no_simd||$(B)/nosimd/test_cpu test_cpu_no_simd" \
+    "test_cli||sh tests/test_cli.sh $(B)/ambshadow_cli" \
+    "test_scene||sh tests/test_scene.sh $(B)/scene" \
+    "test_image_io||$(B)/test_image_io" \
+    "test_glsl|glslang|sh tests/test_glsl.sh $(B)/dump_glsl" \
+    "test_gl|egl|$(SUB) $(B)/test_gl && $(B)/test_gl" \
+    "test_gl_headless|egl|$(SUB) $(B)/gl_headless && sh tests/test_gl_headless.sh $(B)/gl_headless"
+CHECK_SUITES := \
+    "compile_matrix|compilers opengl|sh tests/compile_matrix.sh" \
+    "test_cpu_asan_ubsan|sanitizers|$(SUB) $(B)/san/test_cpu && $(B)/san/test_cpu test_cpu_asan_ubsan" \
+    "test_image_io_asan_ubsan|sanitizers|$(SUB) $(B)/san/test_image_io && $(B)/san/test_image_io test_image_io_asan_ubsan" \
+    "test_cli_asan_ubsan|sanitizers|$(SUB) $(B)/san/ambshadow_cli && sh tests/test_cli.sh $(B)/san/ambshadow_cli test_cli_asan_ubsan" \
+    "test_gl_asan_ubsan|egl sanitizers|$(SUB) $(B)/san/test_gl && ASAN_OPTIONS=detect_leaks=0 $(B)/san/test_gl test_gl_asan_ubsan" \
+    "test_cpu_valgrind|valgrind|$(SUB) $(B)/vg/test_cpu && $(VALGRIND) $(B)/vg/test_cpu test_cpu_valgrind" \
+    "test_cli_valgrind|valgrind|$(SUB) $(B)/vg/ambshadow_cli && sh tests/test_cli.sh tests/valgrind_cli.sh test_cli_valgrind" \
+    "test_gl_valgrind|egl valgrind|$(SUB) $(B)/vg/test_gl && $(VALGRIND) --keep-debuginfo=yes --suppressions=tests/valgrind.supp $(B)/vg/test_gl test_gl_valgrind" \
+    "test_fuzz|libfuzzer sanitizers|sh tests/test_fuzz.sh $(B) 10" \
+    "test_cpu_aarch64|aarch64|$(SUB) $(B)/aarch64/test_cpu && qemu-aarch64 -L /usr/aarch64-linux-gnu $(B)/aarch64/test_cpu test_cpu_aarch64" \
+    "gl_demo_builds|glfw|$(SUB) $(B)/gl_demo && echo 'gl_demo_builds: 1 passed, 0 failed'"
 
-test: $(TEST_BINS)
-	@sh tests/run_all.sh \
-	    "$(B)/test_cpu" \
-	    "$(B)/test_cpu_nosimd test_cpu_no_simd" \
-	    "$(B)/test_cpu_san test_cpu_asan_ubsan" \
-	    "sh tests/compile_matrix.sh" \
-	    "sh tests/test_cli.sh $(B)/ambshadow_cli_san" \
-	    "sh tests/test_scene.sh $(B)/scene" \
-	    "$(B)/test_image_io" \
-	    "sh tests/test_glsl.sh $(B)/dump_glsl" \
-	    "$(B)/test_gl" \
-	    "ASAN_OPTIONS=detect_leaks=0 $(B)/test_gl_san test_gl_asan_ubsan" \
-	    "$(VALGRIND) $(B)/test_cpu_vg test_cpu_valgrind" \
-	    "sh tests/test_cli.sh tests/valgrind_cli.sh test_cli_valgrind" \
-	    "$(VALGRIND) --keep-debuginfo=yes --suppressions=tests/valgrind.supp $(B)/test_gl_vg test_gl_valgrind" \
-	    "sh tests/test_gl_headless.sh $(B)/gl_headless" \
-	    "sh tests/test_fuzz.sh $(B) 10"
+test: $(CORE)
+	@B=$(B) sh tests/run_all.sh $(TEST_SUITES)
+
+check: $(CORE)
+	@B=$(B) sh tests/run_all.sh $(TEST_SUITES) $(CHECK_SUITES)
 
 # Longer fuzzing (FUZZ_SECONDS per target); new finds stay in build/corpus_*;
 # merge the interesting ones into tests/corpus/ with -merge=1.
 FUZZ_SECONDS ?= 300
-fuzz: | $(B)
+fuzz:
+	@mkdir -p $(B)
 	sh tests/test_fuzz.sh $(B) $(FUZZ_SECONDS)
 
 # Benchmarks (not tests): the fast paths against the reference, medians.
-$(B)/bench_ambient: bench/bench_ambient.c $(HDR) examples/scene_build.h | $(B)
-	$(CC) $(CFLAGS) -Wall -Wextra -Wpedantic -Werror $< -o $@ -lm
-$(B)/bench_ambient_scalar: bench/bench_ambient.c $(HDR) examples/scene_build.h | $(B)
-	$(CC) $(CFLAGS) -DAMBSHADOW_NO_SIMD -Wall -Wextra -Wpedantic -Werror $< -o $@ -lm
-bench: $(B)/bench_ambient $(B)/bench_ambient_scalar
+$(B)/%: bench/%.c $(DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(WARN) $< -o $@ -lm
+$(B)/nosimd/%: bench/%.c $(DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -DAMBSHADOW_NO_SIMD $(WARN) $< -o $@ -lm
+bench: $(B)/bench_ambient $(B)/nosimd/bench_ambient
 	$(B)/bench_ambient
-	$(B)/bench_ambient_scalar
+	$(B)/nosimd/bench_ambient
 
 docs: $(B)/scene $(B)/gl_headless
 	mkdir -p docs

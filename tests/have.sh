@@ -1,0 +1,36 @@
+#!/bin/sh
+# have.sh PROBE - exits 0 when this machine has what PROBE names; otherwise
+# prints the Debian package(s) that bring it and exits 1. run_all.sh uses
+# it to report a test as skipped (never passed) when its tool is missing.
+# Probes build into ${B:-build}/probe/.
+b=${B:-build}/probe
+mkdir -p "$b"
+cc=${CC:-cc}
+missing() { echo "$1"; exit 1; }
+has() { command -v "$1" >/dev/null 2>&1; }
+case $1 in
+    egl)  # a GL 3.3 core context through EGL (a GPU's driver or Mesa's llvmpipe)
+        pkgs="libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri"
+        $cc tests/probe_egl.c -o "$b/egl" -lEGL >/dev/null 2>&1 && "$b/egl" >/dev/null 2>&1 || missing "$pkgs" ;;
+    opengl)  # libOpenGL to link AMBSHADOW_GL_DIRECT against
+        printf 'int main(void){return 0;}\n' >"$b/ogl.c"
+        $cc "$b/ogl.c" -o "$b/ogl" -lOpenGL >/dev/null 2>&1 || missing libopengl-dev ;;
+    glslang) has glslangValidator || missing glslang-tools ;;
+    valgrind) has valgrind || missing valgrind ;;
+    sanitizers)  # ASan + UBSan with the default compiler
+        printf 'int main(void){return 0;}\n' >"$b/san.c"
+        $cc -fsanitize=address,undefined "$b/san.c" -o "$b/san" >/dev/null 2>&1 && "$b/san" || missing "libasan8 libubsan1" ;;
+    libfuzzer)
+        printf 'int LLVMFuzzerTestOneInput(const unsigned char *d, unsigned long n){(void)d;(void)n;return 0;}\n' >"$b/fz.c"
+        has clang && clang -fsanitize=fuzzer "$b/fz.c" -o "$b/fz" >/dev/null 2>&1 || missing "clang libclang-rt-14-dev" ;;
+    compilers)  # the compile matrix: gcc and clang, C and C++
+        has gcc && has g++ && has clang || missing "gcc g++ clang" ;;
+    glfw) pkg-config --exists glfw3 2>/dev/null || missing "libglfw3-dev pkg-config" ;;
+    aarch64)  # AArch64 cross build run under qemu-user
+        printf 'int main(void){return 0;}\n' >"$b/a64.c"
+        has qemu-aarch64 && aarch64-linux-gnu-gcc "$b/a64.c" -o "$b/a64" >/dev/null 2>&1 &&
+            qemu-aarch64 -L /usr/aarch64-linux-gnu "$b/a64" ||
+            missing "gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user" ;;
+    *) echo "have.sh: unknown probe '$1'" >&2; exit 2 ;;
+esac
+exit 0
