@@ -4,7 +4,9 @@
 #                   suite whose tool is missing is reported as skipped
 #   make check      everything: + sanitizers, valgrind, compile matrix, fuzz
 #                   replay and a short fuzz run, the AArch64 build under qemu
-#   make examples   every example;  make docs  refreshes docs/*.png
+#                   and under emscripten (node, and WebGL2 in headless Chromium)
+#   make web        the WebGL2 demo page into build/web/ (emscripten)
+#   make examples   every example;  make docs  refreshes docs/ (pictures, web page)
 #   make bench      times the fast paths;  make fuzz  fuzzes for longer
 CC      ?= cc
 CFLAGS  ?= -std=c99 -O2
@@ -20,7 +22,7 @@ LIBS     = -lm
 EGL_PROGRAMS := test_gl gl_headless
 $(foreach v,/ /san/ /vg/,$(foreach p,$(EGL_PROGRAMS),$(B)$(v)$(p))): LIBS = -lEGL -lm
 
-.PHONY: all test check docs clean examples fuzz bench
+.PHONY: all test check docs clean examples fuzz bench web
 
 all: $(B)/scene $(B)/ambshadow_cli
 	$(B)/scene $(B)
@@ -42,6 +44,27 @@ $(foreach d,tests examples,$(eval $(call program_rules,vg/,$(d),$$(VGFLAGS))))
 $(B)/aarch64/test_cpu: tests/test_cpu.c $(DEPS)
 	@mkdir -p $(@D)
 	aarch64-linux-gnu-gcc $(CFLAGS) $(WARN) $< -o $@ -lm
+
+# emscripten: the CPU tests as wasm for node (plain, and with SIMD128), the
+# GL tests and the demo page for a browser's WebGL2. NODE_PATH lets Debian's
+# emcc find its own acorn at -O2.
+EMCC    := NODE_PATH=/usr/share/nodejs emcc
+EMFLAGS := -std=c99 -O2 -sALLOW_MEMORY_GROWTH=1 -lm
+WEBGL   := -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sMINIFY_HTML=0
+$(B)/wasm/test_cpu.js: tests/test_cpu.c $(DEPS)
+	@mkdir -p $(@D)
+	$(EMCC) $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
+$(B)/wasm/test_cpu_simd128.js: tests/test_cpu.c $(DEPS)
+	@mkdir -p $(@D)
+	$(EMCC) -msimd128 $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
+$(B)/web/test_gl.html: tests/test_gl.c $(DEPS)
+	@mkdir -p $(@D)
+	$(EMCC) $(WARN) -Wno-pedantic $< -o $@ $(EMFLAGS) $(WEBGL)
+$(B)/web/index.html: examples/web/web_demo.c examples/web/shell.html $(DEPS)
+	@mkdir -p $(@D)
+	$(EMCC) $(WARN) -Wno-pedantic $< -o $@ $(EMFLAGS) $(WEBGL) --shell-file examples/web/shell.html \
+	    -sEXPORTED_RUNTIME_METHODS=UTF8ToString
+web: $(B)/web/index.html $(B)/web/test_gl.html
 
 # The windowed demo, where pkg-config finds GLFW.
 $(B)/gl_demo: examples/gl_demo.c $(DEPS)
@@ -76,7 +99,10 @@ CHECK_SUITES := \
     "test_gl_valgrind|egl valgrind|$(SUB) $(B)/vg/test_gl && $(VALGRIND) --keep-debuginfo=yes --suppressions=tests/valgrind.supp $(B)/vg/test_gl test_gl_valgrind" \
     "test_fuzz|libfuzzer sanitizers|sh tests/test_fuzz.sh $(B) 10" \
     "test_cpu_aarch64|aarch64|$(SUB) $(B)/aarch64/test_cpu && qemu-aarch64 -L /usr/aarch64-linux-gnu $(B)/aarch64/test_cpu test_cpu_aarch64" \
-    "gl_demo_builds|glfw|$(SUB) $(B)/gl_demo && echo 'gl_demo_builds: 1 passed, 0 failed'"
+    "gl_demo_builds|glfw|$(SUB) $(B)/gl_demo && echo 'gl_demo_builds: 1 passed, 0 failed'" \
+    "test_cpu_wasm|emscripten|$(SUB) $(B)/wasm/test_cpu.js && node $(B)/wasm/test_cpu.js test_cpu_wasm" \
+    "test_cpu_wasm_simd128|emscripten|$(SUB) $(B)/wasm/test_cpu_simd128.js && node $(B)/wasm/test_cpu_simd128.js test_cpu_wasm_simd128" \
+    "webgl2|emscripten chromium|$(SUB) web && node tests/web/browser_test.mjs $(B)/web"
 
 test: $(CORE)
 	@B=$(B) sh tests/run_all.sh $(TEST_SUITES)
@@ -102,10 +128,15 @@ bench: $(B)/bench_ambient $(B)/nosimd/bench_ambient
 	$(B)/bench_ambient
 	$(B)/nosimd/bench_ambient
 
-docs: $(B)/scene $(B)/gl_headless
-	mkdir -p docs
+# The pictures, and a servable copy of the web page with its screenshot
+# (taken by the browser test).
+docs: $(B)/scene $(B)/gl_headless web
+	mkdir -p docs/web
 	$(B)/scene docs
 	$(B)/gl_headless docs/gl_final.png
+	node tests/web/browser_test.mjs $(B)/web
+	cp $(B)/web/index.html $(B)/web/index.js $(B)/web/index.wasm docs/web/
+	cp $(B)/web/screenshot.png docs/web_demo.png
 
 clean:
 	rm -rf $(B)

@@ -31,6 +31,12 @@ case $1 in
         has qemu-aarch64 && aarch64-linux-gnu-gcc "$b/a64.c" -o "$b/a64" >/dev/null 2>&1 &&
             qemu-aarch64 -L /usr/aarch64-linux-gnu "$b/a64" ||
             missing "gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user" ;;
+    emscripten)  # emcc, and node to run what it builds
+        printf 'int main(void){return 0;}\n' >"$b/em.c"
+        has node && NODE_PATH=/usr/share/nodejs emcc "$b/em.c" -o "$b/em.js" >/dev/null 2>&1 || missing "emscripten nodejs" ;;
+    chromium)  # headless Chromium driven by puppeteer-core (no browser download)
+        has chromium && has node && [ -d tests/web/node_modules/puppeteer-core ] ||
+            missing "chromium nodejs, then: npm ci --prefix tests/web" ;;
     *) echo "have.sh: unknown probe '$1'" >&2; exit 2 ;;
 esac
 exit 0

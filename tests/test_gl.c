@@ -4,14 +4,21 @@
    compared with the CPU reference: 8-bit passes byte for byte, the float
    ambient pass within a stated bound, the colour "over" blend within one
    level. The helpers must leave the caller's GL state as they found it.
-   No EGL display: the test says so and fails (CI must run it). */
+   No EGL display: the test says so and fails (tests/have.sh skips it first
+   where no context can open). Built with emscripten it runs in a browser
+   on a WebGL2 context instead (GLES 3.0 only; tests/web/). */
 #define AMBSHADOW_IMPLEMENTATION
 #include "../ambshadow.h"
-#include "../examples/egl_headless.h"
 #include "../examples/scene_build.h"
 #include "test.h"
 
+#ifdef __EMSCRIPTEN__
+#include <GLES3/gl3.h>
+#include <emscripten/html5.h>
+#else
+#include "../examples/egl_headless.h"
 #include <GL/glcorearb.h>
+#endif
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -46,10 +53,40 @@
 #define TEST_GL_MEMBER(type, name) type name;
 static struct { TEST_GL_FUNCTIONS(TEST_GL_MEMBER) } gl;
 
+/* One GL context at a time: EGL natively, WebGL2 on the page's canvas in a
+   browser. */
+#ifdef __EMSCRIPTEN__
+static EMSCRIPTEN_WEBGL_CONTEXT_HANDLE webgl;
+static ambs_gl_proc loader(const char *name) { return (ambs_gl_proc)emscripten_webgl_get_proc_address(name); }
+static const char *context_open(int es, char *err, size_t errlen)
+{
+    EmscriptenWebGLContextAttributes a;
+    (void)es;
+    emscripten_webgl_init_context_attributes(&a);
+    a.majorVersion = 2;
+    a.minorVersion = 0;
+    webgl = emscripten_webgl_create_context("#canvas", &a);
+    if (webgl <= 0 || emscripten_webgl_make_context_current(webgl) != EMSCRIPTEN_RESULT_SUCCESS) {
+        snprintf(err, errlen, "no WebGL2 context on #canvas");
+        return NULL;
+    }
+    return "WebGL2";
+}
+static void context_close(void) { emscripten_webgl_destroy_context(webgl); }
+#else
+static egl_headless egl;
+static ambs_gl_proc loader(const char *name) { return (ambs_gl_proc)eglGetProcAddress(name); }
+static const char *context_open(int es, char *err, size_t errlen)
+{
+    return egl_headless_open(&egl, es, err, errlen) ? egl.platform : NULL;
+}
+static void context_close(void) { egl_headless_close(&egl); }
+#endif
+
 static int load_test_gl(void)
 {
 #define TEST_GL_LOAD(type, name)                                 \
-    gl.name = (type)eglGetProcAddress("gl" #name);               \
+    gl.name = (type)loader("gl" #name);                          \
     if (!gl.name) {                                              \
         fprintf(stderr, "test_gl: cannot load gl" #name "\n");   \
         return 0;                                                \
@@ -57,8 +94,6 @@ static int load_test_gl(void)
     TEST_GL_FUNCTIONS(TEST_GL_LOAD)
     return 1;
 }
-
-static ambs_gl_proc loader(const char *name) { return (ambs_gl_proc)eglGetProcAddress(name); }
 
 #define CHECK_NO_GL_ERROR() CHECK_EQ_INT(gl.GetError(), GL_NO_ERROR)
 
@@ -226,8 +261,14 @@ static void test_hard_cases(ambs_gl *ctx)
     static const int sizes[][2] = {{1, 1}, {2, 1}, {1, 9}, {17, 5}, {64, 64}, {333, 77}, {5, 300}};
     size_t k;
     int kind;
+    static float spiral[2 * AMBS_MAX_SAMPLES];
+    for (k = 0; k < AMBS_MAX_SAMPLES; ++k) { /* a golden-angle spiral filling the disc */
+        double r = sqrt((k + 0.5) / AMBS_MAX_SAMPLES), a = 2.399963229728653 * (double)k;
+        spiral[2 * k] = (float)(r * cos(a));
+        spiral[2 * k + 1] = (float)(r * sin(a));
+    }
     for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k)
-        for (kind = 0; kind < 3; ++kind) {
+        for (kind = 0; kind < 4; ++kind) {
             int w = sizes[k][0], h = sizes[k][1];
             size_t n = (size_t)w * (size_t)h, i;
             unsigned char *d = (unsigned char *)malloc(n), *c = (unsigned char *)malloc(4 * n);
@@ -236,7 +277,8 @@ static void test_hard_cases(ambs_gl *ctx)
             if (!d || !c) return;
             hard_depth(d, w, h, kind);
             for (i = 0; i < 4 * n; ++i) c[i] = (unsigned char)hash2((unsigned)i, 5u);
-            pc.name = kind == 0 ? "threshold/cutoff steps" : kind == 1 ? "dense casters" : "noise";
+            pc.name = kind == 0 ? "threshold/cutoff steps" : kind == 1 ? "dense casters"
+                    : kind == 2 ? "noise" : "largest arrays: 64 samples, blur radius 64";
             pc.w = w;
             pc.h = h;
             pc.depth = d;
@@ -254,9 +296,15 @@ static void test_hard_cases(ambs_gl *ctx)
                 pc.ambient.threshold = 0.2f; /* 0.2f*255 lands just above level 51 */
                 pc.ambient.cutoff = 0.6f;
             }
+            if (kind == 3) { /* the largest uniform arrays the shaders declare */
+                pc.ambient.sample_count = AMBS_MAX_SAMPLES;
+                pc.ambient.samples = spiral;
+                pc.ambient.spread_x = pc.ambient.spread_y = 7.0f;
+                pc.ambient.cutoff = 0.5f;
+            }
             pc.blur = ambs_blur_default();
-            pc.blur.sigma = kind == 2 ? 4.5f : 1.3f;
-            pc.blur.depth_aware = kind != 1;
+            pc.blur.sigma = kind == 2 ? 4.5f : kind == 3 ? 21.3f : 1.3f; /* 21.3: radius 64 */
+            pc.blur.depth_aware = kind != 1 && kind != 3;
             pc.composite = ambs_composite_default();
             if (kind == 2) {
                 pc.composite.strength = 0.6f;
@@ -684,28 +732,28 @@ static void suite_errors(void) { test_errors(suite_es); }
 
 static int run_api(int es)
 {
-    egl_headless e;
     ambs_gl_desc desc;
     char err[1024], log[4096];
+    const char *where;
     ambs_result r;
-    if (!egl_headless_open(&e, es, err, sizeof err)) {
+    if (!(where = context_open(es, err, sizeof err))) {
         fprintf(stderr,
                 "test_gl: *** NO GL: %s.\n"
                 "test_gl: *** The GL tests cannot run here; install libegl-mesa0 libgl1-mesa-dri.\n", err);
         return 0;
     }
     if (!load_test_gl()) {
-        egl_headless_close(&e);
+        context_close();
         return 0;
     }
-    printf("test_gl: %s on EGL %s: %s | %s\n", es ? "GLES 3.0" : "GL 3.3 core", e.platform,
+    printf("test_gl: %s on %s: %s | %s\n", es ? "GLES 3.0" : "GL 3.3 core", where,
            (const char *)gl.GetString(GL_RENDERER), (const char *)gl.GetString(GL_VERSION));
     memset(&desc, 0, sizeof desc);
     desc.get_proc_address = loader;
     r = ambs_gl_create(&suite_ctx, &desc, log, sizeof log);
     if (r != AMBS_OK) {
         fprintf(stderr, "test_gl: ambs_gl_create: %s\n%s\n", ambs_result_string(r), log);
-        egl_headless_close(&e);
+        context_close();
         return 0;
     }
     suite_es = es;
@@ -715,14 +763,18 @@ static int run_api(int es)
     TEST(suite_state_restored);
     TEST(suite_errors);
     ambs_gl_destroy(suite_ctx);
-    egl_headless_close(&e);
+    context_close();
     return 1;
 }
 
 int main(int argc, char **argv)
 {
     int api, opened = 0;
+#ifdef __EMSCRIPTEN__
+    for (api = 1; api < 2; ++api) { /* WebGL2 is GLES 3.0 */
+#else
     for (api = 0; api < 2; ++api) {
+#endif
         if (run_api(api)) ++opened;
         else ++test__failed;
     }
