@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.3 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.4 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -95,16 +95,31 @@
    ======================================================================
    6. EXACTNESS
    ======================================================================
-   8-bit ambient (ambs_ambient_u8). With b the pixel's depth level and d_i
-   the level at sample i, L = d_i - b (an integer in -255..255):
-       L contributes  iff  threshold*255 < L < cutoff*255
-   decided exactly once per plan (level_min = floor(threshold*255) + 1,
-   level_max = ceil(cutoff*255) - 1, computed exactly in double), and it
-   contributes (cutoff*255 - L) levels in 1/256-level fixed point:
+   8-bit ambient (ambs_ambient_u8). With b the pixel's depth level, d_i the
+   level at sample i, L = d_i - b (an integer in -255..255) and S the layer
+   spacing (1..255, default 4), a gap of L levels is L * 4 / S of the
+   seed's levels:
+       L contributes  iff  threshold*255 < L*4/S < cutoff*255
+   decided exactly once per plan (level_min = floor(threshold*255*S/4) + 1,
+   level_max = min(255, ceil(cutoff*255*S/4) - 1), exact in double), and it
+   darkens by (cutoff*255 - L*4/S) seed levels, in 1/256-level fixed point:
        cutoff_q = floor(cutoff * 255 * 256 + 0.5)
-       sum      = SUM over contributing i of (cutoff_q - 256 * L)
+       n, SL    = the number of contributing samples, and their SUM of L
+       sum      = n * cutoff_q - floor((1024 * SL + floor(S/2)) / S)
        ambient  = (max(0, 255*256 - sum) + 128) >> 8        (0..255)
-   All sums are exact 32-bit integers (at most 64 samples).
+   The one rounding, 1024 * SL / S to the nearest integer, never meets a
+   tie; with S = 4 it is 256 * SL and sum is SUM (cutoff_q - 256 L), the
+   seed's per-sample terms. Layers S levels apart with spacing S give
+   exactly the bytes of layers 4 levels apart with spacing 4: the seed's
+   look at any spacing. All sums are exact 32-bit integers (at most 64
+   samples).
+
+   Which gaps cast: with the seed's threshold 0.01 and cutoff 0.08, a
+   caster 1 to 5 layers nearer (2.55 < 4g < 20.4 seed levels for a gap of
+   g layers), darkest at 1 layer (16.4/255 per sample), nothing from 6
+   layers on. Set layer_spacing to the difference between your adjacent
+   layers' depths (64 for layers at 0, 64, 128, 192); raise cutoff to let
+   farther layers cast.
    ambs_ambient_u8 is the fast path (unclamped interior loops; SSE2 on
    x86-64 unless AMBSHADOW_NO_SIMD), ambs_ambient_u8_reference_rows the
    scalar transcription above; the tests and the fuzzer hold them to the
@@ -113,7 +128,7 @@
    (8.5x; 5.4 ms without SSE2), 0 bytes differing.
 
    Float ambient (ambs_ambient_f32) runs the seed's expressions in single
-   precision, in sample order:  a = 1; diff = d_i - b;
+   precision, in sample order:  a = 1; diff = (d_i - b) * (4 / S);
    if (diff < cutoff && diff > threshold) a -= cutoff - diff;  then clamp
    to [0, 1]. Any comparison with NaN is false, so a NaN or infinite depth
    casts and receives nothing; the output is never NaN.
@@ -162,11 +177,12 @@
    AMBSHADOW_MAX_DIMENSION, stride < 0 or smaller than a row, a float
    stride or pointer not aligned to float, extents that overflow size_t,
    bad row ranges, an output overlapping an input it must not, NaN or
-   infinite parameters, 0 <= threshold < cutoff <= 1 violated, sample
+   infinite parameters, 0 <= threshold < cutoff <= 1 violated,
+   layer_spacing outside 0..255, strength outside (0, 1], sample
    count outside 1..AMBS_MAX_SAMPLES (1..16 with the seed table), sample
    points outside [-1, 1], spread < 0, |offset| or spread above
    AMBS_MAX_SHIFT pixels, sigma outside 0..AMBS_MAX_BLUR_RADIUS/3,
-   strength or depth_tolerance outside [0, 1], bad sprites. The GL
+   depth_tolerance outside [0, 1], bad sprites. The GL
    helpers add: a GL function missing, a shader that does not compile
    (the log is returned with its #version line), an incomplete FBO,
    passes before ambs_gl_resize.
@@ -227,6 +243,11 @@
    ======================================================================
    9. REVISIONS
    ======================================================================
+     0.4 (2026-12-13)  layer_spacing in ambs_ambient_params (and the plan):
+                       the seed's look for any spacing of layers; default
+                       4 gives 0.3's bytes. Composite strength 0 (a zeroed
+                       struct) is rejected instead of drawing no shadow.
+                       New result AMBS_ERR_BAD_LAYER_SPACING.
      0.3 (2026-12-12)  fast 8-bit ambient and blur paths (SSE2), same bytes.
      0.2 (2026-12-12)  GL path: embedded GLSL, GL helpers.
      0.1 (2026-12-12)  CPU reference pipeline.
@@ -258,6 +279,7 @@
 #define AMBS_SEED_SAMPLE_COUNT 16
 #define AMBS_MAX_BLUR_RADIUS 64
 #define AMBS_MAX_SHIFT 65536.0f
+#define AMBS_SEED_LAYER_SPACING 4 /* levels between the seed's tightly packed layers */
 
 #ifdef __cplusplus
 extern "C" {
@@ -282,6 +304,7 @@ typedef enum ambs_result {
     AMBS_ERR_BAD_SIGMA,
     AMBS_ERR_BAD_TOLERANCE,
     AMBS_ERR_BAD_STRENGTH,
+    AMBS_ERR_BAD_LAYER_SPACING,
     AMBS_ERR_BAD_SPRITE,
     AMBS_ERR_BAD_ARGUMENT,
     AMBS_ERR_OUT_OF_MEMORY,
@@ -310,10 +333,16 @@ typedef struct ambs_ambient_params {
     float threshold;           /* depth units: a caster must be nearer by
                                   more than this ...                      */
     float cutoff;              /* ... and by less than this               */
+    int   layer_spacing;       /* levels between adjacent layers of YOUR
+                                  depth map, 1..255; 0 = the seed's 4.
+                                  threshold and cutoff act on your gaps
+                                  scaled by 4 / layer_spacing (section 6) */
 } ambs_ambient_params;
 
 /* The seed's values at the seed's own 800x600 screen: 16 seed samples,
-   spread (5.6, 4.2) px, offset (0.8, -1.8) px, threshold 0.01, cutoff 0.08. */
+   spread (5.6, 4.2) px, offset (0.8, -1.8) px, threshold 0.01, cutoff 0.08,
+   layer spacing 4 levels (a caster 1 to 5 layers nearer casts, darkest at
+   1 layer). */
 AMBSHADOW_DEF ambs_ambient_params ambs_ambient_default(void);
 /* The seed shader's exact UV geometry converted for a width x height screen:
    spread (0.007 W, 0.007 H), offset (0.001 W, -0.003 H). */
@@ -325,7 +354,9 @@ typedef struct ambs_ambient_plan {
     int   dx[AMBS_MAX_SAMPLES], dy[AMBS_MAX_SAMPLES]; /* integer offsets  */
     int   level_min, level_max; /* 8-bit: L contributes iff in this range */
     int   cutoff_q;             /* cutoff * 255 in 1/256 levels           */
+    int   layer_spacing;        /* S, 1..255                              */
     float threshold, cutoff;    /* float path                             */
+    float depth_scale;          /* float path: 4 / S                      */
 } ambs_ambient_plan;
 
 AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
@@ -402,7 +433,7 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(const ambs_blur_plan *plan,
 
 /* ---- composite --------------------------------------------------------- */
 typedef struct ambs_composite_params {
-    float         strength; /* 0 = no shadow .. 1 = full ambient         */
+    float         strength; /* (0, 1]: how much of the shade; 1 = full    */
     unsigned char tint[3];  /* colour of full shadow; black by default    */
 } ambs_composite_params;
 
@@ -603,7 +634,8 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_BAD_CUTOFF:       return "cutoff is not in (threshold, 1]";
     case AMBS_ERR_BAD_SIGMA:        return "blur sigma is not in 0..AMBS_MAX_BLUR_RADIUS/3 pixels (or a blur plan's weights do not sum to 65536)";
     case AMBS_ERR_BAD_TOLERANCE:    return "depth_tolerance is not in [0, 1]";
-    case AMBS_ERR_BAD_STRENGTH:     return "strength is not in [0, 1]";
+    case AMBS_ERR_BAD_STRENGTH:     return "strength is not in (0, 1] (a zeroed ambs_composite_params: start from ambs_composite_default())";
+    case AMBS_ERR_BAD_LAYER_SPACING: return "layer_spacing is not in 0..255 levels (0 = the seed's 4)";
     case AMBS_ERR_BAD_SPRITE:       return "a sprite has no pixels, a bad size or a bad stride";
     case AMBS_ERR_BAD_ARGUMENT:     return "an enum argument is out of range";
     case AMBS_ERR_OUT_OF_MEMORY:    return "out of memory";
@@ -679,6 +711,7 @@ AMBSHADOW_DEF ambs_ambient_params ambs_ambient_default(void)
     p.offset_y = -1.8f;
     p.threshold = 0.01f;
     p.cutoff = 0.08f;
+    p.layer_spacing = AMBS_SEED_LAYER_SPACING;
     return p;
 }
 
@@ -717,6 +750,7 @@ static ambs_result ambs__check_ambient_params(const ambs_ambient_params *p)
     if (!ambs__finite(p->threshold) || !ambs__finite(p->cutoff)) return AMBS_ERR_NOT_FINITE;
     if (p->threshold < 0.0f || p->threshold >= 1.0f) return AMBS_ERR_BAD_THRESHOLD;
     if (p->cutoff <= p->threshold || p->cutoff > 1.0f) return AMBS_ERR_BAD_CUTOFF;
+    if (p->layer_spacing < 0 || p->layer_spacing > 255) return AMBS_ERR_BAD_LAYER_SPACING;
     return AMBS_OK;
 }
 
@@ -740,18 +774,22 @@ AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
         plan->dx[i] = ambs__round_offset(params->offset_x, s[2 * i], params->spread_x);
         plan->dy[i] = ambs__round_offset(params->offset_y, s[2 * i + 1], params->spread_y);
     }
-    /* float * 255 is exact in double, so these are the exact integer bounds
-       of threshold*255 < L < cutoff*255. */
-    plan->level_min = (int)floor((double)params->threshold * 255.0) + 1;
-    plan->level_max = (int)ceil((double)params->cutoff * 255.0) - 1;
+    plan->layer_spacing = params->layer_spacing ? params->layer_spacing : AMBS_SEED_LAYER_SPACING;
+    /* float * 255 * S / 4 is exact in double (24 + 8 + 8 bits, a power of
+       two), so these are the exact integer bounds of
+       threshold*255 < L*4/S < cutoff*255; no level difference exceeds 255. */
+    plan->level_min = (int)floor((double)params->threshold * 255.0 * plan->layer_spacing / 4.0) + 1;
+    plan->level_max = (int)ceil((double)params->cutoff * 255.0 * plan->layer_spacing / 4.0) - 1;
+    if (plan->level_max > 255) plan->level_max = 255;
     plan->cutoff_q = (int)floor((double)params->cutoff * 255.0 * 256.0 + 0.5);
     plan->threshold = params->threshold;
     plan->cutoff = params->cutoff;
+    plan->depth_scale = (float)(4.0 / plan->layer_spacing);
     return AMBS_OK;
 }
 
 /* A plan is the caller's struct: check what the passes rely on, as
-   ambs_ambient_plan_init makes it (offsets within reach, levels 1..254 at
+   ambs_ambient_plan_init makes it (offsets within reach, levels 1..255 at
    most, so no int overflows and the 16-bit SIMD sums hold). */
 static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
 {
@@ -763,26 +801,39 @@ static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
         if (plan->dx[i] < -reach || plan->dx[i] > reach || plan->dy[i] < -reach || plan->dy[i] > reach)
             return AMBS_ERR_BAD_OFFSET;
     if (plan->level_min < 1) return AMBS_ERR_BAD_THRESHOLD;
-    if (plan->level_max > 254 || plan->cutoff_q < 0 || plan->cutoff_q > 255 * 256)
+    if (plan->level_max > 255 || plan->cutoff_q < 0 || plan->cutoff_q > 255 * 256)
         return AMBS_ERR_BAD_CUTOFF;
+    if (plan->layer_spacing < 1 || plan->layer_spacing > 255 || !(plan->depth_scale > 0.0f))
+        return AMBS_ERR_BAD_LAYER_SPACING;
     return AMBS_OK;
+}
+
+/* Section 6's finish: n casting samples whose level differences sum to
+   lsum. lsum * 1024 / S is the sum of the differences in the seed's
+   1/256 levels, rounded once (no tie for odd S; half up for even S). */
+static int ambs__ambient_from_sums(const ambs_ambient_plan *plan, int n, int lsum)
+{
+    int seed_q = (1024 * lsum + plan->layer_spacing / 2) / plan->layer_spacing;
+    int a = 255 * 256 - (n * plan->cutoff_q - seed_q);
+    if (a < 0) a = 0;
+    return (a + 128) >> 8;
 }
 
 static int ambs__ambient_u8_pixel(const ambs_ambient_plan *plan, const unsigned char *depth,
                                   size_t stride, int width, int height, int x, int y)
 {
     int base = depth[(size_t)y * stride + (size_t)x];
-    int sum = 0, i, a;
+    int n = 0, lsum = 0, i;
     for (i = 0; i < plan->count; ++i) {
         int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
         int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
         int level = depth[(size_t)sy * stride + (size_t)sx] - base;
-        if (level >= plan->level_min && level <= plan->level_max)
-            sum += plan->cutoff_q - 256 * level;
+        if (level >= plan->level_min && level <= plan->level_max) {
+            ++n;
+            lsum += level;
+        }
     }
-    a = 255 * 256 - sum;
-    if (a < 0) a = 0;
-    return (a + 128) >> 8;
+    return ambs__ambient_from_sums(plan, n, lsum);
 }
 
 static ambs_result ambs__check_ambient_u8(const ambs_ambient_plan *plan,
@@ -815,19 +866,11 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
 }
 
 /* ---- the fast 8-bit path ----------------------------------------------------
-   The same sums, regrouped: SUM (cutoff_q - 256 L) over the casting samples
-   is count * cutoff_q - 256 * SUM L, and count (<= 64) and SUM L (<= 64 * 254)
+   The same sums: the casting count (<= 64) and the level sum (<= 64 * 255)
    fit 16 bits, so 8 pixels go through one SSE2 register. Where every sample
    of a pixel lies inside the image (the interior) no clamping is needed and
    each sample is a fixed byte offset; the border pixels take the reference
    function. Same integers, same bytes. */
-
-static int ambs__ambient_from_sums(const ambs_ambient_plan *plan, int count, int sum_levels)
-{
-    int a = 255 * 256 - (count * plan->cutoff_q - 256 * sum_levels);
-    if (a < 0) a = 0;
-    return (a + 128) >> 8;
-}
 
 /* [first, last) of the positions whose every offset d in [dmin, dmax]
    stays inside 0..n-1; empty (first >= last) when there are none. */
@@ -839,10 +882,15 @@ static void ambs__interior(int n, int dmin, int dmax, int *first, int *last)
 
 #if defined(__SSE2__) && !defined(AMBSHADOW_NO_SIMD)
 /* ambs__ambient_from_sums for 4 pixels of 32-bit count * cutoff_q and
-   level sums: max(0, 255 * 256 - product + 256 * sum), rounded to 8 bits. */
-static __m128i ambs__sse2_finish4(__m128i product, __m128i sum)
+   level sums. The integer division by S is done in float: the numerator is
+   below 2^24 (exact) and a quotient that is not an integer lies at least
+   1/S below the next one, more than half an ulp, so truncating the
+   correctly rounded float quotient is the integer floor. */
+static __m128i ambs__sse2_finish4(const ambs_ambient_plan *plan, __m128i product, __m128i sum)
 {
-    __m128i a = _mm_add_epi32(_mm_sub_epi32(_mm_set1_epi32(255 * 256), product), _mm_slli_epi32(sum, 8));
+    __m128i num = _mm_add_epi32(_mm_slli_epi32(sum, 10), _mm_set1_epi32(plan->layer_spacing / 2));
+    __m128i seed_q = _mm_cvttps_epi32(_mm_div_ps(_mm_cvtepi32_ps(num), _mm_set1_ps((float)plan->layer_spacing)));
+    __m128i a = _mm_add_epi32(_mm_sub_epi32(_mm_set1_epi32(255 * 256), product), seed_q);
     a = _mm_and_si128(a, _mm_cmpgt_epi32(a, _mm_setzero_si128())); /* SSE2 has no max_epi32 */
     return _mm_srli_epi32(_mm_add_epi32(a, _mm_set1_epi32(128)), 8);
 }
@@ -852,8 +900,8 @@ static __m128i ambs__sse2_finish8(const ambs_ambient_plan *plan, __m128i count, 
 {
     const __m128i zero = _mm_setzero_si128(), cq = _mm_set1_epi16((short)plan->cutoff_q);
     __m128i lo = _mm_mullo_epi16(count, cq), hi = _mm_mulhi_epu16(count, cq);
-    __m128i a0 = ambs__sse2_finish4(_mm_unpacklo_epi16(lo, hi), _mm_unpacklo_epi16(sum, zero));
-    __m128i a1 = ambs__sse2_finish4(_mm_unpackhi_epi16(lo, hi), _mm_unpackhi_epi16(sum, zero));
+    __m128i a0 = ambs__sse2_finish4(plan, _mm_unpacklo_epi16(lo, hi), _mm_unpacklo_epi16(sum, zero));
+    __m128i a1 = ambs__sse2_finish4(plan, _mm_unpackhi_epi16(lo, hi), _mm_unpackhi_epi16(sum, zero));
     return _mm_packs_epi32(a0, a1); /* each <= 255 */
 }
 
@@ -960,7 +1008,7 @@ static float ambs__ambient_f32_pixel(const ambs_ambient_plan *plan, const float 
     for (i = 0; i < plan->count; ++i) {
         int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
         int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
-        float diff = *ambs__f32_at(depth, stride, sx, sy) - base;
+        float diff = (*ambs__f32_at(depth, stride, sx, sy) - base) * plan->depth_scale;
         if (diff < plan->cutoff && diff > plan->threshold) ambient -= plan->cutoff - diff;
     }
     return ambient < 0.0f ? 0.0f : (ambient > 1.0f ? 1.0f : ambient);
@@ -1270,6 +1318,20 @@ AMBSHADOW_DEF ambs_composite_params ambs_composite_default(void)
     return p;
 }
 
+/* The composite's parameter checks and its 8-bit strength, shared by the
+   CPU and GL paths. */
+static ambs_result ambs__check_composite(const ambs_composite_params *params)
+{
+    if (!params) return AMBS_ERR_NULL_POINTER;
+    if (!ambs__finite(params->strength)) return AMBS_ERR_NOT_FINITE;
+    return params->strength <= 0.0f || params->strength > 1.0f ? AMBS_ERR_BAD_STRENGTH : AMBS_OK;
+}
+
+static int ambs__strength_q(const ambs_composite_params *params)
+{
+    return (int)floor((double)params->strength * 255.0 + 0.5);
+}
+
 AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *params,
     const unsigned char *rgba, int width, int height, int rgba_stride,
     const unsigned char *ambient, int ambient_stride,
@@ -1278,9 +1340,7 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     size_t cs, as, os;
     ambs_result r;
     int x, y, c, strength_q, factor[3][256];
-    if (!params) return AMBS_ERR_NULL_POINTER;
-    if (!ambs__finite(params->strength)) return AMBS_ERR_NOT_FINITE;
-    if (params->strength < 0.0f || params->strength > 1.0f) return AMBS_ERR_BAD_STRENGTH;
+    if ((r = ambs__check_composite(params)) != AMBS_OK) return r;
     if ((r = ambs__check_image(rgba, width, height, rgba_stride, 4, 1, &cs)) != AMBS_OK) return r;
     if ((r = ambs__check_image(ambient, width, height, ambient_stride, 1, 1, &as)) != AMBS_OK) return r;
     if ((r = ambs__check_image(out, width, height, out_stride, 4, 1, &os)) != AMBS_OK) return r;
@@ -1290,7 +1350,7 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     if ((out != rgba || os != cs) && ambs__overlap(rgba, cs, 4, out, os, 4, width, height))
         return AMBS_ERR_OVERLAP;
     if (ambs__overlap(ambient, as, 1, out, os, 4, width, height)) return AMBS_ERR_OVERLAP;
-    strength_q = (int)floor((double)params->strength * 255.0 + 0.5);
+    strength_q = ambs__strength_q(params);
     /* f depends on the ambient byte and the channel only: 3 x 256 values */
     for (x = 0; x < 256; ++x) {
         int ae = 255 - ambs__div255((255 - x) * strength_q);
@@ -1556,18 +1616,21 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform int u_level_min;\n"
     "uniform int u_level_max;\n"
     "uniform int u_cutoff_q;\n"
+    "uniform int u_spacing;\n"
     "out vec4 o_ambient;\n"
     "void main() {\n"
     "    ivec2 size = textureSize(u_depth, 0);\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
     "    int base = ambs_level(texelFetch(u_depth, p, 0).r);\n"
-    "    int sum = 0;\n"
+    "    int n = 0;\n"
+    "    int lsum = 0;\n"
     "    for (int i = 0; i < u_count; ++i) {\n"
     "        ivec2 q = clamp(p + u_offset[i], ivec2(0), size - 1);\n"
     "        int level = ambs_level(texelFetch(u_depth, q, 0).r) - base;\n"
-    "        if (level >= u_level_min && level <= u_level_max) sum += u_cutoff_q - 256 * level;\n"
+    "        if (level >= u_level_min && level <= u_level_max) { n += 1; lsum += level; }\n"
     "    }\n"
-    "    int a = max(0, 255 * 256 - sum);\n"
+    "    int seed_q = (1024 * lsum + u_spacing / 2) / u_spacing;\n"
+    "    int a = max(0, 255 * 256 - (n * u_cutoff_q - seed_q));\n"
     "    o_ambient = vec4(float((a + 128) >> 8) / 255.0);\n"
     "}\n",
     /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions. */
@@ -1576,6 +1639,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform ivec2 u_offset[" "64" "];\n"
     "uniform float u_threshold;\n"
     "uniform float u_cutoff;\n"
+    "uniform float u_depth_scale;\n"
     "out vec4 o_ambient;\n"
     "void main() {\n"
     "    ivec2 size = textureSize(u_depth, 0);\n"
@@ -1584,7 +1648,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    float ambient = 1.0;\n"
     "    for (int i = 0; i < u_count; ++i) {\n"
     "        ivec2 q = clamp(p + u_offset[i], ivec2(0), size - 1);\n"
-    "        float diff = texelFetch(u_depth, q, 0).r - base;\n"
+    "        float diff = (texelFetch(u_depth, q, 0).r - base) * u_depth_scale;\n"
     "        if (diff < u_cutoff && diff > u_threshold) ambient -= u_cutoff - diff;\n"
     "    }\n"
     "    o_ambient = vec4(clamp(ambient, 0.0, 1.0));\n"
@@ -1686,17 +1750,20 @@ enum { AMBS__PROG_SPRITE_DEPTH, AMBS__PROG_SPRITE_BOTH, AMBS__PROG_AMBIENT_U8,
        AMBS__PROG_AMBIENT_F32, AMBS__PROG_BLUR, AMBS__PROG_COMPOSITE, AMBS__PROG_SHOW,
        AMBS__PROG_COUNT };
 
-enum { AMBS__U_RECT, AMBS__U_TARGET, AMBS__U_SPRITE, AMBS__U_ORIGIN, AMBS__U_LAYER,
-       AMBS__U_DEPTH, AMBS__U_COUNT, AMBS__U_OFFSET, AMBS__U_LEVEL_MIN, AMBS__U_LEVEL_MAX,
-       AMBS__U_CUTOFF_Q, AMBS__U_THRESHOLD, AMBS__U_CUTOFF, AMBS__U_SRC, AMBS__U_DIR,
-       AMBS__U_RADIUS, AMBS__U_WEIGHT, AMBS__U_AWARE, AMBS__U_TOLERANCE, AMBS__U_COLOUR,
-       AMBS__U_AMBIENT, AMBS__U_VIEW, AMBS__U_STRENGTH, AMBS__U_TINT, AMBS__U_GREY, AMBS__U_NAMES };
-
-static const char *const ambs__uniform_names[AMBS__U_NAMES] = {
-    "u_rect", "u_target", "u_sprite", "u_origin", "u_layer", "u_depth", "u_count", "u_offset",
-    "u_level_min", "u_level_max", "u_cutoff_q", "u_threshold", "u_cutoff", "u_src", "u_dir",
-    "u_radius", "u_weight", "u_aware", "u_tolerance", "u_colour", "u_ambient", "u_view",
-    "u_strength", "u_tint", "u_grey"};
+/* Every uniform of every program, by name: AMBS__U_<NAME> is the index,
+   "u_<name>" the GLSL name. */
+#define AMBS__UNIFORMS(X) \
+    X(RECT, rect) X(TARGET, target) X(SPRITE, sprite) X(ORIGIN, origin) X(LAYER, layer) X(DEPTH, depth) \
+    X(COUNT, count) X(OFFSET, offset) X(LEVEL_MIN, level_min) X(LEVEL_MAX, level_max) X(CUTOFF_Q, cutoff_q) X(SPACING, spacing) \
+    X(THRESHOLD, threshold) X(CUTOFF, cutoff) X(DEPTH_SCALE, depth_scale) X(SRC, src) X(DIR, dir) X(RADIUS, radius) \
+    X(WEIGHT, weight) X(AWARE, aware) X(TOLERANCE, tolerance) X(COLOUR, colour) X(AMBIENT, ambient) X(VIEW, view) \
+    X(STRENGTH, strength) X(TINT, tint) X(GREY, grey)
+#define AMBS__U_ENUM(NAME, name) AMBS__U_##NAME,
+enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
+#undef AMBS__U_ENUM
+#define AMBS__U_STRING(NAME, name) "u_" #name,
+static const char *const ambs__uniform_names[AMBS__U_NAMES] = {AMBS__UNIFORMS(AMBS__U_STRING)};
+#undef AMBS__U_STRING
 
 struct ambs_gl {
     ambs__gl_table gl;
@@ -2233,10 +2300,12 @@ AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *g, const ambs_ambient_plan *p
     if (depth_is_float) {
         g->gl.Uniform1f(u[AMBS__U_THRESHOLD], plan->threshold);
         g->gl.Uniform1f(u[AMBS__U_CUTOFF], plan->cutoff);
+        g->gl.Uniform1f(u[AMBS__U_DEPTH_SCALE], plan->depth_scale);
     } else {
         g->gl.Uniform1i(u[AMBS__U_LEVEL_MIN], plan->level_min);
         g->gl.Uniform1i(u[AMBS__U_LEVEL_MAX], plan->level_max);
         g->gl.Uniform1i(u[AMBS__U_CUTOFF_Q], plan->cutoff_q);
+        g->gl.Uniform1i(u[AMBS__U_SPACING], plan->layer_spacing);
     }
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
     ambs__gl_end(g, &s);
@@ -2295,9 +2364,7 @@ static ambs_result ambs__gl_check_composite(const ambs_gl *g, const ambs_composi
 {
     ambs_result r;
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
-    if (!params) return AMBS_ERR_NULL_POINTER;
-    if (!ambs__finite(params->strength)) return AMBS_ERR_NOT_FINITE;
-    if (params->strength < 0.0f || params->strength > 1.0f) return AMBS_ERR_BAD_STRENGTH;
+    if ((r = ambs__check_composite(params)) != AMBS_OK) return r;
     return ambs__gl_viewport(g, w, h);
 }
 
@@ -2313,7 +2380,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *g, const ambs_composite_par
     ambs__gl_pass(g, AMBS__PROG_COMPOSITE, framebuffer, x, y, w, h);
     ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_COLOUR, 0, colour_texture);
     ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_AMBIENT, 1, g->texture[AMBS_GL_AMBIENT]);
-    g->gl.Uniform1i(u[AMBS__U_STRENGTH], (int)floor((double)params->strength * 255.0 + 0.5));
+    g->gl.Uniform1i(u[AMBS__U_STRENGTH], ambs__strength_q(params));
     g->gl.Uniform3i(u[AMBS__U_TINT], params->tint[0], params->tint[1], params->tint[2]);
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
     ambs__gl_end(g, &s);

@@ -2,8 +2,9 @@
 
    usage: ambshadow_cli [options] DEPTH.pgm [COLOUR.ppm|COLOUR.pam]
    Writes the raw ambient (--raw), the blurred ambient (--ambient) and the
-   composite of the colour image (--out); PNG where the name ends in .png,
-   else PGM/PPM. Every error is one line on stderr and a non-zero exit. */
+   composite of the colour image (--out) as PNG (.png) or PGM/PPM, then one
+   line saying what it did (unless --quiet). Every error is one line on
+   stderr naming the value and what is allowed, and a non-zero exit. */
 #define AMBSHADOW_IMPLEMENTATION
 #include "../ambshadow.h"
 #include "image_io.h"
@@ -13,30 +14,59 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/stat.h>
+#endif
 
-static const char usage[] =
-    "usage: ambshadow_cli [options] DEPTH.pgm [COLOUR.ppm|COLOUR.pam]\n"
-    "  --samples N         Poisson samples, 1..16 (default 16)\n"
-    "  --spread PX[,PY]    sample disc radius in pixels (default 5.6,4.2)\n"
-    "  --offset DX,DY      drop offset in pixels, +y down (default 0.8,-1.8)\n"
-    "  --threshold T       depth units 0..1 (default 0.01)\n"
-    "  --cutoff C          depth units 0..1 (default 0.08)\n"
-    "  --seed-shader       the seed shader's UV geometry for this image size\n"
-    "                      (later --spread/--offset override it)\n"
-    "  --float             run the float ambient path on the same depth\n"
-    "  --blur SIGMA        Gaussian sigma in pixels, 0 = none (default 2)\n"
-    "  --depth-aware       keep the blur from crossing depth edges\n"
-    "  --tolerance T       depth-aware tolerance, depth units (default 0.01)\n"
-    "  --strength S        composite strength 0..1 (default 1)\n"
-    "  --tint R,G,B        shadow colour, 0..255 each (default 0,0,0)\n"
-    "  --raw FILE          write the raw ambient map (PGM or .png)\n"
-    "  --ambient FILE      write the blurred ambient map (PGM or .png)\n"
-    "  --out FILE          write the composite (PPM or .png; needs COLOUR)\n"
-    "  --help              this text\n";
+/* Every option: the flag, its value's name ("" for none), its help. The
+   usage text and the "takes a value" test both come from here. */
+#define CLI_OPTIONS(X)                                                                         \
+    X("--samples", "N", "Poisson samples of the seed's set, 1..16 (default 16)")              \
+    X("--spread", "PX[,PY]", "sample disc radius in pixels (default 5.6,4.2)")                \
+    X("--offset", "DX,DY", "drop offset in pixels, +y down (default 0.8,-1.8)")               \
+    X("--threshold", "T", "a caster must be nearer by more than T, depth units (default 0.01)") \
+    X("--cutoff", "C", "... and by less than C, depth units, (T, 1] (default 0.08)")          \
+    X("--layer-spacing", "S", "levels between your adjacent layers, 1..255 (default 4, the\n" \
+      "                        seed's: a caster 1 to 5 layers nearer casts)")                 \
+    X("--seed-shader", "", "the seed shader's UV geometry for this image size\n"              \
+      "                        (a later --spread/--offset overrides it)")                     \
+    X("--float", "", "run the float ambient path on the same depth")                          \
+    X("--blur", "SIGMA", "Gaussian sigma in pixels, 0..21.3, 0 = none (default 2)")           \
+    X("--depth-aware", "", "keep the blur from crossing depth edges")                         \
+    X("--tolerance", "T", "depth-aware tolerance, depth units 0..1 (default 0.01)")           \
+    X("--strength", "S", "composite strength, (0, 1] (default 1)")                            \
+    X("--tint", "R,G,B", "shadow colour, 0..255 each (default 0,0,0)")                        \
+    X("--raw", "FILE", "write the raw ambient map (.pgm or .png)")                            \
+    X("--ambient", "FILE", "write the blurred ambient map (.pgm or .png)")                    \
+    X("--out", "FILE", "write the composite (.ppm or .png; needs COLOUR)")                    \
+    X("--quiet", "", "print nothing on success")                                              \
+    X("--help", "", "this text (also -h)")
 
-static int fail(const char *a, const char *b)
+static void print_usage(void)
 {
-    fprintf(stderr, "ambshadow_cli: %s%s\n", a, b ? b : "");
+    fputs("usage: ambshadow_cli [options] DEPTH.pgm [COLOUR.ppm|COLOUR.pam]\n"
+          "Ambient shadows from an 8-bit depth map (255 = nearest); the composite darkens\n"
+          "COLOUR by them. Depth and colour are binary PGM/PPM/PAM, maxval 255.\n",
+          stdout);
+#define CLI_USAGE(flag, value, help) printf("  %-22s%s\n", flag " " value, help);
+    CLI_OPTIONS(CLI_USAGE)
+#undef CLI_USAGE
+}
+
+static int takes_value(const char *a)
+{
+#define CLI_TAKES(flag, value, help) if (value[0] && !strcmp(a, flag)) return 1;
+    CLI_OPTIONS(CLI_TAKES)
+#undef CLI_TAKES
+    return 0;
+}
+
+static int fail(const char *fmt, const char *a, const char *b)
+{
+    fputs("ambshadow_cli: ", stderr);
+    fprintf(stderr, fmt, a, b);
+    fputc('\n', stderr);
     return 2;
 }
 
@@ -76,19 +106,64 @@ static int parse_int(const char *s, int lo, int hi, int *out)
     return 1;
 }
 
+static int ends_with(const char *s, const char *tail)
+{
+    size_t n = strlen(s), m = strlen(tail), i;
+    if (n < m) return 0;
+    for (i = 0; i < m; ++i)
+        if ((s[n - m + i] | 0x20) != tail[i]) return 0; /* ASCII, case-insensitive */
+    return 1;
+}
+
+/* Whether two paths name the same file: the same string, or (on POSIX)
+   the same device and inode. */
+static int same_file(const char *a, const char *b)
+{
+#if defined(__unix__) || defined(__APPLE__)
+    struct stat sa, sb;
+    if (stat(a, &sa) == 0 && stat(b, &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+#endif
+    return strcmp(a, b) == 0;
+}
+
 typedef struct options {
     const char *depth_path, *colour_path, *raw_path, *ambient_path, *out_path;
-    int use_float, seed_shader, have_spread, have_offset;
+    int use_float, seed_shader, have_spread, have_offset, quiet;
     float spread[2], offset[2];
     ambs_ambient_params ambient;
     ambs_blur_params blur;
     ambs_composite_params composite;
 } options;
 
+/* An output path: a file type the CLI writes for that output, and not one
+   of the inputs or of the other outputs. */
+static int check_output(const options *o, const char *flag, const char *path, int colour)
+{
+    const char *inputs[2];
+    const char *outputs[3];
+    int i;
+    inputs[0] = o->depth_path;
+    inputs[1] = o->colour_path;
+    outputs[0] = o->raw_path;
+    outputs[1] = o->ambient_path;
+    outputs[2] = o->out_path;
+    if (!path) return 0;
+    if (!ends_with(path, ".png") && !ends_with(path, colour ? ".ppm" : ".pgm"))
+        return fail(colour ? "%s %s: writes .png or .ppm files only" : "%s %s: writes .png or .pgm files only",
+                    flag, path);
+    for (i = 0; i < 2; ++i)
+        if (inputs[i] && same_file(path, inputs[i]))
+            return fail("%s %s: is an input file; refusing to overwrite it", flag, path);
+    for (i = 0; i < 3; ++i)
+        if (outputs[i] && outputs[i] != path && strcmp(outputs[i], path) == 0)
+            return fail("%s %s: is named for two outputs", flag, path);
+    return 0;
+}
+
 /* Returns 0 to go on, 1 after --help, 2 on a bad flag (message printed). */
 static int parse_args(int argc, char **argv, options *o)
 {
-    int i, n;
+    int i;
     memset(o, 0, sizeof *o);
     o->ambient = ambs_ambient_default();
     o->blur = ambs_blur_default();
@@ -96,47 +171,45 @@ static int parse_args(int argc, char **argv, options *o)
     for (i = 1; i < argc; ++i) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
-        int takes_value = strcmp(a, "--samples") == 0 || strcmp(a, "--spread") == 0 ||
-                          strcmp(a, "--offset") == 0 || strcmp(a, "--threshold") == 0 ||
-                          strcmp(a, "--cutoff") == 0 || strcmp(a, "--blur") == 0 ||
-                          strcmp(a, "--tolerance") == 0 || strcmp(a, "--strength") == 0 ||
-                          strcmp(a, "--tint") == 0 || strcmp(a, "--raw") == 0 ||
-                          strcmp(a, "--ambient") == 0 || strcmp(a, "--out") == 0;
-        if (takes_value && !v) return fail("missing value after ", a);
-        if (!strcmp(a, "--help")) {
-            fputs(usage, stdout);
+        int with_value = takes_value(a);
+        if (with_value && !v) return fail("%s needs a value (see --help)%s", a, "");
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            print_usage();
             return 1;
         } else if (!strcmp(a, "--samples")) {
             if (!parse_int(v, 1, AMBS_SEED_SAMPLE_COUNT, &o->ambient.sample_count))
-                return fail("--samples needs an integer 1..16, got ", v);
+                return fail("--samples %s: needs an integer 1..16 (the seed's set)%s", v, "");
         } else if (!strcmp(a, "--spread")) {
             if (!parse_pair(v, &o->spread[0], &o->spread[1], 1))
-                return fail("--spread needs PX or PX,PY, got ", v);
+                return fail("--spread %s: needs PX or PX,PY (pixels)%s", v, "");
             o->have_spread = 1;
         } else if (!strcmp(a, "--offset")) {
             if (!parse_pair(v, &o->offset[0], &o->offset[1], 0))
-                return fail("--offset needs DX,DY, got ", v);
+                return fail("--offset %s: needs DX,DY (pixels)%s", v, "");
             o->have_offset = 1;
         } else if (!strcmp(a, "--threshold")) {
-            if (!parse_float(v, &o->ambient.threshold)) return fail("--threshold needs a number, got ", v);
+            if (!parse_float(v, &o->ambient.threshold)) return fail("--threshold %s: needs a number in [0, 1)%s", v, "");
         } else if (!strcmp(a, "--cutoff")) {
-            if (!parse_float(v, &o->ambient.cutoff)) return fail("--cutoff needs a number, got ", v);
+            if (!parse_float(v, &o->ambient.cutoff)) return fail("--cutoff %s: needs a number in (threshold, 1]%s", v, "");
+        } else if (!strcmp(a, "--layer-spacing")) {
+            if (!parse_int(v, 1, 255, &o->ambient.layer_spacing))
+                return fail("--layer-spacing %s: needs an integer 1..255 (depth levels between layers)%s", v, "");
         } else if (!strcmp(a, "--blur")) {
-            if (!parse_float(v, &o->blur.sigma)) return fail("--blur needs a number, got ", v);
+            if (!parse_float(v, &o->blur.sigma)) return fail("--blur %s: needs a number 0..21.3 (pixels)%s", v, "");
         } else if (!strcmp(a, "--tolerance")) {
-            if (!parse_float(v, &o->blur.depth_tolerance)) return fail("--tolerance needs a number, got ", v);
+            if (!parse_float(v, &o->blur.depth_tolerance)) return fail("--tolerance %s: needs a number in [0, 1]%s", v, "");
         } else if (!strcmp(a, "--strength")) {
-            if (!parse_float(v, &o->composite.strength)) return fail("--strength needs a number, got ", v);
+            if (!parse_float(v, &o->composite.strength)) return fail("--strength %s: needs a number in (0, 1]%s", v, "");
         } else if (!strcmp(a, "--tint")) {
             int c[3], k;
             char buf[64], *p = buf, *next;
-            if (strlen(v) >= sizeof buf) return fail("--tint needs R,G,B, got ", v);
+            if (strlen(v) >= sizeof buf) return fail("--tint %s: needs R,G,B, each 0..255%s", v, "");
             strcpy(buf, v);
             for (k = 0; k < 3; ++k) {
                 next = strchr(p, ',');
-                if ((k < 2) != (next != NULL)) return fail("--tint needs R,G,B, got ", v);
+                if ((k < 2) != (next != NULL)) return fail("--tint %s: needs R,G,B, each 0..255%s", v, "");
                 if (next) *next = 0;
-                if (!parse_int(p, 0, 255, &c[k])) return fail("--tint needs R,G,B in 0..255, got ", v);
+                if (!parse_int(p, 0, 255, &c[k])) return fail("--tint %s: needs R,G,B, each 0..255%s", v, "");
                 p = next + 1;
             }
             for (k = 0; k < 3; ++k) o->composite.tint[k] = (unsigned char)c[k];
@@ -152,22 +225,54 @@ static int parse_args(int argc, char **argv, options *o)
             o->use_float = 1;
         } else if (!strcmp(a, "--seed-shader")) {
             o->seed_shader = 1;
+        } else if (!strcmp(a, "--quiet")) {
+            o->quiet = 1;
         } else if (a[0] == '-' && a[1]) {
-            return fail("unknown option ", a);
+            return fail("unknown option %s (see --help)%s", a, "");
         } else if (!o->depth_path) {
             o->depth_path = a;
         } else if (!o->colour_path) {
             o->colour_path = a;
         } else {
-            return fail("too many input files: ", a);
+            return fail("too many input files: %s (one depth map and one colour image)%s", a, "");
         }
-        if (takes_value) ++i;
+        if (with_value) ++i;
     }
-    n = (o->raw_path != NULL) + (o->ambient_path != NULL) + (o->out_path != NULL);
-    if (!o->depth_path) return fail("no depth map given (try --help)", NULL);
-    if (!n) return fail("nothing to write: give --raw, --ambient or --out", NULL);
-    if (o->out_path && !o->colour_path) return fail("--out needs a colour image", NULL);
+    if (!o->depth_path) return fail("no depth map given (try --help)%s%s", "", "");
+    if (!o->raw_path && !o->ambient_path && !o->out_path)
+        return fail("nothing to write: give --raw, --ambient or --out%s%s", "", "");
+    if (o->out_path && !o->colour_path) return fail("--out %s: needs a colour image after the depth map%s", o->out_path, "");
+    if (check_output(o, "--raw", o->raw_path, 0) || check_output(o, "--ambient", o->ambient_path, 0) ||
+        check_output(o, "--out", o->out_path, 1))
+        return 2;
     return 0;
+}
+
+/* One line for a rejected parameter set: the value given and what is
+   allowed, in the CLI's own terms. */
+static void explain(ambs_result r, const options *o)
+{
+    const ambs_ambient_params *a = &o->ambient;
+    fputs("ambshadow_cli: ", stderr);
+    switch (r) {
+    case AMBS_ERR_BAD_THRESHOLD: fprintf(stderr, "--threshold %g: must be in [0, 1)\n", a->threshold); break;
+    case AMBS_ERR_BAD_CUTOFF:
+        fprintf(stderr, "--cutoff %g: must be above the threshold (%g) and at most 1\n", a->cutoff, a->threshold);
+        break;
+    case AMBS_ERR_BAD_SPREAD:
+        fprintf(stderr, "--spread %g,%g: must be 0..%g pixels\n", a->spread_x, a->spread_y, AMBS_MAX_SHIFT);
+        break;
+    case AMBS_ERR_BAD_OFFSET:
+        fprintf(stderr, "--offset %g,%g: must be within +-%g pixels\n", a->offset_x, a->offset_y, AMBS_MAX_SHIFT);
+        break;
+    case AMBS_ERR_BAD_SIGMA:
+        fprintf(stderr, "--blur %g: must be 0..%.2f pixels (the kernel reaches 3 sigma, at most %d pixels)\n",
+                o->blur.sigma, AMBS_MAX_BLUR_RADIUS / 3.0, AMBS_MAX_BLUR_RADIUS);
+        break;
+    case AMBS_ERR_BAD_TOLERANCE: fprintf(stderr, "--tolerance %g: must be in [0, 1]\n", o->blur.depth_tolerance); break;
+    case AMBS_ERR_BAD_STRENGTH: fprintf(stderr, "--strength %g: must be in (0, 1]\n", o->composite.strength); break;
+    default: fprintf(stderr, "%s\n", ambs_result_string(r)); break;
+    }
 }
 
 /* The float path on the same 8-bit depth: d / 255, result rounded to 8 bits. */
@@ -176,7 +281,7 @@ static ambs_result ambient_via_float(const ambs_ambient_plan *plan, const img *d
 {
     size_t n = (size_t)depth->width * (size_t)depth->height, i;
     float *fd = (float *)malloc(n * sizeof(float)), *fa = (float *)malloc(n * sizeof(float));
-    ambs_result r = AMBS_ERR_NULL_POINTER;
+    ambs_result r = AMBS_ERR_OUT_OF_MEMORY;
     if (fd && fa) {
         for (i = 0; i < n; ++i) fd[i] = (float)depth->pixels[i] / 255.0f;
         r = ambs_ambient_f32(plan, fd, depth->width, depth->height, 0, fa, 0);
@@ -186,6 +291,18 @@ static ambs_result ambient_via_float(const ambs_ambient_plan *plan, const img *d
     free(fd);
     free(fa);
     return r;
+}
+
+static double ms_since(clock_t t0) { return 1000.0 * (double)(clock() - t0) / CLOCKS_PER_SEC; }
+
+/* Writes one output; on failure says which file and why. */
+static int write_output(const char *path, const unsigned char *pixels, int w, int h, int channels)
+{
+    errno = 0;
+    if (img_write_any(path, pixels, w, h, channels)) return 1;
+    fprintf(stderr, "ambshadow_cli: cannot write %s: %s\n", path, errno ? strerror(errno) : "write failed");
+    remove(path); /* no half-written file */
+    return 0;
 }
 
 static int run(const options *o_in)
@@ -198,7 +315,9 @@ static int run(const options *o_in)
     ambs_blur_plan blur;
     ambs_result r = AMBS_OK;
     int status = 1, w, h;
-    size_t n, i;
+    size_t n, i, shaded = 0;
+    double t_ambient, t_blur, t_composite = 0.0;
+    clock_t t0;
     memset(&colour, 0, sizeof colour);
     if (!img_load_pnm(o.depth_path, &depth, err, sizeof err)) {
         fprintf(stderr, "ambshadow_cli: %s: %s\n", o.depth_path, err);
@@ -208,7 +327,8 @@ static int run(const options *o_in)
     h = depth.height;
     n = (size_t)w * (size_t)h;
     if (depth.channels != 1) {
-        fprintf(stderr, "ambshadow_cli: %s: the depth map must be a greyscale PGM\n", o.depth_path);
+        fprintf(stderr, "ambshadow_cli: %s: the depth map must be a greyscale PGM (it has %d channels)\n",
+                o.depth_path, depth.channels);
         goto done;
     }
     if (o.colour_path) {
@@ -217,8 +337,8 @@ static int run(const options *o_in)
             goto done;
         }
         if (colour.width != w || colour.height != h || colour.channels == 1) {
-            fprintf(stderr, "ambshadow_cli: %s: must be an RGB or RGBA image of the depth map's size\n",
-                    o.colour_path);
+            fprintf(stderr, "ambshadow_cli: %s: %dx%d with %d channel(s); needs RGB or RGBA of the depth map's %dx%d\n",
+                    o.colour_path, colour.width, colour.height, colour.channels, w, h);
             goto done;
         }
     }
@@ -239,19 +359,23 @@ static int run(const options *o_in)
     }
     if ((r = ambs_ambient_plan_init(&plan, &o.ambient)) != AMBS_OK ||
         (r = ambs_blur_plan_init(&blur, &o.blur)) != AMBS_OK) {
-        fprintf(stderr, "ambshadow_cli: bad parameters: %s\n", ambs_result_string(r));
+        explain(r, &o);
         goto done;
     }
     raw = (unsigned char *)malloc(n);
     tmp = (unsigned char *)malloc(n);
     blurred = (unsigned char *)malloc(n);
     if (!raw || !tmp || !blurred) {
-        fprintf(stderr, "ambshadow_cli: out of memory\n");
+        fprintf(stderr, "ambshadow_cli: out of memory for a %dx%d image\n", w, h);
         goto done;
     }
+    t0 = clock();
     r = o.use_float ? ambient_via_float(&plan, &depth, raw)
                     : ambs_ambient_u8(&plan, depth.pixels, w, h, 0, raw, 0);
+    t_ambient = ms_since(t0);
+    t0 = clock();
     if (r == AMBS_OK) r = ambs_blur_u8(&blur, raw, w, h, 0, depth.pixels, 0, tmp, 0, blurred, 0);
+    t_blur = ms_since(t0);
     if (r != AMBS_OK) {
         fprintf(stderr, "ambshadow_cli: %s\n", ambs_result_string(r));
         goto done;
@@ -260,24 +384,31 @@ static int run(const options *o_in)
         rgba = (unsigned char *)malloc(n * 4);
         final_rgba = (unsigned char *)malloc(n * 4);
         if (!rgba || !final_rgba) {
-            fprintf(stderr, "ambshadow_cli: out of memory\n");
+            fprintf(stderr, "ambshadow_cli: out of memory for a %dx%d image\n", w, h);
             goto done;
         }
         for (i = 0; i < n; ++i) {
             memcpy(rgba + 4 * i, colour.pixels + (size_t)colour.channels * i, 3);
             rgba[4 * i + 3] = colour.channels == 4 ? colour.pixels[4 * i + 3] : 255;
         }
+        t0 = clock();
         if ((r = ambs_composite(&o.composite, rgba, w, h, 0, blurred, 0, final_rgba, 0)) != AMBS_OK) {
-            fprintf(stderr, "ambshadow_cli: bad parameters: %s\n", ambs_result_string(r));
+            explain(r, &o);
             goto done;
         }
+        t_composite = ms_since(t0);
     }
-    if ((o.raw_path && !img_write_any(o.raw_path, raw, w, h, 1)) ||
-        (o.ambient_path && !img_write_any(o.ambient_path, blurred, w, h, 1)) ||
-        (o.out_path && !img_write_any(o.out_path, final_rgba, w, h, 4))) {
-        fprintf(stderr, "ambshadow_cli: cannot write an output file\n");
+    if ((o.raw_path && !write_output(o.raw_path, raw, w, h, 1)) ||
+        (o.ambient_path && !write_output(o.ambient_path, blurred, w, h, 1)) ||
+        (o.out_path && !write_output(o.out_path, final_rgba, w, h, 4)))
         goto done;
-    }
+    for (i = 0; i < n; ++i) shaded += blurred[i] < 255;
+    if (!o.quiet)
+        printf("ambshadow_cli: %s %dx%d: ambient %.1f ms, blur %.1f ms, composite %.1f ms; "
+               "%.1f%% of pixels shaded; wrote%s%s%s%s%s%s\n",
+               o.depth_path, w, h, t_ambient, t_blur, t_composite, 100.0 * (double)shaded / (double)n,
+               o.raw_path ? " " : "", o.raw_path ? o.raw_path : "", o.ambient_path ? " " : "",
+               o.ambient_path ? o.ambient_path : "", o.out_path ? " " : "", o.out_path ? o.out_path : "");
     status = 0;
 done:
     free(depth.pixels);

@@ -7,6 +7,7 @@
          E/D    offset y +/-                  R/F  cutoff +/-
          T/G    threshold +/-                 Y/H  blur sigma +/-
          U/J    strength +/-                  B    depth-aware blur on/off
+         I/K    layer spacing +/-
          Esc    quit                          (settings go to the title bar) */
 #define AMBSHADOW_IMPLEMENTATION
 #include "../ambshadow.h"
@@ -56,6 +57,8 @@ static void on_key(GLFWwindow *win, int key, int scancode, int action, int mods)
     case GLFW_KEY_U: d->composite.strength = clampf(d->composite.strength + 0.05f, 0, 1); break;
     case GLFW_KEY_J: d->composite.strength = clampf(d->composite.strength - 0.05f, 0, 1); break;
     case GLFW_KEY_B: d->blur.depth_aware = !d->blur.depth_aware; break;
+    case GLFW_KEY_I: a->layer_spacing = a->layer_spacing < 255 ? a->layer_spacing + 1 : 255; break;
+    case GLFW_KEY_K: a->layer_spacing = a->layer_spacing > 1 ? a->layer_spacing - 1 : 1; break;
     default: return;
     }
     d->dirty = 1;
@@ -126,9 +129,9 @@ int main(void)
                 ambs_blur_plan_init(&blur, &d.blur) != AMBS_OK)
                 break;
             snprintf(title, sizeof title,
-                     "ambshadow | spread %.1f,%.1f offset %.1f,%.1f thr %.3f cut %.3f blur %.2f%s str %.2f",
+                     "ambshadow | spread %.1f,%.1f offset %.1f,%.1f thr %.3f cut %.3f spacing %d blur %.2f%s str %.2f",
                      d.ambient.spread_x, d.ambient.spread_y, d.ambient.offset_x, d.ambient.offset_y,
-                     d.ambient.threshold, d.ambient.cutoff, d.blur.sigma,
+                     d.ambient.threshold, d.ambient.cutoff, d.ambient.layer_spacing, d.blur.sigma,
                      d.blur.depth_aware ? " aware" : "", d.composite.strength);
             glfwSetWindowTitle(win, title);
             d.dirty = 0;

@@ -139,7 +139,11 @@ static inline int img_read_pnm(const unsigned char *data, size_t size, img *out,
     }
     if (w < 1 || h < 1 || w > IMG_MAX_DIMENSION || h > IMG_MAX_DIMENSION)
         return img__fail(err, errlen, "image size out of range (1..16384 per side)");
-    if (maxval != 255) return img__fail(err, errlen, "only maxval 255 (8-bit) images are supported");
+    if (maxval != 255) {
+        if (err && errlen)
+            snprintf(err, errlen, "maxval %ld, only 8-bit (255) is read: try pamdepth 255", maxval);
+        return 0;
+    }
     bytes = (size_t)w * (size_t)h * (size_t)channels;
     if ((size_t)(c.end - c.p) < bytes) return img__fail(err, errlen, "truncated pixel data");
     out->pixels = (unsigned char *)malloc(bytes);

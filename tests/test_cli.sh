@@ -48,7 +48,8 @@ printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 2\nMAXVAL 255\n' >"$dir/noend.pam"
 printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 2\nMAXVAL 255\nENDHDR\n\001\002\003\004' >"$dir/depth2.pam"
 printf 'P7\nWIDTH 2\nHEIGHT 1\nBOGUS 1\nENDHDR\n' >"$dir/bogus.pam"
 
-one="--samples 1 --spread 0 --offset 1,0 --blur 0"
+loud="--samples 1 --spread 0 --offset 1,0 --blur 0"
+one="--quiet $loud"
 
 # Good runs: the raw map of a hand-computed case (x=0 sees L=10: 255 - 10.4 -> 245).
 if "$cli" $one --raw "$dir/raw.pgm" "$dir/d.pgm" && printf 'P5\n2 1\n255\n\365\377' | cmp -s - "$dir/raw.pgm"; then ok; else bad "raw map of the hand case"; fi
@@ -57,7 +58,7 @@ if "$cli" $one --float --raw "$dir/rawf.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pg
 # Composite: 200 * 245 / 255 = 192.2 -> 192, alpha kept from the PAM.
 if "$cli" $one --out "$dir/o.ppm" "$dir/d.pgm" "$dir/c.ppm" && printf 'P6\n2 1\n255\n\300\300\300\310\310\310' | cmp -s - "$dir/o.ppm"; then ok; else bad "PPM composite"; fi
 if "$cli" $one --out "$dir/o.png" --ambient "$dir/a.png" "$dir/d.pgm" "$dir/c.pam" && [ "$(head -c 4 "$dir/o.png" | od -An -c | tr -d ' ')" = "211PNG" ]; then ok; else bad "PNG outputs"; fi
-if "$cli" --seed-shader --depth-aware --blur 1.5 --ambient "$dir/a.pgm" "$dir/d.pgm" && [ -s "$dir/a.pgm" ]; then ok; else bad "seed shader + depth-aware"; fi
+if "$cli" --quiet --seed-shader --depth-aware --blur 1.5 --ambient "$dir/a.pgm" "$dir/d.pgm" && [ -s "$dir/a.pgm" ]; then ok; else bad "seed shader + depth-aware"; fi
 if "$cli" --help | grep -q -- '--seed-shader'; then ok; else bad "--help"; fi
 
 o="--raw $dir/out.pgm"
@@ -108,6 +109,44 @@ expect_error "strength" --strength 2 --out "$dir/out.pgm" "$dir/d.pgm" "$dir/c.p
 expect_error "tint pair" --tint 1,2 $o "$dir/d.pgm"
 expect_error "tint range" --tint 1,2,300 $o "$dir/d.pgm"
 expect_error "unwritable output" --raw "$dir/no/such/dir/x.pgm" "$dir/d.pgm"
+expect_error "layer spacing 0" --layer-spacing 0 $o "$dir/d.pgm"
+expect_error "layer spacing 256" --layer-spacing 256 $o "$dir/d.pgm"
+expect_error "strength 0" --strength 0 --out "$dir/out.ppm" "$dir/d.pgm" "$dir/c.ppm"
+expect_error "output over the input" --raw "$dir/d.pgm" "$dir/d.pgm"
+expect_error "two outputs, one file" --raw "$dir/out.pgm" --ambient "$dir/out.pgm" "$dir/d.pgm"
+expect_error "jpeg output" --out "$dir/o.jpg" "$dir/d.pgm" "$dir/c.ppm"
+expect_error "grey output as ppm" --raw "$dir/o.ppm" "$dir/d.pgm"
+
+# Messages name the value and what is allowed, in the CLI's terms (no
+# internal names), and the file and reason for I/O.
+# says NAME PATTERN ARGS...: the one stderr line matches PATTERN (grep -E)
+says() {
+    name=$1
+    pattern=$2
+    shift 2
+    "$cli" "$@" >"$dir/stdout" 2>"$dir/stderr"
+    if grep -qE -- "$pattern" "$dir/stderr" && ! grep -q 'AMBS_' "$dir/stderr"; then ok; else bad "$name: '$(cat "$dir/stderr")' does not match '$pattern'"; fi
+}
+says "cutoff names both values" '--cutoff 0.1: .*threshold \(0.2\)' --threshold 0.2 --cutoff 0.1 $o "$dir/d.pgm"
+says "blur names the value and range" '--blur 100: must be 0..21.33 pixels' --blur 100 $o "$dir/d.pgm"
+says "unwritable names the file and why" "cannot write $dir/no/such/dir/x.pgm: No such file" --raw "$dir/no/such/dir/x.pgm" "$dir/d.pgm"
+says "16-bit input says how to convert" 'maxval 65535.*pamdepth 255' $o "$dir/deep.pgm"
+says "overwrite refused by name" "--raw $dir/d.pgm: is an input file" --raw "$dir/d.pgm" "$dir/d.pgm"
+says "jpeg refused by name" "--out $dir/o.jpg: writes .png or .ppm" --out "$dir/o.jpg" "$dir/d.pgm" "$dir/c.ppm"
+says "colour size named" '3x1 with 3 channel.*2x1' --out "$dir/out.ppm" "$dir/d.pgm" "$dir/wide.ppm"
+if [ "$(cat "$dir/d.pgm" | od -An -tu1 | tr -s ' ')" = " 80 53 10 50 32 49 10 50 53 53 10 100 110" ]; then ok; else bad "the input survived"; fi
+
+# -h, the summary line and --quiet.
+if "$cli" -h | grep -q -- '--layer-spacing'; then ok; else bad "-h"; fi
+if "$cli" $loud --raw "$dir/r.pgm" "$dir/d.pgm" >"$dir/stdout" && [ "$(wc -l <"$dir/stdout")" -eq 1 ] &&
+   grep -qE '2x1: ambient [0-9.]+ ms, blur [0-9.]+ ms, composite [0-9.]+ ms; 50.0% of pixels shaded; wrote .*r.pgm' "$dir/stdout"; then ok; else bad "summary line: $(cat "$dir/stdout")"; fi
+if "$cli" --quiet $one --raw "$dir/r.pgm" "$dir/d.pgm" >"$dir/stdout" && [ ! -s "$dir/stdout" ]; then ok; else bad "--quiet"; fi
+
+# Layer spacing, a hand case: depth 0 then 64 at spacing 64 is the seed's
+# 4-level gap: 65280 - (5222 - 1024) = 61082 -> 239 (x=1 clamps: 255).
+printf 'P5\n2 1\n255\n\000\100' >"$dir/d64.pgm"
+if "$cli" $one --layer-spacing 64 --raw "$dir/r64.pgm" "$dir/d64.pgm" >/dev/null && printf 'P5\n2 1\n255\n\357\377' | cmp -s - "$dir/r64.pgm"; then ok; else bad "--layer-spacing 64 hand case"; fi
+if "$cli" $one --raw "$dir/r64s.pgm" "$dir/d64.pgm" >/dev/null && printf 'P5\n2 1\n255\n\377\377' | cmp -s - "$dir/r64s.pgm"; then ok; else bad "a 64-level gap casts nothing at the seed's spacing"; fi
 
 echo "$suite: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -331,6 +331,7 @@ static void test_fast_matches_reference(void)
             p.threshold = (float)(r % 50) / 1000.0f;
             p.cutoff = p.threshold + 0.001f + (float)((r >> 7) % 300) / 1000.0f;
             if (p.cutoff > 1.0f || trial % 5 == 0) p.cutoff = 1.0f; /* cutoff_q 65280: 16 bits unsigned */
+            if (trial % 3 == 1) p.layer_spacing = (int)((r >> 11) % 256); /* 0 = 4 */
             CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
             for (y = 0; y < h; ++y)
                 for (i = 0; i < stride; ++i)
@@ -342,6 +343,171 @@ static void test_fast_matches_reference(void)
             CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, d, w, h, stride, fast, stride, h / 3, h), AMBS_OK);
             CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, w, h, stride, ref, stride, 0, h), AMBS_OK);
             bad += memcmp(fast, ref, (size_t)(stride * h)) != 0;
+        }
+    CHECK_EQ_INT(bad, 0);
+}
+
+/* ---- layer spacing ------------------------------------------------------------- */
+
+/* A map of layer numbers 0..layers-1 in blocks, each times spacing. */
+static void layer_numbers(unsigned char *d, int w, int h, int layers, int spacing, unsigned seed)
+{
+    int x, y;
+    for (y = 0; y < h; ++y)
+        for (x = 0; x < w; ++x)
+            d[(size_t)y * (size_t)w + (size_t)x] =
+                (unsigned char)(spacing * (int)(hash2((unsigned)(x / 4) + seed, (unsigned)(y / 3)) % (unsigned)layers));
+}
+
+/* Layers S levels apart with layer_spacing S give exactly the bytes of the
+   same layers 4 levels apart with the seed's values: the seed's look at any
+   spacing (the natural one: the fixed point rounds only once, and a gap of
+   g layers is g * 1024 seed 1/256-levels exactly). */
+static void test_layer_spacing_matches_seed_scale(void)
+{
+    enum { W = 61, H = 47 };
+    static const int spacings[] = {1, 2, 3, 5, 16, 64, 100, 128, 255};
+    static unsigned char seed_d[W * H], d[W * H], want[W * H], got[W * H], ref[W * H];
+    static float seed_f[W * H], df[W * H], want_f[W * H], got_f[W * H];
+    size_t k;
+    int i;
+    for (k = 0; k < sizeof spacings / sizeof spacings[0]; ++k) {
+        int s = spacings[k], layers = s >= 4 ? 255 / s + 1 : 64, trial;
+        for (trial = 0; trial < 3; ++trial) {
+            ambs_ambient_params p = ambs_ambient_default();
+            ambs_ambient_plan seed_plan, plan;
+            float max_f = 0.0f;
+            if (trial == 1) { p.spread_x = 12.0f; p.spread_y = 9.0f; p.cutoff = 0.3f; }
+            if (trial == 2) { p.threshold = 0.0f; p.cutoff = 1.0f; }
+            layer_numbers(seed_d, W, H, layers, 4, (unsigned)(trial + 10 * s));
+            layer_numbers(d, W, H, layers, s, (unsigned)(trial + 10 * s));
+            CHECK_EQ_INT(ambs_ambient_plan_init(&seed_plan, &p), AMBS_OK);
+            p.layer_spacing = s;
+            CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&seed_plan, seed_d, W, H, 0, want, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, got, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, W, H, 0, ref, 0, 0, H), AMBS_OK);
+            CHECK(memcmp(want, got, sizeof got) == 0);
+            CHECK(memcmp(want, ref, sizeof ref) == 0);
+            /* float depth: the same within float rounding (no gap sits near
+               threshold or cutoff here) */
+            for (i = 0; i < W * H; ++i) {
+                seed_f[i] = seed_d[i] / 255.0f;
+                df[i] = d[i] / 255.0f;
+            }
+            CHECK_EQ_INT(ambs_ambient_f32(&seed_plan, seed_f, W, H, 0, want_f, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_f32(&plan, df, W, H, 0, got_f, 0), AMBS_OK);
+            for (i = 0; i < W * H; ++i)
+                if (fabsf(want_f[i] - got_f[i]) > max_f) max_f = fabsf(want_f[i] - got_f[i]);
+            CHECK(max_f < 1e-4f);
+        }
+    }
+}
+
+/* Hand cases at layer spacing 64, one sample one pixel right. */
+static void test_layer_spacing_hand(void)
+{
+    /* 0 -> 64: L = 64 is 4 seed levels: 65280 - (5222 - 1024) = 61082 -> 239.
+       0 -> 63: 63 * 1024 / 64 = 1008: 61066 -> 239 (it casts: 3.94 > 2.55).
+       0 -> 40: 2.5 seed levels, not above 2.55: 255 (level_min = 41).
+       0 -> 255: 15.94 seed levels: 65280 - 5222 + 4080 = 64138 -> 251. */
+    static const unsigned char depth[8] = {0, 64, 0, 63, 0, 40, 0, 255};
+    static const unsigned char want[8] = {239, 255, 239, 255, 255, 255, 251, 255};
+    ambs_ambient_params p = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    static const float zeros[2] = {0.0f, 0.0f};
+    unsigned char out[8];
+    int x;
+    p.sample_count = 1;
+    p.samples = zeros;
+    p.offset_x = 1.0f;
+    p.offset_y = 0.0f;
+    p.layer_spacing = 64;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    CHECK_EQ_INT(plan.level_min, 41);  /* 0.01 * 255 * 64 / 4 = 40.8 */
+    CHECK_EQ_INT(plan.level_max, 255); /* 0.08 * 255 * 16 = 326.4, clamped */
+    /* each pixel alone: a 2x1 image so the sample is the right neighbour */
+    for (x = 0; x < 8; x += 2) {
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, depth + x, 2, 1, 0, out + x, 0), AMBS_OK);
+        CHECK_EQ_INT(out[x], want[x]);
+    }
+    /* layer_spacing 0 is the seed's 4 */
+    p.layer_spacing = 0;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    CHECK_EQ_INT(plan.layer_spacing, AMBS_SEED_LAYER_SPACING);
+    p.layer_spacing = 256;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_BAD_LAYER_SPACING);
+    p.layer_spacing = -1;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_BAD_LAYER_SPACING);
+}
+
+/* Section 6's spacing formula re-derived in double, sample by sample, on
+   random maps, spacings and sample sets, against the reference. */
+static void test_layer_spacing_double(void)
+{
+    enum { W = 37, H = 29 };
+    static unsigned char d[W * H], out[W * H];
+    int trial, x, y, i, bad = 0;
+    for (trial = 0; trial < 40; ++trial) {
+        unsigned r = hash2((unsigned)trial, 99u);
+        ambs_ambient_params p = ambs_ambient_default();
+        ambs_ambient_plan plan;
+        p.layer_spacing = 1 + (int)(r % 255);
+        p.threshold = (float)(r % 40) / 1000.0f;
+        p.cutoff = p.threshold + 0.02f + (float)((r >> 8) % 500) / 1000.0f;
+        p.spread_x = p.spread_y = 3.0f + (float)(trial % 5);
+        for (i = 0; i < W * H; ++i) d[i] = (unsigned char)(hash2((unsigned)i / 3, r) % 256);
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, W, H, 0, out, 0, 0, H), AMBS_OK);
+        for (y = 0; y < H; ++y)
+            for (x = 0; x < W; ++x) {
+                double n = 0, lsum = 0, t = (double)p.threshold * 255.0, c = (double)p.cutoff * 255.0, a;
+                for (i = 0; i < plan.count; ++i) {
+                    int sx = x + plan.dx[i] < 0 ? 0 : x + plan.dx[i] >= W ? W - 1 : x + plan.dx[i];
+                    int sy = y + plan.dy[i] < 0 ? 0 : y + plan.dy[i] >= H ? H - 1 : y + plan.dy[i];
+                    double seed_levels = (double)(d[sy * W + sx] - d[y * W + x]) * 4.0 / p.layer_spacing;
+                    if (t < seed_levels && seed_levels < c) { n += 1; lsum += d[sy * W + sx] - d[y * W + x]; }
+                }
+                a = 65280.0 - (n * floor(c * 256.0 + 0.5) - floor(lsum * 1024.0 / p.layer_spacing + 0.5));
+                bad += out[y * W + x] != (int)floor(((a < 0 ? 0 : a) + 128.0) / 256.0);
+            }
+    }
+    CHECK_EQ_INT(bad, 0);
+}
+
+/* Layers at a game's natural numbers (64, 128, 255 over a background 0)
+   cast nothing with the seed's spacing and the seed's look with theirs. */
+static void test_layer_spacing_natural_depths(void)
+{
+    enum { W = 120, H = 90 };
+    static unsigned char d[W * H], out[W * H];
+    ambs_ambient_params p = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    int x, y, shaded_seed = 0, shaded = 0;
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x)
+            d[y * W + x] = (unsigned char)(x > 80 && y > 20 ? 255 : x > 50 && y > 40 ? 128 : x > 20 && y > 10 ? 64 : 0);
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, out, 0), AMBS_OK);
+    for (x = 0; x < W * H; ++x) shaded_seed += out[x] < 255;
+    p.layer_spacing = 64;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, out, 0), AMBS_OK);
+    for (x = 0; x < W * H; ++x) shaded += out[x] < 255;
+    CHECK_EQ_INT(shaded_seed, 0);
+    CHECK(shaded > 100);
+}
+
+/* The SIMD finish divides by S in float; it is exact for every numerator
+   the 8-bit path can make (brute force, all S and all level sums). */
+static void test_layer_spacing_float_division(void)
+{
+    int s, lsum, bad = 0;
+    for (s = 1; s <= 255; ++s)
+        for (lsum = 0; lsum <= AMBS_MAX_SAMPLES * 255; ++lsum) {
+            int n = 1024 * lsum + s / 2;
+            volatile float q = (float)n / (float)s;
+            bad += (int)q != n / s;
         }
     CHECK_EQ_INT(bad, 0);
 }
@@ -617,10 +783,14 @@ static void test_composite_rounding_exhaustive(void)
             bad += out[i] != want;
         }
     CHECK_EQ_INT(bad, 0);
-    /* strength 0: the colour unchanged; in place gives the same bytes. */
+    /* strength 0 (a zeroed struct) is refused, not a silent "no shadow";
+       a strength that rounds to s = 0 leaves the colour unchanged. */
     cp.strength = 0.0f;
+    CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, out, 0), AMBS_ERR_BAD_STRENGTH);
+    cp.strength = 0.001f;
     CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, out, 0), AMBS_OK);
     CHECK(memcmp(out, rgba, sizeof rgba) == 0);
+    /* in place gives the same bytes */
     cp.strength = 1.0f;
     CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, out, 0), AMBS_OK);
     CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, rgba, 0), AMBS_OK);
@@ -649,7 +819,7 @@ static void test_composite_strength_tint(void)
    for every ambient byte, several colours, strengths and tints. */
 static void test_composite_formula(void)
 {
-    static const float strengths[] = {0.0f, 0.2f, 0.5f, 0.77f, 1.0f};
+    static const float strengths[] = {0.001f, 0.2f, 0.5f, 0.77f, 1.0f};
     static const unsigned char tints[][3] = {{0, 0, 0}, {255, 255, 255}, {30, 140, 255}, {1, 128, 254}};
     unsigned char rgba[256 * 4], amb[256], out[256 * 4];
     size_t s, t;
@@ -947,8 +1117,13 @@ static void test_bad_images(void)
         broken.level_min = 0;
         EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_THRESHOLD);
         broken = plan;
-        broken.level_max = 255;
+        broken.level_max = 256;
         EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_CUTOFF);
+        broken = plan;
+        broken.layer_spacing = 0;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_LAYER_SPACING);
+        broken.layer_spacing = 256;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_LAYER_SPACING);
         broken = plan;
         broken.cutoff_q = -1;
         EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_CUTOFF);
@@ -1074,6 +1249,11 @@ int main(int argc, char **argv)
     TEST(test_ambient_f32_non_finite);
     TEST(test_seed_shader_preset);
     TEST(test_fast_matches_reference);
+    TEST(test_layer_spacing_matches_seed_scale);
+    TEST(test_layer_spacing_hand);
+    TEST(test_layer_spacing_double);
+    TEST(test_layer_spacing_natural_depths);
+    TEST(test_layer_spacing_float_division);
     TEST(test_scroll_shifts_ambient);
     TEST(test_row_splits_match_whole);
     TEST(test_blur_weights);

@@ -251,8 +251,9 @@ static void hard_depth(unsigned char *d, int w, int h, int kind)
             int v;
             if (kind == 0) v = 100 + steps[(x / 3 + y / 2) % 8];
             else if (kind == 1) v = (x + y) % 7 == 0 ? 0 : 3; /* nearly every sample a maximal caster */
+            else if (kind == 4) v = 64 * (int)(hash2((unsigned)x / 4, (unsigned)y / 3) % 5); /* 0..256 */
             else v = (int)(r % 256);
-            d[(size_t)y * (size_t)w + (size_t)x] = (unsigned char)v;
+            d[(size_t)y * (size_t)w + (size_t)x] = (unsigned char)(v > 255 ? 255 : v);
         }
 }
 
@@ -268,7 +269,7 @@ static void test_hard_cases(ambs_gl *ctx)
         spiral[2 * k + 1] = (float)(r * sin(a));
     }
     for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k)
-        for (kind = 0; kind < 4; ++kind) {
+        for (kind = 0; kind < 5; ++kind) {
             int w = sizes[k][0], h = sizes[k][1];
             size_t n = (size_t)w * (size_t)h, i;
             unsigned char *d = (unsigned char *)malloc(n), *c = (unsigned char *)malloc(4 * n);
@@ -278,7 +279,8 @@ static void test_hard_cases(ambs_gl *ctx)
             hard_depth(d, w, h, kind);
             for (i = 0; i < 4 * n; ++i) c[i] = (unsigned char)hash2((unsigned)i, 5u);
             pc.name = kind == 0 ? "threshold/cutoff steps" : kind == 1 ? "dense casters"
-                    : kind == 2 ? "noise" : "largest arrays: 64 samples, blur radius 64";
+                    : kind == 2 ? "noise, layer spacing 37" : kind == 3 ? "largest arrays: 64 samples, blur radius 64"
+                    : "layers 64 apart, layer spacing 64";
             pc.w = w;
             pc.h = h;
             pc.depth = d;
@@ -295,6 +297,7 @@ static void test_hard_cases(ambs_gl *ctx)
                 pc.ambient.spread_y = 25.0f;
                 pc.ambient.threshold = 0.2f; /* 0.2f*255 lands just above level 51 */
                 pc.ambient.cutoff = 0.6f;
+                pc.ambient.layer_spacing = 37; /* odd: the 1/256 rounding of 1024 L / S is live */
             }
             if (kind == 3) { /* the largest uniform arrays the shaders declare */
                 pc.ambient.sample_count = AMBS_MAX_SAMPLES;
@@ -302,6 +305,7 @@ static void test_hard_cases(ambs_gl *ctx)
                 pc.ambient.spread_x = pc.ambient.spread_y = 7.0f;
                 pc.ambient.cutoff = 0.5f;
             }
+            if (kind == 4) pc.ambient.layer_spacing = 64;
             pc.blur = ambs_blur_default();
             pc.blur.sigma = kind == 2 ? 4.5f : kind == 3 ? 21.3f : 1.3f; /* 21.3: radius 64 */
             pc.blur.depth_aware = kind != 1 && kind != 3;
@@ -391,31 +395,35 @@ static void test_float_path(ambs_gl *ctx)
     enum { W = 257, H = 131 };
     static float fd[W * H], fa[W * H];
     static unsigned char want[W * H], gpu[W * H];
+    static const int spacings[2] = {AMBS_SEED_LAYER_SPACING, 16};
     ambs_ambient_params p = ambs_ambient_default();
     ambs_ambient_plan plan;
-    int i, max_diff;
+    int i, k, max_diff;
     size_t diff;
     for (i = 0; i < W * H; ++i) {
         unsigned r = hash2((unsigned)i, 9u);
         /* layers with jitter: differences near threshold and cutoff in float */
         fd[i] = (float)((r >> 4) % 6) * 0.03f + (float)(r % 1000) * 1e-5f;
     }
-    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, fd, W, H, 0, fa, 0), AMBS_OK);
-    for (i = 0; i < W * H; ++i) want[i] = (unsigned char)floor((double)fa[i] * 255.0 + 0.5);
-    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fd, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_ambient(ctx, &plan, 0, 1), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, gpu, 0), AMBS_OK);
-    diff = count_diff(gpu, want, (size_t)W * H, &max_diff);
-    printf("  float path: %zu of %d pixels differ from the CPU float path rounded to 8 bits, max %d\n",
-           diff, W * H, max_diff);
-    /* The bound: GPU float arithmetic and its float-to-unorm rounding may
-       differ from the CPU's only within rounding of a level or of the
-       threshold/cutoff comparisons: at most one level, on at most 1% of
-       pixels. */
-    CHECK(max_diff <= 1);
-    CHECK(diff * 100 <= (size_t)W * H);
+    for (k = 0; k < 2; ++k) {
+        p.layer_spacing = spacings[k];
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_f32(&plan, fd, W, H, 0, fa, 0), AMBS_OK);
+        for (i = 0; i < W * H; ++i) want[i] = (unsigned char)floor((double)fa[i] * 255.0 + 0.5);
+        CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+        CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fd, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_gl_ambient(ctx, &plan, 0, 1), AMBS_OK);
+        CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, gpu, 0), AMBS_OK);
+        diff = count_diff(gpu, want, (size_t)W * H, &max_diff);
+        printf("  float path, layer spacing %d: %zu of %d pixels differ from the CPU float path rounded to 8 bits, max %d\n",
+               spacings[k], diff, W * H, max_diff);
+        /* The bound: GPU float arithmetic and its float-to-unorm rounding may
+           differ from the CPU's only within rounding of a level or of the
+           threshold/cutoff comparisons: at most one level, on at most 1% of
+           pixels. */
+        CHECK(max_diff <= 1);
+        CHECK(diff * 100 <= (size_t)W * H);
+    }
     CHECK_NO_GL_ERROR();
 }
 

@@ -29,6 +29,7 @@ enum { W = 800, H = 600 };
     X(OFFSET_Y,     "offset y (px, +down)",    -20,    20,    0.1,   -1.8)     \
     X(THRESHOLD,    "threshold",               0,      0.2,   0.001, 0.01)     \
     X(CUTOFF,       "cutoff",                  0.001,  0.5,   0.001, 0.08)     \
+    X(SPACING,      "layer spacing (levels)",  1,      64,    1,     4)        \
     X(SIGMA,        "blur sigma (px)",         0,      21.3,  0.05,  2)        \
     X(DEPTH_AWARE,  "depth-aware blur",        0,      1,     1,     0)        \
     X(STRENGTH,     "strength",                0,      1,     0.01,  1)        \
@@ -104,6 +105,7 @@ static void apply_controls(void)
     ap.offset_y = v[DEMO_OFFSET_Y];
     ap.threshold = v[DEMO_THRESHOLD];
     ap.cutoff = v[DEMO_CUTOFF];
+    ap.layer_spacing = (int)v[DEMO_SPACING];
     bp.sigma = v[DEMO_SIGMA];
     bp.depth_aware = v[DEMO_DEPTH_AWARE] != 0;
     cp.strength = v[DEMO_STRENGTH];
