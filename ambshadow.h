@@ -153,8 +153,15 @@
        s  = floor(strength * 255 + 0.5)
        ae = 255 - div255((255 - a) * s)          shade scaled by strength
        f  = ae + div255((255 - ae) * tint_c)     shadow colour tint_c
-       out_c = div255(c * f),  out_alpha = alpha
+       out_c = div255(c * f),  out_alpha = alpha          (AMBS_BLEND_REPLACE)
    With strength 1 and tint black: out_c = round(c * a / 255).
+   AMBS_BLEND_OVER puts that over what out already holds, with A = alpha:
+       out_c = min(255, div255(c * f) + div255(out_c * (255 - A)))
+       out_alpha = A + div255(out_alpha * (255 - A))
+   i.e. the colour image counts as premultiplied, which is exactly what
+   the colour pass's "over" into a transparent (0, 0, 0, 0) image makes;
+   where A = 0 the caller's pixel is kept, where A = 255 replaced. The GL
+   path does it with blending (ONE, ONE_MINUS_SRC_ALPHA): within 1 level.
 
    Colour pass: out_c = div255(src_c * A + dst_c * (255 - A)),
    out_alpha = A + div255(dst_alpha * (255 - A)), A = sprite alpha; the depth
@@ -313,6 +320,7 @@ typedef enum ambs_result {
     AMBS_ERR_GL_LINK,
     AMBS_ERR_GL_FRAMEBUFFER,
     AMBS_ERR_GL_NOT_SIZED,
+    AMBS_ERR_GL_BAD_NAME,
     AMBS_RESULT_COUNT
 } ambs_result;
 
@@ -432,9 +440,19 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(const ambs_blur_plan *plan,
     unsigned char *dst, int dst_stride, int y0, int y1);
 
 /* ---- composite --------------------------------------------------------- */
+/* How the composite meets what is already in its output. */
+typedef enum ambs_blend {
+    AMBS_BLEND_REPLACE = 0, /* out = the shaded colour, alpha kept            */
+    AMBS_BLEND_OVER         /* the shaded colour "over" what out holds, by the
+                               colour's alpha A, as premultiplied colour
+                               (section 6): the caller's own background
+                               survives where the colour is clear        */
+} ambs_blend;
+
 typedef struct ambs_composite_params {
     float         strength; /* (0, 1]: how much of the shade; 1 = full    */
     unsigned char tint[3];  /* colour of full shadow; black by default    */
+    ambs_blend    blend;    /* AMBS_BLEND_REPLACE by default              */
 } ambs_composite_params;
 
 AMBSHADOW_DEF ambs_composite_params ambs_composite_default(void);
@@ -450,10 +468,16 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     unsigned char *out, int out_stride, int y0, int y1);
 
 /* ---- colour + depth pass ----------------------------------------------- */
+/* One sprite for both paths: the CPU draws rgba, the GL path texture. */
 typedef struct ambs_sprite {
-    const unsigned char *rgba; /* straight-alpha RGBA8 pixels             */
-    int width, height, stride; /* stride in bytes, 0 = width * 4          */
-    int x, y;                  /* top-left on screen, may be off screen   */
+    const unsigned char *rgba; /* CPU: straight-alpha RGBA8 pixels        */
+    unsigned int texture;      /* GL: an RGBA8 texture, row 0 = the
+                                  sprite's TOP (as glTexImage2D of an
+                                  image file's rows), complete            */
+    int width, height, stride; /* size in pixels; stride in bytes (CPU),
+                                  0 = width * 4                           */
+    int x, y;                  /* top-left on screen, pixels, +y down;
+                                  may be off screen                       */
     unsigned char depth;       /* layer depth level, 255 = nearest        */
 } ambs_sprite;
 
@@ -490,13 +514,33 @@ typedef enum ambs_gl_texture_id {
     AMBS_GL_TEXTURE_COUNT
 } ambs_gl_texture_id;
 
-typedef struct ambs_gl_sprite {
-    unsigned int texture; /* RGBA8, complete, row 0 = TOP of the sprite
-                             (as glTexImage2D of an image file's rows)   */
-    int width, height;    /* its size in texels                          */
-    int x, y;             /* top-left on screen, pixels, +y down         */
-    unsigned char depth;  /* layer depth level                           */
-} ambs_gl_sprite;
+/* Where a pass draws: a rectangle of a framebuffer, in the library's
+   coordinates (top-left origin, +y down, like everything else). Zero means
+   default throughout: the window's framebuffer, of the context's size,
+   all of it. */
+typedef struct ambs_gl_target {
+    unsigned int framebuffer; /* 0 = the default framebuffer (the window) */
+    int fb_width, fb_height;  /* that framebuffer's size; 0 = the context's
+                                 (pass the window's, e.g. from
+                                 glfwGetFramebufferSize)                 */
+    int x, y;                 /* the rectangle's top-left in it           */
+    int width, height;        /* its size; 0 = the rest of the framebuffer */
+} ambs_gl_target;
+
+/* What the passes after the sprites read and where the composite goes.
+   Zero means default throughout: the seed's ambient plan, the default
+   blur, the default composite, the context's own textures, the window. */
+typedef struct ambs_gl_passes {
+    const ambs_ambient_plan     *ambient;   /* NULL = ambs_ambient_default() */
+    const ambs_blur_plan        *blur;      /* NULL = ambs_blur_default()    */
+    const ambs_composite_params *composite; /* NULL = ambs_composite_default() */
+    unsigned int depth_texture;  /* 0 = the context's DEPTH (DEPTH_F32 when
+                                    depth_is_float); else the caller's R8
+                                    (or float) texture of the context's size */
+    int          depth_is_float; /* the ambient pass reads float depth    */
+    unsigned int colour_texture; /* 0 = the context's COLOUR              */
+    ambs_gl_target target;       /* where the composite draws             */
+} ambs_gl_passes;
 
 /* The embedded GLSL. */
 typedef enum ambs_gl_shader_id {
@@ -523,7 +567,7 @@ AMBSHADOW_DEF unsigned int ambs_gl_texture(const ambs_gl *gl, ambs_gl_texture_id
 
 /* CPU <-> GL copies of the context's textures, in the CPU convention (row
    0 = top; the helpers flip). DEPTH_F32 takes floats, COLOUR RGBA8, the
-   rest one byte a pixel. Not per-frame calls: they go row by row. */
+   rest one byte a pixel. One GL transfer each; a read waits for the GPU. */
 AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *gl, ambs_gl_texture_id id,
                                          const void *pixels, int stride);
 AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *gl, ambs_gl_texture_id id,
@@ -534,36 +578,37 @@ AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *gl, const unsigned 
     int width, int height, int stride, unsigned int *texture);
 AMBSHADOW_DEF void ambs_gl_delete_texture(ambs_gl *gl, unsigned int texture);
 
-/* The passes. Each saves and restores the GL state it touches. */
+/* The framebuffer that renders into one of the context's textures (0 for
+   DEPTH_F32): bind COLOUR's to draw your own background and sprites with
+   your own GL (one colour attachment, location 0), DEPTH's to write depth
+   levels (red = level / 255) for your own drawing. Restore your state. */
+AMBSHADOW_DEF unsigned int ambs_gl_framebuffer(const ambs_gl *gl, ambs_gl_texture_id id);
+
+/* The passes, in pipeline order. Each saves and restores the GL state it
+   touches. */
 AMBSHADOW_DEF ambs_result ambs_gl_clear(ambs_gl *gl, const unsigned char rgba[4],
                                         unsigned char depth);
-/* with_colour: "over" into COLOUR too (one draw, two targets); else depth only. */
-AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *gl, const ambs_gl_sprite *sprites,
+/* with_colour: "over" into COLOUR too (one draw, two targets); else depth
+   only. Each sprite's texture must be a name GL knows. */
+AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *gl, const ambs_sprite *sprites,
                                                int count, int with_colour);
-/* depth_texture 0 = the context's DEPTH (or DEPTH_F32 when depth_is_float);
-   else the caller's R8 (or float) texture of the context's size. */
-AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *gl, const ambs_ambient_plan *plan,
-                                          unsigned int depth_texture, int depth_is_float);
-/* RAW_AMBIENT -> BLUR_TMP -> AMBIENT; depth-aware plans read depth_texture
-   (0 = the context's DEPTH; always an 8-bit texture). */
-AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *gl, const ambs_blur_plan *plan,
-                                       unsigned int depth_texture);
-/* colour_texture x AMBIENT into framebuffer (0 = default) at the viewport
-   (x, y, w, h) (w = 0: the context's size at 0, 0); nearest scaling. */
-AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *gl, const ambs_composite_params *params,
-    unsigned int colour_texture, unsigned int framebuffer, int x, int y, int w, int h);
-/* The whole chain after the sprites, in one call: ambient (8-bit depth),
-   blur, composite; the textures and viewport as for the three calls. All
-   input is checked first, so on an error nothing is drawn. */
-AMBSHADOW_DEF ambs_result ambs_gl_run_passes(ambs_gl *gl, const ambs_ambient_plan *plan,
-    const ambs_blur_plan *blur, const ambs_composite_params *params,
-    unsigned int depth_texture, unsigned int colour_texture,
-    unsigned int framebuffer, int x, int y, int w, int h);
+/* depth -> RAW_AMBIENT with passes->ambient (NULL passes: all defaults). */
+AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *gl, const ambs_gl_passes *passes);
+/* RAW_AMBIENT -> BLUR_TMP -> AMBIENT with passes->blur; a depth-aware plan
+   reads passes->depth_texture (8-bit). */
+AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *gl, const ambs_gl_passes *passes);
+/* colour x AMBIENT into passes->target, nearest-scaled to its rectangle;
+   passes->composite->blend says whether it replaces what is there or goes
+   over it (GL blending: within 1 level of the CPU's "over"). */
+AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *gl, const ambs_gl_passes *passes);
+/* The three in one call. All input is checked first, so on an error
+   nothing is drawn. */
+AMBSHADOW_DEF ambs_result ambs_gl_run_passes(ambs_gl *gl, const ambs_gl_passes *passes);
 /* Draws one of the context's textures as it is (one-channel maps as grey,
-   alpha 1) into framebuffer at the viewport, like ambs_gl_composite: for
-   looking at a stage. Not for DEPTH_F32. */
+   alpha 1) into target (NULL: the window, the context's size), like the
+   composite: for looking at a stage. Not for DEPTH_F32. */
 AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id,
-    unsigned int framebuffer, int x, int y, int w, int h);
+                                       const ambs_gl_target *target);
 
 #endif /* AMBSHADOW_NO_GL */
 
@@ -619,7 +664,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     switch (r) {
     case AMBS_OK:                   return "success";
     case AMBS_ERR_NULL_POINTER:     return "a required pointer is NULL";
-    case AMBS_ERR_BAD_SIZE:         return "width or height is not in 1..AMBSHADOW_MAX_DIMENSION";
+    case AMBS_ERR_BAD_SIZE:         return "width or height is not in 1..AMBSHADOW_MAX_DIMENSION (nor above GL_MAX_TEXTURE_SIZE on the GL path)";
     case AMBS_ERR_BAD_STRIDE:       return "a stride is negative, shorter than a row, or not a multiple of the pixel size";
     case AMBS_ERR_TOO_LARGE:        return "the image extent overflows the address space";
     case AMBS_ERR_MISALIGNED:       return "a float buffer is not aligned to float";
@@ -636,7 +681,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_BAD_TOLERANCE:    return "depth_tolerance is not in [0, 1]";
     case AMBS_ERR_BAD_STRENGTH:     return "strength is not in (0, 1] (a zeroed ambs_composite_params: start from ambs_composite_default())";
     case AMBS_ERR_BAD_LAYER_SPACING: return "layer_spacing is not in 0..255 levels (0 = the seed's 4)";
-    case AMBS_ERR_BAD_SPRITE:       return "a sprite has no pixels, a bad size or a bad stride";
+    case AMBS_ERR_BAD_SPRITE:       return "a sprite has no pixels (CPU) or no texture GL knows (GL), a bad size or a bad stride";
     case AMBS_ERR_BAD_ARGUMENT:     return "an enum argument is out of range";
     case AMBS_ERR_OUT_OF_MEMORY:    return "out of memory";
     case AMBS_ERR_GL_LOAD:          return "a required GL function could not be loaded (GL 3.3 or GLES 3.0 needed)";
@@ -644,6 +689,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_GL_LINK:          return "a program failed to link (see the log)";
     case AMBS_ERR_GL_FRAMEBUFFER:   return "a framebuffer is incomplete";
     case AMBS_ERR_GL_NOT_SIZED:     return "ambs_gl_resize has not been called";
+    case AMBS_ERR_GL_BAD_NAME:      return "a texture or framebuffer name is not one this GL context knows (never created, or deleted)";
     case AMBS_RESULT_COUNT:         break;
     }
     return "unknown ambshadow result code";
@@ -1315,6 +1361,7 @@ AMBSHADOW_DEF ambs_composite_params ambs_composite_default(void)
     ambs_composite_params p;
     p.strength = 1.0f;
     p.tint[0] = p.tint[1] = p.tint[2] = 0;
+    p.blend = AMBS_BLEND_REPLACE;
     return p;
 }
 
@@ -1324,6 +1371,7 @@ static ambs_result ambs__check_composite(const ambs_composite_params *params)
 {
     if (!params) return AMBS_ERR_NULL_POINTER;
     if (!ambs__finite(params->strength)) return AMBS_ERR_NOT_FINITE;
+    if (params->blend != AMBS_BLEND_REPLACE && params->blend != AMBS_BLEND_OVER) return AMBS_ERR_BAD_ARGUMENT;
     return params->strength <= 0.0f || params->strength > 1.0f ? AMBS_ERR_BAD_STRENGTH : AMBS_OK;
 }
 
@@ -1360,11 +1408,21 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
         const unsigned char *src = rgba + (size_t)y * cs;
         const unsigned char *amb = ambient + (size_t)y * as;
         unsigned char *dst = out + (size_t)y * os;
-        for (x = 0; x < width; ++x) {
-            for (c = 0; c < 3; ++c)
-                dst[4 * x + c] = (unsigned char)ambs__div255(src[4 * x + c] * factor[c][amb[x]]);
-            dst[4 * x + 3] = src[4 * x + 3];
-        }
+        if (params->blend == AMBS_BLEND_OVER)
+            for (x = 0; x < width; ++x) {
+                int a = src[4 * x + 3];
+                for (c = 0; c < 3; ++c) {
+                    int v = ambs__div255(src[4 * x + c] * factor[c][amb[x]]) + ambs__div255(dst[4 * x + c] * (255 - a));
+                    dst[4 * x + c] = (unsigned char)(v > 255 ? 255 : v);
+                }
+                dst[4 * x + 3] = (unsigned char)(a + ambs__div255(dst[4 * x + 3] * (255 - a)));
+            }
+        else
+            for (x = 0; x < width; ++x) {
+                for (c = 0; c < 3; ++c)
+                    dst[4 * x + c] = (unsigned char)ambs__div255(src[4 * x + c] * factor[c][amb[x]]);
+                dst[4 * x + 3] = src[4 * x + 3];
+            }
     }
     return AMBS_OK;
 }
@@ -1535,7 +1593,7 @@ enum {
     AMBS__GL_UNPACK_SKIP_ROWS = 0x0CF3, AMBS__GL_UNPACK_SKIP_PIXELS = 0x0CF4,
     AMBS__GL_UNPACK_ALIGNMENT = 0x0CF5, AMBS__GL_PACK_ROW_LENGTH = 0x0D02,
     AMBS__GL_PACK_SKIP_ROWS = 0x0D03, AMBS__GL_PACK_SKIP_PIXELS = 0x0D04,
-    AMBS__GL_PACK_ALIGNMENT = 0x0D05, AMBS__GL_TEXTURE_2D = 0x0DE1, AMBS__GL_UNSIGNED_BYTE = 0x1401,
+    AMBS__GL_PACK_ALIGNMENT = 0x0D05, AMBS__GL_MAX_TEXTURE_SIZE = 0x0D33, AMBS__GL_TEXTURE_2D = 0x0DE1, AMBS__GL_UNSIGNED_BYTE = 0x1401,
     AMBS__GL_FLOAT = 0x1406, AMBS__GL_COLOR = 0x1800, AMBS__GL_RED = 0x1903, AMBS__GL_RGBA = 0x1908,
     AMBS__GL_VERSION = 0x1F02, AMBS__GL_NEAREST = 0x2600, AMBS__GL_TEXTURE_MAG_FILTER = 0x2800,
     AMBS__GL_TEXTURE_MIN_FILTER = 0x2801, AMBS__GL_TEXTURE_WRAP_S = 0x2802,
@@ -1771,9 +1829,13 @@ struct ambs_gl {
     int uniform[AMBS__PROG_COUNT][AMBS__U_NAMES]; /* -1 where a program lacks it */
     unsigned int vao;
     int width, height;
+    int max_size;                            /* GL_MAX_TEXTURE_SIZE         */
     unsigned int texture[AMBS_GL_TEXTURE_COUNT];
-    unsigned int fbo[AMBS_GL_TEXTURE_COUNT]; /* COLOUR's holds COLOUR + DEPTH */
-    unsigned char *row;                      /* one RGBA row for read-back  */
+    unsigned int fbo[AMBS_GL_TEXTURE_COUNT]; /* each texture alone          */
+    unsigned int fbo_sprites;                /* COLOUR + DEPTH, the sprites */
+    unsigned char *scratch;                  /* W x H RGBA for copies       */
+    ambs_ambient_plan default_ambient;       /* what NULL plans mean        */
+    ambs_blur_plan default_blur;
 };
 
 /* The caller's state that a helper may change, saved on entry. */
@@ -1971,11 +2033,13 @@ static ambs_result ambs__gl_program(ambs_gl *g, int prog, ambs_gl_shader_id vs_i
 static void ambs__gl_free_targets(ambs_gl *g)
 {
     g->gl.DeleteFramebuffers(AMBS_GL_TEXTURE_COUNT, g->fbo);
+    g->gl.DeleteFramebuffers(1, &g->fbo_sprites);
     g->gl.DeleteTextures(AMBS_GL_TEXTURE_COUNT, g->texture);
     memset(g->fbo, 0, sizeof g->fbo);
     memset(g->texture, 0, sizeof g->texture);
-    AMBSHADOW_FREE(g->row);
-    g->row = NULL;
+    g->fbo_sprites = 0;
+    AMBSHADOW_FREE(g->scratch);
+    g->scratch = NULL;
     g->width = g->height = 0;
 }
 
@@ -2026,6 +2090,13 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
         }
     }
     g->gl.GenVertexArrays(1, &g->vao);
+    g->gl.GetIntegerv(AMBS__GL_MAX_TEXTURE_SIZE, &g->max_size);
+    {
+        ambs_ambient_params ap = ambs_ambient_default();
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_ambient_plan_init(&g->default_ambient, &ap);
+        ambs_blur_plan_init(&g->default_blur, &bp);
+    }
     *out = g;
     return AMBS_OK;
 }
@@ -2044,10 +2115,19 @@ static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id, int internal, uns
     gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, internal, g->width, g->height, 0, format, type, NULL);
 }
 
+/* The framebuffer being built is complete. */
+static ambs_result ambs__gl_complete(const ambs_gl *g)
+{
+    g->gl.ReadBuffer(AMBS__GL_COLOR_ATTACHMENT0);
+    return g->gl.CheckFramebufferStatus(AMBS__GL_FRAMEBUFFER) == AMBS__GL_FRAMEBUFFER_COMPLETE
+               ? AMBS_OK : AMBS_ERR_GL_FRAMEBUFFER;
+}
+
 static ambs_result ambs__gl_make_targets(ambs_gl *g)
 {
     static const unsigned int both[2] = {AMBS__GL_COLOR_ATTACHMENT0, AMBS__GL_COLOR_ATTACHMENT1};
     const ambs__gl_table *gl = &g->gl;
+    ambs_result r;
     int i;
     ambs__gl_target(g, AMBS_GL_COLOUR, AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE);
     ambs__gl_target(g, AMBS_GL_DEPTH_F32, AMBS__GL_R32F, AMBS__GL_RED, AMBS__GL_FLOAT);
@@ -2060,16 +2140,17 @@ static ambs_result ambs__gl_make_targets(ambs_gl *g)
         gl->BindFramebuffer(AMBS__GL_FRAMEBUFFER, g->fbo[i]);
         gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT0,
                                  AMBS__GL_TEXTURE_2D, g->texture[i], 0);
-        if (i == AMBS_GL_COLOUR) {
-            gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT1,
-                                     AMBS__GL_TEXTURE_2D, g->texture[AMBS_GL_DEPTH], 0);
-            gl->DrawBuffers(2, both);
-        }
-        gl->ReadBuffer(AMBS__GL_COLOR_ATTACHMENT0);
-        if (gl->CheckFramebufferStatus(AMBS__GL_FRAMEBUFFER) != AMBS__GL_FRAMEBUFFER_COMPLETE)
-            return AMBS_ERR_GL_FRAMEBUFFER;
+        if ((r = ambs__gl_complete(g)) != AMBS_OK) return r;
     }
-    return AMBS_OK;
+    /* The sprite pass writes colour and depth in one draw. */
+    gl->GenFramebuffers(1, &g->fbo_sprites);
+    gl->BindFramebuffer(AMBS__GL_FRAMEBUFFER, g->fbo_sprites);
+    gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT0, AMBS__GL_TEXTURE_2D,
+                             g->texture[AMBS_GL_COLOUR], 0);
+    gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT1, AMBS__GL_TEXTURE_2D,
+                             g->texture[AMBS_GL_DEPTH], 0);
+    gl->DrawBuffers(2, both);
+    return ambs__gl_complete(g);
 }
 
 AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *g, int width, int height)
@@ -2077,12 +2158,15 @@ AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *g, int width, int height)
     ambs__gl_state s;
     ambs_result r;
     if (!g) return AMBS_ERR_NULL_POINTER;
-    if (width <= 0 || height <= 0 || width > AMBSHADOW_MAX_DIMENSION || height > AMBSHADOW_MAX_DIMENSION)
+    /* Checked before any GL call: a texture above the driver's limit would
+       leave GL errors and an incomplete framebuffer behind. */
+    if (width <= 0 || height <= 0 || width > AMBSHADOW_MAX_DIMENSION || height > AMBSHADOW_MAX_DIMENSION ||
+        width > g->max_size || height > g->max_size)
         return AMBS_ERR_BAD_SIZE;
     ambs__gl_begin(g, &s);
     ambs__gl_free_targets(g);
-    g->row = (unsigned char *)AMBSHADOW_MALLOC((size_t)width * 4);
-    if (!g->row) {
+    g->scratch = (unsigned char *)AMBSHADOW_MALLOC((size_t)width * (size_t)height * 4);
+    if (!g->scratch) {
         ambs__gl_end(g, &s);
         return AMBS_ERR_OUT_OF_MEMORY;
     }
@@ -2120,7 +2204,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *g, ambs_gl_texture_id id, cons
 {
     ambs__gl_state s;
     unsigned int format, type;
-    size_t st;
+    size_t st, row;
     ambs_result r;
     int bytes, y;
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
@@ -2129,12 +2213,13 @@ AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *g, ambs_gl_texture_id id, cons
     r = ambs__check_image(pixels, g->width, g->height, stride, bytes,
                           id == AMBS_GL_DEPTH_F32 ? 4 : 1, &st);
     if (r != AMBS_OK) return r;
+    row = (size_t)g->width * (size_t)bytes;
+    for (y = 0; y < g->height; ++y) /* CPU row y is GL row height-1-y */
+        memcpy(g->scratch + (size_t)(g->height - 1 - y) * row, (const unsigned char *)pixels + (size_t)y * st, row);
     ambs__gl_begin(g, &s);
     g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
     g->gl.BindTexture(AMBS__GL_TEXTURE_2D, g->texture[id]);
-    for (y = 0; y < g->height; ++y) /* CPU row y is GL row height-1-y */
-        g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, g->height - 1 - y, g->width, 1, format, type,
-                            (const unsigned char *)pixels + (size_t)y * st);
+    g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, g->width, g->height, format, type, g->scratch);
     ambs__gl_end(g, &s);
     return AMBS_OK;
 }
@@ -2152,16 +2237,18 @@ AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *g, ambs_gl_texture_id id, void *
     bytes = ambs__gl_pixel_bytes(id, &format, &type);
     if ((r = ambs__check_image(pixels, g->width, g->height, stride, bytes, 1, &st)) != AMBS_OK) return r;
     ambs__gl_begin(g, &s);
-    /* DEPTH is read through its own FBO; COLOUR's FBO reads attachment 0. */
+    /* One read of the whole image (a read per row costs a GPU round trip
+       each); RGBA/UNSIGNED_BYTE is the one read format every GLES 3.0
+       accepts. */
     g->gl.BindFramebuffer(AMBS__GL_READ_FRAMEBUFFER, g->fbo[id]);
-    for (y = 0; y < g->height; ++y) {
-        unsigned char *dst = (unsigned char *)pixels + (size_t)y * st;
-        /* RGBA/UNSIGNED_BYTE is the one read format every GLES 3.0 accepts. */
-        g->gl.ReadPixels(0, g->height - 1 - y, g->width, 1, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, g->row);
-        if (bytes == 4) memcpy(dst, g->row, (size_t)g->width * 4);
-        else for (x = 0; x < g->width; ++x) dst[x] = g->row[4 * x];
-    }
+    g->gl.ReadPixels(0, 0, g->width, g->height, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, g->scratch);
     ambs__gl_end(g, &s);
+    for (y = 0; y < g->height; ++y) { /* GL row height-1-y is CPU row y */
+        const unsigned char *src = g->scratch + (size_t)(g->height - 1 - y) * (size_t)g->width * 4;
+        unsigned char *dst = (unsigned char *)pixels + (size_t)y * st;
+        if (bytes == 4) memcpy(dst, src, (size_t)g->width * 4);
+        else for (x = 0; x < g->width; ++x) dst[x] = src[4 * x];
+    }
     return AMBS_OK;
 }
 
@@ -2182,9 +2269,15 @@ AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *g, const unsigned c
     g->gl.TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
     g->gl.TexImage2D(AMBS__GL_TEXTURE_2D, 0, AMBS__GL_RGBA8, width, height, 0, AMBS__GL_RGBA,
                      AMBS__GL_UNSIGNED_BYTE, NULL);
-    for (y = 0; y < height; ++y) /* sprite textures keep row 0 = top */
-        g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, y, width, 1, AMBS__GL_RGBA,
-                            AMBS__GL_UNSIGNED_BYTE, rgba + (size_t)y * st);
+    /* sprite textures keep row 0 = top; rows of any stride in one call */
+    g->gl.PixelStorei(AMBS__GL_UNPACK_ROW_LENGTH, (int)(st / 4));
+    if (st % 4 == 0)
+        g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, width, height, AMBS__GL_RGBA,
+                            AMBS__GL_UNSIGNED_BYTE, rgba);
+    else
+        for (y = 0; y < height; ++y)
+            g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, y, width, 1, AMBS__GL_RGBA,
+                                AMBS__GL_UNSIGNED_BYTE, rgba + (size_t)y * st);
     ambs__gl_end(g, &s);
     return AMBS_OK;
 }
@@ -2224,14 +2317,20 @@ AMBSHADOW_DEF ambs_result ambs_gl_clear(ambs_gl *g, const unsigned char rgba[4],
     for (i = 0; i < 4; ++i) c[i] = (float)rgba[i] / 255.0f;
     d[0] = d[1] = d[2] = d[3] = (float)depth / 255.0f;
     ambs__gl_begin(g, &s);
-    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->fbo[AMBS_GL_COLOUR]);
+    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->fbo_sprites);
     g->gl.ClearBufferfv(AMBS__GL_COLOR, 0, c);
     g->gl.ClearBufferfv(AMBS__GL_COLOR, 1, d);
     ambs__gl_end(g, &s);
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_gl_sprite *sprites,
+AMBSHADOW_DEF unsigned int ambs_gl_framebuffer(const ambs_gl *g, ambs_gl_texture_id id)
+{
+    if (!g || (int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return 0;
+    return g->fbo[id];
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_sprite *sprites,
                                                int count, int with_colour)
 {
     ambs__gl_state s;
@@ -2241,12 +2340,15 @@ AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_gl_sprite 
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
     if (count < 0) return AMBS_ERR_BAD_SPRITE;
     if (count > 0 && !sprites) return AMBS_ERR_NULL_POINTER;
+    /* A name GL does not know would draw nothing and leave an error in the
+       caller's queue. */
     for (i = 0; i < count; ++i)
-        if (!sprites[i].texture || sprites[i].width <= 0 || sprites[i].height <= 0)
+        if (!sprites[i].texture || !g->gl.IsTexture(sprites[i].texture) || sprites[i].width <= 0 ||
+            sprites[i].height <= 0)
             return AMBS_ERR_BAD_SPRITE;
     u = g->uniform[prog];
     ambs__gl_begin(g, &s);
-    ambs__gl_pass(g, prog, g->fbo[with_colour ? AMBS_GL_COLOUR : AMBS_GL_DEPTH], 0, 0, g->width,
+    ambs__gl_pass(g, prog, with_colour ? g->fbo_sprites : g->fbo[AMBS_GL_DEPTH], 0, 0, g->width,
                   g->height);
     if (with_colour) {
         /* Straight-alpha "over" for colour; on the depth target the fragment
@@ -2258,7 +2360,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_gl_sprite 
     }
     g->gl.Uniform2i(u[AMBS__U_TARGET], g->width, g->height);
     for (i = 0; i < count; ++i) {
-        const ambs_gl_sprite *sp = &sprites[i];
+        const ambs_sprite *sp = &sprites[i];
         /* Clip on the CPU in long long so no shader int can overflow. */
         long long x0 = sp->x < 0 ? 0 : sp->x, y0 = sp->y < 0 ? 0 : sp->y;
         long long x1 = (long long)sp->x + sp->width, y1 = (long long)sp->y + sp->height;
@@ -2275,29 +2377,90 @@ AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_gl_sprite 
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *g, const ambs_ambient_plan *plan,
-                                          unsigned int depth_texture, int depth_is_float)
+/* A caller's texture or framebuffer name: 0 (ours / the window) or one GL
+   knows. */
+static ambs_result ambs__gl_check_name(const ambs_gl *g, unsigned int name, int is_framebuffer)
 {
-    ambs__gl_state s;
+    if (!name) return AMBS_OK;
+    return (is_framebuffer ? g->gl.IsFramebuffer(name) : g->gl.IsTexture(name)) ? AMBS_OK
+                                                                              : AMBS_ERR_GL_BAD_NAME;
+}
+
+/* A target's rectangle as a GL viewport (bottom-left origin, +y up). */
+typedef struct ambs__gl_rect { unsigned int fbo; int x, y, w, h; } ambs__gl_rect;
+
+static ambs_result ambs__gl_target_rect(const ambs_gl *g, const ambs_gl_target *t, ambs__gl_rect *out)
+{
+    static const ambs_gl_target window = {0, 0, 0, 0, 0, 0, 0};
+    int fw, fh, w, h;
     ambs_result r;
-    int offsets[2 * AMBS_MAX_SAMPLES], i;
-    int prog = depth_is_float ? AMBS__PROG_AMBIENT_F32 : AMBS__PROG_AMBIENT_U8;
-    const int *u;
+    if (!t) t = &window;
+    fw = t->fb_width ? t->fb_width : g->width;
+    fh = t->fb_height ? t->fb_height : g->height;
+    if (fw <= 0 || fh <= 0 || fw > AMBSHADOW_MAX_DIMENSION || fh > AMBSHADOW_MAX_DIMENSION ||
+        t->x < 0 || t->y < 0 || t->x >= fw || t->y >= fh)
+        return AMBS_ERR_BAD_SIZE;
+    w = t->width ? t->width : fw - t->x;
+    h = t->height ? t->height : fh - t->y;
+    if (w <= 0 || h <= 0 || w > AMBSHADOW_MAX_DIMENSION || h > AMBSHADOW_MAX_DIMENSION) return AMBS_ERR_BAD_SIZE;
+    if ((r = ambs__gl_check_name(g, t->framebuffer, 1)) != AMBS_OK) return r;
+    out->fbo = t->framebuffer;
+    out->x = t->x;
+    out->y = fh - t->y - h; /* may lie partly outside: GL clips */
+    out->w = w;
+    out->h = h;
+    return AMBS_OK;
+}
+
+/* Everything a chain needs, defaults filled in and checked, so that
+   run_passes can check all before it draws anything. */
+typedef struct ambs__gl_chain {
+    const ambs_ambient_plan *ambient;
+    const ambs_blur_plan *blur;
+    ambs_composite_params composite;
+    unsigned int depth, depth8, colour;
+    int depth_is_float;
+    ambs__gl_rect rect;
+} ambs__gl_chain;
+
+static ambs_result ambs__gl_chain_init(const ambs_gl *g, const ambs_gl_passes *p, ambs__gl_chain *c)
+{
+    static const ambs_gl_passes defaults = {NULL, NULL, NULL, 0, 0, 0, {0, 0, 0, 0, 0, 0, 0}};
+    ambs_result r;
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
-    if ((r = ambs__check_plan(plan)) != AMBS_OK) return r;
-    if (!depth_texture) depth_texture = g->texture[depth_is_float ? AMBS_GL_DEPTH_F32 : AMBS_GL_DEPTH];
+    if (!p) p = &defaults;
+    c->ambient = p->ambient ? p->ambient : &g->default_ambient;
+    c->blur = p->blur ? p->blur : &g->default_blur;
+    c->composite = p->composite ? *p->composite : ambs_composite_default();
+    c->depth_is_float = p->depth_is_float != 0;
+    c->depth8 = p->depth_texture && !c->depth_is_float ? p->depth_texture : g->texture[AMBS_GL_DEPTH];
+    c->depth = p->depth_texture ? p->depth_texture
+                                : g->texture[c->depth_is_float ? AMBS_GL_DEPTH_F32 : AMBS_GL_DEPTH];
+    c->colour = p->colour_texture ? p->colour_texture : g->texture[AMBS_GL_COLOUR];
+    if ((r = ambs__check_plan(c->ambient)) != AMBS_OK || (r = ambs__check_blur_plan(c->blur)) != AMBS_OK ||
+        (r = ambs__check_composite(&c->composite)) != AMBS_OK ||
+        (r = ambs__gl_check_name(g, p->depth_texture, 0)) != AMBS_OK ||
+        (r = ambs__gl_check_name(g, p->colour_texture, 0)) != AMBS_OK)
+        return r;
+    return ambs__gl_target_rect(g, &p->target, &c->rect);
+}
+
+static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
+{
+    const ambs_ambient_plan *plan = c->ambient;
+    int offsets[2 * AMBS_MAX_SAMPLES], i;
+    int prog = c->depth_is_float ? AMBS__PROG_AMBIENT_F32 : AMBS__PROG_AMBIENT_U8;
+    const int *u = g->uniform[prog];
     /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
     for (i = 0; i < plan->count; ++i) {
         offsets[2 * i] = plan->dx[i];
         offsets[2 * i + 1] = -plan->dy[i];
     }
-    u = g->uniform[prog];
-    ambs__gl_begin(g, &s);
     ambs__gl_pass(g, prog, g->fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->width, g->height);
-    ambs__gl_bind(g, prog, AMBS__U_DEPTH, 0, depth_texture);
+    ambs__gl_bind(g, prog, AMBS__U_DEPTH, 0, c->depth);
     g->gl.Uniform1i(u[AMBS__U_COUNT], plan->count);
     g->gl.Uniform2iv(u[AMBS__U_OFFSET], plan->count, offsets);
-    if (depth_is_float) {
+    if (c->depth_is_float) {
         g->gl.Uniform1f(u[AMBS__U_THRESHOLD], plan->threshold);
         g->gl.Uniform1f(u[AMBS__U_CUTOFF], plan->cutoff);
         g->gl.Uniform1f(u[AMBS__U_DEPTH_SCALE], plan->depth_scale);
@@ -2308,33 +2471,19 @@ AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *g, const ambs_ambient_plan *p
         g->gl.Uniform1i(u[AMBS__U_SPACING], plan->layer_spacing);
     }
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
-    ambs__gl_end(g, &s);
-    return AMBS_OK;
 }
 
-static ambs_result ambs__gl_check_blur(const ambs_gl *g, const ambs_blur_plan *plan)
+static void ambs__gl_blur_passes(ambs_gl *g, const ambs__gl_chain *c)
 {
-    ambs_result r;
-    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
-    return ambs__check_blur_plan(plan);
-}
-
-AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *g, const ambs_blur_plan *plan,
-                                       unsigned int depth_texture)
-{
-    ambs__gl_state s;
-    ambs_result r;
-    const int *u = g ? g->uniform[AMBS__PROG_BLUR] : NULL;
+    const ambs_blur_plan *plan = c->blur;
+    const int *u = g->uniform[AMBS__PROG_BLUR];
     int pass;
-    if ((r = ambs__gl_check_blur(g, plan)) != AMBS_OK) return r;
-    if (!depth_texture) depth_texture = g->texture[AMBS_GL_DEPTH];
-    ambs__gl_begin(g, &s);
     for (pass = 0; pass < 2; ++pass) {
         ambs_gl_texture_id src = pass ? AMBS_GL_BLUR_TMP : AMBS_GL_RAW_AMBIENT;
         ambs__gl_pass(g, AMBS__PROG_BLUR, g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP], 0, 0,
                       g->width, g->height);
         ambs__gl_bind(g, AMBS__PROG_BLUR, AMBS__U_SRC, 0, g->texture[src]);
-        ambs__gl_bind(g, AMBS__PROG_BLUR, AMBS__U_DEPTH, 1, depth_texture);
+        ambs__gl_bind(g, AMBS__PROG_BLUR, AMBS__U_DEPTH, 1, c->depth8);
         g->gl.Uniform2i(u[AMBS__U_DIR], pass ? 0 : 1, pass ? 1 : 0);
         g->gl.Uniform1i(u[AMBS__U_RADIUS], plan->radius);
         g->gl.Uniform1iv(u[AMBS__U_WEIGHT], 2 * plan->radius + 1, plan->weight);
@@ -2342,78 +2491,59 @@ AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *g, const ambs_blur_plan *plan,
         g->gl.Uniform1i(u[AMBS__U_TOLERANCE], plan->tolerance_levels);
         g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
     }
-    ambs__gl_end(g, &s);
-    return AMBS_OK;
 }
 
-/* The viewport of a pass into the caller's framebuffer: w = h = 0 means the
-   context's size at (x, y). */
-static ambs_result ambs__gl_viewport(const ambs_gl *g, int *w, int *h)
+static void ambs__gl_composite_pass(ambs_gl *g, const ambs__gl_chain *c)
 {
-    if (*w == 0 && *h == 0) {
-        *w = g->width;
-        *h = g->height;
+    const int *u = g->uniform[AMBS__PROG_COMPOSITE];
+    const ambs__gl_rect *t = &c->rect;
+    ambs__gl_pass(g, AMBS__PROG_COMPOSITE, t->fbo, t->x, t->y, t->w, t->h);
+    if (c->composite.blend == AMBS_BLEND_OVER) { /* premultiplied "over" (section 6) */
+        g->gl.Enable(AMBS__GL_BLEND);
+        g->gl.BlendEquationSeparate(AMBS__GL_FUNC_ADD, AMBS__GL_FUNC_ADD);
+        g->gl.BlendFuncSeparate(AMBS__GL_ONE, AMBS__GL_ONE_MINUS_SRC_ALPHA, AMBS__GL_ONE,
+                                AMBS__GL_ONE_MINUS_SRC_ALPHA);
     }
-    if (*w <= 0 || *h <= 0 || *w > AMBSHADOW_MAX_DIMENSION || *h > AMBSHADOW_MAX_DIMENSION)
-        return AMBS_ERR_BAD_SIZE;
-    return AMBS_OK;
+    ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_COLOUR, 0, c->colour);
+    ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_AMBIENT, 1, g->texture[AMBS_GL_AMBIENT]);
+    g->gl.Uniform1i(u[AMBS__U_STRENGTH], ambs__strength_q(&c->composite));
+    g->gl.Uniform3i(u[AMBS__U_TINT], c->composite.tint[0], c->composite.tint[1], c->composite.tint[2]);
+    g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+    g->gl.Disable(AMBS__GL_BLEND);
 }
 
-static ambs_result ambs__gl_check_composite(const ambs_gl *g, const ambs_composite_params *params,
-                                            int *w, int *h)
-{
-    ambs_result r;
-    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
-    if ((r = ambs__check_composite(params)) != AMBS_OK) return r;
-    return ambs__gl_viewport(g, w, h);
-}
-
-AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *g, const ambs_composite_params *params,
-    unsigned int colour_texture, unsigned int framebuffer, int x, int y, int w, int h)
+/* Checks the chain, then runs the passes in mask (1 ambient, 2 blur,
+   4 composite) inside one state save. */
+static ambs_result ambs__gl_run(ambs_gl *g, const ambs_gl_passes *p, int mask)
 {
     ambs__gl_state s;
+    ambs__gl_chain c;
     ambs_result r;
-    const int *u = g ? g->uniform[AMBS__PROG_COMPOSITE] : NULL;
-    if ((r = ambs__gl_check_composite(g, params, &w, &h)) != AMBS_OK) return r;
-    if (!colour_texture) colour_texture = g->texture[AMBS_GL_COLOUR];
+    if ((r = ambs__gl_chain_init(g, p, &c)) != AMBS_OK) return r;
     ambs__gl_begin(g, &s);
-    ambs__gl_pass(g, AMBS__PROG_COMPOSITE, framebuffer, x, y, w, h);
-    ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_COLOUR, 0, colour_texture);
-    ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_AMBIENT, 1, g->texture[AMBS_GL_AMBIENT]);
-    g->gl.Uniform1i(u[AMBS__U_STRENGTH], ambs__strength_q(params));
-    g->gl.Uniform3i(u[AMBS__U_TINT], params->tint[0], params->tint[1], params->tint[2]);
-    g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+    if (mask & 1) ambs__gl_ambient_pass(g, &c);
+    if (mask & 2) ambs__gl_blur_passes(g, &c);
+    if (mask & 4) ambs__gl_composite_pass(g, &c);
     ambs__gl_end(g, &s);
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_gl_run_passes(ambs_gl *g, const ambs_ambient_plan *plan,
-    const ambs_blur_plan *blur, const ambs_composite_params *params,
-    unsigned int depth_texture, unsigned int colour_texture,
-    unsigned int framebuffer, int x, int y, int w, int h)
-{
-    ambs_result r;
-    int cw = w, ch = h;
-    if ((r = ambs__gl_check(g)) != AMBS_OK || (r = ambs__check_plan(plan)) != AMBS_OK ||
-        (r = ambs__gl_check_blur(g, blur)) != AMBS_OK ||
-        (r = ambs__gl_check_composite(g, params, &cw, &ch)) != AMBS_OK)
-        return r;
-    if ((r = ambs_gl_ambient(g, plan, depth_texture, 0)) != AMBS_OK) return r;
-    if ((r = ambs_gl_blur(g, blur, depth_texture)) != AMBS_OK) return r;
-    return ambs_gl_composite(g, params, colour_texture, framebuffer, x, y, w, h);
-}
+AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *g, const ambs_gl_passes *p) { return ambs__gl_run(g, p, 1); }
+AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *g, const ambs_gl_passes *p) { return ambs__gl_run(g, p, 2); }
+AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *g, const ambs_gl_passes *p) { return ambs__gl_run(g, p, 4); }
+AMBSHADOW_DEF ambs_result ambs_gl_run_passes(ambs_gl *g, const ambs_gl_passes *p) { return ambs__gl_run(g, p, 7); }
 
-AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *g, ambs_gl_texture_id id,
-    unsigned int framebuffer, int x, int y, int w, int h)
+AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *g, ambs_gl_texture_id id, const ambs_gl_target *target)
 {
     ambs__gl_state s;
+    ambs__gl_rect t;
     ambs_result r;
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
     if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT || id == AMBS_GL_DEPTH_F32)
         return AMBS_ERR_BAD_ARGUMENT;
-    if ((r = ambs__gl_viewport(g, &w, &h)) != AMBS_OK) return r;
+    if ((r = ambs__gl_target_rect(g, target, &t)) != AMBS_OK) return r;
     ambs__gl_begin(g, &s);
-    ambs__gl_pass(g, AMBS__PROG_SHOW, framebuffer, x, y, w, h);
+    ambs__gl_pass(g, AMBS__PROG_SHOW, t.fbo, t.x, t.y, t.w, t.h);
     ambs__gl_bind(g, AMBS__PROG_SHOW, AMBS__U_SRC, 0, g->texture[id]);
     g->gl.Uniform1i(g->uniform[AMBS__PROG_SHOW][AMBS__U_GREY], id != AMBS_GL_COLOUR);
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);

@@ -73,7 +73,8 @@ int main(void)
     GLFWwindow *win;
     ambs_gl *gl = NULL;
     ambs_gl_desc desc;
-    ambs_gl_sprite sprites[SCENE_MAX_SPRITES];
+    ambs_sprite sprites[SCENE_MAX_SPRITES];
+    ambs_gl_passes passes;
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
     static const unsigned char clear[4] = {0, 0, 0, 0};
@@ -115,13 +116,15 @@ int main(void)
         fprintf(stderr, "gl_demo: %s\n%s", ambs_result_string(r), log);
         return 1;
     }
-    for (i = 0; i < s.count; ++i) {
-        ambs_gl_texture_from_rgba(gl, s.sprite[i].rgba, s.sprite[i].width, s.sprite[i].height, 0,
+    for (i = 0; i < s.count; ++i) { /* the CPU's sprites, each with a texture */
+        sprites[i] = s.sprite[i];
+        ambs_gl_texture_from_rgba(gl, sprites[i].rgba, sprites[i].width, sprites[i].height, 0,
                                   &sprites[i].texture);
-        sprites[i].width = s.sprite[i].width;
-        sprites[i].height = s.sprite[i].height;
-        sprites[i].depth = s.sprite[i].depth;
     }
+    memset(&passes, 0, sizeof passes);
+    passes.ambient = &plan;
+    passes.blur = &blur;
+    passes.composite = &d.composite;
     while (!glfwWindowShouldClose(win)) {
         int fb_w, fb_h;
         if (d.dirty) {
@@ -143,12 +146,14 @@ int main(void)
             sprites[i].y = s.sprite[i].y;
         }
         glfwGetFramebufferSize(win, &fb_w, &fb_h);
+        passes.target.fb_width = fb_w;
+        passes.target.fb_height = fb_h;
         ambs_gl_clear(gl, clear, 0);
         ambs_gl_draw_sprites(gl, sprites, s.count, 1);
-        ambs_gl_ambient(gl, &plan, 0, 0);
-        ambs_gl_blur(gl, &blur, 0);
-        if (d.stage == 4) ambs_gl_composite(gl, &d.composite, 0, 0, 0, 0, fb_w, fb_h);
-        else ambs_gl_show(gl, stage_texture[d.stage], 0, 0, 0, fb_w, fb_h);
+        ambs_gl_ambient(gl, &passes);
+        ambs_gl_blur(gl, &passes);
+        if (d.stage == 4) ambs_gl_composite(gl, &passes);
+        else ambs_gl_show(gl, stage_texture[d.stage], &passes.target);
         glfwSwapBuffers(win);
         glfwPollEvents();
     }

@@ -50,7 +50,8 @@ int main(int argc, char **argv)
     ambs_composite_params cp = ambs_composite_default();
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
-    ambs_gl_sprite sprites[SCENE_MAX_SPRITES];
+    ambs_sprite sprites[SCENE_MAX_SPRITES];
+    ambs_gl_passes passes;
     ambs_gl_desc desc;
     ambs_gl *gl = NULL;
     egl_headless egl;
@@ -87,18 +88,13 @@ int main(int argc, char **argv)
         fprintf(stderr, "gl_headless: %s\n%s", ambs_result_string(r), log);
         goto done;
     }
-    for (i = 0; i < s.count; ++i) {
-        const ambs_sprite *sp = &s.sprite[i];
-        if ((r = ambs_gl_texture_from_rgba(gl, sp->rgba, sp->width, sp->height, sp->stride,
-                                           &sprites[i].texture)) != AMBS_OK) {
+    for (i = 0; i < s.count; ++i) { /* the CPU's sprites, each with a texture */
+        sprites[i] = s.sprite[i];
+        if ((r = ambs_gl_texture_from_rgba(gl, sprites[i].rgba, sprites[i].width, sprites[i].height,
+                                           sprites[i].stride, &sprites[i].texture)) != AMBS_OK) {
             fprintf(stderr, "gl_headless: %s\n", ambs_result_string(r));
             goto done;
         }
-        sprites[i].width = sp->width;
-        sprites[i].height = sp->height;
-        sprites[i].x = sp->x;
-        sprites[i].y = sp->y;
-        sprites[i].depth = sp->depth;
     }
 
     /* The frame, all on the GPU, into our own framebuffer. */
@@ -117,10 +113,14 @@ int main(int argc, char **argv)
     fbo_texture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target_tex, 0);
     bind_fbo(GL_FRAMEBUFFER, 0);
 
+    memset(&passes, 0, sizeof passes);
+    passes.ambient = &plan;
+    passes.blur = &blur;
+    passes.composite = &cp;
+    passes.target.framebuffer = target_fbo; /* W x H, all of it: the zeros */
     if ((r = ambs_gl_clear(gl, clear, 0)) != AMBS_OK ||
         (r = ambs_gl_draw_sprites(gl, sprites, s.count, 1)) != AMBS_OK ||
-        (r = ambs_gl_ambient(gl, &plan, 0, 0)) != AMBS_OK || (r = ambs_gl_blur(gl, &blur, 0)) != AMBS_OK ||
-        (r = ambs_gl_composite(gl, &cp, 0, target_fbo, 0, 0, W, H)) != AMBS_OK) {
+        (r = ambs_gl_run_passes(gl, &passes)) != AMBS_OK) {
         fprintf(stderr, "gl_headless: %s\n", ambs_result_string(r));
         goto done;
     }

@@ -48,7 +48,7 @@
     X(PFNGLUSEPROGRAMPROC, UseProgram) X(PFNGLDELETEPROGRAMPROC, DeleteProgram)               \
     X(PFNGLDELETESHADERPROC, DeleteShader) X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)   \
     X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate) X(PFNGLCOLORMASKPROC, ColorMask) \
-    X(PFNGLGETPROGRAMIVPROC, GetProgramiv)
+    X(PFNGLGETPROGRAMIVPROC, GetProgramiv) X(PFNGLCLEARCOLORPROC, ClearColor) X(PFNGLCLEARPROC, Clear)
 
 #define TEST_GL_MEMBER(type, name) type name;
 static struct { TEST_GL_FUNCTIONS(TEST_GL_MEMBER) } gl;
@@ -185,6 +185,7 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     unsigned char *gpu = (unsigned char *)malloc(4 * n);
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
+    ambs_gl_passes passes;
     target t;
     char what[128];
     size_t i;
@@ -197,19 +198,24 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     CHECK_EQ_INT(ambs_blur_u8(&blur, raw, c->w, c->h, 0, c->depth, 0, tmp, 0, blurred, 0), AMBS_OK);
     CHECK_EQ_INT(ambs_composite(&c->composite, c->colour, c->w, c->h, 0, blurred, 0, final_rgba, 0), AMBS_OK);
 
+    memset(&passes, 0, sizeof passes);
+    passes.ambient = &plan;
+    passes.blur = &blur;
+    passes.composite = &c->composite;
     CHECK_EQ_INT(ambs_gl_resize(ctx, c->w, c->h), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, c->depth, 0), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_COLOUR, c->colour, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_ambient(ctx, &plan, 0, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, &passes), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, gpu, 0), AMBS_OK);
     snprintf(what, sizeof what, "%s %dx%d raw ambient", c->name, c->w, c->h);
     CHECK_SAME_BYTES(what, gpu, raw, n);
-    CHECK_EQ_INT(ambs_gl_blur(ctx, &blur, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_blur(ctx, &passes), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_AMBIENT, gpu, 0), AMBS_OK);
     snprintf(what, sizeof what, "%s %dx%d blurred ambient", c->name, c->w, c->h);
     CHECK_SAME_BYTES(what, gpu, blurred, n);
     t = target_make(c->w, c->h);
-    CHECK_EQ_INT(ambs_gl_composite(ctx, &c->composite, 0, t.fbo, 0, 0, 0, 0), AMBS_OK);
+    passes.target.framebuffer = t.fbo;
+    CHECK_EQ_INT(ambs_gl_composite(ctx, &passes), AMBS_OK);
     target_read(&t, gpu);
     snprintf(what, sizeof what, "%s %dx%d composite", c->name, c->w, c->h);
     CHECK_SAME_BYTES(what, gpu, final_rgba, 4 * n);
@@ -219,12 +225,12 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_COLOUR, c->colour, 0), AMBS_OK);
     memset(gpu, 0, 4 * n);
     CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_AMBIENT, gpu, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_run_passes(ctx, &plan, &blur, &c->composite, 0, 0, t.fbo, 0, 0, 0, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_run_passes(ctx, &passes), AMBS_OK);
     target_read(&t, gpu);
     snprintf(what, sizeof what, "%s %dx%d run_passes", c->name, c->w, c->h);
     CHECK_SAME_BYTES(what, gpu, final_rgba, 4 * n);
     /* ambs_gl_show: a one-channel map as grey with alpha 1. */
-    CHECK_EQ_INT(ambs_gl_show(ctx, AMBS_GL_DEPTH, t.fbo, 0, 0, 0, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_show(ctx, AMBS_GL_DEPTH, &passes.target), AMBS_OK);
     target_read(&t, gpu);
     for (i = 0; i < 4 * n; ++i) final_rgba[i] = i % 4 == 3 ? 255 : c->depth[i / 4];
     snprintf(what, sizeof what, "%s %dx%d show depth", c->name, c->w, c->h);
@@ -331,7 +337,7 @@ static void test_scene(ambs_gl *ctx)
     size_t n = (size_t)W * H;
     unsigned char *colour = (unsigned char *)malloc(4 * n), *depth = (unsigned char *)malloc(n);
     unsigned char *gpu = (unsigned char *)malloc(4 * n);
-    ambs_gl_sprite sprites[SCENE_MAX_SPRITES];
+    ambs_sprite sprites[SCENE_MAX_SPRITES];
     int k, max_diff;
     size_t diff;
     pipeline_case pc;
@@ -343,14 +349,10 @@ static void test_scene(ambs_gl *ctx)
     CHECK_EQ_INT(ambs_draw_sprites(colour, 0, depth, 0, W, H, s.sprite, s.count), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
     for (k = 0; k < s.count; ++k) {
-        const ambs_sprite *sp = &s.sprite[k];
-        CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, sp->rgba, sp->width, sp->height, sp->stride,
-                                               &sprites[k].texture), AMBS_OK);
-        sprites[k].width = sp->width;
-        sprites[k].height = sp->height;
-        sprites[k].x = sp->x;
-        sprites[k].y = sp->y;
-        sprites[k].depth = sp->depth;
+        /* the same sprite structs as the CPU pass, with their textures */
+        sprites[k] = s.sprite[k];
+        CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, sprites[k].rgba, sprites[k].width, sprites[k].height,
+                                               sprites[k].stride, &sprites[k].texture), AMBS_OK);
     }
     /* Colour and depth in one draw a sprite. */
     CHECK_EQ_INT(ambs_gl_clear(ctx, black, 0), AMBS_OK);
@@ -388,6 +390,113 @@ static void test_scene(ambs_gl *ctx)
     free(gpu);
 }
 
+/* ---- a game's own frame: its background survives, its drawing goes in ------------ */
+
+/* Like a game: its own framebuffer (50x40, a background colour), the
+   library's colour target cleared transparent, two sprites (one opaque, one
+   at alpha 100), the chain composited OVER into a rectangle of the game's
+   framebuffer given top-left, +y down. Against the CPU path doing the same
+   on the same bytes: the background exact where nothing was drawn, every
+   byte within 1 level (GL blending), exact where alpha is 0 or 255. Then
+   the game draws its own background into the library's colour target
+   through ambs_gl_framebuffer, and the sprites go over it. */
+static void test_caller_frame(ambs_gl *ctx)
+{
+    enum { W = 40, H = 30, FW = 50, FH = 40, RX = 5, RY = 4 };
+    static const unsigned char clear[4] = {0, 0, 0, 0}, bg[4] = {10, 200, 30, 255};
+    static unsigned char px_a[8 * 6 * 4], px_b[12 * 5 * 4], colour[W * H * 4], depth[W * H];
+    static unsigned char raw[W * H], tmp[W * H], blurred[W * H], frame[FW * FH * 4], got[FW * FH * 4];
+    ambs_sprite sp[2];
+    ambs_composite_params cp = ambs_composite_default();
+    ambs_gl_passes passes;
+    ambs_ambient_plan plan;
+    ambs_blur_plan blur;
+    ambs_ambient_params ap = ambs_ambient_default();
+    ambs_blur_params bp = ambs_blur_default();
+    target t;
+    int i, x, y, max_diff = 0, exact_bad = 0, outside_bad = 0;
+    for (i = 0; i < 8 * 6; ++i) { px_a[4 * i] = 250; px_a[4 * i + 1] = 120; px_a[4 * i + 2] = 40; px_a[4 * i + 3] = 255; }
+    for (i = 0; i < 12 * 5; ++i) { px_b[4 * i] = 90; px_b[4 * i + 1] = 60; px_b[4 * i + 2] = 220; px_b[4 * i + 3] = 100; }
+    memset(sp, 0, sizeof sp);
+    sp[0].rgba = px_a; sp[0].width = 8; sp[0].height = 6; sp[0].x = 10; sp[0].y = 12; sp[0].depth = 12;
+    sp[1].rgba = px_b; sp[1].width = 12; sp[1].height = 5; sp[1].x = 14; sp[1].y = 9; sp[1].depth = 16;
+    ap.spread_x = ap.spread_y = 4.0f;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+    cp.blend = AMBS_BLEND_OVER;
+    memset(colour, 0, sizeof colour);
+    memset(depth, 0, sizeof depth);
+    CHECK_EQ_INT(ambs_draw_sprites(colour, 0, depth, 0, W, H, sp, 2), AMBS_OK);
+    /* GL: the game's framebuffer with its background */
+    t = target_make(FW, FH);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    gl.ClearColor(bg[0] / 255.0f, bg[1] / 255.0f, bg[2] / 255.0f, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+    for (i = 0; i < 2; ++i)
+        CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, sp[i].rgba, sp[i].width, sp[i].height, 0, &sp[i].texture), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_clear(ctx, clear, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, 2, 1), AMBS_OK);
+    memset(&passes, 0, sizeof passes);
+    passes.ambient = &plan;
+    passes.blur = &blur;
+    passes.composite = &cp;
+    passes.target.framebuffer = t.fbo;
+    passes.target.fb_width = FW;
+    passes.target.fb_height = FH;
+    passes.target.x = RX;
+    passes.target.y = RY;
+    passes.target.width = W;
+    passes.target.height = H;
+    CHECK_EQ_INT(ambs_gl_run_passes(ctx, &passes), AMBS_OK);
+    target_read(&t, got);
+    /* CPU: the same frame from the GPU's colour pass (its blending is within
+       1 level of the CPU's; the composite's own "over" is what is tested) */
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, colour, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
+    for (i = 0; i < FW * FH; ++i) memcpy(frame + 4 * i, bg, 4);
+    CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, 0, blurred, 0, frame + (RY * FW + RX) * 4, FW * 4), AMBS_OK);
+    for (y = 0; y < FH; ++y)
+        for (x = 0; x < FW; ++x) {
+            int inside = x >= RX && x < RX + W && y >= RY && y < RY + H, c;
+            int a = inside ? colour[((y - RY) * W + (x - RX)) * 4 + 3] : 0;
+            for (c = 0; c < 4; ++c) {
+                int i4 = (y * FW + x) * 4 + c, d = abs(got[i4] - frame[i4]);
+                if (d > max_diff) max_diff = d;
+                if ((a == 0 || a == 255) && d) ++exact_bad;
+                if (!inside && got[i4] != bg[c]) ++outside_bad;
+            }
+        }
+    printf("  caller's frame, composite over: max %d level(s) from the CPU's \"over\"\n", max_diff);
+    CHECK(max_diff <= 1);
+    CHECK_EQ_INT(exact_bad, 0);
+    CHECK_EQ_INT(outside_bad, 0);
+    CHECK(got[((RY + 1) * FW + RX + 1) * 4 + 1] == bg[1]); /* the background shows through */
+    /* The game's own drawing into the library's colour target. */
+    CHECK(ambs_gl_framebuffer(ctx, AMBS_GL_COLOUR) != 0);
+    CHECK_EQ_INT(ambs_gl_framebuffer(ctx, AMBS_GL_DEPTH_F32), 0);
+    CHECK_EQ_INT(ambs_gl_clear(ctx, clear, 0), AMBS_OK);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, ambs_gl_framebuffer(ctx, AMBS_GL_COLOUR));
+    gl.ClearColor(bg[0] / 255.0f, bg[1] / 255.0f, bg[2] / 255.0f, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, 2, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, got, 0), AMBS_OK);
+    for (i = 0; i < W * H; ++i) memcpy(colour + 4 * i, bg, 4);
+    CHECK_EQ_INT(ambs_draw_sprites(colour, 0, NULL, 0, W, H, sp, 2), AMBS_OK);
+    {
+        int md;
+        count_diff(got, colour, (size_t)W * H * 4, &md);
+        CHECK(md <= 1);
+        CHECK(memcmp(got, bg, 4) == 0);
+    }
+    for (i = 0; i < 2; ++i) ambs_gl_delete_texture(ctx, sp[i].texture);
+    target_free(&t);
+    CHECK_NO_GL_ERROR();
+}
+
 /* ---- float depth: within rounding of the CPU float path --------------------------- */
 
 static void test_float_path(ambs_gl *ctx)
@@ -412,7 +521,13 @@ static void test_float_path(ambs_gl *ctx)
         for (i = 0; i < W * H; ++i) want[i] = (unsigned char)floor((double)fa[i] * 255.0 + 0.5);
         CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
         CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fd, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_gl_ambient(ctx, &plan, 0, 1), AMBS_OK);
+        {
+            ambs_gl_passes fp;
+            memset(&fp, 0, sizeof fp);
+            fp.ambient = &plan;
+            fp.depth_is_float = 1;
+            CHECK_EQ_INT(ambs_gl_ambient(ctx, &fp), AMBS_OK);
+        }
         CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, gpu, 0), AMBS_OK);
         diff = count_diff(gpu, want, (size_t)W * H, &max_diff);
         printf("  float path, layer spacing %d: %zu of %d pixels differ from the CPU float path rounded to 8 bits, max %d\n",
@@ -610,7 +725,9 @@ static void test_state_restored(ambs_gl *ctx, int es)
     ambs_composite_params cp = ambs_composite_default();
     static const unsigned char rgba[4] = {1, 2, 3, 4}, sprite_px[4 * 4] = {255, 0, 0, 255, 0, 255, 0, 255,
                                                                            0, 0, 255, 255, 9, 9, 9, 0};
-    ambs_gl_sprite sprite;
+    ambs_sprite sprite;
+    ambs_gl_passes passes, fpasses;
+    ambs_gl_target rect;
     caller_state c;
     gl_snapshot before;
     int i;
@@ -621,6 +738,13 @@ static void test_state_restored(ambs_gl *ctx, int es)
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
     CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
     CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
+    memset(&sprite, 0, sizeof sprite);
+    memset(&passes, 0, sizeof passes);
+    passes.ambient = &plan;
+    passes.blur = &blur;
+    passes.composite = &cp;
+    fpasses = passes;
+    fpasses.depth_is_float = 1;
 
     set_caller_state(&c, es);
     snapshot(&before);
@@ -641,22 +765,37 @@ static void test_state_restored(ambs_gl *ctx, int es)
     KEPT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, depth, 0));
     KEPT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fdepth, 0));
     KEPT(ambs_gl_upload(ctx, AMBS_GL_COLOUR, colour, 0));
-    KEPT(ambs_gl_ambient(ctx, &plan, 0, 1));
-    KEPT(ambs_gl_ambient(ctx, &plan, 0, 0));
+    KEPT(ambs_gl_ambient(ctx, &fpasses));
+    KEPT(ambs_gl_ambient(ctx, &passes));
     KEPT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, got, 0));
     /* Even from this hostile state the pass gave the reference's bytes. */
     CHECK_SAME_BYTES("ambient under caller state", got, raw, (size_t)W * H);
-    KEPT(ambs_gl_blur(ctx, &blur, 0));
-    KEPT(ambs_gl_composite(ctx, &cp, 0, c.draw.fbo, 1, 1, 5, 5));
-    KEPT(ambs_gl_show(ctx, AMBS_GL_AMBIENT, c.draw.fbo, 2, 0, 3, 3));
-    KEPT(ambs_gl_run_passes(ctx, &plan, &blur, &cp, 0, 0, c.draw.fbo, 0, 0, 8, 8));
+    KEPT(ambs_gl_blur(ctx, &passes));
+    passes.target.framebuffer = c.draw.fbo;
+    passes.target.fb_width = passes.target.fb_height = 8;
+    passes.target.x = passes.target.y = 1;
+    passes.target.width = passes.target.height = 5;
+    KEPT(ambs_gl_composite(ctx, &passes));
+    cp.blend = AMBS_BLEND_OVER;
+    KEPT(ambs_gl_composite(ctx, &passes));
+    cp.blend = AMBS_BLEND_REPLACE;
+    memset(&rect, 0, sizeof rect);
+    rect.framebuffer = c.draw.fbo;
+    rect.fb_width = rect.fb_height = 8;
+    rect.x = 2;
+    rect.width = rect.height = 3;
+    KEPT(ambs_gl_show(ctx, AMBS_GL_AMBIENT, &rect));
+    memset(&passes.target, 0, sizeof passes.target);
+    passes.target.framebuffer = c.draw.fbo;
+    passes.target.fb_width = passes.target.fb_height = 8;
+    KEPT(ambs_gl_run_passes(ctx, &passes));
     KEPT(ambs_gl_read(ctx, AMBS_GL_COLOUR, got, 0));
     CHECK_SAME_BYTES("colour upload under caller state", got, colour, (size_t)W * H * 4);
     ambs_gl_delete_texture(ctx, sprite.texture);
     /* A program deleted while current lives until it stops being current;
        the helper must then leave 0 bound rather than fail to rebind it. */
     gl.DeleteProgram(c.program);
-    CHECK_EQ_INT(ambs_gl_ambient(ctx, &plan, 0, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, &passes), AMBS_OK);
     {
         GLint cur = -1;
         gl.GetIntegerv(GL_CURRENT_PROGRAM, &cur);
@@ -692,35 +831,75 @@ static void test_errors(int es)
     desc.glsl_version = NULL;
     CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, NULL, 0), AMBS_OK);
     if (!ctx) return;
-    CHECK_EQ_INT(ambs_gl_ambient(ctx, &plan, 0, 0), AMBS_ERR_GL_NOT_SIZED);
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, NULL), AMBS_ERR_GL_NOT_SIZED);
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH, px, 0), AMBS_ERR_GL_NOT_SIZED);
     CHECK_EQ_INT(ambs_gl_resize(ctx, 0, 5), AMBS_ERR_BAD_SIZE);
+    {
+        /* above the driver's limit: a size error before any GL call */
+        GLint max = 0;
+        gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
+        if (max < AMBSHADOW_MAX_DIMENSION) {
+            CHECK_EQ_INT(ambs_gl_resize(ctx, max + 1, 4), AMBS_ERR_BAD_SIZE);
+            CHECK_NO_GL_ERROR();
+        }
+    }
     CHECK_EQ_INT(ambs_gl_resize(ctx, 1, 1), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_ambient(ctx, NULL, 0, 0), AMBS_ERR_NULL_POINTER);
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, NULL), AMBS_OK); /* NULL: every default */
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH_F32, px, 0), AMBS_ERR_BAD_ARGUMENT);
     CHECK_EQ_INT(ambs_gl_read(ctx, (ambs_gl_texture_id)99, px, 0), AMBS_ERR_BAD_ARGUMENT);
-    CHECK_EQ_INT(ambs_gl_show(ctx, AMBS_GL_DEPTH_F32, 0, 0, 0, 0, 0), AMBS_ERR_BAD_ARGUMENT);
+    CHECK_EQ_INT(ambs_gl_show(ctx, AMBS_GL_DEPTH_F32, NULL), AMBS_ERR_BAD_ARGUMENT);
     CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, NULL, 0), AMBS_ERR_NULL_POINTER);
     CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, NULL, 1, 0), AMBS_ERR_NULL_POINTER);
     CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, NULL, -1, 0), AMBS_ERR_BAD_SPRITE);
     {
+        /* names GL does not know: refused, and nothing left in the error queue */
+        ambs_sprite ghost;
+        ambs_gl_passes p;
+        memset(&ghost, 0, sizeof ghost);
+        ghost.texture = 987654u;
+        ghost.width = ghost.height = 1;
+        CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, &ghost, 1, 1), AMBS_ERR_BAD_SPRITE);
+        memset(&p, 0, sizeof p);
+        p.colour_texture = 987654u;
+        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &p), AMBS_ERR_GL_BAD_NAME);
+        p.colour_texture = 0;
+        p.depth_texture = 987655u;
+        CHECK_EQ_INT(ambs_gl_ambient(ctx, &p), AMBS_ERR_GL_BAD_NAME);
+        p.depth_texture = 0;
+        p.target.framebuffer = 987656u;
+        CHECK_EQ_INT(ambs_gl_composite(ctx, &p), AMBS_ERR_GL_BAD_NAME);
+        CHECK_NO_GL_ERROR();
+    }
+    {
         ambs_composite_params cp = ambs_composite_default();
         ambs_blur_params bp = ambs_blur_default();
         ambs_blur_plan blur;
+        ambs_gl_passes p;
         static const unsigned char grey[4] = {9, 9, 9, 9};
         unsigned char before[4], after[4];
         CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+        memset(&p, 0, sizeof p);
+        p.ambient = &plan;
+        p.blur = &blur;
+        p.composite = &cp;
         /* run_passes checks everything first: a bad composite draws nothing */
         CHECK_EQ_INT(ambs_gl_clear(ctx, grey, 9), AMBS_OK);
         CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, before, 0), AMBS_OK);
         cp.strength = 2.0f;
-        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &plan, &blur, &cp, 0, 0, 0, 0, 0, 0, 0), AMBS_ERR_BAD_STRENGTH);
-        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &plan, NULL, &cp, 0, 0, 0, 0, 0, 0, 0), AMBS_ERR_NULL_POINTER);
+        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &p), AMBS_ERR_BAD_STRENGTH);
+        cp.strength = 0.0f; /* a zeroed composite struct: refused, not "no shadow" */
+        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &p), AMBS_ERR_BAD_STRENGTH);
+        cp.strength = 1.0f;
+        cp.blend = (ambs_blend)7;
+        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &p), AMBS_ERR_BAD_ARGUMENT);
+        cp.blend = AMBS_BLEND_REPLACE;
+        p.target.width = -4;
+        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &p), AMBS_ERR_BAD_SIZE);
         CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, after, 0), AMBS_OK);
         CHECK(memcmp(before, after, 1) == 0);
-        CHECK_EQ_INT(ambs_gl_composite(ctx, &cp, 0, 0, 0, 0, 0, 0), AMBS_ERR_BAD_STRENGTH);
-        cp.strength = 1.0f;
-        CHECK_EQ_INT(ambs_gl_composite(ctx, &cp, 0, 0, 0, 0, -4, 5), AMBS_ERR_BAD_SIZE);
+        p.target.width = 0;
+        p.target.x = 5; /* outside a 1x1 framebuffer */
+        CHECK_EQ_INT(ambs_gl_composite(ctx, &p), AMBS_ERR_BAD_SIZE);
     }
     CHECK_NO_GL_ERROR();
     ambs_gl_destroy(ctx);
@@ -735,6 +914,7 @@ static int suite_es;
 static void suite_scene(void) { test_scene(suite_ctx); }
 static void suite_hard_cases(void) { test_hard_cases(suite_ctx); }
 static void suite_float_path(void) { test_float_path(suite_ctx); }
+static void suite_caller_frame(void) { test_caller_frame(suite_ctx); }
 static void suite_state_restored(void) { test_state_restored(suite_ctx, suite_es); }
 static void suite_errors(void) { test_errors(suite_es); }
 
@@ -768,6 +948,7 @@ static int run_api(int es)
     TEST(suite_scene);
     TEST(suite_hard_cases);
     TEST(suite_float_path);
+    TEST(suite_caller_frame);
     TEST(suite_state_restored);
     TEST(suite_errors);
     ambs_gl_destroy(suite_ctx);

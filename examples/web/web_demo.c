@@ -56,7 +56,8 @@ static struct {
     char status[256];
     ambs_gl *gl;
     scene s;
-    ambs_gl_sprite sprites[SCENE_MAX_SPRITES];
+    ambs_sprite sprites[SCENE_MAX_SPRITES];
+    ambs_gl_passes passes; /* the plans below, the window */
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
     ambs_composite_params composite;
@@ -136,8 +137,8 @@ static void draw_stages(void)
     }
     ambs_gl_clear(demo.gl, clear, 0);
     ambs_gl_draw_sprites(demo.gl, demo.sprites, demo.s.count, 1);
-    ambs_gl_ambient(demo.gl, &demo.plan, 0, 0);
-    ambs_gl_blur(demo.gl, &demo.blur, 0);
+    ambs_gl_ambient(demo.gl, &demo.passes);
+    ambs_gl_blur(demo.gl, &demo.passes);
 }
 
 static void frame(void)
@@ -147,8 +148,8 @@ static void frame(void)
     if (demo.dirty) apply_controls();
     demo.scroll += demo.value[DEMO_SCROLL_SPEED];
     draw_stages();
-    if (stage >= 0 && stage < 4) ambs_gl_show(demo.gl, stage_texture[stage], 0, 0, 0, W, H);
-    else ambs_gl_composite(demo.gl, &demo.composite, 0, 0, 0, 0, W, H);
+    if (stage >= 0 && stage < 4) ambs_gl_show(demo.gl, stage_texture[stage], NULL);
+    else ambs_gl_composite(demo.gl, &demo.passes);
     glFinish(); /* so that pass_ms is the GPU's time, not the time to queue */
     demo.pass_ms = emscripten_get_now() - t0;
     if (demo.last_frame > 0) demo.frame_ms = 0.9 * demo.frame_ms + 0.1 * (t0 - demo.last_frame);
@@ -190,7 +191,11 @@ EMSCRIPTEN_KEEPALIVE int demo_check(void)
         glGenFramebuffers(1, &fbo);
         glBindFramebuffer(GL_FRAMEBUFFER, fbo);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
-        ambs_gl_composite(demo.gl, &demo.composite, 0, fbo, 0, 0, W, H);
+        {
+            ambs_gl_passes into = demo.passes;
+            into.target.framebuffer = fbo;
+            ambs_gl_composite(demo.gl, &into);
+        }
         glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, gfin);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glDeleteFramebuffers(1, &fbo);
@@ -257,14 +262,15 @@ int main(void)
         printf("web_demo: %s\n%s\n", ambs_result_string(r), log);
         return 1;
     }
-    for (i = 0; i < demo.s.count; ++i) {
-        if (ambs_gl_texture_from_rgba(demo.gl, demo.s.sprite[i].rgba, demo.s.sprite[i].width,
-                                      demo.s.sprite[i].height, 0, &demo.sprites[i].texture) != AMBS_OK)
+    for (i = 0; i < demo.s.count; ++i) { /* the CPU's sprites, each with a texture */
+        demo.sprites[i] = demo.s.sprite[i];
+        if (ambs_gl_texture_from_rgba(demo.gl, demo.sprites[i].rgba, demo.sprites[i].width,
+                                      demo.sprites[i].height, 0, &demo.sprites[i].texture) != AMBS_OK)
             return 1;
-        demo.sprites[i].width = demo.s.sprite[i].width;
-        demo.sprites[i].height = demo.s.sprite[i].height;
-        demo.sprites[i].depth = demo.s.sprite[i].depth;
     }
+    demo.passes.ambient = &demo.plan;
+    demo.passes.blur = &demo.blur;
+    demo.passes.composite = &demo.composite;
     apply_controls();
     printf("web_demo: running, %s | %s\n", (const char *)glGetString(GL_RENDERER),
            (const char *)glGetString(GL_VERSION));
