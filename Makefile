@@ -71,7 +71,12 @@ $(B)/gl_demo: examples/gl_demo.c $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(WARN) $$(pkg-config --cflags glfw3) $< -o $@ $$(pkg-config --libs glfw3) -lm
 
-examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(if $(shell pkg-config --libs glfw3 2>/dev/null),$(B)/gl_demo)
+# The game a user can copy (GLFW; its own drawing links libGL).
+$(B)/game: examples/game.c $(DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(WARN) $$(pkg-config --cflags glfw3) $< -o $@ $$(pkg-config --libs glfw3) -lGL -lm
+
+examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(if $(shell pkg-config --libs glfw3 2>/dev/null),$(B)/gl_demo $(B)/game)
 
 # Suites: "NAME|PROBES|COMMAND" (tests/run_all.sh). A suite needing an
 # optional tool builds its program itself, so `make test` never fails for
@@ -100,6 +105,7 @@ CHECK_SUITES := \
     "test_fuzz|libfuzzer sanitizers|sh tests/test_fuzz.sh $(B) 10" \
     "test_cpu_aarch64|aarch64|$(SUB) $(B)/aarch64/test_cpu && qemu-aarch64 -L /usr/aarch64-linux-gnu $(B)/aarch64/test_cpu test_cpu_aarch64" \
     "gl_demo_builds|glfw|$(SUB) $(B)/gl_demo && echo 'gl_demo_builds: 1 passed, 0 failed'" \
+    "test_game|glfw xvfb|$(SUB) $(B)/game && sh tests/test_game.sh $(B)/game" \
     "test_cpu_wasm|emscripten|$(SUB) $(B)/wasm/test_cpu.js && node $(B)/wasm/test_cpu.js test_cpu_wasm" \
     "test_cpu_wasm_simd128|emscripten|$(SUB) $(B)/wasm/test_cpu_simd128.js && node $(B)/wasm/test_cpu_simd128.js test_cpu_wasm_simd128" \
     "webgl2|emscripten chromium|$(SUB) web && node tests/web/browser_test.mjs $(B)/web"

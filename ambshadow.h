@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.4 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.5 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -192,7 +192,9 @@
    depth_tolerance outside [0, 1], bad sprites. The GL
    helpers add: a GL function missing, a shader that does not compile
    (the log is returned with its #version line), an incomplete FBO,
-   passes before ambs_gl_resize.
+   passes before ambs_gl_resize, texture or framebuffer names GL does not
+   know, sizes above GL_MAX_TEXTURE_SIZE, rectangles outside their
+   framebuffer, a blend mode out of range.
 
    ======================================================================
    8. THE GL PATH
@@ -206,17 +208,22 @@
 
        ambs_gl *gl;
        ambs_gl_desc desc = {0};
+       ambs_gl_passes passes = {0};   // zero = default: seed plan, sigma 2
        desc.get_proc_address = (ambs_gl_loader)glfwGetProcAddress;
        if (ambs_gl_create(&gl, &desc, log, sizeof log) != AMBS_OK) ... log
        ambs_gl_resize(gl, W, H);                     // and on every resize
+       passes.ambient = &plan;                       // the CPU path's plans
+       passes.composite = &cp;                       // cp.blend = AMBS_BLEND_OVER
+                                                     // keeps your background
        // per frame:
-       ambs_gl_clear(gl, rgba0, 0);
-       ambs_gl_draw_sprites(gl, sprites, n, 1);      // colour + depth
-       ambs_gl_ambient(gl, &plan, 0, 0);             // the same plans as
-       ambs_gl_blur(gl, &blur, 0);                   // the CPU path
-       ambs_gl_composite(gl, &cp, 0, 0, 0, 0, fb_w, fb_h);  // to the screen
-       // (ambs_gl_run_passes does the last three in one call)
+       passes.target.fb_width = fb_w;                // the window's size
+       passes.target.fb_height = fb_h;
+       ambs_gl_clear(gl, transparent, 0);
+       ambs_gl_draw_sprites(gl, sprites, n, 1);      // ambs_sprite.texture
+       ambs_gl_run_passes(gl, &passes);              // ambient, blur, composite
 
+   Rectangles (ambs_gl_target) are top-left, +y down, like the rest of the
+   library; the helpers turn them into GL viewports.
    or define AMBSHADOW_GL_DIRECT where the gl* functions are already
    declared (a loader's header, glcorearb.h with GL_GLEXT_PROTOTYPES).
    AMBSHADOW_NO_GL leaves the GL part out.
@@ -230,7 +237,8 @@
 
    Exactness: the 8-bit ambient, both blurs, the composite and the depth
    pass give the CPU reference's bytes (tests/test_gl.c reads every pass
-   back, on llvmpipe in CI). The colour "over" of ambs_gl_draw_sprites is
+   back, on llvmpipe in CI, and in headless Chromium's WebGL2). The colour
+   "over" of ambs_gl_draw_sprites and the composite's AMBS_BLEND_OVER are
    GPU blending: within 1 level of the CPU's. The float ambient pass is
    written to R8: within 1 level of the CPU float path rounded to 8 bits.
    GLSL does not promise IEEE NaN or denormals: NaN or infinite float
@@ -250,6 +258,19 @@
    ======================================================================
    9. REVISIONS
    ======================================================================
+     0.5 (2026-12-13)  GL API: one description struct per call, zero =
+                       default: ambs_gl_ambient / _blur / _composite /
+                       _run_passes take an ambs_gl_passes (plans, textures,
+                       target); ambs_gl_show an ambs_gl_target. Targets are
+                       top-left, +y down. ambs_gl_sprite is gone: one
+                       ambs_sprite (rgba for the CPU, texture for GL).
+                       ambs_composite_params.blend: AMBS_BLEND_OVER puts the
+                       composite over the caller's frame (CPU and GL).
+                       ambs_gl_framebuffer for the caller's own drawing.
+                       Unknown texture/framebuffer names (AMBS_ERR_GL_BAD_NAME,
+                       AMBS_ERR_BAD_SPRITE) and sizes above
+                       GL_MAX_TEXTURE_SIZE are refused; read/upload move the
+                       whole image in one GL call.
      0.4 (2026-12-13)  layer_spacing in ambs_ambient_params (and the plan):
                        the seed's look for any spacing of layers; default
                        4 gives 0.3's bytes. Composite strength 0 (a zeroed
