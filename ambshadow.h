@@ -1467,20 +1467,30 @@ static ambs_result ambs__check_sprite(const ambs_sprite *s)
                ? AMBS_OK : AMBS_ERR_BAD_SPRITE;
 }
 
+/* The part of a sprite on a width x height screen, [x0, x1) x [y0, y1);
+   0 if none. In long long: x + width may not fit an int for a far-off
+   sprite. Both paths clip with this. */
+static int ambs__clip_sprite(const ambs_sprite *s, int width, int height, int *x0, int *y0, int *x1,
+                             int *y1)
+{
+    long long r = (long long)s->x + s->width, b = (long long)s->y + s->height;
+    *x0 = s->x < 0 ? 0 : s->x;
+    *y0 = s->y < 0 ? 0 : s->y;
+    *x1 = (int)(r > width ? width : r);
+    *y1 = (int)(b > height ? height : b);
+    return *x0 < *x1 && *y0 < *y1;
+}
+
 static void ambs__draw_sprite(unsigned char *colour, size_t cs, unsigned char *depth,
                               size_t ds, int width, int height, const ambs_sprite *s)
 {
     size_t ss = s->stride ? (size_t)s->stride : (size_t)s->width * 4;
-    /* Clip in long long: x + width may not fit in int for a far-off sprite. */
-    long long x0 = s->x < 0 ? 0 : s->x, y0 = s->y < 0 ? 0 : s->y;
-    long long x1 = (long long)s->x + s->width, y1 = (long long)s->y + s->height;
-    long long x, y;
-    if (x1 > width) x1 = width;
-    if (y1 > height) y1 = height;
+    int x0, y0, x1, y1, x, y;
+    if (!ambs__clip_sprite(s, width, height, &x0, &y0, &x1, &y1)) return;
     for (y = y0; y < y1; ++y) {
-        const unsigned char *src = s->rgba + (size_t)(y - s->y) * ss;
+        const unsigned char *src = s->rgba + (size_t)((long long)y - s->y) * ss;
         for (x = x0; x < x1; ++x) {
-            const unsigned char *p = src + (size_t)(x - s->x) * 4;
+            const unsigned char *p = src + (size_t)((long long)x - s->x) * 4;
             int a = p[3];
             if (colour) {
                 unsigned char *q = colour + (size_t)y * cs + (size_t)x * 4;
@@ -1638,6 +1648,10 @@ enum {
 };
 
 /* ---- the shaders -------------------------------------------------------- */
+/* The array sizes come from the C limits: "64" from AMBS_MAX_SAMPLES. */
+#define AMBS__STR2(x) #x
+#define AMBS__STR(x) AMBS__STR2(x)
+
 /* Every fragment shader works on whole texels (texelFetch at integer
    coordinates, clamped to the edge) and on 8-bit levels as ints, so the
    arithmetic is the CPU reference's, operation for operation. */
@@ -1691,7 +1705,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     /* AMBS_GL_FS_AMBIENT_U8: the 8-bit model of section 6, in ints. */
     "uniform sampler2D u_depth;\n"
     "uniform int u_count;\n"
-    "uniform ivec2 u_offset[" "64" "];\n"
+    "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n"
     "uniform int u_level_min;\n"
     "uniform int u_level_max;\n"
     "uniform int u_cutoff_q;\n"
@@ -1715,7 +1729,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions. */
     "uniform sampler2D u_depth;\n"
     "uniform int u_count;\n"
-    "uniform ivec2 u_offset[" "64" "];\n"
+    "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n"
     "uniform float u_threshold;\n"
     "uniform float u_cutoff;\n"
     "uniform float u_depth_scale;\n"
@@ -1737,7 +1751,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform sampler2D u_depth;\n"
     "uniform ivec2 u_dir;\n"
     "uniform int u_radius;\n"
-    "uniform int u_weight[" "129" "];\n"
+    "uniform int u_weight[2 * " AMBS__STR(AMBS_MAX_BLUR_RADIUS) " + 1];\n"
     "uniform int u_aware;\n"
     "uniform int u_tolerance;\n"
     "out vec4 o_value;\n"
@@ -1825,9 +1839,30 @@ AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_
 
 /* ---- the context --------------------------------------------------------- */
 
-enum { AMBS__PROG_SPRITE_DEPTH, AMBS__PROG_SPRITE_BOTH, AMBS__PROG_AMBIENT_U8,
-       AMBS__PROG_AMBIENT_F32, AMBS__PROG_BLUR, AMBS__PROG_COMPOSITE, AMBS__PROG_SHOW,
-       AMBS__PROG_COUNT };
+/* The programs: AMBS__PROG_<NAME>, its vertex and fragment shader. */
+#define AMBS__PROGRAMS(X)                                         \
+    X(SPRITE_DEPTH, AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_DEPTH)   \
+    X(SPRITE_BOTH, AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_COLOUR_DEPTH) \
+    X(AMBIENT_U8, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_U8)   \
+    X(AMBIENT_F32, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_F32) \
+    X(BLUR, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_BLUR)               \
+    X(COMPOSITE, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_COMPOSITE)     \
+    X(SHOW, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_SHOW)
+#define AMBS__PROG_ENUM(name, vs, fs) AMBS__PROG_##name,
+enum { AMBS__PROGRAMS(AMBS__PROG_ENUM) AMBS__PROG_COUNT };
+#undef AMBS__PROG_ENUM
+
+/* The context's textures, by ambs_gl_texture_id: internal format, pixel
+   format and type, bytes a pixel on the CPU side, and whether it gets a
+   framebuffer (R32F need not be renderable in GLES 3.0). */
+typedef struct ambs__gl_format { int internal; unsigned int format, type; int bytes, renderable; } ambs__gl_format;
+static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
+    {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 4, 1}, /* COLOUR      */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1},     /* DEPTH       */
+    {AMBS__GL_R32F, AMBS__GL_RED, AMBS__GL_FLOAT, 4, 0},           /* DEPTH_F32   */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1},     /* RAW_AMBIENT */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1},     /* BLUR_TMP    */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1}};    /* AMBIENT     */
 
 /* Every uniform of every program, by name: AMBS__U_<NAME> is the index,
    "u_<name>" the GLSL name. */
@@ -2078,11 +2113,9 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *g)
 AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc, char *log,
                                          int log_size)
 {
-    static const int programs[AMBS__PROG_COUNT][2] = {
-        {AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_DEPTH}, {AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_COLOUR_DEPTH},
-        {AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_U8}, {AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_F32},
-        {AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_BLUR}, {AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_COMPOSITE},
-        {AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_SHOW}};
+#define AMBS__PROG_SHADERS(name, vs, fs) {vs, fs},
+    static const int programs[AMBS__PROG_COUNT][2] = {AMBS__PROGRAMS(AMBS__PROG_SHADERS)};
+#undef AMBS__PROG_SHADERS
     ambs_gl *g;
     ambs_result r;
     const char *version;
@@ -2122,10 +2155,10 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
     return AMBS_OK;
 }
 
-static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id, int internal, unsigned int format,
-                            unsigned int type)
+static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id)
 {
     const ambs__gl_table *gl = &g->gl;
+    const ambs__gl_format *f = &ambs__gl_formats[id];
     gl->GenTextures(1, &g->texture[id]);
     gl->BindTexture(AMBS__GL_TEXTURE_2D, g->texture[id]);
     /* NEAREST: no mipmaps needed for completeness (texelFetch needs it). */
@@ -2133,7 +2166,7 @@ static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id, int internal, uns
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_WRAP_S, AMBS__GL_CLAMP_TO_EDGE);
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_WRAP_T, AMBS__GL_CLAMP_TO_EDGE);
-    gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, internal, g->width, g->height, 0, format, type, NULL);
+    gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, f->internal, g->width, g->height, 0, f->format, f->type, NULL);
 }
 
 /* The framebuffer being built is complete. */
@@ -2150,13 +2183,9 @@ static ambs_result ambs__gl_make_targets(ambs_gl *g)
     const ambs__gl_table *gl = &g->gl;
     ambs_result r;
     int i;
-    ambs__gl_target(g, AMBS_GL_COLOUR, AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE);
-    ambs__gl_target(g, AMBS_GL_DEPTH_F32, AMBS__GL_R32F, AMBS__GL_RED, AMBS__GL_FLOAT);
-    for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i)
-        if (i != AMBS_GL_COLOUR && i != AMBS_GL_DEPTH_F32)
-            ambs__gl_target(g, (ambs_gl_texture_id)i, AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE);
+    for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i) ambs__gl_target(g, (ambs_gl_texture_id)i);
     for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i) {
-        if (i == AMBS_GL_DEPTH_F32) continue; /* R32F need not be renderable (GLES 3.0) */
+        if (!ambs__gl_formats[i].renderable) continue;
         gl->GenFramebuffers(1, &g->fbo[i]);
         gl->BindFramebuffer(AMBS__GL_FRAMEBUFFER, g->fbo[i]);
         gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT0,
@@ -2212,35 +2241,28 @@ static ambs_result ambs__gl_check(const ambs_gl *g)
     return g->width ? AMBS_OK : AMBS_ERR_GL_NOT_SIZED;
 }
 
-/* Bytes per pixel and GL format/type of a context texture. */
-static int ambs__gl_pixel_bytes(ambs_gl_texture_id id, unsigned int *format, unsigned int *type)
-{
-    *format = id == AMBS_GL_COLOUR ? AMBS__GL_RGBA : AMBS__GL_RED;
-    *type = id == AMBS_GL_DEPTH_F32 ? AMBS__GL_FLOAT : AMBS__GL_UNSIGNED_BYTE;
-    return id == AMBS_GL_COLOUR || id == AMBS_GL_DEPTH_F32 ? 4 : 1;
-}
 
 AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *g, ambs_gl_texture_id id, const void *pixels,
                                          int stride)
 {
     ambs__gl_state s;
-    unsigned int format, type;
+    const ambs__gl_format *f;
     size_t st, row;
     ambs_result r;
-    int bytes, y;
+    int y;
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
     if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return AMBS_ERR_BAD_ARGUMENT;
-    bytes = ambs__gl_pixel_bytes(id, &format, &type);
-    r = ambs__check_image(pixels, g->width, g->height, stride, bytes,
-                          id == AMBS_GL_DEPTH_F32 ? 4 : 1, &st);
+    f = &ambs__gl_formats[id];
+    r = ambs__check_image(pixels, g->width, g->height, stride, f->bytes,
+                          f->type == AMBS__GL_FLOAT ? 4 : 1, &st);
     if (r != AMBS_OK) return r;
-    row = (size_t)g->width * (size_t)bytes;
+    row = (size_t)g->width * (size_t)f->bytes;
     for (y = 0; y < g->height; ++y) /* CPU row y is GL row height-1-y */
         memcpy(g->scratch + (size_t)(g->height - 1 - y) * row, (const unsigned char *)pixels + (size_t)y * st, row);
     ambs__gl_begin(g, &s);
     g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
     g->gl.BindTexture(AMBS__GL_TEXTURE_2D, g->texture[id]);
-    g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, g->width, g->height, format, type, g->scratch);
+    g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, g->width, g->height, f->format, f->type, g->scratch);
     ambs__gl_end(g, &s);
     return AMBS_OK;
 }
@@ -2248,14 +2270,13 @@ AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *g, ambs_gl_texture_id id, cons
 AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *g, ambs_gl_texture_id id, void *pixels, int stride)
 {
     ambs__gl_state s;
-    unsigned int format, type;
     size_t st;
     ambs_result r;
     int bytes, x, y;
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
     if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT || id == AMBS_GL_DEPTH_F32)
         return AMBS_ERR_BAD_ARGUMENT;
-    bytes = ambs__gl_pixel_bytes(id, &format, &type);
+    bytes = ambs__gl_formats[id].bytes;
     if ((r = ambs__check_image(pixels, g->width, g->height, stride, bytes, 1, &st)) != AMBS_OK) return r;
     ambs__gl_begin(g, &s);
     /* One read of the whole image (a read per row costs a GPU round trip
@@ -2382,14 +2403,10 @@ AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_sprite *sp
     g->gl.Uniform2i(u[AMBS__U_TARGET], g->width, g->height);
     for (i = 0; i < count; ++i) {
         const ambs_sprite *sp = &sprites[i];
-        /* Clip on the CPU in long long so no shader int can overflow. */
-        long long x0 = sp->x < 0 ? 0 : sp->x, y0 = sp->y < 0 ? 0 : sp->y;
-        long long x1 = (long long)sp->x + sp->width, y1 = (long long)sp->y + sp->height;
-        if (x1 > g->width) x1 = g->width;
-        if (y1 > g->height) y1 = g->height;
-        if (x0 >= x1 || y0 >= y1) continue;
+        int x0, y0, x1, y1; /* clipped on the CPU so no shader int can overflow */
+        if (!ambs__clip_sprite(sp, g->width, g->height, &x0, &y0, &x1, &y1)) continue;
         ambs__gl_bind(g, prog, AMBS__U_SPRITE, 0, sp->texture);
-        g->gl.Uniform4i(u[AMBS__U_RECT], (int)x0, (int)y0, (int)(x1 - x0), (int)(y1 - y0));
+        g->gl.Uniform4i(u[AMBS__U_RECT], x0, y0, x1 - x0, y1 - y0);
         g->gl.Uniform2i(u[AMBS__U_ORIGIN], sp->x, sp->y);
         g->gl.Uniform1f(u[AMBS__U_LAYER], (float)sp->depth / 255.0f);
         g->gl.DrawArrays(AMBS__GL_TRIANGLE_STRIP, 0, 4);
