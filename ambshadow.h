@@ -2,7 +2,13 @@
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
-   ambient occlusion, after JC's "2D Ambient Shadows" (TriangularPixels, 2008).
+   ambient occlusion. "The seed" below is its source: JC's blog post "2D
+   Ambient Shadows" (TriangularPixels, 2008) and its GLSL ambient shader;
+   the defaults are the seed's values, and ambs_ambient_seed_shader() gives
+   its shader's exact geometry.
+
+   Newcomers: section 2 is the whole CPU pipeline in twenty lines, section
+   4 the same on the GPU; section 3 says which depth gaps cast shadows.
 
    ======================================================================
    1. COMPILING & LINKING
@@ -18,22 +24,10 @@
    comparisons.
 
    ======================================================================
-   2. THE PIPELINE
-   ======================================================================
-     a. colour + depth pass  ambs_draw_sprites: RGBA8 sprites, back to front,
-                             "over" blended into an RGBA8 colour image and,
-                             alpha-tested, into an 8-bit depth image.
-     b. ambient pass         ambs_ambient_u8 (8-bit depth, exact integers) or
-                             ambs_ambient_f32 (float depth, the seed's float
-                             expressions) -> the raw ambient map.
-     c. blur                 ambs_blur_u8: separable Gaussian, optionally
-                             depth-aware (no bleeding across layer edges).
-     d. composite            ambs_composite: colour x blurred ambient.
-
-   ======================================================================
-   3. USAGE (the whole CPU pipeline)
+   2. USAGE (the whole CPU pipeline)
    ======================================================================
        ambs_ambient_params ap = ambs_ambient_default();  // seed values
+       ap.layer_spacing = 64;       // YOUR layers' spacing (section 3)
        ambs_ambient_plan   plan;
        ambs_blur_params    bp = ambs_blur_default();     // sigma 2 px
        ambs_blur_plan      blur;
@@ -56,7 +50,94 @@
    means "tightly packed". Nothing allocates; plans are plain structs.
 
    ======================================================================
-   4. CONFIGURATION MACROS (define before the #include)
+   3. THE PIPELINE
+   ======================================================================
+     a. colour + depth pass  ambs_draw_sprites: RGBA8 sprites, back to front,
+                             "over" blended into an RGBA8 colour image and,
+                             alpha-tested, into an 8-bit depth image.
+     b. ambient pass         ambs_ambient_u8 (8-bit depth, exact integers) or
+                             ambs_ambient_f32 (float depth, the seed's float
+                             expressions) -> the raw ambient map.
+     c. blur                 ambs_blur_u8: separable Gaussian, optionally
+                             depth-aware (no bleeding across layer edges).
+     d. composite            ambs_composite: colour x blurred ambient,
+                             replacing, or over what the output holds.
+
+   Which gaps cast. A pixel is shaded by samples of its neighbourhood that
+   are nearer than it by more than threshold and less than cutoff (depth
+   units), each the more the closer it is in depth. The seed's values
+   (threshold 0.01, cutoff 0.08: 2.55 and 20.4 levels) are made for
+   layers 4 levels apart; with them a caster 1 to 5 layers nearer casts,
+   darkest at 1 layer (16.4/255 a sample), and 6 or more layers cast
+   nothing. Your layers are whatever numbers you picked: set
+   ambs_ambient_params.layer_spacing to the difference between adjacent
+   layers (64 for layers at 0, 64, 128, 192; with the default those cast
+   NOTHING) and threshold and cutoff act on your gaps as on the seed's:
+   the same bytes as the same layers 4 apart. Raise cutoff to let farther
+   layers cast; raise threshold so that near-equal depths do not shade.
+
+   ======================================================================
+   4. THE GL PATH
+   ======================================================================
+   The same passes as GLSL, run by small helpers, for GL 3.3 core and
+   GLES 3.0 / WebGL2 (GLSL "#version 330 core" and "#version 300 es"; any
+   later version line works too). GLSL 1.20 / ES 1.00 are not offered:
+   the passes rely on texelFetch and exact int arithmetic (the depth-aware
+   blur divides ints), which those versions lack or leave to mediump.
+   No GL header and no loader: hand over a getProcAddress, e.g.
+
+       ambs_gl *gl;
+       ambs_gl_desc desc = {0};
+       ambs_gl_passes passes = {0};   // zero = default: seed plan, sigma 2
+       desc.get_proc_address = (ambs_gl_loader)glfwGetProcAddress;
+       if (ambs_gl_create(&gl, &desc, log, sizeof log) != AMBS_OK) ... log
+       ambs_gl_resize(gl, W, H);                     // and on every resize
+       passes.ambient = &plan;                       // the CPU path's plans
+       passes.composite = &cp;                       // cp.blend = AMBS_BLEND_OVER
+                                                     // keeps your background
+       // per frame:
+       passes.target.fb_width = fb_w;                // the window's size
+       passes.target.fb_height = fb_h;
+       ambs_gl_clear(gl, transparent, 0);
+       ambs_gl_draw_sprites(gl, sprites, n, 1);      // ambs_sprite.texture
+       ambs_gl_run_passes(gl, &passes);              // ambient, blur, composite
+
+   or define AMBSHADOW_GL_DIRECT where the gl* functions are already
+   declared (a loader's header, glcorearb.h with GL_GLEXT_PROTOTYPES).
+   AMBSHADOW_NO_GL leaves the GL part out. Rectangles (ambs_gl_target)
+   are top-left, +y down, like the rest of the library; the helpers turn
+   them into GL viewports. examples/game.c is a whole game loop: its own
+   background, its own layer numbers, the shadows over its frame.
+
+   Textures: the context's screen-sized maps follow GL (row 0 = bottom);
+   ambs_gl_upload / ambs_gl_read flip to and from the CPU convention, so
+   the same parameters give the same picture on screen in both paths.
+   Sprite textures are images as loaded (row 0 = the sprite's top). A
+   caller's own depth or colour texture must be complete (e.g. NEAREST
+   min filter) and of the context's size.
+
+   Exactness: the 8-bit ambient, both blurs, the composite and the depth
+   pass give the CPU reference's bytes (tests/test_gl.c reads every pass
+   back, on llvmpipe in CI, and in headless Chromium's WebGL2). The colour
+   "over" of ambs_gl_draw_sprites and the composite's AMBS_BLEND_OVER are
+   GPU blending: within 1 level of the CPU's. The float ambient pass is
+   written to R8: within 1 level of the CPU float path rounded to 8 bits.
+   GLSL does not promise IEEE NaN or denormals: NaN or infinite float
+   depths give the driver's answer on the GPU (the CPU's rule, section 8,
+   is only promised by ambs_ambient_f32), and a GPU that flushes
+   denormals to zero may differ where a difference is below 2^-126.
+
+   State: every helper saves and restores what it touches: program, draw
+   and read framebuffers, viewport, active texture unit and the 2D texture
+   and sampler bound on units 0..2, VAO, array, pixel-pack and pixel-unpack
+   buffers, all pack/unpack pixel-store values, blend enable, functions and
+   equations, depth/stencil/scissor/cull/dither/rasterizer-discard enables
+   and the colour mask. A name the caller deleted meanwhile (e.g. a program
+   deleted while current) is left unbound. The helpers never call
+   glGetError (that would eat the caller's errors).
+
+   ======================================================================
+   5. CONFIGURATION MACROS (define before the #include)
    ======================================================================
      AMBSHADOW_IMPLEMENTATION  emit the implementation in this file
      AMBSHADOW_STATIC          make every function static to this file
@@ -70,10 +151,10 @@
      AMBSHADOW_NO_SIMD         no SSE2 in the fast CPU path (it is used
                                where the compiler targets SSE2: x86-64)
      AMBSHADOW_GL_DIRECT       call the gl* functions the caller declares
-                               instead of loading them (section 8)
+                               instead of loading them (section 4)
 
    ======================================================================
-   5. CONVENTIONS
+   6. CONVENTIONS
    ======================================================================
    - Images are W x H with a row stride in BYTES; memory row 0 is the TOP of
      the screen. Depth and ambient maps are 1 byte per pixel (or 1 float for
@@ -93,7 +174,28 @@
      non-square screen) into these pixel units for a W x H screen.
 
    ======================================================================
-   6. EXACTNESS
+   7. ERRORS
+   ======================================================================
+   Every call validates all of its input first and returns an ambs_result;
+   on any error it writes nothing. ambs_result_string(r) gives a readable
+   sentence. Rejected: NULL pointers, width/height <= 0 or above
+   AMBSHADOW_MAX_DIMENSION, stride < 0 or smaller than a row, a float
+   stride or pointer not aligned to float, extents that overflow size_t,
+   bad row ranges, an output overlapping an input it must not, NaN or
+   infinite parameters, 0 <= threshold < cutoff <= 1 violated,
+   layer_spacing outside 0..255, strength outside (0, 1], sample
+   count outside 1..AMBS_MAX_SAMPLES (1..16 with the seed table), sample
+   points outside [-1, 1], spread < 0, |offset| or spread above
+   AMBS_MAX_SHIFT pixels, sigma outside 0..AMBS_MAX_BLUR_RADIUS/3,
+   depth_tolerance outside [0, 1], bad sprites. The GL
+   helpers add: a GL function missing, a shader that does not compile
+   (the log is returned with its #version line), an incomplete FBO,
+   passes before ambs_gl_resize, texture or framebuffer names GL does not
+   know, sizes above GL_MAX_TEXTURE_SIZE, rectangles outside their
+   framebuffer, a blend mode out of range.
+
+   ======================================================================
+   8. EXACTNESS (appendix: the formulas every path computes)
    ======================================================================
    8-bit ambient (ambs_ambient_u8). With b the pixel's depth level, d_i the
    level at sample i, L = d_i - b (an integer in -255..255) and S the layer
@@ -114,12 +216,6 @@
    look at any spacing. All sums are exact 32-bit integers (at most 64
    samples).
 
-   Which gaps cast: with the seed's threshold 0.01 and cutoff 0.08, a
-   caster 1 to 5 layers nearer (2.55 < 4g < 20.4 seed levels for a gap of
-   g layers), darkest at 1 layer (16.4/255 per sample), nothing from 6
-   layers on. Set layer_spacing to the difference between your adjacent
-   layers' depths (64 for layers at 0, 64, 128, 192); raise cutoff to let
-   farther layers cast.
    ambs_ambient_u8 is the fast path (unclamped interior loops; SSE2 on
    x86-64 unless AMBSHADOW_NO_SIMD), ambs_ambient_u8_reference_rows the
    scalar transcription above; the tests and the fuzzer hold them to the
@@ -174,86 +270,6 @@
 
    On 32-bit x86 with x87 maths (FLT_EVAL_METHOD 2) the float path may
    round differently; the 8-bit paths are exact everywhere.
-
-   ======================================================================
-   7. ERRORS
-   ======================================================================
-   Every call validates all of its input first and returns an ambs_result;
-   on any error it writes nothing. ambs_result_string(r) gives a readable
-   sentence. Rejected: NULL pointers, width/height <= 0 or above
-   AMBSHADOW_MAX_DIMENSION, stride < 0 or smaller than a row, a float
-   stride or pointer not aligned to float, extents that overflow size_t,
-   bad row ranges, an output overlapping an input it must not, NaN or
-   infinite parameters, 0 <= threshold < cutoff <= 1 violated,
-   layer_spacing outside 0..255, strength outside (0, 1], sample
-   count outside 1..AMBS_MAX_SAMPLES (1..16 with the seed table), sample
-   points outside [-1, 1], spread < 0, |offset| or spread above
-   AMBS_MAX_SHIFT pixels, sigma outside 0..AMBS_MAX_BLUR_RADIUS/3,
-   depth_tolerance outside [0, 1], bad sprites. The GL
-   helpers add: a GL function missing, a shader that does not compile
-   (the log is returned with its #version line), an incomplete FBO,
-   passes before ambs_gl_resize, texture or framebuffer names GL does not
-   know, sizes above GL_MAX_TEXTURE_SIZE, rectangles outside their
-   framebuffer, a blend mode out of range.
-
-   ======================================================================
-   8. THE GL PATH
-   ======================================================================
-   The same passes as GLSL, run by small helpers, for GL 3.3 core and
-   GLES 3.0 / WebGL2 (GLSL "#version 330 core" and "#version 300 es"; any
-   later version line works too). GLSL 1.20 / ES 1.00 are not offered:
-   the passes rely on texelFetch and exact int arithmetic (the depth-aware
-   blur divides ints), which those versions lack or leave to mediump.
-   No GL header and no loader: hand over a getProcAddress, e.g.
-
-       ambs_gl *gl;
-       ambs_gl_desc desc = {0};
-       ambs_gl_passes passes = {0};   // zero = default: seed plan, sigma 2
-       desc.get_proc_address = (ambs_gl_loader)glfwGetProcAddress;
-       if (ambs_gl_create(&gl, &desc, log, sizeof log) != AMBS_OK) ... log
-       ambs_gl_resize(gl, W, H);                     // and on every resize
-       passes.ambient = &plan;                       // the CPU path's plans
-       passes.composite = &cp;                       // cp.blend = AMBS_BLEND_OVER
-                                                     // keeps your background
-       // per frame:
-       passes.target.fb_width = fb_w;                // the window's size
-       passes.target.fb_height = fb_h;
-       ambs_gl_clear(gl, transparent, 0);
-       ambs_gl_draw_sprites(gl, sprites, n, 1);      // ambs_sprite.texture
-       ambs_gl_run_passes(gl, &passes);              // ambient, blur, composite
-
-   Rectangles (ambs_gl_target) are top-left, +y down, like the rest of the
-   library; the helpers turn them into GL viewports.
-   or define AMBSHADOW_GL_DIRECT where the gl* functions are already
-   declared (a loader's header, glcorearb.h with GL_GLEXT_PROTOTYPES).
-   AMBSHADOW_NO_GL leaves the GL part out.
-
-   Textures: the context's screen-sized maps follow GL (row 0 = bottom);
-   ambs_gl_upload / ambs_gl_read flip to and from the CPU convention, so
-   the same parameters give the same picture on screen in both paths.
-   Sprite textures are images as loaded (row 0 = the sprite's top). A
-   caller's own depth or colour texture must be complete (e.g. NEAREST
-   min filter) and of the context's size.
-
-   Exactness: the 8-bit ambient, both blurs, the composite and the depth
-   pass give the CPU reference's bytes (tests/test_gl.c reads every pass
-   back, on llvmpipe in CI, and in headless Chromium's WebGL2). The colour
-   "over" of ambs_gl_draw_sprites and the composite's AMBS_BLEND_OVER are
-   GPU blending: within 1 level of the CPU's. The float ambient pass is
-   written to R8: within 1 level of the CPU float path rounded to 8 bits.
-   GLSL does not promise IEEE NaN or denormals: NaN or infinite float
-   depths give the driver's answer on the GPU (the CPU's rule, section 6,
-   is only promised by ambs_ambient_f32), and a GPU that flushes
-   denormals to zero may differ where a difference is below 2^-126.
-
-   State: every helper saves and restores what it touches: program, draw
-   and read framebuffers, viewport, active texture unit and the 2D texture
-   and sampler bound on units 0..2, VAO, array, pixel-pack and pixel-unpack
-   buffers, all pack/unpack pixel-store values, blend enable, functions and
-   equations, depth/stencil/scissor/cull/dither/rasterizer-discard enables
-   and the colour mask. A name the caller deleted meanwhile (e.g. a program
-   deleted while current) is left unbound. The helpers never call
-   glGetError (that would eat the caller's errors).
 
    ======================================================================
    9. REVISIONS
@@ -352,20 +368,42 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r);
    floats, (x, y) pairs, +y down (the seed's y negated). */
 AMBSHADOW_DEF const float *ambs_seed_samples(void);
 
+/* ---- colour + depth pass ----------------------------------------------- */
+/* One sprite for both paths: the CPU draws rgba, the GL path texture. */
+typedef struct ambs_sprite {
+    const unsigned char *rgba; /* CPU: straight-alpha RGBA8 pixels        */
+    unsigned int texture;      /* GL: an RGBA8 texture, row 0 = the
+                                  sprite's TOP (as glTexImage2D of an
+                                  image file's rows), complete            */
+    int width, height, stride; /* size in pixels; stride in bytes (CPU),
+                                  0 = width * 4                           */
+    int x, y;                  /* top-left on screen, pixels, +y down;
+                                  may be off screen                       */
+    unsigned char depth;       /* layer depth level, 255 = nearest        */
+} ambs_sprite;
+
+/* Draws sprites[0..count-1] in order (back to front). colour (RGBA8) or
+   depth (8-bit) may be NULL to skip that target; the caller clears them. */
+AMBSHADOW_DEF ambs_result ambs_draw_sprites(
+    unsigned char *colour, int colour_stride,
+    unsigned char *depth, int depth_stride,
+    int width, int height, const ambs_sprite *sprites, int count);
+
 /* ---- ambient pass ---------------------------------------------------- */
-typedef struct ambs_ambient_params {
-    int          sample_count; /* 1..AMBS_MAX_SAMPLES                     */
-    const float *samples;      /* sample_count (x, y) pairs in [-1, 1],
-                                  +y down; NULL = the seed table        */
-    float spread_x, spread_y;  /* disc radius in pixels, >= 0             */
-    float offset_x, offset_y;  /* drop offset in pixels, +y down          */
-    float threshold;           /* depth units: a caster must be nearer by
-                                  more than this ...                      */
-    float cutoff;              /* ... and by less than this               */
-    int   layer_spacing;       /* levels between adjacent layers of YOUR
-                                  depth map, 1..255; 0 = the seed's 4.
-                                  threshold and cutoff act on your gaps
-                                  scaled by 4 / layer_spacing (section 6) */
+typedef struct ambs_ambient_params {   /* defaults: ambs_ambient_default() */
+    int          sample_count; /* 16: 1..AMBS_MAX_SAMPLES (1..16 from the
+                                  seed table)                             */
+    const float *samples;      /* NULL = the seed table; else sample_count
+                                  (x, y) pairs in [-1, 1], +y down        */
+    float spread_x, spread_y;  /* 5.6, 4.2: disc radius in pixels, >= 0   */
+    float offset_x, offset_y;  /* 0.8, -1.8: drop offset in pixels, +y down */
+    float threshold;           /* 0.01: depth units, [0, 1): a caster must
+                                  be nearer by more than this ...         */
+    float cutoff;              /* 0.08: ... and by less than this, (t, 1] */
+    int   layer_spacing;       /* 4: levels between adjacent layers of YOUR
+                                  depth map, 1..255 (0 = 4); threshold and
+                                  cutoff act on your gaps scaled by
+                                  4 / layer_spacing (sections 3 and 8)    */
 } ambs_ambient_params;
 
 /* The seed's values at the seed's own 800x600 screen: 16 seed samples,
@@ -399,7 +437,7 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8(const ambs_ambient_plan *plan,
 AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
     const unsigned char *depth, int width, int height, int depth_stride,
     unsigned char *out, int out_stride, int y0, int y1);
-/* The scalar reference the fast path must match byte for byte: section 6
+/* The scalar reference the fast path must match byte for byte: section 8
    transcribed pixel by pixel. Slow; for tests and for doubt. */
 AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan *plan,
     const unsigned char *depth, int width, int height, int depth_stride,
@@ -414,10 +452,12 @@ AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
     float *out, int out_stride, int y0, int y1);
 
 /* ---- blur -------------------------------------------------------------- */
-typedef struct ambs_blur_params {
-    float sigma;           /* Gaussian sigma in pixels; 0 = copy            */
-    int   depth_aware;     /* nonzero: taps across a depth edge are dropped */
-    float depth_tolerance; /* depth units: same surface iff |diff| <= this  */
+typedef struct ambs_blur_params { /* defaults: ambs_blur_default() */
+    float sigma;           /* 2: Gaussian sigma in pixels, 0..21.33;
+                              0 = copy                                     */
+    int   depth_aware;     /* 0: nonzero drops taps across a depth edge   */
+    float depth_tolerance; /* 0.01: depth units, [0, 1]: same surface iff
+                              |diff| <= this                               */
 } ambs_blur_params;
 
 /* sigma 2 px, plain blur, depth_tolerance 0.01 (the default threshold:
@@ -442,7 +482,7 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8(const ambs_blur_plan *plan,
     const unsigned char *depth, int depth_stride,
     unsigned char *tmp, int tmp_stride,
     unsigned char *dst, int dst_stride);
-/* The scalar reference of ambs_blur_u8 (section 6 transcribed tap by tap,
+/* The scalar reference of ambs_blur_u8 (section 8 transcribed tap by tap,
    every tap clamped); ambs_blur_u8 must give its bytes. Slow; for tests. */
 AMBSHADOW_DEF ambs_result ambs_blur_u8_reference(const ambs_blur_plan *plan,
     const unsigned char *src, int width, int height, int src_stride,
@@ -466,14 +506,14 @@ typedef enum ambs_blend {
     AMBS_BLEND_REPLACE = 0, /* out = the shaded colour, alpha kept            */
     AMBS_BLEND_OVER         /* the shaded colour "over" what out holds, by the
                                colour's alpha A, as premultiplied colour
-                               (section 6): the caller's own background
+                               (section 8): the caller's own background
                                survives where the colour is clear        */
 } ambs_blend;
 
-typedef struct ambs_composite_params {
-    float         strength; /* (0, 1]: how much of the shade; 1 = full    */
-    unsigned char tint[3];  /* colour of full shadow; black by default    */
-    ambs_blend    blend;    /* AMBS_BLEND_REPLACE by default              */
+typedef struct ambs_composite_params { /* defaults: ambs_composite_default() */
+    float         strength; /* 1: how much of the shade, (0, 1]           */
+    unsigned char tint[3];  /* 0, 0, 0: the colour of full shadow         */
+    ambs_blend    blend;    /* AMBS_BLEND_REPLACE                         */
 } ambs_composite_params;
 
 AMBSHADOW_DEF ambs_composite_params ambs_composite_default(void);
@@ -488,28 +528,7 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     const unsigned char *ambient, int ambient_stride,
     unsigned char *out, int out_stride, int y0, int y1);
 
-/* ---- colour + depth pass ----------------------------------------------- */
-/* One sprite for both paths: the CPU draws rgba, the GL path texture. */
-typedef struct ambs_sprite {
-    const unsigned char *rgba; /* CPU: straight-alpha RGBA8 pixels        */
-    unsigned int texture;      /* GL: an RGBA8 texture, row 0 = the
-                                  sprite's TOP (as glTexImage2D of an
-                                  image file's rows), complete            */
-    int width, height, stride; /* size in pixels; stride in bytes (CPU),
-                                  0 = width * 4                           */
-    int x, y;                  /* top-left on screen, pixels, +y down;
-                                  may be off screen                       */
-    unsigned char depth;       /* layer depth level, 255 = nearest        */
-} ambs_sprite;
-
-/* Draws sprites[0..count-1] in order (back to front). colour (RGBA8) or
-   depth (8-bit) may be NULL to skip that target; the caller clears them. */
-AMBSHADOW_DEF ambs_result ambs_draw_sprites(
-    unsigned char *colour, int colour_stride,
-    unsigned char *depth, int depth_stride,
-    int width, int height, const ambs_sprite *sprites, int count);
-
-/* ---- GL helpers (section 8) ---------------------------------------------- */
+/* ---- GL helpers (section 4) ---------------------------------------------- */
 #ifndef AMBSHADOW_NO_GL
 
 /* What glfwGetProcAddress and eglGetProcAddress are (wrap SDL's). */
@@ -875,7 +894,7 @@ static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
     return AMBS_OK;
 }
 
-/* Section 6's finish: n casting samples whose level differences sum to
+/* Section 8's finish: n casting samples whose level differences sum to
    lsum. lsum * 1024 / S is the sum of the differences in the seed's
    1/256 levels, rounded once (no tie for odd S; half up for even S). */
 static int ambs__ambient_from_sums(const ambs_ambient_plan *plan, int n, int lsum)
@@ -1702,7 +1721,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    o_colour = c;\n"
     "    o_depth = vec4(u_layer, 0.0, 0.0, ambs_level(c.a) >= 128 ? 1.0 : 0.0);\n"
     "}\n",
-    /* AMBS_GL_FS_AMBIENT_U8: the 8-bit model of section 6, in ints. */
+    /* AMBS_GL_FS_AMBIENT_U8: the 8-bit model of section 8, in ints. */
     "uniform sampler2D u_depth;\n"
     "uniform int u_count;\n"
     "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n"
@@ -1773,7 +1792,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    int v = u_aware != 0 ? (2 * sum + wsum) / (2 * wsum) : (sum + 32768) >> 16;\n"
     "    o_value = vec4(float(v) / 255.0);\n"
     "}\n",
-    /* AMBS_GL_FS_COMPOSITE: section 6's composite, nearest-scaled to the
+    /* AMBS_GL_FS_COMPOSITE: section 8's composite, nearest-scaled to the
        viewport. */
     "uniform sampler2D u_colour;\n"
     "uniform sampler2D u_ambient;\n"
@@ -2536,7 +2555,7 @@ static void ambs__gl_composite_pass(ambs_gl *g, const ambs__gl_chain *c)
     const int *u = g->uniform[AMBS__PROG_COMPOSITE];
     const ambs__gl_rect *t = &c->rect;
     ambs__gl_pass(g, AMBS__PROG_COMPOSITE, t->fbo, t->x, t->y, t->w, t->h);
-    if (c->composite.blend == AMBS_BLEND_OVER) { /* premultiplied "over" (section 6) */
+    if (c->composite.blend == AMBS_BLEND_OVER) { /* premultiplied "over" (section 8) */
         g->gl.Enable(AMBS__GL_BLEND);
         g->gl.BlendEquationSeparate(AMBS__GL_FUNC_ADD, AMBS__GL_FUNC_ADD);
         g->gl.BlendFuncSeparate(AMBS__GL_ONE, AMBS__GL_ONE_MINUS_SRC_ALPHA, AMBS__GL_ONE,
