@@ -28,22 +28,26 @@ all: $(B)/scene $(B)/ambshadow_cli
 	$(B)/scene $(B)
 
 # Every test and example program, from tests/NAME.c or examples/NAME.c, in
-# four builds: build/NAME (CFLAGS), build/nosimd/NAME (scalar fast path),
-# build/san/NAME (ASan + UBSan), build/vg/NAME (for valgrind).
+# these builds: build/NAME (CFLAGS; on x86-64 SSE2 with AVX2 picked at run
+# time), build/nosimd/NAME (scalar), build/sse2/NAME (no run-time AVX2),
+# build/avx2/NAME (-mavx2), build/san/NAME (ASan + UBSan), build/vg/NAME
+# (for valgrind). The test_cpu builds check which kernels they ran.
 define program_rules
 $(B)/$(1)%: $(2)/%.c $(DEPS)
 	@mkdir -p $$(@D)
 	$$(CC) $(3) $$(WARN) $$< -o $$@ $$(LIBS)
 endef
 $(foreach d,tests examples,$(eval $(call program_rules,,$(d),$$(CFLAGS))))
-$(foreach d,tests examples,$(eval $(call program_rules,nosimd/,$(d),$$(CFLAGS) -DAMBSHADOW_NO_SIMD)))
+$(foreach d,tests examples,$(eval $(call program_rules,nosimd/,$(d),$$(CFLAGS) -DAMBSHADOW_NO_SIMD -DAMBS_TEST_EXPECT_PATH='"scalar"')))
+$(foreach d,tests examples,$(eval $(call program_rules,sse2/,$(d),$$(CFLAGS) -DAMBSHADOW_NO_RUNTIME_DISPATCH -DAMBS_TEST_EXPECT_PATH='"sse2"')))
+$(foreach d,tests examples,$(eval $(call program_rules,avx2/,$(d),$$(CFLAGS) -mavx2 -DAMBS_TEST_EXPECT_PATH='"avx2"')))
 $(foreach d,tests examples,$(eval $(call program_rules,san/,$(d),$$(SAN))))
 $(foreach d,tests examples,$(eval $(call program_rules,vg/,$(d),$$(VGFLAGS))))
 
 # The same CPU tests cross-compiled for AArch64, run under qemu-user.
 $(B)/aarch64/test_cpu: tests/test_cpu.c $(DEPS)
 	@mkdir -p $(@D)
-	aarch64-linux-gnu-gcc $(CFLAGS) $(WARN) $< -o $@ -lm
+	aarch64-linux-gnu-gcc $(CFLAGS) -DAMBS_TEST_EXPECT_PATH='"neon"' $(WARN) $< -o $@ -lm
 
 # emscripten: the CPU tests as wasm for node (plain, and with SIMD128), the
 # GL tests and the demo page for a browser's WebGL2. NODE_PATH lets Debian's
@@ -53,10 +57,10 @@ EMFLAGS := -std=c99 -O2 -sALLOW_MEMORY_GROWTH=1 -lm
 WEBGL   := -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sMINIFY_HTML=0
 $(B)/wasm/test_cpu.js: tests/test_cpu.c $(DEPS)
 	@mkdir -p $(@D)
-	$(EMCC) $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
+	$(EMCC) -DAMBS_TEST_EXPECT_PATH='"scalar"' $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
 $(B)/wasm/test_cpu_simd128.js: tests/test_cpu.c $(DEPS)
 	@mkdir -p $(@D)
-	$(EMCC) -msimd128 $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
+	$(EMCC) -msimd128 -DAMBS_TEST_EXPECT_PATH='"wasm-simd128"' $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
 $(B)/web/test_gl.html: tests/test_gl.c $(DEPS)
 	@mkdir -p $(@D)
 	$(EMCC) $(WARN) -Wno-pedantic $< -o $@ $(EMFLAGS) $(WEBGL)
@@ -87,6 +91,8 @@ CORE     := $(B)/test_cpu $(B)/nosimd/test_cpu $(B)/test_image_io $(B)/ambshadow
 TEST_SUITES := \
     "test_cpu||$(B)/test_cpu" \
     "test_cpu_no_simd||$(B)/nosimd/test_cpu test_cpu_no_simd" \
+    "test_cpu_sse2|x86_64|$(SUB) $(B)/sse2/test_cpu && $(B)/sse2/test_cpu test_cpu_sse2" \
+    "test_cpu_avx2|avx2|$(SUB) $(B)/avx2/test_cpu && $(B)/avx2/test_cpu test_cpu_avx2" \
     "test_cli||sh tests/test_cli.sh $(B)/ambshadow_cli" \
     "test_scene||sh tests/test_scene.sh $(B)/scene" \
     "test_image_io||$(B)/test_image_io" \

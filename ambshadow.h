@@ -364,6 +364,10 @@ typedef enum ambs_result {
 /* A readable sentence for a result code (never NULL). */
 AMBSHADOW_DEF const char *ambs_result_string(ambs_result r);
 
+/* Which vector kernels the CPU calls take in this build on this CPU:
+   "avx2", "sse2", "neon", "wasm-simd128" or "scalar" (section 5). */
+AMBSHADOW_DEF const char *ambs_cpu_path(void);
+
 /* The seed shader's 16 Poisson disc points: 2 * AMBS_SEED_SAMPLE_COUNT
    floats, (x, y) pairs, +y down (the seed's y negated). */
 AMBSHADOW_DEF const float *ambs_seed_samples(void);
@@ -665,9 +669,6 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id,
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
-#if defined(__SSE2__) && !defined(AMBSHADOW_NO_SIMD)
-#include <emmintrin.h>
-#endif
 
 #if defined(AMBSHADOW_MALLOC) != defined(AMBSHADOW_FREE)
 #error "ambshadow.h: define both AMBSHADOW_MALLOC and AMBSHADOW_FREE, or neither"
@@ -951,12 +952,373 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
     return AMBS_OK;
 }
 
-/* ---- the fast 8-bit path ----------------------------------------------------
-   The same sums: the casting count (<= 64) and the level sum (<= 64 * 255)
-   fit 16 bits, so 8 pixels go through one SSE2 register. Where every sample
-   of a pixel lies inside the image (the interior) no clamping is needed and
-   each sample is a fixed byte offset; the border pixels take the reference
-   function. Same integers, same bytes. */
+/* ---- the SIMD layer ---------------------------------------------------------
+   One set of operations per target, the same names with the target's
+   prefix: s2 (SSE2: x86-64, MSVC's _M_X64 / _M_AMD64 / _M_IX86_FP >= 2),
+   a2 (AVX2: with -mavx2, or compiled beside SSE2 with a target attribute and
+   picked at run time where the CPU has it), ne (NEON: AArch64, ARMv7 with
+   NEON), wa (WASM SIMD128 under emscripten -msimd128). V8 is a vector of
+   unsigned bytes, V16 of unsigned 16-bit lanes (the same type but on NEON);
+   lo16/hi16 widen the low/high bytes and pack16 narrows them back in the
+   same order (on AVX2 both work within 128-bit halves, which cancels out).
+   Each kernel below is written once against these and expanded per target;
+   the scalar reference stays the truth (the tests hold every target to it).
+   AMBSHADOW_NO_SIMD: none of this. AMBSHADOW_NO_RUNTIME_DISPATCH: no AVX2
+   unless the compiler targets it. */
+#if !defined(AMBSHADOW_NO_SIMD)
+#if defined(__SSE2__) || defined(_M_X64) || defined(_M_AMD64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+#define AMBS__SSE2 1
+#include <emmintrin.h>
+#if defined(__AVX2__)
+#define AMBS__AVX2 1 /* the compiler targets it: no dispatch */
+#include <immintrin.h>
+#define AMBS__A2_ATTR
+#elif !defined(AMBSHADOW_NO_RUNTIME_DISPATCH) && (defined(__x86_64__) || defined(_M_X64) || defined(_M_AMD64)) && \
+    (defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 5) || defined(_MSC_VER))
+#define AMBS__AVX2 2 /* compiled beside SSE2, picked at run time */
+#include <immintrin.h>
+#if defined(_MSC_VER) && !defined(__clang__)
+#include <intrin.h>
+#define AMBS__A2_ATTR
+#else
+#define AMBS__A2_ATTR __attribute__((target("avx2")))
+#endif
+#endif
+#elif defined(__ARM_NEON) || defined(__ARM_NEON__)
+#define AMBS__NEON 1
+#include <arm_neon.h>
+#elif defined(__wasm_simd128__)
+#define AMBS__WASM 1
+#include <wasm_simd128.h>
+#endif
+#endif
+
+#ifdef AMBS__SSE2
+typedef __m128i ambs__s2_V8;
+typedef __m128i ambs__s2_V16;
+enum { AMBS__s2_LANES = 16 };
+#define AMBS__s2_ATTR
+#define ambs__s2_load(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
+#define ambs__s2_store(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
+#define ambs__s2_store16(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
+#define ambs__s2_zero() _mm_setzero_si128()
+#define ambs__s2_splat8(x) _mm_set1_epi8((char)(x))
+#define ambs__s2_splat16(x) _mm_set1_epi16((short)(x))
+#define ambs__s2_subs_u8(a, b) _mm_subs_epu8(a, b)
+#define ambs__s2_max_u8(a, b) _mm_max_epu8(a, b)
+#define ambs__s2_min_u8(a, b) _mm_min_epu8(a, b)
+#define ambs__s2_eq8(a, b) _mm_cmpeq_epi8(a, b)
+#define ambs__s2_and(a, b) _mm_and_si128(a, b)
+#define ambs__s2_sub8(a, b) _mm_sub_epi8(a, b)
+#define ambs__s2_lo16(v) _mm_unpacklo_epi8(v, _mm_setzero_si128())
+#define ambs__s2_hi16(v) _mm_unpackhi_epi8(v, _mm_setzero_si128())
+#define ambs__s2_pack16(lo, hi) _mm_packus_epi16(lo, hi)
+#define ambs__s2_add16(a, b) _mm_add_epi16(a, b)
+#define ambs__s2_sub16(a, b) _mm_sub_epi16(a, b)
+#define ambs__s2_mul16(a, b) _mm_mullo_epi16(a, b)
+#define ambs__s2_adds_u16(a, b) _mm_adds_epu16(a, b)
+#define ambs__s2_subs_u16(a, b) _mm_subs_epu16(a, b)
+#define ambs__s2_and16(a, b) _mm_and_si128(a, b)
+#define ambs__s2_shl16(v, n) _mm_sll_epi16(v, _mm_cvtsi32_si128(n))
+#define ambs__s2_shr16(v, n) _mm_srl_epi16(v, _mm_cvtsi32_si128(n))
+#define ambs__s2_sar16(v, n) _mm_sra_epi16(v, _mm_cvtsi32_si128(n))
+#endif
+
+#ifdef AMBS__AVX2
+typedef __m256i ambs__a2_V8;
+typedef __m256i ambs__a2_V16;
+enum { AMBS__a2_LANES = 32 };
+#define AMBS__a2_ATTR AMBS__A2_ATTR
+#define ambs__a2_load(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
+#define ambs__a2_store(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
+#define ambs__a2_store16(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
+#define ambs__a2_zero() _mm256_setzero_si256()
+#define ambs__a2_splat8(x) _mm256_set1_epi8((char)(x))
+#define ambs__a2_splat16(x) _mm256_set1_epi16((short)(x))
+#define ambs__a2_subs_u8(a, b) _mm256_subs_epu8(a, b)
+#define ambs__a2_max_u8(a, b) _mm256_max_epu8(a, b)
+#define ambs__a2_min_u8(a, b) _mm256_min_epu8(a, b)
+#define ambs__a2_eq8(a, b) _mm256_cmpeq_epi8(a, b)
+#define ambs__a2_and(a, b) _mm256_and_si256(a, b)
+#define ambs__a2_sub8(a, b) _mm256_sub_epi8(a, b)
+#define ambs__a2_lo16(v) _mm256_unpacklo_epi8(v, _mm256_setzero_si256())
+#define ambs__a2_hi16(v) _mm256_unpackhi_epi8(v, _mm256_setzero_si256())
+#define ambs__a2_pack16(lo, hi) _mm256_packus_epi16(lo, hi)
+#define ambs__a2_add16(a, b) _mm256_add_epi16(a, b)
+#define ambs__a2_sub16(a, b) _mm256_sub_epi16(a, b)
+#define ambs__a2_mul16(a, b) _mm256_mullo_epi16(a, b)
+#define ambs__a2_adds_u16(a, b) _mm256_adds_epu16(a, b)
+#define ambs__a2_subs_u16(a, b) _mm256_subs_epu16(a, b)
+#define ambs__a2_and16(a, b) _mm256_and_si256(a, b)
+#define ambs__a2_shl16(v, n) _mm256_sll_epi16(v, _mm_cvtsi32_si128(n))
+#define ambs__a2_shr16(v, n) _mm256_srl_epi16(v, _mm_cvtsi32_si128(n))
+#define ambs__a2_sar16(v, n) _mm256_sra_epi16(v, _mm_cvtsi32_si128(n))
+#endif
+
+#ifdef AMBS__NEON
+typedef uint8x16_t ambs__ne_V8;
+typedef uint16x8_t ambs__ne_V16;
+enum { AMBS__ne_LANES = 16 };
+#define AMBS__ne_ATTR
+#define ambs__ne_load(p) vld1q_u8((const uint8_t *)(p))
+#define ambs__ne_store(p, v) vst1q_u8((uint8_t *)(p), v)
+#define ambs__ne_store16(p, v) vst1q_u16((uint16_t *)(void *)(p), v)
+#define ambs__ne_zero() vdupq_n_u8(0)
+#define ambs__ne_splat8(x) vdupq_n_u8((uint8_t)(x))
+#define ambs__ne_splat16(x) vdupq_n_u16((uint16_t)(x))
+#define ambs__ne_subs_u8(a, b) vqsubq_u8(a, b)
+#define ambs__ne_max_u8(a, b) vmaxq_u8(a, b)
+#define ambs__ne_min_u8(a, b) vminq_u8(a, b)
+#define ambs__ne_eq8(a, b) vceqq_u8(a, b)
+#define ambs__ne_and(a, b) vandq_u8(a, b)
+#define ambs__ne_sub8(a, b) vsubq_u8(a, b)
+#define ambs__ne_lo16(v) vmovl_u8(vget_low_u8(v))
+#define ambs__ne_hi16(v) vmovl_u8(vget_high_u8(v))
+#define ambs__ne_pack16(lo, hi) vcombine_u8(vqmovn_u16(lo), vqmovn_u16(hi))
+#define ambs__ne_add16(a, b) vaddq_u16(a, b)
+#define ambs__ne_sub16(a, b) vsubq_u16(a, b)
+#define ambs__ne_mul16(a, b) vmulq_u16(a, b)
+#define ambs__ne_adds_u16(a, b) vqaddq_u16(a, b)
+#define ambs__ne_subs_u16(a, b) vqsubq_u16(a, b)
+#define ambs__ne_and16(a, b) vandq_u16(a, b)
+#define ambs__ne_shl16(v, n) vshlq_u16(v, vdupq_n_s16((int16_t)(n)))
+#define ambs__ne_shr16(v, n) vshlq_u16(v, vdupq_n_s16((int16_t)-(n)))
+#define ambs__ne_sar16(v, n) vreinterpretq_u16_s16(vshlq_s16(vreinterpretq_s16_u16(v), vdupq_n_s16((int16_t)-(n))))
+#endif
+
+#ifdef AMBS__WASM
+typedef v128_t ambs__wa_V8;
+typedef v128_t ambs__wa_V16;
+enum { AMBS__wa_LANES = 16 };
+#define AMBS__wa_ATTR
+#define ambs__wa_load(p) wasm_v128_load(p)
+#define ambs__wa_store(p, v) wasm_v128_store(p, v)
+#define ambs__wa_store16(p, v) wasm_v128_store(p, v)
+#define ambs__wa_zero() wasm_i8x16_splat(0)
+#define ambs__wa_splat8(x) wasm_i8x16_splat((int8_t)(x))
+#define ambs__wa_splat16(x) wasm_i16x8_splat((int16_t)(x))
+#define ambs__wa_subs_u8(a, b) wasm_u8x16_sub_sat(a, b)
+#define ambs__wa_max_u8(a, b) wasm_u8x16_max(a, b)
+#define ambs__wa_min_u8(a, b) wasm_u8x16_min(a, b)
+#define ambs__wa_eq8(a, b) wasm_i8x16_eq(a, b)
+#define ambs__wa_and(a, b) wasm_v128_and(a, b)
+#define ambs__wa_sub8(a, b) wasm_i8x16_sub(a, b)
+#define ambs__wa_lo16(v) wasm_u16x8_extend_low_u8x16(v)
+#define ambs__wa_hi16(v) wasm_u16x8_extend_high_u8x16(v)
+#define ambs__wa_pack16(lo, hi) wasm_u8x16_narrow_i16x8(lo, hi)
+#define ambs__wa_add16(a, b) wasm_i16x8_add(a, b)
+#define ambs__wa_sub16(a, b) wasm_i16x8_sub(a, b)
+#define ambs__wa_mul16(a, b) wasm_i16x8_mul(a, b)
+#define ambs__wa_adds_u16(a, b) wasm_u16x8_add_sat(a, b)
+#define ambs__wa_subs_u16(a, b) wasm_u16x8_sub_sat(a, b)
+#define ambs__wa_and16(a, b) wasm_v128_and(a, b)
+#define ambs__wa_shl16(v, n) wasm_i16x8_shl(v, (uint32_t)(n))
+#define ambs__wa_shr16(v, n) wasm_u16x8_shr(v, (uint32_t)(n))
+#define ambs__wa_sar16(v, n) wasm_i16x8_shr(v, (uint32_t)(n))
+#endif
+
+/* Where the CPU has AVX2 (asked each call: cheap, and no state of ours). */
+#if AMBS__AVX2 == 2
+static int ambs__cpu_has_avx2(void)
+{
+#if defined(_MSC_VER) && !defined(__clang__)
+    int info[4];
+    __cpuid(info, 1);
+    if (!(info[2] & (1 << 27)) || !(info[2] & (1 << 28))) return 0; /* OSXSAVE, AVX */
+    if ((_xgetbv(0) & 6) != 6) return 0;                              /* the OS saves YMM */
+    __cpuidex(info, 7, 0);
+    return (info[1] & (1 << 5)) != 0;
+#else
+    return __builtin_cpu_supports("avx2");
+#endif
+}
+#endif
+
+/* ---- the fast 8-bit ambient path ------------------------------------------
+   The same integers as the reference, regrouped. A pixel's samples are
+   fixed offsets from it; row by row, each sample's row is clamped once
+   (offs[i] is where sample i's row starts, plus dx), so every row runs the
+   vector kernel and only the few columns within reach of the left and
+   right edges take the reference pixel. In byte lanes: L = v - b
+   saturating (a caster is nearer, so L > 0 is all that can cast; 0 never
+   does, level_min >= 1), the range test by min/max compares, the count in
+   bytes (<= 64), the level sum widened to 16 bits (<= 64 * 255).
+
+   The finish in 16 bits, for a layer spacing S = 2^s (the default 4 and
+   every power of two): D = SL << k with k = 10 - s, split D = 256 Dh + Dl,
+   cutoff_q = 256 ch + cl; then section 8's
+       (max(0, 65280 - (n cutoff_q - D)) + 128) >> 8
+     = min(255, max(0, 255 + Dh - n ch + floor((128 + Dl - n cl) / 256)))
+   exactly (65408 = 255 * 256 + 128; the floor's argument fits in 16 bits
+   signed). Other spacings store n and SL and finish in scalar code with
+   an exact reciprocal (ambs__div_exact). */
+typedef struct ambs__amb_k {
+    int count, level_min, level_max;
+    int pow2, up, down, low_shift, low_mask, cl, ch; /* the 16-bit finish    */
+    uint64_t recip;                                  /* other S: 2^40/S + 1  */
+    const ambs_ambient_plan *plan;
+    ptrdiff_t off[AMBS_MAX_SAMPLES];                 /* this row's samples  */
+} ambs__amb_k;
+
+static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
+{
+    int s = 0, kk;
+    while ((1 << s) < plan->layer_spacing) ++s;
+    k->plan = plan;
+    /* With a wide spacing level_min can pass 255: then nothing casts, and
+       the byte compares must not see it truncated. */
+    k->count = plan->level_min > 255 || plan->level_min > plan->level_max ? 0 : plan->count;
+    k->level_min = plan->level_min;
+    k->level_max = plan->level_max;
+    k->pow2 = (1 << s) == plan->layer_spacing;
+    kk = 10 - s;
+    k->up = kk >= 8 ? kk - 8 : 0;
+    k->down = kk < 8 ? 8 - kk : 0;
+    k->low_shift = kk < 8 ? kk : 0;
+    k->low_mask = kk < 8 ? 255 : 0;
+    k->cl = plan->cutoff_q & 255;
+    k->ch = plan->cutoff_q >> 8;
+    k->recip = ((uint64_t)1 << 40) / (uint64_t)plan->layer_spacing + 1;
+}
+
+/* floor((1024 SL + floor(S/2)) / S) by multiplication: the numerator is
+   below 2^24, and 2^40/S + 1 errs by less than 2^-16 per unit, less than
+   the 1/S that separates a quotient from the next integer. */
+static int ambs__div_exact(const ambs__amb_k *k, int lsum)
+{
+    uint64_t num = (uint64_t)(1024 * lsum + k->plan->layer_spacing / 2);
+    return (int)((num * k->recip) >> 40);
+}
+
+static int ambs__ambient_finish(const ambs__amb_k *k, int n, int lsum)
+{
+    int a = 255 * 256 - (n * k->plan->cutoff_q - ambs__div_exact(k, lsum));
+    if (a < 0) a = 0;
+    return (a + 128) >> 8;
+}
+
+/* One interior pixel, unclamped: the same sums in scalar. */
+static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t at)
+{
+    int base = depth[at], n = 0, lsum = 0, i;
+    for (i = 0; i < k->count; ++i) {
+        int level = depth[at + k->off[i]] - base;
+        if (level >= k->level_min && level <= k->level_max) {
+            ++n;
+            lsum += level;
+        }
+    }
+    return ambs__ambient_finish(k, n, lsum);
+}
+
+/* The vector kernel for target P: pixels [x, x1) of a row starting at
+   depth + row, in blocks of the target's lanes; returns where it stopped. */
+#define AMBS__AMBIENT_KERNEL(P, SUMIX)                                                                \
+    static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_finish(const ambs__amb_k *k,                  \
+                                                              ambs__##P##_V16 n, ambs__##P##_V16 sl) \
+    {                                                                                                 \
+        ambs__##P##_V16 dh = ambs__##P##_shl16(ambs__##P##_shr16(sl, k->down), k->up);                \
+        ambs__##P##_V16 dl = ambs__##P##_and16(ambs__##P##_shl16(sl, k->low_shift),                   \
+                                               ambs__##P##_splat16(k->low_mask));                     \
+        ambs__##P##_V16 e = ambs__##P##_sar16(                                                        \
+            ambs__##P##_sub16(ambs__##P##_add16(ambs__##P##_splat16(128), dl),                        \
+                              ambs__##P##_mul16(n, ambs__##P##_splat16(k->cl))), 8);                  \
+        ambs__##P##_V16 t = ambs__##P##_subs_u16(                                                     \
+            ambs__##P##_adds_u16(dh, ambs__##P##_add16(ambs__##P##_splat16(255), e)),                 \
+            ambs__##P##_mul16(n, ambs__##P##_splat16(k->ch)));                                        \
+        return ambs__##P##_sub16(t, ambs__##P##_subs_u16(t, ambs__##P##_splat16(255))); /* min 255 */ \
+    }                                                                                                 \
+    static AMBS__##P##_ATTR int ambs__##P##_ambient_span(const ambs__amb_k *k, const unsigned char *depth, \
+                                                         ptrdiff_t row, int x, int x1, unsigned char *dst) \
+    {                                                                                                 \
+        const ambs__##P##_V8 lmin = ambs__##P##_splat8(k->level_min);                                 \
+        const ambs__##P##_V8 lmax = ambs__##P##_splat8(k->level_max);                                 \
+        unsigned short sums[AMBS__##P##_LANES];                                                      \
+        unsigned char counts[AMBS__##P##_LANES];                                                     \
+        int i, j;                                                                                     \
+        for (; x + AMBS__##P##_LANES <= x1; x += AMBS__##P##_LANES) {                                \
+            const unsigned char *p = depth + row + x;                                                 \
+            const ambs__##P##_V8 b = ambs__##P##_load(p);                                             \
+            ambs__##P##_V8 n = ambs__##P##_zero();                                                    \
+            ambs__##P##_V16 s_lo = ambs__##P##_splat16(0), s_hi = ambs__##P##_splat16(0);             \
+            for (i = 0; i < k->count; ++i) {                                                          \
+                ambs__##P##_V8 l = ambs__##P##_subs_u8(ambs__##P##_load(p + k->off[i]), b);           \
+                ambs__##P##_V8 m = ambs__##P##_and(ambs__##P##_eq8(ambs__##P##_max_u8(l, lmin), l),   \
+                                                   ambs__##P##_eq8(ambs__##P##_min_u8(l, lmax), l));  \
+                n = ambs__##P##_sub8(n, m); /* a true mask byte is 255: -1 */                         \
+                l = ambs__##P##_and(l, m);                                                            \
+                s_lo = ambs__##P##_add16(s_lo, ambs__##P##_lo16(l));                                  \
+                s_hi = ambs__##P##_add16(s_hi, ambs__##P##_hi16(l));                                  \
+            }                                                                                         \
+            if (k->pow2) {                                                                            \
+                ambs__##P##_store(dst + x, ambs__##P##_pack16(ambs__##P##_finish(k, ambs__##P##_lo16(n), s_lo), \
+                                                              ambs__##P##_finish(k, ambs__##P##_hi16(n), s_hi))); \
+                continue;                                                                             \
+            }                                                                                         \
+            ambs__##P##_store(counts, n);                                                             \
+            ambs__##P##_store16(sums, s_lo);                                                          \
+            ambs__##P##_store16(sums + AMBS__##P##_LANES / 2, s_hi);                                  \
+            for (j = 0; j < AMBS__##P##_LANES; ++j)                                                   \
+                dst[x + j] = (unsigned char)ambs__ambient_finish(k, counts[j], sums[SUMIX(j)]);       \
+        }                                                                                             \
+        return x;                                                                                     \
+    }
+
+/* Where pixel j's sum lands when lo16/hi16 are stored one after the other:
+   in order on 128-bit targets; AVX2 widens within 128-bit halves, which
+   swaps bits 3 and 4 of the index. */
+#define AMBS__SUMIX_IN_ORDER(j) (j)
+#define AMBS__SUMIX_AVX2(j) (((j) & ~24) | (((j) & 8) << 1) | (((j) & 16) >> 1))
+#if defined(AMBS__SSE2) && AMBS__AVX2 != 1 /* an AVX2 build needs no SSE2 kernel */
+AMBS__AMBIENT_KERNEL(s2, AMBS__SUMIX_IN_ORDER)
+#endif
+#ifdef AMBS__AVX2
+AMBS__AMBIENT_KERNEL(a2, AMBS__SUMIX_AVX2)
+#endif
+#ifdef AMBS__NEON
+AMBS__AMBIENT_KERNEL(ne, AMBS__SUMIX_IN_ORDER)
+#endif
+#ifdef AMBS__WASM
+AMBS__AMBIENT_KERNEL(wa, AMBS__SUMIX_IN_ORDER)
+#endif
+
+/* The best kernel this build and this CPU have, over [x, x1). */
+static int ambs__ambient_span(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
+                              int x1, unsigned char *dst)
+{
+#if AMBS__AVX2 == 1
+    return ambs__a2_ambient_span(k, depth, row, x, x1, dst);
+#elif AMBS__AVX2 == 2
+    if (ambs__cpu_has_avx2()) return ambs__a2_ambient_span(k, depth, row, x, x1, dst);
+    return ambs__s2_ambient_span(k, depth, row, x, x1, dst);
+#elif defined(AMBS__SSE2)
+    return ambs__s2_ambient_span(k, depth, row, x, x1, dst);
+#elif defined(AMBS__NEON)
+    return ambs__ne_ambient_span(k, depth, row, x, x1, dst);
+#elif defined(AMBS__WASM)
+    return ambs__wa_ambient_span(k, depth, row, x, x1, dst);
+#else
+    (void)k; (void)depth; (void)row; (void)x1; (void)dst;
+    return x;
+#endif
+}
+
+AMBSHADOW_DEF const char *ambs_cpu_path(void)
+{
+#if AMBS__AVX2 == 1
+    return "avx2";
+#elif AMBS__AVX2 == 2
+    return ambs__cpu_has_avx2() ? "avx2 (run-time dispatch)" : "sse2 (run-time dispatch: no avx2)";
+#elif defined(AMBS__SSE2)
+    return "sse2";
+#elif defined(AMBS__NEON)
+    return "neon";
+#elif defined(AMBS__WASM)
+    return "wasm-simd128";
+#else
+    return "scalar";
+#endif
+}
 
 /* [first, last) of the positions whose every offset d in [dmin, dmax]
    stays inside 0..n-1; empty (first >= last) when there are none. */
@@ -966,106 +1328,32 @@ static void ambs__interior(int n, int dmin, int dmax, int *first, int *last)
     *last = dmax > 0 ? n - dmax : n;
 }
 
-#if defined(__SSE2__) && !defined(AMBSHADOW_NO_SIMD)
-/* ambs__ambient_from_sums for 4 pixels of 32-bit count * cutoff_q and
-   level sums. The integer division by S is done in float: the numerator is
-   below 2^24 (exact) and a quotient that is not an integer lies at least
-   1/S below the next one, more than half an ulp, so truncating the
-   correctly rounded float quotient is the integer floor. */
-static __m128i ambs__sse2_finish4(const ambs_ambient_plan *plan, __m128i product, __m128i sum)
-{
-    __m128i num = _mm_add_epi32(_mm_slli_epi32(sum, 10), _mm_set1_epi32(plan->layer_spacing / 2));
-    __m128i seed_q = _mm_cvttps_epi32(_mm_div_ps(_mm_cvtepi32_ps(num), _mm_set1_ps((float)plan->layer_spacing)));
-    __m128i a = _mm_add_epi32(_mm_sub_epi32(_mm_set1_epi32(255 * 256), product), seed_q);
-    a = _mm_and_si128(a, _mm_cmpgt_epi32(a, _mm_setzero_si128())); /* SSE2 has no max_epi32 */
-    return _mm_srli_epi32(_mm_add_epi32(a, _mm_set1_epi32(128)), 8);
-}
-
-/* The same for 8 pixels of 16-bit counts and sums (both >= 0). */
-static __m128i ambs__sse2_finish8(const ambs_ambient_plan *plan, __m128i count, __m128i sum)
-{
-    const __m128i zero = _mm_setzero_si128(), cq = _mm_set1_epi16((short)plan->cutoff_q);
-    __m128i lo = _mm_mullo_epi16(count, cq), hi = _mm_mulhi_epu16(count, cq);
-    __m128i a0 = ambs__sse2_finish4(plan, _mm_unpacklo_epi16(lo, hi), _mm_unpacklo_epi16(sum, zero));
-    __m128i a1 = ambs__sse2_finish4(plan, _mm_unpackhi_epi16(lo, hi), _mm_unpackhi_epi16(sum, zero));
-    return _mm_packs_epi32(a0, a1); /* each <= 255 */
-}
-
-/* 16 interior pixels from p: the casting count and level sum per pixel. */
-static void ambs__ambient_sse2_16(const ambs_ambient_plan *plan, const ptrdiff_t *offset,
-                                  const unsigned char *p, unsigned char *out)
-{
-    const __m128i zero = _mm_setzero_si128();
-    const __m128i below = _mm_set1_epi16((short)(plan->level_min - 1));
-    const __m128i above = _mm_set1_epi16((short)(plan->level_max + 1));
-    __m128i base = _mm_loadu_si128((const __m128i *)(const void *)p);
-    __m128i base_lo = _mm_unpacklo_epi8(base, zero), base_hi = _mm_unpackhi_epi8(base, zero);
-    __m128i count_lo = zero, count_hi = zero, sum_lo = zero, sum_hi = zero;
-    int i;
-    for (i = 0; i < plan->count; ++i) {
-        __m128i v = _mm_loadu_si128((const __m128i *)(const void *)(p + offset[i]));
-        __m128i l_lo = _mm_sub_epi16(_mm_unpacklo_epi8(v, zero), base_lo);
-        __m128i l_hi = _mm_sub_epi16(_mm_unpackhi_epi8(v, zero), base_hi);
-        __m128i m_lo = _mm_and_si128(_mm_cmpgt_epi16(l_lo, below), _mm_cmplt_epi16(l_lo, above));
-        __m128i m_hi = _mm_and_si128(_mm_cmpgt_epi16(l_hi, below), _mm_cmplt_epi16(l_hi, above));
-        count_lo = _mm_sub_epi16(count_lo, m_lo); /* a true mask is -1 */
-        count_hi = _mm_sub_epi16(count_hi, m_hi);
-        sum_lo = _mm_add_epi16(sum_lo, _mm_and_si128(l_lo, m_lo));
-        sum_hi = _mm_add_epi16(sum_hi, _mm_and_si128(l_hi, m_hi));
-    }
-    _mm_storeu_si128((__m128i *)(void *)out,
-                     _mm_packus_epi16(ambs__sse2_finish8(plan, count_lo, sum_lo),
-                                      ambs__sse2_finish8(plan, count_hi, sum_hi)));
-}
-#endif
-
-/* One interior pixel, unclamped, the same regrouped sums in scalar. */
-static int ambs__ambient_interior_pixel(const ambs_ambient_plan *plan, const ptrdiff_t *offset,
-                                        const unsigned char *p)
-{
-    int base = p[0], count = 0, sum = 0, i;
-    for (i = 0; i < plan->count; ++i) {
-        int level = p[offset[i]] - base;
-        if (level >= plan->level_min && level <= plan->level_max) {
-            ++count;
-            sum += level;
-        }
-    }
-    return ambs__ambient_from_sums(plan, count, sum);
-}
-
 AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
     const unsigned char *depth, int width, int height, int depth_stride,
     unsigned char *out, int out_stride, int y0, int y1)
 {
-    ptrdiff_t offset[AMBS_MAX_SAMPLES];
+    ambs__amb_k k;
     size_t ds, os;
-    int x, y, i, x_first, x_last, y_first, y_last;
-    int dx_min = 0, dx_max = 0, dy_min = 0, dy_max = 0;
+    int x, y, i, x_first, x_last, dx_min = 0, dx_max = 0;
     ambs_result r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out,
                                            out_stride, y0, y1, &ds, &os);
     if (r != AMBS_OK) return r;
+    ambs__amb_k_init(&k, plan);
     for (i = 0; i < plan->count; ++i) {
         dx_min = plan->dx[i] < dx_min ? plan->dx[i] : dx_min;
         dx_max = plan->dx[i] > dx_max ? plan->dx[i] : dx_max;
-        dy_min = plan->dy[i] < dy_min ? plan->dy[i] : dy_min;
-        dy_max = plan->dy[i] > dy_max ? plan->dy[i] : dy_max;
-        offset[i] = (ptrdiff_t)plan->dy[i] * (ptrdiff_t)ds + plan->dx[i];
     }
     ambs__interior(width, dx_min, dx_max, &x_first, &x_last);
-    ambs__interior(height, dy_min, dy_max, &y_first, &y_last);
+    if (x_last < x_first) x_last = x_first = width; /* no interior column */
     for (y = y0; y < y1; ++y) {
-        const unsigned char *row = depth + (size_t)y * ds;
+        ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
         unsigned char *dst = out + (size_t)y * os;
-        int inside = y >= y_first && y < y_last && x_first < x_last;
-        int lo = inside ? x_first : width, hi = inside ? x_last : width;
-        for (x = 0; x < lo; ++x)
+        for (i = 0; i < plan->count; ++i) /* the sample's row, clamped, relative to this row */
+            k.off[i] = (ptrdiff_t)((size_t)ambs__clamp(y + plan->dy[i], 0, height - 1) * ds) - row + plan->dx[i];
+        for (x = 0; x < x_first; ++x)
             dst[x] = (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
-        x = lo;
-#if defined(__SSE2__) && !defined(AMBSHADOW_NO_SIMD)
-        for (; x + 16 <= hi; x += 16) ambs__ambient_sse2_16(plan, offset, row + x, dst + x);
-#endif
-        for (; x < hi; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(plan, offset, row + x);
+        x = ambs__ambient_span(&k, depth, row, x_first, x_last, dst);
+        for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x);
         for (; x < width; ++x)
             dst[x] = (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
     }
@@ -1254,7 +1542,7 @@ static int ambs__blur_tap_interior(const ambs_blur_plan *plan, const unsigned ch
     return d ? (2 * sum + wsum) / (2 * wsum) : (sum + 32768) >> 16;
 }
 
-#if defined(__SSE2__) && !defined(AMBSHADOW_NO_SIMD)
+#ifdef AMBS__SSE2
 /* 8 neighbouring pixels of the plain blur: tap k of pixel j is
    first[k * step + j]. */
 static void ambs__blur_sse2_8(const ambs_blur_plan *plan, const unsigned char *first,
@@ -1287,14 +1575,14 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
 {
     size_t ss, ds = 0, os;
     int x, y, r;
-#if defined(__SSE2__) && !defined(AMBSHADOW_NO_SIMD)
+#ifdef AMBS__SSE2
     int simd;
 #endif
     ambs_result res = ambs__check_blur(plan, src, width, height, src_stride, depth, depth_stride,
                                        dst, dst_stride, y0, y1, &ss, &ds, &os);
     if (res != AMBS_OK) return res;
     r = plan->radius;
-#if defined(__SSE2__) && !defined(AMBSHADOW_NO_SIMD)
+#ifdef AMBS__SSE2
     /* only the plain blur, and only while every weight fits 16 bits (one
        weight of 65536 means all the others are 0: the identity) */
     simd = !plan->depth_aware;
@@ -1311,7 +1599,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         for (x = 0; x < width;) {
             int value;
             if (x >= lo && x < hi) {
-#if defined(__SSE2__) && !defined(AMBSHADOW_NO_SIMD)
+#ifdef AMBS__SSE2
                 if (simd && x + 8 <= hi) {
                     ambs__blur_sse2_8(plan, vertical ? row - (ptrdiff_t)r * (ptrdiff_t)ss + x : row + x - r,
                                       vertical ? (ptrdiff_t)ss : 1, out + x);

@@ -16,6 +16,11 @@ case $1 in
         printf 'int main(void){return 0;}\n' >"$b/ogl.c"
         $cc "$b/ogl.c" -o "$b/ogl" -lOpenGL >/dev/null 2>&1 || missing libopengl-dev ;;
     glslang) has glslangValidator || missing glslang-tools ;;
+    x86_64) [ "$(uname -m)" = x86_64 ] || missing "(no package: an x86-64 CPU)" ;;
+    avx2)  # an x86-64 CPU with AVX2, and a compiler that targets it
+        printf 'int main(void){return !__builtin_cpu_supports("avx2");}\n' >"$b/avx2.c"
+        [ "$(uname -m)" = x86_64 ] && $cc -mavx2 "$b/avx2.c" -o "$b/avx2" >/dev/null 2>&1 && "$b/avx2" ||
+            missing "(no package: an x86-64 CPU with AVX2)" ;;
     valgrind) has valgrind || missing valgrind ;;
     sanitizers)  # ASan + UBSan with the default compiler
         printf 'int main(void){return 0;}\n' >"$b/san.c"

@@ -512,6 +512,63 @@ static void test_layer_spacing_float_division(void)
     CHECK_EQ_INT(bad, 0);
 }
 
+/* Every vector kernel this build has against the reference, on the maps
+   that sit on the model's edges: steps at threshold and cutoff, maximal
+   casters with 64 samples, offsets beyond the image, flat and random
+   depth; 1x1, 1xN, Nx1 and wide images with odd strides; spacings with
+   the 16-bit finish (4, 64) and the scalar one (37); every row split. */
+static void test_fast_path_adversarial(void)
+{
+    static const int sizes[][2] = {{1, 1}, {1, 40}, {40, 1}, {31, 2}, {33, 17}, {100, 3}, {257, 5}, {70, 70}};
+    static const int spacings[] = {4, 64, 37};
+    static unsigned char d[300 * 80], fast[300 * 80], ref[300 * 80];
+    static float ones[2 * AMBS_MAX_SAMPLES];
+    size_t k, sp;
+    int kind, set, bad = 0, i;
+    for (i = 0; i < 2 * AMBS_MAX_SAMPLES; ++i) ones[i] = i % 2 ? 0.0f : 1.0f; /* every sample 1 px right */
+    for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k)
+        for (kind = 0; kind < 4; ++kind)
+            for (set = 0; set < 3; ++set)
+                for (sp = 0; sp < sizeof spacings / sizeof spacings[0]; ++sp) {
+                    int w = sizes[k][0], h = sizes[k][1], stride = w + 3 + (int)sp, x, y, split;
+                    ambs_ambient_params p = ambs_ambient_default();
+                    ambs_ambient_plan plan;
+                    p.layer_spacing = spacings[sp];
+                    if (set == 1) { p.sample_count = AMBS_MAX_SAMPLES; p.samples = ones; p.spread_x = 1.0f; p.spread_y = 0.0f; p.offset_x = 0.0f; p.offset_y = 0.0f; }
+                    if (set == 2) { p.spread_x = 300.0f; p.spread_y = 90.0f; p.cutoff = 1.0f; } /* beyond the image */
+                    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+                    for (y = 0; y < h; ++y)
+                        for (x = 0; x < stride; ++x) {
+                            unsigned r = hash2((unsigned)x, (unsigned)(y * 7 + kind));
+                            int v = kind == 0 ? 100 + (int)((x / 2 + y) % 4) * (plan.level_min - 1 + (int)(r % 3)) /* steps at threshold */
+                                  : kind == 1 ? ((x + y) % 5 ? 255 : 0)                                    /* maximal casters */
+                                  : kind == 2 ? 77                                                         /* flat */
+                                  : (int)(r % 256);
+                            d[y * stride + x] = (unsigned char)(v < 0 ? 0 : v > 255 ? 255 : v);
+                        }
+                    CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, w, h, stride, ref, stride, 0, h), AMBS_OK);
+                    for (split = 0; split <= h; split += h > 8 ? h / 4 : 1) {
+                        memset(fast, 9, sizeof fast);
+                        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, d, w, h, stride, fast, stride, 0, split), AMBS_OK);
+                        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, d, w, h, stride, fast, stride, split, h), AMBS_OK);
+                        for (y = 0; y < h; ++y) bad += memcmp(fast + y * stride, ref + y * stride, (size_t)w) != 0;
+                    }
+                }
+    CHECK_EQ_INT(bad, 0);
+}
+
+/* Which kernels ran: the build says what it expects (the Makefile builds
+   the test once per target and names it). */
+static void test_cpu_path(void)
+{
+    const char *path = ambs_cpu_path();
+    printf("  vector path: %s\n", path);
+    CHECK(path != NULL);
+#ifdef AMBS_TEST_EXPECT_PATH
+    CHECK(strncmp(path, AMBS_TEST_EXPECT_PATH, strlen(AMBS_TEST_EXPECT_PATH)) == 0);
+#endif
+}
+
 /* ---- translation equivariance -------------------------------------------------- */
 
 static void test_scroll_shifts_ambient(void)
@@ -1249,6 +1306,8 @@ int main(int argc, char **argv)
     TEST(test_ambient_f32_non_finite);
     TEST(test_seed_shader_preset);
     TEST(test_fast_matches_reference);
+    TEST(test_fast_path_adversarial);
+    TEST(test_cpu_path);
     TEST(test_layer_spacing_matches_seed_scale);
     TEST(test_layer_spacing_hand);
     TEST(test_layer_spacing_double);
