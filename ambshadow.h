@@ -1010,6 +1010,7 @@ enum { AMBS__s2_LANES = 16 };
 #define ambs__s2_eq8(a, b) _mm_cmpeq_epi8(a, b)
 #define ambs__s2_and(a, b) _mm_and_si128(a, b)
 #define ambs__s2_sub8(a, b) _mm_sub_epi8(a, b)
+#define ambs__s2_add8(a, b) _mm_add_epi8(a, b)
 #define ambs__s2_lo16(v) _mm_unpacklo_epi8(v, _mm_setzero_si128())
 #define ambs__s2_hi16(v) _mm_unpackhi_epi8(v, _mm_setzero_si128())
 #define ambs__s2_pack16(lo, hi) _mm_packus_epi16(lo, hi)
@@ -1041,6 +1042,7 @@ enum { AMBS__a2_LANES = 32 };
 #define ambs__a2_eq8(a, b) _mm256_cmpeq_epi8(a, b)
 #define ambs__a2_and(a, b) _mm256_and_si256(a, b)
 #define ambs__a2_sub8(a, b) _mm256_sub_epi8(a, b)
+#define ambs__a2_add8(a, b) _mm256_add_epi8(a, b)
 #define ambs__a2_lo16(v) _mm256_unpacklo_epi8(v, _mm256_setzero_si256())
 #define ambs__a2_hi16(v) _mm256_unpackhi_epi8(v, _mm256_setzero_si256())
 #define ambs__a2_pack16(lo, hi) _mm256_packus_epi16(lo, hi)
@@ -1072,6 +1074,7 @@ enum { AMBS__ne_LANES = 16 };
 #define ambs__ne_eq8(a, b) vceqq_u8(a, b)
 #define ambs__ne_and(a, b) vandq_u8(a, b)
 #define ambs__ne_sub8(a, b) vsubq_u8(a, b)
+#define ambs__ne_add8(a, b) vaddq_u8(a, b)
 #define ambs__ne_lo16(v) vmovl_u8(vget_low_u8(v))
 #define ambs__ne_hi16(v) vmovl_u8(vget_high_u8(v))
 #define ambs__ne_pack16(lo, hi) vcombine_u8(vqmovn_u16(lo), vqmovn_u16(hi))
@@ -1103,6 +1106,7 @@ enum { AMBS__wa_LANES = 16 };
 #define ambs__wa_eq8(a, b) wasm_i8x16_eq(a, b)
 #define ambs__wa_and(a, b) wasm_v128_and(a, b)
 #define ambs__wa_sub8(a, b) wasm_i8x16_sub(a, b)
+#define ambs__wa_add8(a, b) wasm_i8x16_add(a, b)
 #define ambs__wa_lo16(v) wasm_u16x8_extend_low_u8x16(v)
 #define ambs__wa_hi16(v) wasm_u16x8_extend_high_u8x16(v)
 #define ambs__wa_pack16(lo, hi) wasm_u8x16_narrow_i16x8(lo, hi)
@@ -1141,8 +1145,11 @@ static int ambs__cpu_has_avx2(void)
    vector kernel and only the few columns within reach of the left and
    right edges take the reference pixel. In byte lanes: L = v - b
    saturating (a caster is nearer, so L > 0 is all that can cast; 0 never
-   does, level_min >= 1), the range test by min/max compares, the count in
-   bytes (<= 64), the level sum widened to 16 bits (<= 64 * 255).
+   does, level_min >= 1); u = L - level_min wrapping, and L casts iff
+   u <= level_max - level_min (L = 0 wraps above it: level_max < 256); the
+   count in bytes (<= 64); the u of up to 255 / (level_max - level_min)
+   samples summed in bytes, then widened to 16 bits, and the level sum
+   SL = SUM u + n * level_min (<= 64 * 255).
 
    The finish in 16 bits, for a layer spacing S = 2^s (the default 4 and
    every power of two): D = SL << k with k = 10 - s, split D = 256 Dh + Dl,
@@ -1154,6 +1161,7 @@ static int ambs__cpu_has_avx2(void)
    an exact reciprocal (ambs__div_exact). */
 typedef struct ambs__amb_k {
     int count, level_min, level_max;
+    int chunk;                                       /* samples a byte sum holds */
     int pow2, up, down, low_shift, low_mask, cl, ch; /* the 16-bit finish    */
     uint64_t recip;                                  /* other S: 2^40/S + 1  */
     const ambs_ambient_plan *plan;
@@ -1170,6 +1178,9 @@ static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
     k->count = plan->level_min > 255 || plan->level_min > plan->level_max ? 0 : plan->count;
     k->level_min = plan->level_min;
     k->level_max = plan->level_max;
+    /* u = L - level_min is at most level_max - level_min where it casts, so
+       that many samples' u sum in a byte before they are widened */
+    k->chunk = plan->level_max > plan->level_min ? 255 / (plan->level_max - plan->level_min) : AMBS_MAX_SAMPLES;
     k->pow2 = (1 << s) == plan->layer_spacing;
     kk = 10 - s;
     k->up = kk >= 8 ? kk - 8 : 0;
@@ -1232,7 +1243,8 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
                                                          ptrdiff_t row, int x, int x1, unsigned char *dst) \
     {                                                                                                 \
         const ambs__##P##_V8 lmin = ambs__##P##_splat8(k->level_min);                                 \
-        const ambs__##P##_V8 lmax = ambs__##P##_splat8(k->level_max);                                 \
+        const ambs__##P##_V8 range = ambs__##P##_splat8(k->level_max - k->level_min);                 \
+        const ambs__##P##_V8 zero = ambs__##P##_zero();                                               \
         unsigned short sums[AMBS__##P##_LANES];                                                      \
         unsigned char counts[AMBS__##P##_LANES];                                                     \
         int i, j;                                                                                     \
@@ -1240,16 +1252,24 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
             const unsigned char *p = depth + row + x;                                                 \
             const ambs__##P##_V8 b = ambs__##P##_load(p);                                             \
             ambs__##P##_V8 n = ambs__##P##_zero();                                                    \
-            ambs__##P##_V16 s_lo = ambs__##P##_splat16(0), s_hi = ambs__##P##_splat16(0);             \
-            for (i = 0; i < k->count; ++i) {                                                          \
-                ambs__##P##_V8 l = ambs__##P##_subs_u8(ambs__##P##_load(p + k->off[i]), b);           \
-                ambs__##P##_V8 m = ambs__##P##_and(ambs__##P##_eq8(ambs__##P##_max_u8(l, lmin), l),   \
-                                                   ambs__##P##_eq8(ambs__##P##_min_u8(l, lmax), l));  \
-                n = ambs__##P##_sub8(n, m); /* a true mask byte is 255: -1 */                         \
-                l = ambs__##P##_and(l, m);                                                            \
-                s_lo = ambs__##P##_add16(s_lo, ambs__##P##_lo16(l));                                  \
-                s_hi = ambs__##P##_add16(s_hi, ambs__##P##_hi16(l));                                  \
+            ambs__##P##_V16 s_lo = ambs__##P##_splat16(0), s_hi = ambs__##P##_splat16(0), nl;         \
+            for (i = 0; i < k->count;) {                                                              \
+                ambs__##P##_V8 acc = ambs__##P##_zero();                                              \
+                int end = i + k->chunk < k->count ? i + k->chunk : k->count;                          \
+                for (; i < end; ++i) {                                                                \
+                    ambs__##P##_V8 u = ambs__##P##_sub8(                                              \
+                        ambs__##P##_subs_u8(ambs__##P##_load(p + k->off[i]), b), lmin);               \
+                    ambs__##P##_V8 m = ambs__##P##_eq8(ambs__##P##_subs_u8(u, range), zero);          \
+                    n = ambs__##P##_sub8(n, m); /* a true mask byte is 255: -1 */                     \
+                    acc = ambs__##P##_add8(acc, ambs__##P##_and(u, m));                               \
+                }                                                                                     \
+                s_lo = ambs__##P##_add16(s_lo, ambs__##P##_lo16(acc));                                \
+                s_hi = ambs__##P##_add16(s_hi, ambs__##P##_hi16(acc));                                \
             }                                                                                         \
+            nl = ambs__##P##_lo16(n); /* SL = SUM u + n * level_min */                                \
+            s_lo = ambs__##P##_add16(s_lo, ambs__##P##_mul16(nl, ambs__##P##_splat16(k->level_min))); \
+            nl = ambs__##P##_hi16(n);                                                                 \
+            s_hi = ambs__##P##_add16(s_hi, ambs__##P##_mul16(nl, ambs__##P##_splat16(k->level_min))); \
             if (k->pow2) {                                                                            \
                 ambs__##P##_store(dst + x, ambs__##P##_pack16(ambs__##P##_finish(k, ambs__##P##_lo16(n), s_lo), \
                                                               ambs__##P##_finish(k, ambs__##P##_hi16(n), s_hi))); \
@@ -1328,20 +1348,54 @@ static void ambs__interior(int n, int dmin, int dmax, int *first, int *last)
     *last = dmax > 0 ? n - dmax : n;
 }
 
+/* The columns within reach of the left or right edge, [x0, x1) of row y:
+   in segments of 32 pixels whose samples are gathered, clamped, into a
+   small block (segment j of sample i at seg + 64 (i + 1)), so the vector
+   kernel runs there too; ks has those offsets. */
+enum { AMBS__SEG = 32 };
+/* q[j] = r[clamp(first + j, 0, width - 1)] for j < AMBS__SEG: the edge
+   bytes repeated, the rest copied. */
+static void ambs__gather_clamped(unsigned char *q, const unsigned char *r, int width, int first)
+{
+    int lo = ambs__clamp(-first, 0, AMBS__SEG), hi = ambs__clamp(width - first, 0, AMBS__SEG);
+    if (hi < lo) hi = lo;
+    memset(q, r[0], (size_t)lo);
+    if (hi > lo) memcpy(q + lo, r + first + lo, (size_t)(hi - lo));
+    memset(q + hi, r[width - 1], (size_t)(AMBS__SEG - hi));
+}
+static void ambs__ambient_edge(const ambs__amb_k *k, const ambs__amb_k *ks, const unsigned char *depth,
+                               ptrdiff_t row, int width, int x0, int x1, unsigned char *dst)
+{
+    unsigned char seg[64 * (AMBS_MAX_SAMPLES + 1)], res[AMBS__SEG];
+    const ambs_ambient_plan *plan = k->plan;
+    int x, i, j, n;
+    for (x = x0; x < x1; x += AMBS__SEG) {
+        n = x1 - x < AMBS__SEG ? x1 - x : AMBS__SEG;
+        ambs__gather_clamped(seg, depth + row, width, x);
+        for (i = 0; i < k->count; ++i) /* sample i's row, from column x + dx */
+            ambs__gather_clamped(seg + 64 * (i + 1), depth + row + k->off[i] - plan->dx[i], width, x + plan->dx[i]);
+        j = ambs__ambient_span(ks, seg, 0, 0, AMBS__SEG, res);
+        for (; j < n; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(ks, seg, j);
+        memcpy(dst + x, res, (size_t)n);
+    }
+}
+
 AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
     const unsigned char *depth, int width, int height, int depth_stride,
     unsigned char *out, int out_stride, int y0, int y1)
 {
-    ambs__amb_k k;
+    ambs__amb_k k, ks;
     size_t ds, os;
     int x, y, i, x_first, x_last, dx_min = 0, dx_max = 0;
     ambs_result r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out,
                                            out_stride, y0, y1, &ds, &os);
     if (r != AMBS_OK) return r;
     ambs__amb_k_init(&k, plan);
+    ks = k;
     for (i = 0; i < plan->count; ++i) {
         dx_min = plan->dx[i] < dx_min ? plan->dx[i] : dx_min;
         dx_max = plan->dx[i] > dx_max ? plan->dx[i] : dx_max;
+        ks.off[i] = 64 * (i + 1);
     }
     ambs__interior(width, dx_min, dx_max, &x_first, &x_last);
     if (x_last < x_first) x_last = x_first = width; /* no interior column */
@@ -1350,12 +1404,10 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
         unsigned char *dst = out + (size_t)y * os;
         for (i = 0; i < plan->count; ++i) /* the sample's row, clamped, relative to this row */
             k.off[i] = (ptrdiff_t)((size_t)ambs__clamp(y + plan->dy[i], 0, height - 1) * ds) - row + plan->dx[i];
-        for (x = 0; x < x_first; ++x)
-            dst[x] = (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
+        ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst);
         x = ambs__ambient_span(&k, depth, row, x_first, x_last, dst);
         for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x);
-        for (; x < width; ++x)
-            dst[x] = (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
+        ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst);
     }
     return AMBS_OK;
 }
