@@ -1023,6 +1023,20 @@ enum { AMBS__s2_LANES = 16 };
 #define ambs__s2_shl16(v, n) _mm_sll_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__s2_shr16(v, n) _mm_srl_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__s2_sar16(v, n) _mm_sra_epi16(v, _mm_cvtsi32_si128(n))
+#define ambs__s2_or16(a, b) _mm_or_si128(a, b)
+#define ambs__s2_load16(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
+#if AMBS__AVX2 != 1
+/* 4 bytes, each repeated 4 times (one ambient byte per RGBA pixel) */
+static __m128i ambs__s2_spread(const unsigned char *p)
+{
+    int v;
+    __m128i x;
+    memcpy(&v, p, 4);
+    x = _mm_cvtsi32_si128(v);
+    x = _mm_unpacklo_epi8(x, x);
+    return _mm_unpacklo_epi16(x, x);
+}
+#endif
 #endif
 
 #ifdef AMBS__AVX2
@@ -1055,6 +1069,16 @@ enum { AMBS__a2_LANES = 32 };
 #define ambs__a2_shl16(v, n) _mm256_sll_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__a2_shr16(v, n) _mm256_srl_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__a2_sar16(v, n) _mm256_sra_epi16(v, _mm_cvtsi32_si128(n))
+#define ambs__a2_or16(a, b) _mm256_or_si256(a, b)
+#define ambs__a2_load16(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
+/* 8 bytes, each repeated 4 times */
+static AMBS__A2_ATTR __m256i ambs__a2_spread(const unsigned char *p)
+{
+    const __m256i idx = _mm256_setr_epi8(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3,
+                                         4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 7, 7, 7, 7);
+    __m128i x = _mm_loadl_epi64((const __m128i *)(const void *)p);
+    return _mm256_shuffle_epi8(_mm256_broadcastsi128_si256(x), idx);
+}
 #endif
 
 #ifdef AMBS__NEON
@@ -1087,6 +1111,17 @@ enum { AMBS__ne_LANES = 16 };
 #define ambs__ne_shl16(v, n) vshlq_u16(v, vdupq_n_s16((int16_t)(n)))
 #define ambs__ne_shr16(v, n) vshlq_u16(v, vdupq_n_s16((int16_t)-(n)))
 #define ambs__ne_sar16(v, n) vreinterpretq_u16_s16(vshlq_s16(vreinterpretq_s16_u16(v), vdupq_n_s16((int16_t)-(n))))
+#define ambs__ne_or16(a, b) vorrq_u16(a, b)
+#define ambs__ne_load16(p) vld1q_u16((const uint16_t *)(const void *)(p))
+static uint8x16_t ambs__ne_spread(const unsigned char *p)
+{
+    static const uint8_t lo[8] = {0, 0, 0, 0, 1, 1, 1, 1}, hi[8] = {2, 2, 2, 2, 3, 3, 3, 3};
+    uint32_t v;
+    uint8x8_t x;
+    memcpy(&v, p, 4);
+    x = vreinterpret_u8_u32(vdup_n_u32(v));
+    return vcombine_u8(vtbl1_u8(x, vld1_u8(lo)), vtbl1_u8(x, vld1_u8(hi)));
+}
 #endif
 
 #ifdef AMBS__WASM
@@ -1119,6 +1154,14 @@ enum { AMBS__wa_LANES = 16 };
 #define ambs__wa_shl16(v, n) wasm_i16x8_shl(v, (uint32_t)(n))
 #define ambs__wa_shr16(v, n) wasm_u16x8_shr(v, (uint32_t)(n))
 #define ambs__wa_sar16(v, n) wasm_i16x8_shr(v, (uint32_t)(n))
+#define ambs__wa_or16(a, b) wasm_v128_or(a, b)
+#define ambs__wa_load16(p) wasm_v128_load(p)
+static v128_t ambs__wa_spread(const unsigned char *p)
+{
+    int v;
+    memcpy(&v, p, 4);
+    return wasm_i8x16_swizzle(wasm_i32x4_splat(v), wasm_i8x16_make(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3));
+}
 #endif
 
 /* Where the CPU has AVX2 (asked each call: cheap, and no state of ours). */
@@ -1301,6 +1344,78 @@ AMBS__AMBIENT_KERNEL(ne, AMBS__SUMIX_IN_ORDER)
 #ifdef AMBS__WASM
 AMBS__AMBIENT_KERNEL(wa, AMBS__SUMIX_IN_ORDER)
 #endif
+
+/* The composite (AMBS_BLEND_REPLACE) in 16-bit lanes, four channels a
+   pixel: each ambient byte spread over its pixel's RGBA, then section 8's
+   ae and f per lane (tint in the channel lanes, f = 255 in the alpha lane,
+   so div255(alpha * 255) keeps alpha), out = div255(c * f). div255(x) is
+   (x + 128 + ((x + 128) >> 8)) >> 8, exact for x <= 255 * 255. */
+typedef struct ambs__comp_k {
+    int strength_q;
+    unsigned short tint[16], alpha[16]; /* per lane: (t0, t1, t2, 0), (0, 0, 0, 255) */
+} ambs__comp_k;
+
+#define AMBS__COMPOSITE_KERNEL(P)                                                                     \
+    static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_div255(ambs__##P##_V16 x)                     \
+    {                                                                                                 \
+        x = ambs__##P##_add16(x, ambs__##P##_splat16(128));                                           \
+        return ambs__##P##_shr16(ambs__##P##_add16(x, ambs__##P##_shr16(x, 8)), 8);                    \
+    }                                                                                                 \
+    static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_shade(const ambs__comp_k *k, ambs__##P##_V16 c, \
+                                                              ambs__##P##_V16 a)                      \
+    {                                                                                                 \
+        const ambs__##P##_V16 full = ambs__##P##_splat16(255);                                        \
+        ambs__##P##_V16 ae = ambs__##P##_sub16(full, ambs__##P##_div255(ambs__##P##_mul16(            \
+                                                         ambs__##P##_sub16(full, a), ambs__##P##_splat16(k->strength_q)))); \
+        ambs__##P##_V16 f = ambs__##P##_add16(ae, ambs__##P##_div255(ambs__##P##_mul16(               \
+                                                      ambs__##P##_sub16(full, ae), ambs__##P##_load16(k->tint)))); \
+        f = ambs__##P##_or16(f, ambs__##P##_load16(k->alpha));                                        \
+        return ambs__##P##_div255(ambs__##P##_mul16(c, f));                                           \
+    }                                                                                                 \
+    static AMBS__##P##_ATTR int ambs__##P##_composite_span(const ambs__comp_k *k, const unsigned char *rgba, \
+                                                           const unsigned char *amb, int x, int x1,   \
+                                                           unsigned char *out)                        \
+    {                                                                                                 \
+        for (; x + AMBS__##P##_LANES / 4 <= x1; x += AMBS__##P##_LANES / 4) {                         \
+            ambs__##P##_V8 c = ambs__##P##_load(rgba + 4 * x), a = ambs__##P##_spread(amb + x);       \
+            ambs__##P##_store(out + 4 * x,                                                            \
+                              ambs__##P##_pack16(ambs__##P##_shade(k, ambs__##P##_lo16(c), ambs__##P##_lo16(a)), \
+                                                 ambs__##P##_shade(k, ambs__##P##_hi16(c), ambs__##P##_hi16(a)))); \
+        }                                                                                             \
+        return x;                                                                                     \
+    }
+#if defined(AMBS__SSE2) && AMBS__AVX2 != 1
+AMBS__COMPOSITE_KERNEL(s2)
+#endif
+#ifdef AMBS__AVX2
+AMBS__COMPOSITE_KERNEL(a2)
+#endif
+#ifdef AMBS__NEON
+AMBS__COMPOSITE_KERNEL(ne)
+#endif
+#ifdef AMBS__WASM
+AMBS__COMPOSITE_KERNEL(wa)
+#endif
+
+static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb,
+                                int x, int x1, unsigned char *out)
+{
+#if AMBS__AVX2 == 1
+    return ambs__a2_composite_span(k, rgba, amb, x, x1, out);
+#elif AMBS__AVX2 == 2
+    if (ambs__cpu_has_avx2()) return ambs__a2_composite_span(k, rgba, amb, x, x1, out);
+    return ambs__s2_composite_span(k, rgba, amb, x, x1, out);
+#elif defined(AMBS__SSE2)
+    return ambs__s2_composite_span(k, rgba, amb, x, x1, out);
+#elif defined(AMBS__NEON)
+    return ambs__ne_composite_span(k, rgba, amb, x, x1, out);
+#elif defined(AMBS__WASM)
+    return ambs__wa_composite_span(k, rgba, amb, x, x1, out);
+#else
+    (void)k; (void)rgba; (void)amb; (void)x1; (void)out;
+    return x;
+#endif
+}
 
 /* The best kernel this build and this CPU have, over [x, x1). */
 static int ambs__ambient_span(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
@@ -1768,6 +1883,7 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     size_t cs, as, os;
     ambs_result r;
     int x, y, c, strength_q, factor[3][256];
+    ambs__comp_k ck;
     if ((r = ambs__check_composite(params)) != AMBS_OK) return r;
     if ((r = ambs__check_image(rgba, width, height, rgba_stride, 4, 1, &cs)) != AMBS_OK) return r;
     if ((r = ambs__check_image(ambient, width, height, ambient_stride, 1, 1, &as)) != AMBS_OK) return r;
@@ -1779,6 +1895,11 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
         return AMBS_ERR_OVERLAP;
     if (ambs__overlap(ambient, as, 1, out, os, 4, width, height)) return AMBS_ERR_OVERLAP;
     strength_q = ambs__strength_q(params);
+    ck.strength_q = strength_q;
+    for (x = 0; x < 16; ++x) {
+        ck.tint[x] = x % 4 == 3 ? 0 : params->tint[x % 4];
+        ck.alpha[x] = x % 4 == 3 ? 255 : 0;
+    }
     /* f depends on the ambient byte and the channel only: 3 x 256 values */
     for (x = 0; x < 256; ++x) {
         int ae = 255 - ambs__div255((255 - x) * strength_q);
@@ -1798,7 +1919,7 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
                 dst[4 * x + 3] = (unsigned char)(a + ambs__div255(dst[4 * x + 3] * (255 - a)));
             }
         else
-            for (x = 0; x < width; ++x) {
+            for (x = ambs__composite_span(&ck, src, amb, 0, width, dst); x < width; ++x) {
                 for (c = 0; c < 3; ++c)
                     dst[4 * x + c] = (unsigned char)ambs__div255(src[4 * x + c] * factor[c][amb[x]]);
                 dst[4 * x + 3] = src[4 * x + 3];
