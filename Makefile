@@ -129,16 +129,22 @@ fuzz:
 	@mkdir -p $(B)
 	sh tests/test_fuzz.sh $(B) $(FUZZ_SECONDS)
 
-# Benchmarks (not tests): the fast paths against the reference, medians.
-$(B)/%: bench/%.c $(DEPS)
+# Benchmarks (not tests): the CPU path against the naive transliteration
+# of the seed's shader, medians, one and two threads; three builds (run-time
+# AVX2 dispatch, SSE2 only, scalar). The bench writes docs/bench.md itself.
+BENCH_LIBS := -lpthread -lm
+$(B)/bench_cpu: bench/bench_cpu.c $(DEPS)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(WARN) $< -o $@ -lm
-$(B)/nosimd/%: bench/%.c $(DEPS)
+	$(CC) $(CFLAGS) -DBENCH_FLAGS='"$(CFLAGS)"' $(WARN) $< -o $@ $(BENCH_LIBS)
+$(B)/sse2/bench_cpu: bench/bench_cpu.c $(DEPS)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) -DAMBSHADOW_NO_SIMD $(WARN) $< -o $@ -lm
-bench: $(B)/bench_ambient $(B)/nosimd/bench_ambient
-	$(B)/bench_ambient
-	$(B)/nosimd/bench_ambient
+	$(CC) $(CFLAGS) -DAMBSHADOW_NO_RUNTIME_DISPATCH -DBENCH_FLAGS='"$(CFLAGS) -DAMBSHADOW_NO_RUNTIME_DISPATCH"' $(WARN) $< -o $@ $(BENCH_LIBS)
+$(B)/nosimd/bench_cpu: bench/bench_cpu.c $(DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -DAMBSHADOW_NO_SIMD -DBENCH_FLAGS='"$(CFLAGS) -DAMBSHADOW_NO_SIMD"' $(WARN) $< -o $@ $(BENCH_LIBS)
+bench: $(B)/bench_cpu $(B)/sse2/bench_cpu $(B)/nosimd/bench_cpu
+	@mkdir -p docs
+	{ $(B)/bench_cpu --header && $(B)/sse2/bench_cpu && $(B)/nosimd/bench_cpu; } | tee docs/bench.md
 
 # The pictures, and a servable copy of the web page with its screenshot
 # (taken by the browser test).

@@ -1024,6 +1024,13 @@ enum { AMBS__s2_LANES = 16 };
 #define ambs__s2_shr16(v, n) _mm_srl_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__s2_sar16(v, n) _mm_sra_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__s2_or16(a, b) _mm_or_si128(a, b)
+typedef __m128i ambs__s2_V32;
+#define ambs__s2_splat32(x) _mm_set1_epi32(x)
+#define ambs__s2_add32(a, b) _mm_add_epi32(a, b)
+#define ambs__s2_shr32_16(a) _mm_srli_epi32(a, 16)
+#define ambs__s2_pack32(lo, hi) _mm_packs_epi32(lo, hi)
+#define ambs__s2_mulw_lo(a, b) _mm_unpacklo_epi16(_mm_mullo_epi16(a, b), _mm_mulhi_epu16(a, b))
+#define ambs__s2_mulw_hi(a, b) _mm_unpackhi_epi16(_mm_mullo_epi16(a, b), _mm_mulhi_epu16(a, b))
 #define ambs__s2_load16(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #if AMBS__AVX2 != 1
 /* 4 bytes, each repeated 4 times (one ambient byte per RGBA pixel) */
@@ -1070,6 +1077,13 @@ enum { AMBS__a2_LANES = 32 };
 #define ambs__a2_shr16(v, n) _mm256_srl_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__a2_sar16(v, n) _mm256_sra_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__a2_or16(a, b) _mm256_or_si256(a, b)
+typedef __m256i ambs__a2_V32;
+#define ambs__a2_splat32(x) _mm256_set1_epi32(x)
+#define ambs__a2_add32(a, b) _mm256_add_epi32(a, b)
+#define ambs__a2_shr32_16(a) _mm256_srli_epi32(a, 16)
+#define ambs__a2_pack32(lo, hi) _mm256_packs_epi32(lo, hi)
+#define ambs__a2_mulw_lo(a, b) _mm256_unpacklo_epi16(_mm256_mullo_epi16(a, b), _mm256_mulhi_epu16(a, b))
+#define ambs__a2_mulw_hi(a, b) _mm256_unpackhi_epi16(_mm256_mullo_epi16(a, b), _mm256_mulhi_epu16(a, b))
 #define ambs__a2_load16(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
 /* 8 bytes, each repeated 4 times */
 static AMBS__A2_ATTR __m256i ambs__a2_spread(const unsigned char *p)
@@ -1112,6 +1126,13 @@ enum { AMBS__ne_LANES = 16 };
 #define ambs__ne_shr16(v, n) vshlq_u16(v, vdupq_n_s16((int16_t)-(n)))
 #define ambs__ne_sar16(v, n) vreinterpretq_u16_s16(vshlq_s16(vreinterpretq_s16_u16(v), vdupq_n_s16((int16_t)-(n))))
 #define ambs__ne_or16(a, b) vorrq_u16(a, b)
+typedef uint32x4_t ambs__ne_V32;
+#define ambs__ne_splat32(x) vdupq_n_u32((uint32_t)(x))
+#define ambs__ne_add32(a, b) vaddq_u32(a, b)
+#define ambs__ne_shr32_16(a) vshrq_n_u32(a, 16)
+#define ambs__ne_pack32(lo, hi) vcombine_u16(vmovn_u32(lo), vmovn_u32(hi))
+#define ambs__ne_mulw_lo(a, b) vmull_u16(vget_low_u16(a), vget_low_u16(b))
+#define ambs__ne_mulw_hi(a, b) vmull_u16(vget_high_u16(a), vget_high_u16(b))
 #define ambs__ne_load16(p) vld1q_u16((const uint16_t *)(const void *)(p))
 static uint8x16_t ambs__ne_spread(const unsigned char *p)
 {
@@ -1155,6 +1176,13 @@ enum { AMBS__wa_LANES = 16 };
 #define ambs__wa_shr16(v, n) wasm_u16x8_shr(v, (uint32_t)(n))
 #define ambs__wa_sar16(v, n) wasm_i16x8_shr(v, (uint32_t)(n))
 #define ambs__wa_or16(a, b) wasm_v128_or(a, b)
+typedef v128_t ambs__wa_V32;
+#define ambs__wa_splat32(x) wasm_i32x4_splat(x)
+#define ambs__wa_add32(a, b) wasm_i32x4_add(a, b)
+#define ambs__wa_shr32_16(a) wasm_u32x4_shr(a, 16)
+#define ambs__wa_pack32(lo, hi) wasm_u16x8_narrow_i32x4(lo, hi)
+#define ambs__wa_mulw_lo(a, b) wasm_u32x4_extmul_low_u16x8(a, b)
+#define ambs__wa_mulw_hi(a, b) wasm_u32x4_extmul_high_u16x8(a, b)
 #define ambs__wa_load16(p) wasm_v128_load(p)
 static v128_t ambs__wa_spread(const unsigned char *p)
 {
@@ -1413,6 +1441,77 @@ static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba
     return ambs__wa_composite_span(k, rgba, amb, x, x1, out);
 #else
     (void)k; (void)rgba; (void)amb; (void)x1; (void)out;
+    return x;
+#endif
+}
+
+/* The plain blur in 16-bit lanes with 32-bit sums: tap k of pixel j is
+   first[k * step + j]; a symmetric kernel (what ambs_blur_plan_init makes)
+   adds the two taps of equal weight first (<= 510) and multiplies once.
+   Every weight is below 65536 (the identity plan is not sent here). */
+#define AMBS__BLUR_KERNEL(P)                                                                          \
+    static AMBS__##P##_ATTR void ambs__##P##_blur_half(const ambs_blur_plan *plan, int symmetric,     \
+        const unsigned char *first, ptrdiff_t step, int high, ambs__##P##_V32 *acc)                   \
+    {                                                                                                 \
+        const int r = plan->radius;                                                                   \
+        int k;                                                                                        \
+        acc[0] = acc[1] = ambs__##P##_splat32(32768);                                                 \
+        for (k = 0; k <= 2 * r; ++k) {                                                                \
+            ambs__##P##_V8 v8 = ambs__##P##_load(first + k * step);                                   \
+            ambs__##P##_V16 v = high ? ambs__##P##_hi16(v8) : ambs__##P##_lo16(v8);                   \
+            ambs__##P##_V16 w = ambs__##P##_splat16(plan->weight[k]);                                 \
+            if (symmetric && k < r) {                                                                 \
+                ambs__##P##_V8 u8 = ambs__##P##_load(first + (2 * r - k) * step);                     \
+                v = ambs__##P##_add16(v, high ? ambs__##P##_hi16(u8) : ambs__##P##_lo16(u8));         \
+            } else if (symmetric && k > r) {                                                          \
+                break;                                                                                \
+            }                                                                                         \
+            acc[0] = ambs__##P##_add32(acc[0], ambs__##P##_mulw_lo(v, w));                            \
+            acc[1] = ambs__##P##_add32(acc[1], ambs__##P##_mulw_hi(v, w));                            \
+        }                                                                                             \
+    }                                                                                                 \
+    static AMBS__##P##_ATTR int ambs__##P##_blur_span(const ambs_blur_plan *plan, int symmetric,      \
+        const unsigned char *first, ptrdiff_t step, int x, int x1, unsigned char *out)                \
+    {                                                                                                 \
+        ambs__##P##_V32 lo[2], hi[2];                                                                 \
+        for (; x + AMBS__##P##_LANES <= x1; x += AMBS__##P##_LANES) {                                 \
+            ambs__##P##_blur_half(plan, symmetric, first + x, step, 0, lo);                           \
+            ambs__##P##_blur_half(plan, symmetric, first + x, step, 1, hi);                           \
+            ambs__##P##_store(out + x, ambs__##P##_pack16(                                            \
+                ambs__##P##_pack32(ambs__##P##_shr32_16(lo[0]), ambs__##P##_shr32_16(lo[1])),          \
+                ambs__##P##_pack32(ambs__##P##_shr32_16(hi[0]), ambs__##P##_shr32_16(hi[1]))));        \
+        }                                                                                             \
+        return x;                                                                                     \
+    }
+#if defined(AMBS__SSE2) && AMBS__AVX2 != 1
+AMBS__BLUR_KERNEL(s2)
+#endif
+#ifdef AMBS__AVX2
+AMBS__BLUR_KERNEL(a2)
+#endif
+#ifdef AMBS__NEON
+AMBS__BLUR_KERNEL(ne)
+#endif
+#ifdef AMBS__WASM
+AMBS__BLUR_KERNEL(wa)
+#endif
+
+static int ambs__blur_span(const ambs_blur_plan *plan, int symmetric, const unsigned char *first,
+                           ptrdiff_t step, int x, int x1, unsigned char *out)
+{
+#if AMBS__AVX2 == 1
+    return ambs__a2_blur_span(plan, symmetric, first, step, x, x1, out);
+#elif AMBS__AVX2 == 2
+    if (ambs__cpu_has_avx2()) return ambs__a2_blur_span(plan, symmetric, first, step, x, x1, out);
+    return ambs__s2_blur_span(plan, symmetric, first, step, x, x1, out);
+#elif defined(AMBS__SSE2)
+    return ambs__s2_blur_span(plan, symmetric, first, step, x, x1, out);
+#elif defined(AMBS__NEON)
+    return ambs__ne_blur_span(plan, symmetric, first, step, x, x1, out);
+#elif defined(AMBS__WASM)
+    return ambs__wa_blur_span(plan, symmetric, first, step, x, x1, out);
+#else
+    (void)plan; (void)symmetric; (void)first; (void)step; (void)x1; (void)out;
     return x;
 #endif
 }
@@ -1688,7 +1787,7 @@ static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
 
 /* ---- the fast blur ----------------------------------------------------------
    Away from the borders no tap needs clamping: taps are fixed offsets, and
-   the plain blur takes 8 pixels at a time in SSE2 (weights below 65536
+   the plain blur goes through the SIMD layer's kernel (weights below 65536
    multiply 16-bit values into 32-bit sums). The same integers as the
    reference, so the same bytes; pixels near a border take the reference. */
 
@@ -1709,30 +1808,6 @@ static int ambs__blur_tap_interior(const ambs_blur_plan *plan, const unsigned ch
     return d ? (2 * sum + wsum) / (2 * wsum) : (sum + 32768) >> 16;
 }
 
-#ifdef AMBS__SSE2
-/* 8 neighbouring pixels of the plain blur: tap k of pixel j is
-   first[k * step + j]. */
-static void ambs__blur_sse2_8(const ambs_blur_plan *plan, const unsigned char *first,
-                              ptrdiff_t step, unsigned char *out)
-{
-    const __m128i zero = _mm_setzero_si128();
-    __m128i acc_lo = _mm_set1_epi32(32768), acc_hi = acc_lo, packed;
-    int k;
-    for (k = 0; k <= 2 * plan->radius; ++k) {
-        __m128i v = _mm_loadl_epi64((const __m128i *)(const void *)(first + k * step));
-        __m128i w = _mm_set1_epi16((short)plan->weight[k]);
-        __m128i lo, hi;
-        v = _mm_unpacklo_epi8(v, zero);
-        lo = _mm_mullo_epi16(v, w);
-        hi = _mm_mulhi_epu16(v, w);
-        acc_lo = _mm_add_epi32(acc_lo, _mm_unpacklo_epi16(lo, hi));
-        acc_hi = _mm_add_epi32(acc_hi, _mm_unpackhi_epi16(lo, hi));
-    }
-    packed = _mm_packs_epi32(_mm_srli_epi32(acc_lo, 16), _mm_srli_epi32(acc_hi, 16));
-    _mm_storel_epi64((__m128i *)(void *)out, _mm_packus_epi16(packed, packed));
-}
-#endif
-
 /* One separable pass over rows y0..y1-1, along x or along y; reference:
    every tap through ambs__blur_tap_line. */
 static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
@@ -1741,20 +1816,18 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     unsigned char *dst, int dst_stride, int y0, int y1, int vertical, int reference)
 {
     size_t ss, ds = 0, os;
-    int x, y, r;
-#ifdef AMBS__SSE2
-    int simd;
-#endif
+    int x, y, r, simd, symmetric = 1;
     ambs_result res = ambs__check_blur(plan, src, width, height, src_stride, depth, depth_stride,
                                        dst, dst_stride, y0, y1, &ss, &ds, &os);
     if (res != AMBS_OK) return res;
     r = plan->radius;
-#ifdef AMBS__SSE2
     /* only the plain blur, and only while every weight fits 16 bits (one
        weight of 65536 means all the others are 0: the identity) */
-    simd = !plan->depth_aware;
-    for (x = 0; x <= 2 * r; ++x) simd &= plan->weight[x] < 65536;
-#endif
+    simd = !plan->depth_aware && !reference;
+    for (x = 0; x <= 2 * r; ++x) {
+        simd &= plan->weight[x] < 65536;
+        symmetric &= plan->weight[x] == plan->weight[2 * r - x];
+    }
     for (y = y0; y < y1; ++y) {
         const unsigned char *row = src + (size_t)y * ss;
         const unsigned char *drow = plan->depth_aware ? depth + (size_t)y * ds : NULL;
@@ -1765,15 +1838,12 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         if (reference) lo = hi = width;
         for (x = 0; x < width;) {
             int value;
+            if (x == lo && simd) { /* taps of pixel j: first[k * step + j] */
+                x = ambs__blur_span(plan, symmetric, vertical ? row - (ptrdiff_t)r * (ptrdiff_t)ss : row - r,
+                                    vertical ? (ptrdiff_t)ss : 1, lo, hi, out);
+                if (x >= width) break;
+            }
             if (x >= lo && x < hi) {
-#ifdef AMBS__SSE2
-                if (simd && x + 8 <= hi) {
-                    ambs__blur_sse2_8(plan, vertical ? row - (ptrdiff_t)r * (ptrdiff_t)ss + x : row + x - r,
-                                      vertical ? (ptrdiff_t)ss : 1, out + x);
-                    x += 8;
-                    continue;
-                }
-#endif
                 value = ambs__blur_tap_interior(plan, row + x, vertical ? (ptrdiff_t)ss : 1,
                                                 drow ? drow + x : NULL, vertical ? (ptrdiff_t)ds : 1);
             } else if (vertical) {

@@ -1,0 +1,272 @@
+/* bench_cpu.c - the CPU path against the naive per-pixel transliteration
+   of the seed's shader, built with the same flags and timed in the same
+   run: the example scene, seed geometry, medians of repeated runs, one
+   thread and two (the bench's own threads over the _rows calls), and the
+   bytes each fast path differs from its reference (must be 0).
+
+   usage: bench_cpu [--header] [runs]
+   Prints markdown: --header first prints the machine, compiler and date
+   (make bench writes both into docs/bench.md). */
+#define _POSIX_C_SOURCE 200112L /* clock_gettime, pthreads */
+#define AMBSHADOW_IMPLEMENTATION
+#include "../ambshadow.h"
+#include "../examples/scene_build.h"
+
+#include <pthread.h>
+#include <unistd.h> /* sysconf */
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#ifndef BENCH_FLAGS
+#define BENCH_FLAGS "(not given)"
+#endif
+
+static double now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+static int by_value(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* The seed's GLSL, pixel by pixel, as written: float UV coordinates per
+   pixel and sample, a nearest lookup with clamp, the float comparisons,
+   the result to 8 bits. No plan, no integer offsets: what one writes first. */
+static void seed_shader_naive(const unsigned char *depth, int w, int h, unsigned char *out)
+{
+    static const float samples[16][2] = {
+        {0.007937789f, 0.73124397f}, {-0.10177308f, -0.6509396f}, {-0.9906806f, -0.63400936f},
+        {-0.5583586f, -0.3614012f},  {0.7163085f, 0.22836149f},   {-0.65210974f, 0.37117887f},
+        {-0.12714535f, 0.112056136f}, {0.48898065f, -0.66669613f}, {-0.9744036f, 0.9155904f},
+        {0.9274436f, -0.9896486f},   {0.9782181f, 0.90990245f},   {0.96427417f, -0.25506377f},
+        {-0.5021933f, -0.9712455f},  {0.3091557f, -0.17652994f},  {0.4665941f, 0.96454906f},
+        {-0.461774f, 0.9360856f}};
+    int x, y, i;
+    for (y = 0; y < h; ++y)
+        for (x = 0; x < w; ++x) {
+            /* GL's texture coordinates: row 0 at the bottom */
+            float u = ((float)x + 0.5f) / (float)w, v = ((float)(h - 1 - y) + 0.5f) / (float)h;
+            float base = depth[(size_t)y * (size_t)w + (size_t)x] / 255.0f, ambient = 1.0f;
+            for (i = 0; i < 16; ++i) {
+                float su = u + 0.001f + samples[i][0] * 0.007f, sv = v + 0.003f + samples[i][1] * 0.007f;
+                int tx = (int)floorf(su * (float)w), ty = (int)floorf(sv * (float)h);
+                float diff;
+                tx = tx < 0 ? 0 : tx >= w ? w - 1 : tx;
+                ty = ty < 0 ? 0 : ty >= h ? h - 1 : ty;
+                diff = depth[(size_t)(h - 1 - ty) * (size_t)w + (size_t)tx] / 255.0f - base;
+                if (diff < 0.08f && diff > 0.01f) ambient -= 0.08f - diff;
+            }
+            ambient = ambient < 0.0f ? 0.0f : ambient;
+            out[(size_t)y * (size_t)w + (size_t)x] = (unsigned char)(ambient * 255.0f + 0.5f);
+        }
+}
+
+typedef struct frame {
+    int w, h;
+    unsigned char *colour, *depth, *raw, *tmp, *blurred, *final_rgba;
+    ambs_ambient_plan plan;
+    ambs_blur_plan blur;
+    ambs_composite_params cp;
+} frame;
+
+/* One job's rows of each pass; the passes are separated by joins. */
+typedef struct job { frame *f; int pass, y0, y1; } job;
+
+static void run_rows(const job *j)
+{
+    frame *f = j->f;
+    switch (j->pass) {
+    case 0: ambs_ambient_u8_rows(&f->plan, f->depth, f->w, f->h, 0, f->raw, 0, j->y0, j->y1); break;
+    case 1: ambs_blur_u8_h_rows(&f->blur, f->raw, f->w, f->h, 0, f->depth, 0, f->tmp, 0, j->y0, j->y1); break;
+    case 2: ambs_blur_u8_v_rows(&f->blur, f->tmp, f->w, f->h, 0, f->depth, 0, f->blurred, 0, j->y0, j->y1); break;
+    default: ambs_composite_rows(&f->cp, f->colour, f->w, f->h, 0, f->blurred, 0, f->final_rgba, 0, j->y0, j->y1); break;
+    }
+}
+
+static void *thread_main(void *arg)
+{
+    run_rows((const job *)arg);
+    return NULL;
+}
+
+/* Passes first..last (0 ambient, 1-2 blur, 3 composite) over the frame,
+   split between `threads` threads (1 or 2) by rows. */
+static void run_passes(frame *f, int first, int last, int threads)
+{
+    int pass;
+    for (pass = first; pass <= last; ++pass) {
+        job a, b;
+        pthread_t t;
+        a.f = b.f = f;
+        a.pass = b.pass = pass;
+        a.y0 = 0;
+        a.y1 = threads == 2 ? f->h / 2 : f->h;
+        b.y0 = a.y1;
+        b.y1 = f->h;
+        if (threads == 2 && pthread_create(&t, NULL, thread_main, &b) == 0) {
+            run_rows(&a);
+            pthread_join(t, NULL);
+        } else {
+            run_rows(&a);
+            if (threads == 2) run_rows(&b);
+        }
+    }
+}
+
+enum { MAX_RUNS = 101 };
+
+/* Median ms of `runs` runs of passes first..last. */
+static double time_passes(frame *f, int first, int last, int threads, int runs)
+{
+    double t[MAX_RUNS];
+    int i;
+    for (i = 0; i < runs; ++i) {
+        double t0 = now_ms();
+        run_passes(f, first, last, threads);
+        t[i] = now_ms() - t0;
+    }
+    qsort(t, (size_t)runs, sizeof t[0], by_value);
+    return t[runs / 2];
+}
+
+static double time_naive(const frame *f, unsigned char *out, int runs)
+{
+    double t[MAX_RUNS];
+    int i;
+    for (i = 0; i < runs; ++i) {
+        double t0 = now_ms();
+        seed_shader_naive(f->depth, f->w, f->h, out);
+        t[i] = now_ms() - t0;
+    }
+    qsort(t, (size_t)runs, sizeof t[0], by_value);
+    return t[runs / 2];
+}
+
+static double time_reference(frame *f, int blur, int runs)
+{
+    double t[MAX_RUNS];
+    int i;
+    for (i = 0; i < runs; ++i) {
+        double t0 = now_ms();
+        if (blur) ambs_blur_u8_reference(&f->blur, f->raw, f->w, f->h, 0, f->depth, 0, f->tmp, 0, f->blurred, 0);
+        else ambs_ambient_u8_reference_rows(&f->plan, f->depth, f->w, f->h, 0, f->raw, 0, 0, f->h);
+        t[i] = now_ms() - t0;
+    }
+    qsort(t, (size_t)runs, sizeof t[0], by_value);
+    return t[runs / 2];
+}
+
+static size_t count_diff(const unsigned char *a, const unsigned char *b, size_t n)
+{
+    size_t i, d = 0;
+    for (i = 0; i < n; ++i) d += a[i] != b[i];
+    return d;
+}
+
+static void print_header(void)
+{
+    char model[256] = "unknown";
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    time_t t = time(NULL);
+    char date[64];
+    if (f) {
+        char line[512];
+        while (fgets(line, sizeof line, f))
+            if (!strncmp(line, "model name", 10) && strchr(line, ':')) {
+                snprintf(model, sizeof model, "%s", strchr(line, ':') + 2);
+                model[strcspn(model, "\n")] = 0;
+                break;
+            }
+        fclose(f);
+    }
+    strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", gmtime(&t));
+    printf("# CPU bench (`make bench`)\n\n");
+    printf("Written by bench/bench_cpu.c from what it measured, %s. Machine: %s, %ld online CPU(s); "
+           "compiler %s; flags `%s`. The example scene at 1920x1080, the seed's geometry "
+           "(ambs_ambient_seed_shader), 16 samples, blur sigma 2, default composite. Medians; every ratio "
+           "is against the naive per-pixel transliteration of the seed's shader, timed in the same run "
+           "with the same flags. This machine is shared: expect +-20%% between runs.\n",
+           date, model, sysconf(_SC_NPROCESSORS_ONLN), __VERSION__, BENCH_FLAGS);
+}
+
+int main(int argc, char **argv)
+{
+    int runs = 21, a, header = 0;
+    frame f;
+    scene s;
+    size_t n;
+    unsigned char *naive, *ref;
+    ambs_ambient_params ap;
+    ambs_blur_params bp = ambs_blur_default();
+    double t_naive, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
+    size_t d_naive, d_amb, d_blur;
+    for (a = 1; a < argc; ++a) {
+        if (!strcmp(argv[a], "--header")) header = 1;
+        else runs = atoi(argv[a]);
+    }
+    if (runs < 1 || runs > MAX_RUNS) runs = 21;
+    memset(&f, 0, sizeof f);
+    f.w = 1920;
+    f.h = 1080;
+    n = (size_t)f.w * (size_t)f.h;
+    f.colour = (unsigned char *)malloc(4 * n);
+    f.final_rgba = (unsigned char *)malloc(4 * n);
+    f.depth = (unsigned char *)malloc(n);
+    f.raw = (unsigned char *)malloc(n);
+    f.tmp = (unsigned char *)malloc(n);
+    f.blurred = (unsigned char *)malloc(n);
+    naive = (unsigned char *)malloc(n);
+    ref = (unsigned char *)malloc(n);
+    ap = ambs_ambient_seed_shader(f.w, f.h);
+    f.cp = ambs_composite_default();
+    if (!f.colour || !f.final_rgba || !f.depth || !f.raw || !f.tmp || !f.blurred || !naive || !ref ||
+        !scene_build(&s, f.w, f.h) || ambs_ambient_plan_init(&f.plan, &ap) != AMBS_OK ||
+        ambs_blur_plan_init(&f.blur, &bp) != AMBS_OK)
+        return 1;
+    scene_scroll(&s, 0.0);
+    scene_clear(&s, f.colour, f.depth);
+    ambs_draw_sprites(f.colour, 0, f.depth, 0, f.w, f.h, s.sprite, s.count);
+
+    t_naive = time_naive(&f, naive, runs < 5 ? runs : 5); /* 200 ms a run: 5 are enough */
+    t_ref = time_reference(&f, 0, runs < 5 ? runs : 5);
+    memcpy(ref, f.raw, n);
+    t_amb1 = time_passes(&f, 0, 0, 1, runs);
+    t_amb2 = time_passes(&f, 0, 0, 2, runs);
+    d_amb = count_diff(ref, f.raw, n);
+    d_naive = count_diff(naive, f.raw, n);
+    t_blur_ref = time_reference(&f, 1, runs < 5 ? runs : 5);
+    memcpy(ref, f.blurred, n);
+    t_blur1 = time_passes(&f, 1, 2, 1, runs);
+    t_blur2 = time_passes(&f, 1, 2, 2, runs);
+    d_blur = count_diff(ref, f.blurred, n);
+    t_comp1 = time_passes(&f, 3, 3, 1, runs);
+    t_comp2 = time_passes(&f, 3, 3, 2, runs);
+    t_all1 = time_passes(&f, 0, 3, 1, runs);
+    t_all2 = time_passes(&f, 0, 3, 2, runs);
+
+    if (header) print_header();
+    printf("\n## %s build: vector path %s\n\n", BENCH_FLAGS, ambs_cpu_path());
+    printf("| pass (1920x1080) | 1 thread | vs naive seed shader | 2 threads | 2-thread scaling | bytes differing |\n");
+    printf("|---|---|---|---|---|---|\n");
+    printf("| naive seed shader (per pixel, float UVs) | %.2f ms | 1.0x | | | %zu from ambs_ambient_u8 (its float rounding against the 8-bit fixed point) |\n",
+           t_naive, d_naive);
+    printf("| ambient reference (scalar, per tap clamps) | %.2f ms | %.1fx | | | |\n", t_ref, t_naive / t_ref);
+    printf("| ambient fast, 16 samples | %.2f ms | %.0fx | %.2f ms | %.2fx | %zu from the reference |\n", t_amb1,
+           t_naive / t_amb1, t_amb2, t_amb1 / t_amb2, d_amb);
+    printf("| blur sigma 2 reference | %.2f ms | | | | |\n", t_blur_ref);
+    printf("| blur sigma 2 fast (both passes) | %.2f ms | | %.2f ms | %.2fx | %zu from the reference |\n", t_blur1,
+           t_blur2, t_blur1 / t_blur2, d_blur);
+    printf("| composite | %.2f ms | | %.2f ms | %.2fx | |\n", t_comp1, t_comp2, t_comp1 / t_comp2);
+    printf("| whole pipeline (ambient + blur + composite, pass by pass) | %.2f ms | %.0fx | %.2f ms | %.2fx | |\n",
+           t_all1, t_naive / t_all1, t_all2, t_all1 / t_all2);
+    scene_free(&s);
+    free(f.colour); free(f.final_rgba); free(f.depth); free(f.raw); free(f.tmp); free(f.blurred);
+    free(naive); free(ref);
+    return 0;
+}
