@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.5 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.6 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -7,8 +7,9 @@
    the defaults are the seed's values, and ambs_ambient_seed_shader() gives
    its shader's exact geometry.
 
-   Newcomers: section 2 is the whole CPU pipeline in twenty lines, section
-   4 the same on the GPU; section 3 says which depth gaps cast shadows.
+   Newcomers: section 2 is the whole CPU pipeline (one call, or the passes
+   in twenty lines), section 4 the same on the GPU; section 3 says which
+   depth gaps cast shadows.
 
    ======================================================================
    1. COMPILING & LINKING
@@ -26,6 +27,18 @@
    ======================================================================
    2. USAGE (the whole CPU pipeline)
    ======================================================================
+   One call, every default (the seed's values, sigma 2 blur, full shade):
+
+       ambs_shade_desc d = {0};
+       d.depth = depth;  d.colour = colour;  d.out = final_rgba;  // W*H, W*H*4
+       d.width = W;  d.height = H;
+       d.scratch_size = ambs_shade_scratch_size(W, NULL, 0);
+       d.scratch = malloc(d.scratch_size);          // once; yours to keep
+       if ((r = ambs_shade(&d)) != AMBS_OK) ... ambs_result_string(r)
+
+   (d.ambient, d.blur, d.composite: your plans; ambs_shade_rows for a job
+   system.) The passes one by one, with your own parameters:
+
        ambs_ambient_params ap = ambs_ambient_default();  // seed values
        ap.layer_spacing = 64;       // YOUR layers' spacing (section 3)
        ambs_ambient_plan   plan;
@@ -148,8 +161,14 @@
                                allocates; the CPU calls never do)
      AMBSHADOW_MAX_DIMENSION   largest accepted width or height (1 << 15)
      AMBSHADOW_NO_GL           leave out the GL helpers and shaders
-     AMBSHADOW_NO_SIMD         no SSE2 in the fast CPU path (it is used
-                               where the compiler targets SSE2: x86-64)
+     AMBSHADOW_NO_SIMD         no vector kernels: the scalar fast path
+                               (else SSE2 on x86-64, AVX2 where the CPU has
+                               it, NEON on ARM, SIMD128 under emscripten
+                               -msimd128; ambs_cpu_path() says which)
+     AMBSHADOW_NO_RUNTIME_DISPATCH  no AVX2 kernels unless the compiler
+                               targets AVX2 (-mavx2); otherwise an x86-64
+                               build with GCC, Clang or MSVC carries them
+                               beside SSE2 and asks the CPU at each call
      AMBSHADOW_GL_DIRECT       call the gl* functions the caller declares
                                instead of loading them (section 4)
 
@@ -216,12 +235,11 @@
    look at any spacing. All sums are exact 32-bit integers (at most 64
    samples).
 
-   ambs_ambient_u8 is the fast path (unclamped interior loops; SSE2 on
-   x86-64 unless AMBSHADOW_NO_SIMD), ambs_ambient_u8_reference_rows the
-   scalar transcription above; the tests and the fuzzer hold them to the
-   same bytes. Measured by bench/bench_ambient.c on a 2-core Xeon, gcc 12
-   -O2, the 800x600 scene, 16 samples: 10.4 ms reference, 1.23 ms fast
-   (8.5x; 5.4 ms without SSE2), 0 bytes differing.
+   ambs_ambient_u8 is the fast path (the vector kernels of the SIMD layer,
+   or unclamped scalar loops), ambs_ambient_u8_reference_rows the scalar
+   transcription above; the tests (every target: SSE2, AVX2, NEON under
+   qemu, WASM in node) and the fuzzer hold them to the same bytes. Speed:
+   docs/bench.md, written by make bench.
 
    Float ambient (ambs_ambient_f32) runs the seed's expressions in single
    precision, in sample order:  a = 1; diff = (d_i - b) * (4 / S);
@@ -240,9 +258,9 @@
        out = (2 * SUM q_k * v_k + Q) / (2 * Q)     (round half up)
    With every tap counted that equals the plain blur.
    ambs_blur_u8 and its _rows passes are the fast path (unclamped interior
-   taps; SSE2 for the plain blur), ambs_blur_u8_reference the transcription
-   above, held to the same bytes by the tests. 800x600, sigma 2, plain:
-   13.0 ms reference, 1.73 ms fast (7.5x; 10.9 ms without SSE2).
+   taps; the SIMD layer's kernel for the plain blur, the two taps of equal
+   weight added first), ambs_blur_u8_reference the transcription above,
+   held to the same bytes by the tests.
 
    Composite (ambs_composite), per pixel with a = blurred ambient:
        div255(x) = (x + 127) / 255      (exact round-to-nearest, x <= 65025)
@@ -274,6 +292,11 @@
    ======================================================================
    9. REVISIONS
    ======================================================================
+     0.6 (2026-12-13)  One SIMD layer (SSE2, AVX2 picked at run time, NEON,
+                       WASM SIMD128) with the ambient, blur and composite
+                       kernels written once against it; ambs_cpu_path.
+                       ambs_shade / ambs_shade_rows: the fused pipeline in
+                       bands, caller-owned scratch; AMBS_ERR_SCRATCH_TOO_SMALL.
      0.5 (2026-12-13)  GL API: one description struct per call, zero =
                        default: ambs_gl_ambient / _blur / _composite /
                        _run_passes take an ambs_gl_passes (plans, textures,
@@ -352,6 +375,7 @@ typedef enum ambs_result {
     AMBS_ERR_BAD_SPRITE,
     AMBS_ERR_BAD_ARGUMENT,
     AMBS_ERR_OUT_OF_MEMORY,
+    AMBS_ERR_SCRATCH_TOO_SMALL,
     AMBS_ERR_GL_LOAD,
     AMBS_ERR_GL_COMPILE,
     AMBS_ERR_GL_LINK,
@@ -532,6 +556,35 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     const unsigned char *ambient, int ambient_stride,
     unsigned char *out, int out_stride, int y0, int y1);
 
+/* ---- the whole pipeline in one call -------------------------------------- */
+/* Ambient, blur and composite in bands of rows with the halo each pass
+   needs, so a band stays in cache: the bytes of the three calls one by one.
+   Zero means default in every field but the images. */
+typedef struct ambs_shade_desc {
+    const unsigned char *depth;   /* width x height levels, 255 = nearest    */
+    int depth_stride;             /* bytes; 0 = width                        */
+    const unsigned char *colour;  /* RGBA8, straight alpha                   */
+    int colour_stride;            /* bytes; 0 = width * 4                    */
+    unsigned char *out;           /* RGBA8; may be colour itself             */
+    int out_stride;               /* bytes; 0 = width * 4                    */
+    int width, height;
+    const ambs_ambient_plan     *ambient;   /* NULL = ambs_ambient_default() */
+    const ambs_blur_plan        *blur;      /* NULL = ambs_blur_default()    */
+    const ambs_composite_params *composite; /* NULL = ambs_composite_default() */
+    void  *scratch;               /* caller-owned, scratch_size bytes, not
+                                     overlapping the images: at least
+                                     ambs_shade_scratch_size(width, blur,
+                                     band_rows)                              */
+    size_t scratch_size;
+    int    band_rows;             /* rows a band, 0 = 64                     */
+} ambs_shade_desc;
+
+/* Bytes of scratch ambs_shade needs (blur NULL: the default blur). */
+AMBSHADOW_DEF size_t ambs_shade_scratch_size(int width, const ambs_blur_plan *blur, int band_rows);
+AMBSHADOW_DEF ambs_result ambs_shade(const ambs_shade_desc *desc);
+/* Rows y0..y1-1 only (a job system's split; each job its own scratch). */
+AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, int y1);
+
 /* ---- GL helpers (section 4) ---------------------------------------------- */
 #ifndef AMBSHADOW_NO_GL
 
@@ -667,6 +720,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id,
 #define AMBSHADOW_IMPLEMENTATION_DONE
 
 #include <math.h>
+#include <limits.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -730,6 +784,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_GL_LINK:          return "a program failed to link (see the log)";
     case AMBS_ERR_GL_FRAMEBUFFER:   return "a framebuffer is incomplete";
     case AMBS_ERR_GL_NOT_SIZED:     return "ambs_gl_resize has not been called";
+    case AMBS_ERR_SCRATCH_TOO_SMALL: return "scratch is NULL or smaller than ambs_shade_scratch_size()";
     case AMBS_ERR_GL_BAD_NAME:      return "a texture or framebuffer name is not one this GL context knows (never created, or deleted)";
     case AMBS_RESULT_COUNT:         break;
     }
@@ -772,6 +827,15 @@ static int ambs__overlap(const void *a, size_t a_stride, int a_px, const void *b
     uintptr_t rows = (uintptr_t)(height - 1), w = (uintptr_t)width;
     uintptr_t a0 = (uintptr_t)a, a1 = a0 + a_stride * rows + w * (uintptr_t)a_px;
     uintptr_t b0 = (uintptr_t)b, b1 = b0 + b_stride * rows + w * (uintptr_t)b_px;
+    return a0 < b1 && b0 < a1;
+}
+
+/* Whether the n bytes at p meet a validated image. */
+static int ambs__overlaps_image(const void *p, size_t n, const void *img, size_t stride, int px, int width,
+                                int height)
+{
+    uintptr_t a0 = (uintptr_t)p, a1 = a0 + n, b0 = (uintptr_t)img;
+    uintptr_t b1 = b0 + stride * (uintptr_t)(height - 1) + (uintptr_t)width * (uintptr_t)px;
     return a0 < b1 && b0 < a1;
 }
 
@@ -1594,16 +1658,13 @@ static void ambs__ambient_edge(const ambs__amb_k *k, const ambs__amb_k *ks, cons
     }
 }
 
-AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride, int y0, int y1)
+/* Rows y0..y1-1 of a checked call; row y goes to first_out + (y - y0) os
+   (the fused call writes into a band). */
+static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
+                               int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
 {
     ambs__amb_k k, ks;
-    size_t ds, os;
     int x, y, i, x_first, x_last, dx_min = 0, dx_max = 0;
-    ambs_result r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out,
-                                           out_stride, y0, y1, &ds, &os);
-    if (r != AMBS_OK) return r;
     ambs__amb_k_init(&k, plan);
     ks = k;
     for (i = 0; i < plan->count; ++i) {
@@ -1615,7 +1676,7 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
     if (x_last < x_first) x_last = x_first = width; /* no interior column */
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
-        unsigned char *dst = out + (size_t)y * os;
+        unsigned char *dst = first_out + (size_t)(y - y0) * os;
         for (i = 0; i < plan->count; ++i) /* the sample's row, clamped, relative to this row */
             k.off[i] = (ptrdiff_t)((size_t)ambs__clamp(y + plan->dy[i], 0, height - 1) * ds) - row + plan->dx[i];
         ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst);
@@ -1623,6 +1684,17 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
         for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x);
         ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst);
     }
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride, int y0, int y1)
+{
+    size_t ds, os;
+    ambs_result r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out,
+                                           out_stride, y0, y1, &ds, &os);
+    if (r != AMBS_OK) return r;
+    ambs__ambient_rows(plan, depth, width, height, ds, y0, y1, out + (size_t)y0 * os, os);
     return AMBS_OK;
 }
 
@@ -2005,6 +2077,108 @@ AMBSHADOW_DEF ambs_result ambs_composite(const ambs_composite_params *params,
 {
     return ambs_composite_rows(params, rgba, width, height, rgba_stride, ambient,
                                ambient_stride, out, out_stride, 0, height);
+}
+
+/* ---- the whole pipeline in one call -------------------------------------- */
+
+static int ambs__band_rows(int band_rows) { return band_rows ? band_rows : 64; }
+
+/* Three band buffers of (band + 2 radius) rows: raw, horizontal blur,
+   vertical blur. 0 on a bad argument. */
+static size_t ambs__shade_scratch(int width, int radius, int band_rows)
+{
+    size_t rows;
+    if (width <= 0 || width > AMBSHADOW_MAX_DIMENSION || band_rows < 0 || band_rows > AMBSHADOW_MAX_DIMENSION)
+        return 0;
+    rows = (size_t)ambs__band_rows(band_rows) + 2 * (size_t)radius;
+    return 3 * rows * (size_t)width;
+}
+
+AMBSHADOW_DEF size_t ambs_shade_scratch_size(int width, const ambs_blur_plan *blur, int band_rows)
+{
+    ambs_blur_plan def;
+    if (!blur) {
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_blur_plan_init(&def, &bp);
+        blur = &def;
+    }
+    if (ambs__check_blur_plan(blur) != AMBS_OK) return 0;
+    return ambs__shade_scratch(width, blur->radius, band_rows);
+}
+
+AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int y1)
+{
+    ambs_ambient_plan def_ambient;
+    ambs_blur_plan def_blur;
+    ambs_composite_params cp;
+    const ambs_ambient_plan *plan;
+    const ambs_blur_plan *blur;
+    size_t ds, cs, os, need, rows;
+    unsigned char *raw, *tmp, *blurred;
+    ambs_result r;
+    int w, h, band, radius, b0;
+    if (!d) return AMBS_ERR_NULL_POINTER;
+    w = d->width;
+    h = d->height;
+    if (d->ambient) plan = d->ambient;
+    else {
+        ambs_ambient_params ap = ambs_ambient_default();
+        ambs_ambient_plan_init(&def_ambient, &ap);
+        plan = &def_ambient;
+    }
+    if (d->blur) blur = d->blur;
+    else {
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_blur_plan_init(&def_blur, &bp);
+        blur = &def_blur;
+    }
+    cp = d->composite ? *d->composite : ambs_composite_default();
+    if ((r = ambs__check_plan(plan)) != AMBS_OK || (r = ambs__check_blur_plan(blur)) != AMBS_OK ||
+        (r = ambs__check_composite(&cp)) != AMBS_OK)
+        return r;
+    if ((r = ambs__check_image(d->depth, w, h, d->depth_stride, 1, 1, &ds)) != AMBS_OK ||
+        (r = ambs__check_image(d->colour, w, h, d->colour_stride, 4, 1, &cs)) != AMBS_OK ||
+        (r = ambs__check_image(d->out, w, h, d->out_stride, 4, 1, &os)) != AMBS_OK ||
+        (r = ambs__check_rows(h, y0, y1)) != AMBS_OK)
+        return r;
+    if (d->band_rows < 0 || d->band_rows > AMBSHADOW_MAX_DIMENSION) return AMBS_ERR_BAD_ARGUMENT;
+    if (ds > INT_MAX || cs > INT_MAX || os > INT_MAX) return AMBS_ERR_BAD_STRIDE;
+    radius = blur->radius;
+    need = ambs__shade_scratch(w, radius, d->band_rows);
+    if (!d->scratch || d->scratch_size < need) return AMBS_ERR_SCRATCH_TOO_SMALL;
+    if (ambs__overlap(d->depth, ds, 1, d->out, os, 4, w, h) ||
+        ((d->out != d->colour || os != cs) && ambs__overlap(d->colour, cs, 4, d->out, os, 4, w, h)) ||
+        ambs__overlaps_image(d->scratch, need, d->depth, ds, 1, w, h) ||
+        ambs__overlaps_image(d->scratch, need, d->colour, cs, 4, w, h) ||
+        ambs__overlaps_image(d->scratch, need, d->out, os, 4, w, h))
+        return AMBS_ERR_OVERLAP;
+    band = ambs__band_rows(d->band_rows);
+    rows = (size_t)band + 2 * (size_t)radius;
+    raw = (unsigned char *)d->scratch;
+    tmp = raw + rows * (size_t)w;
+    blurred = tmp + rows * (size_t)w;
+    for (b0 = y0; b0 < y1; b0 += band) {
+        /* the band, and the halo rows its vertical blur reads (clamped taps
+           only ever reach past the halo at the image's own edges) */
+        int b1 = y1 - b0 < band ? y1 : b0 + band;
+        int s0 = b0 - radius < 0 ? 0 : b0 - radius, s1 = b1 + radius > h ? h : b1 + radius, n = s1 - s0;
+        const unsigned char *dband = d->depth + (size_t)s0 * ds;
+        ambs__ambient_rows(plan, d->depth, w, h, ds, s0, s1, raw, (size_t)w);
+        r = ambs__blur_pass(blur, raw, w, n, w, dband, (int)ds, tmp, w, 0, n, 0, 0);
+        if (r == AMBS_OK) r = ambs__blur_pass(blur, tmp, w, n, w, dband, (int)ds, blurred, w, b0 - s0, b1 - s0, 1, 0);
+        if (r == AMBS_OK)
+            r = ambs_composite_rows(&cp, d->colour + (size_t)b0 * cs, w, b1 - b0, (int)cs,
+                                    blurred + (size_t)(b0 - s0) * (size_t)w, w, d->out + (size_t)b0 * os, (int)os,
+                                    0, b1 - b0);
+        AMBSHADOW_ASSERT(r == AMBS_OK); /* everything was checked above */
+        (void)r;
+    }
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_shade(const ambs_shade_desc *d)
+{
+    return ambs_shade_rows(d, 0, d ? d->height : 0);
 }
 
 /* ---- colour + depth pass ----------------------------------------------- */

@@ -69,7 +69,8 @@ static void seed_shader_naive(const unsigned char *depth, int w, int h, unsigned
 
 typedef struct frame {
     int w, h;
-    unsigned char *colour, *depth, *raw, *tmp, *blurred, *final_rgba;
+    unsigned char *colour, *depth, *raw, *tmp, *blurred, *final_rgba, *scratch[2];
+    size_t scratch_size;
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
     ambs_composite_params cp;
@@ -85,7 +86,22 @@ static void run_rows(const job *j)
     case 0: ambs_ambient_u8_rows(&f->plan, f->depth, f->w, f->h, 0, f->raw, 0, j->y0, j->y1); break;
     case 1: ambs_blur_u8_h_rows(&f->blur, f->raw, f->w, f->h, 0, f->depth, 0, f->tmp, 0, j->y0, j->y1); break;
     case 2: ambs_blur_u8_v_rows(&f->blur, f->tmp, f->w, f->h, 0, f->depth, 0, f->blurred, 0, j->y0, j->y1); break;
-    default: ambs_composite_rows(&f->cp, f->colour, f->w, f->h, 0, f->blurred, 0, f->final_rgba, 0, j->y0, j->y1); break;
+    case 3: ambs_composite_rows(&f->cp, f->colour, f->w, f->h, 0, f->blurred, 0, f->final_rgba, 0, j->y0, j->y1); break;
+    default: { /* the fused call; each thread its own scratch */
+        ambs_shade_desc d;
+        memset(&d, 0, sizeof d);
+        d.depth = f->depth;
+        d.colour = f->colour;
+        d.out = f->final_rgba;
+        d.width = f->w;
+        d.height = f->h;
+        d.ambient = &f->plan;
+        d.blur = &f->blur;
+        d.composite = &f->cp;
+        d.scratch = f->scratch[j->y0 ? 1 : 0];
+        d.scratch_size = f->scratch_size;
+        ambs_shade_rows(&d, j->y0, j->y1);
+    } break;
     }
 }
 
@@ -95,7 +111,7 @@ static void *thread_main(void *arg)
     return NULL;
 }
 
-/* Passes first..last (0 ambient, 1-2 blur, 3 composite) over the frame,
+/* Passes first..last (0 ambient, 1-2 blur, 3 composite, 4 fused) over the frame,
    split between `threads` threads (1 or 2) by rows. */
 static void run_passes(frame *f, int first, int last, int threads)
 {
@@ -201,10 +217,12 @@ int main(int argc, char **argv)
     frame f;
     scene s;
     size_t n;
-    unsigned char *naive, *ref;
+    unsigned char *naive, *ref, *frame_ref;
     ambs_ambient_params ap;
     ambs_blur_params bp = ambs_blur_default();
     double t_naive, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
+    double t_fused1, t_fused2;
+    size_t d_fused;
     size_t d_naive, d_amb, d_blur;
     for (a = 1; a < argc; ++a) {
         if (!strcmp(argv[a], "--header")) header = 1;
@@ -223,9 +241,14 @@ int main(int argc, char **argv)
     f.blurred = (unsigned char *)malloc(n);
     naive = (unsigned char *)malloc(n);
     ref = (unsigned char *)malloc(n);
+    frame_ref = (unsigned char *)malloc(4 * n);
     ap = ambs_ambient_seed_shader(f.w, f.h);
     f.cp = ambs_composite_default();
-    if (!f.colour || !f.final_rgba || !f.depth || !f.raw || !f.tmp || !f.blurred || !naive || !ref ||
+    if (ambs_blur_plan_init(&f.blur, &bp) != AMBS_OK) return 1;
+    f.scratch_size = ambs_shade_scratch_size(f.w, &f.blur, 0);
+    f.scratch[0] = (unsigned char *)malloc(f.scratch_size);
+    f.scratch[1] = (unsigned char *)malloc(f.scratch_size);
+    if (!f.scratch[0] || !f.scratch[1] || !f.colour || !f.final_rgba || !f.depth || !f.raw || !f.tmp || !f.blurred || !naive || !ref || !frame_ref ||
         !scene_build(&s, f.w, f.h) || ambs_ambient_plan_init(&f.plan, &ap) != AMBS_OK ||
         ambs_blur_plan_init(&f.blur, &bp) != AMBS_OK)
         return 1;
@@ -249,6 +272,10 @@ int main(int argc, char **argv)
     t_comp2 = time_passes(&f, 3, 3, 2, runs);
     t_all1 = time_passes(&f, 0, 3, 1, runs);
     t_all2 = time_passes(&f, 0, 3, 2, runs);
+    memcpy(frame_ref, f.final_rgba, 4 * n); /* the pass-by-pass frame */
+    t_fused1 = time_passes(&f, 4, 4, 1, runs);
+    t_fused2 = time_passes(&f, 4, 4, 2, runs);
+    d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
 
     if (header) print_header();
     printf("\n## %s build: vector path %s\n\n", BENCH_FLAGS, ambs_cpu_path());
@@ -265,8 +292,10 @@ int main(int argc, char **argv)
     printf("| composite | %.2f ms | | %.2f ms | %.2fx | |\n", t_comp1, t_comp2, t_comp1 / t_comp2);
     printf("| whole pipeline (ambient + blur + composite, pass by pass) | %.2f ms | %.0fx | %.2f ms | %.2fx | |\n",
            t_all1, t_naive / t_all1, t_all2, t_all1 / t_all2);
+    printf("| whole pipeline fused (ambs_shade, bands of 64 rows) | %.2f ms | %.0fx | %.2f ms | %.2fx | %zu from pass by pass |\n",
+           t_fused1, t_naive / t_fused1, t_fused2, t_fused1 / t_fused2, d_fused);
     scene_free(&s);
     free(f.colour); free(f.final_rgba); free(f.depth); free(f.raw); free(f.tmp); free(f.blurred);
-    free(naive); free(ref);
+    free(naive); free(ref); free(frame_ref); free(f.scratch[0]); free(f.scratch[1]);
     return 0;
 }
