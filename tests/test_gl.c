@@ -244,9 +244,13 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     free(gpu);
 }
 
+/* The layer spacings the GL path is held to the CPU's bytes at. */
+static const int layer_spacings[4] = {1, 16, 64, 128};
+
 /* Depth maps that sit on the model's edges: level steps of 2, 3, 20 and 21
    around a base (just below/above threshold 2.55 and cutoff 20.4), dense
-   casters (clamp at 0), and noise. */
+   casters (clamp at 0), noise, and layers at the spacings above. */
+
 static void hard_depth(unsigned char *d, int w, int h, int kind)
 {
     static const int steps[] = {0, 2, 3, 20, 21, 1, 19, -3};
@@ -257,7 +261,10 @@ static void hard_depth(unsigned char *d, int w, int h, int kind)
             int v;
             if (kind == 0) v = 100 + steps[(x / 3 + y / 2) % 8];
             else if (kind == 1) v = (x + y) % 7 == 0 ? 0 : 3; /* nearly every sample a maximal caster */
-            else if (kind == 4) v = 64 * (int)(hash2((unsigned)x / 4, (unsigned)y / 3) % 5); /* 0..256 */
+            else if (kind >= 4) { /* layers S apart, S = 1, 16, 64, 128 */
+                int sp = layer_spacings[kind - 4];
+                v = sp * (int)(hash2((unsigned)x / 4, (unsigned)y / 3) % (unsigned)(255 / sp + 1));
+            }
             else v = (int)(r % 256);
             d[(size_t)y * (size_t)w + (size_t)x] = (unsigned char)(v > 255 ? 255 : v);
         }
@@ -275,7 +282,7 @@ static void test_hard_cases(ambs_gl *ctx)
         spiral[2 * k + 1] = (float)(r * sin(a));
     }
     for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k)
-        for (kind = 0; kind < 5; ++kind) {
+        for (kind = 0; kind < 8; ++kind) {
             int w = sizes[k][0], h = sizes[k][1];
             size_t n = (size_t)w * (size_t)h, i;
             unsigned char *d = (unsigned char *)malloc(n), *c = (unsigned char *)malloc(4 * n);
@@ -286,7 +293,8 @@ static void test_hard_cases(ambs_gl *ctx)
             for (i = 0; i < 4 * n; ++i) c[i] = (unsigned char)hash2((unsigned)i, 5u);
             pc.name = kind == 0 ? "threshold/cutoff steps" : kind == 1 ? "dense casters"
                     : kind == 2 ? "noise, layer spacing 37" : kind == 3 ? "largest arrays: 64 samples, blur radius 64"
-                    : "layers 64 apart, layer spacing 64";
+                    : kind == 4 ? "layer spacing 1" : kind == 5 ? "layer spacing 16"
+                    : kind == 6 ? "layer spacing 64" : "layer spacing 128";
             pc.w = w;
             pc.h = h;
             pc.depth = d;
@@ -311,7 +319,7 @@ static void test_hard_cases(ambs_gl *ctx)
                 pc.ambient.spread_x = pc.ambient.spread_y = 7.0f;
                 pc.ambient.cutoff = 0.5f;
             }
-            if (kind == 4) pc.ambient.layer_spacing = 64;
+            if (kind >= 4) pc.ambient.layer_spacing = layer_spacings[kind - 4];
             pc.blur = ambs_blur_default();
             pc.blur.sigma = kind == 2 ? 4.5f : kind == 3 ? 21.3f : 1.3f; /* 21.3: radius 64 */
             pc.blur.depth_aware = kind != 1 && kind != 3;
