@@ -232,6 +232,16 @@ EMSCRIPTEN_KEEPALIVE int demo_check(void)
     return bad < 0 ? 4 : bad;
 }
 
+/* The time of one read-back of the colour target (800 x 600 RGBA), for the
+   browser test's report. */
+EMSCRIPTEN_KEEPALIVE double demo_time_read(void)
+{
+    static unsigned char px[W * H * 4];
+    double t0 = emscripten_get_now();
+    ambs_gl_read(demo.gl, AMBS_GL_COLOUR, px, 0);
+    return emscripten_get_now() - t0;
+}
+
 static ambs_gl_proc loader(const char *name) { return (ambs_gl_proc)emscripten_webgl_get_proc_address(name); }
 
 int main(void)

@@ -95,6 +95,8 @@ try {
     }, s.set);
     result(bad === 0, `demo page, ${s.name}: ${bad} stage(s) differ from the CPU`);
   }
+  const readMs = await d.page.evaluate(() => { const M = window.Module; M._demo_time_read(); return M._demo_time_read(); });
+  console.log(`  ambs_gl_read of the 800x600 RGBA colour target: ${readMs.toFixed(1)} ms (one glReadPixels)`);
   await d.page.evaluate(() => window.Module._demo_reset());
   await new Promise((ok) => setTimeout(ok, 1500)); // a few frames of scrolling
   await d.page.screenshot({ path: path.join(root, 'screenshot.png') });
