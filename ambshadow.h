@@ -1074,6 +1074,7 @@ enum { AMBS__s2_LANES = 16 };
 #define ambs__s2_eq8(a, b) _mm_cmpeq_epi8(a, b)
 #define ambs__s2_and(a, b) _mm_and_si128(a, b)
 #define ambs__s2_sub8(a, b) _mm_sub_epi8(a, b)
+#define ambs__s2_allzero(v) (_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) == 0xFFFF)
 #define ambs__s2_add8(a, b) _mm_add_epi8(a, b)
 #define ambs__s2_lo16(v) _mm_unpacklo_epi8(v, _mm_setzero_si128())
 #define ambs__s2_hi16(v) _mm_unpackhi_epi8(v, _mm_setzero_si128())
@@ -1127,6 +1128,7 @@ enum { AMBS__a2_LANES = 32 };
 #define ambs__a2_eq8(a, b) _mm256_cmpeq_epi8(a, b)
 #define ambs__a2_and(a, b) _mm256_and_si256(a, b)
 #define ambs__a2_sub8(a, b) _mm256_sub_epi8(a, b)
+#define ambs__a2_allzero(v) _mm256_testz_si256(v, v)
 #define ambs__a2_add8(a, b) _mm256_add_epi8(a, b)
 #define ambs__a2_lo16(v) _mm256_unpacklo_epi8(v, _mm256_setzero_si256())
 #define ambs__a2_hi16(v) _mm256_unpackhi_epi8(v, _mm256_setzero_si256())
@@ -1176,6 +1178,7 @@ enum { AMBS__ne_LANES = 16 };
 #define ambs__ne_eq8(a, b) vceqq_u8(a, b)
 #define ambs__ne_and(a, b) vandq_u8(a, b)
 #define ambs__ne_sub8(a, b) vsubq_u8(a, b)
+#define ambs__ne_allzero(v) (vget_lane_u64(vreinterpret_u64_u8(vorr_u8(vget_low_u8(v), vget_high_u8(v))), 0) == 0)
 #define ambs__ne_add8(a, b) vaddq_u8(a, b)
 #define ambs__ne_lo16(v) vmovl_u8(vget_low_u8(v))
 #define ambs__ne_hi16(v) vmovl_u8(vget_high_u8(v))
@@ -1226,6 +1229,7 @@ enum { AMBS__wa_LANES = 16 };
 #define ambs__wa_eq8(a, b) wasm_i8x16_eq(a, b)
 #define ambs__wa_and(a, b) wasm_v128_and(a, b)
 #define ambs__wa_sub8(a, b) wasm_i8x16_sub(a, b)
+#define ambs__wa_allzero(v) (!wasm_v128_any_true(v))
 #define ambs__wa_add8(a, b) wasm_i8x16_add(a, b)
 #define ambs__wa_lo16(v) wasm_u16x8_extend_low_u8x16(v)
 #define ambs__wa_hi16(v) wasm_u16x8_extend_high_u8x16(v)
@@ -1285,6 +1289,12 @@ static int ambs__cpu_has_avx2(void)
    count in bytes (<= 64); the u of up to 255 / (level_max - level_min)
    samples summed in bytes, then widened to 16 bits, and the level sum
    SL = SUM u + n * level_min (<= 64 * 255).
+
+   Flat blocks (shared/DESIGN.md: regions that cast nothing on themselves):
+   where no sample of any pixel of a block is nearer than its base by
+   level_min or more (max over the samples, minus the base, saturating),
+   nothing casts and the block is 255, exactly. The test costs a max a
+   sample; after a block that was not flat it is tried every 8th block.
 
    The finish in 16 bits, for a layer spacing S = 2^s (the default 4 and
    every power of two): D = SL << k with k = 10 - s, split D = 256 Dh + Dl,
@@ -1380,13 +1390,23 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
         const ambs__##P##_V8 lmin = ambs__##P##_splat8(k->level_min);                                 \
         const ambs__##P##_V8 range = ambs__##P##_splat8(k->level_max - k->level_min);                 \
         const ambs__##P##_V8 zero = ambs__##P##_zero();                                               \
+        const ambs__##P##_V8 below = ambs__##P##_splat8(k->level_min - 1);                            \
         unsigned short sums[AMBS__##P##_LANES];                                                      \
         unsigned char counts[AMBS__##P##_LANES];                                                     \
-        int i, j;                                                                                     \
-        for (; x + AMBS__##P##_LANES <= x1; x += AMBS__##P##_LANES) {                                \
+        int i, j, flat = 1, block = 0;                                                                \
+        for (; x + AMBS__##P##_LANES <= x1; x += AMBS__##P##_LANES, ++block) {                        \
             const unsigned char *p = depth + row + x;                                                 \
             const ambs__##P##_V8 b = ambs__##P##_load(p);                                             \
             ambs__##P##_V8 n = ambs__##P##_zero();                                                    \
+            if (flat || block % 8 == 0) { /* the block's nearest sample: within threshold? */         \
+                ambs__##P##_V8 hi = b;                                                                \
+                for (i = 0; i < k->count; ++i) hi = ambs__##P##_max_u8(hi, ambs__##P##_load(p + k->off[i])); \
+                flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_subs_u8(hi, b), below));   \
+                if (flat) {                                                                           \
+                    ambs__##P##_store(dst + x, ambs__##P##_splat8(255));                              \
+                    continue;                                                                         \
+                }                                                                                     \
+            }                                                                                         \
             ambs__##P##_V16 s_lo = ambs__##P##_splat16(0), s_hi = ambs__##P##_splat16(0), nl;         \
             for (i = 0; i < k->count;) {                                                              \
                 ambs__##P##_V8 acc = ambs__##P##_zero();                                              \
@@ -1512,7 +1532,11 @@ static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba
 /* The plain blur in 16-bit lanes with 32-bit sums: tap k of pixel j is
    first[k * step + j]; a symmetric kernel (what ambs_blur_plan_init makes)
    adds the two taps of equal weight first (<= 510) and multiplies once.
-   Every weight is below 65536 (the identity plan is not sent here). */
+   Every weight is below 65536 (the identity plan is not sent here).
+   Flat blocks: where every tap is 255 (no shade anywhere near), the sum is
+   255 * 65536 and the result exactly 255; the test costs one min a tap,
+   and after a block that was not flat it is tried only every 8th block, so
+   a frame with no flat region pays little for it. */
 #define AMBS__BLUR_KERNEL(P)                                                                          \
     static AMBS__##P##_ATTR void ambs__##P##_blur_half(const ambs_blur_plan *plan, int symmetric,     \
         const unsigned char *first, ptrdiff_t step, int high, ambs__##P##_V32 *acc)                   \
@@ -1538,7 +1562,18 @@ static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba
         const unsigned char *first, ptrdiff_t step, int x, int x1, unsigned char *out)                \
     {                                                                                                 \
         ambs__##P##_V32 lo[2], hi[2];                                                                 \
-        for (; x + AMBS__##P##_LANES <= x1; x += AMBS__##P##_LANES) {                                 \
+        int flat = 1, block = 0, k;                                                                   \
+        for (; x + AMBS__##P##_LANES <= x1; x += AMBS__##P##_LANES, ++block) {                        \
+            if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */           \
+                ambs__##P##_V8 lo8 = ambs__##P##_load(first + x);                                     \
+                for (k = 1; k <= 2 * plan->radius; ++k)                                               \
+                    lo8 = ambs__##P##_min_u8(lo8, ambs__##P##_load(first + x + k * step));            \
+                flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255), lo8));        \
+                if (flat) {                                                                           \
+                    ambs__##P##_store(out + x, lo8);                                                  \
+                    continue;                                                                         \
+                }                                                                                     \
+            }                                                                                         \
             ambs__##P##_blur_half(plan, symmetric, first + x, step, 0, lo);                           \
             ambs__##P##_blur_half(plan, symmetric, first + x, step, 1, hi);                           \
             ambs__##P##_store(out + x, ambs__##P##_pack16(                                            \

@@ -221,7 +221,7 @@ int main(int argc, char **argv)
     ambs_ambient_params ap;
     ambs_blur_params bp = ambs_blur_default();
     double t_naive, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
-    double t_fused1, t_fused2;
+    double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all;
     size_t d_fused;
     size_t d_naive, d_amb, d_blur;
     for (a = 1; a < argc; ++a) {
@@ -276,6 +276,17 @@ int main(int argc, char **argv)
     t_fused1 = time_passes(&f, 4, 4, 1, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
     d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
+    { /* the worst case for flat-block skipping: random depth, no flat region */
+        size_t i;
+        unsigned x = 12345u;
+        for (i = 0; i < n; ++i) {
+            x = x * 1103515245u + 12345u;
+            f.depth[i] = (unsigned char)(x >> 24);
+        }
+        t_worst_amb = time_passes(&f, 0, 0, 1, runs);
+        t_worst_blur = time_passes(&f, 1, 2, 1, runs);
+        t_worst_all = time_passes(&f, 0, 3, 1, runs);
+    }
 
     if (header) print_header();
     printf("\n## %s build: vector path %s\n\n", BENCH_FLAGS, ambs_cpu_path());
@@ -292,6 +303,9 @@ int main(int argc, char **argv)
     printf("| composite | %.2f ms | | %.2f ms | %.2fx | |\n", t_comp1, t_comp2, t_comp1 / t_comp2);
     printf("| whole pipeline (ambient + blur + composite, pass by pass) | %.2f ms | %.0fx | %.2f ms | %.2fx | |\n",
            t_all1, t_naive / t_all1, t_all2, t_all1 / t_all2);
+    printf("| ambient fast, random depth (no flat block) | %.2f ms | %.0fx | | | |\n", t_worst_amb, t_naive / t_worst_amb);
+    printf("| blur fast, on that ambient | %.2f ms | | | | |\n", t_worst_blur);
+    printf("| whole pipeline, random depth | %.2f ms | %.0fx | | | |\n", t_worst_all, t_naive / t_worst_all);
     printf("| whole pipeline fused (ambs_shade, bands of 64 rows) | %.2f ms | %.0fx | %.2f ms | %.2fx | %zu from pass by pass |\n",
            t_fused1, t_naive / t_fused1, t_fused2, t_fused1 / t_fused2, d_fused);
     scene_free(&s);

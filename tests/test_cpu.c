@@ -553,6 +553,16 @@ static void test_fast_path_adversarial(void)
                         CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, d, w, h, stride, fast, stride, split, h), AMBS_OK);
                         for (y = 0; y < h; ++y) bad += memcmp(fast + y * stride, ref + y * stride, (size_t)w) != 0;
                     }
+                    { /* the blur of these maps: mostly 255 with shaded spots, flat blocks and not */
+                        static unsigned char t1[300 * 80], b1[300 * 80], t2[300 * 80], b2[300 * 80];
+                        ambs_blur_params bp = ambs_blur_default();
+                        ambs_blur_plan blur;
+                        bp.sigma = set == 2 ? 5.0f : 2.0f;
+                        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+                        CHECK_EQ_INT(ambs_blur_u8(&blur, ref, w, h, stride, NULL, 0, t1, 0, b1, 0), AMBS_OK);
+                        CHECK_EQ_INT(ambs_blur_u8_reference(&blur, ref, w, h, stride, NULL, 0, t2, 0, b2, 0), AMBS_OK);
+                        bad += memcmp(b1, b2, (size_t)w * (size_t)h) != 0;
+                    }
                 }
     CHECK_EQ_INT(bad, 0);
 }
