@@ -1357,12 +1357,12 @@ static int ambs__ambient_finish(const ambs__amb_k *k, int n, int lsum)
 static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t at)
 {
     int base = depth[at], n = 0, lsum = 0, i;
-    for (i = 0; i < k->count; ++i) {
+    unsigned range = (unsigned)(k->level_max - k->level_min);
+    for (i = 0; i < k->count; ++i) { /* branch-free: random depth mispredicts */
         int level = depth[at + k->off[i]] - base;
-        if (level >= k->level_min && level <= k->level_max) {
-            ++n;
-            lsum += level;
-        }
+        int casts = (unsigned)(level - k->level_min) <= range;
+        n += casts;
+        lsum += level & -casts;
     }
     return ambs__ambient_finish(k, n, lsum);
 }

@@ -1,7 +1,8 @@
 /* bench_cpu.c - the CPU path against the naive per-pixel transliteration
    of the seed's shader, built with the same flags and timed in the same
    run: the example scene, seed geometry, medians of repeated runs, one
-   thread and two (the bench's own threads over the _rows calls), and the
+   thread and two (the bench's own threads over the _rows calls, stripes
+   of 32 rows dealt out in turn), and the
    bytes each fast path differs from its reference (must be 0).
 
    usage: bench_cpu [--header] [runs]
@@ -76,10 +77,27 @@ typedef struct frame {
     ambs_composite_params cp;
 } frame;
 
-/* One job's rows of each pass; the passes are separated by joins. */
-typedef struct job { frame *f; int pass, y0, y1; } job;
+/* One thread's share of a pass: stripes of STRIPE rows, every `every`-th
+   one from `first` (so that flat and busy parts of a frame spread over both
+   threads, as a job system's work queue would); passes are separated by
+   joins. */
+enum { STRIPE = 32 };
+typedef struct job { frame *f; int pass, first, every, y0, y1; } job;
+
+static void run_stripe(const job *j);
 
 static void run_rows(const job *j)
+{
+    job s = *j;
+    int k;
+    for (k = j->first; k * STRIPE < j->f->h; k += j->every) {
+        s.y0 = k * STRIPE;
+        s.y1 = s.y0 + STRIPE < j->f->h ? s.y0 + STRIPE : j->f->h;
+        run_stripe(&s);
+    }
+}
+
+static void run_stripe(const job *j)
 {
     frame *f = j->f;
     switch (j->pass) {
@@ -98,7 +116,7 @@ static void run_rows(const job *j)
         d.ambient = &f->plan;
         d.blur = &f->blur;
         d.composite = &f->cp;
-        d.scratch = f->scratch[j->y0 ? 1 : 0];
+        d.scratch = f->scratch[j->first];
         d.scratch_size = f->scratch_size;
         ambs_shade_rows(&d, j->y0, j->y1);
     } break;
@@ -121,16 +139,15 @@ static void run_passes(frame *f, int first, int last, int threads)
         pthread_t t;
         a.f = b.f = f;
         a.pass = b.pass = pass;
-        a.y0 = 0;
-        a.y1 = threads == 2 ? f->h / 2 : f->h;
-        b.y0 = a.y1;
-        b.y1 = f->h;
+        a.first = 0;
+        b.first = 1;
+        a.every = b.every = threads;
         if (threads == 2 && pthread_create(&t, NULL, thread_main, &b) == 0) {
             run_rows(&a);
             pthread_join(t, NULL);
-        } else {
+        } else { /* one thread (or none could be made): every stripe here */
+            a.every = 1;
             run_rows(&a);
-            if (threads == 2) run_rows(&b);
         }
     }
 }
