@@ -1,10 +1,11 @@
 /* fuzz_params.c - libFuzzer target: arbitrary bytes as every parameter of
    the library (ambient, blur, composite, image sizes and strides). Each
    call either rejects them with a code and writes nothing, or runs and
-   keeps the model's invariants (the fast ambient path equal to the
-   reference, 255 on flat depth,
-   blur output within the input's range, composite no brighter than its
-   input). Builds without libFuzzer too (fuzz_main.c). */
+   keeps the model's invariants (the fast ambient path and blur equal to
+   their references, 255 on flat depth, blur output within the input's
+   range, composite no brighter than its input, ambs_shade equal to the
+   passes one by one). Images up to 80 wide so the 32-lane kernels run.
+   Builds without libFuzzer too (fuzz_main.c). */
 #define AMBSHADOW_IMPLEMENTATION
 #define AMBSHADOW_NO_GL
 #include "../../ambshadow.h"
@@ -29,7 +30,7 @@ static void take(reader *r, void *out, size_t k)
 static float take_float(reader *r) { float v; take(r, &v, sizeof v); return v; }
 static int take_int(reader *r) { int v; take(r, &v, sizeof v); return v; }
 
-enum { MAXW = 24, MAXH = 20, MAXSTRIDE = MAXW + 4 };
+enum { MAXW = 80, MAXH = 20, MAXSTRIDE = MAXW + 4 };
 
 /* A size the buffers hold, or the raw value where the library must reject
    it anyway (zero, negative, above AMBSHADOW_MAX_DIMENSION). */
@@ -75,6 +76,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     stride = stride < 0 ? stride : stride % (MAXSTRIDE + 1); /* 0 = packed; < w is rejected */
     take(&r, depth, sizeof depth);
     take(&r, rgba, sizeof rgba);
+    ap.layer_spacing = take_int(&r); /* last, so older corpus entries keep 0 = 4 */
 
     memset(&plan, 0xAB, sizeof plan);
     if (ambs_ambient_plan_init(&plan, &ap) != AMBS_OK) {
@@ -115,8 +117,30 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (tmp[k] > hi) hi = tmp[k];
         }
         if (ambs_blur_u8(&blur, tmp, w, h, 0, depth, 0, out + 64, 0, out, 0) == AMBS_OK) {
+            static unsigned char bref[MAXW * MAXH], btmp[MAXW * MAXH];
             for (k = 0; k < (size_t)(w * h); ++k)
                 if (out[k] < lo || out[k] > hi) abort(); /* weights >= 0, sum 1 */
+            if (ambs_blur_u8_reference(&blur, tmp, w, h, 0, depth, 0, btmp, 0, bref, 0) != AMBS_OK ||
+                memcmp(bref, out, (size_t)(w * h)) != 0)
+                abort(); /* the fast blur gives the reference's bytes */
+            if (ambs_composite(&cp, rgba, w, h, 0, bref, 0, final_rgba, 0) == AMBS_OK) {
+                static unsigned char shaded[MAXW * MAXH * 4], scratch[3 * (64 + 2 * AMBS_MAX_BLUR_RADIUS) * MAXW];
+                ambs_shade_desc d;
+                memset(&d, 0, sizeof d);
+                d.depth = depth;
+                d.colour = rgba;
+                d.out = shaded;
+                d.width = w;
+                d.height = h;
+                d.ambient = &plan;
+                d.blur = &blur;
+                d.composite = &cp;
+                d.scratch = scratch;
+                d.scratch_size = sizeof scratch;
+                d.band_rows = 1 + (int)(depth[1] % 64);
+                if (ambs_shade(&d) != AMBS_OK || memcmp(shaded, final_rgba, (size_t)(w * h * 4)) != 0)
+                    abort(); /* the fused call: the passes' bytes */
+            }
         }
         if (ambs_composite(&cp, rgba, w, h, 0, tmp, 0, final_rgba, 0) == AMBS_OK)
             for (k = 0; k < (size_t)(w * h * 4); ++k)
