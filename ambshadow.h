@@ -1509,25 +1509,6 @@ AMBS__COMPOSITE_KERNEL(ne)
 AMBS__COMPOSITE_KERNEL(wa)
 #endif
 
-static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb,
-                                int x, int x1, unsigned char *out)
-{
-#if AMBS__AVX2 == 1
-    return ambs__a2_composite_span(k, rgba, amb, x, x1, out);
-#elif AMBS__AVX2 == 2
-    if (ambs__cpu_has_avx2()) return ambs__a2_composite_span(k, rgba, amb, x, x1, out);
-    return ambs__s2_composite_span(k, rgba, amb, x, x1, out);
-#elif defined(AMBS__SSE2)
-    return ambs__s2_composite_span(k, rgba, amb, x, x1, out);
-#elif defined(AMBS__NEON)
-    return ambs__ne_composite_span(k, rgba, amb, x, x1, out);
-#elif defined(AMBS__WASM)
-    return ambs__wa_composite_span(k, rgba, amb, x, x1, out);
-#else
-    (void)k; (void)rgba; (void)amb; (void)x1; (void)out;
-    return x;
-#endif
-}
 
 /* The plain blur in 16-bit lanes with 32-bit sums: tap k of pixel j is
    first[k * step + j]; a symmetric kernel (what ambs_blur_plan_init makes)
@@ -1595,46 +1576,43 @@ AMBS__BLUR_KERNEL(ne)
 AMBS__BLUR_KERNEL(wa)
 #endif
 
-static int ambs__blur_span(const ambs_blur_plan *plan, int symmetric, const unsigned char *first,
-                           ptrdiff_t step, int x, int x1, unsigned char *out)
-{
-#if AMBS__AVX2 == 1
-    return ambs__a2_blur_span(plan, symmetric, first, step, x, x1, out);
-#elif AMBS__AVX2 == 2
-    if (ambs__cpu_has_avx2()) return ambs__a2_blur_span(plan, symmetric, first, step, x, x1, out);
-    return ambs__s2_blur_span(plan, symmetric, first, step, x, x1, out);
-#elif defined(AMBS__SSE2)
-    return ambs__s2_blur_span(plan, symmetric, first, step, x, x1, out);
-#elif defined(AMBS__NEON)
-    return ambs__ne_blur_span(plan, symmetric, first, step, x, x1, out);
-#elif defined(AMBS__WASM)
-    return ambs__wa_blur_span(plan, symmetric, first, step, x, x1, out);
-#else
-    (void)plan; (void)symmetric; (void)first; (void)step; (void)x1; (void)out;
-    return x;
-#endif
-}
 
-/* The best kernel this build and this CPU have, over [x, x1). */
+
+/* The best kernel this build and this CPU have, over [x, x1); each returns
+   where it stopped (x itself without vector kernels). */
+#if AMBS__AVX2 == 1
+#define AMBS__BEST(name, args) return ambs__a2_##name args
+#elif AMBS__AVX2 == 2
+#define AMBS__BEST(name, args) if (ambs__cpu_has_avx2()) return ambs__a2_##name args; return ambs__s2_##name args
+#elif defined(AMBS__SSE2)
+#define AMBS__BEST(name, args) return ambs__s2_##name args
+#elif defined(AMBS__NEON)
+#define AMBS__BEST(name, args) return ambs__ne_##name args
+#elif defined(AMBS__WASM)
+#define AMBS__BEST(name, args) return ambs__wa_##name args
+#endif
+#ifdef AMBS__BEST
 static int ambs__ambient_span(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
                               int x1, unsigned char *dst)
 {
-#if AMBS__AVX2 == 1
-    return ambs__a2_ambient_span(k, depth, row, x, x1, dst);
-#elif AMBS__AVX2 == 2
-    if (ambs__cpu_has_avx2()) return ambs__a2_ambient_span(k, depth, row, x, x1, dst);
-    return ambs__s2_ambient_span(k, depth, row, x, x1, dst);
-#elif defined(AMBS__SSE2)
-    return ambs__s2_ambient_span(k, depth, row, x, x1, dst);
-#elif defined(AMBS__NEON)
-    return ambs__ne_ambient_span(k, depth, row, x, x1, dst);
-#elif defined(AMBS__WASM)
-    return ambs__wa_ambient_span(k, depth, row, x, x1, dst);
-#else
-    (void)k; (void)depth; (void)row; (void)x1; (void)dst;
-    return x;
-#endif
+    AMBS__BEST(ambient_span, (k, depth, row, x, x1, dst));
 }
+static int ambs__blur_span(const ambs_blur_plan *plan, int symmetric, const unsigned char *first,
+                           ptrdiff_t step, int x, int x1, unsigned char *out)
+{
+    AMBS__BEST(blur_span, (plan, symmetric, first, step, x, x1, out));
+}
+static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb,
+                                int x, int x1, unsigned char *out)
+{
+    AMBS__BEST(composite_span, (k, rgba, amb, x, x1, out));
+}
+#else
+#define ambs__ambient_span(k, depth, row, x, x1, dst) ((void)(k), (void)(depth), (void)(row), (void)(x1), (void)(dst), (x))
+#define ambs__blur_span(plan, sym, first, step, x, x1, out) \
+    ((void)(plan), (void)(sym), (void)(first), (void)(step), (void)(x1), (void)(out), (x))
+#define ambs__composite_span(k, rgba, amb, x, x1, out) ((void)(k), (void)(rgba), (void)(amb), (void)(x1), (void)(out), (x))
+#endif
 
 AMBSHADOW_DEF const char *ambs_cpu_path(void)
 {
