@@ -1096,6 +1096,9 @@ typedef __m128i ambs__s2_V32;
 #define ambs__s2_pack32(lo, hi) _mm_packs_epi32(lo, hi)
 #define ambs__s2_mulw_lo(a, b) _mm_unpacklo_epi16(_mm_mullo_epi16(a, b), _mm_mulhi_epu16(a, b))
 #define ambs__s2_mulw_hi(a, b) _mm_unpackhi_epi16(_mm_mullo_epi16(a, b), _mm_mulhi_epu16(a, b))
+#define ambs__s2_zip16_lo(a, b) _mm_unpacklo_epi16(a, b)
+#define ambs__s2_zip16_hi(a, b) _mm_unpackhi_epi16(a, b)
+#define ambs__s2_madd16(a, b) _mm_madd_epi16(a, b)
 #define ambs__s2_load16(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #if AMBS__AVX2 != 1
 /* 4 bytes, each repeated 4 times (one ambient byte per RGBA pixel) */
@@ -1150,6 +1153,9 @@ typedef __m256i ambs__a2_V32;
 #define ambs__a2_pack32(lo, hi) _mm256_packs_epi32(lo, hi)
 #define ambs__a2_mulw_lo(a, b) _mm256_unpacklo_epi16(_mm256_mullo_epi16(a, b), _mm256_mulhi_epu16(a, b))
 #define ambs__a2_mulw_hi(a, b) _mm256_unpackhi_epi16(_mm256_mullo_epi16(a, b), _mm256_mulhi_epu16(a, b))
+#define ambs__a2_zip16_lo(a, b) _mm256_unpacklo_epi16(a, b)
+#define ambs__a2_zip16_hi(a, b) _mm256_unpackhi_epi16(a, b)
+#define ambs__a2_madd16(a, b) _mm256_madd_epi16(a, b)
 #define ambs__a2_load16(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
 /* 8 bytes, each repeated 4 times */
 static AMBS__A2_ATTR __m256i ambs__a2_spread(const unsigned char *p)
@@ -1200,6 +1206,17 @@ typedef uint32x4_t ambs__ne_V32;
 #define ambs__ne_pack32(lo, hi) vcombine_u16(vmovn_u32(lo), vmovn_u32(hi))
 #define ambs__ne_mulw_lo(a, b) vmull_u16(vget_low_u16(a), vget_low_u16(b))
 #define ambs__ne_mulw_hi(a, b) vmull_u16(vget_high_u16(a), vget_high_u16(b))
+#define ambs__ne_zip16_lo(a, b) vzipq_u16(a, b).val[0]
+#define ambs__ne_zip16_hi(a, b) vzipq_u16(a, b).val[1]
+/* pairwise products summed, as _mm_madd_epi16 (signed 16-bit lanes) */
+static uint32x4_t ambs__ne_madd16(uint16x8_t a, uint32x4_t w)
+{
+    int16x8_t b = vreinterpretq_s16_u32(w);
+    int32x4_t lo = vmull_s16(vget_low_s16(vreinterpretq_s16_u16(a)), vget_low_s16(b));
+    int32x4_t hi = vmull_s16(vget_high_s16(vreinterpretq_s16_u16(a)), vget_high_s16(b));
+    return vreinterpretq_u32_s32(vcombine_s32(vpadd_s32(vget_low_s32(lo), vget_high_s32(lo)),
+                                              vpadd_s32(vget_low_s32(hi), vget_high_s32(hi))));
+}
 #define ambs__ne_load16(p) vld1q_u16((const uint16_t *)(const void *)(p))
 static uint8x16_t ambs__ne_spread(const unsigned char *p)
 {
@@ -1251,6 +1268,9 @@ typedef v128_t ambs__wa_V32;
 #define ambs__wa_pack32(lo, hi) wasm_u16x8_narrow_i32x4(lo, hi)
 #define ambs__wa_mulw_lo(a, b) wasm_u32x4_extmul_low_u16x8(a, b)
 #define ambs__wa_mulw_hi(a, b) wasm_u32x4_extmul_high_u16x8(a, b)
+#define ambs__wa_zip16_lo(a, b) wasm_i16x8_shuffle(a, b, 0, 8, 1, 9, 2, 10, 3, 11)
+#define ambs__wa_zip16_hi(a, b) wasm_i16x8_shuffle(a, b, 4, 12, 5, 13, 6, 14, 7, 15)
+#define ambs__wa_madd16(a, b) wasm_i32x4_dot_i16x8(a, b)
 #define ambs__wa_load16(p) wasm_v128_load(p)
 static v128_t ambs__wa_spread(const unsigned char *p)
 {
@@ -1518,48 +1538,91 @@ AMBS__COMPOSITE_KERNEL(wa)
    255 * 65536 and the result exactly 255; the test costs one min a tap,
    and after a block that was not flat it is tried only every 8th block, so
    a frame with no flat region pays little for it. */
+/* The taps a kernel sums, as terms: a symmetric kernel's pairs of equal
+   weight added first (t < R: taps t and 2R - t; t = R: the centre), else
+   each tap; the weights of two terms side by side as one 32-bit pattern
+   for madd16 (pairwise products, signed 16 bits: every weight below
+   32768, as for every sigma >= 0.8), else one at a time through mulw. */
+typedef struct ambs__blur_k {
+    int terms, madd, weight[2 * AMBS_MAX_BLUR_RADIUS + 2];
+    int pair[AMBS_MAX_BLUR_RADIUS + 1];
+    ptrdiff_t tap[2 * AMBS_MAX_BLUR_RADIUS + 2], twin[2 * AMBS_MAX_BLUR_RADIUS + 2]; /* -1: none */
+} ambs__blur_k;
+
+static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int symmetric, ptrdiff_t step)
+{
+    int r = plan->radius, t;
+    k->terms = symmetric ? r + 1 : 2 * r + 1;
+    k->madd = 1;
+    for (t = 0; t < k->terms; ++t) {
+        k->weight[t] = plan->weight[t];
+        k->tap[t] = t * step;
+        k->twin[t] = symmetric && t < r ? (2 * r - t) * step : -1;
+        k->madd &= plan->weight[t] < 32768;
+    }
+    k->weight[k->terms] = 0; /* an odd count pairs the last term with nothing */
+    k->tap[k->terms] = 0; /* tap 0, weight 0 */
+    k->twin[k->terms] = -1;
+    for (t = 0; t < k->terms; t += 2)
+        k->pair[t / 2] = (int)((unsigned)k->weight[t] | ((unsigned)k->weight[t + 1] << 16));
+}
+
 #define AMBS__BLUR_KERNEL(P)                                                                          \
-    static AMBS__##P##_ATTR void ambs__##P##_blur_half(const ambs_blur_plan *plan, int symmetric,     \
-        const unsigned char *first, ptrdiff_t step, int high, ambs__##P##_V32 *acc)                   \
+    /* term t of the block at p, both halves of its lanes widened */                                  \
+    static AMBS__##P##_ATTR void ambs__##P##_blur_term(const ambs__blur_k *k, const unsigned char *p, int t, \
+                                                       ambs__##P##_V16 *lo, ambs__##P##_V16 *hi)     \
     {                                                                                                 \
-        const int r = plan->radius;                                                                   \
-        int k;                                                                                        \
-        acc[0] = acc[1] = ambs__##P##_splat32(32768);                                                 \
-        for (k = 0; k <= 2 * r; ++k) {                                                                \
-            ambs__##P##_V8 v8 = ambs__##P##_load(first + k * step);                                   \
-            ambs__##P##_V16 v = high ? ambs__##P##_hi16(v8) : ambs__##P##_lo16(v8);                   \
-            ambs__##P##_V16 w = ambs__##P##_splat16(plan->weight[k]);                                 \
-            if (symmetric && k < r) {                                                                 \
-                ambs__##P##_V8 u8 = ambs__##P##_load(first + (2 * r - k) * step);                     \
-                v = ambs__##P##_add16(v, high ? ambs__##P##_hi16(u8) : ambs__##P##_lo16(u8));         \
-            } else if (symmetric && k > r) {                                                          \
-                break;                                                                                \
-            }                                                                                         \
-            acc[0] = ambs__##P##_add32(acc[0], ambs__##P##_mulw_lo(v, w));                            \
-            acc[1] = ambs__##P##_add32(acc[1], ambs__##P##_mulw_hi(v, w));                            \
+        ambs__##P##_V8 v = ambs__##P##_load(p + k->tap[t]);                                           \
+        *lo = ambs__##P##_lo16(v);                                                                    \
+        *hi = ambs__##P##_hi16(v);                                                                    \
+        if (k->twin[t] >= 0) {                                                                        \
+            ambs__##P##_V8 u = ambs__##P##_load(p + k->twin[t]);                                      \
+            *lo = ambs__##P##_add16(*lo, ambs__##P##_lo16(u));                                        \
+            *hi = ambs__##P##_add16(*hi, ambs__##P##_hi16(u));                                        \
         }                                                                                             \
     }                                                                                                 \
-    static AMBS__##P##_ATTR int ambs__##P##_blur_span(const ambs_blur_plan *plan, int symmetric,      \
-        const unsigned char *first, ptrdiff_t step, int x, int x1, unsigned char *out)                \
+    static AMBS__##P##_ATTR int ambs__##P##_blur_span(const ambs__blur_k *k, const unsigned char *first, \
+        ptrdiff_t span, int x, int x1, unsigned char *out)                                            \
     {                                                                                                 \
-        ambs__##P##_V32 lo[2], hi[2];                                                                 \
-        int flat = 1, block = 0, k;                                                                   \
+        int flat = 1, block = 0, t;                                                                   \
         for (; x + AMBS__##P##_LANES <= x1; x += AMBS__##P##_LANES, ++block) {                        \
+            const unsigned char *p = first + x;                                                       \
+            ambs__##P##_V32 a0 = ambs__##P##_splat32(32768), a1 = a0, a2 = a0, a3 = a0;              \
+            ambs__##P##_V16 lo, hi, lo2, hi2;                                                         \
             if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */           \
-                ambs__##P##_V8 lo8 = ambs__##P##_load(first + x);                                     \
-                for (k = 1; k <= 2 * plan->radius; ++k)                                               \
-                    lo8 = ambs__##P##_min_u8(lo8, ambs__##P##_load(first + x + k * step));            \
-                flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255), lo8));        \
+                ambs__##P##_V8 m = ambs__##P##_load(p);                                               \
+                ptrdiff_t o;                                                                          \
+                for (o = k->tap[1] - k->tap[0]; o <= span; o += k->tap[1] - k->tap[0])                 \
+                    m = ambs__##P##_min_u8(m, ambs__##P##_load(p + o));                               \
+                flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255), m));          \
                 if (flat) {                                                                           \
-                    ambs__##P##_store(out + x, lo8);                                                  \
+                    ambs__##P##_store(out + x, m);                                                    \
                     continue;                                                                         \
                 }                                                                                     \
             }                                                                                         \
-            ambs__##P##_blur_half(plan, symmetric, first + x, step, 0, lo);                           \
-            ambs__##P##_blur_half(plan, symmetric, first + x, step, 1, hi);                           \
+            if (k->madd)                                                                              \
+                for (t = 0; t < k->terms; t += 2) {                                                   \
+                    const ambs__##P##_V32 w = ambs__##P##_splat32(k->pair[t / 2]);                    \
+                    ambs__##P##_blur_term(k, p, t, &lo, &hi);                                         \
+                    ambs__##P##_blur_term(k, p, t + 1, &lo2, &hi2);                                   \
+                    if (t + 1 == k->terms) lo2 = hi2 = ambs__##P##_splat16(0);                        \
+                    a0 = ambs__##P##_add32(a0, ambs__##P##_madd16(ambs__##P##_zip16_lo(lo, lo2), w)); \
+                    a1 = ambs__##P##_add32(a1, ambs__##P##_madd16(ambs__##P##_zip16_hi(lo, lo2), w)); \
+                    a2 = ambs__##P##_add32(a2, ambs__##P##_madd16(ambs__##P##_zip16_lo(hi, hi2), w)); \
+                    a3 = ambs__##P##_add32(a3, ambs__##P##_madd16(ambs__##P##_zip16_hi(hi, hi2), w)); \
+                }                                                                                     \
+            else                                                                                      \
+                for (t = 0; t < k->terms; ++t) {                                                      \
+                    const ambs__##P##_V16 w = ambs__##P##_splat16(k->weight[t]);                      \
+                    ambs__##P##_blur_term(k, p, t, &lo, &hi);                                         \
+                    a0 = ambs__##P##_add32(a0, ambs__##P##_mulw_lo(lo, w));                           \
+                    a1 = ambs__##P##_add32(a1, ambs__##P##_mulw_hi(lo, w));                           \
+                    a2 = ambs__##P##_add32(a2, ambs__##P##_mulw_lo(hi, w));                           \
+                    a3 = ambs__##P##_add32(a3, ambs__##P##_mulw_hi(hi, w));                           \
+                }                                                                                     \
             ambs__##P##_store(out + x, ambs__##P##_pack16(                                            \
-                ambs__##P##_pack32(ambs__##P##_shr32_16(lo[0]), ambs__##P##_shr32_16(lo[1])),          \
-                ambs__##P##_pack32(ambs__##P##_shr32_16(hi[0]), ambs__##P##_shr32_16(hi[1]))));        \
+                ambs__##P##_pack32(ambs__##P##_shr32_16(a0), ambs__##P##_shr32_16(a1)),                \
+                ambs__##P##_pack32(ambs__##P##_shr32_16(a2), ambs__##P##_shr32_16(a3))));              \
         }                                                                                             \
         return x;                                                                                     \
     }
@@ -1597,10 +1660,10 @@ static int ambs__ambient_span(const ambs__amb_k *k, const unsigned char *depth, 
 {
     AMBS__BEST(ambient_span, (k, depth, row, x, x1, dst));
 }
-static int ambs__blur_span(const ambs_blur_plan *plan, int symmetric, const unsigned char *first,
-                           ptrdiff_t step, int x, int x1, unsigned char *out)
+static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x, int x1,
+                           unsigned char *out)
 {
-    AMBS__BEST(blur_span, (plan, symmetric, first, step, x, x1, out));
+    AMBS__BEST(blur_span, (k, first, span, x, x1, out));
 }
 static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb,
                                 int x, int x1, unsigned char *out)
@@ -1609,8 +1672,7 @@ static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba
 }
 #else
 #define ambs__ambient_span(k, depth, row, x, x1, dst) ((void)(k), (void)(depth), (void)(row), (void)(x1), (void)(dst), (x))
-#define ambs__blur_span(plan, sym, first, step, x, x1, out) \
-    ((void)(plan), (void)(sym), (void)(first), (void)(step), (void)(x1), (void)(out), (x))
+#define ambs__blur_span(k, first, span, x, x1, out) ((void)(k), (void)(first), (void)(span), (void)(x1), (void)(out), (x))
 #define ambs__composite_span(k, rgba, amb, x, x1, out) ((void)(k), (void)(rgba), (void)(amb), (void)(x1), (void)(out), (x))
 #endif
 
@@ -1901,6 +1963,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     unsigned char *dst, int dst_stride, int y0, int y1, int vertical, int reference)
 {
     size_t ss, ds = 0, os;
+    ambs__blur_k bk;
     int x, y, r, simd, symmetric = 1;
     ambs_result res = ambs__check_blur(plan, src, width, height, src_stride, depth, depth_stride,
                                        dst, dst_stride, y0, y1, &ss, &ds, &os);
@@ -1913,6 +1976,8 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         simd &= plan->weight[x] < 65536;
         symmetric &= plan->weight[x] == plan->weight[2 * r - x];
     }
+    simd &= r > 0; /* radius 0 is the identity: weight 65536 */
+    ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1);
     for (y = y0; y < y1; ++y) {
         const unsigned char *row = src + (size_t)y * ss;
         const unsigned char *drow = plan->depth_aware ? depth + (size_t)y * ds : NULL;
@@ -1924,8 +1989,8 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         for (x = 0; x < width;) {
             int value;
             if (x == lo && simd) { /* taps of pixel j: first[k * step + j] */
-                x = ambs__blur_span(plan, symmetric, vertical ? row - (ptrdiff_t)r * (ptrdiff_t)ss : row - r,
-                                    vertical ? (ptrdiff_t)ss : 1, lo, hi, out);
+                x = ambs__blur_span(&bk, vertical ? row - (ptrdiff_t)r * (ptrdiff_t)ss : row - r,
+                                    2 * (ptrdiff_t)r * (vertical ? (ptrdiff_t)ss : 1), lo, hi, out);
                 if (x >= width) break;
             }
             if (x >= lo && x < hi) {
