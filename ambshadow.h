@@ -1308,7 +1308,9 @@ static int ambs__cpu_has_avx2(void)
    u <= level_max - level_min (L = 0 wraps above it: level_max < 256); the
    count in bytes (<= 64); the u of up to 255 / (level_max - level_min)
    samples summed in bytes, then widened to 16 bits, and the level sum
-   SL = SUM u + n * level_min (<= 64 * 255).
+   SL = SUM u + n * level_min (<= 64 * 255). A row's last block overlaps
+   the one before it (recomputing a few pixels from the same input), so a
+   span of at least one block needs no scalar tail.
 
    Flat blocks (shared/DESIGN.md: regions that cast nothing on themselves):
    where no sample of any pixel of a block is nearer than its base by
@@ -1414,7 +1416,12 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
         unsigned short sums[AMBS__##P##_LANES];                                                      \
         unsigned char counts[AMBS__##P##_LANES];                                                     \
         int i, j, flat = 1, block = 0;                                                                \
-        for (; x + AMBS__##P##_LANES <= x1; x += AMBS__##P##_LANES, ++block) {                        \
+        const int start = x;                                                                          \
+        for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                             \
+            if (x + AMBS__##P##_LANES > x1) { /* the last block overlaps the one before: same bytes */ \
+                if (x1 - start < AMBS__##P##_LANES) break;                                            \
+                x = x1 - AMBS__##P##_LANES;                                                           \
+            }                                                                                         \
             const unsigned char *p = depth + row + x;                                                 \
             const ambs__##P##_V8 b = ambs__##P##_load(p);                                             \
             ambs__##P##_V8 n = ambs__##P##_zero();                                                    \
@@ -1585,7 +1592,12 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
         ptrdiff_t span, int x, int x1, unsigned char *out)                                            \
     {                                                                                                 \
         int flat = 1, block = 0, t;                                                                   \
-        for (; x + AMBS__##P##_LANES <= x1; x += AMBS__##P##_LANES, ++block) {                        \
+        const int start = x;                                                                          \
+        for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                             \
+            if (x + AMBS__##P##_LANES > x1) { /* the last block overlaps the one before: same bytes */ \
+                if (x1 - start < AMBS__##P##_LANES) break;                                            \
+                x = x1 - AMBS__##P##_LANES;                                                           \
+            }                                                                                         \
             const unsigned char *p = first + x;                                                       \
             ambs__##P##_V32 a0 = ambs__##P##_splat32(32768), a1 = a0, a2 = a0, a3 = a0;              \
             ambs__##P##_V16 lo, hi, lo2, hi2;                                                         \
