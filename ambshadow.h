@@ -1389,6 +1389,16 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
     return ambs__ambient_finish(k, n, lsum);
 }
 
+/* One sample i of a block: u = L - level_min, the mask of the casting
+   lanes, the count and the byte sum of u. */
+#define AMBS__AMBIENT_SAMPLE(P, i)                                                                    \
+    do {                                                                                              \
+        ambs__##P##_V8 u = ambs__##P##_sub8(ambs__##P##_subs_u8(ambs__##P##_load(p + k->off[i]), b), lmin); \
+        ambs__##P##_V8 m = ambs__##P##_eq8(ambs__##P##_subs_u8(u, range), zero);                      \
+        n = ambs__##P##_sub8(n, m); /* a true mask byte is 255: -1 */                                 \
+        acc = ambs__##P##_add8(acc, ambs__##P##_and(u, m));                                           \
+    } while (0)
+
 /* The vector kernel for target P: pixels [x, x1) of a row starting at
    depth + row, in blocks of the target's lanes; returns where it stopped. */
 #define AMBS__AMBIENT_KERNEL(P, SUMIX)                                                                \
@@ -1439,11 +1449,9 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
                 ambs__##P##_V8 acc = ambs__##P##_zero();                                              \
                 int end = i + k->chunk < k->count ? i + k->chunk : k->count;                          \
                 for (; i < end; ++i) {                                                                \
-                    ambs__##P##_V8 u = ambs__##P##_sub8(                                              \
-                        ambs__##P##_subs_u8(ambs__##P##_load(p + k->off[i]), b), lmin);               \
-                    ambs__##P##_V8 m = ambs__##P##_eq8(ambs__##P##_subs_u8(u, range), zero);          \
-                    n = ambs__##P##_sub8(n, m); /* a true mask byte is 255: -1 */                     \
-                    acc = ambs__##P##_add8(acc, ambs__##P##_and(u, m));                               \
+                    AMBS__AMBIENT_SAMPLE(P, i);                                                       \
+                    if (++i == end) break; /* two a turn: less loop for the same work */              \
+                    AMBS__AMBIENT_SAMPLE(P, i);                                                       \
                 }                                                                                     \
                 s_lo = ambs__##P##_add16(s_lo, ambs__##P##_lo16(acc));                                \
                 s_hi = ambs__##P##_add16(s_hi, ambs__##P##_hi16(acc));                                \
