@@ -1498,7 +1498,7 @@ AMBS__AMBIENT_KERNEL(wa, AMBS__SUMIX_IN_ORDER)
    so div255(alpha * 255) keeps alpha), out = div255(c * f). div255(x) is
    (x + 128 + ((x + 128) >> 8)) >> 8, exact for x <= 255 * 255. */
 typedef struct ambs__comp_k {
-    int strength_q;
+    int strength_q, plain; /* plain: strength 1 and black tint, so f = a */
     unsigned short tint[16], alpha[16]; /* per lane: (t0, t1, t2, 0), (0, 0, 0, 255) */
 } ambs__comp_k;
 
@@ -1512,10 +1512,13 @@ typedef struct ambs__comp_k {
                                                               ambs__##P##_V16 a)                      \
     {                                                                                                 \
         const ambs__##P##_V16 full = ambs__##P##_splat16(255);                                        \
-        ambs__##P##_V16 ae = ambs__##P##_sub16(full, ambs__##P##_div255(ambs__##P##_mul16(            \
-                                                         ambs__##P##_sub16(full, a), ambs__##P##_splat16(k->strength_q)))); \
-        ambs__##P##_V16 f = ambs__##P##_add16(ae, ambs__##P##_div255(ambs__##P##_mul16(               \
-                                                      ambs__##P##_sub16(full, ae), ambs__##P##_load16(k->tint)))); \
+        ambs__##P##_V16 f = a; /* strength 1, tint black: f = a */                                    \
+        if (!k->plain) {                                                                              \
+            ambs__##P##_V16 ae = ambs__##P##_sub16(full, ambs__##P##_div255(ambs__##P##_mul16(        \
+                ambs__##P##_sub16(full, a), ambs__##P##_splat16(k->strength_q))));                    \
+            f = ambs__##P##_add16(ae, ambs__##P##_div255(ambs__##P##_mul16(                           \
+                ambs__##P##_sub16(full, ae), ambs__##P##_load16(k->tint))));                          \
+        }                                                                                             \
         f = ambs__##P##_or16(f, ambs__##P##_load16(k->alpha));                                        \
         return ambs__##P##_div255(ambs__##P##_mul16(c, f));                                           \
     }                                                                                                 \
@@ -2136,6 +2139,7 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     if (ambs__overlap(ambient, as, 1, out, os, 4, width, height)) return AMBS_ERR_OVERLAP;
     strength_q = ambs__strength_q(params);
     ck.strength_q = strength_q;
+    ck.plain = strength_q == 255 && !params->tint[0] && !params->tint[1] && !params->tint[2];
     for (x = 0; x < 16; ++x) {
         ck.tint[x] = x % 4 == 3 ? 0 : params->tint[x % 4];
         ck.alpha[x] = x % 4 == 3 ? 255 : 0;
