@@ -1,0 +1,212 @@
+/* bench_gl.c - the GL helpers' passes against the seed's own ambient
+   shader, ported to GLSL 3.30 as written, on the same context in the same
+   run: 1920x1080, the example scene's depth, seed geometry, each pass
+   glFinish-bounded, the best of repeated runs (a GPU's or llvmpipe's time,
+   not the time to queue). Prints markdown rows for docs/bench.md.
+   usage: bench_gl [runs] */
+#define _POSIX_C_SOURCE 200112L
+#define AMBSHADOW_IMPLEMENTATION
+#include "../ambshadow.h"
+#include "../examples/egl_headless.h"
+#include "../examples/scene_build.h"
+
+#include <GL/glcorearb.h>
+#include <stdio.h>
+#include <time.h>
+
+enum { W = 1920, H = 1080 };
+
+static double now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+static ambs_gl_proc loader(const char *name) { return (ambs_gl_proc)eglGetProcAddress(name); }
+
+/* The seed's shader with only what GLSL 3.30 core requires changed:
+   texture() for texture2D, an out variable for gl_FragColor, a varying for
+   gl_TexCoord[0]. Its loop, its 16 points, its float arithmetic as written. */
+static const char seed_vs[] =
+    "#version 330 core\n"
+    "out vec2 uv;\n"
+    "void main() {\n"
+    "    vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));\n"
+    "    uv = p * 0.5 + 0.5;\n"
+    "    gl_Position = vec4(p, 0.0, 1.0);\n"
+    "}\n";
+static const char seed_fs[] =
+    "#version 330 core\n"
+    "uniform sampler2D depthMap;\n"
+    "in vec2 uv;\n"
+    "out vec4 fragColor;\n"
+    "const int numSamples = 16;\n"
+    "vec2 samples[numSamples];\n"
+    "void main() {\n"
+    "    samples[0] = vec2(0.007937789, 0.73124397);  samples[1] = vec2(-0.10177308, -0.6509396);\n"
+    "    samples[2] = vec2(-0.9906806, -0.63400936);  samples[3] = vec2(-0.5583586, -0.3614012);\n"
+    "    samples[4] = vec2(0.7163085, 0.22836149);    samples[5] = vec2(-0.65210974, 0.37117887);\n"
+    "    samples[6] = vec2(-0.12714535, 0.112056136); samples[7] = vec2(0.48898065, -0.66669613);\n"
+    "    samples[8] = vec2(-0.9744036, 0.9155904);    samples[9] = vec2(0.9274436, -0.9896486);\n"
+    "    samples[10] = vec2(0.9782181, 0.90990245);   samples[11] = vec2(0.96427417, -0.25506377);\n"
+    "    samples[12] = vec2(-0.5021933, -0.9712455);  samples[13] = vec2(0.3091557, -0.17652994);\n"
+    "    samples[14] = vec2(0.4665941, 0.96454906);   samples[15] = vec2(-0.461774, 0.9360856);\n"
+    "    float spread = 0.007;\n"
+    "    vec2 depthOffset = vec2(0.001, 0.003);\n"
+    "    vec2 baseCoord = uv;\n"
+    "    float baseDepth = texture(depthMap, baseCoord).r;\n"
+    "    float ambient = 1.0;\n"
+    "    for (int i = 0; i < numSamples; i++) {\n"
+    "        float offsetDepth = texture(depthMap, baseCoord + depthOffset + (samples[i] * spread)).r;\n"
+    "        float diff = offsetDepth - baseDepth;\n"
+    "        float cutoff = 0.08;\n"
+    "        float threshold = 0.01;\n"
+    "        if (diff < cutoff && diff > 0.01) {\n"
+    "            diff = clamp(diff, 0.0, cutoff);\n"
+    "            diff = cutoff - diff;\n"
+    "            ambient -= diff;\n"
+    "        }\n"
+    "    }\n"
+    "    fragColor = vec4(ambient, ambient, ambient, 1.0);\n"
+    "}\n";
+
+#define GL_FUNCS(X)                                                                                    \
+    X(PFNGLCREATESHADERPROC, CreateShader) X(PFNGLSHADERSOURCEPROC, ShaderSource)                      \
+    X(PFNGLCOMPILESHADERPROC, CompileShader) X(PFNGLCREATEPROGRAMPROC, CreateProgram)                  \
+    X(PFNGLATTACHSHADERPROC, AttachShader) X(PFNGLLINKPROGRAMPROC, LinkProgram)                        \
+    X(PFNGLUSEPROGRAMPROC, UseProgram) X(PFNGLGETPROGRAMIVPROC, GetProgramiv)                          \
+    X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays) X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)          \
+    X(PFNGLDRAWARRAYSPROC, DrawArrays) X(PFNGLFINISHPROC, Finish) X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer) \
+    X(PFNGLVIEWPORTPROC, Viewport) X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                            \
+    X(PFNGLBINDTEXTUREPROC, BindTexture) X(PFNGLTEXPARAMETERIPROC, TexParameteri)                      \
+    X(PFNGLGETSTRINGPROC, GetString) X(PFNGLGENTEXTURESPROC, GenTextures)                              \
+    X(PFNGLTEXIMAGE2DPROC, TexImage2D) X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                    \
+    X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)
+#define GL_MEMBER(type, name) type name;
+static struct { GL_FUNCS(GL_MEMBER) } gl;
+
+static unsigned compile_seed(void)
+{
+    const char *v = seed_vs, *f = seed_fs;
+    unsigned p = gl.CreateProgram(), vs = gl.CreateShader(GL_VERTEX_SHADER), fs = gl.CreateShader(GL_FRAGMENT_SHADER);
+    int ok = 0;
+    gl.ShaderSource(vs, 1, &v, NULL);
+    gl.ShaderSource(fs, 1, &f, NULL);
+    gl.CompileShader(vs);
+    gl.CompileShader(fs);
+    gl.AttachShader(p, vs);
+    gl.AttachShader(p, fs);
+    gl.LinkProgram(p);
+    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
+    return ok ? p : 0;
+}
+
+typedef enum { SEED, AMBIENT, BLUR, COMPOSITE, CHAIN } what;
+
+static void run_once(ambs_gl *ctx, what w, unsigned seed, unsigned vao, const ambs_gl_passes *p)
+{
+    switch (w) {
+    case SEED: /* into the context's raw ambient map */
+        gl.BindFramebuffer(GL_FRAMEBUFFER, ambs_gl_framebuffer(ctx, AMBS_GL_RAW_AMBIENT));
+        gl.Viewport(0, 0, W, H);
+        gl.UseProgram(seed);
+        gl.ActiveTexture(GL_TEXTURE0);
+        gl.BindTexture(GL_TEXTURE_2D, ambs_gl_texture(ctx, AMBS_GL_DEPTH));
+        gl.BindVertexArray(vao);
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+        gl.BindVertexArray(0);
+        gl.UseProgram(0);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+        break;
+    case AMBIENT: ambs_gl_ambient(ctx, p); break;
+    case BLUR: ambs_gl_blur(ctx, p); break;
+    case COMPOSITE: ambs_gl_composite(ctx, p); break;
+    case CHAIN: ambs_gl_run_passes(ctx, p); break;
+    }
+}
+
+static double best_ms(ambs_gl *ctx, what w, unsigned seed, unsigned vao, const ambs_gl_passes *p, int runs)
+{
+    double best = 1e30;
+    int i;
+    run_once(ctx, w, seed, vao, p); /* warm up: compile, allocate */
+    gl.Finish();
+    for (i = 0; i < runs; ++i) {
+        double t0 = now_ms(), t;
+        run_once(ctx, w, seed, vao, p);
+        gl.Finish();
+        t = now_ms() - t0;
+        if (t < best) best = t;
+    }
+    return best;
+}
+
+int main(int argc, char **argv)
+{
+    int runs = argc > 1 ? atoi(argv[1]) : 5;
+    egl_headless e;
+    ambs_gl *ctx = NULL;
+    ambs_gl_desc desc;
+    ambs_gl_passes passes;
+    ambs_ambient_params ap = ambs_ambient_seed_shader(W, H);
+    ambs_ambient_plan plan;
+    scene s;
+    char err[1024], log[4096];
+    static unsigned char colour[W * H * 4], depth[W * H];
+    unsigned seed, vao;
+    double t_seed, t_amb, t_blur, t_comp, t_chain;
+    if (runs < 1 || runs > 50) runs = 5;
+    if (!egl_headless_open(&e, 0, err, sizeof err)) {
+        fprintf(stderr, "bench_gl: %s\n", err);
+        return 1;
+    }
+#define GL_LOAD(type, name) gl.name = (type)eglGetProcAddress("gl" #name);
+    GL_FUNCS(GL_LOAD)
+    memset(&desc, 0, sizeof desc);
+    desc.get_proc_address = loader;
+    if (ambs_gl_create(&ctx, &desc, log, sizeof log) != AMBS_OK || ambs_gl_resize(ctx, W, H) != AMBS_OK ||
+        !scene_build(&s, W, H) || ambs_ambient_plan_init(&plan, &ap) != AMBS_OK || !(seed = compile_seed())) {
+        fprintf(stderr, "bench_gl: set-up failed\n%s\n", log);
+        return 1;
+    }
+    scene_scroll(&s, 0.0);
+    scene_clear(&s, colour, depth);
+    ambs_draw_sprites(colour, 0, depth, 0, W, H, s.sprite, s.count);
+    ambs_gl_upload(ctx, AMBS_GL_DEPTH, depth, 0);
+    ambs_gl_upload(ctx, AMBS_GL_COLOUR, colour, 0);
+    gl.GenVertexArrays(1, &vao);
+    memset(&passes, 0, sizeof passes);
+    passes.ambient = &plan;
+    {   /* the composite's target: a surfaceless context has no window */
+        unsigned tex, fbo;
+        gl.GenTextures(1, &tex);
+        gl.BindTexture(GL_TEXTURE_2D, tex);
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, W, H, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+        gl.GenFramebuffers(1, &fbo);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+        gl.BindTexture(GL_TEXTURE_2D, 0);
+        passes.target.framebuffer = fbo;
+    }
+    t_seed = best_ms(ctx, SEED, seed, vao, &passes, runs);
+    t_amb = best_ms(ctx, AMBIENT, seed, vao, &passes, runs);
+    t_blur = best_ms(ctx, BLUR, seed, vao, &passes, runs);
+    t_comp = best_ms(ctx, COMPOSITE, seed, vao, &passes, runs);
+    t_chain = best_ms(ctx, CHAIN, seed, vao, &passes, runs);
+    printf("\n## GL passes (bench/bench_gl.c): %s | %s, EGL %s\n\n", (const char *)gl.GetString(GL_RENDERER),
+           (const char *)gl.GetString(GL_VERSION), e.platform);
+    printf("1920x1080, the scene's depth, seed geometry; glFinish-bounded, best of %d. The seed's shader "
+           "is its GLSL as written (float UVs, 16 samples, texture()).\n\n", runs);
+    printf("| pass | time | vs the seed's ambient shader | target (issue 11) |\n|---|---|---|---|\n");
+    printf("| the seed's ambient shader, as written | %.2f ms | 1.00x | |\n", t_seed);
+    printf("| ambs_gl_ambient, 16 samples | %.2f ms | %.2fx | <= 1.0x |\n", t_amb, t_amb / t_seed);
+    printf("| ambs_gl_blur, sigma 2, both passes | %.2f ms | %.2fx | <= 1.2x |\n", t_blur, t_blur / t_seed);
+    printf("| ambs_gl_composite | %.2f ms | %.2fx | |\n", t_comp, t_comp / t_seed);
+    printf("| ambs_gl_run_passes (the chain) | %.2f ms | %.2fx | <= 2.5x |\n", t_chain, t_chain / t_seed);
+    scene_free(&s);
+    ambs_gl_destroy(ctx);
+    egl_headless_close(&e);
+    return 0;
+}
