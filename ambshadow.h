@@ -722,6 +722,9 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id,
 #include <math.h>
 #include <limits.h>
 #include <stdint.h>
+#ifndef AMBSHADOW_NO_GL
+#include <stdio.h> /* snprintf: a plan's constants into GLSL */
+#endif
 #include <string.h>
 
 #if defined(AMBSHADOW_MALLOC) != defined(AMBSHADOW_FREE)
@@ -2528,28 +2531,45 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    o_colour = c;\n"
     "    o_depth = vec4(u_layer, 0.0, 0.0, ambs_level(c.a) >= 128 ? 1.0 : 0.0);\n"
     "}\n",
-    /* AMBS_GL_FS_AMBIENT_U8: the 8-bit model of section 8, in ints. */
+    /* AMBS_GL_FS_AMBIENT_U8: the 8-bit model of section 8, in ints. A plan
+       reaches it as uniforms, or compiled in: ambs__gl_plan_defines puts
+       its constants in #defines before this text (a loop of constant length
+       over a constant array, which a compiler unrolls). */
     "uniform sampler2D u_depth;\n"
+    "#ifndef AMBS_N\n"
     "uniform int u_count;\n"
     "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n"
     "uniform int u_level_min;\n"
     "uniform int u_level_max;\n"
     "uniform int u_cutoff_q;\n"
     "uniform int u_spacing;\n"
+    "#define AMBS_N u_count\n"
+    "#define AMBS_OFF(i) u_offset[i]\n"
+    "#define AMBS_LMIN u_level_min\n"
+    "#define AMBS_LMAX u_level_max\n"
+    "#define AMBS_CUTOFF_Q u_cutoff_q\n"
+    "#define AMBS_SPACING u_spacing\n"
+    "#endif\n"
     "out vec4 o_ambient;\n"
     "void main() {\n"
     "    ivec2 size = textureSize(u_depth, 0);\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
-    "    int base = ambs_level(texelFetch(u_depth, p, 0).r);\n"
-    "    int n = 0;\n"
-    "    int lsum = 0;\n"
-    "    for (int i = 0; i < u_count; ++i) {\n"
-    "        ivec2 q = clamp(p + u_offset[i], ivec2(0), size - 1);\n"
-    "        int level = ambs_level(texelFetch(u_depth, q, 0).r) - base;\n"
-    "        if (level >= u_level_min && level <= u_level_max) { n += 1; lsum += level; }\n"
+    /* levels as floats: integers below 2^24, so every sum and compare is
+       exact, and no int conversion or branch per tap */
+    "    float base = floor(texelFetch(u_depth, p, 0).r * 255.0 + 0.5);\n"
+    "    float nf = 0.0;\n"
+    "    float lf = 0.0;\n"
+    "    for (int i = 0; i < AMBS_N; ++i) {\n"
+    "        ivec2 q = clamp(p + AMBS_OFF(i), ivec2(0), size - 1);\n"
+    "        float level = floor(texelFetch(u_depth, q, 0).r * 255.0 + 0.5) - base;\n"
+    "        float c = float(level >= float(AMBS_LMIN) && level <= float(AMBS_LMAX));\n"
+    "        nf += c;\n"
+    "        lf += c * level;\n"
     "    }\n"
-    "    int seed_q = (1024 * lsum + u_spacing / 2) / u_spacing;\n"
-    "    int a = max(0, 255 * 256 - (n * u_cutoff_q - seed_q));\n"
+    "    int n = int(nf);\n"
+    "    int lsum = int(lf);\n"
+    "    int seed_q = (1024 * lsum + AMBS_SPACING / 2) / AMBS_SPACING;\n"
+    "    int a = max(0, 255 * 256 - (n * AMBS_CUTOFF_Q - seed_q));\n"
     "    o_ambient = vec4(float((a + 128) >> 8) / 255.0);\n"
     "}\n",
     /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions. */
@@ -2637,21 +2657,24 @@ static int ambs__is_es_version(const char *version_line)
     return strstr(version_line, " es") != NULL;
 }
 
-AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_line,
-                                      char *buf, int size)
+/* A shader's whole text, with defines (compiled-in constants) after the
+   version and precision lines. */
+static int ambs__gl_shader_text(ambs_gl_shader_id id, const char *version_line, const char *defines,
+                                char *buf, int size)
 {
     static const char precision[] =
         "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\n";
-    const char *parts[5];
+    const char *parts[6];
     size_t len = 0, i;
     int is_fragment = id >= AMBS_GL_FS_SPRITE_DEPTH;
     if ((int)id < 0 || id >= AMBS_GL_SHADER_COUNT || !version_line) return -1;
     parts[0] = version_line;
     parts[1] = "\n";
     parts[2] = ambs__is_es_version(version_line) ? precision : "";
-    parts[3] = is_fragment ? ambs__glsl_common : "";
-    parts[4] = ambs__glsl[id];
-    for (i = 0; i < 5; ++i) {
+    parts[3] = defines;
+    parts[4] = is_fragment ? ambs__glsl_common : "";
+    parts[5] = ambs__glsl[id];
+    for (i = 0; i < 6; ++i) {
         size_t n = strlen(parts[i]);
         if (buf && size > 0 && len < (size_t)size - 1) {
             size_t room = (size_t)size - 1 - len;
@@ -2661,6 +2684,12 @@ AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_
     }
     if (buf && size > 0) buf[len < (size_t)size - 1 ? len : (size_t)size - 1] = 0;
     return (int)len;
+}
+
+AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_line,
+                                      char *buf, int size)
+{
+    return ambs__gl_shader_text(id, version_line, "", buf, size);
 }
 
 /* ---- the context --------------------------------------------------------- */
@@ -2705,6 +2734,15 @@ enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
 static const char *const ambs__uniform_names[AMBS__U_NAMES] = {AMBS__UNIFORMS(AMBS__U_STRING)};
 #undef AMBS__U_STRING
 
+/* A specialised program: a plan's constants compiled in (ambs__gl_special_for). */
+enum { AMBS__GL_SPECIAL = 8 };
+typedef struct ambs__gl_special {
+    unsigned int program;
+    int depth_loc;
+    unsigned long used;
+    ambs_ambient_plan plan;
+} ambs__gl_special;
+
 struct ambs_gl {
     ambs__gl_table gl;
     unsigned int program[AMBS__PROG_COUNT];
@@ -2718,6 +2756,9 @@ struct ambs_gl {
     unsigned char *scratch;                  /* W x H RGBA for copies       */
     ambs_ambient_plan default_ambient;       /* what NULL plans mean        */
     ambs_blur_plan default_blur;
+    char version[64];                        /* the #version line in use    */
+    ambs__gl_special special[AMBS__GL_SPECIAL];
+    unsigned long clock;                     /* for least recently used     */
 };
 
 /* The caller's state that a helper may change, saved on entry. */
@@ -2855,14 +2896,14 @@ static void ambs__gl_log(char *log, int log_size, const char *version, const cha
 /* Compiles one shader; on failure writes its log (with the version) and
    returns 0. */
 static unsigned int ambs__gl_shader(ambs_gl *g, ambs_gl_shader_id id, const char *version,
-                                    char *log, int log_size)
+                                    const char *defines, char *log, int log_size)
 {
     const ambs__gl_table *gl = &g->gl;
-    char text[4096], info[2048];
+    char text[8192], info[2048];
     const char *src = text;
     int ok = 0, len;
     unsigned int sh;
-    len = ambs_gl_shader_text(id, version, text, (int)sizeof text);
+    len = ambs__gl_shader_text(id, version, defines, text, (int)sizeof text);
     AMBSHADOW_ASSERT(len > 0 && len < (int)sizeof text);
     sh = gl->CreateShader(id <= AMBS_GL_VS_SPRITE ? AMBS__GL_VERTEX_SHADER : AMBS__GL_FRAGMENT_SHADER);
     gl->ShaderSource(sh, 1, &src, &len);
@@ -2878,15 +2919,17 @@ static unsigned int ambs__gl_shader(ambs_gl *g, ambs_gl_shader_id id, const char
     return sh;
 }
 
-static ambs_result ambs__gl_program(ambs_gl *g, int prog, ambs_gl_shader_id vs_id,
-                                    ambs_gl_shader_id fs_id, const char *version, char *log,
-                                    int log_size)
+/* Compiles and links a vertex and fragment shader (defines before the
+   fragment shader's text) into *out. */
+static ambs_result ambs__gl_link(ambs_gl *g, ambs_gl_shader_id vs_id, ambs_gl_shader_id fs_id,
+                                 const char *version, const char *defines, char *log, int log_size,
+                                 unsigned int *out)
 {
     const ambs__gl_table *gl = &g->gl;
-    unsigned int vs = ambs__gl_shader(g, vs_id, version, log, log_size), fs, p;
-    int ok = 0, u;
+    unsigned int vs = ambs__gl_shader(g, vs_id, version, "", log, log_size), fs, p;
+    int ok = 0;
     if (!vs) return AMBS_ERR_GL_COMPILE;
-    fs = ambs__gl_shader(g, fs_id, version, log, log_size);
+    fs = ambs__gl_shader(g, fs_id, version, defines, log, log_size);
     if (!fs) {
         gl->DeleteShader(vs);
         return AMBS_ERR_GL_COMPILE;
@@ -2906,10 +2949,83 @@ static ambs_result ambs__gl_program(ambs_gl *g, int prog, ambs_gl_shader_id vs_i
         gl->DeleteProgram(p);
         return AMBS_ERR_GL_LINK;
     }
+    *out = p;
+    return AMBS_OK;
+}
+
+static ambs_result ambs__gl_program(ambs_gl *g, int prog, ambs_gl_shader_id vs_id,
+                                    ambs_gl_shader_id fs_id, const char *version, char *log,
+                                    int log_size)
+{
+    unsigned int p;
+    int u;
+    ambs_result r = ambs__gl_link(g, vs_id, fs_id, version, "", log, log_size, &p);
+    if (r != AMBS_OK) return r;
     g->program[prog] = p;
     for (u = 0; u < AMBS__U_NAMES; ++u)
-        g->uniform[prog][u] = gl->GetUniformLocation(p, ambs__uniform_names[u]);
+        g->uniform[prog][u] = g->gl.GetUniformLocation(p, ambs__uniform_names[u]);
     return AMBS_OK;
+}
+
+/* The 8-bit ambient program with a plan's constants compiled in, kept in
+   a small cache (least recently used out): a frame's plan is usually the
+   last frame's, and the compile happens on its first use only. */
+static int ambs__same_plan(const ambs_ambient_plan *a, const ambs_ambient_plan *b)
+{
+    int i;
+    if (a->count != b->count || a->level_min != b->level_min || a->level_max != b->level_max ||
+        a->cutoff_q != b->cutoff_q || a->layer_spacing != b->layer_spacing)
+        return 0;
+    for (i = 0; i < a->count; ++i)
+        if (a->dx[i] != b->dx[i] || a->dy[i] != b->dy[i]) return 0;
+    return 1;
+}
+
+/* The #defines of section 8's constants for AMBS_GL_FS_AMBIENT_U8 (GL
+   rows run bottom-up: a screen offset dy is -dy in texels). */
+static void ambs__gl_plan_defines(const ambs_ambient_plan *plan, char *buf, size_t size)
+{
+    size_t n = 0;
+    int i;
+    n += (size_t)snprintf(buf + n, size - n, "#define AMBS_N %d\nconst ivec2 ambs_off[%d] = ivec2[%d](",
+                          plan->count, plan->count, plan->count);
+    for (i = 0; i < plan->count && n < size; ++i)
+        n += (size_t)snprintf(buf + n, size - n, "%sivec2(%d, %d)", i ? ", " : "", plan->dx[i], -plan->dy[i]);
+    if (n < size)
+        snprintf(buf + n, size - n,
+                 ");\n#define AMBS_OFF(i) ambs_off[i]\n#define AMBS_LMIN %d\n#define AMBS_LMAX %d\n"
+                 "#define AMBS_CUTOFF_Q %d\n#define AMBS_SPACING %d\n",
+                 plan->level_min, plan->level_max, plan->cutoff_q, plan->layer_spacing);
+}
+
+static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambient_plan *plan)
+{
+    char defines[4096];
+    ambs__gl_special *slot = NULL;
+    int i;
+    for (i = 0; i < AMBS__GL_SPECIAL; ++i)
+        if (g->special[i].program && ambs__same_plan(&g->special[i].plan, plan)) {
+            g->special[i].used = ++g->clock;
+            return &g->special[i];
+        }
+    for (i = 0; i < AMBS__GL_SPECIAL; ++i) { /* an empty slot, else the least recently used */
+        ambs__gl_special *c = &g->special[i];
+        if (!c->program) {
+            slot = c;
+            break;
+        }
+        if (!slot || c->used < slot->used) slot = c;
+    }
+    if (slot->program) g->gl.DeleteProgram(slot->program);
+    memset(slot, 0, sizeof *slot);
+    ambs__gl_plan_defines(plan, defines, sizeof defines);
+    if (ambs__gl_link(g, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_U8, g->version, defines, NULL, 0,
+                      &slot->program) != AMBS_OK)
+        return NULL; /* the uniform program serves */
+    slot->plan = *plan;
+    slot->depth_loc = g->gl.GetUniformLocation(slot->program, "u_depth");
+    slot->used = ++g->clock;
+    return slot;
 }
 
 static void ambs__gl_free_targets(ambs_gl *g)
@@ -2932,6 +3048,8 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *g)
     ambs__gl_free_targets(g);
     for (i = 0; i < AMBS__PROG_COUNT; ++i)
         if (g->program[i]) g->gl.DeleteProgram(g->program[i]);
+    for (i = 0; i < AMBS__GL_SPECIAL; ++i)
+        if (g->special[i].program) g->gl.DeleteProgram(g->special[i].program);
     if (g->vao) g->gl.DeleteVertexArrays(1, &g->vao);
     AMBSHADOW_FREE(g);
 }
@@ -2961,6 +3079,11 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
         const char *v = (const char *)g->gl.GetString(AMBS__GL_VERSION);
         version = v && strstr(v, "OpenGL ES") ? "#version 300 es" : "#version 330 core";
     }
+    if (strlen(version) >= sizeof g->version) {
+        AMBSHADOW_FREE(g);
+        return AMBS_ERR_BAD_ARGUMENT;
+    }
+    strcpy(g->version, version);
     for (i = 0; i < AMBS__PROG_COUNT; ++i) {
         r = ambs__gl_program(g, i, (ambs_gl_shader_id)programs[i][0],
                              (ambs_gl_shader_id)programs[i][1], version, log, log_size);
@@ -3315,6 +3438,17 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
     int offsets[2 * AMBS_MAX_SAMPLES], i;
     int prog = c->depth_is_float ? AMBS__PROG_AMBIENT_F32 : AMBS__PROG_AMBIENT_U8;
     const int *u = g->uniform[prog];
+    const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan);
+    if (sp) { /* the plan compiled in: no uniforms but the depth texture */
+        g->gl.UseProgram(sp->program);
+        g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->fbo[AMBS_GL_RAW_AMBIENT]);
+        g->gl.Viewport(0, 0, g->width, g->height);
+        g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
+        g->gl.BindTexture(AMBS__GL_TEXTURE_2D, c->depth);
+        g->gl.Uniform1i(sp->depth_loc, 0);
+        g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+        return;
+    }
     /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
     for (i = 0; i < plan->count; ++i) {
         offsets[2 * i] = plan->dx[i];
