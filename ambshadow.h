@@ -2592,31 +2592,40 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    }\n"
     "    o_ambient = vec4(clamp(ambient, 0.0, 1.0));\n"
     "}\n",
-    /* AMBS_GL_FS_BLUR: one separable pass along u_dir, plain or depth-aware. */
+    /* AMBS_GL_FS_BLUR: one separable pass along u_dir, plain or depth-aware;
+       a plan as uniforms or compiled in, as for the ambient. Sums as floats:
+       every product and sum is an integer below 2^24, so exact. */
     "uniform sampler2D u_src;\n"
     "uniform sampler2D u_depth;\n"
     "uniform ivec2 u_dir;\n"
+    "#ifndef AMBS_R\n"
     "uniform int u_radius;\n"
     "uniform int u_weight[2 * " AMBS__STR(AMBS_MAX_BLUR_RADIUS) " + 1];\n"
     "uniform int u_aware;\n"
     "uniform int u_tolerance;\n"
+    "#define AMBS_R u_radius\n"
+    "#define AMBS_W(k) u_weight[k]\n"
+    "#define AMBS_AWARE (u_aware != 0)\n"
+    "#define AMBS_TOL u_tolerance\n"
+    "#endif\n"
     "out vec4 o_value;\n"
     "void main() {\n"
     "    ivec2 size = textureSize(u_src, 0);\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
-    "    int centre = u_aware != 0 ? ambs_level(texelFetch(u_depth, p, 0).r) : 0;\n"
-    "    int sum = 0;\n"
-    "    int wsum = 0;\n"
-    "    for (int k = -u_radius; k <= u_radius; ++k) {\n"
+    "    float centre = AMBS_AWARE ? floor(texelFetch(u_depth, p, 0).r * 255.0 + 0.5) : 0.0;\n"
+    "    float sum = 0.0;\n"
+    "    float wsum = 0.0;\n"
+    "    for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
     "        ivec2 q = clamp(p + k * u_dir, ivec2(0), size - 1);\n"
-    "        int w = u_weight[k + u_radius];\n"
-    "        if (u_aware != 0) {\n"
-    "            if (abs(ambs_level(texelFetch(u_depth, q, 0).r) - centre) > u_tolerance) continue;\n"
+    "        float w = float(AMBS_W(k + AMBS_R));\n"
+    "        if (AMBS_AWARE) {\n"
+    "            float d = abs(floor(texelFetch(u_depth, q, 0).r * 255.0 + 0.5) - centre);\n"
+    "            w *= float(d <= float(AMBS_TOL));\n"
     "            wsum += w;\n"
     "        }\n"
-    "        sum += w * ambs_level(texelFetch(u_src, q, 0).r);\n"
+    "        sum += w * floor(texelFetch(u_src, q, 0).r * 255.0 + 0.5);\n"
     "    }\n"
-    "    int v = u_aware != 0 ? (2 * sum + wsum) / (2 * wsum) : (sum + 32768) >> 16;\n"
+    "    int v = AMBS_AWARE ? (2 * int(sum) + int(wsum)) / (2 * int(wsum)) : (int(sum) + 32768) >> 16;\n"
     "    o_value = vec4(float(v) / 255.0);\n"
     "}\n",
     /* AMBS_GL_FS_COMPOSITE: section 8's composite, nearest-scaled to the
@@ -2738,9 +2747,11 @@ static const char *const ambs__uniform_names[AMBS__U_NAMES] = {AMBS__UNIFORMS(AM
 enum { AMBS__GL_SPECIAL = 8 };
 typedef struct ambs__gl_special {
     unsigned int program;
-    int depth_loc;
+    int is_blur;                 /* which plan below is the key            */
+    int depth_loc, src_loc, dir_loc;
     unsigned long used;
     ambs_ambient_plan plan;
+    ambs_blur_plan blur;
 } ambs__gl_special;
 
 struct ambs_gl {
@@ -2998,16 +3009,44 @@ static void ambs__gl_plan_defines(const ambs_ambient_plan *plan, char *buf, size
                  plan->level_min, plan->level_max, plan->cutoff_q, plan->layer_spacing);
 }
 
-static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambient_plan *plan)
+static int ambs__same_blur(const ambs_blur_plan *a, const ambs_blur_plan *b)
+{
+    int k;
+    if (a->radius != b->radius || (a->depth_aware != 0) != (b->depth_aware != 0) ||
+        a->tolerance_levels != b->tolerance_levels)
+        return 0;
+    for (k = 0; k <= 2 * a->radius; ++k)
+        if (a->weight[k] != b->weight[k]) return 0;
+    return 1;
+}
+
+static void ambs__gl_blur_defines(const ambs_blur_plan *plan, char *buf, size_t size)
+{
+    size_t n = 0;
+    int k, taps = 2 * plan->radius + 1;
+    n += (size_t)snprintf(buf + n, size - n, "#define AMBS_R %d\nconst int ambs_w[%d] = int[%d](", plan->radius,
+                          taps, taps);
+    for (k = 0; k < taps && n < size; ++k) n += (size_t)snprintf(buf + n, size - n, "%s%d", k ? ", " : "", plan->weight[k]);
+    if (n < size)
+        snprintf(buf + n, size - n, ");\n#define AMBS_W(k) ambs_w[k]\n#define AMBS_AWARE %s\n#define AMBS_TOL %d\n",
+                 plan->depth_aware ? "true" : "false", plan->tolerance_levels);
+}
+
+/* The cached program for an ambient plan (blur NULL) or a blur plan. */
+static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambient_plan *plan,
+                                                    const ambs_blur_plan *blur)
 {
     char defines[4096];
     ambs__gl_special *slot = NULL;
     int i;
-    for (i = 0; i < AMBS__GL_SPECIAL; ++i)
-        if (g->special[i].program && ambs__same_plan(&g->special[i].plan, plan)) {
-            g->special[i].used = ++g->clock;
-            return &g->special[i];
+    for (i = 0; i < AMBS__GL_SPECIAL; ++i) {
+        ambs__gl_special *c = &g->special[i];
+        if (c->program && c->is_blur == (blur != NULL) &&
+            (blur ? ambs__same_blur(&c->blur, blur) : ambs__same_plan(&c->plan, plan))) {
+            c->used = ++g->clock;
+            return c;
         }
+    }
     for (i = 0; i < AMBS__GL_SPECIAL; ++i) { /* an empty slot, else the least recently used */
         ambs__gl_special *c = &g->special[i];
         if (!c->program) {
@@ -3018,12 +3057,17 @@ static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambie
     }
     if (slot->program) g->gl.DeleteProgram(slot->program);
     memset(slot, 0, sizeof *slot);
-    ambs__gl_plan_defines(plan, defines, sizeof defines);
-    if (ambs__gl_link(g, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_U8, g->version, defines, NULL, 0,
-                      &slot->program) != AMBS_OK)
+    if (blur) ambs__gl_blur_defines(blur, defines, sizeof defines);
+    else ambs__gl_plan_defines(plan, defines, sizeof defines);
+    if (ambs__gl_link(g, AMBS_GL_VS_FULLSCREEN, blur ? AMBS_GL_FS_BLUR : AMBS_GL_FS_AMBIENT_U8, g->version,
+                      defines, NULL, 0, &slot->program) != AMBS_OK)
         return NULL; /* the uniform program serves */
-    slot->plan = *plan;
+    slot->is_blur = blur != NULL;
+    if (blur) slot->blur = *blur;
+    else slot->plan = *plan;
     slot->depth_loc = g->gl.GetUniformLocation(slot->program, "u_depth");
+    slot->src_loc = g->gl.GetUniformLocation(slot->program, "u_src");
+    slot->dir_loc = g->gl.GetUniformLocation(slot->program, "u_dir");
     slot->used = ++g->clock;
     return slot;
 }
@@ -3438,7 +3482,7 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
     int offsets[2 * AMBS_MAX_SAMPLES], i;
     int prog = c->depth_is_float ? AMBS__PROG_AMBIENT_F32 : AMBS__PROG_AMBIENT_U8;
     const int *u = g->uniform[prog];
-    const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan);
+    const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan, NULL);
     if (sp) { /* the plan compiled in: no uniforms but the depth texture */
         g->gl.UseProgram(sp->program);
         g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->fbo[AMBS_GL_RAW_AMBIENT]);
@@ -3475,9 +3519,24 @@ static void ambs__gl_blur_passes(ambs_gl *g, const ambs__gl_chain *c)
 {
     const ambs_blur_plan *plan = c->blur;
     const int *u = g->uniform[AMBS__PROG_BLUR];
+    const ambs__gl_special *sp = ambs__gl_special_for(g, NULL, plan);
     int pass;
     for (pass = 0; pass < 2; ++pass) {
         ambs_gl_texture_id src = pass ? AMBS_GL_BLUR_TMP : AMBS_GL_RAW_AMBIENT;
+        if (sp) { /* the plan compiled in: textures and direction only */
+            g->gl.UseProgram(sp->program);
+            g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP]);
+            g->gl.Viewport(0, 0, g->width, g->height);
+            g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
+            g->gl.BindTexture(AMBS__GL_TEXTURE_2D, g->texture[src]);
+            g->gl.Uniform1i(sp->src_loc, 0);
+            g->gl.ActiveTexture(AMBS__GL_TEXTURE0 + 1);
+            g->gl.BindTexture(AMBS__GL_TEXTURE_2D, c->depth8);
+            g->gl.Uniform1i(sp->depth_loc, 1);
+            g->gl.Uniform2i(sp->dir_loc, pass ? 0 : 1, pass ? 1 : 0);
+            g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+            continue;
+        }
         ambs__gl_pass(g, AMBS__PROG_BLUR, g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP], 0, 0,
                       g->width, g->height);
         ambs__gl_bind(g, AMBS__PROG_BLUR, AMBS__U_SRC, 0, g->texture[src]);
