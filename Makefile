@@ -142,9 +142,15 @@ $(B)/sse2/bench_cpu: bench/bench_cpu.c $(DEPS)
 $(B)/nosimd/bench_cpu: bench/bench_cpu.c $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -DAMBSHADOW_NO_SIMD -DBENCH_FLAGS='"$(CFLAGS) -DAMBSHADOW_NO_SIMD"' $(WARN) $< -o $@ $(BENCH_LIBS)
+# The GL passes against the seed's shader, where a headless EGL context opens.
+$(B)/bench_gl: bench/bench_gl.c $(DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(WARN) $< -o $@ -lEGL -lm
 bench: $(B)/bench_cpu $(B)/sse2/bench_cpu $(B)/nosimd/bench_cpu
 	@mkdir -p docs
-	{ $(B)/bench_cpu --header && $(B)/sse2/bench_cpu && $(B)/nosimd/bench_cpu; } | tee docs/bench.md
+	{ $(B)/bench_cpu --header && $(B)/sse2/bench_cpu && $(B)/nosimd/bench_cpu && \
+	  if B=$(B) sh tests/have.sh egl >/dev/null; then $(SUB) $(B)/bench_gl && $(B)/bench_gl; \
+	  else echo; echo "GL passes: not measured (no EGL context: $$(B=$(B) sh tests/have.sh egl))"; fi; } | tee docs/bench.md
 
 # The pictures, and a servable copy of the web page with its screenshot
 # (taken by the browser test).
