@@ -1392,6 +1392,14 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
     return ambs__ambient_finish(k, n, lsum);
 }
 
+/* In a kernel's block loop: the last block overlaps the one before (the
+   same bytes recomputed) instead of leaving a scalar tail. */
+#define AMBS__LAST_BLOCK(P, start, x, x1)                                                             \
+    if ((x) + AMBS__##P##_LANES > (x1)) {                                                             \
+        if ((x1) - (start) < AMBS__##P##_LANES) break;                                                \
+        (x) = (x1) - AMBS__##P##_LANES;                                                               \
+    }
+
 /* One sample i of a block: u = L - level_min, the mask of the casting
    lanes, the count and the byte sum of u. */
 #define AMBS__AMBIENT_SAMPLE(P, i)                                                                    \
@@ -1431,10 +1439,7 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
         int i, j, flat = 1, block = 0;                                                                \
         const int start = x;                                                                          \
         for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                             \
-            if (x + AMBS__##P##_LANES > x1) { /* the last block overlaps the one before: same bytes */ \
-                if (x1 - start < AMBS__##P##_LANES) break;                                            \
-                x = x1 - AMBS__##P##_LANES;                                                           \
-            }                                                                                         \
+            AMBS__LAST_BLOCK(P, start, x, x1);                                                        \
             const unsigned char *p = depth + row + x;                                                 \
             const ambs__##P##_V8 b = ambs__##P##_load(p);                                             \
             ambs__##P##_V8 n = ambs__##P##_zero();                                                    \
@@ -1608,10 +1613,7 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
         int flat = 1, block = 0, t;                                                                   \
         const int start = x;                                                                          \
         for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                             \
-            if (x + AMBS__##P##_LANES > x1) { /* the last block overlaps the one before: same bytes */ \
-                if (x1 - start < AMBS__##P##_LANES) break;                                            \
-                x = x1 - AMBS__##P##_LANES;                                                           \
-            }                                                                                         \
+            AMBS__LAST_BLOCK(P, start, x, x1);                                                        \
             const unsigned char *p = first + x;                                                       \
             ambs__##P##_V32 a0 = ambs__##P##_splat32(32768), a1 = a0, a2 = a0, a3 = a0;              \
             ambs__##P##_V16 lo, hi, lo2, hi2;                                                         \
@@ -3325,20 +3327,31 @@ AMBSHADOW_DEF void ambs_gl_delete_texture(ambs_gl *g, unsigned int texture)
 /* Binds a program and the framebuffer it draws into at a viewport; the
    programs that scale to the viewport (composite, show) also get it as
    u_view. */
+static void ambs__gl_use(ambs_gl *g, unsigned int program, unsigned int framebuffer, int x, int y, int w,
+                         int h)
+{
+    g->gl.UseProgram(program);
+    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, framebuffer);
+    g->gl.Viewport(x, y, w, h);
+}
+
 static void ambs__gl_pass(ambs_gl *g, int prog, unsigned int framebuffer, int x, int y, int w,
                           int h)
 {
-    g->gl.UseProgram(g->program[prog]);
-    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, framebuffer);
-    g->gl.Viewport(x, y, w, h);
+    ambs__gl_use(g, g->program[prog], framebuffer, x, y, w, h);
     if (g->uniform[prog][AMBS__U_VIEW] >= 0) g->gl.Uniform4i(g->uniform[prog][AMBS__U_VIEW], x, y, w, h);
+}
+
+static void ambs__gl_bind_at(ambs_gl *g, int location, int unit, unsigned int texture)
+{
+    g->gl.ActiveTexture((unsigned int)(AMBS__GL_TEXTURE0 + unit));
+    g->gl.BindTexture(AMBS__GL_TEXTURE_2D, texture);
+    g->gl.Uniform1i(location, unit);
 }
 
 static void ambs__gl_bind(ambs_gl *g, int prog, int uniform, int unit, unsigned int texture)
 {
-    g->gl.ActiveTexture((unsigned int)(AMBS__GL_TEXTURE0 + unit));
-    g->gl.BindTexture(AMBS__GL_TEXTURE_2D, texture);
-    g->gl.Uniform1i(g->uniform[prog][uniform], unit);
+    ambs__gl_bind_at(g, g->uniform[prog][uniform], unit, texture);
 }
 
 AMBSHADOW_DEF ambs_result ambs_gl_clear(ambs_gl *g, const unsigned char rgba[4], unsigned char depth)
@@ -3484,12 +3497,8 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
     const int *u = g->uniform[prog];
     const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan, NULL);
     if (sp) { /* the plan compiled in: no uniforms but the depth texture */
-        g->gl.UseProgram(sp->program);
-        g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->fbo[AMBS_GL_RAW_AMBIENT]);
-        g->gl.Viewport(0, 0, g->width, g->height);
-        g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
-        g->gl.BindTexture(AMBS__GL_TEXTURE_2D, c->depth);
-        g->gl.Uniform1i(sp->depth_loc, 0);
+        ambs__gl_use(g, sp->program, g->fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->width, g->height);
+        ambs__gl_bind_at(g, sp->depth_loc, 0, c->depth);
         g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
         return;
     }
@@ -3524,15 +3533,10 @@ static void ambs__gl_blur_passes(ambs_gl *g, const ambs__gl_chain *c)
     for (pass = 0; pass < 2; ++pass) {
         ambs_gl_texture_id src = pass ? AMBS_GL_BLUR_TMP : AMBS_GL_RAW_AMBIENT;
         if (sp) { /* the plan compiled in: textures and direction only */
-            g->gl.UseProgram(sp->program);
-            g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP]);
-            g->gl.Viewport(0, 0, g->width, g->height);
-            g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
-            g->gl.BindTexture(AMBS__GL_TEXTURE_2D, g->texture[src]);
-            g->gl.Uniform1i(sp->src_loc, 0);
-            g->gl.ActiveTexture(AMBS__GL_TEXTURE0 + 1);
-            g->gl.BindTexture(AMBS__GL_TEXTURE_2D, c->depth8);
-            g->gl.Uniform1i(sp->depth_loc, 1);
+            ambs__gl_use(g, sp->program, g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP], 0, 0, g->width,
+                         g->height);
+            ambs__gl_bind_at(g, sp->src_loc, 0, g->texture[src]);
+            ambs__gl_bind_at(g, sp->depth_loc, 1, c->depth8);
             g->gl.Uniform2i(sp->dir_loc, pass ? 0 : 1, pass ? 1 : 0);
             g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
             continue;
