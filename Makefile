@@ -7,7 +7,7 @@
 #                   and under emscripten (node, and WebGL2 in headless Chromium)
 #   make web        the WebGL2 demo page into build/web/ (emscripten)
 #   make examples   every example;  make docs  refreshes docs/ (pictures, web page)
-#   make bench      times the fast paths;  make fuzz  fuzzes for longer
+#   make bench      times the CPU and GL paths into docs/bench.md;  make fuzz  fuzzes longer
 CC      ?= cc
 CFLAGS  ?= -std=c99 -O2
 # The header itself is held to -Wshadow -Wconversion as well (the compile
@@ -55,12 +55,11 @@ $(B)/aarch64/test_cpu: tests/test_cpu.c $(DEPS)
 EMCC    := NODE_PATH=/usr/share/nodejs emcc
 EMFLAGS := -std=c99 -O2 -sALLOW_MEMORY_GROWTH=1 -lm
 WEBGL   := -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sMINIFY_HTML=0
-$(B)/wasm/test_cpu.js: tests/test_cpu.c $(DEPS)
+$(B)/wasm/test_cpu.js: WASM_TARGET = -DAMBS_TEST_EXPECT_PATH='"scalar"'
+$(B)/wasm/test_cpu_simd128.js: WASM_TARGET = -msimd128 -DAMBS_TEST_EXPECT_PATH='"wasm-simd128"'
+$(B)/wasm/test_cpu.js $(B)/wasm/test_cpu_simd128.js: tests/test_cpu.c $(DEPS)
 	@mkdir -p $(@D)
-	$(EMCC) -DAMBS_TEST_EXPECT_PATH='"scalar"' $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
-$(B)/wasm/test_cpu_simd128.js: tests/test_cpu.c $(DEPS)
-	@mkdir -p $(@D)
-	$(EMCC) -msimd128 -DAMBS_TEST_EXPECT_PATH='"wasm-simd128"' $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
+	$(EMCC) $(WASM_TARGET) $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
 $(B)/web/test_gl.html: tests/test_gl.c $(DEPS)
 	@mkdir -p $(@D)
 	$(EMCC) $(WARN) -Wno-pedantic $< -o $@ $(EMFLAGS) $(WEBGL)
@@ -70,17 +69,14 @@ $(B)/web/index.html: examples/web/web_demo.c examples/web/shell.html $(DEPS)
 	    -sEXPORTED_RUNTIME_METHODS=UTF8ToString
 web: $(B)/web/index.html $(B)/web/test_gl.html
 
-# The windowed demo, where pkg-config finds GLFW.
-$(B)/gl_demo: examples/gl_demo.c $(DEPS)
-	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(WARN) $$(pkg-config --cflags glfw3) $< -o $@ $$(pkg-config --libs glfw3) -lm
-
-# The game a user can copy (GLFW; its own drawing links libGL).
-$(B)/game: examples/game.c $(DEPS)
+# The windowed demo and the game a user can copy, where pkg-config finds
+# GLFW (the game's own drawing links libGL).
+GLFW_PROGRAMS := $(B)/gl_demo $(B)/game
+$(GLFW_PROGRAMS): $(B)/%: examples/%.c $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(WARN) $$(pkg-config --cflags glfw3) $< -o $@ $$(pkg-config --libs glfw3) -lGL -lm
 
-examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(if $(shell pkg-config --libs glfw3 2>/dev/null),$(B)/gl_demo $(B)/game)
+examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(if $(shell pkg-config --libs glfw3 2>/dev/null),$(GLFW_PROGRAMS))
 
 # Suites: "NAME|PROBES|COMMAND" (tests/run_all.sh). A suite needing an
 # optional tool builds its program itself, so `make test` never fails for
@@ -133,20 +129,17 @@ fuzz:
 # of the seed's shader, medians, one and two threads; three builds (run-time
 # AVX2 dispatch, SSE2 only, scalar). The bench writes docs/bench.md itself.
 BENCH_LIBS := -lpthread -lm
-$(B)/bench_cpu: bench/bench_cpu.c $(DEPS)
+BENCH_CPU := $(B)/bench_cpu $(B)/sse2/bench_cpu $(B)/nosimd/bench_cpu
+$(B)/sse2/bench_cpu: BENCH_BUILD = -DAMBSHADOW_NO_RUNTIME_DISPATCH
+$(B)/nosimd/bench_cpu: BENCH_BUILD = -DAMBSHADOW_NO_SIMD
+$(BENCH_CPU): bench/bench_cpu.c $(DEPS)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) -DBENCH_FLAGS='"$(CFLAGS)"' $(WARN) $< -o $@ $(BENCH_LIBS)
-$(B)/sse2/bench_cpu: bench/bench_cpu.c $(DEPS)
-	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) -DAMBSHADOW_NO_RUNTIME_DISPATCH -DBENCH_FLAGS='"$(CFLAGS) -DAMBSHADOW_NO_RUNTIME_DISPATCH"' $(WARN) $< -o $@ $(BENCH_LIBS)
-$(B)/nosimd/bench_cpu: bench/bench_cpu.c $(DEPS)
-	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) -DAMBSHADOW_NO_SIMD -DBENCH_FLAGS='"$(CFLAGS) -DAMBSHADOW_NO_SIMD"' $(WARN) $< -o $@ $(BENCH_LIBS)
+	$(CC) $(CFLAGS) $(BENCH_BUILD) -DBENCH_FLAGS='"$(strip $(CFLAGS) $(BENCH_BUILD))"' $(WARN) $< -o $@ $(BENCH_LIBS)
 # The GL passes against the seed's shader, where a headless EGL context opens.
 $(B)/bench_gl: bench/bench_gl.c $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(WARN) $< -o $@ -lEGL -lm
-bench: $(B)/bench_cpu $(B)/sse2/bench_cpu $(B)/nosimd/bench_cpu
+bench: $(BENCH_CPU)
 	@mkdir -p docs
 	{ $(B)/bench_cpu --header && $(B)/sse2/bench_cpu && $(B)/nosimd/bench_cpu && \
 	  if B=$(B) sh tests/have.sh egl >/dev/null; then $(SUB) $(B)/bench_gl && $(B)/bench_gl; \

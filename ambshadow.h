@@ -720,7 +720,6 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id,
 #define AMBSHADOW_IMPLEMENTATION_DONE
 
 #include <math.h>
-#include <limits.h>
 #include <stdint.h>
 #ifndef AMBSHADOW_NO_GL
 #include <stdio.h> /* snprintf: a plan's constants into GLSL */
@@ -1729,11 +1728,8 @@ static void ambs__interior(int n, int dmin, int dmax, int *first, int *last)
     *last = dmax > 0 ? n - dmax : n;
 }
 
-/* The columns within reach of the left or right edge, [x0, x1) of row y:
-   in segments of 32 pixels whose samples are gathered, clamped, into a
-   small block (segment j of sample i at seg + 64 (i + 1)), so the vector
-   kernel runs there too; ks has those offsets. */
 enum { AMBS__SEG = 32 };
+
 /* q[j] = r[clamp(first + j, 0, width - 1)] for j < AMBS__SEG: the edge
    bytes repeated, the rest copied. */
 static void ambs__gather_clamped(unsigned char *q, const unsigned char *r, int width, int first)
@@ -1744,6 +1740,10 @@ static void ambs__gather_clamped(unsigned char *q, const unsigned char *r, int w
     if (hi > lo) memcpy(q + lo, r + first + lo, (size_t)(hi - lo));
     memset(q + hi, r[width - 1], (size_t)(AMBS__SEG - hi));
 }
+/* The columns within reach of the left or right edge, [x0, x1) of a row:
+   in segments of 32 pixels whose samples are gathered, clamped, into a
+   small block (segment j of sample i at seg + 64 (i + 1)), so the vector
+   kernel runs there too; ks has those offsets. */
 static void ambs__ambient_edge(const ambs__amb_k *k, const ambs__amb_k *ks, const unsigned char *depth,
                                ptrdiff_t row, int width, int x0, int x1, unsigned char *dst)
 {
@@ -2190,6 +2190,23 @@ AMBSHADOW_DEF ambs_result ambs_composite(const ambs_composite_params *params,
 
 static int ambs__band_rows(int band_rows) { return band_rows ? band_rows : 64; }
 
+/* given, or the default plan made in *store: what a NULL plan means. */
+static const ambs_ambient_plan *ambs__ambient_or_default(const ambs_ambient_plan *given, ambs_ambient_plan *store)
+{
+    ambs_ambient_params ap = ambs_ambient_default();
+    if (given) return given;
+    ambs_ambient_plan_init(store, &ap);
+    return store;
+}
+
+static const ambs_blur_plan *ambs__blur_or_default(const ambs_blur_plan *given, ambs_blur_plan *store)
+{
+    ambs_blur_params bp = ambs_blur_default();
+    if (given) return given;
+    ambs_blur_plan_init(store, &bp);
+    return store;
+}
+
 /* Three band buffers of (band + 2 radius) rows: raw, horizontal blur,
    vertical blur. 0 on a bad argument. */
 static size_t ambs__shade_scratch(int width, int radius, int band_rows)
@@ -2204,11 +2221,7 @@ static size_t ambs__shade_scratch(int width, int radius, int band_rows)
 AMBSHADOW_DEF size_t ambs_shade_scratch_size(int width, const ambs_blur_plan *blur, int band_rows)
 {
     ambs_blur_plan def;
-    if (!blur) {
-        ambs_blur_params bp = ambs_blur_default();
-        ambs_blur_plan_init(&def, &bp);
-        blur = &def;
-    }
+    blur = ambs__blur_or_default(blur, &def);
     if (ambs__check_blur_plan(blur) != AMBS_OK) return 0;
     return ambs__shade_scratch(width, blur->radius, band_rows);
 }
@@ -2227,18 +2240,8 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int 
     if (!d) return AMBS_ERR_NULL_POINTER;
     w = d->width;
     h = d->height;
-    if (d->ambient) plan = d->ambient;
-    else {
-        ambs_ambient_params ap = ambs_ambient_default();
-        ambs_ambient_plan_init(&def_ambient, &ap);
-        plan = &def_ambient;
-    }
-    if (d->blur) blur = d->blur;
-    else {
-        ambs_blur_params bp = ambs_blur_default();
-        ambs_blur_plan_init(&def_blur, &bp);
-        blur = &def_blur;
-    }
+    plan = ambs__ambient_or_default(d->ambient, &def_ambient);
+    blur = ambs__blur_or_default(d->blur, &def_blur);
     cp = d->composite ? *d->composite : ambs_composite_default();
     if ((r = ambs__check_plan(plan)) != AMBS_OK || (r = ambs__check_blur_plan(blur)) != AMBS_OK ||
         (r = ambs__check_composite(&cp)) != AMBS_OK)
@@ -2249,7 +2252,6 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int 
         (r = ambs__check_rows(h, y0, y1)) != AMBS_OK)
         return r;
     if (d->band_rows < 0 || d->band_rows > AMBSHADOW_MAX_DIMENSION) return AMBS_ERR_BAD_ARGUMENT;
-    if (ds > INT_MAX || cs > INT_MAX || os > INT_MAX) return AMBS_ERR_BAD_STRIDE;
     radius = blur->radius;
     need = ambs__shade_scratch(w, radius, d->band_rows);
     if (!d->scratch || d->scratch_size < need) return AMBS_ERR_SCRATCH_TOO_SMALL;
@@ -3140,12 +3142,8 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
     }
     g->gl.GenVertexArrays(1, &g->vao);
     g->gl.GetIntegerv(AMBS__GL_MAX_TEXTURE_SIZE, &g->max_size);
-    {
-        ambs_ambient_params ap = ambs_ambient_default();
-        ambs_blur_params bp = ambs_blur_default();
-        ambs_ambient_plan_init(&g->default_ambient, &ap);
-        ambs_blur_plan_init(&g->default_blur, &bp);
-    }
+    ambs__ambient_or_default(NULL, &g->default_ambient);
+    ambs__blur_or_default(NULL, &g->default_blur);
     *out = g;
     return AMBS_OK;
 }

@@ -11,6 +11,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,10 +63,14 @@ static int takes_value(const char *a)
     return 0;
 }
 
-static int fail(const char *fmt, const char *a, const char *b)
+/* One line on stderr; returns the exit status for a bad command line. */
+static int fail(const char *fmt, ...)
 {
+    va_list ap;
     fputs("ambshadow_cli: ", stderr);
-    fprintf(stderr, fmt, a, b);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
     fputc('\n', stderr);
     return 2;
 }
@@ -172,44 +177,44 @@ static int parse_args(int argc, char **argv, options *o)
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
         int with_value = takes_value(a);
-        if (with_value && !v) return fail("%s needs a value (see --help)%s", a, "");
+        if (with_value && !v) return fail("%s needs a value (see --help)", a);
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             print_usage();
             return 1;
         } else if (!strcmp(a, "--samples")) {
             if (!parse_int(v, 1, AMBS_SEED_SAMPLE_COUNT, &o->ambient.sample_count))
-                return fail("--samples %s: needs an integer 1..16 (the seed's set)%s", v, "");
+                return fail("--samples %s: needs an integer 1..16 (the seed's set)", v);
         } else if (!strcmp(a, "--spread")) {
             if (!parse_pair(v, &o->spread[0], &o->spread[1], 1))
-                return fail("--spread %s: needs PX or PX,PY (pixels)%s", v, "");
+                return fail("--spread %s: needs PX or PX,PY (pixels)", v);
             o->have_spread = 1;
         } else if (!strcmp(a, "--offset")) {
             if (!parse_pair(v, &o->offset[0], &o->offset[1], 0))
-                return fail("--offset %s: needs DX,DY (pixels)%s", v, "");
+                return fail("--offset %s: needs DX,DY (pixels)", v);
             o->have_offset = 1;
         } else if (!strcmp(a, "--threshold")) {
-            if (!parse_float(v, &o->ambient.threshold)) return fail("--threshold %s: needs a number in [0, 1)%s", v, "");
+            if (!parse_float(v, &o->ambient.threshold)) return fail("--threshold %s: needs a number in [0, 1)", v);
         } else if (!strcmp(a, "--cutoff")) {
-            if (!parse_float(v, &o->ambient.cutoff)) return fail("--cutoff %s: needs a number in (threshold, 1]%s", v, "");
+            if (!parse_float(v, &o->ambient.cutoff)) return fail("--cutoff %s: needs a number in (threshold, 1]", v);
         } else if (!strcmp(a, "--layer-spacing")) {
             if (!parse_int(v, 1, 255, &o->ambient.layer_spacing))
-                return fail("--layer-spacing %s: needs an integer 1..255 (depth levels between layers)%s", v, "");
+                return fail("--layer-spacing %s: needs an integer 1..255 (depth levels between layers)", v);
         } else if (!strcmp(a, "--blur")) {
-            if (!parse_float(v, &o->blur.sigma)) return fail("--blur %s: needs a number 0..21.3 (pixels)%s", v, "");
+            if (!parse_float(v, &o->blur.sigma)) return fail("--blur %s: needs a number 0..21.3 (pixels)", v);
         } else if (!strcmp(a, "--tolerance")) {
-            if (!parse_float(v, &o->blur.depth_tolerance)) return fail("--tolerance %s: needs a number in [0, 1]%s", v, "");
+            if (!parse_float(v, &o->blur.depth_tolerance)) return fail("--tolerance %s: needs a number in [0, 1]", v);
         } else if (!strcmp(a, "--strength")) {
-            if (!parse_float(v, &o->composite.strength)) return fail("--strength %s: needs a number in (0, 1]%s", v, "");
+            if (!parse_float(v, &o->composite.strength)) return fail("--strength %s: needs a number in (0, 1]", v);
         } else if (!strcmp(a, "--tint")) {
             int c[3], k;
             char buf[64], *p = buf, *next;
-            if (strlen(v) >= sizeof buf) return fail("--tint %s: needs R,G,B, each 0..255%s", v, "");
+            if (strlen(v) >= sizeof buf) return fail("--tint %s: needs R,G,B, each 0..255", v);
             strcpy(buf, v);
             for (k = 0; k < 3; ++k) {
                 next = strchr(p, ',');
-                if ((k < 2) != (next != NULL)) return fail("--tint %s: needs R,G,B, each 0..255%s", v, "");
+                if ((k < 2) != (next != NULL)) return fail("--tint %s: needs R,G,B, each 0..255", v);
                 if (next) *next = 0;
-                if (!parse_int(p, 0, 255, &c[k])) return fail("--tint %s: needs R,G,B, each 0..255%s", v, "");
+                if (!parse_int(p, 0, 255, &c[k])) return fail("--tint %s: needs R,G,B, each 0..255", v);
                 p = next + 1;
             }
             for (k = 0; k < 3; ++k) o->composite.tint[k] = (unsigned char)c[k];
@@ -228,20 +233,20 @@ static int parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(a, "--quiet")) {
             o->quiet = 1;
         } else if (a[0] == '-' && a[1]) {
-            return fail("unknown option %s (see --help)%s", a, "");
+            return fail("unknown option %s (see --help)", a);
         } else if (!o->depth_path) {
             o->depth_path = a;
         } else if (!o->colour_path) {
             o->colour_path = a;
         } else {
-            return fail("too many input files: %s (one depth map and one colour image)%s", a, "");
+            return fail("too many input files: %s (one depth map and one colour image)", a);
         }
         if (with_value) ++i;
     }
-    if (!o->depth_path) return fail("no depth map given (try --help)%s%s", "", "");
+    if (!o->depth_path) return fail("no depth map given (try --help)");
     if (!o->raw_path && !o->ambient_path && !o->out_path)
-        return fail("nothing to write: give --raw, --ambient or --out%s%s", "", "");
-    if (o->out_path && !o->colour_path) return fail("--out %s: needs a colour image after the depth map%s", o->out_path, "");
+        return fail("nothing to write: give --raw, --ambient or --out");
+    if (o->out_path && !o->colour_path) return fail("--out %s: needs a colour image after the depth map", o->out_path);
     if (check_output(o, "--raw", o->raw_path, 0) || check_output(o, "--ambient", o->ambient_path, 0) ||
         check_output(o, "--out", o->out_path, 1))
         return 2;
