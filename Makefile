@@ -89,6 +89,7 @@ TEST_SUITES := \
     "test_cpu_no_simd||$(B)/nosimd/test_cpu test_cpu_no_simd" \
     "test_cpu_sse2|x86_64|$(SUB) $(B)/sse2/test_cpu && $(B)/sse2/test_cpu test_cpu_sse2" \
     "test_cpu_avx2|avx2|$(SUB) $(B)/avx2/test_cpu && $(B)/avx2/test_cpu test_cpu_avx2" \
+    "test_samples||sh tests/test_samples.sh $(B)" \
     "test_cli||sh tests/test_cli.sh $(B)/ambshadow_cli" \
     "test_scene||sh tests/test_scene.sh $(B)/scene" \
     "test_image_io||$(B)/test_image_io" \

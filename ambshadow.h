@@ -395,6 +395,18 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void);
 /* The seed shader's 16 Poisson disc points: 2 * AMBS_SEED_SAMPLE_COUNT
    floats, (x, y) pairs, +y down (the seed's y negated). */
 AMBSHADOW_DEF const float *ambs_seed_samples(void);
+/* The project's sample sets (tools/gen_samples.c prints them): golden-angle
+   spirals of 4, 8, 12, 16, 24, 32 or 64 points in the unit disc, each point
+   an equal share of its area; 2 * count floats, or NULL for another count.
+   Points 4i + k of a set are subset k of interleaved sampling. */
+#define AMBS_SAMPLE_SET_COUNTS(X) X(4) X(8) X(12) X(16) X(24) X(32) X(64)
+AMBSHADOW_DEF const float *ambs_sample_set(int count);
+/* The project's sample sets (tools/gen_samples.c prints them): golden-angle
+   spirals of 4, 8, 12, 16, 24, 32 or 64 points in the unit disc, each point
+   an equal share of its area; 2 * count floats, or NULL for another count.
+   Points 4i + k of a set are subset k of interleaved sampling. */
+#define AMBS_SAMPLE_SET_COUNTS(X) X(4) X(8) X(12) X(16) X(24) X(32) X(64)
+AMBSHADOW_DEF const float *ambs_sample_set(int count);
 
 /* ---- colour + depth pass ----------------------------------------------- */
 /* One sprite for both paths: the CPU draws rgba, the GL path texture. */
@@ -432,6 +444,15 @@ typedef struct ambs_ambient_params {   /* defaults: ambs_ambient_default() */
                                   depth map, 1..255 (0 = 4); threshold and
                                   cutoff act on your gaps scaled by
                                   4 / layer_spacing (sections 3 and 8)    */
+    int   interleave;          /* 0: off; 1: the pixels of each 2x2 tile
+                                  take 4 different subsets of sample_count
+                                  taps: samples holds 4 * sample_count
+                                  points, point 4i + k being tap i of
+                                  subset k; the blur removes the pattern  */
+    int   half_resolution;     /* 0: off; 1: the plan is for the half-size
+                                  map of ambs_downsample_u8 (spread and
+                                  offset halved); ambs_upsample_u8 brings
+                                  its ambient back to full size           */
 } ambs_ambient_params;
 
 /* The seed's values at the seed's own 800x600 screen: 16 seed samples,
@@ -445,13 +466,22 @@ AMBSHADOW_DEF ambs_ambient_params ambs_ambient_seed_shader(int width, int height
 
 /* Everything the per-frame ambient calls need, decided once. */
 typedef struct ambs_ambient_plan {
-    int   count;
-    int   dx[AMBS_MAX_SAMPLES], dy[AMBS_MAX_SAMPLES]; /* integer offsets  */
+    int   count;                /* taps a pixel, N                        */
+    int   dx[AMBS_MAX_SAMPLES], dy[AMBS_MAX_SAMPLES]; /* integer offsets;
+                                   interleaved: subset k's at k*N..k*N+N-1 */
+    int   interleave;           /* 0 or 1 (4 subsets)                     */
+    int   pattern_x, pattern_y; /* interleaved: pixel (x, y) takes subset
+                                   ((x + pattern_x) & 1) + 2 ((y + pattern_y)
+                                   & 1). YOURS to set each frame (0 after
+                                   init): your camera's scroll in pixels,
+                                   so the pattern stays on the world      */
+    int   half_resolution;      /* 0 or 1                                 */
     int   level_min, level_max; /* 8-bit: L contributes iff in this range */
     int   cutoff_q;             /* cutoff * 255 in 1/256 levels           */
     int   layer_spacing;        /* S, 1..255                              */
     float threshold, cutoff;    /* float path                             */
     float depth_scale;          /* float path: 4 / S                      */
+    float tap_weight;           /* float path: 16 / N                     */
 } ambs_ambient_plan;
 
 AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
@@ -471,6 +501,30 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
     const unsigned char *depth, int width, int height, int depth_stride,
     unsigned char *out, int out_stride, int y0, int y1);
 
+/* Half resolution: half is ceil(W/2) x ceil(H/2), half(i, j) =
+   depth(2i, 2j). ambs_upsample_u8 gives full-size pixel (x, y) the
+   half-size ambient of the candidate, of its 2x2 nearest half-size
+   pixels, whose depth is nearest its own (section 8). */
+#define AMBS_HALF_SIZE(n) (((n) + 1) / 2)
+AMBSHADOW_DEF ambs_result ambs_downsample_u8(const unsigned char *depth, int width, int height,
+    int depth_stride, unsigned char *half, int half_stride);
+AMBSHADOW_DEF ambs_result ambs_upsample_u8(const unsigned char *half_ambient, int half_stride,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride);
+AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(const unsigned char *half_ambient, int half_stride,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride, int y0, int y1);
+
+/* The converged ambient: what the estimator gives with infinitely many
+   sample points spread uniformly over the disc (section 8), in levels
+   0..255 as floats, of params' geometry, threshold, cutoff and spacing
+   (the sample set, interleave and half_resolution are ignored: this is
+   what they all approximate). For measuring error; slow, and the one CPU
+   call that allocates (its table of disc shares; spread at most 256 px). */
+AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *params,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    float *out, int out_stride);
+
 /* Raw ambient in [0, 1] from float depth (strides in bytes, multiples of 4). */
 AMBSHADOW_DEF ambs_result ambs_ambient_f32(const ambs_ambient_plan *plan,
     const float *depth, int width, int height, int depth_stride,
@@ -480,9 +534,18 @@ AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
     float *out, int out_stride, int y0, int y1);
 
 /* ---- blur -------------------------------------------------------------- */
+/* The blur's weights. */
+typedef enum ambs_blur_shape {
+    AMBS_BLUR_GAUSSIAN = 0, /* exp(-k^2 / 2 sigma^2), radius ceil(3 sigma)  */
+    AMBS_BLUR_BOX           /* equal weights, radius r of the same variance
+                               (r (r + 1) / 3 = sigma^2, rounded): about
+                               half the taps                              */
+} ambs_blur_shape;
+
 typedef struct ambs_blur_params { /* defaults: ambs_blur_default() */
     float sigma;           /* 2: Gaussian sigma in pixels, 0..21.33;
                               0 = copy                                     */
+    ambs_blur_shape shape; /* AMBS_BLUR_GAUSSIAN                          */
     int   depth_aware;     /* 0: nonzero drops taps across a depth edge   */
     float depth_tolerance; /* 0.01: depth units, [0, 1]: same surface iff
                               |diff| <= this                               */
@@ -527,6 +590,50 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(const ambs_blur_plan *plan,
     const unsigned char *src, int width, int height, int src_stride,
     const unsigned char *depth, int depth_stride,
     unsigned char *dst, int dst_stride, int y0, int y1);
+/* Both passes without rounding (weights q_k / 65536, clamp to edge; a
+   depth-aware plan blurs plainly here): the blur of a float reference,
+   e.g. of ambs_ambient_converged's. Strides in bytes. */
+AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
+    const float *src, int width, int height, int src_stride,
+    float *tmp, int tmp_stride, float *dst, int dst_stride);
+
+/* ---- quality levels -------------------------------------------------- */
+/* Named settings, chosen from docs/bench.md's measured speed against
+   error (README: which to pick when). SEED is the seed's own 16 points:
+   exactly the defaults. */
+/*  X(NAME, name, taps a pixel, sample set (0: the seed's), interleave,
+      half_resolution, blur shape, what it is)                             */
+#define AMBS_QUALITIES(X)                                                                  \
+    X(SEED, "seed", 16, 0, 0, 0, AMBS_BLUR_GAUSSIAN, "the seed's 16 Poisson points (the defaults)") \
+    X(LOW, "low", 4, 16, 1, 0, AMBS_BLUR_BOX, "4 taps a pixel, 4 subsets of the 16-point spiral, box blur") \
+    X(MEDIUM, "medium", 8, 32, 1, 0, AMBS_BLUR_GAUSSIAN, "8 taps a pixel, 4 subsets of the 32-point spiral") \
+    X(HIGH, "high", 16, 16, 0, 0, AMBS_BLUR_GAUSSIAN, "the 16-point spiral")               \
+    X(ULTRA, "ultra", 16, 64, 1, 0, AMBS_BLUR_GAUSSIAN, "16 taps a pixel, 4 subsets of the 64-point spiral")
+#define AMBS__QUALITY_ENUM(NAME, name, taps, set, il, half, shape, what) AMBS_QUALITY_##NAME,
+typedef enum ambs_quality { AMBS_QUALITIES(AMBS__QUALITY_ENUM) AMBS_QUALITY_COUNT } ambs_quality;
+#undef AMBS__QUALITY_ENUM
+
+/* Sets the sample set, interleave, resolution and blur shape of level q in
+   the params you have filled (geometry, threshold, cutoff, spacing, sigma
+   untouched); either pointer may be NULL. AMBS_ERR_BAD_ARGUMENT for an
+   unknown q. */
+AMBSHADOW_DEF ambs_result ambs_quality_apply(ambs_quality q, ambs_ambient_params *ambient,
+                                             ambs_blur_params *blur);
+/* "seed", "low", ... and a line on what it is; NULL for an unknown q. */
+AMBSHADOW_DEF const char *ambs_quality_name(ambs_quality q);
+AMBSHADOW_DEF const char *ambs_quality_description(ambs_quality q);
+
+/* ---- error against a reference ------------------------------------------- */
+/* An 8-bit map against a float reference (levels 0..255). */
+typedef struct ambs_error {
+    double max_abs;         /* largest |map - ref|                        */
+    double mean_abs;        /* over the frame                             */
+    double psnr_db;         /* 10 log10(255^2 / mean square); 999 if equal */
+    double shaded_mean_abs; /* over the pixels below 255 in either map    */
+    long   shaded_pixels;
+} ambs_error;
+AMBSHADOW_DEF ambs_result ambs_measure_error(const unsigned char *map, int map_stride,
+    const float *ref, int ref_stride, int width, int height, ambs_error *out);
 
 /* ---- composite --------------------------------------------------------- */
 /* How the composite meets what is already in its output. */
@@ -756,6 +863,70 @@ static const float ambs__seed_samples[2 * AMBS_SEED_SAMPLE_COUNT] = {
 
 AMBSHADOW_DEF const float *ambs_seed_samples(void) { return ambs__seed_samples; }
 
+/* tools/gen_samples.c's output, as it prints it (tests/test_samples.sh). */
+static const float ambs__set4[2 * 4] = {
+    0.353553385f, 0.0f, -0.451544374f, 0.413651645f, 0.0691161007f, -0.787542343f, 0.569142461f, 0.742345512f,
+};
+static const float ambs__set8[2 * 8] = {
+    0.25f, 0.0f, -0.319290102f, 0.292495877f, 0.0488724671f, -0.55687654f, 0.402444482f, 0.524917543f,
+    -0.738535106f, -0.130636469f, 0.699604928f, -0.445031404f, -0.234004155f, 0.870483816f, -0.4462713f, -0.859268248f,
+};
+static const float ambs__set12[2 * 12] = {
+    0.204124153f, 0.0f, -0.260699272f, 0.238821879f, 0.0399041995f, -0.454687804f, 0.328594536f, 0.428593397f,
+    -0.60301137f, -0.106664225f, 0.571225047f, -0.363366604f, -0.191063598f, 0.710747063f, -0.364378989f, -0.701589584f,
+    0.790556669f, 0.288710028f, -0.822442472f, 0.339492291f, 0.39647162f, -0.847236812f, 0.292982459f, 0.934074223f,
+};
+static const float ambs__set16[2 * 16] = {
+    0.176776692f, 0.0f, -0.225772187f, 0.206825823f, 0.0345580503f, -0.393771172f, 0.28457123f, 0.371172756f,
+    -0.522223175f, -0.0923739299f, 0.494695395f, -0.314684719f, -0.165465921f, 0.615525007f, -0.315561473f, -0.60759443f,
+    0.684642136f, 0.25003022f, -0.712256074f, 0.29400897f, 0.343354493f, -0.733728647f, 0.253730237f, 0.808932006f,
+    -0.764745891f, -0.443185866f, 0.897134006f, -0.197232395f, -0.547506928f, 0.778772235f, -0.126486778f, -0.976089716f,
+};
+static const float ambs__set24[2 * 24] = {
+    0.144337565f, 0.0f, -0.18434222f, 0.16887258f, 0.0282165315f, -0.321512818f, 0.232351422f, 0.303061306f,
+    -0.426393449f, -0.0754229948f, 0.403917104f, -0.256938994f, -0.135102361f, 0.502574086f, -0.257654846f, -0.496098757f,
+    0.559008002f, 0.204148814f, -0.581554651f, 0.240057305f, 0.280347764f, -0.599086881f, 0.207169876f, 0.660490215f,
+    -0.624412417f, -0.361859739f, 0.732506812f, -0.161039576f, -0.447037518f, 0.635864854f, -0.103276014f, -0.796973884f,
+    0.634013474f, 0.534347236f, -0.853183389f, 0.0352818109f, 0.622331798f, -0.619303226f, -0.0416364074f, 0.900425673f,
+    -0.592150688f, -0.709594429f, 0.938032031f, 0.126210883f, -0.794792652f, 0.552996039f, 0.217183068f, -0.965400517f,
+};
+static const float ambs__set32[2 * 32] = {
+    0.125f, 0.0f, -0.159645051f, 0.146247938f, 0.0244362336f, -0.27843827f, 0.201222241f, 0.262458771f,
+    -0.369267553f, -0.0653182343f, 0.349802464f, -0.222515702f, -0.117002077f, 0.435241908f, -0.22313565f, -0.429634124f,
+    0.484115124f, 0.176798061f, -0.503641129f, 0.207895726f, 0.2427883f, -0.518824458f, 0.179414377f, 0.572001278f,
+    -0.540757f, -0.313379735f, 0.634369552f, -0.139464363f, -0.387145847f, 0.550675154f, -0.0894396529f, -0.690199673f,
+    0.549071729f, 0.462758273f, -0.738878489f, 0.0305549446f, 0.538955152f, -0.536332309f, -0.0360581875f, 0.779791534f,
+    -0.512817562f, -0.614526808f, 0.812359571f, 0.109301835f, -0.688310623f, 0.478908628f, 0.188086063f, -0.836061358f,
+    0.435033262f, 0.759191036f, -0.85044843f, -0.27131623f, 0.826102376f, -0.38168025f, -0.357888192f, 0.855155587f,
+    -0.319407344f, -0.888033748f, 0.84990865f, 0.446688145f, -0.944034636f, 0.248844504f, 0.536595821f, -0.834529757f,
+};
+static const float ambs__set64[2 * 64] = {
+    0.0883883461f, 0.0f, -0.112886094f, 0.103412911f, 0.0172790252f, -0.196885586f, 0.142285615f, 0.185586378f,
+    -0.261111587f, -0.046186965f, 0.247347698f, -0.157342359f, -0.0827329606f, 0.307762504f, -0.157780737f, -0.303797215f,
+    0.342321068f, 0.12501511f, -0.356128037f, 0.147004485f, 0.171677247f, -0.366864324f, 0.126865119f, 0.404466003f,
+    -0.382372946f, -0.221592933f, 0.448567003f, -0.0986161977f, -0.273753464f, 0.389386117f, -0.0632433891f, -0.488044858f,
+    0.388252378f, 0.327219516f, -0.522466004f, 0.021605609f, 0.381098837f, -0.379244238f, -0.0254969876f, 0.551395893f,
+    -0.362616748f, -0.43453607f, 0.574424982f, 0.0772880688f, -0.486709118f, 0.338639528f, 0.132996932f, -0.591184676f,
+    0.307614982f, 0.536829114f, -0.601357818f, -0.19184956f, 0.584142625f, -0.269888699f, -0.253065169f, 0.60468632f,
+    -0.225855097f, -0.627934694f, 0.600976169f, 0.315856218f, -0.667533278f, 0.175959632f, 0.379430532f, -0.590101659f,
+    0.120699093f, 0.702313483f, -0.572007835f, -0.442995012f, 0.73170191f, -0.0606200099f, -0.505760252f, 0.546712041f,
+    0.00368402805f, -0.755181372f, 0.514304936f, 0.566946149f, -0.772294879f, -0.071576111f, 0.625787318f, -0.474950254f,
+    -0.142380565f, 0.782649517f, -0.42888394f, -0.681539476f, 0.785920143f, 0.215388119f, -0.73348552f, 0.37641266f,
+    0.289861679f, -0.781852126f, 0.317911476f, 0.780941606f, -0.77026391f, -0.365042448f, 0.823263288f, -0.253820866f,
+    -0.440156519f, 0.751049101f, -0.184643239f, -0.85985136f, 0.724177361f, 0.514421701f, -0.890157342f, 0.110938601f,
+    0.587054253f, -0.689695418f, 0.0333198979f, 0.913688838f, -0.647726953f, -0.657276392f, 0.930014133f, 0.0475522466f,
+    -0.724323094f, 0.59847182f, 0.130975321f, -0.938766718f, 0.542204916f, 0.7874493f, -0.939649045f, -0.216211051f,
+    0.845936775f, -0.479273945f, -0.302491903f, 0.932435632f, -0.410097092f, -0.899101138f, 0.916975856f, 0.389027953f,
+};
+
+AMBSHADOW_DEF const float *ambs_sample_set(int count)
+{
+#define AMBS__SET_CASE(n) if (count == n) return ambs__set##n;
+    AMBS_SAMPLE_SET_COUNTS(AMBS__SET_CASE)
+#undef AMBS__SET_CASE
+    return NULL;
+}
+
 AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
 {
     switch (r) {
@@ -865,6 +1036,8 @@ AMBSHADOW_DEF ambs_ambient_params ambs_ambient_default(void)
     p.threshold = 0.01f;
     p.cutoff = 0.08f;
     p.layer_spacing = AMBS_SEED_LAYER_SPACING;
+    p.interleave = 0;
+    p.half_resolution = 0;
     return p;
 }
 
@@ -889,9 +1062,13 @@ static ambs_result ambs__check_ambient_params(const ambs_ambient_params *p)
     const float *s = p->samples ? p->samples : ambs__seed_samples;
     int max = p->samples ? AMBS_MAX_SAMPLES : AMBS_SEED_SAMPLE_COUNT;
     ambs_result r;
-    int i;
+    int i, points;
+    if (p->interleave != 0 && p->interleave != 1) return AMBS_ERR_BAD_ARGUMENT;
+    if (p->half_resolution != 0 && p->half_resolution != 1) return AMBS_ERR_BAD_ARGUMENT;
+    if (p->interleave) max /= 4;
     if (p->sample_count < 1 || p->sample_count > max) return AMBS_ERR_BAD_SAMPLE_COUNT;
-    for (i = 0; i < 2 * p->sample_count; ++i) {
+    points = p->sample_count * (p->interleave ? 4 : 1);
+    for (i = 0; i < 2 * points; ++i) {
         if (!ambs__finite(s[i])) return AMBS_ERR_NOT_FINITE;
         if (s[i] < -1.0f || s[i] > 1.0f) return AMBS_ERR_BAD_SAMPLES;
     }
@@ -917,15 +1094,21 @@ AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
 {
     const float *s;
     ambs_result r;
-    int i;
+    float scale;
+    int i, subsets, n;
     if (!plan || !params) return AMBS_ERR_NULL_POINTER;
     if ((r = ambs__check_ambient_params(params)) != AMBS_OK) return r;
     s = params->samples ? params->samples : ambs__seed_samples;
     memset(plan, 0, sizeof *plan);
-    plan->count = params->sample_count;
-    for (i = 0; i < plan->count; ++i) {
-        plan->dx[i] = ambs__round_offset(params->offset_x, s[2 * i], params->spread_x);
-        plan->dy[i] = ambs__round_offset(params->offset_y, s[2 * i + 1], params->spread_y);
+    n = plan->count = params->sample_count;
+    plan->interleave = params->interleave;
+    plan->half_resolution = params->half_resolution;
+    subsets = plan->interleave ? 4 : 1;
+    scale = plan->half_resolution ? 0.5f : 1.0f; /* exact: a power of two */
+    for (i = 0; i < n * subsets; ++i) { /* point i is tap i / subsets of subset i % subsets */
+        int at = (i % subsets) * n + i / subsets;
+        plan->dx[at] = ambs__round_offset(params->offset_x * scale, s[2 * i], params->spread_x * scale);
+        plan->dy[at] = ambs__round_offset(params->offset_y * scale, s[2 * i + 1], params->spread_y * scale);
     }
     plan->layer_spacing = params->layer_spacing ? params->layer_spacing : AMBS_SEED_LAYER_SPACING;
     /* float * 255 * S / 4 is exact in double (24 + 8 + 8 bits, a power of
@@ -938,6 +1121,7 @@ AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
     plan->threshold = params->threshold;
     plan->cutoff = params->cutoff;
     plan->depth_scale = (float)(4.0 / plan->layer_spacing);
+    plan->tap_weight = (float)(16.0 / plan->count);
     return AMBS_OK;
 }
 
@@ -949,8 +1133,12 @@ static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
     const int reach = 2 * (int)AMBS_MAX_SHIFT + 1;
     int i;
     if (!plan) return AMBS_ERR_NULL_POINTER;
-    if (plan->count < 1 || plan->count > AMBS_MAX_SAMPLES) return AMBS_ERR_BAD_SAMPLE_COUNT;
-    for (i = 0; i < plan->count; ++i)
+    if ((plan->interleave != 0 && plan->interleave != 1) ||
+        (plan->half_resolution != 0 && plan->half_resolution != 1))
+        return AMBS_ERR_BAD_ARGUMENT;
+    if (plan->count < 1 || plan->count * (plan->interleave ? 4 : 1) > AMBS_MAX_SAMPLES)
+        return AMBS_ERR_BAD_SAMPLE_COUNT;
+    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i)
         if (plan->dx[i] < -reach || plan->dx[i] > reach || plan->dy[i] < -reach || plan->dy[i] > reach)
             return AMBS_ERR_BAD_OFFSET;
     if (plan->level_min < 1) return AMBS_ERR_BAD_THRESHOLD;
@@ -958,26 +1146,36 @@ static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
         return AMBS_ERR_BAD_CUTOFF;
     if (plan->layer_spacing < 1 || plan->layer_spacing > 255 || !(plan->depth_scale > 0.0f))
         return AMBS_ERR_BAD_LAYER_SPACING;
+    if (!(plan->tap_weight > 0.0f && plan->tap_weight <= 16.0f)) return AMBS_ERR_BAD_SAMPLE_COUNT;
     return AMBS_OK;
 }
 
 /* Section 8's finish: n casting samples whose level differences sum to
    lsum. lsum * 1024 / S is the sum of the differences in the seed's
-   1/256 levels, rounded once (no tie for odd S; half up for even S). */
+   1/256 levels, rounded once (no tie for odd S; half up for even S); the
+   sum of N taps weighs 16 / N, rounded once more, to the nearest level. */
 static int ambs__ambient_from_sums(const ambs_ambient_plan *plan, int n, int lsum)
 {
     int seed_q = (1024 * lsum + plan->layer_spacing / 2) / plan->layer_spacing;
-    int a = 255 * 256 - (n * plan->cutoff_q - seed_q);
+    int a = 255 * 256 * plan->count - 16 * (n * plan->cutoff_q - seed_q);
     if (a < 0) a = 0;
-    return (a + 128) >> 8;
+    return (a + 128 * plan->count) / (256 * plan->count);
+}
+
+/* The first of pixel (x, y)'s taps in the plan's offsets. */
+static int ambs__subset(const ambs_ambient_plan *plan, int x, int y)
+{
+    if (!plan->interleave) return 0;
+    return plan->count * (int)((((unsigned)x + (unsigned)plan->pattern_x) & 1u) +
+                               2u * (((unsigned)y + (unsigned)plan->pattern_y) & 1u));
 }
 
 static int ambs__ambient_u8_pixel(const ambs_ambient_plan *plan, const unsigned char *depth,
                                   size_t stride, int width, int height, int x, int y)
 {
     int base = depth[(size_t)y * stride + (size_t)x];
-    int n = 0, lsum = 0, i;
-    for (i = 0; i < plan->count; ++i) {
+    int n = 0, lsum = 0, i, first = ambs__subset(plan, x, y);
+    for (i = first; i < first + plan->count; ++i) {
         int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
         int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
         int level = depth[(size_t)sy * stride + (size_t)sx] - base;
@@ -1091,6 +1289,7 @@ enum { AMBS__s2_LANES = 16 };
 #define ambs__s2_shr16(v, n) _mm_srl_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__s2_sar16(v, n) _mm_sra_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__s2_or16(a, b) _mm_or_si128(a, b)
+#define ambs__s2_sel(m, a, b) _mm_or_si128(_mm_andnot_si128(m, a), _mm_and_si128(m, b)) /* m ? b : a */
 typedef __m128i ambs__s2_V32;
 #define ambs__s2_splat32(x) _mm_set1_epi32(x)
 #define ambs__s2_add32(a, b) _mm_add_epi32(a, b)
@@ -1148,6 +1347,7 @@ enum { AMBS__a2_LANES = 32 };
 #define ambs__a2_shr16(v, n) _mm256_srl_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__a2_sar16(v, n) _mm256_sra_epi16(v, _mm_cvtsi32_si128(n))
 #define ambs__a2_or16(a, b) _mm256_or_si256(a, b)
+#define ambs__a2_sel(m, a, b) _mm256_blendv_epi8(a, b, m)
 typedef __m256i ambs__a2_V32;
 #define ambs__a2_splat32(x) _mm256_set1_epi32(x)
 #define ambs__a2_add32(a, b) _mm256_add_epi32(a, b)
@@ -1201,6 +1401,7 @@ enum { AMBS__ne_LANES = 16 };
 #define ambs__ne_shr16(v, n) vshlq_u16(v, vdupq_n_s16((int16_t)-(n)))
 #define ambs__ne_sar16(v, n) vreinterpretq_u16_s16(vshlq_s16(vreinterpretq_s16_u16(v), vdupq_n_s16((int16_t)-(n))))
 #define ambs__ne_or16(a, b) vorrq_u16(a, b)
+#define ambs__ne_sel(m, a, b) vbslq_u8(m, b, a)
 typedef uint32x4_t ambs__ne_V32;
 #define ambs__ne_splat32(x) vdupq_n_u32((uint32_t)(x))
 #define ambs__ne_add32(a, b) vaddq_u32(a, b)
@@ -1263,6 +1464,7 @@ enum { AMBS__wa_LANES = 16 };
 #define ambs__wa_shr16(v, n) wasm_u16x8_shr(v, (uint32_t)(n))
 #define ambs__wa_sar16(v, n) wasm_i16x8_shr(v, (uint32_t)(n))
 #define ambs__wa_or16(a, b) wasm_v128_or(a, b)
+#define ambs__wa_sel(m, a, b) wasm_v128_bitselect(b, a, m)
 typedef v128_t ambs__wa_V32;
 #define ambs__wa_splat32(x) wasm_i32x4_splat(x)
 #define ambs__wa_add32(a, b) wasm_i32x4_add(a, b)
@@ -1332,9 +1534,15 @@ typedef struct ambs__amb_k {
     int count, level_min, level_max;
     int chunk;                                       /* samples a byte sum holds */
     int pow2, up, down, low_shift, low_mask, cl, ch; /* the 16-bit finish    */
-    uint64_t recip;                                  /* other S: 2^40/S + 1  */
+    int wshift;                                      /* 16 / N = 2^wshift    */
+    uint64_t recip, recip_n;                         /* 2^40/S + 1, 2^40/(256 N) + 1 */
     const ambs_ambient_plan *plan;
     ptrdiff_t off[AMBS_MAX_SAMPLES];                 /* this row's samples  */
+    ptrdiff_t off2[AMBS_MAX_SAMPLES];                /* interleaved: those of
+                                                        the odd columns    */
+    int odd;                                         /* (x + pattern_x) & 1 at x = 0 */
+    unsigned char alt[2][32];                        /* lanes taking off2, by
+                                                        a block's parity   */
 } ambs__amb_k;
 
 static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
@@ -1350,7 +1558,9 @@ static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
     /* u = L - level_min is at most level_max - level_min where it casts, so
        that many samples' u sum in a byte before they are widened */
     k->chunk = plan->level_max > plan->level_min ? 255 / (plan->level_max - plan->level_min) : AMBS_MAX_SAMPLES;
-    k->pow2 = (1 << s) == plan->layer_spacing;
+    /* the 16-bit finish takes N | 16 taps as 16 / N times their n and SL */
+    for (k->wshift = 0; (plan->count << k->wshift) < 16; ++k->wshift) {}
+    k->pow2 = (1 << s) == plan->layer_spacing && (plan->count << k->wshift) == 16;
     kk = 10 - s;
     k->up = kk >= 8 ? kk - 8 : 0;
     k->down = kk < 8 ? 8 - kk : 0;
@@ -1359,6 +1569,12 @@ static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
     k->cl = plan->cutoff_q & 255;
     k->ch = plan->cutoff_q >> 8;
     k->recip = ((uint64_t)1 << 40) / (uint64_t)plan->layer_spacing + 1;
+    k->recip_n = ((uint64_t)1 << 40) / (uint64_t)(256 * plan->count) + 1;
+    k->odd = (int)((unsigned)plan->pattern_x & 1u);
+    for (kk = 0; kk < 32; ++kk) {
+        k->alt[0][kk] = (unsigned char)(kk & 1 ? 255 : 0);
+        k->alt[1][kk] = (unsigned char)(kk & 1 ? 0 : 255);
+    }
 }
 
 /* floor((1024 SL + floor(S/2)) / S) by multiplication: the numerator is
@@ -1370,20 +1586,23 @@ static int ambs__div_exact(const ambs__amb_k *k, int lsum)
     return (int)((num * k->recip) >> 40);
 }
 
+/* (the numerator is below 2^23 and 256 N at most 2^14: exact as above) */
 static int ambs__ambient_finish(const ambs__amb_k *k, int n, int lsum)
 {
-    int a = 255 * 256 - (n * k->plan->cutoff_q - ambs__div_exact(k, lsum));
+    int count = k->plan->count;
+    int a = 255 * 256 * count - 16 * (n * k->plan->cutoff_q - ambs__div_exact(k, lsum));
     if (a < 0) a = 0;
-    return (a + 128) >> 8;
+    return (int)(((uint64_t)(a + 128 * count) * k->recip_n) >> 40);
 }
 
-/* One interior pixel, unclamped: the same sums in scalar. */
-static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t at)
+/* One interior pixel at column x, unclamped: the same sums in scalar. */
+static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t at, int x)
 {
     int base = depth[at], n = 0, lsum = 0, i;
     unsigned range = (unsigned)(k->level_max - k->level_min);
+    const ptrdiff_t *off = (x + k->odd) & 1 ? k->off2 : k->off;
     for (i = 0; i < k->count; ++i) { /* branch-free: random depth mispredicts */
-        int level = depth[at + k->off[i]] - base;
+        int level = depth[at + off[i]] - base;
         int casts = (unsigned)(level - k->level_min) <= range;
         n += casts;
         lsum += level & -casts;
@@ -1399,18 +1618,25 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
         (x) = (x1) - AMBS__##P##_LANES;                                                               \
     }
 
+/* Sample i's depths for a block: interleaved (IL, a constant 1), the odd
+   columns' from their own subset. */
+#define AMBS__AMBIENT_TAP(P, IL, i)                                                                   \
+    ((IL) ? ambs__##P##_sel(alt, ambs__##P##_load(p + k->off[i]), ambs__##P##_load(p + k->off2[i]))   \
+          : ambs__##P##_load(p + k->off[i]))
+
 /* One sample i of a block: u = L - level_min, the mask of the casting
    lanes, the count and the byte sum of u. */
-#define AMBS__AMBIENT_SAMPLE(P, i)                                                                    \
+#define AMBS__AMBIENT_SAMPLE(P, IL, i)                                                                \
     do {                                                                                              \
-        ambs__##P##_V8 u = ambs__##P##_sub8(ambs__##P##_subs_u8(ambs__##P##_load(p + k->off[i]), b), lmin); \
+        ambs__##P##_V8 u = ambs__##P##_sub8(ambs__##P##_subs_u8(AMBS__AMBIENT_TAP(P, IL, i), b), lmin); \
         ambs__##P##_V8 m = ambs__##P##_eq8(ambs__##P##_subs_u8(u, range), zero);                      \
         n = ambs__##P##_sub8(n, m); /* a true mask byte is 255: -1 */                                 \
         acc = ambs__##P##_add8(acc, ambs__##P##_and(u, m));                                           \
     } while (0)
 
 /* The vector kernel for target P: pixels [x, x1) of a row starting at
-   depth + row, in blocks of the target's lanes; returns where it stopped. */
+   depth + row, in blocks of the target's lanes; returns where it stopped.
+   NAME is made twice: plain, and interleaved (IL 1). */
 #define AMBS__AMBIENT_KERNEL(P, SUMIX)                                                                \
     static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_finish(const ambs__amb_k *k,                  \
                                                               ambs__##P##_V16 n, ambs__##P##_V16 sl) \
@@ -1426,8 +1652,12 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
             ambs__##P##_mul16(n, ambs__##P##_splat16(k->ch)));                                        \
         return ambs__##P##_sub16(t, ambs__##P##_subs_u16(t, ambs__##P##_splat16(255))); /* min 255 */ \
     }                                                                                                 \
-    static AMBS__##P##_ATTR int ambs__##P##_ambient_span(const ambs__amb_k *k, const unsigned char *depth, \
-                                                         ptrdiff_t row, int x, int x1, unsigned char *dst) \
+    AMBS__AMBIENT_SPAN(P, SUMIX, ambient_span, 0)                                                     \
+    AMBS__AMBIENT_SPAN(P, SUMIX, ambient_span_il, 1)
+
+#define AMBS__AMBIENT_SPAN(P, SUMIX, NAME, IL)                                                        \
+    static AMBS__##P##_ATTR int ambs__##P##_##NAME(const ambs__amb_k *k, const unsigned char *depth,  \
+                                                   ptrdiff_t row, int x, int x1, unsigned char *dst)  \
     {                                                                                                 \
         const ambs__##P##_V8 lmin = ambs__##P##_splat8(k->level_min);                                 \
         const ambs__##P##_V8 range = ambs__##P##_splat8(k->level_max - k->level_min);                 \
@@ -1441,10 +1671,12 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
             AMBS__LAST_BLOCK(P, start, x, x1);                                                        \
             const unsigned char *p = depth + row + x;                                                 \
             const ambs__##P##_V8 b = ambs__##P##_load(p);                                             \
+            const ambs__##P##_V8 alt = ambs__##P##_load(k->alt[(x + k->odd) & 1]);                    \
             ambs__##P##_V8 n = ambs__##P##_zero();                                                    \
+            (void)alt;                                                                                \
             if (flat || block % 8 == 0) { /* the block's nearest sample: within threshold? */         \
                 ambs__##P##_V8 hi = b;                                                                \
-                for (i = 0; i < k->count; ++i) hi = ambs__##P##_max_u8(hi, ambs__##P##_load(p + k->off[i])); \
+                for (i = 0; i < k->count; ++i) hi = ambs__##P##_max_u8(hi, AMBS__AMBIENT_TAP(P, IL, i)); \
                 flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_subs_u8(hi, b), below));   \
                 if (flat) {                                                                           \
                     ambs__##P##_store(dst + x, ambs__##P##_splat8(255));                              \
@@ -1456,9 +1688,9 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
                 ambs__##P##_V8 acc = ambs__##P##_zero();                                              \
                 int end = i + k->chunk < k->count ? i + k->chunk : k->count;                          \
                 for (; i < end; ++i) {                                                                \
-                    AMBS__AMBIENT_SAMPLE(P, i);                                                       \
+                    AMBS__AMBIENT_SAMPLE(P, IL, i);                                                   \
                     if (++i == end) break; /* two a turn: less loop for the same work */              \
-                    AMBS__AMBIENT_SAMPLE(P, i);                                                       \
+                    AMBS__AMBIENT_SAMPLE(P, IL, i);                                                   \
                 }                                                                                     \
                 s_lo = ambs__##P##_add16(s_lo, ambs__##P##_lo16(acc));                                \
                 s_hi = ambs__##P##_add16(s_hi, ambs__##P##_hi16(acc));                                \
@@ -1467,9 +1699,12 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
             s_lo = ambs__##P##_add16(s_lo, ambs__##P##_mul16(nl, ambs__##P##_splat16(k->level_min))); \
             nl = ambs__##P##_hi16(n);                                                                 \
             s_hi = ambs__##P##_add16(s_hi, ambs__##P##_mul16(nl, ambs__##P##_splat16(k->level_min))); \
-            if (k->pow2) {                                                                            \
-                ambs__##P##_store(dst + x, ambs__##P##_pack16(ambs__##P##_finish(k, ambs__##P##_lo16(n), s_lo), \
-                                                              ambs__##P##_finish(k, ambs__##P##_hi16(n), s_hi))); \
+            if (k->pow2) { /* N | 16 taps count 16 / N times */                                       \
+                ambs__##P##_V16 n_lo = ambs__##P##_shl16(ambs__##P##_lo16(n), k->wshift);             \
+                ambs__##P##_V16 n_hi = ambs__##P##_shl16(ambs__##P##_hi16(n), k->wshift);             \
+                ambs__##P##_store(dst + x, ambs__##P##_pack16(                                        \
+                    ambs__##P##_finish(k, n_lo, ambs__##P##_shl16(s_lo, k->wshift)),                  \
+                    ambs__##P##_finish(k, n_hi, ambs__##P##_shl16(s_hi, k->wshift))));                \
                 continue;                                                                             \
             }                                                                                         \
             ambs__##P##_store(counts, n);                                                             \
@@ -1685,6 +1920,9 @@ AMBS__BLUR_KERNEL(wa)
 static int ambs__ambient_span(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
                               int x1, unsigned char *dst)
 {
+    if (k->plan->interleave) {
+        AMBS__BEST(ambient_span_il, (k, depth, row, x, x1, dst));
+    }
     AMBS__BEST(ambient_span, (k, depth, row, x, x1, dst));
 }
 static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x, int x1,
@@ -1756,7 +1994,7 @@ static void ambs__ambient_edge(const ambs__amb_k *k, const ambs__amb_k *ks, cons
         for (i = 0; i < k->count; ++i) /* sample i's row, from column x + dx */
             ambs__gather_clamped(seg + 64 * (i + 1), depth + row + k->off[i] - plan->dx[i], width, x + plan->dx[i]);
         j = ambs__ambient_span(ks, seg, 0, 0, AMBS__SEG, res);
-        for (; j < n; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(ks, seg, j);
+        for (; j < n; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(ks, seg, j, j);
         memcpy(dst + x, res, (size_t)n);
     }
 }
@@ -1770,22 +2008,34 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
     int x, y, i, x_first, x_last, dx_min = 0, dx_max = 0;
     ambs__amb_k_init(&k, plan);
     ks = k;
-    for (i = 0; i < plan->count; ++i) {
+    for (i = 0; i < plan->count; ++i) ks.off[i] = ks.off2[i] = 64 * (i + 1);
+    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) { /* every subset's reach */
         dx_min = plan->dx[i] < dx_min ? plan->dx[i] : dx_min;
         dx_max = plan->dx[i] > dx_max ? plan->dx[i] : dx_max;
-        ks.off[i] = 64 * (i + 1);
     }
     ambs__interior(width, dx_min, dx_max, &x_first, &x_last);
     if (x_last < x_first) x_last = x_first = width; /* no interior column */
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
         unsigned char *dst = first_out + (size_t)(y - y0) * os;
-        for (i = 0; i < plan->count; ++i) /* the sample's row, clamped, relative to this row */
-            k.off[i] = (ptrdiff_t)((size_t)ambs__clamp(y + plan->dy[i], 0, height - 1) * ds) - row + plan->dx[i];
-        ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst);
+        int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
+        for (i = 0; i < plan->count; ++i) { /* the sample's row, clamped, relative to this row */
+            k.off[i] = (ptrdiff_t)((size_t)ambs__clamp(y + plan->dy[even + i], 0, height - 1) * ds) - row +
+                       plan->dx[even + i];
+            k.off2[i] = (ptrdiff_t)((size_t)ambs__clamp(y + plan->dy[odd + i], 0, height - 1) * ds) - row +
+                        plan->dx[odd + i];
+        }
+        if (plan->interleave) { /* the edge columns pixel by pixel, clamped */
+            for (x = 0; x < x_first; ++x)
+                dst[x] = (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
+            for (x = x_last; x < width; ++x)
+                dst[x] = (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
+        } else {
+            ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst);
+            ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst);
+        }
         x = ambs__ambient_span(&k, depth, row, x_first, x_last, dst);
-        for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x);
-        ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst);
+        for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x, x);
     }
 }
 
@@ -1819,12 +2069,12 @@ static float ambs__ambient_f32_pixel(const ambs_ambient_plan *plan, const float 
 {
     float base = *ambs__f32_at(depth, stride, x, y);
     float ambient = 1.0f;
-    int i;
-    for (i = 0; i < plan->count; ++i) {
+    int i, first = ambs__subset(plan, x, y);
+    for (i = first; i < first + plan->count; ++i) {
         int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
         int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
         float diff = (*ambs__f32_at(depth, stride, sx, sy) - base) * plan->depth_scale;
-        if (diff < plan->cutoff && diff > plan->threshold) ambient -= plan->cutoff - diff;
+        if (diff < plan->cutoff && diff > plan->threshold) ambient -= (plan->cutoff - diff) * plan->tap_weight;
     }
     return ambient < 0.0f ? 0.0f : (ambient > 1.0f ? 1.0f : ambient);
 }
@@ -1864,6 +2114,7 @@ AMBSHADOW_DEF ambs_blur_params ambs_blur_default(void)
 {
     ambs_blur_params p;
     p.sigma = 2.0f;
+    p.shape = AMBS_BLUR_GAUSSIAN;
     p.depth_aware = 0;
     p.depth_tolerance = 0.01f;
     return p;
@@ -1881,7 +2132,10 @@ AMBSHADOW_DEF ambs_result ambs_blur_plan_init(ambs_blur_plan *plan,
         return AMBS_ERR_BAD_SIGMA;
     if (params->depth_tolerance < 0.0f || params->depth_tolerance > 1.0f)
         return AMBS_ERR_BAD_TOLERANCE;
+    if (params->shape != AMBS_BLUR_GAUSSIAN && params->shape != AMBS_BLUR_BOX) return AMBS_ERR_BAD_ARGUMENT;
     radius = (int)ceil((double)params->sigma * 3.0);
+    if (params->shape == AMBS_BLUR_BOX) /* variance r (r + 1) / 3 = sigma^2 */
+        radius = (int)floor((sqrt(1.0 + 12.0 * (double)params->sigma * (double)params->sigma) - 1.0) / 2.0 + 0.5);
     memset(plan, 0, sizeof *plan);
     plan->radius = radius;
     plan->depth_aware = params->depth_aware != 0;
@@ -1892,7 +2146,7 @@ AMBSHADOW_DEF ambs_result ambs_blur_plan_init(ambs_blur_plan *plan,
     }
     for (k = -radius; k <= radius; ++k) {
         double s = (double)params->sigma;
-        w[k + radius] = exp(-(double)(k * k) / (2.0 * s * s));
+        w[k + radius] = params->shape == AMBS_BLUR_BOX ? 1.0 : exp(-(double)(k * k) / (2.0 * s * s));
         total += w[k + radius];
     }
     for (k = 0; k <= 2 * radius; ++k) {
@@ -2098,6 +2352,254 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8_reference(const ambs_blur_plan *plan,
 }
 
 /* ---- composite --------------------------------------------------------- */
+
+AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
+    const float *src, int width, int height, int src_stride,
+    float *tmp, int tmp_stride, float *dst, int dst_stride)
+{
+    const int fs = (int)sizeof(float);
+    size_t ss, ts, os;
+    ambs_result r;
+    int pass, x, y, k;
+    if ((r = ambs__check_blur_plan(plan)) != AMBS_OK) return r;
+    if ((r = ambs__check_image(src, width, height, src_stride, fs, fs, &ss)) != AMBS_OK ||
+        (r = ambs__check_image(tmp, width, height, tmp_stride, fs, fs, &ts)) != AMBS_OK ||
+        (r = ambs__check_image(dst, width, height, dst_stride, fs, fs, &os)) != AMBS_OK)
+        return r;
+    if (ambs__overlap(src, ss, fs, tmp, ts, fs, width, height) ||
+        ambs__overlap(src, ss, fs, dst, os, fs, width, height) ||
+        ambs__overlap(tmp, ts, fs, dst, os, fs, width, height))
+        return AMBS_ERR_OVERLAP;
+    for (pass = 0; pass < 2; ++pass) { /* horizontal src -> tmp, vertical tmp -> dst */
+        const unsigned char *in = pass ? (const unsigned char *)tmp : (const unsigned char *)src;
+        unsigned char *to = pass ? (unsigned char *)dst : (unsigned char *)tmp;
+        size_t is = pass ? ts : ss, ds = pass ? os : ts;
+        for (y = 0; y < height; ++y)
+            for (x = 0; x < width; ++x) {
+                double sum = 0.0;
+                for (k = -plan->radius; k <= plan->radius; ++k) {
+                    int tx = pass ? x : ambs__clamp(x + k, 0, width - 1);
+                    int ty = pass ? ambs__clamp(y + k, 0, height - 1) : y;
+                    sum += plan->weight[k + plan->radius] * (double)*ambs__f32_at((const float *)(const void *)in, is, tx, ty);
+                }
+                ((float *)(void *)(to + (size_t)y * ds))[x] = (float)(sum / 65536.0);
+            }
+    }
+    return AMBS_OK;
+}
+
+/* ---- half resolution ------------------------------------------------------ */
+
+AMBSHADOW_DEF ambs_result ambs_downsample_u8(const unsigned char *depth, int width, int height,
+    int depth_stride, unsigned char *half, int half_stride)
+{
+    size_t ds, hs;
+    ambs_result r;
+    int hw = AMBS_HALF_SIZE(width), hh = AMBS_HALF_SIZE(height), x, y;
+    if ((r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||
+        (r = ambs__check_image(half, hw, hh, half_stride, 1, 1, &hs)) != AMBS_OK)
+        return r;
+    if (ambs__overlaps_image(half, hs * (size_t)(hh - 1) + (size_t)hw, depth, ds, 1, width, height))
+        return AMBS_ERR_OVERLAP;
+    for (y = 0; y < hh; ++y)
+        for (x = 0; x < hw; ++x) half[(size_t)y * hs + (size_t)x] = depth[(size_t)(2 * y) * ds + (size_t)(2 * x)];
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(const unsigned char *half_ambient, int half_stride,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride, int y0, int y1)
+{
+    size_t hs, ds, os;
+    ambs_result r;
+    int hw = AMBS_HALF_SIZE(width), hh = AMBS_HALF_SIZE(height), x, y, c;
+    if ((r = ambs__check_image(half_ambient, hw, hh, half_stride, 1, 1, &hs)) != AMBS_OK ||
+        (r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||
+        (r = ambs__check_image(out, width, height, out_stride, 1, 1, &os)) != AMBS_OK ||
+        (r = ambs__check_rows(height, y0, y1)) != AMBS_OK)
+        return r;
+    if (ambs__overlap(depth, ds, 1, out, os, 1, width, height) ||
+        ambs__overlaps_image(half_ambient, hs * (size_t)(hh - 1) + (size_t)hw, out, os, 1, width, height))
+        return AMBS_ERR_OVERLAP;
+    for (y = y0; y < y1; ++y) {
+        /* the co-located half row first, then the nearer neighbour */
+        int cy[2];
+        cy[0] = y >> 1;
+        cy[1] = ambs__clamp(y & 1 ? cy[0] + 1 : cy[0] - 1, 0, hh - 1);
+        for (x = 0; x < width; ++x) {
+            int cx[2], d = depth[(size_t)y * ds + (size_t)x], best = 0, best_diff = 256;
+            cx[0] = x >> 1;
+            cx[1] = ambs__clamp(x & 1 ? cx[0] + 1 : cx[0] - 1, 0, hw - 1);
+            for (c = 0; c < 4; ++c) { /* (0,0), (1,0), (0,1), (1,1); the first nearest wins */
+                int diff = depth[(size_t)(2 * cy[c >> 1]) * ds + (size_t)(2 * cx[c & 1])] - d;
+                if (diff < 0) diff = -diff;
+                if (diff < best_diff) {
+                    best_diff = diff;
+                    best = c;
+                }
+            }
+            out[(size_t)y * os + (size_t)x] = half_ambient[(size_t)cy[best >> 1] * hs + (size_t)cx[best & 1]];
+        }
+    }
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_upsample_u8(const unsigned char *half_ambient, int half_stride,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride)
+{
+    return ambs_upsample_u8_rows(half_ambient, half_stride, depth, width, height, depth_stride, out,
+                                 out_stride, 0, height);
+}
+
+/* ---- the converged reference ------------------------------------------------ */
+
+/* share[(qy - qy0) * nx + qx - qx0]: the part of the unit disc's area whose
+   point s lands on offset q = floor(offset + s * spread + 0.5), in double:
+   s_x in 1024 strips per cell column (midpoints), each strip's chord
+   split exactly between the cells it crosses. */
+static void ambs__disc_shares(double ox, double sx, double oy, double sy, int qx0, int nx, int qy0, int ny,
+                              double *share)
+{
+    long strips = 1024L * nx, i;
+    double total = 0.0, step = 2.0 / (double)strips;
+    int j;
+    memset(share, 0, sizeof(double) * (size_t)nx * (size_t)ny);
+    for (i = 0; i < strips; ++i) {
+        double s = -1.0 + ((double)i + 0.5) * step, chord = sqrt(1.0 - s * s);
+        int qx = (int)floor(ox + s * sx + 0.5) - qx0;
+        double *col = share + ambs__clamp(qx, 0, nx - 1);
+        if (sy == 0.0) {
+            col[(size_t)ambs__clamp((int)floor(oy + 0.5) - qy0, 0, ny - 1) * (size_t)nx] += 2.0 * chord * step;
+            continue;
+        }
+        for (j = 0; j < ny; ++j) { /* the chord's length inside cell row j, in s units */
+            double lo = ((double)(qy0 + j) - 0.5 - oy) / sy, hi = ((double)(qy0 + j) + 0.5 - oy) / sy;
+            lo = lo < -chord ? -chord : lo;
+            hi = hi > chord ? chord : hi;
+            if (hi > lo) col[(size_t)j * (size_t)nx] += (hi - lo) * step;
+        }
+    }
+    for (j = 0; j < nx * ny; ++j) total += share[j];
+    for (j = 0; j < nx * ny; ++j) share[j] /= total;
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *params,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    float *out, int out_stride)
+{
+    const int fs = (int)sizeof(float);
+    ambs_ambient_params p;
+    ambs_ambient_plan plan;
+    size_t ds, os;
+    ambs_result r;
+    double *share, *acc;
+    int qx0, qy0, nx, ny, x, y, q;
+    if (!params) return AMBS_ERR_NULL_POINTER;
+    p = *params;
+    p.half_resolution = 0; /* the reference is of the full-size geometry */
+    if ((r = ambs_ambient_plan_init(&plan, &p)) != AMBS_OK) return r;
+    if (p.spread_x > 256.0f || p.spread_y > 256.0f) return AMBS_ERR_BAD_SPREAD;
+    if ((r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||
+        (r = ambs__check_image(out, width, height, out_stride, fs, fs, &os)) != AMBS_OK)
+        return r;
+    if (ambs__overlap(depth, ds, 1, out, os, fs, width, height)) return AMBS_ERR_OVERLAP;
+    qx0 = (int)floor((double)p.offset_x - (double)p.spread_x + 0.5);
+    qy0 = (int)floor((double)p.offset_y - (double)p.spread_y + 0.5);
+    nx = (int)floor((double)p.offset_x + (double)p.spread_x + 0.5) - qx0 + 1;
+    ny = (int)floor((double)p.offset_y + (double)p.spread_y + 0.5) - qy0 + 1;
+    share = (double *)AMBSHADOW_MALLOC(sizeof(double) * ((size_t)nx * (size_t)ny + (size_t)width));
+    if (!share) return AMBS_ERR_OUT_OF_MEMORY;
+    acc = share + (size_t)nx * (size_t)ny;
+    ambs__disc_shares(p.offset_x, p.spread_x, p.offset_y, p.spread_y, qx0, nx, qy0, ny, share);
+    for (y = 0; y < height; ++y) {
+        const unsigned char *base = depth + (size_t)y * ds;
+        float *row = (float *)(void *)((unsigned char *)out + (size_t)y * os);
+        memset(acc, 0, sizeof(double) * (size_t)width);
+        for (q = 0; q < nx * ny; ++q) { /* section 8's darkness of the offset, by its share */
+            const unsigned char *src = depth + (size_t)ambs__clamp(y + qy0 + q / nx, 0, height - 1) * ds;
+            int dx = qx0 + q % nx;
+            if (share[q] == 0.0) continue;
+            for (x = 0; x < width; ++x) {
+                int level = src[ambs__clamp(x + dx, 0, width - 1)] - base[x];
+                if (level >= plan.level_min && level <= plan.level_max)
+                    acc[x] += share[q] * ((double)plan.cutoff_q - 1024.0 * level / plan.layer_spacing);
+            }
+        }
+        for (x = 0; x < width; ++x) { /* 16 samples' worth, in levels */
+            double a = 255.0 - 16.0 * acc[x] / 256.0;
+            row[x] = (float)(a < 0.0 ? 0.0 : a);
+        }
+    }
+    AMBSHADOW_FREE(share);
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_measure_error(const unsigned char *map, int map_stride,
+    const float *ref, int ref_stride, int width, int height, ambs_error *e)
+{
+    const int fs = (int)sizeof(float);
+    size_t ms, rs;
+    ambs_result r;
+    double sum = 0.0, sq = 0.0, shaded = 0.0;
+    int x, y;
+    if (!e) return AMBS_ERR_NULL_POINTER;
+    if ((r = ambs__check_image(map, width, height, map_stride, 1, 1, &ms)) != AMBS_OK ||
+        (r = ambs__check_image(ref, width, height, ref_stride, fs, fs, &rs)) != AMBS_OK)
+        return r;
+    memset(e, 0, sizeof *e);
+    for (y = 0; y < height; ++y)
+        for (x = 0; x < width; ++x) {
+            double v = map[(size_t)y * ms + (size_t)x], f = *ambs__f32_at(ref, rs, x, y), d = v > f ? v - f : f - v;
+            if (!(d <= e->max_abs)) e->max_abs = d; /* a NaN reference shows as NaN */
+            sum += d;
+            sq += d * d;
+            if (v < 255.0 || f < 255.0) {
+                shaded += d;
+                ++e->shaded_pixels;
+            }
+        }
+    e->mean_abs = sum / ((double)width * height);
+    e->psnr_db = sq > 0.0 ? 10.0 * log10(255.0 * 255.0 * (double)width * height / sq) : 999.0;
+    e->shaded_mean_abs = e->shaded_pixels ? shaded / (double)e->shaded_pixels : 0.0;
+    return AMBS_OK;
+}
+
+/* ---- quality levels ----------------------------------------------------------- */
+
+typedef struct ambs__quality_row {
+    const char *name, *what;
+    int taps, set, interleave, half;
+    ambs_blur_shape shape;
+} ambs__quality_row;
+#define AMBS__QUALITY_ROW(NAME, name, taps, set, il, half, shape, what) {name, what, taps, set, il, half, shape},
+static const ambs__quality_row ambs__qualities[AMBS_QUALITY_COUNT] = {AMBS_QUALITIES(AMBS__QUALITY_ROW)};
+#undef AMBS__QUALITY_ROW
+
+AMBSHADOW_DEF ambs_result ambs_quality_apply(ambs_quality q, ambs_ambient_params *ambient, ambs_blur_params *blur)
+{
+    const ambs__quality_row *row;
+    if ((int)q < 0 || q >= AMBS_QUALITY_COUNT) return AMBS_ERR_BAD_ARGUMENT;
+    row = &ambs__qualities[q];
+    if (ambient) {
+        ambient->sample_count = row->taps;
+        ambient->samples = row->set ? ambs_sample_set(row->set) : NULL;
+        ambient->interleave = row->interleave;
+        ambient->half_resolution = row->half;
+    }
+    if (blur) blur->shape = row->shape;
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF const char *ambs_quality_name(ambs_quality q)
+{
+    return (int)q < 0 || q >= AMBS_QUALITY_COUNT ? NULL : ambs__qualities[q].name;
+}
+
+AMBSHADOW_DEF const char *ambs_quality_description(ambs_quality q)
+{
+    return (int)q < 0 || q >= AMBS_QUALITY_COUNT ? NULL : ambs__qualities[q].what;
+}
 
 AMBSHADOW_DEF ambs_composite_params ambs_composite_default(void)
 {
@@ -2540,6 +3042,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
        its constants in #defines before this text (a loop of constant length
        over a constant array, which a compiler unrolls). */
     "uniform sampler2D u_depth;\n"
+    "uniform ivec2 u_pattern;\n"
     "#ifndef AMBS_N\n"
     "uniform int u_count;\n"
     "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n"
@@ -2547,24 +3050,28 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform int u_level_max;\n"
     "uniform int u_cutoff_q;\n"
     "uniform int u_spacing;\n"
+    "uniform int u_interleave;\n"
     "#define AMBS_N u_count\n"
     "#define AMBS_OFF(i) u_offset[i]\n"
     "#define AMBS_LMIN u_level_min\n"
     "#define AMBS_LMAX u_level_max\n"
     "#define AMBS_CUTOFF_Q u_cutoff_q\n"
     "#define AMBS_SPACING u_spacing\n"
+    "#define AMBS_IL (u_interleave != 0)\n"
     "#endif\n"
     "out vec4 o_ambient;\n"
     "void main() {\n"
     "    ivec2 size = textureSize(u_depth, 0);\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    /* interleaved: the subset of the pixel's CPU coordinates (row 0 = top) */
+    "    int first = AMBS_IL ? AMBS_N * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;\n"
     /* levels as floats: integers below 2^24, so every sum and compare is
        exact, and no int conversion or branch per tap */
     "    float base = floor(texelFetch(u_depth, p, 0).r * 255.0 + 0.5);\n"
     "    float nf = 0.0;\n"
     "    float lf = 0.0;\n"
     "    for (int i = 0; i < AMBS_N; ++i) {\n"
-    "        ivec2 q = clamp(p + AMBS_OFF(i), ivec2(0), size - 1);\n"
+    "        ivec2 q = clamp(p + AMBS_OFF(first + i), ivec2(0), size - 1);\n"
     "        float level = floor(texelFetch(u_depth, q, 0).r * 255.0 + 0.5) - base;\n"
     "        float c = float(level >= float(AMBS_LMIN) && level <= float(AMBS_LMAX));\n"
     "        nf += c;\n"
@@ -2573,8 +3080,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    int n = int(nf);\n"
     "    int lsum = int(lf);\n"
     "    int seed_q = (1024 * lsum + AMBS_SPACING / 2) / AMBS_SPACING;\n"
-    "    int a = max(0, 255 * 256 - (n * AMBS_CUTOFF_Q - seed_q));\n"
-    "    o_ambient = vec4(float((a + 128) >> 8) / 255.0);\n"
+    "    int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));\n"
+    "    o_ambient = vec4(float((a + 128 * AMBS_N) / (256 * AMBS_N)) / 255.0);\n"
     "}\n",
     /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions. */
     "uniform sampler2D u_depth;\n"
@@ -2583,16 +3090,20 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform float u_threshold;\n"
     "uniform float u_cutoff;\n"
     "uniform float u_depth_scale;\n"
+    "uniform float u_tap_weight;\n"
+    "uniform int u_interleave;\n"
+    "uniform ivec2 u_pattern;\n"
     "out vec4 o_ambient;\n"
     "void main() {\n"
     "    ivec2 size = textureSize(u_depth, 0);\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    "    int first = u_interleave != 0 ? u_count * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;\n"
     "    float base = texelFetch(u_depth, p, 0).r;\n"
     "    float ambient = 1.0;\n"
     "    for (int i = 0; i < u_count; ++i) {\n"
-    "        ivec2 q = clamp(p + u_offset[i], ivec2(0), size - 1);\n"
+    "        ivec2 q = clamp(p + u_offset[first + i], ivec2(0), size - 1);\n"
     "        float diff = (texelFetch(u_depth, q, 0).r - base) * u_depth_scale;\n"
-    "        if (diff < u_cutoff && diff > u_threshold) ambient -= u_cutoff - diff;\n"
+    "        if (diff < u_cutoff && diff > u_threshold) ambient -= (u_cutoff - diff) * u_tap_weight;\n"
     "    }\n"
     "    o_ambient = vec4(clamp(ambient, 0.0, 1.0));\n"
     "}\n",
@@ -2737,7 +3248,8 @@ static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
 #define AMBS__UNIFORMS(X) \
     X(RECT, rect) X(TARGET, target) X(SPRITE, sprite) X(ORIGIN, origin) X(LAYER, layer) X(DEPTH, depth) \
     X(COUNT, count) X(OFFSET, offset) X(LEVEL_MIN, level_min) X(LEVEL_MAX, level_max) X(CUTOFF_Q, cutoff_q) X(SPACING, spacing) \
-    X(THRESHOLD, threshold) X(CUTOFF, cutoff) X(DEPTH_SCALE, depth_scale) X(SRC, src) X(DIR, dir) X(RADIUS, radius) \
+    X(THRESHOLD, threshold) X(CUTOFF, cutoff) X(DEPTH_SCALE, depth_scale) X(TAP_WEIGHT, tap_weight) \
+    X(INTERLEAVE, interleave) X(PATTERN, pattern) X(SRC, src) X(DIR, dir) X(RADIUS, radius) \
     X(WEIGHT, weight) X(AWARE, aware) X(TOLERANCE, tolerance) X(COLOUR, colour) X(AMBIENT, ambient) X(VIEW, view) \
     X(STRENGTH, strength) X(TINT, tint) X(GREY, grey)
 #define AMBS__U_ENUM(NAME, name) AMBS__U_##NAME,
@@ -2752,7 +3264,7 @@ enum { AMBS__GL_SPECIAL = 8 };
 typedef struct ambs__gl_special {
     unsigned int program;
     int is_blur;                 /* which plan below is the key            */
-    int depth_loc, src_loc, dir_loc;
+    int depth_loc, src_loc, dir_loc, pattern_loc;
     unsigned long used;
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
@@ -2989,9 +3501,9 @@ static int ambs__same_plan(const ambs_ambient_plan *a, const ambs_ambient_plan *
 {
     int i;
     if (a->count != b->count || a->level_min != b->level_min || a->level_max != b->level_max ||
-        a->cutoff_q != b->cutoff_q || a->layer_spacing != b->layer_spacing)
+        a->cutoff_q != b->cutoff_q || a->layer_spacing != b->layer_spacing || a->interleave != b->interleave)
         return 0;
-    for (i = 0; i < a->count; ++i)
+    for (i = 0; i < a->count * (a->interleave ? 4 : 1); ++i)
         if (a->dx[i] != b->dx[i] || a->dy[i] != b->dy[i]) return 0;
     return 1;
 }
@@ -3001,10 +3513,10 @@ static int ambs__same_plan(const ambs_ambient_plan *a, const ambs_ambient_plan *
 static void ambs__gl_plan_defines(const ambs_ambient_plan *plan, char *buf, size_t size)
 {
     size_t n = 0;
-    int i;
-    n += (size_t)snprintf(buf + n, size - n, "#define AMBS_N %d\nconst ivec2 ambs_off[%d] = ivec2[%d](",
-                          plan->count, plan->count, plan->count);
-    for (i = 0; i < plan->count && n < size; ++i)
+    int i, taps = plan->count * (plan->interleave ? 4 : 1);
+    n += (size_t)snprintf(buf + n, size - n, "#define AMBS_N %d\n#define AMBS_IL %s\nconst ivec2 ambs_off[%d] = ivec2[%d](",
+                          plan->count, plan->interleave ? "true" : "false", taps, taps);
+    for (i = 0; i < taps && n < size; ++i)
         n += (size_t)snprintf(buf + n, size - n, "%sivec2(%d, %d)", i ? ", " : "", plan->dx[i], -plan->dy[i]);
     if (n < size)
         snprintf(buf + n, size - n,
@@ -3070,6 +3582,7 @@ static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambie
     if (blur) slot->blur = *blur;
     else slot->plan = *plan;
     slot->depth_loc = g->gl.GetUniformLocation(slot->program, "u_depth");
+    slot->pattern_loc = g->gl.GetUniformLocation(slot->program, "u_pattern");
     slot->src_loc = g->gl.GetUniformLocation(slot->program, "u_src");
     slot->dir_loc = g->gl.GetUniformLocation(slot->program, "u_dir");
     slot->used = ++g->clock;
@@ -3481,6 +3994,7 @@ static ambs_result ambs__gl_chain_init(const ambs_gl *g, const ambs_gl_passes *p
     c->colour = p->colour_texture ? p->colour_texture : g->texture[AMBS_GL_COLOUR];
     if ((r = ambs__check_plan(c->ambient)) != AMBS_OK || (r = ambs__check_blur_plan(c->blur)) != AMBS_OK ||
         (r = ambs__check_composite(&c->composite)) != AMBS_OK ||
+        (r = c->ambient->half_resolution ? AMBS_ERR_BAD_ARGUMENT : AMBS_OK) != AMBS_OK || /* CPU only, so far */
         (r = ambs__gl_check_name(g, p->depth_texture, 0)) != AMBS_OK ||
         (r = ambs__gl_check_name(g, p->colour_texture, 0)) != AMBS_OK)
         return r;
@@ -3494,22 +4008,26 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
     int prog = c->depth_is_float ? AMBS__PROG_AMBIENT_F32 : AMBS__PROG_AMBIENT_U8;
     const int *u = g->uniform[prog];
     const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan, NULL);
-    if (sp) { /* the plan compiled in: no uniforms but the depth texture */
+    if (sp) { /* the plan compiled in: no uniforms but the depth texture and the pattern */
         ambs__gl_use(g, sp->program, g->fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->width, g->height);
         ambs__gl_bind_at(g, sp->depth_loc, 0, c->depth);
+        if (sp->pattern_loc >= 0) g->gl.Uniform2i(sp->pattern_loc, plan->pattern_x, plan->pattern_y);
         g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
         return;
     }
     /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
-    for (i = 0; i < plan->count; ++i) {
+    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
         offsets[2 * i] = plan->dx[i];
         offsets[2 * i + 1] = -plan->dy[i];
     }
     ambs__gl_pass(g, prog, g->fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->width, g->height);
     ambs__gl_bind(g, prog, AMBS__U_DEPTH, 0, c->depth);
     g->gl.Uniform1i(u[AMBS__U_COUNT], plan->count);
-    g->gl.Uniform2iv(u[AMBS__U_OFFSET], plan->count, offsets);
+    g->gl.Uniform2iv(u[AMBS__U_OFFSET], plan->count * (plan->interleave ? 4 : 1), offsets);
+    g->gl.Uniform1i(u[AMBS__U_INTERLEAVE], plan->interleave);
+    g->gl.Uniform2i(u[AMBS__U_PATTERN], plan->pattern_x, plan->pattern_y);
     if (c->depth_is_float) {
+        g->gl.Uniform1f(u[AMBS__U_TAP_WEIGHT], plan->tap_weight);
         g->gl.Uniform1f(u[AMBS__U_THRESHOLD], plan->threshold);
         g->gl.Uniform1f(u[AMBS__U_CUTOFF], plan->cutoff);
         g->gl.Uniform1f(u[AMBS__U_DEPTH_SCALE], plan->depth_scale);

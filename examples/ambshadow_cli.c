@@ -23,7 +23,16 @@
 /* Every option: the flag, its value's name ("" for none), its help. The
    usage text and the "takes a value" test both come from here. */
 #define CLI_OPTIONS(X)                                                                         \
-    X("--samples", "N", "Poisson samples of the seed's set, 1..16 (default 16)")              \
+    X("--quality", "NAME", "a named level: seed (the defaults), low, medium, high, ultra\n"    \
+      "                        (docs/bench.md measures each; later flags override it)")       \
+    X("--samples", "N", "the project's N-point spiral, N = 4, 8, 12, 16, 24, 32 or 64\n"      \
+      "                        (default: the seed's own 16 points)")                          \
+    X("--interleave", "", "each pixel of a 2x2 tile takes N/4 taps of its own (N from\n"     \
+      "                        --samples, default 16); the blur hides the pattern")           \
+    X("--half-res", "", "the ambient at half resolution, upsampled by nearest depth")         \
+    X("--blur-approx", "KIND", "box (a box of the sigma's variance, fewer taps) or none")     \
+    X("--report", "", "print each pass's time and the error against the converged\n"         \
+      "                        reference (the mean over infinitely many samples)")            \
     X("--spread", "PX[,PY]", "sample disc radius in pixels (default 5.6,4.2)")                \
     X("--offset", "DX,DY", "drop offset in pixels, +y down (default 0.8,-1.8)")               \
     X("--threshold", "T", "a caster must be nearer by more than T, depth units (default 0.01)") \
@@ -134,6 +143,7 @@ static int same_file(const char *a, const char *b)
 typedef struct options {
     const char *depth_path, *colour_path, *raw_path, *ambient_path, *out_path;
     int use_float, seed_shader, have_spread, have_offset, quiet;
+    int quality, set, interleave, half, no_blur, box, report; /* quality -1: none */
     float spread[2], offset[2];
     ambs_ambient_params ambient;
     ambs_blur_params blur;
@@ -173,6 +183,7 @@ static int parse_args(int argc, char **argv, options *o)
     o->ambient = ambs_ambient_default();
     o->blur = ambs_blur_default();
     o->composite = ambs_composite_default();
+    o->quality = -1;
     for (i = 1; i < argc; ++i) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -181,9 +192,24 @@ static int parse_args(int argc, char **argv, options *o)
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             print_usage();
             return 1;
+        } else if (!strcmp(a, "--quality")) {
+            int q;
+            for (q = 0; q < AMBS_QUALITY_COUNT && strcmp(v, ambs_quality_name((ambs_quality)q)); ++q) {}
+            if (q == AMBS_QUALITY_COUNT) return fail("--quality %s: needs seed, low, medium, high or ultra", v);
+            o->quality = q;
         } else if (!strcmp(a, "--samples")) {
-            if (!parse_int(v, 1, AMBS_SEED_SAMPLE_COUNT, &o->ambient.sample_count))
-                return fail("--samples %s: needs an integer 1..16 (the seed's set)", v);
+            if (!parse_int(v, 1, AMBS_MAX_SAMPLES, &o->set) || !ambs_sample_set(o->set))
+                return fail("--samples %s: needs 4, 8, 12, 16, 24, 32 or 64 (the project's sets)", v);
+        } else if (!strcmp(a, "--blur-approx")) {
+            o->box = !strcmp(v, "box");
+            o->no_blur = !strcmp(v, "none");
+            if (!o->box && !o->no_blur) return fail("--blur-approx %s: needs box or none", v);
+        } else if (!strcmp(a, "--interleave")) {
+            o->interleave = 1;
+        } else if (!strcmp(a, "--half-res")) {
+            o->half = 1;
+        } else if (!strcmp(a, "--report")) {
+            o->report = 1;
         } else if (!strcmp(a, "--spread")) {
             if (!parse_pair(v, &o->spread[0], &o->spread[1], 1))
                 return fail("--spread %s: needs PX or PX,PY (pixels)", v);
@@ -247,6 +273,7 @@ static int parse_args(int argc, char **argv, options *o)
     if (!o->raw_path && !o->ambient_path && !o->out_path)
         return fail("nothing to write: give --raw, --ambient or --out");
     if (o->out_path && !o->colour_path) return fail("--out %s: needs a colour image after the depth map", o->out_path);
+    if (o->use_float && o->half) return fail("--float --half-res: the float path has no half resolution");
     if (check_output(o, "--raw", o->raw_path, 0) || check_output(o, "--ambient", o->ambient_path, 0) ||
         check_output(o, "--out", o->out_path, 1))
         return 2;
@@ -298,6 +325,59 @@ static ambs_result ambient_via_float(const ambs_ambient_plan *plan, const img *d
     return r;
 }
 
+/* Half resolution: downsample, the half-size ambient, upsample. */
+static ambs_result ambient_half(const ambs_ambient_plan *plan, const img *depth, unsigned char *raw)
+{
+    int w = depth->width, h = depth->height, hw = AMBS_HALF_SIZE(w), hh = AMBS_HALF_SIZE(h);
+    unsigned char *half = (unsigned char *)malloc((size_t)hw * (size_t)hh);
+    unsigned char *half_ambient = (unsigned char *)malloc((size_t)hw * (size_t)hh);
+    ambs_result r = AMBS_ERR_OUT_OF_MEMORY;
+    if (half && half_ambient && (r = ambs_downsample_u8(depth->pixels, w, h, 0, half, 0)) == AMBS_OK &&
+        (r = ambs_ambient_u8(plan, half, hw, hh, 0, half_ambient, 0)) == AMBS_OK)
+        r = ambs_upsample_u8(half_ambient, 0, depth->pixels, w, h, 0, raw, 0);
+    free(half);
+    free(half_ambient);
+    return r;
+}
+
+/* --report: the passes' times and the error of the raw and blurred maps
+   against the converged reference (blurred by the Gaussian of the chosen
+   sigma: the look every setting approximates). */
+static int report(const options *o, const img *depth, const unsigned char *raw, const unsigned char *blurred,
+                  float sigma, double t_ambient, double t_blur, double t_composite)
+{
+    int w = depth->width, h = depth->height, k;
+    size_t n = (size_t)w * (size_t)h;
+    float *conv = (float *)malloc(n * sizeof(float)), *tmp = (float *)malloc(n * sizeof(float));
+    float *conv_blurred = (float *)malloc(n * sizeof(float));
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan gauss;
+    ambs_error e[2];
+    ambs_result r = AMBS_ERR_OUT_OF_MEMORY;
+    bp.sigma = sigma;
+    if (conv && tmp && conv_blurred && (r = ambs_ambient_converged(&o->ambient, depth->pixels, w, h, 0, conv, 0)) == AMBS_OK &&
+        (r = ambs_blur_plan_init(&gauss, &bp)) == AMBS_OK &&
+        (r = ambs_blur_f32(&gauss, conv, w, h, 0, tmp, 0, conv_blurred, 0)) == AMBS_OK &&
+        (r = ambs_measure_error(raw, 0, conv, 0, w, h, &e[0])) == AMBS_OK)
+        r = ambs_measure_error(blurred, 0, conv_blurred, 0, w, h, &e[1]);
+    free(conv);
+    free(tmp);
+    free(conv_blurred);
+    if (r != AMBS_OK) {
+        fprintf(stderr, "ambshadow_cli: --report: %s\n", ambs_result_string(r));
+        return 0;
+    }
+    printf("report: %dx%d, %d taps a pixel%s%s (%s); ambient %.2f ms, blur %.2f ms, composite %.2f ms\n", w, h,
+           o->ambient.sample_count, o->ambient.interleave ? ", interleaved" : "",
+           o->ambient.half_resolution ? ", half resolution" : "", ambs_cpu_path(), t_ambient, t_blur, t_composite);
+    printf("report: error against the converged reference, in levels of 255:\n");
+    for (k = 0; k < 2; ++k)
+        printf("report:   %-8s max %.1f, mean %.3f, PSNR %.1f dB, mean over the %ld shaded pixels %.3f\n",
+               k ? "blurred" : "raw", e[k].max_abs, e[k].mean_abs, e[k].psnr_db, e[k].shaded_pixels,
+               e[k].shaded_mean_abs);
+    return 1;
+}
+
 static double ms_since(clock_t t0) { return 1000.0 * (double)(clock() - t0) / CLOCKS_PER_SEC; }
 
 /* Writes one output; on failure says which file and why. */
@@ -322,6 +402,7 @@ static int run(const options *o_in)
     int status = 1, w, h;
     size_t n, i, shaded = 0;
     double t_ambient, t_blur, t_composite = 0.0;
+    float reference_sigma;
     clock_t t0;
     memset(&colour, 0, sizeof colour);
     if (!img_load_pnm(o.depth_path, &depth, err, sizeof err)) {
@@ -362,6 +443,17 @@ static int run(const options *o_in)
         o.ambient.offset_x = o.offset[0];
         o.ambient.offset_y = o.offset[1];
     }
+    if (o.quality >= 0) ambs_quality_apply((ambs_quality)o.quality, &o.ambient, &o.blur);
+    if (o.interleave && !o.set) o.set = 16;
+    if (o.set) {
+        o.ambient.samples = ambs_sample_set(o.set);
+        o.ambient.sample_count = o.interleave ? o.set / 4 : o.set;
+    }
+    if (o.interleave) o.ambient.interleave = 1;
+    if (o.half) o.ambient.half_resolution = 1;
+    if (o.box) o.blur.shape = AMBS_BLUR_BOX;
+    reference_sigma = o.blur.sigma; /* the look the report measures against */
+    if (o.no_blur) o.blur.sigma = 0.0f;
     if ((r = ambs_ambient_plan_init(&plan, &o.ambient)) != AMBS_OK ||
         (r = ambs_blur_plan_init(&blur, &o.blur)) != AMBS_OK) {
         explain(r, &o);
@@ -376,6 +468,7 @@ static int run(const options *o_in)
     }
     t0 = clock();
     r = o.use_float ? ambient_via_float(&plan, &depth, raw)
+        : o.half    ? ambient_half(&plan, &depth, raw)
                     : ambs_ambient_u8(&plan, depth.pixels, w, h, 0, raw, 0);
     t_ambient = ms_since(t0);
     t0 = clock();
@@ -408,6 +501,7 @@ static int run(const options *o_in)
         (o.out_path && !write_output(o.out_path, final_rgba, w, h, 4)))
         goto done;
     for (i = 0; i < n; ++i) shaded += blurred[i] < 255;
+    if (o.report && !report(&o, &depth, raw, blurred, reference_sigma, t_ambient, t_blur, t_composite)) goto done;
     if (!o.quiet)
         printf("ambshadow_cli: %s %dx%d: ambient %.1f ms, blur %.1f ms, composite %.1f ms; "
                "%.1f%% of pixels shaded; wrote%s%s%s%s%s%s\n",

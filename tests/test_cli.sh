@@ -48,18 +48,27 @@ printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 2\nMAXVAL 255\n' >"$dir/noend.pam"
 printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 2\nMAXVAL 255\nENDHDR\n\001\002\003\004' >"$dir/depth2.pam"
 printf 'P7\nWIDTH 2\nHEIGHT 1\nBOGUS 1\nENDHDR\n' >"$dir/bogus.pam"
 
-loud="--samples 1 --spread 0 --offset 1,0 --blur 0"
+loud="--samples 4 --spread 0 --offset 1,0 --blur 0"
 one="--quiet $loud"
 
-# Good runs: the raw map of a hand-computed case (x=0 sees L=10: 255 - 10.4 -> 245).
-if "$cli" $one --raw "$dir/raw.pgm" "$dir/d.pgm" && printf 'P5\n2 1\n255\n\365\377' | cmp -s - "$dir/raw.pgm"; then ok; else bad "raw map of the hand case"; fi
+# Good runs: the raw map of a hand-computed case (x=0 sees L=10 with all 4
+# taps, each weighing 4 seed samples: 255 - 16 * 10.4 = 88.6 -> 89).
+if "$cli" $one --raw "$dir/raw.pgm" "$dir/d.pgm" && printf 'P5\n2 1\n255\n\131\377' | cmp -s - "$dir/raw.pgm"; then ok; else bad "raw map of the hand case"; fi
 if "$cli" $one --raw "$dir/raw2.pgm" "$dir/comment.pgm" && cmp -s "$dir/raw.pgm" "$dir/raw2.pgm"; then ok; else bad "PGM with a comment"; fi
 if "$cli" $one --float --raw "$dir/rawf.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$dir/rawf.pgm"; then ok; else bad "--float on the hand case"; fi
-# Composite: 200 * 245 / 255 = 192.2 -> 192, alpha kept from the PAM.
-if "$cli" $one --out "$dir/o.ppm" "$dir/d.pgm" "$dir/c.ppm" && printf 'P6\n2 1\n255\n\300\300\300\310\310\310' | cmp -s - "$dir/o.ppm"; then ok; else bad "PPM composite"; fi
+# Composite: 200 * 89 / 255 = 69.8 -> 70, alpha kept from the PAM.
+if "$cli" $one --out "$dir/o.ppm" "$dir/d.pgm" "$dir/c.ppm" && printf 'P6\n2 1\n255\n\106\106\106\310\310\310' | cmp -s - "$dir/o.ppm"; then ok; else bad "PPM composite"; fi
 if "$cli" $one --out "$dir/o.png" --ambient "$dir/a.png" "$dir/d.pgm" "$dir/c.pam" && [ "$(head -c 4 "$dir/o.png" | od -An -c | tr -d ' ')" = "211PNG" ]; then ok; else bad "PNG outputs"; fi
 if "$cli" --quiet --seed-shader --depth-aware --blur 1.5 --ambient "$dir/a.pgm" "$dir/d.pgm" && [ -s "$dir/a.pgm" ]; then ok; else bad "seed shader + depth-aware"; fi
 if "$cli" --help | grep -q -- '--seed-shader'; then ok; else bad "--help"; fi
+# Quality levels and variants run; --report measures against the converged reference.
+for q in seed low medium high ultra; do
+    if "$cli" --quiet --quality $q --ambient "$dir/q.pgm" "$dir/d.pgm" && [ -s "$dir/q.pgm" ]; then ok; else bad "--quality $q"; fi
+done
+if "$cli" --quiet --half-res --samples 12 --blur-approx box --ambient "$dir/h.pgm" "$dir/d.pgm" && [ -s "$dir/h.pgm" ]; then ok; else bad "--half-res"; fi
+if "$cli" --quiet --interleave --samples 32 --blur-approx none --ambient "$dir/i.pgm" "$dir/d.pgm" && [ -s "$dir/i.pgm" ]; then ok; else bad "--interleave"; fi
+# the hand case's converged reference: 255 - 16 (5222 - 2560) / 256 = 88.625; 89 is 0.375 off
+if "$cli" $one --report --raw "$dir/r.pgm" "$dir/d.pgm" | grep -q 'raw      max 0.4, mean 0.188'; then ok; else bad "--report"; fi
 
 o="--raw $dir/out.pgm"
 # Bad files.
@@ -91,6 +100,10 @@ expect_error "three inputs" $o "$dir/d.pgm" "$dir/c.ppm" "$dir/c.ppm"
 expect_error "missing value" "$dir/d.pgm" --raw
 expect_error "samples 0" --samples 0 $o "$dir/d.pgm"
 expect_error "samples 17" --samples 17 $o "$dir/d.pgm"
+expect_error "samples 5" --samples 5 $o "$dir/d.pgm"
+expect_error "quality bogus" --quality bogus $o "$dir/d.pgm"
+expect_error "blur-approx bogus" --blur-approx fast $o "$dir/d.pgm"
+expect_error "float half-res" --float --half-res $o "$dir/d.pgm"
 expect_error "samples text" --samples many $o "$dir/d.pgm"
 expect_error "threshold nan" --threshold nan $o "$dir/d.pgm"
 expect_error "threshold inf" --threshold inf $o "$dir/d.pgm"
@@ -143,9 +156,9 @@ if "$cli" $loud --raw "$dir/r.pgm" "$dir/d.pgm" >"$dir/stdout" && [ "$(wc -l <"$
 if "$cli" --quiet $one --raw "$dir/r.pgm" "$dir/d.pgm" >"$dir/stdout" && [ ! -s "$dir/stdout" ]; then ok; else bad "--quiet"; fi
 
 # Layer spacing, a hand case: depth 0 then 64 at spacing 64 is the seed's
-# 4-level gap: 65280 - (5222 - 1024) = 61082 -> 239 (x=1 clamps: 255).
+# 4-level gap; 16 samples' worth of it: 65280 - 16 (5222 - 1024) < 0 -> 0.
 printf 'P5\n2 1\n255\n\000\100' >"$dir/d64.pgm"
-if "$cli" $one --layer-spacing 64 --raw "$dir/r64.pgm" "$dir/d64.pgm" >/dev/null && printf 'P5\n2 1\n255\n\357\377' | cmp -s - "$dir/r64.pgm"; then ok; else bad "--layer-spacing 64 hand case"; fi
+if "$cli" $one --layer-spacing 64 --raw "$dir/r64.pgm" "$dir/d64.pgm" >/dev/null && printf 'P5\n2 1\n255\n\000\377' | cmp -s - "$dir/r64.pgm"; then ok; else bad "--layer-spacing 64 hand case"; fi
 if "$cli" $one --raw "$dir/r64s.pgm" "$dir/d64.pgm" >/dev/null && printf 'P5\n2 1\n255\n\377\377' | cmp -s - "$dir/r64s.pgm"; then ok; else bad "a 64-level gap casts nothing at the seed's spacing"; fi
 
 echo "$suite: $pass passed, $fail failed"

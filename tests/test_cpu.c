@@ -33,19 +33,40 @@ static void layered_depth(unsigned char *d, int w, int h, unsigned seed)
                 levels[hash2((unsigned)(x / 5) + seed, (unsigned)(y / 4)) % sizeof levels];
 }
 
-/* One sample at a fixed pixel offset: plans whose offsets are known exactly. */
+/* count samples at a fixed pixel offset: plans whose offsets are known
+   exactly. Below 16, the plan's other taps (of 16) sit on the pixel itself
+   (L = 0 never casts), so each of the count weighs one seed sample, 1/16. */
 static ambs_ambient_plan one_offset_plan(int count, float dx, float dy)
 {
     static const float zeros[2 * AMBS_MAX_SAMPLES];
     ambs_ambient_params p = ambs_ambient_default();
     ambs_ambient_plan plan;
+    int i;
     p.sample_count = count;
     p.samples = zeros;
     p.spread_x = p.spread_y = 0.0f;
     p.offset_x = dx;
     p.offset_y = dy;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    for (i = count; i < 16; ++i) plan.dx[i] = plan.dy[i] = 0;
+    if (count < 16) {
+        plan.count = 16;
+        plan.tap_weight = 1.0f;
+    }
     return plan;
+}
+
+/* 16 taps for spread 1 and offset (1, 0): tap 0 one pixel right, the
+   other 15 on the pixel itself, so the one casts as one seed sample. */
+static const float one_right_of_16[32] = {0, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0,
+                                          -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0};
+static void one_right_params(ambs_ambient_params *p)
+{
+    p->sample_count = 16;
+    p->samples = one_right_of_16;
+    p->spread_x = p->spread_y = 1.0f;
+    p->offset_x = 1.0f;
+    p->offset_y = 0.0f;
 }
 
 /* ---- result strings ------------------------------------------------------- */
@@ -332,7 +353,13 @@ static void test_fast_matches_reference(void)
             p.cutoff = p.threshold + 0.001f + (float)((r >> 7) % 300) / 1000.0f;
             if (p.cutoff > 1.0f || trial % 5 == 0) p.cutoff = 1.0f; /* cutoff_q 65280: 16 bits unsigned */
             if (trial % 3 == 1) p.layer_spacing = (int)((r >> 11) % 256); /* 0 = 4 */
+            if (trial % 4 && trial % 7 < 3) { /* interleaved: 4 subsets of 1..16 taps */
+                p.interleave = 1;
+                p.sample_count = 1 + (int)(r % (AMBS_MAX_SAMPLES / 4));
+            }
             CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+            plan.pattern_x = (int)(r % 7) - 3;
+            plan.pattern_y = (int)((r >> 4) % 5) - 2;
             for (y = 0; y < h; ++y)
                 for (i = 0; i < stride; ++i)
                     d[y * stride + i] = (unsigned char)(trial % 2 ? hash2((unsigned)i, (unsigned)y + r) % 256
@@ -345,6 +372,264 @@ static void test_fast_matches_reference(void)
             bad += memcmp(fast, ref, (size_t)(stride * h)) != 0;
         }
     CHECK_EQ_INT(bad, 0);
+}
+
+/* ---- sample sets and quality variants ---------------------------------------- */
+
+/* Every set lies in the unit disc, its points at least 1.5 / sqrt(N)
+   apart (the manual's promise), and N taps at one offset darken as 16 do. */
+static void test_sample_sets(void)
+{
+#define SET_COUNT(n) n,
+    static const int counts[] = {AMBS_SAMPLE_SET_COUNTS(SET_COUNT)};
+#undef SET_COUNT
+    static const unsigned char depth[2] = {100, 110};
+    size_t k;
+    int i, j;
+    CHECK(ambs_sample_set(5) == NULL && ambs_sample_set(0) == NULL && ambs_sample_set(128) == NULL);
+    for (k = 0; k < sizeof counts / sizeof counts[0]; ++k) {
+        int n = counts[k];
+        const float *s = ambs_sample_set(n);
+        double closest = 9.0;
+        ambs_ambient_plan plan;
+        unsigned char out[2];
+        CHECK(s != NULL);
+        if (!s) continue;
+        for (i = 0; i < n; ++i) {
+            CHECK(s[2 * i] * s[2 * i] + s[2 * i + 1] * s[2 * i + 1] <= 1.0f);
+            for (j = 0; j < i; ++j) {
+                double d = hypot(s[2 * i] - s[2 * j], s[2 * i + 1] - s[2 * j + 1]);
+                closest = d < closest ? d : closest;
+            }
+        }
+        CHECK(closest * sqrt((double)n) >= 1.5);
+        /* n taps one pixel right weigh 16 / n each: L = 10 over 16 seed
+           samples is 16 (5222 - 2560) > 65280 - ... -> 89 (as the seed's 16) */
+        plan = one_offset_plan(n, 1.0f, 0.0f);
+        if (n >= 16) {
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 2, 1, 0, out, 0), AMBS_OK);
+            CHECK_EQ_INT(out[0], 89);
+        }
+    }
+}
+
+/* Interleaved: each pixel gets exactly the ambient of its own subset's
+   plan (points 4i + k), at any scroll origin. */
+static void test_interleave_is_subsets(void)
+{
+    enum { W = 41, H = 23 };
+    static unsigned char d[W * H], all[W * H], ref[W * H], one[W * H];
+    static const int origins[][2] = {{0, 0}, {1, 0}, {0, 1}, {-3, 6}};
+    const float *set = ambs_sample_set(32);
+    float sub[2 * 8];
+    size_t o;
+    int k, i, x, y, bad = 0;
+    layered_depth(d, W, H, 5);
+    for (o = 0; o < 4; ++o) {
+        ambs_ambient_params p = ambs_ambient_default();
+        ambs_ambient_plan plan, sp;
+        p.samples = set;
+        p.sample_count = 8;
+        p.interleave = 1;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        plan.pattern_x = origins[o][0];
+        plan.pattern_y = origins[o][1];
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, all, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, W, H, 0, ref, 0, 0, H), AMBS_OK);
+        CHECK(memcmp(all, ref, sizeof all) == 0);
+        for (k = 0; k < 4; ++k) {
+            ambs_ambient_params q = p;
+            for (i = 0; i < 8; ++i) {
+                sub[2 * i] = set[2 * (4 * i + k)];
+                sub[2 * i + 1] = set[2 * (4 * i + k) + 1];
+            }
+            q.samples = sub;
+            q.interleave = 0;
+            CHECK_EQ_INT(ambs_ambient_plan_init(&sp, &q), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&sp, d, W, H, 0, one, 0), AMBS_OK);
+            for (y = 0; y < H; ++y)
+                for (x = 0; x < W; ++x)
+                    if ((((x + origins[o][0]) & 1) + 2 * ((y + origins[o][1]) & 1)) == k)
+                        bad += all[y * W + x] != one[y * W + x];
+        }
+    }
+    CHECK_EQ_INT(bad, 0);
+}
+
+/* Shimmer: scrolling the map by one pixel (and the pattern's origin with
+   it) scrolls the ambient exactly, away from the borders, for every
+   full-resolution integer variant. */
+static void test_shimmer_is_zero(void)
+{
+    enum { W = 90, H = 60, M = 12 };
+    static unsigned char d[W * H], moved[W * H], a[W * H], b[W * H];
+    int variant, x, y, sx, bad = 0;
+    layered_depth(d, W, H, 11);
+    for (variant = 0; variant < 3; ++variant)
+        for (sx = 0; sx < 2; ++sx) { /* scroll in x, then in y */
+            ambs_ambient_params p = ambs_ambient_default();
+            ambs_ambient_plan plan;
+            int ox = sx ? 0 : 1, oy = sx ? 1 : 0;
+            if (variant) {
+                p.samples = ambs_sample_set(variant == 1 ? 24 : 64);
+                p.sample_count = variant == 1 ? 24 : 16;
+                p.interleave = variant == 2;
+            }
+            CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, a, 0), AMBS_OK);
+            for (y = 0; y < H; ++y) /* the world moved by (-ox, -oy) on screen */
+                for (x = 0; x < W; ++x) moved[y * W + x] = d[(y + oy) % H * W + (x + ox) % W];
+            plan.pattern_x += ox; /* the camera's scroll */
+            plan.pattern_y += oy;
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, moved, W, H, 0, b, 0), AMBS_OK);
+            for (y = M; y < H - M; ++y)
+                for (x = M; x < W - M; ++x) bad += b[y * W + x] != a[(y + oy) * W + x + ox];
+        }
+    CHECK_EQ_INT(bad, 0);
+}
+
+/* Half resolution: the downsample takes the even pixels, the upsample the
+   nearest-depth candidate of section 8 (transcribed again here), on odd
+   sizes and any row split. */
+static void test_half_resolution(void)
+{
+    static const int sizes[][2] = {{1, 1}, {3, 2}, {2, 3}, {333, 77}};
+    size_t k;
+    for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k) {
+        int w = sizes[k][0], h = sizes[k][1], hw = AMBS_HALF_SIZE(w), hh = AMBS_HALF_SIZE(h), x, y, c, bad = 0;
+        size_t n = (size_t)w * (size_t)h;
+        unsigned char *d = (unsigned char *)malloc(n), *half = (unsigned char *)malloc(n);
+        unsigned char *ha = (unsigned char *)malloc(n), *up = (unsigned char *)malloc(n), *up2 = (unsigned char *)malloc(n);
+        ambs_ambient_params p = ambs_ambient_default();
+        ambs_ambient_plan plan;
+        if (!d || !half || !ha || !up || !up2) return;
+        layered_depth(d, w, h, (unsigned)k);
+        CHECK_EQ_INT(ambs_downsample_u8(d, w, h, 0, half, 0), AMBS_OK);
+        for (y = 0; y < hh; ++y)
+            for (x = 0; x < hw; ++x) bad += half[y * hw + x] != d[2 * y * w + 2 * x];
+        p.half_resolution = 1;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, half, hw, hh, 0, ha, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_upsample_u8(ha, 0, d, w, h, 0, up, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_upsample_u8_rows(ha, 0, d, w, h, 0, up2, 0, 0, h / 2), AMBS_OK);
+        CHECK_EQ_INT(ambs_upsample_u8_rows(ha, 0, d, w, h, 0, up2, 0, h / 2, h), AMBS_OK);
+        CHECK(memcmp(up, up2, n) == 0);
+        for (y = 0; y < h; ++y)
+            for (x = 0; x < w; ++x) {
+                int cxs[2] = {x / 2, x % 2 ? x / 2 + 1 : x / 2 - 1}, cys[2] = {y / 2, y % 2 ? y / 2 + 1 : y / 2 - 1};
+                int best = -1, bd = 999;
+                for (c = 0; c < 4; ++c) {
+                    int cx = cxs[c % 2] < 0 ? 0 : cxs[c % 2] >= hw ? hw - 1 : cxs[c % 2];
+                    int cy = cys[c / 2] < 0 ? 0 : cys[c / 2] >= hh ? hh - 1 : cys[c / 2];
+                    int diff = abs(d[2 * cy * w + 2 * cx] - d[y * w + x]);
+                    if (diff < bd) {
+                        bd = diff;
+                        best = ha[cy * hw + cx];
+                    }
+                }
+                bad += up[y * w + x] != best;
+            }
+        CHECK_EQ_INT(bad, 0);
+        /* the plan's offsets are the full plan's geometry halved */
+        CHECK_EQ_INT(plan.dx[0], (int)floor(0.4 + 0.5 * 5.6 * ambs_seed_samples()[0] + 0.5));
+        CHECK_EQ_INT(ambs_upsample_u8(ha, 0, d, w, h, 0, (unsigned char *)d, 0), AMBS_ERR_OVERLAP);
+        free(d);
+        free(half);
+        free(ha);
+        free(up);
+        free(up2);
+    }
+}
+
+/* The converged reference on cases with a known answer: flat depth is
+   255; a vertical step edge (L = 10 nearer to the right) shades a pixel m
+   columns left of it by the disc's share beyond x = (m - 0.5) / spread:
+   the circular segment (acos c - c sqrt(1 - c^2)) / pi. */
+static void test_converged_reference(void)
+{
+    enum { W = 40, H = 9, EDGE = 25 };
+    static unsigned char d[W * H];
+    static float out[W * H];
+    ambs_ambient_params p = ambs_ambient_default();
+    int x, y;
+    double worst = 0.0;
+    p.spread_x = 6.0f;
+    p.spread_y = 3.0f;
+    p.offset_x = p.offset_y = 0.0f;
+    memset(d, 77, sizeof d);
+    CHECK_EQ_INT(ambs_ambient_converged(&p, d, W, H, 0, out, 0), AMBS_OK);
+    for (x = 0; x < W * H; ++x) CHECK(out[x] == 255.0f);
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x) d[y * W + x] = (unsigned char)(x >= EDGE ? 110 : 100);
+    CHECK_EQ_INT(ambs_ambient_converged(&p, d, W, H, 0, out, 0), AMBS_OK);
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x) {
+            int m = EDGE - x;
+            double c = (m - 0.5) / 6.0, share = x >= EDGE ? 0.0 : c >= 1.0 ? 0.0 : (acos(c) - c * sqrt(1.0 - c * c)) / 3.141592653589793;
+            double want = 255.0 - 16.0 * share * (5222.0 - 2560.0) / 256.0;
+            double e = fabs(out[y * W + x] - (want < 0.0 ? 0.0 : want));
+            worst = e > worst ? e : worst;
+        }
+    CHECK(worst < 0.01);
+    p.spread_x = 300.0f;
+    CHECK_EQ_INT(ambs_ambient_converged(&p, d, W, H, 0, out, 0), AMBS_ERR_BAD_SPREAD);
+}
+
+/* The error measure by hand, the float blur against the 8-bit one, the
+   box blur's weights, the quality levels. */
+static void test_error_blur_levels(void)
+{
+    static const unsigned char map[4] = {255, 250, 255, 0};
+    static const float ref[4] = {255.0f, 252.5f, 254.0f, 0.0f};
+    enum { W = 30, H = 20 };
+    static unsigned char src[W * H], tmp[W * H], dst[W * H];
+    static float fs[W * H], ft[W * H], fd[W * H];
+    ambs_error e;
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan blur;
+    ambs_ambient_params ap = ambs_ambient_default(), seed = ambs_ambient_default();
+    ambs_ambient_plan p1, p2;
+    int i, q;
+    CHECK_EQ_INT(ambs_measure_error(map, 0, ref, 0, 4, 1, &e), AMBS_OK);
+    CHECK(e.max_abs == 2.5 && e.mean_abs == 3.5 / 4 && e.shaded_pixels == 3 && fabs(e.shaded_mean_abs - 3.5 / 3) < 1e-12);
+    CHECK(fabs(e.psnr_db - 10.0 * log10(255.0 * 255.0 * 4 / (2.5 * 2.5 + 1.0))) < 1e-9);
+    CHECK_EQ_INT(ambs_measure_error(map, 0, ref, 0, 1, 1, &e), AMBS_OK);
+    CHECK(e.psnr_db == 999.0 && e.shaded_pixels == 0);
+    for (i = 0; i < W * H; ++i) fs[i] = src[i] = (unsigned char)hash2((unsigned)i, 3u);
+    for (q = 0; q < 2; ++q) {
+        bp.shape = q ? AMBS_BLUR_BOX : AMBS_BLUR_GAUSSIAN;
+        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&blur, src, W, H, 0, NULL, 0, tmp, 0, dst, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_f32(&blur, fs, W, H, 0, ft, 0, fd, 0), AMBS_OK);
+        for (i = 0; i < W * H; ++i) CHECK(fabs(fd[i] - dst[i]) <= 1.0); /* two roundings */
+    }
+    CHECK_EQ_INT(blur.radius, 3); /* r (r + 1) / 3 = 4 */
+    for (i = 0; i < 7; ++i) CHECK(blur.weight[i] == 9362 || (i == 3 && blur.weight[i] == 65536 - 6 * 9362));
+    bp.shape = (ambs_blur_shape)2;
+    CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_ERR_BAD_ARGUMENT);
+    /* SEED is the defaults, byte for byte; every level makes a plan */
+    CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_SEED, &ap, NULL), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_plan_init(&p1, &ap), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_plan_init(&p2, &seed), AMBS_OK);
+    CHECK(memcmp(&p1, &p2, sizeof p1) == 0);
+    for (q = 0; q < AMBS_QUALITY_COUNT; ++q) {
+        bp = ambs_blur_default();
+        CHECK_EQ_INT(ambs_quality_apply((ambs_quality)q, &ap, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_plan_init(&p1, &ap), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+        CHECK(ambs_quality_name((ambs_quality)q) != NULL && ambs_quality_description((ambs_quality)q) != NULL);
+        for (i = 0; i < q; ++i) CHECK(strcmp(ambs_quality_name((ambs_quality)q), ambs_quality_name((ambs_quality)i)) != 0);
+    }
+    CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_COUNT, &ap, &bp), AMBS_ERR_BAD_ARGUMENT);
+    CHECK(ambs_quality_name(AMBS_QUALITY_COUNT) == NULL);
+    /* interleave needs 4 * sample_count points; 0/1 flags only */
+    ap = ambs_ambient_default();
+    ap.interleave = 1;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&p1, &ap), AMBS_ERR_BAD_SAMPLE_COUNT); /* 16 seed points: 4 a subset */
+    ap.sample_count = 4;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&p1, &ap), AMBS_OK);
+    ap.interleave = 2;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&p1, &ap), AMBS_ERR_BAD_ARGUMENT);
 }
 
 /* ---- layer spacing ------------------------------------------------------------- */
@@ -415,13 +700,9 @@ static void test_layer_spacing_hand(void)
     static const unsigned char want[8] = {239, 255, 239, 255, 255, 255, 251, 255};
     ambs_ambient_params p = ambs_ambient_default();
     ambs_ambient_plan plan;
-    static const float zeros[2] = {0.0f, 0.0f};
     unsigned char out[8];
     int x;
-    p.sample_count = 1;
-    p.samples = zeros;
-    p.offset_x = 1.0f;
-    p.offset_y = 0.0f;
+    one_right_params(&p);
     p.layer_spacing = 64;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
     CHECK_EQ_INT(plan.level_min, 41);  /* 0.01 * 255 * 64 / 4 = 40.8 */
@@ -971,12 +1252,8 @@ static void test_threshold_on_a_level(void)
     unsigned char out[2];
     float fd[2], fo[2];
     ambs_ambient_params p = ambs_ambient_default();
-    static const float zero[2] = {0.0f, 0.0f};
     ambs_ambient_plan plan;
-    p.sample_count = 1;
-    p.samples = zero;
-    p.offset_x = 1.0f;
-    p.offset_y = 0.0f;
+    one_right_params(&p);
     p.threshold = 0.0f;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
     CHECK_EQ_INT(ambs_ambient_u8(&plan, flat0, 2, 1, 0, out, 0), AMBS_OK);
@@ -1046,7 +1323,8 @@ static void test_huge_and_tiny_params(void)
     p.offset_y = AMBS_MAX_SHIFT;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
     CHECK_EQ_INT(ambs_ambient_u8(&plan, d, 4, 3, 0, out, 0), AMBS_OK);
-    for (i = 0; i < 12; ++i) CHECK_EQ_INT(out[i], i == 11 ? 255 : 245);
+    /* one tap of 1 weighs 16 seed samples: 65280 - 16 (5222 - 2560) = 22688 -> 89 */
+    for (i = 0; i < 12; ++i) CHECK_EQ_INT(out[i], i == 11 ? 255 : 89);
     p.offset_x = -AMBS_MAX_SHIFT;
     p.spread_x = AMBS_MAX_SHIFT; /* spread at its bound too: accepted */
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
@@ -1443,6 +1721,12 @@ int main(int argc, char **argv)
     TEST(test_ambient_f32_non_finite);
     TEST(test_seed_shader_preset);
     TEST(test_fast_matches_reference);
+    TEST(test_sample_sets);
+    TEST(test_interleave_is_subsets);
+    TEST(test_shimmer_is_zero);
+    TEST(test_half_resolution);
+    TEST(test_converged_reference);
+    TEST(test_error_blur_levels);
     TEST(test_fast_path_adversarial);
     TEST(test_cpu_path);
     TEST(test_layer_spacing_matches_seed_scale);

@@ -173,6 +173,7 @@ typedef struct pipeline_case {
     ambs_ambient_params ambient;
     ambs_blur_params blur;
     ambs_composite_params composite;
+    int pattern_x, pattern_y; /* interleaved plans: the scroll origin */
 } pipeline_case;
 
 /* Uploads depth and colour, runs each GL pass and compares each with the
@@ -193,6 +194,8 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     CHECK(raw && tmp && blurred && final_rgba && gpu);
     if (!raw || !tmp || !blurred || !final_rgba || !gpu) return;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &c->ambient), AMBS_OK);
+    plan.pattern_x = c->pattern_x;
+    plan.pattern_y = c->pattern_y;
     CHECK_EQ_INT(ambs_blur_plan_init(&blur, &c->blur), AMBS_OK);
     CHECK_EQ_INT(ambs_ambient_u8(&plan, c->depth, c->w, c->h, 0, raw, 0), AMBS_OK);
     CHECK_EQ_INT(ambs_blur_u8(&blur, raw, c->w, c->h, 0, c->depth, 0, tmp, 0, blurred, 0), AMBS_OK);
@@ -300,6 +303,7 @@ static void test_hard_cases(ambs_gl *ctx)
             pc.depth = d;
             pc.colour = c;
             pc.ambient = ambs_ambient_default();
+            pc.pattern_x = pc.pattern_y = 0;
             if (kind == 1) { /* 64 samples, all one pixel right: sums far past 255 */
                 pc.ambient.sample_count = AMBS_MAX_SAMPLES;
                 pc.ambient.samples = dense;
@@ -334,6 +338,70 @@ static void test_hard_cases(ambs_gl *ctx)
             free(d);
             free(c);
         }
+}
+
+/* Every quality variant with integer arithmetic: the project's sample
+   sets, interleaved at several scroll origins, the box blur, the named
+   levels; CPU == GL byte for byte. Half resolution is the CPU's alone. */
+static void test_quality_variants(ambs_gl *ctx)
+{
+    static const int counts[] = {4, 8, 12, 16, 24, 32, 64}, origins[][2] = {{0, 0}, {1, 0}, {-3, 5}};
+    static const int sizes[][2] = {{1, 1}, {3, 2}, {333, 77}};
+    size_t k, j, o;
+    int q;
+    for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k) {
+        int w = sizes[k][0], h = sizes[k][1];
+        size_t n = (size_t)w * (size_t)h, i;
+        unsigned char *d = (unsigned char *)malloc(n), *c = (unsigned char *)malloc(4 * n);
+        pipeline_case pc;
+        ambs_ambient_plan plan;
+        ambs_gl_passes passes;
+        if (!d || !c) return;
+        hard_depth(d, w, h, 4 + (int)k % 2); /* layers 1 or 16 apart */
+        for (i = 0; i < 4 * n; ++i) c[i] = (unsigned char)hash2((unsigned)i, 9u);
+        memset(&pc, 0, sizeof pc);
+        pc.w = w;
+        pc.h = h;
+        pc.depth = d;
+        pc.colour = c;
+        pc.composite = ambs_composite_default();
+        for (j = 0; j < sizeof counts / sizeof counts[0]; ++j)
+            for (o = 0; o < 3; ++o) {
+                pc.name = o ? "interleaved sample set" : "sample set";
+                pc.ambient = ambs_ambient_default();
+                pc.ambient.layer_spacing = k % 2 ? 16 : 1;
+                pc.ambient.samples = ambs_sample_set(counts[j]);
+                pc.ambient.sample_count = counts[j];
+                if (o) { /* subsets of N / 4 taps */
+                    if (counts[j] % 4) continue;
+                    pc.ambient.interleave = 1;
+                    pc.ambient.sample_count = counts[j] / 4;
+                }
+                pc.pattern_x = origins[o][0];
+                pc.pattern_y = origins[o][1];
+                pc.blur = ambs_blur_default();
+                pc.blur.shape = o == 2 ? AMBS_BLUR_BOX : AMBS_BLUR_GAUSSIAN;
+                check_pipeline(ctx, &pc);
+            }
+        for (q = 0; q < AMBS_QUALITY_COUNT; ++q) {
+            pc.name = ambs_quality_name((ambs_quality)q);
+            pc.ambient = ambs_ambient_default();
+            pc.blur = ambs_blur_default();
+            CHECK_EQ_INT(ambs_quality_apply((ambs_quality)q, &pc.ambient, &pc.blur), AMBS_OK);
+            pc.pattern_x = 7;
+            pc.pattern_y = -2;
+            if (!pc.ambient.half_resolution) check_pipeline(ctx, &pc);
+        }
+        /* a half-resolution plan is refused, nothing drawn */
+        pc.ambient = ambs_ambient_default();
+        pc.ambient.half_resolution = 1;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &pc.ambient), AMBS_OK);
+        memset(&passes, 0, sizeof passes);
+        passes.ambient = &plan;
+        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &passes), AMBS_ERR_BAD_ARGUMENT);
+        free(d);
+        free(c);
+    }
 }
 
 /* ---- the scene: sprites on the GPU, then the whole chain ------------------------ */
@@ -923,6 +991,7 @@ static void suite_scene(void) { test_scene(suite_ctx); }
 static void suite_hard_cases(void) { test_hard_cases(suite_ctx); }
 static void suite_float_path(void) { test_float_path(suite_ctx); }
 static void suite_caller_frame(void) { test_caller_frame(suite_ctx); }
+static void suite_quality_variants(void) { test_quality_variants(suite_ctx); }
 static void suite_state_restored(void) { test_state_restored(suite_ctx, suite_es); }
 static void suite_errors(void) { test_errors(suite_es); }
 
@@ -957,6 +1026,7 @@ static int run_api(int es)
     TEST(suite_hard_cases);
     TEST(suite_float_path);
     TEST(suite_caller_frame);
+    TEST(suite_quality_variants);
     TEST(suite_state_restored);
     TEST(suite_errors);
     ambs_gl_destroy(suite_ctx);
