@@ -7,7 +7,8 @@
 #                   and under emscripten (node, and WebGL2 in headless Chromium)
 #   make web        the WebGL2 demo page into build/web/ (emscripten)
 #   make examples   every example;  make docs  refreshes docs/ (pictures, web page)
-#   make bench      times the CPU and GL paths into docs/bench.md;  make fuzz  fuzzes longer
+#   make bench      times the CPU and GL paths and every quality level's speed against
+#                   its error into docs/bench.md and docs/speed_vs_error.svg;  make fuzz  fuzzes longer
 CC      ?= cc
 CFLAGS  ?= -std=c99 -O2
 # The header itself is held to -Wshadow -Wconversion as well (the compile
@@ -133,16 +134,21 @@ BENCH_LIBS := -lpthread -lm
 BENCH_CPU := $(B)/bench_cpu $(B)/sse2/bench_cpu $(B)/nosimd/bench_cpu
 $(B)/sse2/bench_cpu: BENCH_BUILD = -DAMBSHADOW_NO_RUNTIME_DISPATCH
 $(B)/nosimd/bench_cpu: BENCH_BUILD = -DAMBSHADOW_NO_SIMD
-$(BENCH_CPU): bench/bench_cpu.c $(DEPS)
+$(BENCH_CPU): bench/bench_cpu.c bench/bench_common.h $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(BENCH_BUILD) -DBENCH_FLAGS='"$(strip $(CFLAGS) $(BENCH_BUILD))"' $(WARN) $< -o $@ $(BENCH_LIBS)
 # The GL passes against the seed's shader, where a headless EGL context opens.
 $(B)/bench_gl: bench/bench_gl.c $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(WARN) $< -o $@ -lEGL -lm
-bench: $(BENCH_CPU)
+# Speed against error: every quality variant, three maps, three sizes; it
+# draws docs/speed_vs_error.svg too.
+$(B)/bench_quality: bench/bench_quality.c bench/bench_common.h $(DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(WARN) $< -o $@ $(BENCH_LIBS)
+bench: $(BENCH_CPU) $(B)/bench_quality
 	@mkdir -p docs
-	{ $(B)/bench_cpu --header && $(B)/sse2/bench_cpu && $(B)/nosimd/bench_cpu && \
+	{ $(B)/bench_cpu --header && $(B)/sse2/bench_cpu && $(B)/nosimd/bench_cpu && $(B)/bench_quality 7 docs/speed_vs_error.svg && \
 	  if B=$(B) sh tests/have.sh egl >/dev/null; then $(SUB) $(B)/bench_gl && $(B)/bench_gl; \
 	  else echo; echo "GL passes: not measured (no EGL context: $$(B=$(B) sh tests/have.sh egl))"; fi; } | tee docs/bench.md
 

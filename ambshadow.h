@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.6 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.7 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -37,7 +37,10 @@
        if ((r = ambs_shade(&d)) != AMBS_OK) ... ambs_result_string(r)
 
    (d.ambient, d.blur, d.composite: your plans; ambs_shade_rows for a job
-   system.) The passes one by one, with your own parameters:
+   system.) Quality: ambs_quality_apply(AMBS_QUALITY_MEDIUM, &ap, &bp) on
+   your params before the plans (section 3 says which level when; an
+   interleaved plan wants plan.pattern_x/y = your camera's scroll each
+   frame). The passes one by one, with your own parameters:
 
        ambs_ambient_params ap = ambs_ambient_default();  // seed values
        ap.layer_spacing = 64;       // YOUR layers' spacing (section 3)
@@ -88,6 +91,25 @@
    NOTHING) and threshold and cutoff act on your gaps as on the seed's:
    the same bytes as the same layers 4 apart. Raise cutoff to let farther
    layers cast; raise threshold so that near-equal depths do not shade.
+
+   Quality. The seed's 16 fixed points are one estimate of an average over
+   the sample disc; ambs_ambient_converged computes that average itself
+   (the converged reference), and docs/bench.md measures every setting's
+   time and its error against it (the seed's own set: about 5 levels mean
+   error over the shaded pixels after the blur, on the 1080p scene). The
+   levels (AMBS_QUALITIES, ambs_quality_apply):
+     SEED    the seed's points, the defaults: its look exactly.
+     LOW     4 taps a pixel, interleaved, box blur: a quarter of the
+             taps, still better than SEED. Handhelds, 4K on weak GPUs.
+     MEDIUM  8 taps interleaved: about a quarter of SEED's error.
+     HIGH    the 16-point spiral: SEED's cost, a fifth of its error.
+     ULTRA   16 taps interleaved from 64 points: the least error here.
+   Interleaved: the 4 pixels of each 2x2 tile take 4 different subsets, and
+   the blur averages them; set plan.pattern_x/y to your camera's scroll in
+   pixels each frame so the pattern stays on the world (no crawl). Half
+   resolution (ambs_downsample_u8, the ambient of the half-size map,
+   ambs_upsample_u8) is CPU-only so far, and measured slower and worse
+   than interleaving at the same taps.
 
    ======================================================================
    4. THE GL PATH
@@ -203,7 +225,8 @@
    bad row ranges, an output overlapping an input it must not, NaN or
    infinite parameters, 0 <= threshold < cutoff <= 1 violated,
    layer_spacing outside 0..255, strength outside (0, 1], sample
-   count outside 1..AMBS_MAX_SAMPLES (1..16 with the seed table), sample
+   count outside 1..AMBS_MAX_SAMPLES (1..16 with the seed table; a quarter
+   of that interleaved), interleave or half_resolution not 0 or 1, sample
    points outside [-1, 1], spread < 0, |offset| or spread above
    AMBS_MAX_SHIFT pixels, sigma outside 0..AMBS_MAX_BLUR_RADIUS/3,
    depth_tolerance outside [0, 1], bad sprites. The GL
@@ -289,9 +312,43 @@
    On 32-bit x86 with x87 maths (FLT_EVAL_METHOD 2) the float path may
    round differently; the 8-bit paths are exact everywhere.
 
+   N taps (ambs_ambient_params.sample_count; 16 for the seed) weigh 16 / N
+   each, so every set darkens like the seed's 16. With sum as above:
+       ambient  = floor((max(0, 65280 N - 16 sum) + 128 N) / (256 N))
+   which for N = 16 is exactly the formula above (its bytes). Interleaved,
+   pixel (x, y) takes subset k = ((x + pattern_x) & 1) + 2 ((y +
+   pattern_y) & 1), points 4i + k of the given 4N. Half resolution: the
+   plan's offsets are floor(offset / 2 + s spread / 2 + 0.5); half(i, j) =
+   depth(2i, 2j); full pixel (x, y) takes the half ambient of the first of
+   the candidates (x>>1, y>>1), (c1, y>>1), (x>>1, r1), (c1, r1), with c1 =
+   x>>1 + 1 for odd x, x>>1 - 1 for even x (clamped; r1 likewise), whose
+   depth(2c, 2r) is nearest depth(x, y). Float path: each casting tap
+   subtracts (cutoff - diff) * 16 / N.
+
+   The converged reference (ambs_ambient_converged): the expectation of
+   that estimator for points uniform over the (elliptical) disc. Offset q
+   gets the share w_q of the unit disc whose point s lands on q =
+   floor(offset + s * spread + 0.5), computed in double (1024 strips of s_x
+   per cell column, each strip's chord split exactly between cells); then
+       ambient = max(0, 255 - 16 SUM_q w_q (cutoff_q - 1024 L_q / S) / 256)
+   over the q whose L_q casts, as a float in levels. The error measure
+   (ambs_measure_error) compares an 8-bit map with it: max and mean of
+   |map - ref|, PSNR, and the mean over the pixels below 255 in either.
+
+   Box blur: weights floor(65536 / (2r + 1) + 0.5), the centre taking the
+   remainder, r = floor((sqrt(1 + 12 sigma^2) - 1) / 2 + 0.5); then the
+   Gaussian's formulas and kernels, so its bytes hold on every path too.
+
    ======================================================================
    9. REVISIONS
    ======================================================================
+     0.7 (2026-12-13)  Quality levels: the project's sample sets (spirals of
+                       4..64, ambs_sample_set), taps weighted 16 / N (so a
+                       custom set of N != 16 is now as dark as 16: changed
+                       bytes for such sets), interleaved 2x2 subsets with
+                       pattern_x/y, half resolution (CPU), the box blur,
+                       ambs_quality_apply. The converged reference,
+                       ambs_blur_f32, ambs_measure_error.
      0.6 (2026-12-13)  One SIMD layer (SSE2, AVX2 picked at run time, NEON,
                        WASM SIMD128) with the ambient, blur and composite
                        kernels written once against it; ambs_cpu_path.
@@ -2423,22 +2480,26 @@ AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(const unsigned char *half_ambien
         return AMBS_ERR_OVERLAP;
     for (y = y0; y < y1; ++y) {
         /* the co-located half row first, then the nearer neighbour */
-        int cy[2];
-        cy[0] = y >> 1;
-        cy[1] = ambs__clamp(y & 1 ? cy[0] + 1 : cy[0] - 1, 0, hh - 1);
+        const unsigned char *drow = depth + (size_t)y * ds, *crow[2], *arow[2];
+        unsigned char *orow = out + (size_t)y * os;
+        int cy0 = y >> 1, cy1 = ambs__clamp(y & 1 ? cy0 + 1 : cy0 - 1, 0, hh - 1);
+        crow[0] = depth + (size_t)(2 * cy0) * ds;
+        crow[1] = depth + (size_t)(2 * cy1) * ds;
+        arow[0] = half_ambient + (size_t)cy0 * hs;
+        arow[1] = half_ambient + (size_t)cy1 * hs;
         for (x = 0; x < width; ++x) {
-            int cx[2], d = depth[(size_t)y * ds + (size_t)x], best = 0, best_diff = 256;
+            int cx[2], d = drow[x], best = 0, best_diff = 256;
             cx[0] = x >> 1;
             cx[1] = ambs__clamp(x & 1 ? cx[0] + 1 : cx[0] - 1, 0, hw - 1);
-            for (c = 0; c < 4; ++c) { /* (0,0), (1,0), (0,1), (1,1); the first nearest wins */
-                int diff = depth[(size_t)(2 * cy[c >> 1]) * ds + (size_t)(2 * cx[c & 1])] - d;
+            for (c = 0; c < 4 && best_diff; ++c) { /* (0,0), (1,0), (0,1), (1,1); the first nearest wins */
+                int diff = crow[c >> 1][2 * cx[c & 1]] - d;
                 if (diff < 0) diff = -diff;
                 if (diff < best_diff) {
                     best_diff = diff;
                     best = c;
                 }
             }
-            out[(size_t)y * os + (size_t)x] = half_ambient[(size_t)cy[best >> 1] * hs + (size_t)cx[best & 1]];
+            orow[x] = arow[best >> 1][cx[best & 1]];
         }
     }
     return AMBS_OK;

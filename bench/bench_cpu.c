@@ -12,6 +12,7 @@
 #define AMBSHADOW_IMPLEMENTATION
 #include "../ambshadow.h"
 #include "../examples/scene_build.h"
+#include "bench_common.h"
 
 #include <pthread.h>
 #include <unistd.h> /* sysconf */
@@ -22,51 +23,6 @@
 #ifndef BENCH_FLAGS
 #define BENCH_FLAGS "(not given)"
 #endif
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
-}
-
-static int by_value(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
-/* The seed's GLSL, pixel by pixel, as written: float UV coordinates per
-   pixel and sample, a nearest lookup with clamp, the float comparisons,
-   the result to 8 bits. No plan, no integer offsets: what one writes first. */
-static void seed_shader_naive(const unsigned char *depth, int w, int h, unsigned char *out)
-{
-    static const float samples[16][2] = {
-        {0.007937789f, 0.73124397f}, {-0.10177308f, -0.6509396f}, {-0.9906806f, -0.63400936f},
-        {-0.5583586f, -0.3614012f},  {0.7163085f, 0.22836149f},   {-0.65210974f, 0.37117887f},
-        {-0.12714535f, 0.112056136f}, {0.48898065f, -0.66669613f}, {-0.9744036f, 0.9155904f},
-        {0.9274436f, -0.9896486f},   {0.9782181f, 0.90990245f},   {0.96427417f, -0.25506377f},
-        {-0.5021933f, -0.9712455f},  {0.3091557f, -0.17652994f},  {0.4665941f, 0.96454906f},
-        {-0.461774f, 0.9360856f}};
-    int x, y, i;
-    for (y = 0; y < h; ++y)
-        for (x = 0; x < w; ++x) {
-            /* GL's texture coordinates: row 0 at the bottom */
-            float u = ((float)x + 0.5f) / (float)w, v = ((float)(h - 1 - y) + 0.5f) / (float)h;
-            float base = depth[(size_t)y * (size_t)w + (size_t)x] / 255.0f, ambient = 1.0f;
-            for (i = 0; i < 16; ++i) {
-                float su = u + 0.001f + samples[i][0] * 0.007f, sv = v + 0.003f + samples[i][1] * 0.007f;
-                int tx = (int)floorf(su * (float)w), ty = (int)floorf(sv * (float)h);
-                float diff;
-                tx = tx < 0 ? 0 : tx >= w ? w - 1 : tx;
-                ty = ty < 0 ? 0 : ty >= h ? h - 1 : ty;
-                diff = depth[(size_t)(h - 1 - ty) * (size_t)w + (size_t)tx] / 255.0f - base;
-                if (diff < 0.08f && diff > 0.01f) ambient -= 0.08f - diff;
-            }
-            ambient = ambient < 0.0f ? 0.0f : ambient;
-            out[(size_t)y * (size_t)w + (size_t)x] = (unsigned char)(ambient * 255.0f + 0.5f);
-        }
-}
 
 typedef struct frame {
     int w, h;

@@ -1,0 +1,401 @@
+/* bench_quality.c - speed against error: every quality variant on three
+   depth maps at three sizes, timed (medians, one thread and two) against
+   the naive per-pixel seed shader built with the same flags and timed in
+   the same run, and measured (ambs_measure_error) against the converged
+   reference (ambs_ambient_converged, blurred by the exact sigma-2
+   Gaussian in float) and against the seed's own 16-point output.
+
+   usage: bench_quality [runs] [svg path]
+   Prints markdown (make bench appends it to docs/bench.md) and draws
+   docs/speed_vs_error.svg from the 1920x1080 scene's rows. */
+#define _POSIX_C_SOURCE 200112L
+#define AMBSHADOW_IMPLEMENTATION
+#define AMBSHADOW_NO_GL
+#include "../ambshadow.h"
+#include "../examples/scene_build.h"
+#include "bench_common.h"
+
+#include <pthread.h>
+#include <stdio.h>
+#include <string.h>
+
+/* X(label, taps a pixel, sample set (0: the seed's), interleave, half
+   resolution, blur: 0 Gaussian, 1 box, 2 none) */
+#define VARIANTS(X)                          \
+    X("seed 16 (SEED)", 16, 0, 0, 0, 0)      \
+    X("spiral 4", 4, 4, 0, 0, 0)             \
+    X("spiral 8", 8, 8, 0, 0, 0)             \
+    X("spiral 12", 12, 12, 0, 0, 0)          \
+    X("spiral 16 (HIGH)", 16, 16, 0, 0, 0)   \
+    X("spiral 24", 24, 24, 0, 0, 0)          \
+    X("spiral 32", 32, 32, 0, 0, 0)          \
+    X("spiral 64", 64, 64, 0, 0, 0)          \
+    X("interleaved 4 of 16", 4, 16, 1, 0, 0) \
+    X("interleaved 4 of 16, box (LOW)", 4, 16, 1, 0, 1) \
+    X("interleaved 8 of 32 (MEDIUM)", 8, 32, 1, 0, 0) \
+    X("interleaved 16 of 64 (ULTRA)", 16, 64, 1, 0, 0) \
+    X("half res, spiral 16", 16, 16, 0, 1, 0) \
+    X("half res, interleaved 4 of 16", 4, 16, 1, 1, 0) \
+    X("spiral 16, box blur", 16, 16, 0, 0, 1) \
+    X("spiral 16, no blur", 16, 16, 0, 0, 2)
+
+typedef struct variant {
+    const char *label;
+    int taps, set, interleave, half, blur;
+} variant;
+#define VARIANT_ROW(label, taps, set, il, half, blur) {label, taps, set, il, half, blur},
+static const variant variants[] = {VARIANTS(VARIANT_ROW)};
+enum { NV = sizeof variants / sizeof variants[0] };
+
+/* One frame's buffers and plans for a variant. */
+typedef struct work {
+    int w, h, hw, hh;
+    const unsigned char *depth;
+    unsigned char *half, *half_ambient, *raw, *tmp, *blurred;
+    ambs_ambient_plan plan;
+    ambs_blur_plan blur;
+    int use_blur;
+} work;
+
+typedef struct job { work *k; int pass, part, parts; } job;
+
+/* Rows [y0, y1) of n, part p of parts. */
+static void rows_of(int n, int p, int parts, int *y0, int *y1)
+{
+    *y0 = (int)((long)n * p / parts);
+    *y1 = (int)((long)n * (p + 1) / parts);
+}
+
+/* Pass 0: ambient (half res: of the half-size map); pass 1:
+   upsample (half res) and horizontal blur; pass 2: vertical blur. */
+static void *run_job(void *arg)
+{
+    const job *j = (const job *)arg;
+    work *k = j->k;
+    int y0, y1;
+    if (j->pass == 0) {
+        if (k->plan.half_resolution) {
+            rows_of(k->hh, j->part, j->parts, &y0, &y1);
+            ambs_ambient_u8_rows(&k->plan, k->half, k->hw, k->hh, 0, k->half_ambient, 0, y0, y1);
+        } else {
+            rows_of(k->h, j->part, j->parts, &y0, &y1);
+            ambs_ambient_u8_rows(&k->plan, k->depth, k->w, k->h, 0, k->raw, 0, y0, y1);
+        }
+    } else {
+        rows_of(k->h, j->part, j->parts, &y0, &y1);
+        if (j->pass == 1 && k->plan.half_resolution)
+            ambs_upsample_u8_rows(k->half_ambient, 0, k->depth, k->w, k->h, 0, k->raw, 0, y0, y1);
+        if (k->use_blur && j->pass == 1) ambs_blur_u8_h_rows(&k->blur, k->raw, k->w, k->h, 0, k->depth, 0, k->tmp, 0, y0, y1);
+        if (k->use_blur && j->pass == 2) ambs_blur_u8_v_rows(&k->blur, k->tmp, k->w, k->h, 0, k->depth, 0, k->blurred, 0, y0, y1);
+    }
+    return NULL;
+}
+
+/* The variant's frame on `threads` threads (1 or 2), passes joined. */
+static void run_frame(work *k, int threads)
+{
+    pthread_t t;
+    job jobs[2];
+    int pass;
+    for (pass = 0; pass < 3; ++pass) {
+        jobs[0].k = jobs[1].k = k;
+        jobs[0].pass = jobs[1].pass = pass;
+        jobs[0].parts = jobs[1].parts = threads;
+        jobs[0].part = 0;
+        jobs[1].part = 1;
+        if (pass == 0 && k->plan.half_resolution) /* the half-size map, before the threads */
+            ambs_downsample_u8(k->depth, k->w, k->h, 0, k->half, 0);
+        if (threads == 2) pthread_create(&t, NULL, run_job, &jobs[1]);
+        run_job(&jobs[0]);
+        if (threads == 2) pthread_join(t, NULL);
+    }
+    if (!k->use_blur) memcpy(k->blurred, k->raw, (size_t)k->w * (size_t)k->h);
+}
+
+static int work_init(work *k, const variant *v, const unsigned char *depth, int w, int h)
+{
+    ambs_ambient_params ap = ambs_ambient_seed_shader(w, h);
+    ambs_blur_params bp = ambs_blur_default();
+    size_t n = (size_t)w * (size_t)h;
+    memset(k, 0, sizeof *k);
+    k->w = w;
+    k->h = h;
+    k->hw = AMBS_HALF_SIZE(w);
+    k->hh = AMBS_HALF_SIZE(h);
+    k->depth = depth;
+    ap.sample_count = v->taps;
+    ap.samples = v->set ? ambs_sample_set(v->set) : NULL;
+    ap.interleave = v->interleave;
+    ap.half_resolution = v->half;
+    bp.shape = v->blur == 1 ? AMBS_BLUR_BOX : AMBS_BLUR_GAUSSIAN;
+    k->use_blur = v->blur != 2;
+    k->half = (unsigned char *)malloc(n);
+    k->half_ambient = (unsigned char *)malloc(n);
+    k->raw = (unsigned char *)malloc(n);
+    k->tmp = (unsigned char *)malloc(n);
+    k->blurred = (unsigned char *)malloc(n);
+    return k->half && k->half_ambient && k->raw && k->tmp && k->blurred &&
+           ambs_ambient_plan_init(&k->plan, &ap) == AMBS_OK && ambs_blur_plan_init(&k->blur, &bp) == AMBS_OK;
+}
+
+static void work_free(work *k)
+{
+    free(k->half);
+    free(k->half_ambient);
+    free(k->raw);
+    free(k->tmp);
+    free(k->blurred);
+}
+
+static double time_frame(work *k, int threads, int runs)
+{
+    double t[64];
+    int r;
+    run_frame(k, threads); /* warm */
+    for (r = 0; r < runs; ++r) {
+        double t0 = now_ms();
+        run_frame(k, threads);
+        t[r] = now_ms() - t0;
+    }
+    return median_ms(t, runs);
+}
+
+/* ---- the depth maps --------------------------------------------------------- */
+
+static unsigned rnd(unsigned *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return *s >> 8;
+}
+
+static void fill_rect(unsigned char *d, int w, int h, int x0, int y0, int rw, int rh, int level)
+{
+    int x, y;
+    for (y = y0 < 0 ? 0 : y0; y < y0 + rh && y < h; ++y)
+        for (x = x0 < 0 ? 0 : x0; x < x0 + rw && x < w; ++x) d[(size_t)y * (size_t)w + (size_t)x] = (unsigned char)level;
+}
+
+/* 0: the examples' scene; 1: many small sprites on a few layers (busy);
+   2: large flat layers (few edges). Layers 4 levels apart, the default
+   spacing; sizes in proportion to the frame. */
+static const char *const map_names[3] = {"scene", "many small sprites", "large flat layers"};
+static int make_map(int kind, unsigned char *d, int w, int h)
+{
+    unsigned s = 12345u + (unsigned)kind;
+    int i;
+    memset(d, 0, (size_t)w * (size_t)h);
+    if (kind == 0) {
+        scene sc;
+        if (!scene_build(&sc, w, h)) return 0;
+        scene_scroll(&sc, 0.0);
+        ambs_draw_sprites(NULL, 0, d, 0, w, h, sc.sprite, sc.count);
+        scene_free(&sc);
+    } else if (kind == 1) {
+        for (i = 0; i < 3000; ++i) {
+            int sz = (int)(rnd(&s) % 24u + 6u) * w / 1920 + 1;
+            fill_rect(d, w, h, (int)(rnd(&s) % (unsigned)w), (int)(rnd(&s) % (unsigned)h), sz, sz * 3 / 4 + 1,
+                      100 + 4 * (int)(rnd(&s) % 6u));
+        }
+    } else {
+        for (i = 0; i < 12; ++i)
+            fill_rect(d, w, h, (int)(rnd(&s) % (unsigned)w) - w / 4, (int)(rnd(&s) % (unsigned)h) - h / 4, w / 2, h / 3,
+                      100 + 4 * (i % 5));
+    }
+    return 1;
+}
+
+/* ---- measures ------------------------------------------------------------------ */
+
+/* Mean |ambient(scrolled map) - scrolled ambient| away from the borders,
+   scrolled one pixel in x (dir 0) or y; the pattern's origin moves with it. */
+static double shimmer(work *k, unsigned char *moved, unsigned char *first, int dir)
+{
+    const int m = 40;
+    const unsigned char *orig = k->depth;
+    double sum = 0.0;
+    int x, y, ox = dir ? 0 : 1, oy = dir ? 1 : 0;
+    long count = 0;
+    run_frame(k, 1);
+    memcpy(first, k->raw, (size_t)k->w * (size_t)k->h);
+    for (y = 0; y < k->h; ++y)
+        for (x = 0; x < k->w; ++x)
+            moved[(size_t)y * (size_t)k->w + (size_t)x] =
+                orig[(size_t)((y + oy) % k->h) * (size_t)k->w + (size_t)((x + ox) % k->w)];
+    k->depth = moved;
+    k->plan.pattern_x += ox;
+    k->plan.pattern_y += oy;
+    run_frame(k, 1);
+    for (y = m; y < k->h - m; ++y)
+        for (x = m; x < k->w - m; ++x) {
+            sum += abs(k->raw[(size_t)y * (size_t)k->w + (size_t)x] - first[(size_t)(y + oy) * (size_t)k->w + (size_t)(x + ox)]);
+            ++count;
+        }
+    k->depth = orig;
+    k->plan.pattern_x -= ox;
+    k->plan.pattern_y -= oy;
+    return sum / (double)count;
+}
+
+typedef struct row {
+    double t1, t2, speedup;
+    ambs_error raw, blurred, raw_seed, blurred_seed;
+    double shimmer_x, shimmer_y;
+} row;
+
+static void to_float(const unsigned char *a, float *f, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) f[i] = a[i];
+}
+
+/* ---- the plot ------------------------------------------------------------------- */
+
+/* Time (log axis) against blurred shaded error, one labelled point per
+   variant, the Pareto front (nothing both faster and better) joined. */
+static void write_svg(const char *path, const row *rows, int w, int h, const char *map)
+{
+    const double W = 900, H = 560, L = 80, R = 300, T = 50, B = 60;
+    double tmin = 1e9, tmax = 0, emax = 0;
+    int i, j, front[NV], nf = 0;
+    FILE *f = fopen(path, "w");
+    if (!f) return;
+    for (i = 0; i < NV; ++i) {
+        tmin = rows[i].t1 < tmin ? rows[i].t1 : tmin;
+        tmax = rows[i].t1 > tmax ? rows[i].t1 : tmax;
+        emax = rows[i].blurred.shaded_mean_abs > emax ? rows[i].blurred.shaded_mean_abs : emax;
+    }
+    tmin = pow(10.0, floor(log10(tmin)));
+    tmax = pow(10.0, ceil(log10(tmax)));
+    emax = ceil(emax);
+#define SX(t) (L + (log10(t) - log10(tmin)) / (log10(tmax) - log10(tmin)) * (W - L - R))
+#define SY(e) (H - B - (e) / emax * (H - T - B))
+    fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" font-size=\"12\">\n", W, H);
+    fprintf(f, "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n");
+    fprintf(f, "<text x=\"%.0f\" y=\"24\" font-size=\"15\">Speed against error: %s, %dx%d, one thread (bench/bench_quality.c)</text>\n", L, map, w, h);
+    fprintf(f, "<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"black\"/>\n", L, H - B, W - R, H - B);
+    fprintf(f, "<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"black\"/>\n", L, T, L, H - B);
+    for (i = 0; pow(10.0, log10(tmin) + i) <= tmax * 1.0001; ++i) {
+        double t = pow(10.0, log10(tmin) + i);
+        fprintf(f, "<line x1=\"%.1f\" y1=\"%.0f\" x2=\"%.1f\" y2=\"%.0f\" stroke=\"#ccc\"/><text x=\"%.1f\" y=\"%.0f\" text-anchor=\"middle\">%g ms</text>\n",
+                SX(t), T, SX(t), H - B, SX(t), H - B + 18, t);
+    }
+    for (i = 0; i <= (int)emax; ++i)
+        fprintf(f, "<line x1=\"%.0f\" y1=\"%.1f\" x2=\"%.0f\" y2=\"%.1f\" stroke=\"#eee\"/><text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">%d</text>\n",
+                L, SY(i), W - R, SY(i), L - 6, SY(i) + 4, i);
+    fprintf(f, "<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\">time of ambient + blur, ms (log)</text>\n", (L + W - R) / 2, H - 16);
+    fprintf(f, "<text transform=\"translate(22 %.0f) rotate(-90)\" text-anchor=\"middle\">blurred, mean abs error over shaded pixels (levels)</text>\n", (T + H - B) / 2);
+    for (i = 0; i < NV; ++i) { /* on the front: no other variant faster and better */
+        int dominated = 0;
+        for (j = 0; j < NV; ++j)
+            if (j != i && rows[j].t1 <= rows[i].t1 && rows[j].blurred.shaded_mean_abs <= rows[i].blurred.shaded_mean_abs &&
+                (rows[j].t1 < rows[i].t1 || rows[j].blurred.shaded_mean_abs < rows[i].blurred.shaded_mean_abs))
+                dominated = 1;
+        if (!dominated) front[nf++] = i;
+    }
+    for (i = 1; i < nf; ++i) /* by time */
+        for (j = i; j > 0 && rows[front[j]].t1 < rows[front[j - 1]].t1; --j) {
+            int x = front[j];
+            front[j] = front[j - 1];
+            front[j - 1] = x;
+        }
+    fprintf(f, "<polyline fill=\"none\" stroke=\"#d33\" stroke-width=\"2\" points=\"");
+    for (i = 0; i < nf; ++i) fprintf(f, "%.1f,%.1f ", SX(rows[front[i]].t1), SY(rows[front[i]].blurred.shaded_mean_abs));
+    fprintf(f, "\"/>\n");
+    for (i = 0; i < NV; ++i) {
+        double x = SX(rows[i].t1), y = SY(rows[i].blurred.shaded_mean_abs);
+        fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/>\n", x, y, variants[i].set ? "#247" : "#d80");
+        fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.0f\" y2=\"%.1f\" stroke=\"#bbb\"/><text x=\"%.0f\" y=\"%.1f\">%s: %.2f ms, %.2f</text>\n",
+                x, y, W - R + 10, T + 14.0 + 28.0 * i, W - R + 12, T + 18.0 + 28.0 * i, variants[i].label, rows[i].t1,
+                rows[i].blurred.shaded_mean_abs);
+    }
+    fprintf(f, "<text x=\"%.0f\" y=\"%.0f\" fill=\"#d33\">red: the Pareto front</text>\n", L + 10, T + 14);
+    fprintf(f, "</svg>\n");
+#undef SX
+#undef SY
+    fclose(f);
+}
+
+int main(int argc, char **argv)
+{
+    static const int sizes[3][2] = {{1280, 720}, {1920, 1080}, {3840, 2160}};
+    int runs = argc > 1 ? atoi(argv[1]) : 7, si, m, v;
+    const char *svg = argc > 2 ? argv[2] : "docs/speed_vs_error.svg";
+    row plot[NV];
+    if (runs < 1 || runs > 64) runs = 7;
+    printf("\n## Speed against error (bench/bench_quality.c)\n\n"
+           "Every variant on three depth maps at three sizes, the seed shader's geometry for each size "
+           "(ambs_ambient_seed_shader), layers 4 levels apart. Time: ambient + blur (sigma 2; the "
+           "composite is the same for all), median of %d runs, one thread and two (the bench's own "
+           "threads over the _rows calls); speed-up against the naive per-pixel seed shader timed in "
+           "this run. Errors in levels of 255, against the converged reference "
+           "(ambs_ambient_converged, blurred by the exact sigma-2 Gaussian in float) and against the "
+           "seed's 16-point output: max, mean, PSNR, and the mean over the shaded pixels (below 255 in "
+           "either map). Shimmer: mean change of the raw ambient when the map scrolls one pixel in x / "
+           "in y (the pattern's origin with it), away from the borders. Vector path: %s.\n",
+           runs, ambs_cpu_path());
+    for (si = 0; si < 3; ++si) {
+        int w = sizes[si][0], h = sizes[si][1];
+        size_t n = (size_t)w * (size_t)h;
+        unsigned char *d = (unsigned char *)malloc(n), *moved = (unsigned char *)malloc(n), *first = (unsigned char *)malloc(n);
+        unsigned char *seed_raw = (unsigned char *)malloc(n), *seed_blurred = (unsigned char *)malloc(n), *naive = (unsigned char *)malloc(n);
+        float *conv = (float *)malloc(n * 4), *conv_b = (float *)malloc(n * 4), *ft = (float *)malloc(n * 4);
+        float *seed_rf = (float *)malloc(n * 4), *seed_bf = (float *)malloc(n * 4);
+        double t_naive, tn[3];
+        int r;
+        if (!d || !moved || !first || !seed_raw || !seed_blurred || !naive || !conv || !conv_b || !ft || !seed_rf || !seed_bf) return 1;
+        make_map(0, d, w, h);
+        for (r = 0; r < 3; ++r) {
+            double t0 = now_ms();
+            seed_shader_naive(d, w, h, naive);
+            tn[r] = now_ms() - t0;
+        }
+        t_naive = median_ms(tn, 3);
+        for (m = 0; m < 3; ++m) {
+            ambs_ambient_params ap = ambs_ambient_seed_shader(w, h);
+            ambs_blur_params bp = ambs_blur_default();
+            ambs_blur_plan gauss;
+            row rows[NV];
+            make_map(m, d, w, h);
+            ambs_blur_plan_init(&gauss, &bp);
+            ambs_ambient_converged(&ap, d, w, h, 0, conv, 0);
+            ambs_blur_f32(&gauss, conv, w, h, 0, ft, 0, conv_b, 0);
+            printf("\n### %s, %dx%d (naive seed shader: %.1f ms)\n\n", map_names[m], w, h, t_naive);
+            printf("| variant | taps/px | 1 thread | 2 threads | vs naive | blurred: shaded mean, mean, max, PSNR | raw: shaded mean, max, PSNR "
+                   "| vs seed, blurred: shaded mean, PSNR | shimmer x, y |\n|---|---|---|---|---|---|---|---|---|\n");
+            for (v = 0; v < NV; ++v) {
+                work k;
+                row *o = &rows[v];
+                if (!work_init(&k, &variants[v], d, w, h)) return 1;
+                o->t1 = time_frame(&k, 1, runs);
+                o->t2 = time_frame(&k, 2, runs);
+                o->speedup = t_naive / o->t1;
+                run_frame(&k, 1);
+                ambs_measure_error(k.raw, 0, conv, 0, w, h, &o->raw);
+                ambs_measure_error(k.blurred, 0, conv_b, 0, w, h, &o->blurred);
+                if (v == 0) { /* the seed's output: the second reference */
+                    memcpy(seed_raw, k.raw, n);
+                    memcpy(seed_blurred, k.blurred, n);
+                    to_float(seed_raw, seed_rf, n);
+                    to_float(seed_blurred, seed_bf, n);
+                }
+                ambs_measure_error(k.raw, 0, seed_rf, 0, w, h, &o->raw_seed);
+                ambs_measure_error(k.blurred, 0, seed_bf, 0, w, h, &o->blurred_seed);
+                o->shimmer_x = shimmer(&k, moved, first, 0);
+                o->shimmer_y = shimmer(&k, moved, first, 1);
+                printf("| %s | %.2g | %.2f ms | %.2f ms | %.0fx | %.2f, %.3f, %.0f, %.1f dB | %.2f, %.0f, %.1f dB | %.2f, %.1f dB | %.3f, %.3f |\n",
+                       variants[v].label, variants[v].taps / (variants[v].half ? 4.0 : 1.0), o->t1, o->t2, o->speedup,
+                       o->blurred.shaded_mean_abs, o->blurred.mean_abs, o->blurred.max_abs, o->blurred.psnr_db,
+                       o->raw.shaded_mean_abs, o->raw.max_abs, o->raw.psnr_db, o->blurred_seed.shaded_mean_abs,
+                       o->blurred_seed.psnr_db, o->shimmer_x, o->shimmer_y);
+                fflush(stdout);
+                work_free(&k);
+            }
+            if (si == 1 && m == 0) memcpy(plot, rows, sizeof plot);
+        }
+        free(d); free(moved); free(first); free(seed_raw); free(seed_blurred); free(naive);
+        free(conv); free(conv_b); free(ft); free(seed_rf); free(seed_bf);
+    }
+    write_svg(svg, plot, sizes[1][0], sizes[1][1], map_names[0]);
+    printf("\n![speed against error](speed_vs_error.svg)\n\n`%s`: the 1920x1080 scene's rows, drawn by the bench.\n", svg);
+    return 0;
+}
