@@ -108,8 +108,8 @@
    the blur averages them; set plan.pattern_x/y to your camera's scroll in
    pixels each frame so the pattern stays on the world (no crawl). Half
    resolution (ambs_downsample_u8, the ambient of the half-size map,
-   ambs_upsample_u8) is CPU-only so far, and measured slower and worse
-   than interleaving at the same taps.
+   ambs_upsample_u8; on GL one ambs_gl_ambient) measured slower and worse
+   than interleaving at the same taps, so no level uses it.
 
    ======================================================================
    4. THE GL PATH
@@ -346,9 +346,10 @@
                        4..64, ambs_sample_set), taps weighted 16 / N (so a
                        custom set of N != 16 is now as dark as 16: changed
                        bytes for such sets), interleaved 2x2 subsets with
-                       pattern_x/y, half resolution (CPU), the box blur,
+                       pattern_x/y, half resolution, the box blur,
                        ambs_quality_apply. The converged reference,
-                       ambs_blur_f32, ambs_measure_error.
+                       ambs_blur_f32, ambs_measure_error. GL: every level
+                       and variant, CPU bytes; AMBS_GL_HALF_AMBIENT.
      0.6 (2026-12-13)  One SIMD layer (SSE2, AVX2 picked at run time, NEON,
                        WASM SIMD128) with the ambient, blur and composite
                        kernels written once against it; ambs_cpu_path.
@@ -772,6 +773,9 @@ typedef enum ambs_gl_texture_id {
     AMBS_GL_RAW_AMBIENT, /* R8: the ambient pass                        */
     AMBS_GL_BLUR_TMP,    /* R8: the horizontal blur pass                */
     AMBS_GL_AMBIENT,     /* R8: the blurred ambient                     */
+    AMBS_GL_HALF_AMBIENT,/* R8, AMBS_HALF_SIZE(W) x AMBS_HALF_SIZE(H): a
+                            half-resolution plan's ambient, before the
+                            upsample into RAW_AMBIENT                   */
     AMBS_GL_TEXTURE_COUNT
 } ambs_gl_texture_id;
 
@@ -807,7 +811,7 @@ typedef struct ambs_gl_passes {
 typedef enum ambs_gl_shader_id {
     AMBS_GL_VS_FULLSCREEN = 0, AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_DEPTH,
     AMBS_GL_FS_SPRITE_COLOUR_DEPTH, AMBS_GL_FS_AMBIENT_U8, AMBS_GL_FS_AMBIENT_F32,
-    AMBS_GL_FS_BLUR, AMBS_GL_FS_COMPOSITE, AMBS_GL_FS_SHOW, AMBS_GL_SHADER_COUNT
+    AMBS_GL_FS_BLUR, AMBS_GL_FS_COMPOSITE, AMBS_GL_FS_SHOW, AMBS_GL_FS_UPSAMPLE, AMBS_GL_SHADER_COUNT
 } ambs_gl_shader_id;
 
 /* The whole source of one shader for a "#version ..." line: writes at most
@@ -853,7 +857,9 @@ AMBSHADOW_DEF ambs_result ambs_gl_clear(ambs_gl *gl, const unsigned char rgba[4]
    only. Each sprite's texture must be a name GL knows. */
 AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *gl, const ambs_sprite *sprites,
                                                int count, int with_colour);
-/* depth -> RAW_AMBIENT with passes->ambient (NULL passes: all defaults). */
+/* depth -> RAW_AMBIENT with passes->ambient (NULL passes: all defaults);
+   a half-resolution plan (8-bit depth only) draws HALF_AMBIENT and
+   upsamples it into RAW_AMBIENT, the CPU's three calls in one. */
 AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *gl, const ambs_gl_passes *passes);
 /* RAW_AMBIENT -> BLUR_TMP -> AMBIENT with passes->blur; a depth-aware plan
    reads passes->depth_texture (8-bit). */
@@ -3112,6 +3118,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform int u_cutoff_q;\n"
     "uniform int u_spacing;\n"
     "uniform int u_interleave;\n"
+    "uniform int u_half;\n"
     "#define AMBS_N u_count\n"
     "#define AMBS_OFF(i) u_offset[i]\n"
     "#define AMBS_LMIN u_level_min\n"
@@ -3119,21 +3126,29 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "#define AMBS_CUTOFF_Q u_cutoff_q\n"
     "#define AMBS_SPACING u_spacing\n"
     "#define AMBS_IL (u_interleave != 0)\n"
+    "#define AMBS_HALF (u_half != 0)\n"
     "#endif\n"
     "out vec4 o_ambient;\n"
+    /* the level at q of the map the plan runs on: half size reads the full
+       depth at (2i, 2j) of the CPU's rows (row 0 = top) */
+    "float ambs_depth(ivec2 q, ivec2 full, ivec2 size) {\n"
+    "    ivec2 t = AMBS_HALF ? ivec2(2 * q.x, full.y - 1 - 2 * (size.y - 1 - q.y)) : q;\n"
+    "    return floor(texelFetch(u_depth, t, 0).r * 255.0 + 0.5);\n"
+    "}\n"
     "void main() {\n"
-    "    ivec2 size = textureSize(u_depth, 0);\n"
+    "    ivec2 full = textureSize(u_depth, 0);\n"
+    "    ivec2 size = AMBS_HALF ? (full + 1) / 2 : full;\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
     /* interleaved: the subset of the pixel's CPU coordinates (row 0 = top) */
     "    int first = AMBS_IL ? AMBS_N * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;\n"
     /* levels as floats: integers below 2^24, so every sum and compare is
        exact, and no int conversion or branch per tap */
-    "    float base = floor(texelFetch(u_depth, p, 0).r * 255.0 + 0.5);\n"
+    "    float base = ambs_depth(p, full, size);\n"
     "    float nf = 0.0;\n"
     "    float lf = 0.0;\n"
     "    for (int i = 0; i < AMBS_N; ++i) {\n"
     "        ivec2 q = clamp(p + AMBS_OFF(first + i), ivec2(0), size - 1);\n"
-    "        float level = floor(texelFetch(u_depth, q, 0).r * 255.0 + 0.5) - base;\n"
+    "        float level = ambs_depth(q, full, size) - base;\n"
     "        float c = float(level >= float(AMBS_LMIN) && level <= float(AMBS_LMAX));\n"
     "        nf += c;\n"
     "        lf += c * level;\n"
@@ -3235,6 +3250,31 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    ivec2 p = clamp((ivec2(gl_FragCoord.xy) - u_view.xy) * size / u_view.zw, ivec2(0), size - 1);\n"
     "    vec4 c = texelFetch(u_src, p, 0);\n"
     "    o_colour = u_grey != 0 ? vec4(c.rrr, 1.0) : c;\n"
+    "}\n",
+    /* AMBS_GL_FS_UPSAMPLE: section 8's nearest-depth upsample of a half-size
+       ambient (u_src) to the full depth's size, in the CPU's rows. */
+    "uniform sampler2D u_src;\n"
+    "uniform sampler2D u_depth;\n"
+    "out vec4 o_value;\n"
+    "void main() {\n"
+    "    ivec2 full = textureSize(u_depth, 0);\n"
+    "    ivec2 hs = textureSize(u_src, 0);\n"
+    "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    "    int x = p.x, y = full.y - 1 - p.y;\n"
+    "    ivec2 c0 = ivec2(x >> 1, y >> 1);\n"
+    "    ivec2 c1 = clamp(ivec2((x & 1) != 0 ? c0.x + 1 : c0.x - 1, (y & 1) != 0 ? c0.y + 1 : c0.y - 1), ivec2(0), hs - 1);\n"
+    "    float d = floor(texelFetch(u_depth, p, 0).r * 255.0 + 0.5);\n"
+    "    ivec2 best = c0;\n"
+    "    float best_diff = 256.0;\n"
+    "    for (int c = 0; c < 4; ++c) {\n" /* the first nearest wins */
+    "        ivec2 cc = ivec2((c & 1) != 0 ? c1.x : c0.x, (c & 2) != 0 ? c1.y : c0.y);\n"
+    "        float diff = abs(floor(texelFetch(u_depth, ivec2(2 * cc.x, full.y - 1 - 2 * cc.y), 0).r * 255.0 + 0.5) - d);\n"
+    "        if (diff < best_diff) {\n"
+    "            best_diff = diff;\n"
+    "            best = cc;\n"
+    "        }\n"
+    "    }\n"
+    "    o_value = vec4(texelFetch(u_src, ivec2(best.x, hs.y - 1 - best.y), 0).r);\n"
     "}\n"};
 
 static int ambs__is_es_version(const char *version_line)
@@ -3287,22 +3327,25 @@ AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_
     X(AMBIENT_F32, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_F32) \
     X(BLUR, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_BLUR)               \
     X(COMPOSITE, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_COMPOSITE)     \
-    X(SHOW, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_SHOW)
+    X(SHOW, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_SHOW)               \
+    X(UPSAMPLE, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_UPSAMPLE)
 #define AMBS__PROG_ENUM(name, vs, fs) AMBS__PROG_##name,
 enum { AMBS__PROGRAMS(AMBS__PROG_ENUM) AMBS__PROG_COUNT };
 #undef AMBS__PROG_ENUM
 
 /* The context's textures, by ambs_gl_texture_id: internal format, pixel
-   format and type, bytes a pixel on the CPU side, and whether it gets a
-   framebuffer (R32F need not be renderable in GLES 3.0). */
-typedef struct ambs__gl_format { int internal; unsigned int format, type; int bytes, renderable; } ambs__gl_format;
+   format and type, bytes a pixel on the CPU side, whether it gets a
+   framebuffer (R32F need not be renderable in GLES 3.0), and whether it is
+   half size. */
+typedef struct ambs__gl_format { int internal; unsigned int format, type; int bytes, renderable, half; } ambs__gl_format;
 static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
-    {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 4, 1}, /* COLOUR      */
-    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1},     /* DEPTH       */
-    {AMBS__GL_R32F, AMBS__GL_RED, AMBS__GL_FLOAT, 4, 0},           /* DEPTH_F32   */
-    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1},     /* RAW_AMBIENT */
-    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1},     /* BLUR_TMP    */
-    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1}};    /* AMBIENT     */
+    {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 4, 1, 0}, /* COLOUR       */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0},     /* DEPTH        */
+    {AMBS__GL_R32F, AMBS__GL_RED, AMBS__GL_FLOAT, 4, 0, 0},           /* DEPTH_F32    */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0},     /* RAW_AMBIENT  */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0},     /* BLUR_TMP     */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0},     /* AMBIENT      */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 1}};    /* HALF_AMBIENT */
 
 /* Every uniform of every program, by name: AMBS__U_<NAME> is the index,
    "u_<name>" the GLSL name. */
@@ -3312,7 +3355,7 @@ static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
     X(THRESHOLD, threshold) X(CUTOFF, cutoff) X(DEPTH_SCALE, depth_scale) X(TAP_WEIGHT, tap_weight) \
     X(INTERLEAVE, interleave) X(PATTERN, pattern) X(SRC, src) X(DIR, dir) X(RADIUS, radius) \
     X(WEIGHT, weight) X(AWARE, aware) X(TOLERANCE, tolerance) X(COLOUR, colour) X(AMBIENT, ambient) X(VIEW, view) \
-    X(STRENGTH, strength) X(TINT, tint) X(GREY, grey)
+    X(STRENGTH, strength) X(TINT, tint) X(GREY, grey) X(HALF, half)
 #define AMBS__U_ENUM(NAME, name) AMBS__U_##NAME,
 enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
 #undef AMBS__U_ENUM
@@ -3562,7 +3605,8 @@ static int ambs__same_plan(const ambs_ambient_plan *a, const ambs_ambient_plan *
 {
     int i;
     if (a->count != b->count || a->level_min != b->level_min || a->level_max != b->level_max ||
-        a->cutoff_q != b->cutoff_q || a->layer_spacing != b->layer_spacing || a->interleave != b->interleave)
+        a->cutoff_q != b->cutoff_q || a->layer_spacing != b->layer_spacing || a->interleave != b->interleave ||
+        a->half_resolution != b->half_resolution)
         return 0;
     for (i = 0; i < a->count * (a->interleave ? 4 : 1); ++i)
         if (a->dx[i] != b->dx[i] || a->dy[i] != b->dy[i]) return 0;
@@ -3575,8 +3619,10 @@ static void ambs__gl_plan_defines(const ambs_ambient_plan *plan, char *buf, size
 {
     size_t n = 0;
     int i, taps = plan->count * (plan->interleave ? 4 : 1);
-    n += (size_t)snprintf(buf + n, size - n, "#define AMBS_N %d\n#define AMBS_IL %s\nconst ivec2 ambs_off[%d] = ivec2[%d](",
-                          plan->count, plan->interleave ? "true" : "false", taps, taps);
+    n += (size_t)snprintf(buf + n, size - n,
+                          "#define AMBS_N %d\n#define AMBS_IL %s\n#define AMBS_HALF %s\nconst ivec2 ambs_off[%d] = ivec2[%d](",
+                          plan->count, plan->interleave ? "true" : "false", plan->half_resolution ? "true" : "false",
+                          taps, taps);
     for (i = 0; i < taps && n < size; ++i)
         n += (size_t)snprintf(buf + n, size - n, "%sivec2(%d, %d)", i ? ", " : "", plan->dx[i], -plan->dy[i]);
     if (n < size)
@@ -3722,6 +3768,10 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
     return AMBS_OK;
 }
 
+/* A context texture's size: the context's, or half of it. */
+static int ambs__gl_w(const ambs_gl *g, ambs_gl_texture_id id) { return ambs__gl_formats[id].half ? AMBS_HALF_SIZE(g->width) : g->width; }
+static int ambs__gl_h(const ambs_gl *g, ambs_gl_texture_id id) { return ambs__gl_formats[id].half ? AMBS_HALF_SIZE(g->height) : g->height; }
+
 static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id)
 {
     const ambs__gl_table *gl = &g->gl;
@@ -3733,7 +3783,7 @@ static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id)
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_WRAP_S, AMBS__GL_CLAMP_TO_EDGE);
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_WRAP_T, AMBS__GL_CLAMP_TO_EDGE);
-    gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, f->internal, g->width, g->height, 0, f->format, f->type, NULL);
+    gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, f->internal, ambs__gl_w(g, id), ambs__gl_h(g, id), 0, f->format, f->type, NULL);
 }
 
 /* The framebuffer being built is complete. */
@@ -3816,20 +3866,21 @@ AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *g, ambs_gl_texture_id id, cons
     const ambs__gl_format *f;
     size_t st, row;
     ambs_result r;
-    int y;
+    int y, w, h;
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
     if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return AMBS_ERR_BAD_ARGUMENT;
     f = &ambs__gl_formats[id];
-    r = ambs__check_image(pixels, g->width, g->height, stride, f->bytes,
-                          f->type == AMBS__GL_FLOAT ? 4 : 1, &st);
+    w = ambs__gl_w(g, id);
+    h = ambs__gl_h(g, id);
+    r = ambs__check_image(pixels, w, h, stride, f->bytes, f->type == AMBS__GL_FLOAT ? 4 : 1, &st);
     if (r != AMBS_OK) return r;
-    row = (size_t)g->width * (size_t)f->bytes;
-    for (y = 0; y < g->height; ++y) /* CPU row y is GL row height-1-y */
-        memcpy(g->scratch + (size_t)(g->height - 1 - y) * row, (const unsigned char *)pixels + (size_t)y * st, row);
+    row = (size_t)w * (size_t)f->bytes;
+    for (y = 0; y < h; ++y) /* CPU row y is GL row h-1-y */
+        memcpy(g->scratch + (size_t)(h - 1 - y) * row, (const unsigned char *)pixels + (size_t)y * st, row);
     ambs__gl_begin(g, &s);
     g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
     g->gl.BindTexture(AMBS__GL_TEXTURE_2D, g->texture[id]);
-    g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, g->width, g->height, f->format, f->type, g->scratch);
+    g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, w, h, f->format, f->type, g->scratch);
     ambs__gl_end(g, &s);
     return AMBS_OK;
 }
@@ -3839,24 +3890,26 @@ AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *g, ambs_gl_texture_id id, void *
     ambs__gl_state s;
     size_t st;
     ambs_result r;
-    int bytes, x, y;
+    int bytes, x, y, w, h;
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
     if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT || id == AMBS_GL_DEPTH_F32)
         return AMBS_ERR_BAD_ARGUMENT;
     bytes = ambs__gl_formats[id].bytes;
-    if ((r = ambs__check_image(pixels, g->width, g->height, stride, bytes, 1, &st)) != AMBS_OK) return r;
+    w = ambs__gl_w(g, id);
+    h = ambs__gl_h(g, id);
+    if ((r = ambs__check_image(pixels, w, h, stride, bytes, 1, &st)) != AMBS_OK) return r;
     ambs__gl_begin(g, &s);
     /* One read of the whole image (a read per row costs a GPU round trip
        each); RGBA/UNSIGNED_BYTE is the one read format every GLES 3.0
        accepts. */
     g->gl.BindFramebuffer(AMBS__GL_READ_FRAMEBUFFER, g->fbo[id]);
-    g->gl.ReadPixels(0, 0, g->width, g->height, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, g->scratch);
+    g->gl.ReadPixels(0, 0, w, h, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, g->scratch);
     ambs__gl_end(g, &s);
-    for (y = 0; y < g->height; ++y) { /* GL row height-1-y is CPU row y */
-        const unsigned char *src = g->scratch + (size_t)(g->height - 1 - y) * (size_t)g->width * 4;
+    for (y = 0; y < h; ++y) { /* GL row h-1-y is CPU row y */
+        const unsigned char *src = g->scratch + (size_t)(h - 1 - y) * (size_t)w * 4;
         unsigned char *dst = (unsigned char *)pixels + (size_t)y * st;
-        if (bytes == 4) memcpy(dst, src, (size_t)g->width * 4);
-        else for (x = 0; x < g->width; ++x) dst[x] = src[4 * x];
+        if (bytes == 4) memcpy(dst, src, (size_t)w * 4);
+        else for (x = 0; x < w; ++x) dst[x] = src[4 * x];
     }
     return AMBS_OK;
 }
@@ -4055,49 +4108,57 @@ static ambs_result ambs__gl_chain_init(const ambs_gl *g, const ambs_gl_passes *p
     c->colour = p->colour_texture ? p->colour_texture : g->texture[AMBS_GL_COLOUR];
     if ((r = ambs__check_plan(c->ambient)) != AMBS_OK || (r = ambs__check_blur_plan(c->blur)) != AMBS_OK ||
         (r = ambs__check_composite(&c->composite)) != AMBS_OK ||
-        (r = c->ambient->half_resolution ? AMBS_ERR_BAD_ARGUMENT : AMBS_OK) != AMBS_OK || /* CPU only, so far */
+        (r = c->ambient->half_resolution && c->depth_is_float ? AMBS_ERR_BAD_ARGUMENT : AMBS_OK) != AMBS_OK ||
         (r = ambs__gl_check_name(g, p->depth_texture, 0)) != AMBS_OK ||
         (r = ambs__gl_check_name(g, p->colour_texture, 0)) != AMBS_OK)
         return r;
     return ambs__gl_target_rect(g, &p->target, &c->rect);
 }
 
+/* The ambient into RAW_AMBIENT; a half-resolution plan's into
+   HALF_AMBIENT first, then the nearest-depth upsample. */
 static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
 {
     const ambs_ambient_plan *plan = c->ambient;
     int offsets[2 * AMBS_MAX_SAMPLES], i;
     int prog = c->depth_is_float ? AMBS__PROG_AMBIENT_F32 : AMBS__PROG_AMBIENT_U8;
+    ambs_gl_texture_id to = plan->half_resolution ? AMBS_GL_HALF_AMBIENT : AMBS_GL_RAW_AMBIENT;
     const int *u = g->uniform[prog];
     const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan, NULL);
     if (sp) { /* the plan compiled in: no uniforms but the depth texture and the pattern */
-        ambs__gl_use(g, sp->program, g->fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->width, g->height);
+        ambs__gl_use(g, sp->program, g->fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
         ambs__gl_bind_at(g, sp->depth_loc, 0, c->depth);
         if (sp->pattern_loc >= 0) g->gl.Uniform2i(sp->pattern_loc, plan->pattern_x, plan->pattern_y);
-        g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
-        return;
-    }
-    /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
-    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
-        offsets[2 * i] = plan->dx[i];
-        offsets[2 * i + 1] = -plan->dy[i];
-    }
-    ambs__gl_pass(g, prog, g->fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->width, g->height);
-    ambs__gl_bind(g, prog, AMBS__U_DEPTH, 0, c->depth);
-    g->gl.Uniform1i(u[AMBS__U_COUNT], plan->count);
-    g->gl.Uniform2iv(u[AMBS__U_OFFSET], plan->count * (plan->interleave ? 4 : 1), offsets);
-    g->gl.Uniform1i(u[AMBS__U_INTERLEAVE], plan->interleave);
-    g->gl.Uniform2i(u[AMBS__U_PATTERN], plan->pattern_x, plan->pattern_y);
-    if (c->depth_is_float) {
-        g->gl.Uniform1f(u[AMBS__U_TAP_WEIGHT], plan->tap_weight);
-        g->gl.Uniform1f(u[AMBS__U_THRESHOLD], plan->threshold);
-        g->gl.Uniform1f(u[AMBS__U_CUTOFF], plan->cutoff);
-        g->gl.Uniform1f(u[AMBS__U_DEPTH_SCALE], plan->depth_scale);
     } else {
-        g->gl.Uniform1i(u[AMBS__U_LEVEL_MIN], plan->level_min);
-        g->gl.Uniform1i(u[AMBS__U_LEVEL_MAX], plan->level_max);
-        g->gl.Uniform1i(u[AMBS__U_CUTOFF_Q], plan->cutoff_q);
-        g->gl.Uniform1i(u[AMBS__U_SPACING], plan->layer_spacing);
+        /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
+        for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
+            offsets[2 * i] = plan->dx[i];
+            offsets[2 * i + 1] = -plan->dy[i];
+        }
+        ambs__gl_pass(g, prog, g->fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
+        ambs__gl_bind(g, prog, AMBS__U_DEPTH, 0, c->depth);
+        g->gl.Uniform1i(u[AMBS__U_COUNT], plan->count);
+        g->gl.Uniform2iv(u[AMBS__U_OFFSET], plan->count * (plan->interleave ? 4 : 1), offsets);
+        g->gl.Uniform1i(u[AMBS__U_INTERLEAVE], plan->interleave);
+        g->gl.Uniform2i(u[AMBS__U_PATTERN], plan->pattern_x, plan->pattern_y);
+        if (c->depth_is_float) {
+            g->gl.Uniform1f(u[AMBS__U_TAP_WEIGHT], plan->tap_weight);
+            g->gl.Uniform1f(u[AMBS__U_THRESHOLD], plan->threshold);
+            g->gl.Uniform1f(u[AMBS__U_CUTOFF], plan->cutoff);
+            g->gl.Uniform1f(u[AMBS__U_DEPTH_SCALE], plan->depth_scale);
+        } else {
+            g->gl.Uniform1i(u[AMBS__U_LEVEL_MIN], plan->level_min);
+            g->gl.Uniform1i(u[AMBS__U_LEVEL_MAX], plan->level_max);
+            g->gl.Uniform1i(u[AMBS__U_CUTOFF_Q], plan->cutoff_q);
+            g->gl.Uniform1i(u[AMBS__U_SPACING], plan->layer_spacing);
+            g->gl.Uniform1i(u[AMBS__U_HALF], plan->half_resolution);
+        }
     }
+    g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+    if (!plan->half_resolution) return;
+    ambs__gl_pass(g, AMBS__PROG_UPSAMPLE, g->fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->width, g->height);
+    ambs__gl_bind(g, AMBS__PROG_UPSAMPLE, AMBS__U_SRC, 0, g->texture[AMBS_GL_HALF_AMBIENT]);
+    ambs__gl_bind(g, AMBS__PROG_UPSAMPLE, AMBS__U_DEPTH, 1, c->depth);
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
 }
 

@@ -303,12 +303,12 @@ static void write_svg(const char *path, const row *rows, int w, int h, const cha
     fprintf(f, "\"/>\n");
     for (i = 0; i < NV; ++i) {
         double x = SX(rows[i].t1), y = SY(rows[i].blurred.shaded_mean_abs);
-        fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/>\n", x, y, variants[i].set ? "#247" : "#d80");
-        fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.0f\" y2=\"%.1f\" stroke=\"#bbb\"/><text x=\"%.0f\" y=\"%.1f\">%s: %.2f ms, %.2f</text>\n",
-                x, y, W - R + 10, T + 14.0 + 28.0 * i, W - R + 12, T + 18.0 + 28.0 * i, variants[i].label, rows[i].t1,
-                rows[i].blurred.shaded_mean_abs);
+        fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/><text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">%d</text>\n",
+                x, y, variants[i].set ? "#247" : "#d80", x + 5, y - 5, i + 1);
+        fprintf(f, "<text x=\"%.0f\" y=\"%.1f\">%d  %s: %.2f ms, %.2f</text>\n", W - R + 16, T + 14.0 + 27.0 * i, i + 1,
+                variants[i].label, rows[i].t1, rows[i].blurred.shaded_mean_abs);
     }
-    fprintf(f, "<text x=\"%.0f\" y=\"%.0f\" fill=\"#d33\">red: the Pareto front</text>\n", L + 10, T + 14);
+    fprintf(f, "<text x=\"%.0f\" y=\"%.0f\" fill=\"#d33\">red: the Pareto front (nothing both faster and better)</text>\n", L + 10, T + 14);
     fprintf(f, "</svg>\n");
 #undef SX
 #undef SY

@@ -183,7 +183,7 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     size_t n = (size_t)c->w * (size_t)c->h;
     unsigned char *raw = (unsigned char *)malloc(n), *tmp = (unsigned char *)malloc(n);
     unsigned char *blurred = (unsigned char *)malloc(n), *final_rgba = (unsigned char *)malloc(4 * n);
-    unsigned char *gpu = (unsigned char *)malloc(4 * n);
+    unsigned char *gpu = (unsigned char *)malloc(4 * n), *half = (unsigned char *)malloc(n);
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
     ambs_gl_passes passes;
@@ -191,13 +191,20 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     char what[128];
     size_t i;
     static const unsigned char zero4[4] = {0, 0, 0, 0};
-    CHECK(raw && tmp && blurred && final_rgba && gpu);
-    if (!raw || !tmp || !blurred || !final_rgba || !gpu) return;
+    CHECK(raw && tmp && blurred && final_rgba && gpu && half);
+    if (!raw || !tmp || !blurred || !final_rgba || !gpu || !half) return;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &c->ambient), AMBS_OK);
     plan.pattern_x = c->pattern_x;
     plan.pattern_y = c->pattern_y;
     CHECK_EQ_INT(ambs_blur_plan_init(&blur, &c->blur), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, c->depth, c->w, c->h, 0, raw, 0), AMBS_OK);
+    if (plan.half_resolution) { /* the CPU's three calls; half holds the half-size ambient */
+        int hw = AMBS_HALF_SIZE(c->w), hh = AMBS_HALF_SIZE(c->h);
+        CHECK_EQ_INT(ambs_downsample_u8(c->depth, c->w, c->h, 0, tmp, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, tmp, hw, hh, 0, half, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_upsample_u8(half, 0, c->depth, c->w, c->h, 0, raw, 0), AMBS_OK);
+    } else {
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, c->depth, c->w, c->h, 0, raw, 0), AMBS_OK);
+    }
     CHECK_EQ_INT(ambs_blur_u8(&blur, raw, c->w, c->h, 0, c->depth, 0, tmp, 0, blurred, 0), AMBS_OK);
     CHECK_EQ_INT(ambs_composite(&c->composite, c->colour, c->w, c->h, 0, blurred, 0, final_rgba, 0), AMBS_OK);
 
@@ -212,6 +219,12 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, gpu, 0), AMBS_OK);
     snprintf(what, sizeof what, "%s %dx%d raw ambient", c->name, c->w, c->h);
     CHECK_SAME_BYTES(what, gpu, raw, n);
+    if (plan.half_resolution) {
+        size_t hn = (size_t)AMBS_HALF_SIZE(c->w) * (size_t)AMBS_HALF_SIZE(c->h);
+        CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_HALF_AMBIENT, gpu, 0), AMBS_OK);
+        snprintf(what, sizeof what, "%s %dx%d half-size ambient", c->name, c->w, c->h);
+        CHECK_SAME_BYTES(what, gpu, half, hn);
+    }
     CHECK_EQ_INT(ambs_gl_blur(ctx, &passes), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_AMBIENT, gpu, 0), AMBS_OK);
     snprintf(what, sizeof what, "%s %dx%d blurred ambient", c->name, c->w, c->h);
@@ -245,6 +258,7 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     free(blurred);
     free(final_rgba);
     free(gpu);
+    free(half);
 }
 
 /* The layer spacings the GL path is held to the CPU's bytes at. */
@@ -341,11 +355,11 @@ static void test_hard_cases(ambs_gl *ctx)
 }
 
 /* Every quality variant with integer arithmetic: the project's sample
-   sets, interleaved at several scroll origins, the box blur, the named
-   levels; CPU == GL byte for byte. Half resolution is the CPU's alone. */
+   sets, interleaved at several scroll origins, at half resolution, the
+   box blur, the named levels; CPU == GL byte for byte. */
 static void test_quality_variants(ambs_gl *ctx)
 {
-    static const int counts[] = {4, 8, 12, 16, 24, 32, 64}, origins[][2] = {{0, 0}, {1, 0}, {-3, 5}};
+    static const int counts[] = {4, 8, 12, 16, 24, 32, 64}, origins[][2] = {{0, 0}, {1, 0}, {-3, 5}, {2, -1}};
     static const int sizes[][2] = {{1, 1}, {3, 2}, {333, 77}};
     size_t k, j, o;
     int q;
@@ -366,8 +380,8 @@ static void test_quality_variants(ambs_gl *ctx)
         pc.colour = c;
         pc.composite = ambs_composite_default();
         for (j = 0; j < sizeof counts / sizeof counts[0]; ++j)
-            for (o = 0; o < 3; ++o) {
-                pc.name = o ? "interleaved sample set" : "sample set";
+            for (o = 0; o < 4; ++o) { /* plain, interleaved twice, half resolution interleaved */
+                pc.name = o == 3 ? "half resolution, interleaved" : o ? "interleaved sample set" : "sample set";
                 pc.ambient = ambs_ambient_default();
                 pc.ambient.layer_spacing = k % 2 ? 16 : 1;
                 pc.ambient.samples = ambs_sample_set(counts[j]);
@@ -377,6 +391,7 @@ static void test_quality_variants(ambs_gl *ctx)
                     pc.ambient.interleave = 1;
                     pc.ambient.sample_count = counts[j] / 4;
                 }
+                pc.ambient.half_resolution = o == 3 || (o == 0 && counts[j] == 12);
                 pc.pattern_x = origins[o][0];
                 pc.pattern_y = origins[o][1];
                 pc.blur = ambs_blur_default();
@@ -390,14 +405,15 @@ static void test_quality_variants(ambs_gl *ctx)
             CHECK_EQ_INT(ambs_quality_apply((ambs_quality)q, &pc.ambient, &pc.blur), AMBS_OK);
             pc.pattern_x = 7;
             pc.pattern_y = -2;
-            if (!pc.ambient.half_resolution) check_pipeline(ctx, &pc);
+            check_pipeline(ctx, &pc);
         }
-        /* a half-resolution plan is refused, nothing drawn */
+        /* a half-resolution plan on float depth is refused */
         pc.ambient = ambs_ambient_default();
         pc.ambient.half_resolution = 1;
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &pc.ambient), AMBS_OK);
         memset(&passes, 0, sizeof passes);
         passes.ambient = &plan;
+        passes.depth_is_float = 1;
         CHECK_EQ_INT(ambs_gl_run_passes(ctx, &passes), AMBS_ERR_BAD_ARGUMENT);
         free(d);
         free(c);
