@@ -138,7 +138,7 @@ $(BENCH_CPU): bench/bench_cpu.c bench/bench_common.h $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(BENCH_BUILD) -DBENCH_FLAGS='"$(strip $(CFLAGS) $(BENCH_BUILD))"' $(WARN) $< -o $@ $(BENCH_LIBS)
 # The GL passes against the seed's shader, where a headless EGL context opens.
-$(B)/bench_gl: bench/bench_gl.c $(DEPS)
+$(B)/bench_gl: bench/bench_gl.c bench/bench_common.h $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(WARN) $< -o $@ -lEGL -lm
 # Speed against error: every quality variant, three maps, three sizes; it

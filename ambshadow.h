@@ -2043,21 +2043,30 @@ static void ambs__gather_clamped(unsigned char *q, const unsigned char *r, int w
 }
 /* The columns within reach of the left or right edge, [x0, x1) of a row:
    in segments of 32 pixels whose samples are gathered, clamped, into a
-   small block (segment j of sample i at seg + 64 (i + 1)), so the vector
-   kernel runs there too; ks has those offsets. */
+   small block (segment j of sample i at seg + 64 (i + 1); interleaved, the
+   odd columns' subset after them), so the vector kernel runs there too;
+   ks has those offsets. even, odd: where this row's subsets start in the
+   plan's offsets. */
 static void ambs__ambient_edge(const ambs__amb_k *k, const ambs__amb_k *ks, const unsigned char *depth,
-                               ptrdiff_t row, int width, int x0, int x1, unsigned char *dst)
+                               ptrdiff_t row, int width, int x0, int x1, unsigned char *dst, int even, int odd)
 {
     unsigned char seg[64 * (AMBS_MAX_SAMPLES + 1)], res[AMBS__SEG];
     const ambs_ambient_plan *plan = k->plan;
+    ambs__amb_k kl = *ks;
     int x, i, j, n;
     for (x = x0; x < x1; x += AMBS__SEG) {
         n = x1 - x < AMBS__SEG ? x1 - x : AMBS__SEG;
+        kl.odd = (x + k->odd) & 1; /* the segment's first column's parity */
         ambs__gather_clamped(seg, depth + row, width, x);
-        for (i = 0; i < k->count; ++i) /* sample i's row, from column x + dx */
-            ambs__gather_clamped(seg + 64 * (i + 1), depth + row + k->off[i] - plan->dx[i], width, x + plan->dx[i]);
-        j = ambs__ambient_span(ks, seg, 0, 0, AMBS__SEG, res);
-        for (; j < n; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(ks, seg, j, j);
+        for (i = 0; i < k->count; ++i) { /* sample i's row, from column x + dx */
+            ambs__gather_clamped(seg + 64 * (i + 1), depth + row + k->off[i] - plan->dx[even + i], width,
+                                 x + plan->dx[even + i]);
+            if (plan->interleave)
+                ambs__gather_clamped(seg + 64 * (k->count + i + 1), depth + row + k->off2[i] - plan->dx[odd + i],
+                                     width, x + plan->dx[odd + i]);
+        }
+        j = ambs__ambient_span(&kl, seg, 0, 0, AMBS__SEG, res);
+        for (; j < n; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(&kl, seg, j, j);
         memcpy(dst + x, res, (size_t)n);
     }
 }
@@ -2071,7 +2080,10 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
     int x, y, i, x_first, x_last, dx_min = 0, dx_max = 0;
     ambs__amb_k_init(&k, plan);
     ks = k;
-    for (i = 0; i < plan->count; ++i) ks.off[i] = ks.off2[i] = 64 * (i + 1);
+    for (i = 0; i < plan->count; ++i) {
+        ks.off[i] = 64 * (i + 1);
+        ks.off2[i] = plan->interleave ? 64 * (plan->count + i + 1) : ks.off[i];
+    }
     for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) { /* every subset's reach */
         dx_min = plan->dx[i] < dx_min ? plan->dx[i] : dx_min;
         dx_max = plan->dx[i] > dx_max ? plan->dx[i] : dx_max;
@@ -2088,15 +2100,8 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
             k.off2[i] = (ptrdiff_t)((size_t)ambs__clamp(y + plan->dy[odd + i], 0, height - 1) * ds) - row +
                         plan->dx[odd + i];
         }
-        if (plan->interleave) { /* the edge columns pixel by pixel, clamped */
-            for (x = 0; x < x_first; ++x)
-                dst[x] = (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
-            for (x = x_last; x < width; ++x)
-                dst[x] = (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
-        } else {
-            ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst);
-            ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst);
-        }
+        ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst, even, odd);
+        ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst, even, odd);
         x = ambs__ambient_span(&k, depth, row, x_first, x_last, dst);
         for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x, x);
     }

@@ -7,14 +7,14 @@
 #include <stdlib.h>
 #include <time.h>
 
-static double now_ms(void)
+static inline double now_ms(void)
 {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
 }
 
-static int by_value(const void *a, const void *b)
+static inline int by_value(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return x < y ? -1 : x > y;
@@ -23,7 +23,7 @@ static int by_value(const void *a, const void *b)
 /* The seed's GLSL, pixel by pixel, as written: float UV coordinates per
    pixel and sample, a nearest lookup with clamp, the float comparisons,
    the result to 8 bits. No plan, no integer offsets: what one writes first. */
-static void seed_shader_naive(const unsigned char *depth, int w, int h, unsigned char *out)
+static inline void seed_shader_naive(const unsigned char *depth, int w, int h, unsigned char *out)
 {
     static const float samples[16][2] = {
         {0.007937789f, 0.73124397f}, {-0.10177308f, -0.6509396f}, {-0.9906806f, -0.63400936f},

@@ -10,18 +10,12 @@
 #include "../examples/egl_headless.h"
 #include "../examples/scene_build.h"
 
+#include "bench_common.h"
+
 #include <GL/glcorearb.h>
 #include <stdio.h>
-#include <time.h>
 
 enum { W = 1920, H = 1080 };
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
-}
 
 static ambs_gl_proc loader(const char *name) { return (ambs_gl_proc)eglGetProcAddress(name); }
 
@@ -205,6 +199,29 @@ int main(int argc, char **argv)
     printf("| ambs_gl_blur, sigma 2, both passes | %.2f ms | %.2fx | <= 1.2x |\n", t_blur, t_blur / t_seed);
     printf("| ambs_gl_composite | %.2f ms | %.2fx | |\n", t_comp, t_comp / t_seed);
     printf("| ambs_gl_run_passes (the chain) | %.2f ms | %.2fx | <= 2.5x |\n", t_chain, t_chain / t_seed);
+    { /* every quality level's chain, and half resolution, on the same context */
+        int q;
+        printf("\n| quality level on GL (ambs_gl_run_passes) | time | vs the seed's ambient shader |\n|---|---|---|\n");
+        for (q = 0; q <= AMBS_QUALITY_COUNT; ++q) {
+            ambs_ambient_params lp = ambs_ambient_seed_shader(W, H);
+            ambs_blur_params bp = ambs_blur_default();
+            ambs_ambient_plan lplan;
+            ambs_blur_plan lblur;
+            double t;
+            if (q < AMBS_QUALITY_COUNT) ambs_quality_apply((ambs_quality)q, &lp, &bp);
+            else { /* half resolution, the 16-point spiral */
+                lp.samples = ambs_sample_set(16);
+                lp.half_resolution = 1;
+            }
+            if (ambs_ambient_plan_init(&lplan, &lp) != AMBS_OK || ambs_blur_plan_init(&lblur, &bp) != AMBS_OK) return 1;
+            passes.ambient = &lplan;
+            passes.blur = &lblur;
+            t = best_ms(ctx, CHAIN, seed, vao, &passes, runs);
+            printf("| %s | %.2f ms | %.2fx |\n", q < AMBS_QUALITY_COUNT ? ambs_quality_description((ambs_quality)q)
+                                                                     : "half resolution, the 16-point spiral",
+                   t, t / t_seed);
+        }
+    }
     scene_free(&s);
     ambs_gl_destroy(ctx);
     egl_headless_close(&e);
