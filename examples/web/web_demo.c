@@ -21,7 +21,8 @@ enum { W = 800, H = 600 };
 /*         id           label                   min     max    step   default */
 #define DEMO_CONTROLS(X)                                                        \
     X(STAGE,        "stage",                   0,      4,     1,     4)        \
-    X(SCROLL_SPEED, "scroll speed (px/frame)", 0,      8,     0.25,  1)        \
+    X(QUALITY,      "quality",                 0,      4,     1,     0)        \
+    X(SCROLL_SPEED, "scroll speed (px/frame)", 0,      8,     1,     1)        \
     X(SAMPLES,      "samples (seed set)",      1,      16,    1,     16)       \
     X(SPREAD_X,     "spread x (px)",           0,      40,    0.1,   5.6)      \
     X(SPREAD_Y,     "spread y (px)",           0,      40,    0.1,   4.2)      \
@@ -69,7 +70,12 @@ EMSCRIPTEN_KEEPALIVE float demo_control_min(int i) { return controls[i].lo; }
 EMSCRIPTEN_KEEPALIVE float demo_control_max(int i) { return controls[i].hi; }
 EMSCRIPTEN_KEEPALIVE float demo_control_step(int i) { return controls[i].step; }
 EMSCRIPTEN_KEEPALIVE float demo_get(int i) { return i >= 0 && i < DEMO_CONTROL_COUNT ? demo.value[i] : 0; }
-EMSCRIPTEN_KEEPALIVE const char *demo_stage_name(int i) { return i >= 0 && i < 5 ? stage_names[i] : ""; }
+/* The names of a select's options: the stages, the quality levels. */
+EMSCRIPTEN_KEEPALIVE const char *demo_option_name(int control, int i)
+{
+    if (control == DEMO_QUALITY) return i >= 0 && i < AMBS_QUALITY_COUNT ? ambs_quality_name((ambs_quality)i) : "";
+    return control == DEMO_STAGE && i >= 0 && i < 5 ? stage_names[i] : "";
+}
 EMSCRIPTEN_KEEPALIVE double demo_frame_ms(void) { return demo.frame_ms; }
 EMSCRIPTEN_KEEPALIVE double demo_pass_ms(void) { return demo.pass_ms; }
 EMSCRIPTEN_KEEPALIVE const char *demo_status(void) { return demo.status; }
@@ -109,6 +115,8 @@ static void apply_controls(void)
     ap.layer_spacing = (int)v[DEMO_SPACING];
     bp.sigma = v[DEMO_SIGMA];
     bp.depth_aware = v[DEMO_DEPTH_AWARE] != 0;
+    if ((int)v[DEMO_QUALITY] != AMBS_QUALITY_SEED) /* a level's set in place of the seed's samples */
+        ambs_quality_apply((ambs_quality)(int)v[DEMO_QUALITY], &ap, &bp);
     cp.strength = v[DEMO_STRENGTH];
     cp.tint[0] = (unsigned char)v[DEMO_TINT_R];
     cp.tint[1] = (unsigned char)v[DEMO_TINT_G];
@@ -131,6 +139,9 @@ static void draw_stages(void)
     static const unsigned char clear[4] = {0, 0, 0, 0};
     int i;
     scene_scroll(&demo.s, demo.scroll);
+    /* an interleaved level's pattern moves with the scroll (whole pixels:
+       the scroll speed steps are whole), so it does not crawl on the ground */
+    demo.plan.pattern_x = (int)demo.scroll;
     for (i = 0; i < demo.s.count; ++i) {
         demo.sprites[i].x = demo.s.sprite[i].x;
         demo.sprites[i].y = demo.s.sprite[i].y;

@@ -82,6 +82,8 @@ try {
     { name: 'defaults, scrolled', set: {} },
     { name: 'depth-aware blur, tint, strength 0.7', set: { 'depth-aware blur': 1, 'strength': 0.7, 'tint blue': 90 } },
     { name: 'wide spread, large blur', set: { 'spread x (px)': 30, 'spread y (px)': 20, 'cutoff': 0.3, 'blur sigma (px)': 9 } },
+    { name: 'quality low (interleaved, box blur)', set: { 'quality': 1 } },
+    { name: 'quality ultra (16 of 64, interleaved)', set: { 'quality': 4, 'scroll speed (px/frame)': 3 } },
   ];
   for (const s of settings) {
     const bad = await d.page.evaluate((set) => {
