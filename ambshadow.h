@@ -148,8 +148,9 @@
    ambs_gl_upload / ambs_gl_read flip to and from the CPU convention, so
    the same parameters give the same picture on screen in both paths.
    Sprite textures are images as loaded (row 0 = the sprite's top). A
-   caller's own depth or colour texture must be complete (e.g. NEAREST
-   min filter) and of the context's size.
+   caller's own depth or colour texture must be of the context's size; its
+   filter and wrap modes do not matter (the passes read through their own
+   NEAREST, CLAMP_TO_EDGE sampler object, bound on units 0..2).
 
    Exactness: the 8-bit ambient, both blurs, the composite and the depth
    pass give the CPU reference's bytes (tests/test_gl.c reads every pass
@@ -169,7 +170,10 @@
    equations, depth/stencil/scissor/cull/dither/rasterizer-discard enables
    and the colour mask. A name the caller deleted meanwhile (e.g. a program
    deleted while current) is left unbound. The helpers never call
-   glGetError (that would eat the caller's errors).
+   glGetError (that would eat the caller's errors). A chain
+   (ambs_gl_run_passes) saves and restores once. A caller that resets its
+   own state after our calls (as sokol_gfx asks) sets
+   ambs_gl_desc.caller_resets_state: then nothing is saved or restored.
 
    ======================================================================
    5. CONFIGURATION MACROS (define before the #include)
@@ -349,7 +353,10 @@
                        pattern_x/y, half resolution, the box blur,
                        ambs_quality_apply. The converged reference,
                        ambs_blur_f32, ambs_measure_error. GL: every level
-                       and variant, CPU bytes; AMBS_GL_HALF_AMBIENT.
+                       and variant, CPU bytes; AMBS_GL_HALF_AMBIENT; taps
+                       through the context's own sampler (no clamp a tap;
+                       caller textures of any filter or wrap);
+                       ambs_gl_desc.caller_resets_state.
      0.6 (2026-12-13)  One SIMD layer (SSE2, AVX2 picked at run time, NEON,
                        WASM SIMD128) with the ambient, blur and composite
                        kernels written once against it; ambs_cpu_path.
@@ -763,6 +770,12 @@ typedef struct ambs_gl_desc {
     ambs_gl_loader get_proc_address; /* required unless AMBSHADOW_GL_DIRECT */
     const char    *glsl_version;     /* NULL: "#version 330 core", or
                                         "#version 300 es" on a GLES context */
+    int caller_resets_state;         /* 0: every helper restores the GL state
+                                        it touches (section 4); nonzero: it
+                                        does not, and you reset what you rely
+                                        on after our calls (sokol_gfx's
+                                        contract): ~40 glGet calls fewer a
+                                        call                                */
 } ambs_gl_desc;
 
 /* The context's screen-sized textures (GL convention: row 0 = bottom). */
@@ -1357,6 +1370,9 @@ typedef __m128i ambs__s2_V32;
 #define ambs__s2_splat32(x) _mm_set1_epi32(x)
 #define ambs__s2_add32(a, b) _mm_add_epi32(a, b)
 #define ambs__s2_shr32_16(a) _mm_srli_epi32(a, 16)
+#define ambs__s2_sub32(a, b) _mm_sub_epi32(a, b)
+#define ambs__s2_shr32(v, n) _mm_srl_epi32(v, _mm_cvtsi32_si128(n))
+#define ambs__s2_mulhi16(a, b) _mm_mulhi_epu16(a, b)
 #define ambs__s2_pack32(lo, hi) _mm_packs_epi32(lo, hi)
 #define ambs__s2_mulw_lo(a, b) _mm_unpacklo_epi16(_mm_mullo_epi16(a, b), _mm_mulhi_epu16(a, b))
 #define ambs__s2_mulw_hi(a, b) _mm_unpackhi_epi16(_mm_mullo_epi16(a, b), _mm_mulhi_epu16(a, b))
@@ -1415,6 +1431,9 @@ typedef __m256i ambs__a2_V32;
 #define ambs__a2_splat32(x) _mm256_set1_epi32(x)
 #define ambs__a2_add32(a, b) _mm256_add_epi32(a, b)
 #define ambs__a2_shr32_16(a) _mm256_srli_epi32(a, 16)
+#define ambs__a2_sub32(a, b) _mm256_sub_epi32(a, b)
+#define ambs__a2_shr32(v, n) _mm256_srl_epi32(v, _mm_cvtsi32_si128(n))
+#define ambs__a2_mulhi16(a, b) _mm256_mulhi_epu16(a, b)
 #define ambs__a2_pack32(lo, hi) _mm256_packs_epi32(lo, hi)
 #define ambs__a2_mulw_lo(a, b) _mm256_unpacklo_epi16(_mm256_mullo_epi16(a, b), _mm256_mulhi_epu16(a, b))
 #define ambs__a2_mulw_hi(a, b) _mm256_unpackhi_epi16(_mm256_mullo_epi16(a, b), _mm256_mulhi_epu16(a, b))
@@ -1469,6 +1488,10 @@ typedef uint32x4_t ambs__ne_V32;
 #define ambs__ne_splat32(x) vdupq_n_u32((uint32_t)(x))
 #define ambs__ne_add32(a, b) vaddq_u32(a, b)
 #define ambs__ne_shr32_16(a) vshrq_n_u32(a, 16)
+#define ambs__ne_sub32(a, b) vsubq_u32(a, b)
+#define ambs__ne_shr32(v, n) vshlq_u32(v, vdupq_n_s32(-(n)))
+#define ambs__ne_mulhi16(a, b) vcombine_u16(vshrn_n_u32(vmull_u16(vget_low_u16(a), vget_low_u16(b)), 16), \
+                                            vshrn_n_u32(vmull_u16(vget_high_u16(a), vget_high_u16(b)), 16))
 #define ambs__ne_pack32(lo, hi) vcombine_u16(vmovn_u32(lo), vmovn_u32(hi))
 #define ambs__ne_mulw_lo(a, b) vmull_u16(vget_low_u16(a), vget_low_u16(b))
 #define ambs__ne_mulw_hi(a, b) vmull_u16(vget_high_u16(a), vget_high_u16(b))
@@ -1532,6 +1555,10 @@ typedef v128_t ambs__wa_V32;
 #define ambs__wa_splat32(x) wasm_i32x4_splat(x)
 #define ambs__wa_add32(a, b) wasm_i32x4_add(a, b)
 #define ambs__wa_shr32_16(a) wasm_u32x4_shr(a, 16)
+#define ambs__wa_sub32(a, b) wasm_i32x4_sub(a, b)
+#define ambs__wa_shr32(v, n) wasm_u32x4_shr(v, (uint32_t)(n))
+#define ambs__wa_mulhi16(a, b) wasm_u16x8_narrow_i32x4(wasm_u32x4_shr(wasm_u32x4_extmul_low_u16x8(a, b), 16), \
+                                                        wasm_u32x4_shr(wasm_u32x4_extmul_high_u16x8(a, b), 16))
 #define ambs__wa_pack32(lo, hi) wasm_u16x8_narrow_i32x4(lo, hi)
 #define ambs__wa_mulw_lo(a, b) wasm_u32x4_extmul_low_u16x8(a, b)
 #define ambs__wa_mulw_hi(a, b) wasm_u32x4_extmul_high_u16x8(a, b)
@@ -1590,6 +1617,13 @@ static int ambs__cpu_has_avx2(void)
    cutoff_q = 256 ch + cl; then section 8's
        (max(0, 65280 - (n cutoff_q - D)) + 128) >> 8
      = min(255, max(0, 255 + Dh - n ch + floor((128 + Dl - n cl) / 256)))
+   N taps that divide 16 count 16 / N times (n and SL shifted). Other N
+   whose 16 N is 2^j or 3 * 2^j finish in 32 bits: with v = n cutoff_q - D,
+   section 8's floor((max(0, 65280 N - 16 v) + 128 N) / (256 N)) is
+       clamp(floor((4088 N - v) / (16 N)), 0, 255)
+   computed as floor((65536 N + 4088 N - v) >> j [/ 3]) - 4096, saturating:
+   the 65536 N keeps it positive, and y / 3 = (y 21846) >> 16 exactly for
+   y < 2^15.
    exactly (65408 = 255 * 256 + 128; the floor's argument fits in 16 bits
    signed). Other spacings store n and SL and finish in scalar code with
    an exact reciprocal (ambs__div_exact). */
@@ -1598,6 +1632,7 @@ typedef struct ambs__amb_k {
     int chunk;                                       /* samples a byte sum holds */
     int pow2, up, down, low_shift, low_mask, cl, ch; /* the 16-bit finish    */
     int wshift;                                      /* 16 / N = 2^wshift    */
+    int wide, wide_shift, wide_div3;                 /* the 32-bit finish    */
     uint64_t recip, recip_n;                         /* 2^40/S + 1, 2^40/(256 N) + 1 */
     const ambs_ambient_plan *plan;
     ptrdiff_t off[AMBS_MAX_SAMPLES];                 /* this row's samples  */
@@ -1624,6 +1659,12 @@ static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
     /* the 16-bit finish takes N | 16 taps as 16 / N times their n and SL */
     for (k->wshift = 0; (plan->count << k->wshift) < 16; ++k->wshift) {}
     k->pow2 = (1 << s) == plan->layer_spacing && (plan->count << k->wshift) == 16;
+    /* else, S = 2^s and 16 N = 2^j or 3 * 2^j (N = 12, 24, 32, 48, 64 ...):
+       the 32-bit finish */
+    k->wide_div3 = plan->count % 3 == 0;
+    for (k->wide_shift = 0; (1 << k->wide_shift) * (k->wide_div3 ? 3 : 1) < 16 * plan->count; ++k->wide_shift) {}
+    k->wide = !k->pow2 && (1 << s) == plan->layer_spacing &&
+              (1 << k->wide_shift) * (k->wide_div3 ? 3 : 1) == 16 * plan->count;
     kk = 10 - s;
     k->up = kk >= 8 ? kk - 8 : 0;
     k->down = kk < 8 ? 8 - kk : 0;
@@ -1715,6 +1756,21 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
             ambs__##P##_mul16(n, ambs__##P##_splat16(k->ch)));                                        \
         return ambs__##P##_sub16(t, ambs__##P##_subs_u16(t, ambs__##P##_splat16(255))); /* min 255 */ \
     }                                                                                                 \
+    static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_finish_wide(const ambs__amb_k *k,             \
+                                                                   ambs__##P##_V16 n, ambs__##P##_V16 sl) \
+    {                                                                                                 \
+        const ambs__##P##_V16 cq = ambs__##P##_splat16(k->plan->cutoff_q);                            \
+        const ambs__##P##_V16 d_scale = ambs__##P##_splat16(1024 / k->plan->layer_spacing);           \
+        const ambs__##P##_V32 top = ambs__##P##_splat32(65536 * k->plan->count + 4088 * k->plan->count); \
+        ambs__##P##_V32 lo = ambs__##P##_sub32(ambs__##P##_add32(top, ambs__##P##_mulw_lo(sl, d_scale)), \
+                                               ambs__##P##_mulw_lo(n, cq));                           \
+        ambs__##P##_V32 hi = ambs__##P##_sub32(ambs__##P##_add32(top, ambs__##P##_mulw_hi(sl, d_scale)), \
+                                               ambs__##P##_mulw_hi(n, cq));                           \
+        ambs__##P##_V16 y = ambs__##P##_pack32(ambs__##P##_shr32(lo, k->wide_shift),                  \
+                                               ambs__##P##_shr32(hi, k->wide_shift));                 \
+        if (k->wide_div3) y = ambs__##P##_mulhi16(y, ambs__##P##_splat16(21846));                     \
+        return ambs__##P##_subs_u16(y, ambs__##P##_splat16(4096));                                    \
+    }                                                                                                 \
     AMBS__AMBIENT_SPAN(P, SUMIX, ambient_span, 0)                                                     \
     AMBS__AMBIENT_SPAN(P, SUMIX, ambient_span_il, 1)
 
@@ -1768,6 +1824,12 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
                 ambs__##P##_store(dst + x, ambs__##P##_pack16(                                        \
                     ambs__##P##_finish(k, n_lo, ambs__##P##_shl16(s_lo, k->wshift)),                  \
                     ambs__##P##_finish(k, n_hi, ambs__##P##_shl16(s_hi, k->wshift))));                \
+                continue;                                                                             \
+            }                                                                                         \
+            if (k->wide) {                                                                            \
+                ambs__##P##_store(dst + x, ambs__##P##_pack16(                                        \
+                    ambs__##P##_finish_wide(k, ambs__##P##_lo16(n), s_lo),                            \
+                    ambs__##P##_finish_wide(k, ambs__##P##_hi16(n), s_hi)));                          \
                 continue;                                                                             \
             }                                                                                         \
             ambs__##P##_store(counts, n);                                                             \
@@ -2957,6 +3019,9 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
     X(void, AttachShader, (unsigned int program, unsigned int shader))                     \
     X(void, BindFramebuffer, (unsigned int target, unsigned int fb))                       \
     X(void, BindSampler, (unsigned int unit, unsigned int sampler))                        \
+    X(void, GenSamplers, (int n, unsigned int *samplers))                                  \
+    X(void, DeleteSamplers, (int n, const unsigned int *samplers))                         \
+    X(void, SamplerParameteri, (unsigned int sampler, unsigned int pname, int param))      \
     X(void, BindTexture, (unsigned int target, unsigned int texture))                      \
     X(void, BindVertexArray, (unsigned int vao))                                           \
     X(void, BindBuffer, (unsigned int target, unsigned int buffer))                        \
@@ -3148,18 +3213,37 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    int first = AMBS_IL ? AMBS_N * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;\n"
     /* levels as floats: integers below 2^24, so every sum and compare is
        exact, and no int conversion or branch per tap */
-    "    float base = ambs_depth(p, full, size);\n"
     "    float nf = 0.0;\n"
     "    float lf = 0.0;\n"
-    "    for (int i = 0; i < AMBS_N; ++i) {\n"
-    "        ivec2 q = clamp(p + AMBS_OFF(first + i), ivec2(0), size - 1);\n"
-    "        float level = ambs_depth(q, full, size) - base;\n"
-    "        float c = float(level >= float(AMBS_LMIN) && level <= float(AMBS_LMAX));\n"
-    "        nf += c;\n"
-    "        lf += c * level;\n"
+    "    if (AMBS_HALF) {\n"
+    /* half size: whole levels, clamped in the half-size map */
+    "        float base = ambs_depth(p, full, size);\n"
+    "        for (int i = 0; i < AMBS_N; ++i) {\n"
+    "            ivec2 q = clamp(p + AMBS_OFF(first + i), ivec2(0), size - 1);\n"
+    "            float level = ambs_depth(q, full, size) - base;\n"
+    "            float c = float(level >= float(AMBS_LMIN) && level <= float(AMBS_LMAX));\n"
+    "            nf += c;\n"
+    "            lf += c * level;\n"
+    "        }\n"
+    "        lf /= 255.0;\n"
+    "    } else {\n"
+    /* full size: the seed's own per-tap work. A lookup at a texel centre
+       through the context's NEAREST / CLAMP_TO_EDGE sampler is the clamped
+       texel; differences of levels / 255 are compared half a level from
+       the bounds and summed (64 taps err by far less than half a level),
+       so n and the level sum come out exact */
+    "        vec2 inv = 1.0 / vec2(full);\n"
+    "        float base = texelFetch(u_depth, p, 0).r;\n"
+    "        float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;\n"
+    "        for (int i = 0; i < AMBS_N; ++i) {\n"
+    "            float d = texture(u_depth, (gl_FragCoord.xy + vec2(AMBS_OFF(first + i))) * inv).r - base;\n"
+    "            float c = float(d > lo && d < hi);\n"
+    "            nf += c;\n"
+    "            lf += c * d;\n"
+    "        }\n"
     "    }\n"
     "    int n = int(nf);\n"
-    "    int lsum = int(lf);\n"
+    "    int lsum = int(floor(lf * 255.0 + 0.5));\n"
     "    int seed_q = (1024 * lsum + AMBS_SPACING / 2) / AMBS_SPACING;\n"
     "    int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));\n"
     "    o_ambient = vec4(float((a + 128 * AMBS_N) / (256 * AMBS_N)) / 255.0);\n"
@@ -3206,20 +3290,22 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "#endif\n"
     "out vec4 o_value;\n"
     "void main() {\n"
-    "    ivec2 size = textureSize(u_src, 0);\n"
+    /* taps at texel centres through the context's NEAREST / CLAMP_TO_EDGE
+       sampler: the clamped texels, with no clamp per tap */
+    "    vec2 inv = 1.0 / vec2(textureSize(u_src, 0));\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
     "    float centre = AMBS_AWARE ? floor(texelFetch(u_depth, p, 0).r * 255.0 + 0.5) : 0.0;\n"
     "    float sum = 0.0;\n"
     "    float wsum = 0.0;\n"
     "    for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
-    "        ivec2 q = clamp(p + k * u_dir, ivec2(0), size - 1);\n"
+    "        vec2 q = (gl_FragCoord.xy + float(k) * vec2(u_dir)) * inv;\n"
     "        float w = float(AMBS_W(k + AMBS_R));\n"
     "        if (AMBS_AWARE) {\n"
-    "            float d = abs(floor(texelFetch(u_depth, q, 0).r * 255.0 + 0.5) - centre);\n"
+    "            float d = abs(floor(texture(u_depth, q).r * 255.0 + 0.5) - centre);\n"
     "            w *= float(d <= float(AMBS_TOL));\n"
     "            wsum += w;\n"
     "        }\n"
-    "        sum += w * floor(texelFetch(u_src, q, 0).r * 255.0 + 0.5);\n"
+    "        sum += w * floor(texture(u_src, q).r * 255.0 + 0.5);\n"
     "    }\n"
     "    int v = AMBS_AWARE ? (2 * int(sum) + int(wsum)) / (2 * int(wsum)) : (int(sum) + 32768) >> 16;\n"
     "    o_value = vec4(float(v) / 255.0);\n"
@@ -3368,8 +3454,10 @@ enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
 static const char *const ambs__uniform_names[AMBS__U_NAMES] = {AMBS__UNIFORMS(AMBS__U_STRING)};
 #undef AMBS__U_STRING
 
-/* A specialised program: a plan's constants compiled in (ambs__gl_special_for). */
-enum { AMBS__GL_SPECIAL = 8 };
+/* A specialised program: a plan's constants compiled in (ambs__gl_special_for).
+   16 of them: a frame needs two (ambient, blur), and a game's few plans and
+   quality levels fit side by side before anything recompiles. */
+enum { AMBS__GL_SPECIAL = 16 };
 typedef struct ambs__gl_special {
     unsigned int program;
     int is_blur;                 /* which plan below is the key            */
@@ -3384,6 +3472,9 @@ struct ambs_gl {
     unsigned int program[AMBS__PROG_COUNT];
     int uniform[AMBS__PROG_COUNT][AMBS__U_NAMES]; /* -1 where a program lacks it */
     unsigned int vao;
+    int caller_resets_state;                 /* ambs_gl_desc's: no save/restore */
+    unsigned int sampler;                    /* NEAREST, CLAMP_TO_EDGE: on
+                                                units 0..2 during our passes */
     int width, height;
     int max_size;                            /* GL_MAX_TEXTURE_SIZE         */
     unsigned int texture[AMBS_GL_TEXTURE_COUNT];
@@ -3418,7 +3509,7 @@ static const unsigned int ambs__gl_pack[4] = {
 /* Saves the caller's state, then sets the neutral state every pass starts
    from: no blending, tests, culling, dithering (it may change bytes) or
    discard; full colour mask; no pixel buffers; tight pixel rows; our VAO. */
-static void ambs__gl_begin(ambs_gl *g, ambs__gl_state *s)
+static void ambs__gl_save(ambs_gl *g, ambs__gl_state *s)
 {
     const ambs__gl_table *gl = &g->gl;
     int i;
@@ -3431,7 +3522,6 @@ static void ambs__gl_begin(ambs_gl *g, ambs__gl_state *s)
         gl->ActiveTexture((unsigned int)(AMBS__GL_TEXTURE0 + i));
         gl->GetIntegerv(AMBS__GL_TEXTURE_BINDING_2D, &s->texture[i]);
         gl->GetIntegerv(AMBS__GL_SAMPLER_BINDING, &s->sampler[i]);
-        gl->BindSampler((unsigned int)i, 0);
     }
     gl->GetIntegerv(AMBS__GL_VERTEX_ARRAY_BINDING, &s->vao);
     gl->GetIntegerv(AMBS__GL_ARRAY_BUFFER_BINDING, &s->array_buffer);
@@ -3446,10 +3536,18 @@ static void ambs__gl_begin(ambs_gl *g, ambs__gl_state *s)
     gl->GetIntegerv(AMBS__GL_BLEND_EQUATION_RGB, &s->blend_eq[0]);
     gl->GetIntegerv(AMBS__GL_BLEND_EQUATION_ALPHA, &s->blend_eq[1]);
     gl->GetBooleanv(AMBS__GL_COLOR_WRITEMASK, s->mask);
-    for (i = 0; i < 7; ++i) {
-        s->enabled[i] = gl->IsEnabled(ambs__gl_caps[i]);
-        gl->Disable(ambs__gl_caps[i]);
-    }
+    for (i = 0; i < 7; ++i) s->enabled[i] = gl->IsEnabled(ambs__gl_caps[i]);
+}
+
+/* The state the passes need; saved first unless the caller resets state
+   itself (ambs_gl_desc.caller_resets_state). */
+static void ambs__gl_begin(ambs_gl *g, ambs__gl_state *s)
+{
+    const ambs__gl_table *gl = &g->gl;
+    int i;
+    if (!g->caller_resets_state) ambs__gl_save(g, s);
+    for (i = 0; i < 3; ++i) gl->BindSampler((unsigned int)i, g->sampler);
+    for (i = 0; i < 7; ++i) gl->Disable(ambs__gl_caps[i]);
     gl->ColorMask(1, 1, 1, 1);
     gl->BindBuffer(AMBS__GL_PIXEL_UNPACK_BUFFER, 0);
     gl->BindBuffer(AMBS__GL_PIXEL_PACK_BUFFER, 0);
@@ -3465,6 +3563,7 @@ static void ambs__gl_end(ambs_gl *g, const ambs__gl_state *s)
 {
     const ambs__gl_table *gl = &g->gl;
     int i;
+    if (g->caller_resets_state) return;
     gl->UseProgram(s->program && gl->IsProgram((unsigned int)s->program) ? (unsigned int)s->program : 0);
     gl->BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER,
                         s->draw_fbo && gl->IsFramebuffer((unsigned int)s->draw_fbo) ? (unsigned int)s->draw_fbo : 0);
@@ -3724,6 +3823,7 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *g)
     for (i = 0; i < AMBS__GL_SPECIAL; ++i)
         if (g->special[i].program) g->gl.DeleteProgram(g->special[i].program);
     if (g->vao) g->gl.DeleteVertexArrays(1, &g->vao);
+    if (g->sampler) g->gl.DeleteSamplers(1, &g->sampler);
     AMBSHADOW_FREE(g);
 }
 
@@ -3757,6 +3857,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
         return AMBS_ERR_BAD_ARGUMENT;
     }
     strcpy(g->version, version);
+    g->caller_resets_state = desc->caller_resets_state != 0;
     for (i = 0; i < AMBS__PROG_COUNT; ++i) {
         r = ambs__gl_program(g, i, (ambs_gl_shader_id)programs[i][0],
                              (ambs_gl_shader_id)programs[i][1], version, log, log_size);
@@ -3766,6 +3867,13 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
         }
     }
     g->gl.GenVertexArrays(1, &g->vao);
+    /* texture() at texel centres with this sampler is texelFetch with a
+       free clamp, whatever the parameters of the caller's own textures */
+    g->gl.GenSamplers(1, &g->sampler);
+    g->gl.SamplerParameteri(g->sampler, AMBS__GL_TEXTURE_MIN_FILTER, AMBS__GL_NEAREST);
+    g->gl.SamplerParameteri(g->sampler, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
+    g->gl.SamplerParameteri(g->sampler, AMBS__GL_TEXTURE_WRAP_S, AMBS__GL_CLAMP_TO_EDGE);
+    g->gl.SamplerParameteri(g->sampler, AMBS__GL_TEXTURE_WRAP_T, AMBS__GL_CLAMP_TO_EDGE);
     g->gl.GetIntegerv(AMBS__GL_MAX_TEXTURE_SIZE, &g->max_size);
     ambs__ambient_or_default(NULL, &g->default_ambient);
     ambs__blur_or_default(NULL, &g->default_blur);

@@ -281,6 +281,31 @@ int main(int argc, char **argv)
     printf("| whole pipeline, random depth | %.2f ms | %.0fx | | | |\n", t_worst_all, t_naive / t_worst_all);
     printf("| whole pipeline fused (ambs_shade, bands of 64 rows) | %.2f ms | %.0fx | %.2f ms | %.2fx | %zu from pass by pass |\n",
            t_fused1, t_naive / t_fused1, t_fused2, t_fused1 / t_fused2, d_fused);
+    if (header) { /* the default build: issue 9's targets against what was just measured */
+        struct { const char *what, *wanted; double got, want; int at_least; const char *unit; } t[5] = {
+            {"ambient, 16 samples, vs the naive seed shader", ">= 300x", 0, 300, 1, "x"},
+            {"whole pipeline fused, vs the naive seed shader", ">= 120x", 0, 120, 1, "x"},
+            {"whole pipeline, random depth, vs the naive seed shader", ">= 60x", 0, 60, 1, "x"},
+            {"exact Gaussian sigma 2, both passes", "<= 1 ms", 0, 1, 0, " ms"},
+            {"whole pipeline, 2 threads against 1", ">= 1.8x", 0, 1.8, 1, "x"}};
+        int i;
+        t[0].got = t_naive / t_amb1;
+        t[1].got = t_naive / t_fused1;
+        t[2].got = t_naive / t_worst_all;
+        t[3].got = t_blur1;
+        t[4].got = t_all1 / t_all2;
+        printf("\n| target (issue 9, this build) | wanted | measured | |\n|---|---|---|---|\n");
+        for (i = 0; i < 5; ++i) {
+            double factor = t[i].at_least ? t[i].want / t[i].got : t[i].got / t[i].want;
+            if (factor <= 1.0) printf("| %s | %s | %.2f%s | met |\n", t[i].what, t[i].wanted, t[i].got, t[i].unit);
+            else printf("| %s | %s | %.2f%s | missed by %.2fx |\n", t[i].what, t[i].wanted, t[i].got, t[i].unit, factor);
+        }
+        printf("\nWhere a target is missed: the ambient's 16 taps cost about 4 byte operations each per 32 "
+               "pixels, plus the 16-bit finish; the exact Gaussian is 13 taps twice with 32-bit sums "
+               "(16-bit products, pairs of equal weights added first), memory-bound beside it; the fused "
+               "call recomputes each band's blur halo (2 x 6 rows a band of 64), so it is no faster on one "
+               "thread; two threads share this host's 2 cores with whatever else runs on it.\n");
+    }
     scene_free(&s);
     free(f.colour); free(f.final_rgba); free(f.depth); free(f.raw); free(f.tmp); free(f.blurred);
     free(naive); free(ref); free(frame_ref); free(f.scratch[0]); free(f.scratch[1]);

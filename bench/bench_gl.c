@@ -76,7 +76,9 @@ static const char seed_fs[] =
     X(PFNGLBINDTEXTUREPROC, BindTexture) X(PFNGLTEXPARAMETERIPROC, TexParameteri)                      \
     X(PFNGLGETSTRINGPROC, GetString) X(PFNGLGENTEXTURESPROC, GenTextures)                              \
     X(PFNGLTEXIMAGE2DPROC, TexImage2D) X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                    \
-    X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)
+    X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D) X(PFNGLGENQUERIESPROC, GenQueries)        \
+    X(PFNGLBEGINQUERYPROC, BeginQuery) X(PFNGLENDQUERYPROC, EndQuery)                                  \
+    X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)
 #define GL_MEMBER(type, name) type name;
 static struct { GL_FUNCS(GL_MEMBER) } gl;
 
@@ -120,18 +122,27 @@ static void run_once(ambs_gl *ctx, what w, unsigned seed, unsigned vao, const am
     }
 }
 
-static double best_ms(ambs_gl *ctx, what w, unsigned seed, unsigned vao, const ambs_gl_passes *p, int runs)
+/* The best of runs: the GPU's own time (a GL_TIME_ELAPSED query, GL 3.3
+   core) and the wall time to glFinish. */
+typedef struct timing { double gpu, finish; } timing;
+static unsigned query;
+static timing best_ms(ambs_gl *ctx, what w, unsigned seed, unsigned vao, const ambs_gl_passes *p, int runs)
 {
-    double best = 1e30;
+    timing best = {1e30, 1e30};
     int i;
     run_once(ctx, w, seed, vao, p); /* warm up: compile, allocate */
     gl.Finish();
     for (i = 0; i < runs; ++i) {
         double t0 = now_ms(), t;
+        GLuint64 ns = 0;
+        gl.BeginQuery(GL_TIME_ELAPSED, query);
         run_once(ctx, w, seed, vao, p);
+        gl.EndQuery(GL_TIME_ELAPSED);
         gl.Finish();
         t = now_ms() - t0;
-        if (t < best) best = t;
+        gl.GetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+        if (t < best.finish) best.finish = t;
+        if ((double)ns * 1e-6 < best.gpu) best.gpu = (double)ns * 1e-6;
     }
     return best;
 }
@@ -149,7 +160,7 @@ int main(int argc, char **argv)
     char err[1024], log[4096];
     static unsigned char colour[W * H * 4], depth[W * H];
     unsigned seed, vao;
-    double t_seed, t_amb, t_blur, t_comp, t_chain;
+    timing t_seed, t_amb, t_blur, t_comp, t_chain;
     if (runs < 1 || runs > 50) runs = 5;
     if (!egl_headless_open(&e, 0, err, sizeof err)) {
         fprintf(stderr, "bench_gl: %s\n", err);
@@ -170,6 +181,7 @@ int main(int argc, char **argv)
     ambs_gl_upload(ctx, AMBS_GL_DEPTH, depth, 0);
     ambs_gl_upload(ctx, AMBS_GL_COLOUR, colour, 0);
     gl.GenVertexArrays(1, &vao);
+    gl.GenQueries(1, &query);
     memset(&passes, 0, sizeof passes);
     passes.ambient = &plan;
     {   /* the composite's target: a surfaceless context has no window */
@@ -191,23 +203,27 @@ int main(int argc, char **argv)
     t_chain = best_ms(ctx, CHAIN, seed, vao, &passes, runs);
     printf("\n## GL passes (bench/bench_gl.c): %s | %s, EGL %s\n\n", (const char *)gl.GetString(GL_RENDERER),
            (const char *)gl.GetString(GL_VERSION), e.platform);
-    printf("1920x1080, the scene's depth, seed geometry; glFinish-bounded, best of %d. The seed's shader "
-           "is its GLSL as written (float UVs, 16 samples, texture()).\n\n", runs);
-    printf("| pass | time | vs the seed's ambient shader | target (issue 11) |\n|---|---|---|---|\n");
-    printf("| the seed's ambient shader, as written | %.2f ms | 1.00x | |\n", t_seed);
-    printf("| ambs_gl_ambient, 16 samples | %.2f ms | %.2fx | <= 1.0x |\n", t_amb, t_amb / t_seed);
-    printf("| ambs_gl_blur, sigma 2, both passes | %.2f ms | %.2fx | <= 1.2x |\n", t_blur, t_blur / t_seed);
-    printf("| ambs_gl_composite | %.2f ms | %.2fx | |\n", t_comp, t_comp / t_seed);
-    printf("| ambs_gl_run_passes (the chain) | %.2f ms | %.2fx | <= 2.5x |\n", t_chain, t_chain / t_seed);
+    printf("1920x1080, the scene's depth, seed geometry; best of %d: the GPU's time by GL_TIME_ELAPSED "
+           "queries (ratios from these), and the wall time to glFinish. The seed's shader is its GLSL as "
+           "written (float UVs, 16 samples, texture()).\n\n", runs);
+    printf("| pass | GPU time (query) | to glFinish | vs the seed's ambient shader | target (issue 11) |\n"
+           "|---|---|---|---|---|\n");
+    printf("| the seed's ambient shader, as written | %.2f ms | %.2f ms | 1.00x | |\n", t_seed.gpu, t_seed.finish);
+    printf("| ambs_gl_ambient, 16 samples | %.2f ms | %.2f ms | %.2fx | <= 1.0x |\n", t_amb.gpu, t_amb.finish, t_amb.gpu / t_seed.gpu);
+    printf("| ambs_gl_blur, sigma 2, both passes | %.2f ms | %.2f ms | %.2fx | <= 1.2x |\n", t_blur.gpu, t_blur.finish,
+           t_blur.gpu / t_seed.gpu);
+    printf("| ambs_gl_composite | %.2f ms | %.2f ms | %.2fx | |\n", t_comp.gpu, t_comp.finish, t_comp.gpu / t_seed.gpu);
+    printf("| ambs_gl_run_passes (the chain) | %.2f ms | %.2f ms | %.2fx | <= 2.5x |\n", t_chain.gpu, t_chain.finish,
+           t_chain.gpu / t_seed.gpu);
     { /* every quality level's chain, and half resolution, on the same context */
         int q;
-        printf("\n| quality level on GL (ambs_gl_run_passes) | time | vs the seed's ambient shader |\n|---|---|---|\n");
+        printf("\n| quality level on GL (ambs_gl_run_passes) | GPU time (query) | vs the seed's ambient shader |\n|---|---|---|\n");
         for (q = 0; q <= AMBS_QUALITY_COUNT; ++q) {
             ambs_ambient_params lp = ambs_ambient_seed_shader(W, H);
             ambs_blur_params bp = ambs_blur_default();
             ambs_ambient_plan lplan;
             ambs_blur_plan lblur;
-            double t;
+            timing t;
             if (q < AMBS_QUALITY_COUNT) ambs_quality_apply((ambs_quality)q, &lp, &bp);
             else { /* half resolution, the 16-point spiral */
                 lp.samples = ambs_sample_set(16);
@@ -219,7 +235,7 @@ int main(int argc, char **argv)
             t = best_ms(ctx, CHAIN, seed, vao, &passes, runs);
             printf("| %s | %.2f ms | %.2fx |\n", q < AMBS_QUALITY_COUNT ? ambs_quality_description((ambs_quality)q)
                                                                      : "half resolution, the 16-point spiral",
-                   t, t / t_seed);
+                   t.gpu, t.gpu / t_seed.gpu);
         }
     }
     scene_free(&s);

@@ -413,6 +413,37 @@ static void test_sample_sets(void)
     }
 }
 
+/* Every tap count's finish (16-bit for N | 16, 32-bit for 16 N = 2^j or
+   3 * 2^j, scalar otherwise) against the reference, at several spacings,
+   on dense casters (the sums at their largest) and on noise. */
+static void test_tap_count_finishes(void)
+{
+    enum { W = 77, H = 19 };
+    static unsigned char d[W * H], fast[W * H], ref[W * H];
+    static const int counts[] = {1, 2, 3, 5, 6, 8, 12, 16, 24, 32, 48, 63, 64}, spacings[] = {1, 4, 64, 3};
+    float samples[2 * AMBS_MAX_SAMPLES];
+    size_t c, s, kind;
+    int i, bad = 0;
+    for (i = 0; i < 2 * AMBS_MAX_SAMPLES; ++i) samples[i] = (float)((int)(hash2((unsigned)i, 7u) % 2001) - 1000) / 1000.0f;
+    for (kind = 0; kind < 2; ++kind)
+        for (c = 0; c < sizeof counts / sizeof counts[0]; ++c)
+            for (s = 0; s < 4; ++s) {
+                ambs_ambient_params p = ambs_ambient_default();
+                ambs_ambient_plan plan;
+                for (i = 0; i < W * H; ++i) /* dense: every tap a caster at the cutoff's edge; noise */
+                    d[i] = (unsigned char)(kind ? (int)(hash2((unsigned)i, 3u) % 256) : (i % 3 ? 0 : 20 * spacings[s] / 4 % 256));
+                p.samples = samples;
+                p.sample_count = counts[c];
+                p.layer_spacing = spacings[s];
+                p.cutoff = kind ? 0.5f : 0.08f;
+                CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, fast, 0), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, W, H, 0, ref, 0, 0, H), AMBS_OK);
+                bad += memcmp(fast, ref, sizeof fast) != 0;
+            }
+    CHECK_EQ_INT(bad, 0);
+}
+
 /* Interleaved: each pixel gets exactly the ambient of its own subset's
    plan (points 4i + k), at any scroll origin. */
 static void test_interleave_is_subsets(void)
@@ -1722,6 +1753,7 @@ int main(int argc, char **argv)
     TEST(test_seed_shader_preset);
     TEST(test_fast_matches_reference);
     TEST(test_sample_sets);
+    TEST(test_tap_count_finishes);
     TEST(test_interleave_is_subsets);
     TEST(test_shimmer_is_zero);
     TEST(test_half_resolution);

@@ -357,13 +357,15 @@ static void test_hard_cases(ambs_gl *ctx)
 /* Every quality variant with integer arithmetic: the project's sample
    sets, interleaved at several scroll origins, at half resolution, the
    box blur, the named levels; CPU == GL byte for byte. */
-static void test_quality_variants(ambs_gl *ctx)
+static void test_quality_variants(ambs_gl *ctx, int thorough)
 {
-    static const int counts[] = {4, 8, 12, 16, 24, 32, 64}, origins[][2] = {{0, 0}, {1, 0}, {-3, 5}, {2, -1}};
-    static const int sizes[][2] = {{1, 1}, {3, 2}, {333, 77}};
-    size_t k, j, o;
+    static const int all_counts[] = {4, 8, 12, 16, 24, 32, 64}, few_counts[] = {12};
+    static const int origins[][2] = {{0, 0}, {1, 0}, {-3, 5}, {2, -1}};
+    static const int sizes[][2] = {{1, 1}, {3, 2}, {333, 77}, {61, 37}};
+    const int *counts = thorough ? all_counts : few_counts;
+    size_t ncounts = thorough ? 7 : 1, k, j, o;
     int q;
-    for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k) {
+    for (k = thorough ? 0 : 3; k < (thorough ? 3u : 4u); ++k) { /* quick: 61x37 alone */
         int w = sizes[k][0], h = sizes[k][1];
         size_t n = (size_t)w * (size_t)h, i;
         unsigned char *d = (unsigned char *)malloc(n), *c = (unsigned char *)malloc(4 * n);
@@ -379,8 +381,8 @@ static void test_quality_variants(ambs_gl *ctx)
         pc.depth = d;
         pc.colour = c;
         pc.composite = ambs_composite_default();
-        for (j = 0; j < sizeof counts / sizeof counts[0]; ++j)
-            for (o = 0; o < 4; ++o) { /* plain, interleaved twice, half resolution interleaved */
+        for (j = 0; j < ncounts; ++j)
+            for (o = thorough ? 0 : 3; o < 4; ++o) { /* plain, interleaved twice, half resolution interleaved */
                 pc.name = o == 3 ? "half resolution, interleaved" : o ? "interleaved sample set" : "sample set";
                 pc.ambient = ambs_ambient_default();
                 pc.ambient.layer_spacing = k % 2 ? 16 : 1;
@@ -398,7 +400,7 @@ static void test_quality_variants(ambs_gl *ctx)
                 pc.blur.shape = o == 2 ? AMBS_BLUR_BOX : AMBS_BLUR_GAUSSIAN;
                 check_pipeline(ctx, &pc);
             }
-        for (q = 0; q < AMBS_QUALITY_COUNT; ++q) {
+        for (q = 0; q < (thorough ? AMBS_QUALITY_COUNT : 0); ++q) {
             pc.name = ambs_quality_name((ambs_quality)q);
             pc.ambient = ambs_ambient_default();
             pc.blur = ambs_blur_default();
@@ -406,6 +408,51 @@ static void test_quality_variants(ambs_gl *ctx)
             pc.pattern_x = 7;
             pc.pattern_y = -2;
             check_pipeline(ctx, &pc);
+        }
+        if (w > 3) { /* the caller's own depth texture, LINEAR and REPEAT: the passes' sampler overrides both */
+            unsigned char *flipped = (unsigned char *)malloc(n), *cpu = (unsigned char *)malloc(n);
+            unsigned char *cpu_b = (unsigned char *)malloc(n), *tmp = (unsigned char *)malloc(n), *gpu = (unsigned char *)malloc(n);
+            ambs_blur_plan blur;
+            ambs_blur_params bp = ambs_blur_default();
+            GLuint tex;
+            int y;
+            if (!flipped || !cpu || !cpu_b || !tmp || !gpu) return;
+            for (y = 0; y < h; ++y) memcpy(flipped + (size_t)(h - 1 - y) * (size_t)w, d + (size_t)y * (size_t)w, (size_t)w);
+            gl.GenTextures(1, &tex);
+            gl.BindTexture(GL_TEXTURE_2D, tex);
+            gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, w, h, 0, GL_RED, GL_UNSIGNED_BYTE, flipped);
+            gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+            gl.BindTexture(GL_TEXTURE_2D, 0);
+            pc.ambient = ambs_ambient_default();
+            pc.ambient.layer_spacing = k % 2 ? 16 : 1;
+            pc.ambient.spread_x = 30.0f; /* past the borders: where REPEAT would wrap */
+            CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &pc.ambient), AMBS_OK);
+            bp.depth_aware = 1;
+            CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, d, w, h, 0, cpu, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8(&blur, cpu, w, h, 0, d, 0, tmp, 0, cpu_b, 0), AMBS_OK);
+            memset(&passes, 0, sizeof passes);
+            passes.ambient = &plan;
+            passes.blur = &blur;
+            passes.depth_texture = tex;
+            CHECK_EQ_INT(ambs_gl_resize(ctx, w, h), AMBS_OK);
+            CHECK_EQ_INT(ambs_gl_ambient(ctx, &passes), AMBS_OK);
+            CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, gpu, 0), AMBS_OK);
+            CHECK_SAME_BYTES("caller's LINEAR/REPEAT depth texture, raw ambient", gpu, cpu, n);
+            CHECK_EQ_INT(ambs_gl_blur(ctx, &passes), AMBS_OK);
+            CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_AMBIENT, gpu, 0), AMBS_OK);
+            CHECK_SAME_BYTES("caller's LINEAR/REPEAT depth texture, depth-aware blur", gpu, cpu_b, n);
+            gl.DeleteTextures(1, &tex);
+            free(flipped);
+            free(cpu);
+            free(cpu_b);
+            free(tmp);
+            free(gpu);
         }
         /* a half-resolution plan on float depth is refused */
         pc.ambient = ambs_ambient_default();
@@ -1007,7 +1054,38 @@ static void suite_scene(void) { test_scene(suite_ctx); }
 static void suite_hard_cases(void) { test_hard_cases(suite_ctx); }
 static void suite_float_path(void) { test_float_path(suite_ctx); }
 static void suite_caller_frame(void) { test_caller_frame(suite_ctx); }
-static void suite_quality_variants(void) { test_quality_variants(suite_ctx); }
+/* Every case, unless AMBS_TEST_QUICK is set: the valgrind run, where every
+   new plan's program (and every new context's) takes llvmpipe's compiler
+   seconds; there one map, one half-resolution interleaved plan and the
+   caller's texture (the new code paths), and no second context. */
+static int quick(void) { return getenv("AMBS_TEST_QUICK") != NULL; }
+static void suite_quality_variants(void) { test_quality_variants(suite_ctx, !quick()); }
+/* A context whose caller resets state itself: no save and restore, the
+   same bytes (the passes set all they rely on). */
+static void suite_caller_resets_state(void)
+{
+    ambs_gl_desc desc;
+    ambs_gl *ctx = NULL;
+    char log[4096];
+    memset(&desc, 0, sizeof desc);
+    desc.get_proc_address = loader;
+    desc.caller_resets_state = 1;
+    if (quick()) return;
+    CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, log, sizeof log), AMBS_OK);
+    if (!ctx) return;
+    test_quality_variants(ctx, 0);
+    { /* and it does leave its own state behind */
+        GLint prog = 0;
+        gl.UseProgram(0);
+        CHECK_EQ_INT(ambs_gl_ambient(ctx, NULL), AMBS_OK);
+        gl.GetIntegerv(GL_CURRENT_PROGRAM, &prog);
+        CHECK(prog != 0);
+    }
+    ambs_gl_destroy(ctx);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0); /* ours to reset now */
+    gl.UseProgram(0);
+    gl.BindVertexArray(0);
+}
 static void suite_state_restored(void) { test_state_restored(suite_ctx, suite_es); }
 static void suite_errors(void) { test_errors(suite_es); }
 
@@ -1043,6 +1121,7 @@ static int run_api(int es)
     TEST(suite_float_path);
     TEST(suite_caller_frame);
     TEST(suite_quality_variants);
+    TEST(suite_caller_resets_state);
     TEST(suite_state_restored);
     TEST(suite_errors);
     ambs_gl_destroy(suite_ctx);
