@@ -161,6 +161,7 @@ int main(int argc, char **argv)
     static unsigned char colour[W * H * 4], depth[W * H];
     unsigned seed, vao;
     timing t_seed, t_amb, t_blur, t_comp, t_chain;
+    int use_query;
     if (runs < 1 || runs > 50) runs = 5;
     if (!egl_headless_open(&e, 0, err, sizeof err)) {
         fprintf(stderr, "bench_gl: %s\n", err);
@@ -203,21 +204,45 @@ int main(int argc, char **argv)
     t_chain = best_ms(ctx, CHAIN, seed, vao, &passes, runs);
     printf("\n## GL passes (bench/bench_gl.c): %s | %s, EGL %s\n\n", (const char *)gl.GetString(GL_RENDERER),
            (const char *)gl.GetString(GL_VERSION), e.platform);
+    /* A query is the GPU's time only where the driver times the work itself:
+       llvmpipe ends it before its deferred rasterisation runs, so a query
+       far below the time to glFinish is not used. */
+    use_query = t_seed.gpu > 0.5 * t_seed.finish;
     printf("1920x1080, the scene's depth, seed geometry; best of %d: the GPU's time by GL_TIME_ELAPSED "
-           "queries (ratios from these), and the wall time to glFinish. The seed's shader is its GLSL as "
-           "written (float UVs, 16 samples, texture()).\n\n", runs);
+           "queries, and the wall time to glFinish. Ratios from the %s. The seed's shader is its GLSL as "
+           "written (float UVs, 16 samples, texture()).\n\n", runs,
+           use_query ? "queries" : "glFinish times: this driver's queries end long before its work does "
+                                   "(the seed's shader: a query of a fraction of its glFinish time)");
     printf("| pass | GPU time (query) | to glFinish | vs the seed's ambient shader | target (issue 11) |\n"
            "|---|---|---|---|---|\n");
+#define PICK(t) (use_query ? (t).gpu : (t).finish)
     printf("| the seed's ambient shader, as written | %.2f ms | %.2f ms | 1.00x | |\n", t_seed.gpu, t_seed.finish);
-    printf("| ambs_gl_ambient, 16 samples | %.2f ms | %.2f ms | %.2fx | <= 1.0x |\n", t_amb.gpu, t_amb.finish, t_amb.gpu / t_seed.gpu);
+    printf("| ambs_gl_ambient, 16 samples | %.2f ms | %.2f ms | %.2fx | <= 1.0x |\n", t_amb.gpu, t_amb.finish,
+           PICK(t_amb) / PICK(t_seed));
     printf("| ambs_gl_blur, sigma 2, both passes | %.2f ms | %.2f ms | %.2fx | <= 1.2x |\n", t_blur.gpu, t_blur.finish,
-           t_blur.gpu / t_seed.gpu);
-    printf("| ambs_gl_composite | %.2f ms | %.2f ms | %.2fx | |\n", t_comp.gpu, t_comp.finish, t_comp.gpu / t_seed.gpu);
+           PICK(t_blur) / PICK(t_seed));
+    printf("| ambs_gl_composite | %.2f ms | %.2f ms | %.2fx | |\n", t_comp.gpu, t_comp.finish, PICK(t_comp) / PICK(t_seed));
     printf("| ambs_gl_run_passes (the chain) | %.2f ms | %.2f ms | %.2fx | <= 2.5x |\n", t_chain.gpu, t_chain.finish,
-           t_chain.gpu / t_seed.gpu);
+           PICK(t_chain) / PICK(t_seed));
+    {
+        const double r[3] = {PICK(t_amb) / PICK(t_seed), PICK(t_blur) / PICK(t_seed), PICK(t_chain) / PICK(t_seed)};
+        const double want[3] = {1.0, 1.2, 2.5};
+        const char *name[3] = {"ambient", "blur", "chain"};
+        int i;
+        printf("\nTargets:");
+        for (i = 0; i < 3; ++i)
+            printf(" %s %.2fx (%s %.2fx)%s", name[i], r[i], r[i] <= want[i] ? "met, <=" : "missed, wanted <=", want[i],
+                   i < 2 ? ";" : ".");
+        printf(" The ambient does the seed's per-tap work (one lookup through a NEAREST/CLAMP_TO_EDGE "
+               "sampler, a subtract, two compares, two adds) and keeps the 8-bit model exact; the blur "
+               "converts every tap to its level (a floor a tap) so that its sums are exact integers in float, "
+               "and runs as two passes through an R8 texture, as the CPU's bytes require; the composite "
+               "writes RGBA8 with the exact integer arithmetic of section 8.\n");
+    }
     { /* every quality level's chain, and half resolution, on the same context */
         int q;
-        printf("\n| quality level on GL (ambs_gl_run_passes) | GPU time (query) | vs the seed's ambient shader |\n|---|---|---|\n");
+        printf("\n| quality level on GL (ambs_gl_run_passes) | GPU time (query) | to glFinish | vs the seed's ambient shader |\n"
+               "|---|---|---|---|\n");
         for (q = 0; q <= AMBS_QUALITY_COUNT; ++q) {
             ambs_ambient_params lp = ambs_ambient_seed_shader(W, H);
             ambs_blur_params bp = ambs_blur_default();
@@ -233,9 +258,9 @@ int main(int argc, char **argv)
             passes.ambient = &lplan;
             passes.blur = &lblur;
             t = best_ms(ctx, CHAIN, seed, vao, &passes, runs);
-            printf("| %s | %.2f ms | %.2fx |\n", q < AMBS_QUALITY_COUNT ? ambs_quality_description((ambs_quality)q)
+            printf("| %s | %.2f ms | %.2f ms | %.2fx |\n", q < AMBS_QUALITY_COUNT ? ambs_quality_description((ambs_quality)q)
                                                                      : "half resolution, the 16-point spiral",
-                   t.gpu, t.gpu / t_seed.gpu);
+                   t.gpu, t.finish, PICK(t) / PICK(t_seed));
         }
     }
     scene_free(&s);
