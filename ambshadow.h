@@ -100,10 +100,12 @@
    levels (AMBS_QUALITIES, ambs_quality_apply):
      SEED    the seed's points, the defaults: its look exactly.
      LOW     4 taps a pixel, interleaved, box blur: a quarter of the
-             taps, still better than SEED. Handhelds, 4K on weak GPUs.
-     MEDIUM  8 taps interleaved: about a quarter of SEED's error.
+             taps, a third of SEED's error. Handhelds, 4K on weak GPUs.
+     MEDIUM  8 taps interleaved: a sixth of SEED's error.
      HIGH    the 16-point spiral: SEED's cost, a fifth of its error.
-     ULTRA   16 taps interleaved from 64 points: the least error here.
+     ULTRA   16 taps interleaved from 64 points: a twelfth of SEED's
+             error, near the 64-point spiral's at a quarter of its taps.
+   (Errors of the 1920x1080 scene after the blur; docs/bench.md has all.)
    Interleaved: the 4 pixels of each 2x2 tile take 4 different subsets, and
    the blur averages them; set plan.pattern_x/y to your camera's scroll in
    pixels each frame so the pattern stays on the world (no crawl). Half

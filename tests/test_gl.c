@@ -1135,7 +1135,7 @@ int main(int argc, char **argv)
 #ifdef __EMSCRIPTEN__
     for (api = 1; api < 2; ++api) { /* WebGL2 is GLES 3.0 */
 #else
-    for (api = 0; api < 2; ++api) {
+    for (api = 0; api < (quick() ? 1 : 2); ++api) { /* quick (valgrind): GL 3.3, the same C code as GLES */
 #endif
         if (run_api(api)) ++opened;
         else ++test__failed;
