@@ -101,11 +101,15 @@
      SEED    the seed's points, the defaults: its look exactly.
      LOW     4 taps a pixel, interleaved, box blur: a quarter of the
              taps, a third of SEED's error. Handhelds, 4K on weak GPUs.
-     MEDIUM  8 taps interleaved: a sixth of SEED's error.
-     HIGH    the 16-point spiral: SEED's cost, a fifth of its error.
-     ULTRA   16 taps interleaved from 64 points: a twelfth of SEED's
-             error, near the 64-point spiral's at a quarter of its taps.
-   (Errors of the 1920x1080 scene after the blur; docs/bench.md has all.)
+     MEDIUM  the same 4 taps, the Gaussian: a quarter of SEED's error.
+     HIGH    8 taps interleaved from 32 points: a sixth of its error.
+     ULTRA   16 taps interleaved from 64 points: SEED's taps, a twelfth
+             of its error.
+   (Errors of the 1920x1080 scene after the blur; each level is on the
+   measured front of speed against error; docs/bench.md has all.) The
+   interleaved levels need the blur: with sigma 0 take the 16-point
+   spiral instead (ambs_sample_set(16): the seed's cost, a third of its
+   raw error).
    Interleaved: the 4 pixels of each 2x2 tile take 4 different subsets, and
    the blur averages them; set plan.pattern_x/y to your camera's scroll in
    pixels each frame so the pattern stays on the world (no crawl). Half
@@ -673,8 +677,8 @@ AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
 #define AMBS_QUALITIES(X)                                                                  \
     X(SEED, "seed", 16, 0, 0, 0, AMBS_BLUR_GAUSSIAN, "the seed's 16 Poisson points (the defaults)") \
     X(LOW, "low", 4, 16, 1, 0, AMBS_BLUR_BOX, "4 taps a pixel, 4 subsets of the 16-point spiral, box blur") \
-    X(MEDIUM, "medium", 8, 32, 1, 0, AMBS_BLUR_GAUSSIAN, "8 taps a pixel, 4 subsets of the 32-point spiral") \
-    X(HIGH, "high", 16, 16, 0, 0, AMBS_BLUR_GAUSSIAN, "the 16-point spiral")               \
+    X(MEDIUM, "medium", 4, 16, 1, 0, AMBS_BLUR_GAUSSIAN, "4 taps a pixel, 4 subsets of the 16-point spiral") \
+    X(HIGH, "high", 8, 32, 1, 0, AMBS_BLUR_GAUSSIAN, "8 taps a pixel, 4 subsets of the 32-point spiral") \
     X(ULTRA, "ultra", 16, 64, 1, 0, AMBS_BLUR_GAUSSIAN, "16 taps a pixel, 4 subsets of the 64-point spiral")
 #define AMBS__QUALITY_ENUM(NAME, name, taps, set, il, half, shape, what) AMBS_QUALITY_##NAME,
 typedef enum ambs_quality { AMBS_QUALITIES(AMBS__QUALITY_ENUM) AMBS_QUALITY_COUNT } ambs_quality;

@@ -26,13 +26,13 @@
     X("spiral 4", 4, 4, 0, 0, 0)             \
     X("spiral 8", 8, 8, 0, 0, 0)             \
     X("spiral 12", 12, 12, 0, 0, 0)          \
-    X("spiral 16 (HIGH)", 16, 16, 0, 0, 0)   \
+    X("spiral 16", 16, 16, 0, 0, 0)   \
     X("spiral 24", 24, 24, 0, 0, 0)          \
     X("spiral 32", 32, 32, 0, 0, 0)          \
     X("spiral 64", 64, 64, 0, 0, 0)          \
-    X("interleaved 4 of 16", 4, 16, 1, 0, 0) \
+    X("interleaved 4 of 16 (MEDIUM)", 4, 16, 1, 0, 0) \
     X("interleaved 4 of 16, box (LOW)", 4, 16, 1, 0, 1) \
-    X("interleaved 8 of 32 (MEDIUM)", 8, 32, 1, 0, 0) \
+    X("interleaved 8 of 32 (HIGH)", 8, 32, 1, 0, 0) \
     X("interleaved 16 of 64 (ULTRA)", 16, 64, 1, 0, 0) \
     X("half res, spiral 16", 16, 16, 0, 1, 0) \
     X("half res, interleaved 4 of 16", 4, 16, 1, 1, 0) \
@@ -254,7 +254,7 @@ static void to_float(const unsigned char *a, float *f, size_t n)
    variant, the Pareto front (nothing both faster and better) joined. */
 static void write_svg(const char *path, const row *rows, int w, int h, const char *map)
 {
-    const double W = 900, H = 560, L = 80, R = 300, T = 50, B = 60;
+    const double W = 1000, H = 560, L = 80, R = 370, T = 50, B = 60;
     double tmin = 1e9, tmax = 0, emax = 0;
     int i, j, front[NV], nf = 0;
     FILE *f = fopen(path, "w");
@@ -264,8 +264,8 @@ static void write_svg(const char *path, const row *rows, int w, int h, const cha
         tmax = rows[i].t1 > tmax ? rows[i].t1 : tmax;
         emax = rows[i].blurred.shaded_mean_abs > emax ? rows[i].blurred.shaded_mean_abs : emax;
     }
-    tmin = pow(10.0, floor(log10(tmin)));
-    tmax = pow(10.0, ceil(log10(tmax)));
+    tmin *= 0.8; /* the points' own range, ticks at 1, 2 and 5 of each decade */
+    tmax *= 1.25;
     emax = ceil(emax);
 #define SX(t) (L + (log10(t) - log10(tmin)) / (log10(tmax) - log10(tmin)) * (W - L - R))
 #define SY(e) (H - B - (e) / emax * (H - T - B))
@@ -274,11 +274,13 @@ static void write_svg(const char *path, const row *rows, int w, int h, const cha
     fprintf(f, "<text x=\"%.0f\" y=\"24\" font-size=\"15\">Speed against error: %s, %dx%d, one thread (bench/bench_quality.c)</text>\n", L, map, w, h);
     fprintf(f, "<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"black\"/>\n", L, H - B, W - R, H - B);
     fprintf(f, "<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"black\"/>\n", L, T, L, H - B);
-    for (i = 0; pow(10.0, log10(tmin) + i) <= tmax * 1.0001; ++i) {
-        double t = pow(10.0, log10(tmin) + i);
-        fprintf(f, "<line x1=\"%.1f\" y1=\"%.0f\" x2=\"%.1f\" y2=\"%.0f\" stroke=\"#ccc\"/><text x=\"%.1f\" y=\"%.0f\" text-anchor=\"middle\">%g ms</text>\n",
-                SX(t), T, SX(t), H - B, SX(t), H - B + 18, t);
-    }
+    for (i = (int)floor(log10(tmin)); i <= (int)ceil(log10(tmax)); ++i)
+        for (j = 0; j < 3; ++j) {
+            double t = (j == 0 ? 1.0 : j == 1 ? 2.0 : 5.0) * pow(10.0, i);
+            if (t < tmin || t > tmax) continue;
+            fprintf(f, "<line x1=\"%.1f\" y1=\"%.0f\" x2=\"%.1f\" y2=\"%.0f\" stroke=\"#ccc\"/><text x=\"%.1f\" y=\"%.0f\" text-anchor=\"middle\">%g ms</text>\n",
+                    SX(t), T, SX(t), H - B, SX(t), H - B + 18, t);
+        }
     for (i = 0; i <= (int)emax; ++i)
         fprintf(f, "<line x1=\"%.0f\" y1=\"%.1f\" x2=\"%.0f\" y2=\"%.1f\" stroke=\"#eee\"/><text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">%d</text>\n",
                 L, SY(i), W - R, SY(i), L - 6, SY(i) + 4, i);
