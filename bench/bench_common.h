@@ -1,6 +1,7 @@
-/* bench_common.h - what every bench shares: a clock, medians, and the
-   baseline every ratio is against: the seed's shader transliterated pixel
-   by pixel. Define _POSIX_C_SOURCE (clock_gettime) before any include. */
+/* bench_common.h - what every bench shares: a clock, medians, the
+   baseline every ratio is against (the seed's shader transliterated pixel
+   by pixel) and the table of quality variants. Define _POSIX_C_SOURCE
+   (clock_gettime) before any include, and include ambshadow.h first. */
 #ifndef BENCH_COMMON_H
 #define BENCH_COMMON_H
 #include <math.h>
@@ -50,6 +51,48 @@ static inline void seed_shader_naive(const unsigned char *depth, int w, int h, u
             ambient = ambient < 0.0f ? 0.0f : ambient;
             out[(size_t)y * (size_t)w + (size_t)x] = (unsigned char)(ambient * 255.0f + 0.5f);
         }
+}
+
+/* The quality variants every bench measures.  X(label, taps a pixel, sample set (0: the seed's), interleave, half
+   resolution, blur: 0 Gaussian, 1 box, 2 none) */
+#define VARIANTS(X)                          \
+    X("seed 16 (SEED)", 16, 0, 0, 0, 0)      \
+    X("spiral 4", 4, 4, 0, 0, 0)             \
+    X("spiral 8", 8, 8, 0, 0, 0)             \
+    X("spiral 12", 12, 12, 0, 0, 0)          \
+    X("spiral 16", 16, 16, 0, 0, 0)   \
+    X("spiral 24", 24, 24, 0, 0, 0)          \
+    X("spiral 32", 32, 32, 0, 0, 0)          \
+    X("spiral 64", 64, 64, 0, 0, 0)          \
+    X("interleaved 4 of 16 (MEDIUM)", 4, 16, 1, 0, 0) \
+    X("interleaved 4 of 16, box (LOW)", 4, 16, 1, 0, 1) \
+    X("interleaved 8 of 32 (HIGH)", 8, 32, 1, 0, 0) \
+    X("interleaved 16 of 64 (ULTRA)", 16, 64, 1, 0, 0) \
+    X("half res, spiral 16", 16, 16, 0, 1, 0) \
+    X("half res, interleaved 4 of 16", 4, 16, 1, 1, 0) \
+    X("spiral 16, box blur", 16, 16, 0, 0, 1) \
+    X("spiral 16, no blur", 16, 16, 0, 0, 2)
+
+typedef struct variant {
+    const char *label;
+    int taps, set, interleave, half, blur;
+} variant;
+#define VARIANT_ROW(label, taps, set, il, half, blur) {label, taps, set, il, half, blur},
+static const variant variants[] = {VARIANTS(VARIANT_ROW)};
+enum { NV = sizeof variants / sizeof variants[0] };
+
+/* A variant's parameters on the seed shader's geometry for w x h (blur
+   "none" is sigma 0). Needs ambshadow.h included first. */
+static inline void variant_params(const variant *v, int w, int h, ambs_ambient_params *ap, ambs_blur_params *bp)
+{
+    *ap = ambs_ambient_seed_shader(w, h);
+    *bp = ambs_blur_default();
+    ap->sample_count = v->taps;
+    ap->samples = v->set ? ambs_sample_set(v->set) : NULL;
+    ap->interleave = v->interleave;
+    ap->half_resolution = v->half;
+    bp->shape = v->blur == 1 ? AMBS_BLUR_BOX : AMBS_BLUR_GAUSSIAN;
+    if (v->blur == 2) bp->sigma = 0.0f;
 }
 
 /* The median of n timings (sorts them). */

@@ -239,28 +239,22 @@ int main(int argc, char **argv)
                "and runs as two passes through an R8 texture, as the CPU's bytes require; the composite "
                "writes RGBA8 with the exact integer arithmetic of section 8.\n");
     }
-    { /* every quality level's chain, and half resolution, on the same context */
-        int q;
-        printf("\n| quality level on GL (ambs_gl_run_passes) | GPU time (query) | to glFinish | vs the seed's ambient shader |\n"
+    { /* every quality variant's chain (bench_common.h's table), on the same context */
+        int v;
+        printf("\n| quality variant on GL (ambs_gl_run_passes) | GPU time (query) | to glFinish | vs the seed's ambient shader |\n"
                "|---|---|---|---|\n");
-        for (q = 0; q <= AMBS_QUALITY_COUNT; ++q) {
-            ambs_ambient_params lp = ambs_ambient_seed_shader(W, H);
-            ambs_blur_params bp = ambs_blur_default();
+        for (v = 0; v < NV; ++v) {
+            ambs_ambient_params lp;
+            ambs_blur_params bp;
             ambs_ambient_plan lplan;
             ambs_blur_plan lblur;
             timing t;
-            if (q < AMBS_QUALITY_COUNT) ambs_quality_apply((ambs_quality)q, &lp, &bp);
-            else { /* half resolution, the 16-point spiral */
-                lp.samples = ambs_sample_set(16);
-                lp.half_resolution = 1;
-            }
+            variant_params(&variants[v], W, H, &lp, &bp);
             if (ambs_ambient_plan_init(&lplan, &lp) != AMBS_OK || ambs_blur_plan_init(&lblur, &bp) != AMBS_OK) return 1;
             passes.ambient = &lplan;
             passes.blur = &lblur;
             t = best_ms(ctx, CHAIN, seed, vao, &passes, runs);
-            printf("| %s | %.2f ms | %.2f ms | %.2fx |\n", q < AMBS_QUALITY_COUNT ? ambs_quality_description((ambs_quality)q)
-                                                                     : "half resolution, the 16-point spiral",
-                   t.gpu, t.finish, PICK(t) / PICK(t_seed));
+            printf("| %s | %.2f ms | %.2f ms | %.2fx |\n", variants[v].label, t.gpu, t.finish, PICK(t) / PICK(t_seed));
         }
     }
     scene_free(&s);

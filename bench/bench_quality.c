@@ -19,34 +19,6 @@
 #include <stdio.h>
 #include <string.h>
 
-/* X(label, taps a pixel, sample set (0: the seed's), interleave, half
-   resolution, blur: 0 Gaussian, 1 box, 2 none) */
-#define VARIANTS(X)                          \
-    X("seed 16 (SEED)", 16, 0, 0, 0, 0)      \
-    X("spiral 4", 4, 4, 0, 0, 0)             \
-    X("spiral 8", 8, 8, 0, 0, 0)             \
-    X("spiral 12", 12, 12, 0, 0, 0)          \
-    X("spiral 16", 16, 16, 0, 0, 0)   \
-    X("spiral 24", 24, 24, 0, 0, 0)          \
-    X("spiral 32", 32, 32, 0, 0, 0)          \
-    X("spiral 64", 64, 64, 0, 0, 0)          \
-    X("interleaved 4 of 16 (MEDIUM)", 4, 16, 1, 0, 0) \
-    X("interleaved 4 of 16, box (LOW)", 4, 16, 1, 0, 1) \
-    X("interleaved 8 of 32 (HIGH)", 8, 32, 1, 0, 0) \
-    X("interleaved 16 of 64 (ULTRA)", 16, 64, 1, 0, 0) \
-    X("half res, spiral 16", 16, 16, 0, 1, 0) \
-    X("half res, interleaved 4 of 16", 4, 16, 1, 1, 0) \
-    X("spiral 16, box blur", 16, 16, 0, 0, 1) \
-    X("spiral 16, no blur", 16, 16, 0, 0, 2)
-
-typedef struct variant {
-    const char *label;
-    int taps, set, interleave, half, blur;
-} variant;
-#define VARIANT_ROW(label, taps, set, il, half, blur) {label, taps, set, il, half, blur},
-static const variant variants[] = {VARIANTS(VARIANT_ROW)};
-enum { NV = sizeof variants / sizeof variants[0] };
-
 /* One frame's buffers and plans for a variant. */
 typedef struct work {
     int w, h, hw, hh;
@@ -114,20 +86,16 @@ static void run_frame(work *k, int threads)
 
 static int work_init(work *k, const variant *v, const unsigned char *depth, int w, int h)
 {
-    ambs_ambient_params ap = ambs_ambient_seed_shader(w, h);
-    ambs_blur_params bp = ambs_blur_default();
+    ambs_ambient_params ap;
+    ambs_blur_params bp;
     size_t n = (size_t)w * (size_t)h;
+    variant_params(v, w, h, &ap, &bp);
     memset(k, 0, sizeof *k);
     k->w = w;
     k->h = h;
     k->hw = AMBS_HALF_SIZE(w);
     k->hh = AMBS_HALF_SIZE(h);
     k->depth = depth;
-    ap.sample_count = v->taps;
-    ap.samples = v->set ? ambs_sample_set(v->set) : NULL;
-    ap.interleave = v->interleave;
-    ap.half_resolution = v->half;
-    bp.shape = v->blur == 1 ? AMBS_BLUR_BOX : AMBS_BLUR_GAUSSIAN;
     k->use_blur = v->blur != 2;
     k->half = (unsigned char *)malloc(n);
     k->half_ambient = (unsigned char *)malloc(n);
