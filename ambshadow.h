@@ -2637,7 +2637,11 @@ AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *para
     int qx0, qy0, nx, ny, x, y, q;
     if (!params) return AMBS_ERR_NULL_POINTER;
     p = *params;
-    p.half_resolution = 0; /* the reference is of the full-size geometry */
+    /* the reference is of the full-size geometry, whatever set it replaces */
+    p.sample_count = AMBS_SEED_SAMPLE_COUNT;
+    p.samples = NULL;
+    p.interleave = 0;
+    p.half_resolution = 0;
     if ((r = ambs_ambient_plan_init(&plan, &p)) != AMBS_OK) return r;
     if (p.spread_x > 256.0f || p.spread_y > 256.0f) return AMBS_ERR_BAD_SPREAD;
     if ((r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||

@@ -6,9 +6,10 @@
 
    keys  Q/A  spread +/-        W/S  cutoff +/-        E/D  layer spacing +/-
          R/F  strength +/-      T/G  blur sigma +/-    O    over / replace
+         L    next quality level (seed, low, medium, high, ultra)
          space  pause           Esc  quit              (settings: title bar)
 
-   game --frames N --screenshot out.ppm [--strength S]  draws N frames,
+   game --frames N --screenshot out.ppm [--strength S] [--quality N]  draws N frames,
    saves the window as a PPM (or .png) and exits (the test under Xvfb). */
 #define AMBSHADOW_IMPLEMENTATION
 #include "../ambshadow.h"
@@ -54,6 +55,7 @@ typedef struct game {
     ambs_ambient_params ambient;
     ambs_blur_params blur;
     ambs_composite_params composite;
+    int quality; /* an ambs_quality, applied over the tuned params */
     int paused, dirty;
 } game;
 
@@ -79,6 +81,7 @@ static void on_key(GLFWwindow *win, int key, int scancode, int action, int mods)
     case GLFW_KEY_F: g->composite.strength = clampf(g->composite.strength - 0.05f, 0.05f, 1); break;
     case GLFW_KEY_T: g->blur.sigma = clampf(g->blur.sigma + 0.5f, 0, 21); break;
     case GLFW_KEY_G: g->blur.sigma = clampf(g->blur.sigma - 0.5f, 0, 21); break;
+    case GLFW_KEY_L: g->quality = (g->quality + 1) % AMBS_QUALITY_COUNT; break;
     case GLFW_KEY_O:
         g->composite.blend = g->composite.blend == AMBS_BLEND_OVER ? AMBS_BLEND_REPLACE : AMBS_BLEND_OVER;
         break;
@@ -146,11 +149,12 @@ int main(int argc, char **argv)
     const char *screenshot = NULL;
     long frame = 0, frames = -1;
     float strength = 1.0f;
-    int i, status = 1;
+    int i, status = 1, quality = 0;
     for (i = 1; i + 1 < argc; i += 2) {
         if (!strcmp(argv[i], "--frames")) frames = atol(argv[i + 1]);
         else if (!strcmp(argv[i], "--screenshot")) screenshot = argv[i + 1];
         else if (!strcmp(argv[i], "--strength")) strength = (float)atof(argv[i + 1]);
+        else if (!strcmp(argv[i], "--quality")) quality = atoi(argv[i + 1]);
     }
     if (!glfwInit()) {
         fprintf(stderr, "game: glfwInit failed (no display?)\n");
@@ -183,6 +187,7 @@ int main(int argc, char **argv)
     g.composite = ambs_composite_default();
     g.composite.strength = strength;
     g.composite.blend = AMBS_BLEND_OVER; /* keep our background */
+    g.quality = quality >= 0 && quality < AMBS_QUALITY_COUNT ? quality : 0;
     g.dirty = 1;
     glfwSetWindowUserPointer(win, &g);
     glfwSetKeyCallback(win, on_key);
@@ -219,15 +224,19 @@ int main(int argc, char **argv)
     while (!glfwWindowShouldClose(win) && (frames < 0 || frame < frames)) {
         int fb_w, fb_h;
         double t = (double)frame / 60.0;
-        if (g.dirty) {
-            if ((r = ambs_ambient_plan_init(&plan, &g.ambient)) != AMBS_OK ||
-                (r = ambs_blur_plan_init(&blur, &g.blur)) != AMBS_OK) {
+        if (g.dirty) { /* the level's sample set and blur shape over the tuned values */
+            ambs_ambient_params ap = g.ambient;
+            ambs_blur_params bp = g.blur;
+            ambs_quality_apply((ambs_quality)g.quality, &ap, &bp);
+            if ((r = ambs_ambient_plan_init(&plan, &ap)) != AMBS_OK ||
+                (r = ambs_blur_plan_init(&blur, &bp)) != AMBS_OK) {
                 fprintf(stderr, "game: %s\n", ambs_result_string(r));
                 goto done;
             }
-            snprintf(title, sizeof title, "game | spread %.0f cutoff %.2f layer spacing %d strength %.2f blur %.1f %s",
-                     g.ambient.spread_x, g.ambient.cutoff, g.ambient.layer_spacing, g.composite.strength,
-                     g.blur.sigma, g.composite.blend == AMBS_BLEND_OVER ? "over" : "replace");
+            snprintf(title, sizeof title, "game | %s | spread %.0f cutoff %.2f layer spacing %d strength %.2f blur %.1f %s",
+                     ambs_quality_name((ambs_quality)g.quality), g.ambient.spread_x, g.ambient.cutoff,
+                     g.ambient.layer_spacing, g.composite.strength, g.blur.sigma,
+                     g.composite.blend == AMBS_BLEND_OVER ? "over" : "replace");
             glfwSetWindowTitle(win, title);
             g.dirty = 0;
         }

@@ -602,6 +602,16 @@ static void test_converged_reference(void)
             worst = e > worst ? e : worst;
         }
     CHECK(worst < 0.01);
+    /* the sample set is not the reference's business: an interleaved or
+       half-resolution level gives the same reference */
+    {
+        static float again[W * H];
+        ambs_ambient_params q = p;
+        ambs_quality_apply(AMBS_QUALITY_ULTRA, &q, NULL);
+        q.half_resolution = 1;
+        CHECK_EQ_INT(ambs_ambient_converged(&q, d, W, H, 0, again, 0), AMBS_OK);
+        CHECK(memcmp(again, out, sizeof again) == 0);
+    }
     p.spread_x = 300.0f;
     CHECK_EQ_INT(ambs_ambient_converged(&p, d, W, H, 0, out, 0), AMBS_ERR_BAD_SPREAD);
 }

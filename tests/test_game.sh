@@ -29,5 +29,8 @@ counts=$( (od -An -tu1 -v -j 15 "$dir/frame.ppm"; echo SPLIT; od -An -tu1 -v -j 
 set -- $counts
 if [ "$1" -gt 500 ] && [ "$2" -eq 0 ]; then ok; else bad "shading: $1 bytes darker, $2 lighter than unshaded"; fi
 if [ "$(pixel 0 0 "$dir/flat.ppm")" = "204 217 242" ]; then ok; else bad "background changed with strength"; fi
+# a quality level (ULTRA: interleaved subsets) shades the same sprites and leaves the sky
+xvfb-run -a -s "-screen 0 800x600x24" "$exe" --frames 30 --quality 4 --screenshot "$dir/ultra.ppm" >>"$dir/log" 2>&1
+if [ "$(pixel 0 0 "$dir/ultra.ppm")" = "204 217 242" ] && ! cmp -s "$dir/ultra.ppm" "$dir/flat.ppm"; then ok; else bad "--quality 4"; fi
 echo "test_game: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
