@@ -292,8 +292,10 @@
    With every tap counted that equals the plain blur.
    ambs_blur_u8 and its _rows passes are the fast path (unclamped interior
    taps; the SIMD layer's kernel for the plain blur, the two taps of equal
-   weight added first), ambs_blur_u8_reference the transcription above,
-   held to the same bytes by the tests.
+   weight added first; for the depth-aware blur the same kernel, with the
+   scalar pixel only where a tap lies across a depth edge),
+   ambs_blur_u8_reference the transcription above, held to the same bytes
+   by the tests.
 
    Composite (ambs_composite), per pixel with a = blurred ambient:
        div255(x) = (x + 127) / 255      (exact round-to-nearest, x <= 65025)
@@ -362,7 +364,10 @@
                        and variant, CPU bytes; AMBS_GL_HALF_AMBIENT; taps
                        through the context's own sampler (no clamp a tap;
                        caller textures of any filter or wrap);
-                       ambs_gl_desc.caller_resets_state.
+                       ambs_gl_desc.caller_resets_state. The depth-aware
+                       blur through the vector kernel (scalar only across
+                       depth edges); a 32-bit vector finish for 12, 24,
+                       32, 48, 64 taps.
      0.6 (2026-12-13)  One SIMD layer (SSE2, AVX2 picked at run time, NEON,
                        WASM SIMD128) with the ambient, blur and composite
                        kernels written once against it; ambs_cpu_path.
@@ -1938,11 +1943,23 @@ typedef struct ambs__blur_k {
     int terms, madd, weight[2 * AMBS_MAX_BLUR_RADIUS + 2];
     int pair[AMBS_MAX_BLUR_RADIUS + 1];
     ptrdiff_t tap[2 * AMBS_MAX_BLUR_RADIUS + 2], twin[2 * AMBS_MAX_BLUR_RADIUS + 2]; /* -1: none */
+    /* depth-aware: the depth taps, and what the scalar pixel needs */
+    const ambs_blur_plan *plan;
+    ptrdiff_t step, dstep;
+    int tolerance;
 } ambs__blur_k;
 
-static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int symmetric, ptrdiff_t step)
+static int ambs__blur_tap_interior(const ambs_blur_plan *plan, const unsigned char *v,
+                                   ptrdiff_t vstep, const unsigned char *d, ptrdiff_t dstep);
+
+static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int symmetric, ptrdiff_t step,
+                              ptrdiff_t dstep)
 {
     int r = plan->radius, t;
+    k->plan = plan;
+    k->step = step;
+    k->dstep = dstep;
+    k->tolerance = plan->tolerance_levels;
     k->terms = symmetric ? r + 1 : 2 * r + 1;
     k->madd = 1;
     for (t = 0; t < k->terms; ++t) {
@@ -1973,9 +1990,10 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
         }                                                                                             \
     }                                                                                                 \
     static AMBS__##P##_ATTR int ambs__##P##_blur_span(const ambs__blur_k *k, const unsigned char *first, \
-        ptrdiff_t span, int x, int x1, unsigned char *out)                                            \
+        ptrdiff_t span, int x, int x1, unsigned char *out, const unsigned char *dfirst)               \
     {                                                                                                 \
-        int flat = 1, block = 0, t;                                                                   \
+        unsigned char crossing[AMBS__##P##_LANES];                                                   \
+        int flat = 1, block = 0, t, j, edge = 0;                                                      \
         const int start = x;                                                                          \
         for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                             \
             AMBS__LAST_BLOCK(P, start, x, x1);                                                        \
@@ -1992,6 +2010,20 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
                     ambs__##P##_store(out + x, m);                                                    \
                     continue;                                                                         \
                 }                                                                                     \
+            }                                                                                         \
+            if (dfirst) { /* depth-aware: the lanes with a tap across a depth edge (beyond the      \
+                             tolerance), to redo below; the others are the plain blur's */            \
+                const unsigned char *dp = dfirst + x;                                                 \
+                const ambs__##P##_V8 c = ambs__##P##_load(dp + k->plan->radius * k->dstep);           \
+                const ambs__##P##_V8 tol = ambs__##P##_splat8(k->tolerance);                          \
+                ambs__##P##_V8 over = ambs__##P##_zero();                                             \
+                for (t = 0; t <= 2 * k->plan->radius; ++t) {                                          \
+                    ambs__##P##_V8 d = ambs__##P##_load(dp + t * k->dstep);                           \
+                    ambs__##P##_V8 ad = ambs__##P##_max_u8(ambs__##P##_subs_u8(d, c), ambs__##P##_subs_u8(c, d)); \
+                    over = ambs__##P##_max_u8(over, ambs__##P##_subs_u8(ad, tol));                    \
+                }                                                                                     \
+                edge = !ambs__##P##_allzero(over);                                                    \
+                if (edge) ambs__##P##_store(crossing, over);                                          \
             }                                                                                         \
             if (k->madd)                                                                              \
                 for (t = 0; t < k->terms; t += 2) {                                                   \
@@ -2016,6 +2048,12 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
             ambs__##P##_store(out + x, ambs__##P##_pack16(                                            \
                 ambs__##P##_pack32(ambs__##P##_shr32_16(a0), ambs__##P##_shr32_16(a1)),                \
                 ambs__##P##_pack32(ambs__##P##_shr32_16(a2), ambs__##P##_shr32_16(a3))));              \
+            if (edge) /* the pixels whose taps cross an edge: the scalar pixel */                     \
+                for (j = 0; j < AMBS__##P##_LANES; ++j)                                               \
+                    if (crossing[j])                                                                  \
+                        out[x + j] = (unsigned char)ambs__blur_tap_interior(                          \
+                            k->plan, p + k->plan->radius * k->step + j, k->step,                      \
+                            dfirst + x + k->plan->radius * k->dstep + j, k->dstep);                   \
         }                                                                                             \
         return x;                                                                                     \
     }
@@ -2057,9 +2095,9 @@ static int ambs__ambient_span(const ambs__amb_k *k, const unsigned char *depth, 
     AMBS__BEST(ambient_span, (k, depth, row, x, x1, dst));
 }
 static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x, int x1,
-                           unsigned char *out)
+                           unsigned char *out, const unsigned char *dfirst)
 {
-    AMBS__BEST(blur_span, (k, first, span, x, x1, out));
+    AMBS__BEST(blur_span, (k, first, span, x, x1, out, dfirst));
 }
 static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb,
                                 int x, int x1, unsigned char *out)
@@ -2068,7 +2106,8 @@ static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba
 }
 #else
 #define ambs__ambient_span(k, depth, row, x, x1, dst) ((void)(k), (void)(depth), (void)(row), (void)(x1), (void)(dst), (x))
-#define ambs__blur_span(k, first, span, x, x1, out) ((void)(k), (void)(first), (void)(span), (void)(x1), (void)(out), (x))
+#define ambs__blur_span(k, first, span, x, x1, out, dfirst) \
+    ((void)(k), (void)(first), (void)(span), (void)(x1), (void)(out), (void)(dfirst), (x))
 #define ambs__composite_span(k, rgba, amb, x, x1, out) ((void)(k), (void)(rgba), (void)(amb), (void)(x1), (void)(out), (x))
 #endif
 
@@ -2387,15 +2426,16 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
                                        dst, dst_stride, y0, y1, &ss, &ds, &os);
     if (res != AMBS_OK) return res;
     r = plan->radius;
-    /* only the plain blur, and only while every weight fits 16 bits (one
-       weight of 65536 means all the others are 0: the identity) */
-    simd = !plan->depth_aware && !reference;
+    /* while every weight fits 16 bits (one weight of 65536 means all the
+       others are 0: the identity); a depth-aware plan's kernel takes the
+       plain blur's path where no tap crosses an edge */
+    simd = !reference;
     for (x = 0; x <= 2 * r; ++x) {
         simd &= plan->weight[x] < 65536;
         symmetric &= plan->weight[x] == plan->weight[2 * r - x];
     }
     simd &= r > 0; /* radius 0 is the identity: weight 65536 */
-    ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1);
+    ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1, vertical ? (ptrdiff_t)ds : 1);
     for (y = y0; y < y1; ++y) {
         const unsigned char *row = src + (size_t)y * ss;
         const unsigned char *drow = plan->depth_aware ? depth + (size_t)y * ds : NULL;
@@ -2408,7 +2448,8 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
             int value;
             if (x == lo && simd) { /* taps of pixel j: first[k * step + j] */
                 x = ambs__blur_span(&bk, vertical ? row - (ptrdiff_t)r * (ptrdiff_t)ss : row - r,
-                                    2 * (ptrdiff_t)r * (vertical ? (ptrdiff_t)ss : 1), lo, hi, out);
+                                    2 * (ptrdiff_t)r * (vertical ? (ptrdiff_t)ss : 1), lo, hi, out,
+                                    !drow ? NULL : vertical ? drow - (ptrdiff_t)r * (ptrdiff_t)ds : drow - r);
                 if (x >= width) break;
             }
             if (x >= lo && x < hi) {

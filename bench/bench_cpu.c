@@ -194,7 +194,8 @@ int main(int argc, char **argv)
     ambs_ambient_params ap;
     ambs_blur_params bp = ambs_blur_default();
     double t_naive, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
-    double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all;
+    double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
+    size_t d_aware;
     size_t d_fused;
     size_t d_naive, d_amb, d_blur;
     for (a = 1; a < argc; ++a) {
@@ -249,6 +250,19 @@ int main(int argc, char **argv)
     t_fused1 = time_passes(&f, 4, 4, 1, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
     d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
+    { /* the depth-aware blur (tolerance 0.01) on the scene's ambient */
+        ambs_blur_plan plain = f.blur;
+        ambs_blur_params aware = ambs_blur_default();
+        aware.depth_aware = 1;
+        ambs_blur_plan_init(&f.blur, &aware);
+        time_passes(&f, 0, 0, 1, 1); /* the scene's raw ambient again */
+        t_aware_ref = time_reference(&f, 1, runs < 5 ? runs : 5);
+        memcpy(ref, f.blurred, n);
+        t_aware1 = time_passes(&f, 1, 2, 1, runs);
+        t_aware2 = time_passes(&f, 1, 2, 2, runs);
+        d_aware = count_diff(ref, f.blurred, n);
+        f.blur = plain;
+    }
     { /* the worst case for flat-block skipping: random depth, no flat region */
         size_t i;
         unsigned x = 12345u;
@@ -273,6 +287,8 @@ int main(int argc, char **argv)
     printf("| blur sigma 2 reference | %.2f ms | | | | |\n", t_blur_ref);
     printf("| blur sigma 2 fast (both passes) | %.2f ms | | %.2f ms | %.2fx | %zu from the reference |\n", t_blur1,
            t_blur2, t_blur1 / t_blur2, d_blur);
+    printf("| blur sigma 2 depth-aware, reference / fast | %.2f ms / %.2f ms | | %.2f ms | %.2fx | %zu from the reference |\n",
+           t_aware_ref, t_aware1, t_aware2, t_aware1 / t_aware2, d_aware);
     printf("| composite | %.2f ms | | %.2f ms | %.2fx | |\n", t_comp1, t_comp2, t_comp1 / t_comp2);
     printf("| whole pipeline (ambient + blur + composite, pass by pass) | %.2f ms | %.0fx | %.2f ms | %.2fx | |\n",
            t_all1, t_naive / t_all1, t_all2, t_all1 / t_all2);
