@@ -193,7 +193,7 @@ int main(int argc, char **argv)
     unsigned char *naive, *ref, *frame_ref;
     ambs_ambient_params ap;
     ambs_blur_params bp = ambs_blur_default();
-    double t_naive, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
+    double t_naive, t_naive_before, t_naive_after, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
     size_t d_aware;
     size_t d_fused;
@@ -230,7 +230,9 @@ int main(int argc, char **argv)
     scene_clear(&s, f.colour, f.depth);
     ambs_draw_sprites(f.colour, 0, f.depth, 0, f.w, f.h, s.sprite, s.count);
 
-    t_naive = time_naive(&f, naive, runs < 5 ? runs : 5); /* 200 ms a run: 5 are enough */
+    /* the baseline before and after the passes: this host's speed drifts,
+       and the ratios use the mean of the two medians */
+    t_naive_before = time_naive(&f, naive, runs < 5 ? runs : 5); /* 200 ms a run: 5 are enough */
     t_ref = time_reference(&f, 0, runs < 5 ? runs : 5);
     memcpy(ref, f.raw, n);
     t_amb1 = time_passes(&f, 0, 0, 1, runs);
@@ -250,6 +252,8 @@ int main(int argc, char **argv)
     t_fused1 = time_passes(&f, 4, 4, 1, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
     d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
+    t_naive_after = time_naive(&f, naive, runs < 5 ? runs : 5);
+    t_naive = 0.5 * (t_naive_before + t_naive_after);
     { /* the depth-aware blur (tolerance 0.01) on the scene's ambient */
         ambs_blur_plan plain = f.blur;
         ambs_blur_params aware = ambs_blur_default();
@@ -279,8 +283,8 @@ int main(int argc, char **argv)
     printf("\n## %s build: vector path %s\n\n", BENCH_FLAGS, ambs_cpu_path());
     printf("| pass (1920x1080) | 1 thread | vs naive seed shader | 2 threads | 2-thread scaling | bytes differing |\n");
     printf("|---|---|---|---|---|---|\n");
-    printf("| naive seed shader (per pixel, float UVs) | %.2f ms | 1.0x | | | %zu from ambs_ambient_u8 (its float rounding against the 8-bit fixed point) |\n",
-           t_naive, d_naive);
+    printf("| naive seed shader (per pixel, float UVs; before the passes %.0f ms, after %.0f) | %.2f ms | 1.0x | | | %zu from ambs_ambient_u8 (its float rounding against the 8-bit fixed point) |\n",
+           t_naive_before, t_naive_after, t_naive, d_naive);
     printf("| ambient reference (scalar, per tap clamps) | %.2f ms | %.1fx | | | |\n", t_ref, t_naive / t_ref);
     printf("| ambient fast, 16 samples | %.2f ms | %.0fx | %.2f ms | %.2fx | %zu from the reference |\n", t_amb1,
            t_naive / t_amb1, t_amb2, t_amb1 / t_amb2, d_amb);

@@ -321,6 +321,15 @@ int main(int argc, char **argv)
         }
         t_naive = median_ms(tn, 3);
         for (m = 0; m < 3; ++m) {
+            if (m) { /* the baseline again before each map: this host's speed drifts */
+                make_map(0, d, w, h);
+                for (r = 0; r < 3; ++r) {
+                    double t0 = now_ms();
+                    seed_shader_naive(d, w, h, naive);
+                    tn[r] = now_ms() - t0;
+                }
+                t_naive = median_ms(tn, 3);
+            }
             ambs_ambient_params ap = ambs_ambient_seed_shader(w, h);
             ambs_blur_params bp = ambs_blur_default();
             ambs_blur_plan gauss;
