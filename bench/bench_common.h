@@ -101,4 +101,17 @@ static inline double median_ms(double *t, int n)
     qsort(t, (size_t)n, sizeof *t, by_value);
     return t[n / 2];
 }
+
+/* The baseline: the median of runs (at most 16) of the naive seed shader. */
+static inline double time_seed_shader(const unsigned char *depth, int w, int h, unsigned char *out, int runs)
+{
+    double t[16];
+    int i;
+    for (i = 0; i < runs && i < 16; ++i) {
+        double t0 = now_ms();
+        seed_shader_naive(depth, w, h, out);
+        t[i] = now_ms() - t0;
+    }
+    return median_ms(t, i);
+}
 #endif

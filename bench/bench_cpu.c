@@ -124,19 +124,6 @@ static double time_passes(frame *f, int first, int last, int threads, int runs)
     return t[runs / 2];
 }
 
-static double time_naive(const frame *f, unsigned char *out, int runs)
-{
-    double t[MAX_RUNS];
-    int i;
-    for (i = 0; i < runs; ++i) {
-        double t0 = now_ms();
-        seed_shader_naive(f->depth, f->w, f->h, out);
-        t[i] = now_ms() - t0;
-    }
-    qsort(t, (size_t)runs, sizeof t[0], by_value);
-    return t[runs / 2];
-}
-
 static double time_reference(frame *f, int blur, int runs)
 {
     double t[MAX_RUNS];
@@ -232,7 +219,7 @@ int main(int argc, char **argv)
 
     /* the baseline before and after the passes: this host's speed drifts,
        and the ratios use the mean of the two medians */
-    t_naive_before = time_naive(&f, naive, runs < 5 ? runs : 5); /* 200 ms a run: 5 are enough */
+    t_naive_before = time_seed_shader(f.depth, f.w, f.h, naive, runs < 5 ? runs : 5); /* 200 ms a run: 5 are enough */
     t_ref = time_reference(&f, 0, runs < 5 ? runs : 5);
     memcpy(ref, f.raw, n);
     t_amb1 = time_passes(&f, 0, 0, 1, runs);
@@ -252,7 +239,7 @@ int main(int argc, char **argv)
     t_fused1 = time_passes(&f, 4, 4, 1, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
     d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
-    t_naive_after = time_naive(&f, naive, runs < 5 ? runs : 5);
+    t_naive_after = time_seed_shader(f.depth, f.w, f.h, naive, runs < 5 ? runs : 5);
     t_naive = 0.5 * (t_naive_before + t_naive_after);
     { /* the depth-aware blur (tolerance 0.01) on the scene's ambient */
         ambs_blur_plan plain = f.blur;

@@ -310,30 +310,15 @@ int main(int argc, char **argv)
         unsigned char *seed_raw = (unsigned char *)malloc(n), *seed_blurred = (unsigned char *)malloc(n), *naive = (unsigned char *)malloc(n);
         float *conv = (float *)malloc(n * 4), *conv_b = (float *)malloc(n * 4), *ft = (float *)malloc(n * 4);
         float *seed_rf = (float *)malloc(n * 4), *seed_bf = (float *)malloc(n * 4);
-        double t_naive, tn[3];
-        int r;
+        double t_naive;
         if (!d || !moved || !first || !seed_raw || !seed_blurred || !naive || !conv || !conv_b || !ft || !seed_rf || !seed_bf) return 1;
-        make_map(0, d, w, h);
-        for (r = 0; r < 3; ++r) {
-            double t0 = now_ms();
-            seed_shader_naive(d, w, h, naive);
-            tn[r] = now_ms() - t0;
-        }
-        t_naive = median_ms(tn, 3);
         for (m = 0; m < 3; ++m) {
-            if (m) { /* the baseline again before each map: this host's speed drifts */
-                make_map(0, d, w, h);
-                for (r = 0; r < 3; ++r) {
-                    double t0 = now_ms();
-                    seed_shader_naive(d, w, h, naive);
-                    tn[r] = now_ms() - t0;
-                }
-                t_naive = median_ms(tn, 3);
-            }
             ambs_ambient_params ap = ambs_ambient_seed_shader(w, h);
             ambs_blur_params bp = ambs_blur_default();
             ambs_blur_plan gauss;
             row rows[NV];
+            make_map(0, d, w, h); /* the baseline before each map, on the scene: this host's speed drifts */
+            t_naive = time_seed_shader(d, w, h, naive, 3);
             make_map(m, d, w, h);
             ambs_blur_plan_init(&gauss, &bp);
             ambs_ambient_converged(&ap, d, w, h, 0, conv, 0);
