@@ -206,7 +206,7 @@ static double shimmer(work *k, unsigned char *moved, unsigned char *first, int d
 
 typedef struct row {
     double t1, t2, speedup;
-    ambs_error raw, blurred, raw_seed, blurred_seed;
+    ambs_error raw, blurred, blurred_seed;
     double shimmer_x, shimmer_y;
 } row;
 
@@ -307,11 +307,11 @@ int main(int argc, char **argv)
         int w = sizes[si][0], h = sizes[si][1];
         size_t n = (size_t)w * (size_t)h;
         unsigned char *d = (unsigned char *)malloc(n), *moved = (unsigned char *)malloc(n), *first = (unsigned char *)malloc(n);
-        unsigned char *seed_raw = (unsigned char *)malloc(n), *seed_blurred = (unsigned char *)malloc(n), *naive = (unsigned char *)malloc(n);
+        unsigned char *naive = (unsigned char *)malloc(n);
         float *conv = (float *)malloc(n * 4), *conv_b = (float *)malloc(n * 4), *ft = (float *)malloc(n * 4);
-        float *seed_rf = (float *)malloc(n * 4), *seed_bf = (float *)malloc(n * 4);
+        float *seed_bf = (float *)malloc(n * 4);
         double t_naive;
-        if (!d || !moved || !first || !seed_raw || !seed_blurred || !naive || !conv || !conv_b || !ft || !seed_rf || !seed_bf) return 1;
+        if (!d || !moved || !first || !naive || !conv || !conv_b || !ft || !seed_bf) return 1;
         for (m = 0; m < 3; ++m) {
             ambs_ambient_params ap = ambs_ambient_seed_shader(w, h);
             ambs_blur_params bp = ambs_blur_default();
@@ -336,13 +336,7 @@ int main(int argc, char **argv)
                 run_frame(&k, 1);
                 ambs_measure_error(k.raw, 0, conv, 0, w, h, &o->raw);
                 ambs_measure_error(k.blurred, 0, conv_b, 0, w, h, &o->blurred);
-                if (v == 0) { /* the seed's output: the second reference */
-                    memcpy(seed_raw, k.raw, n);
-                    memcpy(seed_blurred, k.blurred, n);
-                    to_float(seed_raw, seed_rf, n);
-                    to_float(seed_blurred, seed_bf, n);
-                }
-                ambs_measure_error(k.raw, 0, seed_rf, 0, w, h, &o->raw_seed);
+                if (v == 0) to_float(k.blurred, seed_bf, n); /* the seed's output: the second reference */
                 ambs_measure_error(k.blurred, 0, seed_bf, 0, w, h, &o->blurred_seed);
                 o->shimmer_x = shimmer(&k, moved, first, 0);
                 o->shimmer_y = shimmer(&k, moved, first, 1);
@@ -356,8 +350,8 @@ int main(int argc, char **argv)
             }
             if (si == 1 && m == 0) memcpy(plot, rows, sizeof plot);
         }
-        free(d); free(moved); free(first); free(seed_raw); free(seed_blurred); free(naive);
-        free(conv); free(conv_b); free(ft); free(seed_rf); free(seed_bf);
+        free(d); free(moved); free(first); free(naive);
+        free(conv); free(conv_b); free(ft); free(seed_bf);
     }
     write_svg(svg, plot, sizes[1][0], sizes[1][1], map_names[0]);
     printf("\n![speed against error](speed_vs_error.svg)\n\n`%s`: the 1920x1080 scene's rows, drawn by the bench.\n", svg);
