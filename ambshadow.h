@@ -2003,7 +2003,7 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
             if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */           \
                 ambs__##P##_V8 m = ambs__##P##_load(p);                                               \
                 ptrdiff_t o;                                                                          \
-                for (o = k->tap[1] - k->tap[0]; o <= span; o += k->tap[1] - k->tap[0])                 \
+                for (o = k->step; o <= span; o += k->step)                                           \
                     m = ambs__##P##_min_u8(m, ambs__##P##_load(p + o));                               \
                 flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255), m));          \
                 if (flat) {                                                                           \
