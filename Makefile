@@ -30,9 +30,10 @@ all: $(B)/scene $(B)/ambshadow_cli
 
 # Every test and example program, from tests/NAME.c or examples/NAME.c, in
 # these builds: build/NAME (CFLAGS; on x86-64 SSE2 with AVX2 picked at run
-# time), build/nosimd/NAME (scalar), build/sse2/NAME (no run-time AVX2),
-# build/avx2/NAME (-mavx2), build/san/NAME (ASan + UBSan), build/vg/NAME
-# (for valgrind). The test_cpu builds check which kernels they ran.
+# time, and AVX-512BW where the CPU has it), build/nosimd/NAME (scalar),
+# build/sse2/NAME (no run-time dispatch), build/avx2/NAME (-mavx2, no
+# AVX-512), build/avx512/NAME (-mavx512bw), build/san/NAME (ASan + UBSan),
+# build/vg/NAME (for valgrind). The test_cpu builds check which kernels they ran.
 define program_rules
 $(B)/$(1)%: $(2)/%.c $(DEPS)
 	@mkdir -p $$(@D)
@@ -41,7 +42,8 @@ endef
 $(foreach d,tests examples,$(eval $(call program_rules,,$(d),$$(CFLAGS))))
 $(foreach d,tests examples,$(eval $(call program_rules,nosimd/,$(d),$$(CFLAGS) -DAMBSHADOW_NO_SIMD -DAMBS_TEST_EXPECT_PATH='"scalar"')))
 $(foreach d,tests examples,$(eval $(call program_rules,sse2/,$(d),$$(CFLAGS) -DAMBSHADOW_NO_RUNTIME_DISPATCH -DAMBS_TEST_EXPECT_PATH='"sse2"')))
-$(foreach d,tests examples,$(eval $(call program_rules,avx2/,$(d),$$(CFLAGS) -mavx2 -DAMBS_TEST_EXPECT_PATH='"avx2"')))
+$(foreach d,tests examples,$(eval $(call program_rules,avx2/,$(d),$$(CFLAGS) -mavx2 -DAMBSHADOW_NO_AVX512 -DAMBS_TEST_EXPECT_PATH='"avx2"')))
+$(foreach d,tests examples,$(eval $(call program_rules,avx512/,$(d),$$(CFLAGS) -mavx512bw -DAMBS_TEST_EXPECT_PATH='"avx512bw"')))
 $(foreach d,tests examples,$(eval $(call program_rules,san/,$(d),$$(SAN))))
 $(foreach d,tests examples,$(eval $(call program_rules,vg/,$(d),$$(VGFLAGS))))
 
@@ -90,6 +92,7 @@ TEST_SUITES := \
     "test_cpu_no_simd||$(B)/nosimd/test_cpu test_cpu_no_simd" \
     "test_cpu_sse2|x86_64|$(SUB) $(B)/sse2/test_cpu && $(B)/sse2/test_cpu test_cpu_sse2" \
     "test_cpu_avx2|avx2|$(SUB) $(B)/avx2/test_cpu && $(B)/avx2/test_cpu test_cpu_avx2" \
+    "test_cpu_avx512|avx512|$(SUB) $(B)/avx512/test_cpu && $(B)/avx512/test_cpu test_cpu_avx512" \
     "test_samples||sh tests/test_samples.sh $(B)" \
     "test_cli||sh tests/test_cli.sh $(B)/ambshadow_cli" \
     "test_scene||sh tests/test_scene.sh $(B)/scene" \
@@ -128,10 +131,12 @@ fuzz:
 	sh tests/test_fuzz.sh $(B) $(FUZZ_SECONDS)
 
 # Benchmarks (not tests): the CPU path against the naive transliteration
-# of the seed's shader, medians, one and two threads; three builds (run-time
-# AVX2 dispatch, SSE2 only, scalar). The bench writes docs/bench.md itself.
+# of the seed's shader, medians, one and two threads; four builds (run-time
+# dispatch: AVX-512BW or AVX2 as the CPU has them; AVX2 without AVX-512;
+# SSE2 only; scalar). The bench writes docs/bench.md itself.
 BENCH_LIBS := -lpthread -lm
-BENCH_CPU := $(B)/bench_cpu $(B)/sse2/bench_cpu $(B)/nosimd/bench_cpu
+BENCH_CPU := $(B)/bench_cpu $(B)/noavx512/bench_cpu $(B)/sse2/bench_cpu $(B)/nosimd/bench_cpu
+$(B)/noavx512/bench_cpu: BENCH_BUILD = -DAMBSHADOW_NO_AVX512
 $(B)/sse2/bench_cpu: BENCH_BUILD = -DAMBSHADOW_NO_RUNTIME_DISPATCH
 $(B)/nosimd/bench_cpu: BENCH_BUILD = -DAMBSHADOW_NO_SIMD
 $(BENCH_CPU): bench/bench_cpu.c bench/bench_common.h $(DEPS)
@@ -148,7 +153,7 @@ $(B)/bench_quality: bench/bench_quality.c bench/bench_common.h $(DEPS)
 	$(CC) $(CFLAGS) $(WARN) $< -o $@ $(BENCH_LIBS)
 bench: $(BENCH_CPU) $(B)/bench_quality
 	@mkdir -p docs
-	{ $(B)/bench_cpu --header && $(B)/sse2/bench_cpu && $(B)/nosimd/bench_cpu && $(B)/bench_quality 7 docs/speed_vs_error.svg && \
+	{ $(B)/bench_cpu --header && $(B)/noavx512/bench_cpu && $(B)/sse2/bench_cpu && $(B)/nosimd/bench_cpu && $(B)/bench_quality 7 docs/speed_vs_error.svg && \
 	  if B=$(B) sh tests/have.sh egl >/dev/null; then $(SUB) $(B)/bench_gl && $(B)/bench_gl; \
 	  else echo; echo "GL passes: not measured (no EGL context: $$(B=$(B) sh tests/have.sh egl))"; fi; } | tee docs/bench.md
 

@@ -1335,6 +1335,19 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
 #define AMBS__A2_ATTR __attribute__((target("avx2")))
 #endif
 #endif
+#if defined(__AVX512BW__) && !defined(AMBSHADOW_NO_AVX512)
+#define AMBS__AVX512 1 /* the compiler targets it: no dispatch */
+#define AMBS__A5_ATTR
+#elif AMBS__AVX2 && !defined(AMBSHADOW_NO_RUNTIME_DISPATCH) && !defined(AMBSHADOW_NO_AVX512) && \
+    (defined(__x86_64__) || defined(_M_X64) || defined(_M_AMD64)) &&                                \
+    (defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 7) || (defined(_MSC_VER) && _MSC_VER >= 1920))
+#define AMBS__AVX512 2 /* compiled beside AVX2, picked at run time */
+#if defined(_MSC_VER) && !defined(__clang__)
+#define AMBS__A5_ATTR
+#else
+#define AMBS__A5_ATTR __attribute__((target("avx2,avx512f,avx512bw")))
+#endif
+#endif
 #elif defined(__ARM_NEON) || defined(__ARM_NEON__)
 #define AMBS__NEON 1
 #include <arm_neon.h>
@@ -1346,6 +1359,7 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
 
 #ifdef AMBS__SSE2
 typedef __m128i ambs__s2_V8;
+typedef __m128i ambs__s2_M; /* a lane mask: 255 or 0 */
 typedef __m128i ambs__s2_V16;
 enum { AMBS__s2_LANES = 16 };
 #define AMBS__s2_ATTR
@@ -1358,7 +1372,9 @@ enum { AMBS__s2_LANES = 16 };
 #define ambs__s2_subs_u8(a, b) _mm_subs_epu8(a, b)
 #define ambs__s2_max_u8(a, b) _mm_max_epu8(a, b)
 #define ambs__s2_min_u8(a, b) _mm_min_epu8(a, b)
-#define ambs__s2_eq8(a, b) _mm_cmpeq_epi8(a, b)
+#define ambs__s2_le8(a, b) _mm_cmpeq_epi8(_mm_subs_epu8(a, b), _mm_setzero_si128())
+#define ambs__s2_dec_where(n, m) _mm_sub_epi8(n, m) /* a true mask byte is 255: -1 */
+#define ambs__s2_add_where(acc, m, u) _mm_add_epi8(acc, _mm_and_si128(u, m))
 #define ambs__s2_and(a, b) _mm_and_si128(a, b)
 #define ambs__s2_sub8(a, b) _mm_sub_epi8(a, b)
 #define ambs__s2_allzero(v) (_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) == 0xFFFF)
@@ -1407,6 +1423,7 @@ static __m128i ambs__s2_spread(const unsigned char *p)
 
 #ifdef AMBS__AVX2
 typedef __m256i ambs__a2_V8;
+typedef __m256i ambs__a2_M; /* a lane mask: 255 or 0 */
 typedef __m256i ambs__a2_V16;
 enum { AMBS__a2_LANES = 32 };
 #define AMBS__a2_ATTR AMBS__A2_ATTR
@@ -1419,7 +1436,9 @@ enum { AMBS__a2_LANES = 32 };
 #define ambs__a2_subs_u8(a, b) _mm256_subs_epu8(a, b)
 #define ambs__a2_max_u8(a, b) _mm256_max_epu8(a, b)
 #define ambs__a2_min_u8(a, b) _mm256_min_epu8(a, b)
-#define ambs__a2_eq8(a, b) _mm256_cmpeq_epi8(a, b)
+#define ambs__a2_le8(a, b) _mm256_cmpeq_epi8(_mm256_subs_epu8(a, b), _mm256_setzero_si256())
+#define ambs__a2_dec_where(n, m) _mm256_sub_epi8(n, m)
+#define ambs__a2_add_where(acc, m, u) _mm256_add_epi8(acc, _mm256_and_si256(u, m))
 #define ambs__a2_and(a, b) _mm256_and_si256(a, b)
 #define ambs__a2_sub8(a, b) _mm256_sub_epi8(a, b)
 #define ambs__a2_allzero(v) _mm256_testz_si256(v, v)
@@ -1452,6 +1471,7 @@ typedef __m256i ambs__a2_V32;
 #define ambs__a2_zip16_hi(a, b) _mm256_unpackhi_epi16(a, b)
 #define ambs__a2_madd16(a, b) _mm256_madd_epi16(a, b)
 #define ambs__a2_load16(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
+#if AMBS__AVX512 != 1
 /* 8 bytes, each repeated 4 times */
 static AMBS__A2_ATTR __m256i ambs__a2_spread(const unsigned char *p)
 {
@@ -1461,9 +1481,74 @@ static AMBS__A2_ATTR __m256i ambs__a2_spread(const unsigned char *p)
     return _mm256_shuffle_epi8(_mm256_broadcastsi128_si256(x), idx);
 }
 #endif
+#endif
+
+#ifdef AMBS__AVX512
+/* AVX-512BW: 64 byte lanes. Compares give bit masks (M), so the casting
+   test, its count and its masked sum are one instruction each. */
+typedef __m512i ambs__a5_V8;
+typedef __m512i ambs__a5_V16;
+typedef __mmask64 ambs__a5_M;
+enum { AMBS__a5_LANES = 64 };
+#define AMBS__a5_ATTR AMBS__A5_ATTR
+#define ambs__a5_load(p) _mm512_loadu_si512((const void *)(p))
+#define ambs__a5_store(p, v) _mm512_storeu_si512((void *)(p), v)
+#define ambs__a5_store16(p, v) _mm512_storeu_si512((void *)(p), v)
+#define ambs__a5_zero() _mm512_setzero_si512()
+#define ambs__a5_splat8(x) _mm512_set1_epi8((char)(x))
+#define ambs__a5_splat16(x) _mm512_set1_epi16((short)(x))
+#define ambs__a5_subs_u8(a, b) _mm512_subs_epu8(a, b)
+#define ambs__a5_max_u8(a, b) _mm512_max_epu8(a, b)
+#define ambs__a5_min_u8(a, b) _mm512_min_epu8(a, b)
+#define ambs__a5_le8(a, b) _mm512_cmple_epu8_mask(a, b)
+#define ambs__a5_dec_where(n, m) _mm512_mask_sub_epi8(n, m, n, _mm512_set1_epi8(-1))
+#define ambs__a5_add_where(acc, m, u) _mm512_mask_add_epi8(acc, m, acc, u)
+#define ambs__a5_and(a, b) _mm512_and_si512(a, b)
+#define ambs__a5_sub8(a, b) _mm512_sub_epi8(a, b)
+#define ambs__a5_allzero(v) (_mm512_test_epi64_mask(v, v) == 0)
+#define ambs__a5_add8(a, b) _mm512_add_epi8(a, b)
+#define ambs__a5_lo16(v) _mm512_unpacklo_epi8(v, _mm512_setzero_si512())
+#define ambs__a5_hi16(v) _mm512_unpackhi_epi8(v, _mm512_setzero_si512())
+#define ambs__a5_pack16(lo, hi) _mm512_packus_epi16(lo, hi)
+#define ambs__a5_add16(a, b) _mm512_add_epi16(a, b)
+#define ambs__a5_sub16(a, b) _mm512_sub_epi16(a, b)
+#define ambs__a5_mul16(a, b) _mm512_mullo_epi16(a, b)
+#define ambs__a5_adds_u16(a, b) _mm512_adds_epu16(a, b)
+#define ambs__a5_subs_u16(a, b) _mm512_subs_epu16(a, b)
+#define ambs__a5_and16(a, b) _mm512_and_si512(a, b)
+#define ambs__a5_shl16(v, n) _mm512_sll_epi16(v, _mm_cvtsi32_si128(n))
+#define ambs__a5_shr16(v, n) _mm512_srl_epi16(v, _mm_cvtsi32_si128(n))
+#define ambs__a5_sar16(v, n) _mm512_sra_epi16(v, _mm_cvtsi32_si128(n))
+#define ambs__a5_or16(a, b) _mm512_or_si512(a, b)
+#define ambs__a5_sel(m, a, b) _mm512_mask_blend_epi8(_mm512_movepi8_mask(m), a, b)
+typedef __m512i ambs__a5_V32;
+#define ambs__a5_splat32(x) _mm512_set1_epi32(x)
+#define ambs__a5_add32(a, b) _mm512_add_epi32(a, b)
+#define ambs__a5_shr32_16(a) _mm512_srli_epi32(a, 16)
+#define ambs__a5_sub32(a, b) _mm512_sub_epi32(a, b)
+#define ambs__a5_shr32(v, n) _mm512_srl_epi32(v, _mm_cvtsi32_si128(n))
+#define ambs__a5_mulhi16(a, b) _mm512_mulhi_epu16(a, b)
+#define ambs__a5_pack32(lo, hi) _mm512_packs_epi32(lo, hi)
+#define ambs__a5_mulw_lo(a, b) _mm512_unpacklo_epi16(_mm512_mullo_epi16(a, b), _mm512_mulhi_epu16(a, b))
+#define ambs__a5_mulw_hi(a, b) _mm512_unpackhi_epi16(_mm512_mullo_epi16(a, b), _mm512_mulhi_epu16(a, b))
+#define ambs__a5_zip16_lo(a, b) _mm512_unpacklo_epi16(a, b)
+#define ambs__a5_zip16_hi(a, b) _mm512_unpackhi_epi16(a, b)
+#define ambs__a5_madd16(a, b) _mm512_madd_epi16(a, b)
+#define ambs__a5_load16(p) _mm512_loadu_si512((const void *)(p))
+/* 16 bytes, each repeated 4 times: every 128-bit lane holds them all, and
+   lane l takes bytes 4l .. 4l + 3 */
+static AMBS__A5_ATTR __m512i ambs__a5_spread(const unsigned char *p)
+{
+    const __m512i idx = _mm512_set_epi32(0x0f0f0f0f, 0x0e0e0e0e, 0x0d0d0d0d, 0x0c0c0c0c, 0x0b0b0b0b, 0x0a0a0a0a,
+                                         0x09090909, 0x08080808, 0x07070707, 0x06060606, 0x05050505, 0x04040404,
+                                         0x03030303, 0x02020202, 0x01010101, 0x00000000);
+    return _mm512_shuffle_epi8(_mm512_broadcast_i32x4(_mm_loadu_si128((const __m128i *)(const void *)p)), idx);
+}
+#endif
 
 #ifdef AMBS__NEON
 typedef uint8x16_t ambs__ne_V8;
+typedef uint8x16_t ambs__ne_M; /* a lane mask: 255 or 0 */
 typedef uint16x8_t ambs__ne_V16;
 enum { AMBS__ne_LANES = 16 };
 #define AMBS__ne_ATTR
@@ -1476,7 +1561,9 @@ enum { AMBS__ne_LANES = 16 };
 #define ambs__ne_subs_u8(a, b) vqsubq_u8(a, b)
 #define ambs__ne_max_u8(a, b) vmaxq_u8(a, b)
 #define ambs__ne_min_u8(a, b) vminq_u8(a, b)
-#define ambs__ne_eq8(a, b) vceqq_u8(a, b)
+#define ambs__ne_le8(a, b) vcleq_u8(a, b)
+#define ambs__ne_dec_where(n, m) vsubq_u8(n, m)
+#define ambs__ne_add_where(acc, m, u) vaddq_u8(acc, vandq_u8(u, m))
 #define ambs__ne_and(a, b) vandq_u8(a, b)
 #define ambs__ne_sub8(a, b) vsubq_u8(a, b)
 #define ambs__ne_allzero(v) (vget_lane_u64(vreinterpret_u64_u8(vorr_u8(vget_low_u8(v), vget_high_u8(v))), 0) == 0)
@@ -1531,6 +1618,7 @@ static uint8x16_t ambs__ne_spread(const unsigned char *p)
 
 #ifdef AMBS__WASM
 typedef v128_t ambs__wa_V8;
+typedef v128_t ambs__wa_M; /* a lane mask: 255 or 0 */
 typedef v128_t ambs__wa_V16;
 enum { AMBS__wa_LANES = 16 };
 #define AMBS__wa_ATTR
@@ -1543,7 +1631,9 @@ enum { AMBS__wa_LANES = 16 };
 #define ambs__wa_subs_u8(a, b) wasm_u8x16_sub_sat(a, b)
 #define ambs__wa_max_u8(a, b) wasm_u8x16_max(a, b)
 #define ambs__wa_min_u8(a, b) wasm_u8x16_min(a, b)
-#define ambs__wa_eq8(a, b) wasm_i8x16_eq(a, b)
+#define ambs__wa_le8(a, b) wasm_u8x16_le(a, b)
+#define ambs__wa_dec_where(n, m) wasm_i8x16_sub(n, m)
+#define ambs__wa_add_where(acc, m, u) wasm_i8x16_add(acc, wasm_v128_and(u, m))
 #define ambs__wa_and(a, b) wasm_v128_and(a, b)
 #define ambs__wa_sub8(a, b) wasm_i8x16_sub(a, b)
 #define ambs__wa_allzero(v) (!wasm_v128_any_true(v))
@@ -1601,6 +1691,21 @@ static int ambs__cpu_has_avx2(void)
 #endif
 }
 #endif
+/* Where the CPU has AVX-512 F and BW and the OS saves the ZMM state. */
+#if AMBS__AVX512 == 2
+static int ambs__cpu_has_avx512(void)
+{
+#if defined(_MSC_VER) && !defined(__clang__)
+    int info[4];
+    if (!ambs__cpu_has_avx2()) return 0;
+    if ((_xgetbv(0) & 0xe6) != 0xe6) return 0; /* XMM, YMM, opmask, ZMM */
+    __cpuidex(info, 7, 0);
+    return (info[1] & (1 << 16)) && (info[1] & (1 << 30)); /* AVX512F, AVX512BW */
+#else
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
+#endif
+}
+#endif
 
 /* ---- the fast 8-bit ambient path ------------------------------------------
    The same integers as the reference, regrouped. A pixel's samples are
@@ -1650,7 +1755,7 @@ typedef struct ambs__amb_k {
     ptrdiff_t off2[AMBS_MAX_SAMPLES];                /* interleaved: those of
                                                         the odd columns    */
     int odd;                                         /* (x + pattern_x) & 1 at x = 0 */
-    unsigned char alt[2][32];                        /* lanes taking off2, by
+    unsigned char alt[2][64];                        /* lanes taking off2, by
                                                         a block's parity   */
 } ambs__amb_k;
 
@@ -1686,7 +1791,7 @@ static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
     k->recip = ((uint64_t)1 << 40) / (uint64_t)plan->layer_spacing + 1;
     k->recip_n = ((uint64_t)1 << 40) / (uint64_t)(256 * plan->count) + 1;
     k->odd = (int)((unsigned)plan->pattern_x & 1u);
-    for (kk = 0; kk < 32; ++kk) {
+    for (kk = 0; kk < 64; ++kk) {
         k->alt[0][kk] = (unsigned char)(kk & 1 ? 255 : 0);
         k->alt[1][kk] = (unsigned char)(kk & 1 ? 0 : 255);
     }
@@ -1744,9 +1849,9 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
 #define AMBS__AMBIENT_SAMPLE(P, IL, i)                                                                \
     do {                                                                                              \
         ambs__##P##_V8 u = ambs__##P##_sub8(ambs__##P##_subs_u8(AMBS__AMBIENT_TAP(P, IL, i), b), lmin); \
-        ambs__##P##_V8 m = ambs__##P##_eq8(ambs__##P##_subs_u8(u, range), zero);                      \
-        n = ambs__##P##_sub8(n, m); /* a true mask byte is 255: -1 */                                 \
-        acc = ambs__##P##_add8(acc, ambs__##P##_and(u, m));                                           \
+        ambs__##P##_M m = ambs__##P##_le8(u, range);                                                  \
+        n = ambs__##P##_dec_where(n, m);                                                              \
+        acc = ambs__##P##_add_where(acc, m, u);                                                       \
     } while (0)
 
 /* The vector kernel for target P: pixels [x, x1) of a row starting at
@@ -1791,7 +1896,6 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
     {                                                                                                 \
         const ambs__##P##_V8 lmin = ambs__##P##_splat8(k->level_min);                                 \
         const ambs__##P##_V8 range = ambs__##P##_splat8(k->level_max - k->level_min);                 \
-        const ambs__##P##_V8 zero = ambs__##P##_zero();                                               \
         const ambs__##P##_V8 below = ambs__##P##_splat8(k->level_min - 1);                            \
         unsigned short sums[AMBS__##P##_LANES];                                                      \
         unsigned char counts[AMBS__##P##_LANES];                                                     \
@@ -1857,11 +1961,16 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
    swaps bits 3 and 4 of the index. */
 #define AMBS__SUMIX_IN_ORDER(j) (j)
 #define AMBS__SUMIX_AVX2(j) (((j) & ~24) | (((j) & 8) << 1) | (((j) & 16) >> 1))
+/* AVX-512: pixel 16 l + 8 h + i (128-bit lane l, half h) at 32 h + 8 l + i */
+#define AMBS__SUMIX_AVX512(j) (((j) & 7) | (((j) & 8) << 2) | (((j) & 48) >> 1))
 #if defined(AMBS__SSE2) && AMBS__AVX2 != 1 /* an AVX2 build needs no SSE2 kernel */
 AMBS__AMBIENT_KERNEL(s2, AMBS__SUMIX_IN_ORDER)
 #endif
-#ifdef AMBS__AVX2
+#if defined(AMBS__AVX2) && AMBS__AVX512 != 1 /* nor an AVX-512 build an AVX2 one */
 AMBS__AMBIENT_KERNEL(a2, AMBS__SUMIX_AVX2)
+#endif
+#ifdef AMBS__AVX512
+AMBS__AMBIENT_KERNEL(a5, AMBS__SUMIX_AVX512)
 #endif
 #ifdef AMBS__NEON
 AMBS__AMBIENT_KERNEL(ne, AMBS__SUMIX_IN_ORDER)
@@ -1877,7 +1986,7 @@ AMBS__AMBIENT_KERNEL(wa, AMBS__SUMIX_IN_ORDER)
    (x + 128 + ((x + 128) >> 8)) >> 8, exact for x <= 255 * 255. */
 typedef struct ambs__comp_k {
     int strength_q, plain; /* plain: strength 1 and black tint, so f = a */
-    unsigned short tint[16], alpha[16]; /* per lane: (t0, t1, t2, 0), (0, 0, 0, 255) */
+    unsigned short tint[32], alpha[32]; /* per lane: (t0, t1, t2, 0), (0, 0, 0, 255) */
 } ambs__comp_k;
 
 #define AMBS__COMPOSITE_KERNEL(P)                                                                     \
@@ -1915,8 +2024,11 @@ typedef struct ambs__comp_k {
 #if defined(AMBS__SSE2) && AMBS__AVX2 != 1
 AMBS__COMPOSITE_KERNEL(s2)
 #endif
-#ifdef AMBS__AVX2
+#if defined(AMBS__AVX2) && AMBS__AVX512 != 1
 AMBS__COMPOSITE_KERNEL(a2)
+#endif
+#ifdef AMBS__AVX512
+AMBS__COMPOSITE_KERNEL(a5)
 #endif
 #ifdef AMBS__NEON
 AMBS__COMPOSITE_KERNEL(ne)
@@ -2060,8 +2172,11 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
 #if defined(AMBS__SSE2) && AMBS__AVX2 != 1
 AMBS__BLUR_KERNEL(s2)
 #endif
-#ifdef AMBS__AVX2
+#if defined(AMBS__AVX2) && AMBS__AVX512 != 1
 AMBS__BLUR_KERNEL(a2)
+#endif
+#ifdef AMBS__AVX512
+AMBS__BLUR_KERNEL(a5)
 #endif
 #ifdef AMBS__NEON
 AMBS__BLUR_KERNEL(ne)
@@ -2074,10 +2189,19 @@ AMBS__BLUR_KERNEL(wa)
 
 /* The best kernel this build and this CPU have, over [x, x1); each returns
    where it stopped (x itself without vector kernels). */
-#if AMBS__AVX2 == 1
-#define AMBS__BEST(name, args) return ambs__a2_##name args
+#if AMBS__AVX512 == 2
+#define AMBS__TRY_A5(name, args) if (ambs__cpu_has_avx512()) return ambs__a5_##name args;
+#else
+#define AMBS__TRY_A5(name, args)
+#endif
+#if AMBS__AVX512 == 1
+#define AMBS__BEST(name, args) return ambs__a5_##name args
+#elif AMBS__AVX2 == 1
+#define AMBS__BEST(name, args) AMBS__TRY_A5(name, args) return ambs__a2_##name args
 #elif AMBS__AVX2 == 2
-#define AMBS__BEST(name, args) if (ambs__cpu_has_avx2()) return ambs__a2_##name args; return ambs__s2_##name args
+#define AMBS__BEST(name, args)                                                                        \
+    AMBS__TRY_A5(name, args) if (ambs__cpu_has_avx2()) return ambs__a2_##name args;                  \
+    return ambs__s2_##name args
 #elif defined(AMBS__SSE2)
 #define AMBS__BEST(name, args) return ambs__s2_##name args
 #elif defined(AMBS__NEON)
@@ -2113,7 +2237,12 @@ static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba
 
 AMBSHADOW_DEF const char *ambs_cpu_path(void)
 {
-#if AMBS__AVX2 == 1
+#if AMBS__AVX512 == 2
+    if (ambs__cpu_has_avx512()) return "avx512bw (run-time dispatch)";
+#endif
+#if AMBS__AVX512 == 1
+    return "avx512bw";
+#elif AMBS__AVX2 == 1
     return "avx2";
 #elif AMBS__AVX2 == 2
     return ambs__cpu_has_avx2() ? "avx2 (run-time dispatch)" : "sse2 (run-time dispatch: no avx2)";
@@ -2136,45 +2265,107 @@ static void ambs__interior(int n, int dmin, int dmax, int *first, int *last)
     *last = dmax > 0 ? n - dmax : n;
 }
 
-enum { AMBS__SEG = 32 };
+enum { AMBS__SEG = 64 }; /* a whole block of the widest target */
 
-/* q[j] = r[clamp(first + j, 0, width - 1)] for j < AMBS__SEG: the edge
-   bytes repeated, the rest copied. */
-static void ambs__gather_clamped(unsigned char *q, const unsigned char *r, int width, int first)
+/* q[j] = r[clamp(first + j, 0, width - 1)] for j < n: the edge bytes
+   repeated, the rest copied. */
+static void ambs__gather_clamped(unsigned char *q, const unsigned char *r, int width, int first, int n)
 {
-    int lo = ambs__clamp(-first, 0, AMBS__SEG), hi = ambs__clamp(width - first, 0, AMBS__SEG);
+    int lo = ambs__clamp(-first, 0, n), hi = ambs__clamp(width - first, 0, n);
     if (hi < lo) hi = lo;
     memset(q, r[0], (size_t)lo);
     if (hi > lo) memcpy(q + lo, r + first + lo, (size_t)(hi - lo));
-    memset(q + hi, r[width - 1], (size_t)(AMBS__SEG - hi));
+    memset(q + hi, r[width - 1], (size_t)(n - hi));
 }
 /* The columns within reach of the left or right edge, [x0, x1) of a row:
-   in segments of 32 pixels whose samples are gathered, clamped, into a
-   small block (segment j of sample i at seg + 64 (i + 1); interleaved, the
+   in segments of SEG pixels whose samples are gathered, clamped, into a
+   small block (segment j of sample i at seg + 2 SEG (i + 1); interleaved, the
    odd columns' subset after them), so the vector kernel runs there too;
    ks has those offsets. even, odd: where this row's subsets start in the
    plan's offsets. */
 static void ambs__ambient_edge(const ambs__amb_k *k, const ambs__amb_k *ks, const unsigned char *depth,
                                ptrdiff_t row, int width, int x0, int x1, unsigned char *dst, int even, int odd)
 {
-    unsigned char seg[64 * (AMBS_MAX_SAMPLES + 1)], res[AMBS__SEG];
+    unsigned char seg[2 * AMBS__SEG * (AMBS_MAX_SAMPLES + 1)], res[AMBS__SEG];
     const ambs_ambient_plan *plan = k->plan;
     ambs__amb_k kl = *ks;
     int x, i, j, n;
     for (x = x0; x < x1; x += AMBS__SEG) {
         n = x1 - x < AMBS__SEG ? x1 - x : AMBS__SEG;
         kl.odd = (x + k->odd) & 1; /* the segment's first column's parity */
-        ambs__gather_clamped(seg, depth + row, width, x);
+        ambs__gather_clamped(seg, depth + row, width, x, AMBS__SEG);
         for (i = 0; i < k->count; ++i) { /* sample i's row, from column x + dx */
-            ambs__gather_clamped(seg + 64 * (i + 1), depth + row + k->off[i] - plan->dx[even + i], width,
-                                 x + plan->dx[even + i]);
+            ambs__gather_clamped(seg + 2 * AMBS__SEG * (i + 1), depth + row + k->off[i] - plan->dx[even + i], width,
+                                 x + plan->dx[even + i], AMBS__SEG);
             if (plan->interleave)
-                ambs__gather_clamped(seg + 64 * (k->count + i + 1), depth + row + k->off2[i] - plan->dx[odd + i],
-                                     width, x + plan->dx[odd + i]);
+                ambs__gather_clamped(seg + 2 * AMBS__SEG * (k->count + i + 1), depth + row + k->off2[i] - plan->dx[odd + i],
+                                     width, x + plan->dx[odd + i], AMBS__SEG);
         }
         j = ambs__ambient_span(&kl, seg, 0, 0, AMBS__SEG, res);
         for (; j < n; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(&kl, seg, j, j);
         memcpy(dst + x, res, (size_t)n);
+    }
+}
+
+/* The edge columns through a ring of strips, where they fit: slot c % rows
+   holds image row c's columns clamped around the left segment [0, SEG)
+   and, after it, around the right one [width - SEG, width), with pad_l and
+   pad_r more on either side for the samples' dx. Each image row is then
+   gathered once, not once for every sample of every row that reads it
+   (at 1080p that was a third of the pass). */
+enum { AMBS__RING_BYTES = 16384, AMBS__RING_ROWS = 128 };
+typedef struct ambs__edge_ring {
+    unsigned char strip[AMBS__RING_BYTES];
+    int held[AMBS__RING_ROWS]; /* the image row in each slot, -1: none */
+    int rows, pad_l, width;    /* slots; pad_l; one strip's width      */
+    ambs__amb_k k;             /* offsets within the ring              */
+} ambs__edge_ring;
+
+static int ambs__edge_ring_init(ambs__edge_ring *e, const ambs__amb_k *k, int width, int x_first, int x_last,
+                                int dx_min, int dx_max, int dy_min, int dy_max)
+{
+    int i;
+    e->rows = dy_max - dy_min + 1;
+    e->pad_l = -dx_min;
+    e->width = AMBS__SEG + dx_max - dx_min;
+    if (x_first > AMBS__SEG || width - x_last > AMBS__SEG || width < AMBS__SEG || e->rows > AMBS__RING_ROWS ||
+        2 * e->rows * e->width > AMBS__RING_BYTES)
+        return 0;
+    for (i = 0; i < e->rows; ++i) e->held[i] = -1;
+    e->k = *k;
+    return 1;
+}
+
+/* Row y of the edges, its sample rows already clamped in k (off - dx). */
+static void ambs__edge_ring_row(ambs__edge_ring *e, const ambs__amb_k *k, const unsigned char *depth,
+                                size_t ds, int width, int height, int y, int x_first, int x_last,
+                                int dy_min, int dy_max, int even, int odd, unsigned char *dst)
+{
+    const ambs_ambient_plan *plan = k->plan;
+    unsigned char res[AMBS__SEG];
+    ptrdiff_t pair = 2 * e->width, own = (ptrdiff_t)(y % e->rows) * pair;
+    int c, i, j, side;
+    for (c = ambs__clamp(y + dy_min, 0, height - 1); c <= ambs__clamp(y + dy_max, 0, height - 1); ++c)
+        if (e->held[c % e->rows] != c) {
+            unsigned char *s = e->strip + (ptrdiff_t)(c % e->rows) * pair;
+            e->held[c % e->rows] = c;
+            ambs__gather_clamped(s, depth + (size_t)c * ds, width, -e->pad_l, e->width);
+            ambs__gather_clamped(s + e->width, depth + (size_t)c * ds, width, width - AMBS__SEG - e->pad_l, e->width);
+        }
+    for (i = 0; i < k->count; ++i) {
+        e->k.off[i] = (ptrdiff_t)(ambs__clamp(y + plan->dy[even + i], 0, height - 1) % e->rows) * pair - own +
+                      plan->dx[even + i];
+        e->k.off2[i] = (ptrdiff_t)(ambs__clamp(y + plan->dy[odd + i], 0, height - 1) % e->rows) * pair - own +
+                       plan->dx[odd + i];
+    }
+    for (side = 0; side < 2; ++side) { /* the left segment, then the right */
+        int x0 = side ? width - AMBS__SEG : 0;
+        ptrdiff_t at = own + e->pad_l + (side ? e->width : 0);
+        e->k.odd = (x0 + k->odd) & 1;
+        j = ambs__ambient_span(&e->k, e->strip, at, 0, AMBS__SEG, res);
+        for (; j < AMBS__SEG; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(&e->k, e->strip, at + j, j);
+        if (side) memcpy(dst + x_last, res + (x_last - x0), (size_t)(width - x_last));
+        else memcpy(dst, res, (size_t)x_first);
     }
 }
 
@@ -2184,19 +2375,23 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
                                int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
 {
     ambs__amb_k k, ks;
-    int x, y, i, x_first, x_last, dx_min = 0, dx_max = 0;
+    ambs__edge_ring ring;
+    int x, y, i, x_first, x_last, dx_min = 0, dx_max = 0, dy_min = 0, dy_max = 0, use_ring;
     ambs__amb_k_init(&k, plan);
     ks = k;
     for (i = 0; i < plan->count; ++i) {
-        ks.off[i] = 64 * (i + 1);
-        ks.off2[i] = plan->interleave ? 64 * (plan->count + i + 1) : ks.off[i];
+        ks.off[i] = 2 * AMBS__SEG * (i + 1);
+        ks.off2[i] = plan->interleave ? 2 * AMBS__SEG * (plan->count + i + 1) : ks.off[i];
     }
     for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) { /* every subset's reach */
         dx_min = plan->dx[i] < dx_min ? plan->dx[i] : dx_min;
         dx_max = plan->dx[i] > dx_max ? plan->dx[i] : dx_max;
+        dy_min = plan->dy[i] < dy_min ? plan->dy[i] : dy_min;
+        dy_max = plan->dy[i] > dy_max ? plan->dy[i] : dy_max;
     }
     ambs__interior(width, dx_min, dx_max, &x_first, &x_last);
     if (x_last < x_first) x_last = x_first = width; /* no interior column */
+    use_ring = ambs__edge_ring_init(&ring, &k, width, x_first, x_last, dx_min, dx_max, dy_min, dy_max);
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
         unsigned char *dst = first_out + (size_t)(y - y0) * os;
@@ -2207,8 +2402,12 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
             k.off2[i] = (ptrdiff_t)((size_t)ambs__clamp(y + plan->dy[odd + i], 0, height - 1) * ds) - row +
                         plan->dx[odd + i];
         }
-        ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst, even, odd);
-        ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst, even, odd);
+        if (use_ring) {
+            ambs__edge_ring_row(&ring, &k, depth, ds, width, height, y, x_first, x_last, dy_min, dy_max, even, odd, dst);
+        } else { /* a reach too wide for the ring: each row gathers its own */
+            ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst, even, odd);
+            ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst, even, odd);
+        }
         x = ambs__ambient_span(&k, depth, row, x_first, x_last, dst);
         for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x, x);
     }
@@ -2832,7 +3031,7 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     strength_q = ambs__strength_q(params);
     ck.strength_q = strength_q;
     ck.plain = strength_q == 255 && !params->tint[0] && !params->tint[1] && !params->tint[2];
-    for (x = 0; x < 16; ++x) {
+    for (x = 0; x < 32; ++x) { /* the widest target's 16-bit lanes */
         ck.tint[x] = x % 4 == 3 ? 0 : params->tint[x % 4];
         ck.alpha[x] = x % 4 == 3 ? 255 : 0;
     }

@@ -21,6 +21,10 @@ case $1 in
         printf 'int main(void){return !__builtin_cpu_supports("avx2");}\n' >"$b/avx2.c"
         [ "$(uname -m)" = x86_64 ] && $cc -mavx2 "$b/avx2.c" -o "$b/avx2" >/dev/null 2>&1 && "$b/avx2" ||
             missing "(no package: an x86-64 CPU with AVX2)" ;;
+    avx512)  # an x86-64 CPU with AVX-512 F and BW, and a compiler that targets them
+        printf 'int main(void){return !(__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw"));}\n' >"$b/avx512.c"
+        [ "$(uname -m)" = x86_64 ] && $cc -mavx512bw "$b/avx512.c" -o "$b/avx512" >/dev/null 2>&1 && "$b/avx512" ||
+            missing "(no package: an x86-64 CPU with AVX-512BW)" ;;
     valgrind) has valgrind || missing valgrind ;;
     sanitizers)  # ASan + UBSan with the default compiler
         printf 'int main(void){return 0;}\n' >"$b/san.c"
