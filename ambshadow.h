@@ -3122,7 +3122,7 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int 
     size_t ds, cs, os, need, rows;
     unsigned char *raw, *tmp, *blurred;
     ambs_result r;
-    int w, h, band, radius, b0;
+    int w, h, band, radius, b0, done, prev_s0 = 0;
     if (!d) return AMBS_ERR_NULL_POINTER;
     w = d->width;
     h = d->height;
@@ -3152,15 +3152,23 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int 
     raw = (unsigned char *)d->scratch;
     tmp = raw + rows * (size_t)w;
     blurred = tmp + rows * (size_t)w;
-    for (b0 = y0; b0 < y1; b0 += band) {
+    for (b0 = y0, done = -1; b0 < y1; b0 += band) {
         /* the band, and the halo rows its vertical blur reads (clamped taps
-           only ever reach past the halo at the image's own edges) */
+           only ever reach past the halo at the image's own edges); the rows
+           of the last band's halo that this one reads again are moved up,
+           blurred across already, so each row is shaded and blurred once */
         int b1 = y1 - b0 < band ? y1 : b0 + band;
-        int s0 = b0 - radius < 0 ? 0 : b0 - radius, s1 = b1 + radius > h ? h : b1 + radius, n = s1 - s0;
+        int s0 = b0 - radius < 0 ? 0 : b0 - radius, s1 = b1 + radius > h ? h : b1 + radius, n = s1 - s0, k = 0;
         const unsigned char *dband = d->depth + (size_t)s0 * ds;
-        ambs__ambient_rows(plan, d->depth, w, h, ds, s0, s1, raw, (size_t)w);
-        r = ambs__blur_pass(blur, raw, w, n, w, dband, (int)ds, tmp, w, 0, n, 0, 0);
+        if (done > s0) {
+            k = done - s0;
+            memmove(tmp, tmp + (size_t)(s0 - prev_s0) * (size_t)w, (size_t)k * (size_t)w);
+        }
+        ambs__ambient_rows(plan, d->depth, w, h, ds, s0 + k, s1, raw + (size_t)k * (size_t)w, (size_t)w);
+        r = ambs__blur_pass(blur, raw, w, n, w, dband, (int)ds, tmp, w, k, n, 0, 0);
         if (r == AMBS_OK) r = ambs__blur_pass(blur, tmp, w, n, w, dband, (int)ds, blurred, w, b0 - s0, b1 - s0, 1, 0);
+        prev_s0 = s0;
+        done = s1;
         if (r == AMBS_OK)
             r = ambs_composite_rows(&cp, d->colour + (size_t)b0 * cs, w, b1 - b0, (int)cs,
                                     blurred + (size_t)(b0 - s0) * (size_t)w, w, d->out + (size_t)b0 * os, (int)os,
