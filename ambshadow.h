@@ -194,13 +194,16 @@
      AMBSHADOW_MAX_DIMENSION   largest accepted width or height (1 << 15)
      AMBSHADOW_NO_GL           leave out the GL helpers and shaders
      AMBSHADOW_NO_SIMD         no vector kernels: the scalar fast path
-                               (else SSE2 on x86-64, AVX2 where the CPU has
-                               it, NEON on ARM, SIMD128 under emscripten
-                               -msimd128; ambs_cpu_path() says which)
-     AMBSHADOW_NO_RUNTIME_DISPATCH  no AVX2 kernels unless the compiler
-                               targets AVX2 (-mavx2); otherwise an x86-64
-                               build with GCC, Clang or MSVC carries them
-                               beside SSE2 and asks the CPU at each call
+                               (else SSE2 on x86-64, AVX2 or AVX-512BW
+                               where the CPU has them, NEON on ARM, SIMD128
+                               under emscripten -msimd128; ambs_cpu_path()
+                               says which)
+     AMBSHADOW_NO_RUNTIME_DISPATCH  no AVX2 or AVX-512 kernels unless the
+                               compiler targets them (-mavx2, -mavx512bw);
+                               otherwise an x86-64 build with GCC 7+,
+                               Clang or MSVC carries them beside SSE2 and
+                               asks the CPU at each call
+     AMBSHADOW_NO_AVX512       no AVX-512 kernels (AVX2 stays)
      AMBSHADOW_GL_DIRECT       call the gl* functions the caller declares
                                instead of loading them (section 4)
 
@@ -1307,15 +1310,19 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
    One set of operations per target, the same names with the target's
    prefix: s2 (SSE2: x86-64, MSVC's _M_X64 / _M_AMD64 / _M_IX86_FP >= 2),
    a2 (AVX2: with -mavx2, or compiled beside SSE2 with a target attribute and
-   picked at run time where the CPU has it), ne (NEON: AArch64, ARMv7 with
-   NEON), wa (WASM SIMD128 under emscripten -msimd128). V8 is a vector of
-   unsigned bytes, V16 of unsigned 16-bit lanes (the same type but on NEON);
-   lo16/hi16 widen the low/high bytes and pack16 narrows them back in the
-   same order (on AVX2 both work within 128-bit halves, which cancels out).
+   picked at run time where the CPU has it), a5 (AVX-512 F + BW, likewise:
+   -mavx512bw, or picked at run time before AVX2), ne (NEON: AArch64, ARMv7
+   with NEON), wa (WASM SIMD128 under emscripten -msimd128). V8 is a vector
+   of unsigned bytes, V16 of unsigned 16-bit lanes (the same type but on
+   NEON), M a lane mask from a compare (a V8 of 255 / 0, a bit mask on
+   AVX-512); lo16/hi16 widen the low/high bytes and pack16 narrows them
+   back in the same order (on AVX2 and AVX-512 both work within 128-bit
+   lanes, which cancels out).
    Each kernel below is written once against these and expanded per target;
    the scalar reference stays the truth (the tests hold every target to it).
    AMBSHADOW_NO_SIMD: none of this. AMBSHADOW_NO_RUNTIME_DISPATCH: no AVX2
-   unless the compiler targets it. */
+   or AVX-512 unless the compiler targets them. AMBSHADOW_NO_AVX512: no
+   AVX-512. */
 #if !defined(AMBSHADOW_NO_SIMD)
 #if defined(__SSE2__) || defined(_M_X64) || defined(_M_AMD64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
 #define AMBS__SSE2 1

@@ -2,13 +2,15 @@
    of the seed's shader, built with the same flags and timed in the same
    run: the example scene, seed geometry, medians of repeated runs, one
    thread and two (the bench's own threads over the _rows calls, stripes
-   of 32 rows dealt out in turn), and the
-   bytes each fast path differs from its reference (must be 0).
+   of 32 rows dealt out in turn; the fused call's rows in one piece a
+   thread), the bytes each fast path differs from its reference (must be
+   0), and instructions a pixel where the CPU's counter can be read.
 
    usage: bench_cpu [--header] [runs]
    Prints markdown: --header first prints the machine, compiler and date
    (make bench writes both into docs/bench.md). */
 #define _POSIX_C_SOURCE 200112L /* clock_gettime, pthreads */
+#define _DEFAULT_SOURCE         /* syscall (the instruction counter) */
 #define AMBSHADOW_IMPLEMENTATION
 #include "../ambshadow.h"
 #include "../examples/scene_build.h"
@@ -19,6 +21,12 @@
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
+#include <errno.h>
+#ifdef __linux__
+#include <linux/perf_event.h>
+#include <sys/ioctl.h>
+#include <sys/syscall.h>
+#endif
 
 #ifndef BENCH_FLAGS
 #define BENCH_FLAGS "(not given)"
@@ -46,6 +54,12 @@ static void run_rows(const job *j)
 {
     job s = *j;
     int k;
+    if (j->pass == 4) { /* the fused call: a thread's rows in one piece, or every band would shade its halo again */
+        s.y0 = j->f->h * j->first / j->every;
+        s.y1 = j->f->h * (j->first + 1) / j->every;
+        run_stripe(&s);
+        return;
+    }
     for (k = j->first; k * STRIPE < j->f->h; k += j->every) {
         s.y0 = k * STRIPE;
         s.y1 = s.y0 + STRIPE < j->f->h ? s.y0 + STRIPE : j->f->h;
@@ -124,6 +138,46 @@ static double time_passes(frame *f, int first, int last, int threads, int runs)
     return t[runs / 2];
 }
 
+/* The CPU's retired-instruction counter for this thread, user space only
+   (Linux perf_event_open), or -1 with why: virtual machines often have no
+   counters to give. */
+static int counter_open(char *why, size_t size)
+{
+#ifdef __linux__
+    struct perf_event_attr a;
+    long fd;
+    memset(&a, 0, sizeof a);
+    a.type = PERF_TYPE_HARDWARE;
+    a.size = sizeof a;
+    a.config = PERF_COUNT_HW_INSTRUCTIONS;
+    a.disabled = 1;
+    a.exclude_kernel = 1;
+    a.exclude_hv = 1;
+    fd = syscall(SYS_perf_event_open, &a, 0, -1, -1, 0);
+    if (fd < 0) snprintf(why, size, "perf_event_open(instructions): %s", strerror(errno));
+    return (int)fd;
+#else
+    snprintf(why, size, "no perf_event_open on this system");
+    return -1;
+#endif
+}
+
+/* Instructions a pixel for one run of passes first..last on one thread. */
+static double instructions_per_pixel(frame *f, int fd, int first, int last)
+{
+    long long count = 0;
+#ifdef __linux__
+    ioctl(fd, PERF_EVENT_IOC_RESET, 0);
+    ioctl(fd, PERF_EVENT_IOC_ENABLE, 0);
+    run_passes(f, first, last, 1);
+    ioctl(fd, PERF_EVENT_IOC_DISABLE, 0);
+    if (read(fd, &count, sizeof count) != (ssize_t)sizeof count) count = 0;
+#else
+    (void)f; (void)fd; (void)first; (void)last;
+#endif
+    return (double)count / ((double)f->w * (double)f->h);
+}
+
 static double time_reference(frame *f, int blur, int runs)
 {
     double t[MAX_RUNS];
@@ -183,6 +237,12 @@ int main(int argc, char **argv)
     double t_naive, t_naive_before, t_naive_after, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
     size_t d_aware;
+    enum { COUNTED = 4 };
+    static const struct { const char *what; int first, last; } counted[COUNTED] = {
+        {"ambient", 0, 0}, {"blur, both passes", 1, 2}, {"composite", 3, 3}, {"fused pipeline", 4, 4}};
+    double ipp[COUNTED];
+    char why[200] = "";
+    int counter;
     size_t d_fused;
     size_t d_naive, d_amb, d_blur;
     for (a = 1; a < argc; ++a) {
@@ -239,6 +299,8 @@ int main(int argc, char **argv)
     t_fused1 = time_passes(&f, 4, 4, 1, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
     d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
+    if ((counter = counter_open(why, sizeof why)) >= 0) /* on the scene, while it is in f */
+        for (a = 0; a < COUNTED; ++a) ipp[a] = instructions_per_pixel(&f, counter, counted[a].first, counted[a].last);
     t_naive_after = time_seed_shader(f.depth, f.w, f.h, naive, runs < 5 ? runs : 5);
     t_naive = 0.5 * (t_naive_before + t_naive_after);
     { /* the depth-aware blur (tolerance 0.01) on the scene's ambient */
@@ -288,6 +350,14 @@ int main(int argc, char **argv)
     printf("| whole pipeline, random depth | %.2f ms | %.0fx | | | |\n", t_worst_all, t_naive / t_worst_all);
     printf("| whole pipeline fused (ambs_shade, bands of 64 rows) | %.2f ms | %.0fx | %.2f ms | %.2fx | %zu from pass by pass |\n",
            t_fused1, t_naive / t_fused1, t_fused2, t_fused1 / t_fused2, d_fused);
+    if (counter >= 0) {
+        printf("\nInstructions a pixel (the CPU's counter, one run, one thread, the scene):");
+        for (a = 0; a < COUNTED; ++a) printf("%s %s %.2f", a ? "," : "", counted[a].what, ipp[a]);
+        printf(".\n");
+        close(counter);
+    } else {
+        printf("\nInstructions a pixel: not measured, this machine gives no counter (%s).\n", why);
+    }
     if (header) { /* the default build: issue 9's targets against what was just measured */
         struct { const char *what, *wanted; double got, want; int at_least; const char *unit; } t[5] = {
             {"ambient, 16 samples, vs the naive seed shader", ">= 300x", 0, 300, 1, "x"},
@@ -307,11 +377,12 @@ int main(int argc, char **argv)
             if (factor <= 1.0) printf("| %s | %s | %.2f%s | met |\n", t[i].what, t[i].wanted, t[i].got, t[i].unit);
             else printf("| %s | %s | %.2f%s | missed by %.2fx |\n", t[i].what, t[i].wanted, t[i].got, t[i].unit, factor);
         }
-        printf("\nWhere a target is missed: the ambient's 16 taps cost about 4 byte operations each per 32 "
-               "pixels, plus the 16-bit finish; the exact Gaussian is 13 taps twice with 32-bit sums "
-               "(16-bit products, pairs of equal weights added first), memory-bound beside it; the fused "
-               "call recomputes each band's blur halo (2 x 6 rows a band of 64), so it is no faster on one "
-               "thread; two threads share this host's 2 cores with whatever else runs on it.\n");
+        printf("\nWhere a target is missed: each of the ambient's 16 taps is 5 vector instructions per 64 "
+               "pixels on AVX-512 (7 per 32 on AVX2), plus the flat test, the 16-bit finish and the edge "
+               "columns; the exact Gaussian is 13 taps twice with 32-bit sums (16-bit products, pairs of "
+               "equal weights added first), about 100 instructions per 64 pixels a pass, and it is most of "
+               "the fused call's time; two threads share this host's 2 cores with whatever else runs on "
+               "it, and the ratios move with the host's load (the baseline is timed before and after).\n");
     }
     scene_free(&s);
     free(f.colour); free(f.final_rgba); free(f.depth); free(f.raw); free(f.tmp); free(f.blurred);
