@@ -5,7 +5,9 @@
 # Each argument is one suite, "NAME|PROBES|COMMAND". PROBES (space separated,
 # see tests/have.sh) name the tools the suite needs; when one is missing the
 # suite is reported SKIPPED with the Debian package that brings it, and with
-# AMBSHADOW_REQUIRE_ALL=1 (CI) a skip counts as a failure. COMMAND prints its
+# AMBSHADOW_REQUIRE_ALL=1 (CI) a skip counts as a failure, unless what is
+# missing is the machine itself (have.sh says "(no package: ...)": a CPU
+# feature no install brings), which stays a skip, named. COMMAND prints its
 # own "N passed, N failed" line; a suite that prints none, or exits non-zero
 # with 0 failures, counts one failure. Suites run AMBSHADOW_TEST_JOBS at a
 # time (default: the number of CPUs); each one's output is printed whole,
@@ -31,7 +33,8 @@ for spec in "$@"; do
             if sh tests/have.sh "$p" >"$tmp/probe_$p.pkg" 2>/dev/null; then : >"$tmp/probe_$p"
             else echo "missing $(cat "$tmp/probe_$p.pkg")" >"$tmp/probe_$p"; fi
         fi
-        [ -s "$tmp/probe_$p" ] && need="$need $p ($(cat "$tmp/probe_$p.pkg"))"
+        [ -s "$tmp/probe_$p" ] && need="$need $p ($(cat "$tmp/probe_$p.pkg"))" &&
+            case $(cat "$tmp/probe_$p.pkg") in "(no package:"*) ;; *) : >"$tmp/$n.tool" ;; esac
     done
     if [ -n "$need" ]; then echo "$need" >"$tmp/$n.skip"; else printf '%s\n' "$cmd" >"$tmp/$n.cmd"; fi
 done
@@ -55,7 +58,7 @@ while [ "$i" -lt "$n" ]; do
     name=$(cat "$tmp/$i.name")
     if [ -f "$tmp/$i.skip" ]; then
         total_skip=$((total_skip + 1))
-        if [ "${AMBSHADOW_REQUIRE_ALL:-0}" = 1 ]; then
+        if [ "${AMBSHADOW_REQUIRE_ALL:-0}" = 1 ] && [ -f "$tmp/$i.tool" ]; then
             echo "$name: FAILED: skipping is not allowed here (AMBSHADOW_REQUIRE_ALL=1); missing:$(cat "$tmp/$i.skip")"
             total_fail=$((total_fail + 1))
             status=1
@@ -85,6 +88,6 @@ while [ "$i" -lt "$n" ]; do
 done
 [ "$total_fail" -eq 0 ] || status=1
 [ "$total_skip" -eq 0 ] || [ "${AMBSHADOW_REQUIRE_ALL:-0}" = 1 ] ||
-    echo "Skipped suites need the packages named above; README.md, 'Build and test', has the line that brings them all."
+    echo "Skipped suites need the packages (or the CPU) named above; README.md, 'Build and test', has the line that brings them all."
 echo "$total_pass passed, $total_fail failed, $total_skip skipped ($(awk -v a="$start" -v b="$(now)" 'BEGIN { printf "%.0f", b - a }') s)"
 exit $status
