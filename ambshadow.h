@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.7 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.8 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -273,8 +273,8 @@
 
    ambs_ambient_u8 is the fast path (the vector kernels of the SIMD layer,
    or unclamped scalar loops), ambs_ambient_u8_reference_rows the scalar
-   transcription above; the tests (every target: SSE2, AVX2, NEON under
-   qemu, WASM in node) and the fuzzer hold them to the same bytes. Speed:
+   transcription above; the tests (every target: SSE2, AVX2, AVX-512BW,
+   NEON under qemu, WASM in node) and the fuzzer hold them to the same bytes. Speed:
    docs/bench.md, written by make bench.
 
    Float ambient (ambs_ambient_f32) runs the seed's expressions in single
@@ -357,6 +357,12 @@
    ======================================================================
    9. REVISIONS
    ======================================================================
+     0.8 (2026-12-13)  AVX-512BW kernels (64 byte lanes, compares to bit
+                       masks), picked at run time before AVX2;
+                       AMBSHADOW_NO_AVX512. The edge columns read their
+                       clamped samples from a ring of strips (each row
+                       gathered once); ambs_shade's bands reuse the last
+                       band's blur halo. The same bytes.
      0.7 (2026-12-13)  Quality levels: the project's sample sets (spirals of
                        4..64, ambs_sample_set), taps weighted 16 / N (so a
                        custom set of N != 16 is now as dark as 16: changed
@@ -468,7 +474,8 @@ typedef enum ambs_result {
 AMBSHADOW_DEF const char *ambs_result_string(ambs_result r);
 
 /* Which vector kernels the CPU calls take in this build on this CPU:
-   "avx2", "sse2", "neon", "wasm-simd128" or "scalar" (section 5). */
+   "avx512bw", "avx2", "sse2", "neon", "wasm-simd128" or "scalar", with
+   "(run-time dispatch...)" after it where the CPU was asked (section 5). */
 AMBSHADOW_DEF const char *ambs_cpu_path(void);
 
 /* The seed shader's 16 Poisson disc points: 2 * AMBS_SEED_SAMPLE_COUNT
@@ -567,7 +574,8 @@ AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
                                                  const ambs_ambient_params *params);
 
 /* Raw ambient from 8-bit depth. out must not overlap depth. The fast path:
-   unclamped interior loops, SSE2 where the compiler targets it. */
+   unclamped interior loops and the vector kernels of this build and CPU
+   (ambs_cpu_path). */
 AMBSHADOW_DEF ambs_result ambs_ambient_u8(const ambs_ambient_plan *plan,
     const unsigned char *depth, int width, int height, int depth_stride,
     unsigned char *out, int out_stride);
