@@ -1712,8 +1712,9 @@ static int ambs__cpu_has_avx512(void)
 {
 #if defined(_MSC_VER) && !defined(__clang__)
     int info[4];
-    if (!ambs__cpu_has_avx2()) return 0;
-    if ((_xgetbv(0) & 0xe6) != 0xe6) return 0; /* XMM, YMM, opmask, ZMM */
+    __cpuid(info, 1);
+    if (!(info[2] & (1 << 27))) return 0;       /* OSXSAVE: XCR0 can be read */
+    if ((_xgetbv(0) & 0xe6) != 0xe6) return 0; /* the OS saves XMM, YMM, opmask, ZMM */
     __cpuidex(info, 7, 0);
     return (info[1] & (1 << 16)) && (info[1] & (1 << 30)); /* AVX512F, AVX512BW */
 #else
