@@ -2333,55 +2333,64 @@ enum { AMBS__RING_BYTES = 16384, AMBS__RING_ROWS = 128 };
 typedef struct ambs__edge_ring {
     unsigned char strip[AMBS__RING_BYTES];
     int held[AMBS__RING_ROWS]; /* the image row in each slot, -1: none */
-    int rows, pad_l, width;    /* slots; pad_l; one strip's width      */
+    int rows, pad_l, strip_w;  /* slots; pad_l; one strip's width      */
     ambs__amb_k k;             /* offsets within the ring              */
+    const unsigned char *depth; /* the call's map and its edge columns  */
+    size_t ds;
+    int width, height, x_first, x_last, dy_min, dy_max;
 } ambs__edge_ring;
 
-static int ambs__edge_ring_init(ambs__edge_ring *e, const ambs__amb_k *k, int width, int x_first, int x_last,
-                                int dx_min, int dx_max, int dy_min, int dy_max)
+static int ambs__edge_ring_init(ambs__edge_ring *e, const ambs__amb_k *k, const unsigned char *depth, size_t ds,
+                                int width, int height, int x_first, int x_last, int dx_min, int dx_max,
+                                int dy_min, int dy_max)
 {
     int i;
     e->rows = dy_max - dy_min + 1;
     e->pad_l = -dx_min;
-    e->width = AMBS__SEG + dx_max - dx_min;
+    e->strip_w = AMBS__SEG + dx_max - dx_min;
     if (x_first > AMBS__SEG || width - x_last > AMBS__SEG || width < AMBS__SEG || e->rows > AMBS__RING_ROWS ||
-        2 * e->rows * e->width > AMBS__RING_BYTES)
+        2 * e->rows * e->strip_w > AMBS__RING_BYTES)
         return 0;
     for (i = 0; i < e->rows; ++i) e->held[i] = -1;
     e->k = *k;
+    e->depth = depth;
+    e->ds = ds;
+    e->width = width;
+    e->height = height;
+    e->x_first = x_first;
+    e->x_last = x_last;
+    e->dy_min = dy_min;
+    e->dy_max = dy_max;
     return 1;
 }
 
-/* Row y of the edges, its sample rows already clamped in k (off - dx). */
-static void ambs__edge_ring_row(ambs__edge_ring *e, const ambs__amb_k *k, const unsigned char *depth,
-                                size_t ds, int width, int height, int y, int x_first, int x_last,
-                                int dy_min, int dy_max, int even, int odd, unsigned char *dst)
+/* Row y of the edges: sy[s][i] and dx[s][i] are sample i's clamped row
+   and column offset in k's even (s = 0) and odd (s = 1) columns' subset. */
+static void ambs__edge_ring_row(ambs__edge_ring *e, const ambs__amb_k *k, int y, int sy[2][AMBS_MAX_SAMPLES],
+                                const int *const dx[2], unsigned char *dst)
 {
-    const ambs_ambient_plan *plan = k->plan;
     unsigned char res[AMBS__SEG];
-    ptrdiff_t pair = 2 * e->width, own = (ptrdiff_t)(y % e->rows) * pair;
-    int c, i, j, side;
-    for (c = ambs__clamp(y + dy_min, 0, height - 1); c <= ambs__clamp(y + dy_max, 0, height - 1); ++c)
+    ptrdiff_t pair = 2 * e->strip_w, own = (ptrdiff_t)(y % e->rows) * pair;
+    int c, i, j, side, w = e->width;
+    for (c = ambs__clamp(y + e->dy_min, 0, e->height - 1); c <= ambs__clamp(y + e->dy_max, 0, e->height - 1); ++c)
         if (e->held[c % e->rows] != c) {
             unsigned char *s = e->strip + (ptrdiff_t)(c % e->rows) * pair;
             e->held[c % e->rows] = c;
-            ambs__gather_clamped(s, depth + (size_t)c * ds, width, -e->pad_l, e->width);
-            ambs__gather_clamped(s + e->width, depth + (size_t)c * ds, width, width - AMBS__SEG - e->pad_l, e->width);
+            ambs__gather_clamped(s, e->depth + (size_t)c * e->ds, w, -e->pad_l, e->strip_w);
+            ambs__gather_clamped(s + e->strip_w, e->depth + (size_t)c * e->ds, w, w - AMBS__SEG - e->pad_l, e->strip_w);
         }
-    for (i = 0; i < k->count; ++i) {
-        e->k.off[i] = (ptrdiff_t)(ambs__clamp(y + plan->dy[even + i], 0, height - 1) % e->rows) * pair - own +
-                      plan->dx[even + i];
-        e->k.off2[i] = (ptrdiff_t)(ambs__clamp(y + plan->dy[odd + i], 0, height - 1) % e->rows) * pair - own +
-                       plan->dx[odd + i];
+    for (i = 0; i < k->count; ++i) { /* the same samples, within the ring */
+        e->k.off[i] = (ptrdiff_t)(sy[0][i] % e->rows) * pair - own + dx[0][i];
+        e->k.off2[i] = (ptrdiff_t)(sy[1][i] % e->rows) * pair - own + dx[1][i];
     }
     for (side = 0; side < 2; ++side) { /* the left segment, then the right */
-        int x0 = side ? width - AMBS__SEG : 0;
-        ptrdiff_t at = own + e->pad_l + (side ? e->width : 0);
+        int x0 = side ? w - AMBS__SEG : 0;
+        ptrdiff_t at = own + e->pad_l + (side ? e->strip_w : 0);
         e->k.odd = (x0 + k->odd) & 1;
         j = ambs__ambient_span(&e->k, e->strip, at, 0, AMBS__SEG, res);
         for (; j < AMBS__SEG; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(&e->k, e->strip, at + j, j);
-        if (side) memcpy(dst + x_last, res + (x_last - x0), (size_t)(width - x_last));
-        else memcpy(dst, res, (size_t)x_first);
+        if (side) memcpy(dst + e->x_last, res + (e->x_last - x0), (size_t)(w - e->x_last));
+        else memcpy(dst, res, (size_t)e->x_first);
     }
 }
 
@@ -2407,19 +2416,22 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
     }
     ambs__interior(width, dx_min, dx_max, &x_first, &x_last);
     if (x_last < x_first) x_last = x_first = width; /* no interior column */
-    use_ring = ambs__edge_ring_init(&ring, &k, width, x_first, x_last, dx_min, dx_max, dy_min, dy_max);
+    use_ring = ambs__edge_ring_init(&ring, &k, depth, ds, width, height, x_first, x_last, dx_min, dx_max, dy_min,
+                                    dy_max);
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
         unsigned char *dst = first_out + (size_t)(y - y0) * os;
         int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
+        int sy[2][AMBS_MAX_SAMPLES];
+        const int *const dx[2] = {plan->dx + even, plan->dx + odd};
         for (i = 0; i < plan->count; ++i) { /* the sample's row, clamped, relative to this row */
-            k.off[i] = (ptrdiff_t)((size_t)ambs__clamp(y + plan->dy[even + i], 0, height - 1) * ds) - row +
-                       plan->dx[even + i];
-            k.off2[i] = (ptrdiff_t)((size_t)ambs__clamp(y + plan->dy[odd + i], 0, height - 1) * ds) - row +
-                        plan->dx[odd + i];
+            sy[0][i] = ambs__clamp(y + plan->dy[even + i], 0, height - 1);
+            sy[1][i] = ambs__clamp(y + plan->dy[odd + i], 0, height - 1);
+            k.off[i] = (ptrdiff_t)((size_t)sy[0][i] * ds) - row + dx[0][i];
+            k.off2[i] = (ptrdiff_t)((size_t)sy[1][i] * ds) - row + dx[1][i];
         }
         if (use_ring) {
-            ambs__edge_ring_row(&ring, &k, depth, ds, width, height, y, x_first, x_last, dy_min, dy_max, even, odd, dst);
+            ambs__edge_ring_row(&ring, &k, y, sy, dx, dst);
         } else { /* a reach too wide for the ring: each row gathers its own */
             ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst, even, odd);
             ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst, even, odd);
