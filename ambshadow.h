@@ -281,7 +281,13 @@
    precision, in sample order:  a = 1; diff = (d_i - b) * (4 / S);
    if (diff < cutoff && diff > threshold) a -= cutoff - diff;  then clamp
    to [0, 1]. Any comparison with NaN is false, so a NaN or infinite depth
-   casts and receives nothing; the output is never NaN.
+   casts and receives nothing; the output is never NaN. ambs_ambient_f32
+   is the fast path (the same operations in vector lanes, no clamp a tap in
+   the interior; scalar on ARMv7, whose NEON flushes denormals),
+   ambs_ambient_f32_reference_rows the transcription; they give the same
+   floats (tested, NaN, infinities and denormals among the depths) where
+   the compiler keeps each operation separate, as ISO C modes do: a build
+   that fuses a * b - c into one instruction may round either differently.
 
    Blur (ambs_blur_u8). Weights w_k = exp(-k^2 / (2 sigma^2)), k = -R..R,
    R = ceil(3 sigma), quantised to q_k = floor(w_k / SUM w * 65536 + 0.5);
@@ -362,7 +368,9 @@
                        AMBSHADOW_NO_AVX512. The edge columns read their
                        clamped samples from a ring of strips (each row
                        gathered once); ambs_shade's bands reuse the last
-                       band's blur halo. The same bytes.
+                       band's blur halo. The same bytes. The float ambient
+                       through the vector kernels (same floats);
+                       ambs_ambient_f32_reference_rows.
      0.7 (2026-12-13)  Quality levels: the project's sample sets (spirals of
                        4..64, ambs_sample_set), taps weighted 16 / N (so a
                        custom set of N != 16 is now as dark as 16: changed
@@ -612,11 +620,18 @@ AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *para
     const unsigned char *depth, int width, int height, int depth_stride,
     float *out, int out_stride);
 
-/* Raw ambient in [0, 1] from float depth (strides in bytes, multiples of 4). */
+/* Raw ambient in [0, 1] from float depth (strides in bytes, multiples of 4).
+   The fast path: unclamped interior loops and the vector kernels. */
 AMBSHADOW_DEF ambs_result ambs_ambient_f32(const ambs_ambient_plan *plan,
     const float *depth, int width, int height, int depth_stride,
     float *out, int out_stride);
 AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
+    const float *depth, int width, int height, int depth_stride,
+    float *out, int out_stride, int y0, int y1);
+/* The scalar transcription of section 3's float expressions, pixel by
+   pixel with clamped taps: what the fast path must give (the same floats
+   where the compiler does not fuse multiply-adds). */
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(const ambs_ambient_plan *plan,
     const float *depth, int width, int height, int depth_stride,
     float *out, int out_stride, int y0, int y1);
 
@@ -1422,6 +1437,20 @@ typedef __m128i ambs__s2_V32;
 #define ambs__s2_zip16_hi(a, b) _mm_unpackhi_epi16(a, b)
 #define ambs__s2_madd16(a, b) _mm_madd_epi16(a, b)
 #define ambs__s2_load16(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
+/* single floats: VF, and MF a lane mask of all-ones / zero floats */
+typedef __m128 ambs__s2_VF;
+typedef __m128 ambs__s2_MF;
+#define ambs__s2_loadf(p) _mm_loadu_ps(p)
+#define ambs__s2_storef(p, v) _mm_storeu_ps(p, v)
+#define ambs__s2_splatf(x) _mm_set1_ps(x)
+#define ambs__s2_subf(a, b) _mm_sub_ps(a, b)
+#define ambs__s2_mulf(a, b) _mm_mul_ps(a, b)
+#define ambs__s2_minf(a, b) _mm_min_ps(a, b)
+#define ambs__s2_maxf(a, b) _mm_max_ps(a, b)
+#define ambs__s2_betweenf(d, lo, hi) _mm_and_ps(_mm_cmplt_ps(d, hi), _mm_cmpgt_ps(d, lo)) /* lo < d < hi */
+#define ambs__s2_subf_where(a, m, t) _mm_sub_ps(a, _mm_and_ps(t, m))
+#define ambs__s2_maskf(p) _mm_loadu_ps((const float *)(const void *)(p)) /* 32-bit lanes of all-ones / 0 */
+#define ambs__s2_self(m, a, b) _mm_or_ps(_mm_andnot_ps(m, a), _mm_and_ps(m, b))
 #if AMBS__AVX2 != 1
 /* 4 bytes, each repeated 4 times (one ambient byte per RGBA pixel) */
 static __m128i ambs__s2_spread(const unsigned char *p)
@@ -1486,6 +1515,19 @@ typedef __m256i ambs__a2_V32;
 #define ambs__a2_zip16_hi(a, b) _mm256_unpackhi_epi16(a, b)
 #define ambs__a2_madd16(a, b) _mm256_madd_epi16(a, b)
 #define ambs__a2_load16(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
+typedef __m256 ambs__a2_VF;
+typedef __m256 ambs__a2_MF;
+#define ambs__a2_loadf(p) _mm256_loadu_ps(p)
+#define ambs__a2_storef(p, v) _mm256_storeu_ps(p, v)
+#define ambs__a2_splatf(x) _mm256_set1_ps(x)
+#define ambs__a2_subf(a, b) _mm256_sub_ps(a, b)
+#define ambs__a2_mulf(a, b) _mm256_mul_ps(a, b)
+#define ambs__a2_minf(a, b) _mm256_min_ps(a, b)
+#define ambs__a2_maxf(a, b) _mm256_max_ps(a, b)
+#define ambs__a2_betweenf(d, lo, hi) _mm256_and_ps(_mm256_cmp_ps(d, hi, _CMP_LT_OQ), _mm256_cmp_ps(d, lo, _CMP_GT_OQ))
+#define ambs__a2_subf_where(a, m, t) _mm256_sub_ps(a, _mm256_and_ps(t, m))
+#define ambs__a2_maskf(p) _mm256_loadu_ps((const float *)(const void *)(p))
+#define ambs__a2_self(m, a, b) _mm256_blendv_ps(a, b, m)
 #if AMBS__AVX512 != 1
 /* 8 bytes, each repeated 4 times */
 static AMBS__A2_ATTR __m256i ambs__a2_spread(const unsigned char *p)
@@ -1550,6 +1592,20 @@ typedef __m512i ambs__a5_V32;
 #define ambs__a5_zip16_hi(a, b) _mm512_unpackhi_epi16(a, b)
 #define ambs__a5_madd16(a, b) _mm512_madd_epi16(a, b)
 #define ambs__a5_load16(p) _mm512_loadu_si512((const void *)(p))
+typedef __m512 ambs__a5_VF;
+typedef __mmask16 ambs__a5_MF;
+#define ambs__a5_loadf(p) _mm512_loadu_ps(p)
+#define ambs__a5_storef(p, v) _mm512_storeu_ps(p, v)
+#define ambs__a5_splatf(x) _mm512_set1_ps(x)
+#define ambs__a5_subf(a, b) _mm512_sub_ps(a, b)
+#define ambs__a5_mulf(a, b) _mm512_mul_ps(a, b)
+#define ambs__a5_minf(a, b) _mm512_min_ps(a, b)
+#define ambs__a5_maxf(a, b) _mm512_max_ps(a, b)
+#define ambs__a5_betweenf(d, lo, hi) \
+    (_mm512_cmp_ps_mask(d, hi, _CMP_LT_OQ) & _mm512_cmp_ps_mask(d, lo, _CMP_GT_OQ))
+#define ambs__a5_subf_where(a, m, t) _mm512_mask_sub_ps(a, m, a, t)
+#define ambs__a5_maskf(p) _mm512_test_epi32_mask(_mm512_loadu_si512(p), _mm512_loadu_si512(p))
+#define ambs__a5_self(m, a, b) _mm512_mask_blend_ps(m, a, b)
 /* 16 bytes, each repeated 4 times: every 128-bit lane holds them all, and
    lane l takes bytes 4l .. 4l + 3 */
 static AMBS__A5_ATTR __m512i ambs__a5_spread(const unsigned char *p)
@@ -1620,6 +1676,22 @@ static uint32x4_t ambs__ne_madd16(uint16x8_t a, uint32x4_t w)
                                               vpadd_s32(vget_low_s32(hi), vget_high_s32(hi))));
 }
 #define ambs__ne_load16(p) vld1q_u16((const uint16_t *)(const void *)(p))
+#ifdef __aarch64__ /* ARMv7's NEON flushes denormal floats to zero: no float kernel there */
+#define AMBS__NEON_F32 1
+typedef float32x4_t ambs__ne_VF;
+typedef uint32x4_t ambs__ne_MF;
+#define ambs__ne_loadf(p) vld1q_f32(p)
+#define ambs__ne_storef(p, v) vst1q_f32(p, v)
+#define ambs__ne_splatf(x) vdupq_n_f32(x)
+#define ambs__ne_subf(a, b) vsubq_f32(a, b)
+#define ambs__ne_mulf(a, b) vmulq_f32(a, b)
+#define ambs__ne_minf(a, b) vminq_f32(a, b)
+#define ambs__ne_maxf(a, b) vmaxq_f32(a, b)
+#define ambs__ne_betweenf(d, lo, hi) vandq_u32(vcltq_f32(d, hi), vcgtq_f32(d, lo))
+#define ambs__ne_subf_where(a, m, t) vsubq_f32(a, vreinterpretq_f32_u32(vandq_u32(vreinterpretq_u32_f32(t), m)))
+#define ambs__ne_maskf(p) vld1q_u32((const uint32_t *)(const void *)(p))
+#define ambs__ne_self(m, a, b) vbslq_f32(m, b, a)
+#endif
 static uint8x16_t ambs__ne_spread(const unsigned char *p)
 {
     static const uint8_t lo[8] = {0, 0, 0, 0, 1, 1, 1, 1}, hi[8] = {2, 2, 2, 2, 3, 3, 3, 3};
@@ -1682,6 +1754,19 @@ typedef v128_t ambs__wa_V32;
 #define ambs__wa_zip16_hi(a, b) wasm_i16x8_shuffle(a, b, 4, 12, 5, 13, 6, 14, 7, 15)
 #define ambs__wa_madd16(a, b) wasm_i32x4_dot_i16x8(a, b)
 #define ambs__wa_load16(p) wasm_v128_load(p)
+typedef v128_t ambs__wa_VF;
+typedef v128_t ambs__wa_MF;
+#define ambs__wa_loadf(p) wasm_v128_load(p)
+#define ambs__wa_storef(p, v) wasm_v128_store(p, v)
+#define ambs__wa_splatf(x) wasm_f32x4_splat(x)
+#define ambs__wa_subf(a, b) wasm_f32x4_sub(a, b)
+#define ambs__wa_mulf(a, b) wasm_f32x4_mul(a, b)
+#define ambs__wa_minf(a, b) wasm_f32x4_min(a, b)
+#define ambs__wa_maxf(a, b) wasm_f32x4_max(a, b)
+#define ambs__wa_betweenf(d, lo, hi) wasm_v128_and(wasm_f32x4_lt(d, hi), wasm_f32x4_gt(d, lo))
+#define ambs__wa_subf_where(a, m, t) wasm_f32x4_sub(a, wasm_v128_and(t, m))
+#define ambs__wa_maskf(p) wasm_v128_load(p)
+#define ambs__wa_self(m, a, b) wasm_v128_bitselect(b, a, m)
 static v128_t ambs__wa_spread(const unsigned char *p)
 {
     int v;
@@ -1848,10 +1933,10 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
 
 /* In a kernel's block loop: the last block overlaps the one before (the
    same bytes recomputed) instead of leaving a scalar tail. */
-#define AMBS__LAST_BLOCK(P, start, x, x1)                                                             \
-    if ((x) + AMBS__##P##_LANES > (x1)) {                                                             \
-        if ((x1) - (start) < AMBS__##P##_LANES) break;                                                \
-        (x) = (x1) - AMBS__##P##_LANES;                                                               \
+#define AMBS__LAST_BLOCK(lanes, start, x, x1)                                                         \
+    if ((x) + (lanes) > (x1)) {                                                                       \
+        if ((x1) - (start) < (lanes)) break;                                                          \
+        (x) = (x1) - (lanes);                                                                         \
     }
 
 /* Sample i's depths for a block: interleaved (IL, a constant 1), the odd
@@ -1918,7 +2003,7 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
         int i, j, flat = 1, block = 0;                                                                \
         const int start = x;                                                                          \
         for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                             \
-            AMBS__LAST_BLOCK(P, start, x, x1);                                                        \
+            AMBS__LAST_BLOCK(AMBS__##P##_LANES, start, x, x1);                                        \
             const unsigned char *p = depth + row + x;                                                 \
             const ambs__##P##_V8 b = ambs__##P##_load(p);                                             \
             const ambs__##P##_V8 alt = ambs__##P##_load(k->alt[(x + k->odd) & 1]);                    \
@@ -1993,6 +2078,68 @@ AMBS__AMBIENT_KERNEL(ne, AMBS__SUMIX_IN_ORDER)
 #endif
 #ifdef AMBS__WASM
 AMBS__AMBIENT_KERNEL(wa, AMBS__SUMIX_IN_ORDER)
+#endif
+
+/* ---- the fast float ambient path -----------------------------------------
+   Section 3's float expressions, lane by lane in sample order: the same
+   operations on the same floats as ambs__ambient_f32_pixel, so the same
+   results wherever the compiler keeps each operation separate (ISO C
+   modes; a build that fuses a * b - c into one instruction may round
+   differently in either path). Offsets are in floats; interleaved, the
+   lanes of the odd columns take off2 (alt: 32-bit lane masks). */
+typedef struct ambs__f32_k {
+    const ambs_ambient_plan *plan;
+    int count, odd;                   /* odd: (x + pattern_x) & 1 at x = 0 */
+    ptrdiff_t off[AMBS_MAX_SAMPLES], off2[AMBS_MAX_SAMPLES];
+    uint32_t alt[2][16];
+} ambs__f32_k;
+
+#define AMBS__AMBIENT_F32_KERNEL(P)                                                                   \
+    static AMBS__##P##_ATTR int ambs__##P##_ambient_f32_span(const ambs__f32_k *k, const float *row, int x, \
+                                                             int x1, float *dst)                      \
+    {                                                                                                 \
+        const int lanes = AMBS__##P##_LANES / 4;                                                      \
+        const ambs__##P##_VF scale = ambs__##P##_splatf(k->plan->depth_scale);                        \
+        const ambs__##P##_VF lo = ambs__##P##_splatf(k->plan->threshold);                             \
+        const ambs__##P##_VF hi = ambs__##P##_splatf(k->plan->cutoff);                                \
+        const ambs__##P##_VF w = ambs__##P##_splatf(k->plan->tap_weight);                             \
+        const int il = k->plan->interleave;                                                           \
+        const int start = x;                                                                          \
+        int i;                                                                                        \
+        for (; x < x1; x += lanes) {                                                                  \
+            AMBS__LAST_BLOCK(lanes, start, x, x1);                                                    \
+            const float *p = row + x;                                                                 \
+            const ambs__##P##_VF b = ambs__##P##_loadf(p);                                            \
+            const ambs__##P##_MF alt = ambs__##P##_maskf(k->alt[(x + k->odd) & 1]);                   \
+            ambs__##P##_VF a = ambs__##P##_splatf(1.0f);                                              \
+            for (i = 0; i < k->count; ++i) {                                                          \
+                ambs__##P##_VF v = ambs__##P##_loadf(p + k->off[i]), diff;                            \
+                if (il) v = ambs__##P##_self(alt, v, ambs__##P##_loadf(p + k->off2[i]));              \
+                diff = ambs__##P##_mulf(ambs__##P##_subf(v, b), scale);                               \
+                a = ambs__##P##_subf_where(a, ambs__##P##_betweenf(diff, lo, hi),                     \
+                                           ambs__##P##_mulf(ambs__##P##_subf(hi, diff), w));          \
+            }                                                                                         \
+            ambs__##P##_storef(dst + x, ambs__##P##_minf(ambs__##P##_maxf(a, ambs__##P##_splatf(0.0f)), \
+                                                         ambs__##P##_splatf(1.0f)));                  \
+        }                                                                                             \
+        return x;                                                                                     \
+    }
+#if defined(AMBS__SSE2) && AMBS__AVX2 != 1
+AMBS__AMBIENT_F32_KERNEL(s2)
+#endif
+#if defined(AMBS__AVX2) && AMBS__AVX512 != 1
+AMBS__AMBIENT_F32_KERNEL(a2)
+#endif
+#ifdef AMBS__AVX512
+AMBS__AMBIENT_F32_KERNEL(a5)
+#endif
+#ifdef AMBS__NEON_F32
+AMBS__AMBIENT_F32_KERNEL(ne)
+#elif defined(AMBS__NEON)
+#define ambs__ne_ambient_f32_span(k, row, x, x1, dst) ((void)(k), (void)(row), (void)(x1), (void)(dst), (x))
+#endif
+#ifdef AMBS__WASM
+AMBS__AMBIENT_F32_KERNEL(wa)
 #endif
 
 /* The composite (AMBS_BLEND_REPLACE) in 16-bit lanes, four channels a
@@ -2124,7 +2271,7 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
         int flat = 1, block = 0, t, j, edge = 0;                                                      \
         const int start = x;                                                                          \
         for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                             \
-            AMBS__LAST_BLOCK(P, start, x, x1);                                                        \
+            AMBS__LAST_BLOCK(AMBS__##P##_LANES, start, x, x1);                                        \
             const unsigned char *p = first + x;                                                       \
             ambs__##P##_V32 a0 = ambs__##P##_splat32(32768), a1 = a0, a2 = a0, a3 = a0;              \
             ambs__##P##_V16 lo, hi, lo2, hi2;                                                         \
@@ -2239,6 +2386,10 @@ static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, pt
 {
     AMBS__BEST(blur_span, (k, first, span, x, x1, out, dfirst));
 }
+static int ambs__ambient_f32_span(const ambs__f32_k *k, const float *row, int x, int x1, float *dst)
+{
+    AMBS__BEST(ambient_f32_span, (k, row, x, x1, dst));
+}
 static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb,
                                 int x, int x1, unsigned char *out)
 {
@@ -2249,6 +2400,7 @@ static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba
 #define ambs__blur_span(k, first, span, x, x1, out, dfirst) \
     ((void)(k), (void)(first), (void)(span), (void)(x1), (void)(out), (void)(dfirst), (x))
 #define ambs__composite_span(k, rgba, amb, x, x1, out) ((void)(k), (void)(rgba), (void)(amb), (void)(x1), (void)(out), (x))
+#define ambs__ambient_f32_span(k, row, x, x1, dst) ((void)(k), (void)(row), (void)(x1), (void)(dst), (x))
 #endif
 
 AMBSHADOW_DEF const char *ambs_cpu_path(void)
@@ -2481,23 +2633,77 @@ static float ambs__ambient_f32_pixel(const ambs_ambient_plan *plan, const float 
     return ambient < 0.0f ? 0.0f : (ambient > 1.0f ? 1.0f : ambient);
 }
 
-AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
+static ambs_result ambs__check_ambient_f32(const ambs_ambient_plan *plan, const float *depth, int width,
+                                           int height, int depth_stride, float *out, int out_stride, int y0,
+                                           int y1, size_t *ds, size_t *os)
+{
+    ambs_result r;
+    int fs = (int)sizeof(float);
+    if ((r = ambs__check_plan(plan)) != AMBS_OK) return r;
+    if ((r = ambs__check_image(depth, width, height, depth_stride, fs, fs, ds)) != AMBS_OK) return r;
+    if ((r = ambs__check_image(out, width, height, out_stride, fs, fs, os)) != AMBS_OK) return r;
+    if ((r = ambs__check_rows(height, y0, y1)) != AMBS_OK) return r;
+    if (ambs__overlap(depth, *ds, fs, out, *os, fs, width, height)) return AMBS_ERR_OVERLAP;
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(const ambs_ambient_plan *plan,
     const float *depth, int width, int height, int depth_stride,
     float *out, int out_stride, int y0, int y1)
 {
     size_t ds, os;
-    ambs_result r;
     int x, y;
-    int fs = (int)sizeof(float);
-    if ((r = ambs__check_plan(plan)) != AMBS_OK) return r;
-    if ((r = ambs__check_image(depth, width, height, depth_stride, fs, fs, &ds)) != AMBS_OK) return r;
-    if ((r = ambs__check_image(out, width, height, out_stride, fs, fs, &os)) != AMBS_OK) return r;
-    if ((r = ambs__check_rows(height, y0, y1)) != AMBS_OK) return r;
-    if (ambs__overlap(depth, ds, fs, out, os, fs, width, height)) return AMBS_ERR_OVERLAP;
+    ambs_result r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1,
+                                            &ds, &os);
+    if (r != AMBS_OK) return r;
     for (y = y0; y < y1; ++y) {
         float *row = (float *)(void *)((unsigned char *)out + (size_t)y * os);
         for (x = 0; x < width; ++x)
             row[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
+    }
+    return AMBS_OK;
+}
+
+/* The fast path: each row's samples clamped once, the interior columns
+   through the vector kernel, the columns within reach of an edge (and the
+   rest of a row too short for a block) by the reference pixel. */
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
+    const float *depth, int width, int height, int depth_stride,
+    float *out, int out_stride, int y0, int y1)
+{
+    size_t ds, os, fstride;
+    ambs__f32_k k;
+    int x, y, i, x_first, x_last, dx_min = 0, dx_max = 0;
+    ambs_result r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1,
+                                            &ds, &os);
+    if (r != AMBS_OK) return r;
+    fstride = ds / sizeof(float);
+    k.plan = plan;
+    k.count = plan->count;
+    k.odd = (int)((unsigned)plan->pattern_x & 1u);
+    for (i = 0; i < 16; ++i) {
+        k.alt[0][i] = i & 1 ? 0xffffffffu : 0u;
+        k.alt[1][i] = i & 1 ? 0u : 0xffffffffu;
+    }
+    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) { /* every subset's reach */
+        dx_min = plan->dx[i] < dx_min ? plan->dx[i] : dx_min;
+        dx_max = plan->dx[i] > dx_max ? plan->dx[i] : dx_max;
+    }
+    ambs__interior(width, dx_min, dx_max, &x_first, &x_last);
+    if (x_last < x_first) x_last = x_first = width; /* no interior column */
+    for (y = y0; y < y1; ++y) {
+        const float *row = depth + (size_t)y * fstride;
+        float *dst = (float *)(void *)((unsigned char *)out + (size_t)y * os);
+        int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
+        for (i = 0; i < plan->count; ++i) { /* the sample's row, clamped, relative to this row */
+            k.off[i] = ((ptrdiff_t)ambs__clamp(y + plan->dy[even + i], 0, height - 1) - y) * (ptrdiff_t)fstride +
+                       plan->dx[even + i];
+            k.off2[i] = ((ptrdiff_t)ambs__clamp(y + plan->dy[odd + i], 0, height - 1) - y) * (ptrdiff_t)fstride +
+                        plan->dx[odd + i];
+        }
+        for (x = 0; x < x_first; ++x) dst[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
+        for (x = ambs__ambient_f32_span(&k, row, x_first, x_last, dst); x < width; ++x)
+            dst[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
     }
     return AMBS_OK;
 }

@@ -236,7 +236,8 @@ int main(int argc, char **argv)
     ambs_blur_params bp = ambs_blur_default();
     double t_naive, t_naive_before, t_naive_after, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
-    size_t d_aware;
+    size_t d_aware, d_f32;
+    double t_f32_ref, t_f32;
     enum { COUNTED = 4 };
     static const struct { const char *what; int first, last; } counted[COUNTED] = {
         {"ambient", 0, 0}, {"blur, both passes", 1, 2}, {"composite", 3, 3}, {"fused pipeline", 4, 4}};
@@ -316,6 +317,31 @@ int main(int argc, char **argv)
         d_aware = count_diff(ref, f.blurred, n);
         f.blur = plain;
     }
+    { /* the float path on the scene's depth as floats: reference and fast, the same floats */
+        float *fd = (float *)malloc(n * sizeof(float)), *fa = (float *)malloc(n * sizeof(float)),
+              *fr = (float *)malloc(n * sizeof(float));
+        double t[MAX_RUNS];
+        size_t i;
+        int r;
+        if (!fd || !fa || !fr) return 1;
+        for (i = 0; i < n; ++i) fd[i] = (float)f.depth[i] / 255.0f;
+        for (r = 0; r < (runs < 5 ? runs : 5); ++r) {
+            double t0 = now_ms();
+            ambs_ambient_f32_reference_rows(&f.plan, fd, f.w, f.h, 0, fr, 0, 0, f.h);
+            t[r] = now_ms() - t0;
+        }
+        qsort(t, (size_t)r, sizeof t[0], by_value);
+        t_f32_ref = t[r / 2];
+        for (r = 0; r < runs; ++r) {
+            double t0 = now_ms();
+            ambs_ambient_f32(&f.plan, fd, f.w, f.h, 0, fa, 0);
+            t[r] = now_ms() - t0;
+        }
+        qsort(t, (size_t)r, sizeof t[0], by_value);
+        t_f32 = t[r / 2];
+        for (d_f32 = 0, i = 0; i < n; ++i) d_f32 += memcmp(&fa[i], &fr[i], sizeof(float)) != 0;
+        free(fd); free(fa); free(fr);
+    }
     { /* the worst case for flat-block skipping: random depth, no flat region */
         size_t i;
         unsigned x = 12345u;
@@ -342,6 +368,8 @@ int main(int argc, char **argv)
            t_blur2, t_blur1 / t_blur2, d_blur);
     printf("| blur sigma 2 depth-aware, reference / fast | %.2f ms / %.2f ms | | %.2f ms | %.2fx | %zu from the reference |\n",
            t_aware_ref, t_aware1, t_aware2, t_aware1 / t_aware2, d_aware);
+    printf("| float ambient (ambs_ambient_f32), reference / fast | %.2f ms / %.2f ms | %.0fx | | | %zu floats from the reference |\n",
+           t_f32_ref, t_f32, t_naive / t_f32, d_f32);
     printf("| composite | %.2f ms | | %.2f ms | %.2fx | |\n", t_comp1, t_comp2, t_comp1 / t_comp2);
     printf("| whole pipeline (ambient + blur + composite, pass by pass) | %.2f ms | %.0fx | %.2f ms | %.2fx | |\n",
            t_all1, t_naive / t_all1, t_all2, t_all1 / t_all2);

@@ -374,6 +374,60 @@ static void test_fast_matches_reference(void)
     CHECK_EQ_INT(bad, 0);
 }
 
+/* The float fast path (vector kernels, unclamped interior) against the
+   float reference, bit for bit: random and hostile depths (NaN, +-Inf,
+   denormals, values outside [0, 1], steps at threshold), custom sets,
+   spreads beyond the image, interleaved at several origins, spacings,
+   strides, row splits. */
+static void test_ambient_f32_fast_matches_reference(void)
+{
+    static const int sizes[][2] = {{1, 1}, {1, 30}, {30, 1}, {7, 5}, {16, 16}, {33, 9}, {100, 7}, {257, 31}};
+    static float d[300 * 40], fast[300 * 40], ref[300 * 40];
+    float samples[2 * AMBS_MAX_SAMPLES];
+    const float specials[] = {NAN, INFINITY, -INFINITY, 1e-40f, -1e-40f, 2.0f, -3.0f, 0.0f, 1.0f};
+    size_t k;
+    int trial, bad = 0, i;
+    for (trial = 0; trial < 24; ++trial)
+        for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k) {
+            int w = sizes[k][0], h = sizes[k][1], stride = w + (trial % 3) * 3, x, y, split;
+            unsigned r = hash2((unsigned)trial + 77u, (unsigned)k);
+            ambs_ambient_params p = ambs_ambient_default();
+            ambs_ambient_plan plan;
+            for (i = 0; i < 2 * AMBS_MAX_SAMPLES; ++i)
+                samples[i] = (float)((int)(hash2((unsigned)i, r) % 2001) - 1000) / 1000.0f;
+            if (trial % 4) {
+                p.samples = samples;
+                p.sample_count = 1 + (int)(r % AMBS_MAX_SAMPLES);
+                p.spread_x = (float)(r % 400) / 10.0f;
+                p.spread_y = (float)((r >> 9) % 400) / 10.0f;
+            }
+            if (trial % 5 == 4) { p.spread_x = 300.0f; p.spread_y = 90.0f; } /* beyond the image */
+            if (trial % 3 == 1) p.layer_spacing = 1 + (int)((r >> 11) % 255);
+            if (trial % 4 && trial % 7 < 3) {
+                p.interleave = 1;
+                p.sample_count = 1 + (int)(r % (AMBS_MAX_SAMPLES / 4));
+            }
+            CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+            plan.pattern_x = (int)(r % 7) - 3;
+            plan.pattern_y = (int)((r >> 4) % 5) - 2;
+            for (y = 0; y < h; ++y)
+                for (x = 0; x < stride; ++x) {
+                    unsigned q = hash2((unsigned)x, (unsigned)y * 31u + r);
+                    d[y * stride + x] = q % 17 == 0 ? specials[(q >> 8) % (sizeof specials / sizeof specials[0])]
+                                      : trial % 2 ? (float)(q % 1000) / 999.0f
+                                                  : 0.4f + (float)((x / 3 + y / 2) % 4) * 0.0101f; /* steps near threshold */
+                }
+            CHECK_EQ_INT(ambs_ambient_f32_reference_rows(&plan, d, w, h, stride * 4, ref, stride * 4, 0, h), AMBS_OK);
+            for (split = 0; split <= h; split += h > 4 ? h / 2 : 1) {
+                memset(fast, 0, sizeof fast);
+                CHECK_EQ_INT(ambs_ambient_f32_rows(&plan, d, w, h, stride * 4, fast, stride * 4, 0, split), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_f32_rows(&plan, d, w, h, stride * 4, fast, stride * 4, split, h), AMBS_OK);
+                for (y = 0; y < h; ++y) bad += memcmp(fast + y * stride, ref + y * stride, (size_t)w * sizeof(float)) != 0;
+            }
+        }
+    CHECK_EQ_INT(bad, 0);
+}
+
 /* ---- sample sets and quality variants ---------------------------------------- */
 
 /* Every set lies in the unit disc, its points at least 1.5 / sqrt(N)
@@ -1760,6 +1814,7 @@ int main(int argc, char **argv)
     TEST(test_ambient_u8_stride);
     TEST(test_ambient_f32_hand);
     TEST(test_ambient_f32_non_finite);
+    TEST(test_ambient_f32_fast_matches_reference);
     TEST(test_seed_shader_preset);
     TEST(test_fast_matches_reference);
     TEST(test_sample_sets);
