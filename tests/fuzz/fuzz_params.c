@@ -1,15 +1,17 @@
 /* fuzz_params.c - libFuzzer target: arbitrary bytes as every parameter of
    the library (ambient, blur, composite, image sizes and strides). Each
    call either rejects them with a code and writes nothing, or runs and
-   keeps the model's invariants (the fast ambient path and blur equal to
-   their references, 255 on flat depth, blur output within the input's
-   range, composite no brighter than its input, ambs_shade equal to the
-   passes one by one). Images up to 80 wide so the 32-lane kernels run.
+   keeps the model's invariants (the fast ambient paths, 8-bit and float,
+   and the blur equal to their references, 255 on flat depth, blur output
+   within the input's range, composite no brighter than its input,
+   ambs_shade equal to the passes one by one). Images up to 80 wide so the
+   64-lane kernels run.
    Builds without libFuzzer too (fuzz_main.c). */
 #define AMBSHADOW_IMPLEMENTATION
 #define AMBSHADOW_NO_GL
 #include "../../ambshadow.h"
 
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -98,6 +100,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         memcpy(ref, out, sizeof ref);
         if (ambs_ambient_u8_reference_rows(&plan, depth, w, h, stride, ref, stride, 0, h) != AMBS_OK ||
             memcmp(ref, out, sizeof ref) != 0)
+            abort();
+    }
+    /* The float fast path gives the float reference's values, bit for bit,
+       on the same depths as floats (byte 0 and 255 as NaN and +Inf). */
+    {
+        static float fd[MAXW * MAXH], fa[MAXW * MAXH], fr[MAXW * MAXH];
+        for (k = 0; k < (size_t)(w * h); ++k)
+            fd[k] = depth[k] == 0 ? NAN : depth[k] == 255 ? INFINITY : (float)depth[k] / 254.0f;
+        if (ambs_ambient_f32(&plan, fd, w, h, 0, fa, 0) != AMBS_OK ||
+            ambs_ambient_f32_reference_rows(&plan, fd, w, h, 0, fr, 0, 0, h) != AMBS_OK ||
+            memcmp(fa, fr, (size_t)(w * h) * sizeof(float)) != 0)
             abort();
     }
     /* Flat depth casts nothing. */
