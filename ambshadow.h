@@ -370,7 +370,8 @@
                        gathered once); ambs_shade's bands reuse the last
                        band's blur halo. The same bytes. The float ambient
                        through the vector kernels (same floats);
-                       ambs_ambient_f32_reference_rows.
+                       ambs_ambient_f32_reference_rows. The "over"
+                       composite through the vector kernel too.
      0.7 (2026-12-13)  Quality levels: the project's sample sets (spirals of
                        4..64, ambs_sample_set), taps weighted 16 / N (so a
                        custom set of N != 16 is now as dark as 16: changed
@@ -1437,6 +1438,7 @@ typedef __m128i ambs__s2_V32;
 #define ambs__s2_zip16_hi(a, b) _mm_unpackhi_epi16(a, b)
 #define ambs__s2_madd16(a, b) _mm_madd_epi16(a, b)
 #define ambs__s2_load16(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
+#define ambs__s2_alpha16(v) _mm_shufflehi_epi16(_mm_shufflelo_epi16(v, 0xff), 0xff) /* lane 3 of each 4 in all 4 */
 /* single floats: VF, and MF a lane mask of all-ones / zero floats */
 typedef __m128 ambs__s2_VF;
 typedef __m128 ambs__s2_MF;
@@ -1515,6 +1517,7 @@ typedef __m256i ambs__a2_V32;
 #define ambs__a2_zip16_hi(a, b) _mm256_unpackhi_epi16(a, b)
 #define ambs__a2_madd16(a, b) _mm256_madd_epi16(a, b)
 #define ambs__a2_load16(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
+#define ambs__a2_alpha16(v) _mm256_shufflehi_epi16(_mm256_shufflelo_epi16(v, 0xff), 0xff)
 typedef __m256 ambs__a2_VF;
 typedef __m256 ambs__a2_MF;
 #define ambs__a2_loadf(p) _mm256_loadu_ps(p)
@@ -1592,6 +1595,7 @@ typedef __m512i ambs__a5_V32;
 #define ambs__a5_zip16_hi(a, b) _mm512_unpackhi_epi16(a, b)
 #define ambs__a5_madd16(a, b) _mm512_madd_epi16(a, b)
 #define ambs__a5_load16(p) _mm512_loadu_si512((const void *)(p))
+#define ambs__a5_alpha16(v) _mm512_shufflehi_epi16(_mm512_shufflelo_epi16(v, 0xff), 0xff)
 typedef __m512 ambs__a5_VF;
 typedef __mmask16 ambs__a5_MF;
 #define ambs__a5_loadf(p) _mm512_loadu_ps(p)
@@ -1676,6 +1680,13 @@ static uint32x4_t ambs__ne_madd16(uint16x8_t a, uint32x4_t w)
                                               vpadd_s32(vget_low_s32(hi), vget_high_s32(hi))));
 }
 #define ambs__ne_load16(p) vld1q_u16((const uint16_t *)(const void *)(p))
+/* lane 3 of each 4 (the top of each 64 bits) in all 4 */
+static uint16x8_t ambs__ne_alpha16(uint16x8_t v)
+{
+    uint64x2_t x = vshrq_n_u64(vreinterpretq_u64_u16(v), 48);
+    x = vorrq_u64(x, vshlq_n_u64(x, 16));
+    return vreinterpretq_u16_u64(vorrq_u64(x, vshlq_n_u64(x, 32)));
+}
 #ifdef __aarch64__ /* ARMv7's NEON flushes denormal floats to zero: no float kernel there */
 #define AMBS__NEON_F32 1
 typedef float32x4_t ambs__ne_VF;
@@ -1754,6 +1765,7 @@ typedef v128_t ambs__wa_V32;
 #define ambs__wa_zip16_hi(a, b) wasm_i16x8_shuffle(a, b, 4, 12, 5, 13, 6, 14, 7, 15)
 #define ambs__wa_madd16(a, b) wasm_i32x4_dot_i16x8(a, b)
 #define ambs__wa_load16(p) wasm_v128_load(p)
+#define ambs__wa_alpha16(v) wasm_i16x8_shuffle(v, v, 3, 3, 3, 3, 7, 7, 7, 7)
 typedef v128_t ambs__wa_VF;
 typedef v128_t ambs__wa_MF;
 #define ambs__wa_loadf(p) wasm_v128_load(p)
@@ -2142,13 +2154,16 @@ AMBS__AMBIENT_F32_KERNEL(ne)
 AMBS__AMBIENT_F32_KERNEL(wa)
 #endif
 
-/* The composite (AMBS_BLEND_REPLACE) in 16-bit lanes, four channels a
-   pixel: each ambient byte spread over its pixel's RGBA, then section 8's
-   ae and f per lane (tint in the channel lanes, f = 255 in the alpha lane,
-   so div255(alpha * 255) keeps alpha), out = div255(c * f). div255(x) is
+/* The composite in 16-bit lanes, four channels a pixel: each ambient byte
+   spread over its pixel's RGBA, then section 8's ae and f per lane (tint
+   in the channel lanes, f = 255 in the alpha lane, so div255(alpha * 255)
+   keeps alpha), out = div255(c * f); AMBS_BLEND_OVER adds div255(d * (255
+   - alpha)) of what out holds in every lane (alpha included: section 8's
+   a + div255(d_a (255 - a))), saturated at 255. div255(x) is
    (x + 128 + ((x + 128) >> 8)) >> 8, exact for x <= 255 * 255. */
 typedef struct ambs__comp_k {
     int strength_q, plain; /* plain: strength 1 and black tint, so f = a */
+    int over;              /* AMBS_BLEND_OVER: + div255(out * (255 - alpha)) */
     unsigned short tint[32], alpha[32]; /* per lane: (t0, t1, t2, 0), (0, 0, 0, 255) */
 } ambs__comp_k;
 
@@ -2172,15 +2187,26 @@ typedef struct ambs__comp_k {
         f = ambs__##P##_or16(f, ambs__##P##_load16(k->alpha));                                        \
         return ambs__##P##_div255(ambs__##P##_mul16(c, f));                                           \
     }                                                                                                 \
+    /* div255(d * (255 - the pixel's alpha)) per lane */                                              \
+    static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_under(ambs__##P##_V16 d, ambs__##P##_V16 c)   \
+    {                                                                                                 \
+        return ambs__##P##_div255(ambs__##P##_mul16(                                                  \
+            d, ambs__##P##_sub16(ambs__##P##_splat16(255), ambs__##P##_alpha16(c))));                 \
+    }                                                                                                 \
     static AMBS__##P##_ATTR int ambs__##P##_composite_span(const ambs__comp_k *k, const unsigned char *rgba, \
                                                            const unsigned char *amb, int x, int x1,   \
                                                            unsigned char *out)                        \
     {                                                                                                 \
         for (; x + AMBS__##P##_LANES / 4 <= x1; x += AMBS__##P##_LANES / 4) {                         \
             ambs__##P##_V8 c = ambs__##P##_load(rgba + 4 * x), a = ambs__##P##_spread(amb + x);       \
-            ambs__##P##_store(out + 4 * x,                                                            \
-                              ambs__##P##_pack16(ambs__##P##_shade(k, ambs__##P##_lo16(c), ambs__##P##_lo16(a)), \
-                                                 ambs__##P##_shade(k, ambs__##P##_hi16(c), ambs__##P##_hi16(a)))); \
+            ambs__##P##_V16 lo = ambs__##P##_shade(k, ambs__##P##_lo16(c), ambs__##P##_lo16(a));      \
+            ambs__##P##_V16 hi = ambs__##P##_shade(k, ambs__##P##_hi16(c), ambs__##P##_hi16(a));      \
+            if (k->over) { /* what out holds, behind; pack16 saturates the sum at 255 */              \
+                ambs__##P##_V8 d = ambs__##P##_load(out + 4 * x);                                     \
+                lo = ambs__##P##_add16(lo, ambs__##P##_under(ambs__##P##_lo16(d), ambs__##P##_lo16(c))); \
+                hi = ambs__##P##_add16(hi, ambs__##P##_under(ambs__##P##_hi16(d), ambs__##P##_hi16(c))); \
+            }                                                                                         \
+            ambs__##P##_store(out + 4 * x, ambs__##P##_pack16(lo, hi));                               \
         }                                                                                             \
         return x;                                                                                     \
     }
@@ -3265,6 +3291,7 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     strength_q = ambs__strength_q(params);
     ck.strength_q = strength_q;
     ck.plain = strength_q == 255 && !params->tint[0] && !params->tint[1] && !params->tint[2];
+    ck.over = params->blend == AMBS_BLEND_OVER;
     for (x = 0; x < 32; ++x) { /* the widest target's 16-bit lanes */
         ck.tint[x] = x % 4 == 3 ? 0 : params->tint[x % 4];
         ck.alpha[x] = x % 4 == 3 ? 255 : 0;
@@ -3278,8 +3305,8 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
         const unsigned char *src = rgba + (size_t)y * cs;
         const unsigned char *amb = ambient + (size_t)y * as;
         unsigned char *dst = out + (size_t)y * os;
-        if (params->blend == AMBS_BLEND_OVER)
-            for (x = 0; x < width; ++x) {
+        if (ck.over)
+            for (x = ambs__composite_span(&ck, src, amb, 0, width, dst); x < width; ++x) {
                 int a = src[4 * x + 3];
                 for (c = 0; c < 3; ++c) {
                     int v = ambs__div255(src[4 * x + c] * factor[c][amb[x]]) + ambs__div255(dst[4 * x + c] * (255 - a));

@@ -237,7 +237,7 @@ int main(int argc, char **argv)
     double t_naive, t_naive_before, t_naive_after, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
     size_t d_aware, d_f32;
-    double t_f32_ref, t_f32;
+    double t_f32_ref, t_f32, t_over1;
     enum { COUNTED = 4 };
     static const struct { const char *what; int first, last; } counted[COUNTED] = {
         {"ambient", 0, 0}, {"blur, both passes", 1, 2}, {"composite", 3, 3}, {"fused pipeline", 4, 4}};
@@ -294,6 +294,9 @@ int main(int argc, char **argv)
     d_blur = count_diff(ref, f.blurred, n);
     t_comp1 = time_passes(&f, 3, 3, 1, runs);
     t_comp2 = time_passes(&f, 3, 3, 2, runs);
+    f.cp.blend = AMBS_BLEND_OVER; /* over the last frame */
+    t_over1 = time_passes(&f, 3, 3, 1, runs);
+    f.cp.blend = AMBS_BLEND_REPLACE;
     t_all1 = time_passes(&f, 0, 3, 1, runs);
     t_all2 = time_passes(&f, 0, 3, 2, runs);
     memcpy(frame_ref, f.final_rgba, 4 * n); /* the pass-by-pass frame */
@@ -371,6 +374,7 @@ int main(int argc, char **argv)
     printf("| float ambient (ambs_ambient_f32), reference / fast | %.2f ms / %.2f ms | %.0fx | | | %zu floats from the reference |\n",
            t_f32_ref, t_f32, t_naive / t_f32, d_f32);
     printf("| composite | %.2f ms | | %.2f ms | %.2fx | |\n", t_comp1, t_comp2, t_comp1 / t_comp2);
+    printf("| composite, blend over (what out holds behind) | %.2f ms | | | | |\n", t_over1);
     printf("| whole pipeline (ambient + blur + composite, pass by pass) | %.2f ms | %.0fx | %.2f ms | %.2fx | |\n",
            t_all1, t_naive / t_all1, t_all2, t_all1 / t_all2);
     printf("| ambient fast, random depth (no flat block) | %.2f ms | %.0fx | | | |\n", t_worst_amb, t_naive / t_worst_amb);

@@ -1259,34 +1259,49 @@ static void test_composite_strength_tint(void)
 }
 
 /* The composite against the header's per-pixel formula written out here
-   for every ambient byte, several colours, strengths and tints. */
+   for every ambient byte, several colours, strengths and tints, both blend
+   modes ("over": what out held, behind, by the colour's alpha), at a width
+   of whole vector blocks and one with a scalar tail. */
 static void test_composite_formula(void)
 {
     static const float strengths[] = {0.001f, 0.2f, 0.5f, 0.77f, 1.0f};
     static const unsigned char tints[][3] = {{0, 0, 0}, {255, 255, 255}, {30, 140, 255}, {1, 128, 254}};
-    unsigned char rgba[256 * 4], amb[256], out[256 * 4];
-    size_t s, t;
-    int a, c, bad = 0;
+    static const int widths[] = {256, 253};
+    unsigned char rgba[256 * 4], amb[256], out[256 * 4], behind[256 * 4];
+    size_t s, t, wi;
+    int a, c, over, bad = 0;
     for (a = 0; a < 256; ++a) {
         amb[a] = (unsigned char)a;
-        for (c = 0; c < 4; ++c) rgba[4 * a + c] = (unsigned char)hash2((unsigned)a, (unsigned)c);
-    }
-    for (s = 0; s < sizeof strengths / sizeof strengths[0]; ++s)
-        for (t = 0; t < sizeof tints / sizeof tints[0]; ++t) {
-            ambs_composite_params cp = ambs_composite_default();
-            int sq = (int)floor(strengths[s] * 255.0 + 0.5);
-            cp.strength = strengths[s];
-            memcpy(cp.tint, tints[t], 3);
-            CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 1, 0, amb, 0, out, 0), AMBS_OK);
-            for (a = 0; a < 256; ++a) {
-                int ae = 255 - ((255 - a) * sq + 127) / 255;
-                for (c = 0; c < 3; ++c) {
-                    int f = ae + ((255 - ae) * tints[t][c] + 127) / 255;
-                    bad += out[4 * a + c] != (rgba[4 * a + c] * f + 127) / 255;
-                }
-                bad += out[4 * a + 3] != rgba[4 * a + 3];
-            }
+        for (c = 0; c < 4; ++c) {
+            rgba[4 * a + c] = (unsigned char)hash2((unsigned)a, (unsigned)c);
+            behind[4 * a + c] = (unsigned char)hash2((unsigned)a + 1000u, (unsigned)c);
         }
+    }
+    rgba[4 * 7 + 3] = 0; /* the alpha extremes */
+    rgba[4 * 8 + 3] = 255;
+    for (over = 0; over < 2; ++over)
+        for (wi = 0; wi < sizeof widths / sizeof widths[0]; ++wi)
+            for (s = 0; s < sizeof strengths / sizeof strengths[0]; ++s)
+                for (t = 0; t < sizeof tints / sizeof tints[0]; ++t) {
+                    ambs_composite_params cp = ambs_composite_default();
+                    int sq = (int)floor(strengths[s] * 255.0 + 0.5), w = widths[wi];
+                    cp.strength = strengths[s];
+                    cp.blend = over ? AMBS_BLEND_OVER : AMBS_BLEND_REPLACE;
+                    memcpy(cp.tint, tints[t], 3);
+                    memcpy(out, behind, sizeof out);
+                    CHECK_EQ_INT(ambs_composite(&cp, rgba, w, 1, 0, amb, 0, out, 0), AMBS_OK);
+                    for (a = 0; a < w; ++a) {
+                        int ae = 255 - ((255 - a) * sq + 127) / 255, alpha = rgba[4 * a + 3];
+                        for (c = 0; c < 3; ++c) {
+                            int f = ae + ((255 - ae) * tints[t][c] + 127) / 255;
+                            int v = (rgba[4 * a + c] * f + 127) / 255;
+                            if (over) v += (behind[4 * a + c] * (255 - alpha) + 127) / 255;
+                            bad += out[4 * a + c] != (v > 255 ? 255 : v);
+                        }
+                        bad += out[4 * a + 3] != (over ? alpha + (behind[4 * a + 3] * (255 - alpha) + 127) / 255 : alpha);
+                    }
+                    bad += memcmp(out + 4 * w, behind + 4 * w, (size_t)(4 * (256 - w))) != 0; /* nothing past the row */
+                }
     CHECK_EQ_INT(bad, 0);
 }
 
