@@ -1339,7 +1339,8 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
    with NEON), wa (WASM SIMD128 under emscripten -msimd128). V8 is a vector
    of unsigned bytes, V16 of unsigned 16-bit lanes (the same type but on
    NEON), M a lane mask from a compare (a V8 of 255 / 0, a bit mask on
-   AVX-512); lo16/hi16 widen the low/high bytes and pack16 narrows them
+   AVX-512), VF a vector of single floats and MF its compares' mask;
+   lo16/hi16 widen the low/high bytes and pack16 narrows them
    back in the same order (on AVX2 and AVX-512 both work within 128-bit
    lanes, which cancels out).
    Each kernel below is written once against these and expanded per target;
@@ -2451,6 +2452,36 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
 #endif
 }
 
+/* The reach of every subset's samples: reach[0..3] = dx min, dx max,
+   dy min, dy max, each including 0 (the pixel itself). */
+static void ambs__plan_reach(const ambs_ambient_plan *plan, int reach[4])
+{
+    int i;
+    reach[0] = reach[1] = reach[2] = reach[3] = 0;
+    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
+        reach[0] = plan->dx[i] < reach[0] ? plan->dx[i] : reach[0];
+        reach[1] = plan->dx[i] > reach[1] ? plan->dx[i] : reach[1];
+        reach[2] = plan->dy[i] < reach[2] ? plan->dy[i] : reach[2];
+        reach[3] = plan->dy[i] > reach[3] ? plan->dy[i] : reach[3];
+    }
+}
+
+/* Row y's samples for the kernels: sy[s][i], sample i's row clamped, and
+   off[s][i], where it is relative to the pixel in elements of a row of
+   `stride` (s = 0: the subset of the even columns, from plan->dx + even;
+   s = 1: the odd ones'). */
+static void ambs__row_samples(const ambs_ambient_plan *plan, int y, int height, ptrdiff_t stride, int even,
+                              int odd, int sy[2][AMBS_MAX_SAMPLES], ptrdiff_t *off, ptrdiff_t *off2)
+{
+    int i;
+    for (i = 0; i < plan->count; ++i) {
+        sy[0][i] = ambs__clamp(y + plan->dy[even + i], 0, height - 1);
+        sy[1][i] = ambs__clamp(y + plan->dy[odd + i], 0, height - 1);
+        off[i] = (ptrdiff_t)(sy[0][i] - y) * stride + plan->dx[even + i];
+        off2[i] = (ptrdiff_t)(sy[1][i] - y) * stride + plan->dx[odd + i];
+    }
+}
+
 /* [first, last) of the positions whose every offset d in [dmin, dmax]
    stays inside 0..n-1; empty (first >= last) when there are none. */
 static void ambs__interior(int n, int dmin, int dmax, int *first, int *last)
@@ -2579,35 +2610,25 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
 {
     ambs__amb_k k, ks;
     ambs__edge_ring ring;
-    int x, y, i, x_first, x_last, dx_min = 0, dx_max = 0, dy_min = 0, dy_max = 0, use_ring;
+    int x, y, i, x_first, x_last, reach[4], use_ring;
     ambs__amb_k_init(&k, plan);
     ks = k;
     for (i = 0; i < plan->count; ++i) {
         ks.off[i] = 2 * AMBS__SEG * (i + 1);
         ks.off2[i] = plan->interleave ? 2 * AMBS__SEG * (plan->count + i + 1) : ks.off[i];
     }
-    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) { /* every subset's reach */
-        dx_min = plan->dx[i] < dx_min ? plan->dx[i] : dx_min;
-        dx_max = plan->dx[i] > dx_max ? plan->dx[i] : dx_max;
-        dy_min = plan->dy[i] < dy_min ? plan->dy[i] : dy_min;
-        dy_max = plan->dy[i] > dy_max ? plan->dy[i] : dy_max;
-    }
-    ambs__interior(width, dx_min, dx_max, &x_first, &x_last);
+    ambs__plan_reach(plan, reach);
+    ambs__interior(width, reach[0], reach[1], &x_first, &x_last);
     if (x_last < x_first) x_last = x_first = width; /* no interior column */
-    use_ring = ambs__edge_ring_init(&ring, &k, depth, ds, width, height, x_first, x_last, dx_min, dx_max, dy_min,
-                                    dy_max);
+    use_ring = ambs__edge_ring_init(&ring, &k, depth, ds, width, height, x_first, x_last, reach[0], reach[1],
+                                    reach[2], reach[3]);
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
         unsigned char *dst = first_out + (size_t)(y - y0) * os;
         int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
         int sy[2][AMBS_MAX_SAMPLES];
         const int *const dx[2] = {plan->dx + even, plan->dx + odd};
-        for (i = 0; i < plan->count; ++i) { /* the sample's row, clamped, relative to this row */
-            sy[0][i] = ambs__clamp(y + plan->dy[even + i], 0, height - 1);
-            sy[1][i] = ambs__clamp(y + plan->dy[odd + i], 0, height - 1);
-            k.off[i] = (ptrdiff_t)((size_t)sy[0][i] * ds) - row + dx[0][i];
-            k.off2[i] = (ptrdiff_t)((size_t)sy[1][i] * ds) - row + dx[1][i];
-        }
+        ambs__row_samples(plan, y, height, (ptrdiff_t)ds, even, odd, sy, k.off, k.off2);
         if (use_ring) {
             ambs__edge_ring_row(&ring, &k, y, sy, dx, dst);
         } else { /* a reach too wide for the ring: each row gathers its own */
@@ -2699,7 +2720,7 @@ AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
 {
     size_t ds, os, fstride;
     ambs__f32_k k;
-    int x, y, i, x_first, x_last, dx_min = 0, dx_max = 0;
+    int x, y, i, x_first, x_last, reach[4];
     ambs_result r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1,
                                             &ds, &os);
     if (r != AMBS_OK) return r;
@@ -2711,22 +2732,15 @@ AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
         k.alt[0][i] = i & 1 ? 0xffffffffu : 0u;
         k.alt[1][i] = i & 1 ? 0u : 0xffffffffu;
     }
-    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) { /* every subset's reach */
-        dx_min = plan->dx[i] < dx_min ? plan->dx[i] : dx_min;
-        dx_max = plan->dx[i] > dx_max ? plan->dx[i] : dx_max;
-    }
-    ambs__interior(width, dx_min, dx_max, &x_first, &x_last);
+    ambs__plan_reach(plan, reach);
+    ambs__interior(width, reach[0], reach[1], &x_first, &x_last);
     if (x_last < x_first) x_last = x_first = width; /* no interior column */
     for (y = y0; y < y1; ++y) {
         const float *row = depth + (size_t)y * fstride;
         float *dst = (float *)(void *)((unsigned char *)out + (size_t)y * os);
         int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
-        for (i = 0; i < plan->count; ++i) { /* the sample's row, clamped, relative to this row */
-            k.off[i] = ((ptrdiff_t)ambs__clamp(y + plan->dy[even + i], 0, height - 1) - y) * (ptrdiff_t)fstride +
-                       plan->dx[even + i];
-            k.off2[i] = ((ptrdiff_t)ambs__clamp(y + plan->dy[odd + i], 0, height - 1) - y) * (ptrdiff_t)fstride +
-                        plan->dx[odd + i];
-        }
+        int sy[2][AMBS_MAX_SAMPLES];
+        ambs__row_samples(plan, y, height, (ptrdiff_t)fstride, even, odd, sy, k.off, k.off2);
         for (x = 0; x < x_first; ++x) dst[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
         for (x = ambs__ambient_f32_span(&k, row, x_first, x_last, dst); x < width; ++x)
             dst[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
