@@ -134,8 +134,7 @@ static double time_passes(frame *f, int first, int last, int threads, int runs)
         run_passes(f, first, last, threads);
         t[i] = now_ms() - t0;
     }
-    qsort(t, (size_t)runs, sizeof t[0], by_value);
-    return t[runs / 2];
+    return median_ms(t, runs);
 }
 
 /* The CPU's retired-instruction counter for this thread, user space only
@@ -188,8 +187,7 @@ static double time_reference(frame *f, int blur, int runs)
         else ambs_ambient_u8_reference_rows(&f->plan, f->depth, f->w, f->h, 0, f->raw, 0, 0, f->h);
         t[i] = now_ms() - t0;
     }
-    qsort(t, (size_t)runs, sizeof t[0], by_value);
-    return t[runs / 2];
+    return median_ms(t, runs);
 }
 
 static size_t count_diff(const unsigned char *a, const unsigned char *b, size_t n)
@@ -333,15 +331,13 @@ int main(int argc, char **argv)
             ambs_ambient_f32_reference_rows(&f.plan, fd, f.w, f.h, 0, fr, 0, 0, f.h);
             t[r] = now_ms() - t0;
         }
-        qsort(t, (size_t)r, sizeof t[0], by_value);
-        t_f32_ref = t[r / 2];
+        t_f32_ref = median_ms(t, r);
         for (r = 0; r < runs; ++r) {
             double t0 = now_ms();
             ambs_ambient_f32(&f.plan, fd, f.w, f.h, 0, fa, 0);
             t[r] = now_ms() - t0;
         }
-        qsort(t, (size_t)r, sizeof t[0], by_value);
-        t_f32 = t[r / 2];
+        t_f32 = median_ms(t, r);
         for (d_f32 = 0, i = 0; i < n; ++i) d_f32 += memcmp(&fa[i], &fr[i], sizeof(float)) != 0;
         free(fd); free(fa); free(fr);
     }
