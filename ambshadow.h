@@ -496,12 +496,6 @@ AMBSHADOW_DEF const float *ambs_seed_samples(void);
    Points 4i + k of a set are subset k of interleaved sampling. */
 #define AMBS_SAMPLE_SET_COUNTS(X) X(4) X(8) X(12) X(16) X(24) X(32) X(64)
 AMBSHADOW_DEF const float *ambs_sample_set(int count);
-/* The project's sample sets (tools/gen_samples.c prints them): golden-angle
-   spirals of 4, 8, 12, 16, 24, 32 or 64 points in the unit disc, each point
-   an equal share of its area; 2 * count floats, or NULL for another count.
-   Points 4i + k of a set are subset k of interleaved sampling. */
-#define AMBS_SAMPLE_SET_COUNTS(X) X(4) X(8) X(12) X(16) X(24) X(32) X(64)
-AMBSHADOW_DEF const float *ambs_sample_set(int count);
 
 /* ---- colour + depth pass ----------------------------------------------- */
 /* One sprite for both paths: the CPU draws rgba, the GL path texture. */
@@ -1546,7 +1540,10 @@ static AMBS__A2_ATTR __m256i ambs__a2_spread(const unsigned char *p)
 
 #ifdef AMBS__AVX512
 /* AVX-512BW: 64 byte lanes. Compares give bit masks (M), so the casting
-   test, its count and its masked sum are one instruction each. */
+   test, its count and its masked sum are one instruction each. The
+   all-lanes maskz_ forms of srli/srl/min/max/broadcast are the plain
+   instructions: GCC's plain ones start from _mm512_undefined_*(), which
+   g++ 12 -O2 reports as uninitialised once they are inlined here. */
 typedef __m512i ambs__a5_V8;
 typedef __m512i ambs__a5_V16;
 typedef __mmask64 ambs__a5_M;
@@ -1585,9 +1582,9 @@ enum { AMBS__a5_LANES = 64 };
 typedef __m512i ambs__a5_V32;
 #define ambs__a5_splat32(x) _mm512_set1_epi32(x)
 #define ambs__a5_add32(a, b) _mm512_add_epi32(a, b)
-#define ambs__a5_shr32_16(a) _mm512_srli_epi32(a, 16)
+#define ambs__a5_shr32_16(a) _mm512_maskz_srli_epi32((__mmask16)-1, a, 16)
 #define ambs__a5_sub32(a, b) _mm512_sub_epi32(a, b)
-#define ambs__a5_shr32(v, n) _mm512_srl_epi32(v, _mm_cvtsi32_si128(n))
+#define ambs__a5_shr32(v, n) _mm512_maskz_srl_epi32((__mmask16)-1, v, _mm_cvtsi32_si128(n))
 #define ambs__a5_mulhi16(a, b) _mm512_mulhi_epu16(a, b)
 #define ambs__a5_pack32(lo, hi) _mm512_packs_epi32(lo, hi)
 #define ambs__a5_mulw_lo(a, b) _mm512_unpacklo_epi16(_mm512_mullo_epi16(a, b), _mm512_mulhi_epu16(a, b))
@@ -1604,8 +1601,8 @@ typedef __mmask16 ambs__a5_MF;
 #define ambs__a5_splatf(x) _mm512_set1_ps(x)
 #define ambs__a5_subf(a, b) _mm512_sub_ps(a, b)
 #define ambs__a5_mulf(a, b) _mm512_mul_ps(a, b)
-#define ambs__a5_minf(a, b) _mm512_min_ps(a, b)
-#define ambs__a5_maxf(a, b) _mm512_max_ps(a, b)
+#define ambs__a5_minf(a, b) _mm512_maskz_min_ps((__mmask16)-1, a, b)
+#define ambs__a5_maxf(a, b) _mm512_maskz_max_ps((__mmask16)-1, a, b)
 #define ambs__a5_betweenf(d, lo, hi) \
     (_mm512_cmp_ps_mask(d, hi, _CMP_LT_OQ) & _mm512_cmp_ps_mask(d, lo, _CMP_GT_OQ))
 #define ambs__a5_subf_where(a, m, t) _mm512_mask_sub_ps(a, m, a, t)
@@ -1618,7 +1615,8 @@ static AMBS__A5_ATTR __m512i ambs__a5_spread(const unsigned char *p)
     const __m512i idx = _mm512_set_epi32(0x0f0f0f0f, 0x0e0e0e0e, 0x0d0d0d0d, 0x0c0c0c0c, 0x0b0b0b0b, 0x0a0a0a0a,
                                          0x09090909, 0x08080808, 0x07070707, 0x06060606, 0x05050505, 0x04040404,
                                          0x03030303, 0x02020202, 0x01010101, 0x00000000);
-    return _mm512_shuffle_epi8(_mm512_broadcast_i32x4(_mm_loadu_si128((const __m128i *)(const void *)p)), idx);
+    const __m128i bytes = _mm_loadu_si128((const __m128i *)(const void *)p);
+    return _mm512_shuffle_epi8(_mm512_maskz_broadcast_i32x4((__mmask16)-1, bytes), idx);
 }
 #endif
 

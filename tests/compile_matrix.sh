@@ -1,31 +1,44 @@
 #!/bin/sh
-# compile_matrix.sh - ambshadow.h compiled by every compiler found (gcc,
-# clang) in C99, C11, C++11 and C++17 with every warning we hold it to,
-# from two translation units (implementation in one), AMBSHADOW_STATIC,
-# AMBSHADOW_NO_GL, and AMBSHADOW_GL_DIRECT (linked against libOpenGL).
-# Each configuration is one test: it compiles, links and runs.
+# compile_matrix.sh - ambshadow.h compiled by gcc, g++, clang and clang++
+# (C99, C11, C++11, C++17) with every warning we hold it to, -Werror:
+#   - at -O0, the whole set: two translation units (implementation in one),
+#     AMBSHADOW_STATIC, AMBSHADOW_NO_GL and AMBSHADOW_GL_DIRECT (linked
+#     against libOpenGL), each linked and run;
+#   - at -O2 and -O3, the implementation's translation unit, as a game's
+#     optimised build sees it (inlining is where -Wmaybe-uninitialized and
+#     friends speak; they are silent at -O0).
+# Each configuration is one test.
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-warn="-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror"
+warn="-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wredundant-decls -Werror"
 pass=0
 fail=0
-for cc in gcc clang; do
+one() { # one NAME COMMAND...: a test
+    name=$1
+    shift
+    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name" >&2; fail=$((fail + 1)); fi
+}
+whole_set() { # whole_set CC STD...
+    cc=$1
+    shift
+    $cc "$@" $warn -c tests/two_tu_impl.c -o "$dir/impl.o" &&
+    $cc "$@" $warn -c tests/two_tu_main.c -o "$dir/main.o" &&
+    $cc "$dir/impl.o" "$dir/main.o" -o "$dir/two" -lm && "$dir/two" >/dev/null &&
+    $cc "$@" $warn tests/static_tu.c -o "$dir/static" -lm && "$dir/static" &&
+    $cc "$@" $warn tests/no_gl_tu.c -o "$dir/nogl" -lm && "$dir/nogl" &&
+    $cc "$@" $warn tests/gl_direct_tu.c -o "$dir/direct" -lOpenGL -lm
+}
+for cc in gcc g++ clang clang++; do
     command -v $cc >/dev/null 2>&1 || { echo "compile_matrix: $cc not found" >&2; fail=$((fail + 1)); continue; }
-    for std in "-std=c99" "-std=c11" "-x c++ -std=c++11" "-x c++ -std=c++17"; do
-        if $cc $std $warn -c tests/two_tu_impl.c -o "$dir/impl.o" &&
-           $cc $std $warn -c tests/two_tu_main.c -o "$dir/main.o" &&
-           $cc "$dir/impl.o" "$dir/main.o" -o "$dir/two" -lstdc++ -lm &&
-           "$dir/two" >/dev/null &&
-           $cc $std $warn tests/static_tu.c -o "$dir/static" -lstdc++ -lm &&
-           "$dir/static" &&
-           $cc $std $warn tests/no_gl_tu.c -o "$dir/nogl" -lstdc++ -lm &&
-           "$dir/nogl" &&
-           $cc $std $warn tests/gl_direct_tu.c -o "$dir/direct" -lOpenGL -lstdc++ -lm; then
-            pass=$((pass + 1))
-        else
-            echo "FAIL: $cc $std" >&2
-            fail=$((fail + 1))
-        fi
+    case $cc in
+        *++) stds="c++11 c++17"; lang="-x c++" ;;
+        *) stds="c99 c11"; lang="" ;;
+    esac
+    for std in $stds; do
+        one "$cc -std=$std -O0" whole_set $cc $lang -std=$std -O0
+    done
+    for opt in -O2 -O3; do
+        one "$cc -std=$std $opt" $cc $lang -std=$std $opt $warn -c tests/two_tu_impl.c -o "$dir/impl.o"
     done
 done
 echo "compile_matrix: $pass passed, $fail failed"
