@@ -476,6 +476,8 @@ typedef enum ambs_result {
     AMBS_ERR_GL_FRAMEBUFFER,
     AMBS_ERR_GL_NOT_SIZED,
     AMBS_ERR_GL_BAD_NAME,
+    AMBS_ERR_BAD_PLAN,
+    AMBS_ERR_HALF_RESOLUTION,
     AMBS_RESULT_COUNT
 } ambs_result;
 
@@ -721,7 +723,8 @@ AMBSHADOW_DEF const char *ambs_quality_name(ambs_quality q);
 AMBSHADOW_DEF const char *ambs_quality_description(ambs_quality q);
 
 /* ---- error against a reference ------------------------------------------- */
-/* An 8-bit map against a float reference (levels 0..255). */
+/* An 8-bit map against a float reference (levels 0..255). A NaN anywhere
+   in the reference makes max, means and PSNR NaN (never "equal"). */
 typedef struct ambs_error {
     double max_abs;         /* largest |map - ref|                        */
     double mean_abs;        /* over the frame                             */
@@ -1053,7 +1056,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_BAD_OFFSET:       return "offset is above AMBS_MAX_SHIFT pixels";
     case AMBS_ERR_BAD_THRESHOLD:    return "threshold is not in [0, 1)";
     case AMBS_ERR_BAD_CUTOFF:       return "cutoff is not in (threshold, 1]";
-    case AMBS_ERR_BAD_SIGMA:        return "blur sigma is not in 0..AMBS_MAX_BLUR_RADIUS/3 pixels (or a blur plan's weights do not sum to 65536)";
+    case AMBS_ERR_BAD_SIGMA:        return "blur sigma is not in 0..AMBS_MAX_BLUR_RADIUS/3 pixels";
     case AMBS_ERR_BAD_TOLERANCE:    return "depth_tolerance is not in [0, 1]";
     case AMBS_ERR_BAD_STRENGTH:     return "strength is not in (0, 1] (a zeroed ambs_composite_params: start from ambs_composite_default())";
     case AMBS_ERR_BAD_LAYER_SPACING: return "layer_spacing is not in 0..255 levels (0 = the seed's 4)";
@@ -1067,6 +1070,8 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_GL_NOT_SIZED:     return "ambs_gl_resize has not been called";
     case AMBS_ERR_SCRATCH_TOO_SMALL: return "scratch is NULL or smaller than ambs_shade_scratch_size()";
     case AMBS_ERR_GL_BAD_NAME:      return "a texture or framebuffer name is not one this GL context knows (never created, or deleted)";
+    case AMBS_ERR_BAD_PLAN:         return "a plan breaks the rules beside its struct: an ambient plan's level_min, level_max, cutoff_q, depth_scale or tap_weight differs from what ambs_ambient_plan_init derives from its threshold, cutoff, layer_spacing and count; a blur plan's radius is not 0..AMBS_MAX_BLUR_RADIUS, its weights are not 0..65536 summing to 65536, depth_aware is not 0 or 1, tolerance_levels is not 0..255, or a depth-aware plan's centre weight is 0";
+    case AMBS_ERR_HALF_RESOLUTION:  return "a half-resolution ambient plan where a full-size one is needed (ambs_shade: run ambs_downsample_u8, ambs_ambient_u8 and ambs_upsample_u8, then the blur and composite)";
     case AMBS_RESULT_COUNT:         break;
     }
     return "unknown ambshadow result code";
@@ -1197,6 +1202,22 @@ static int ambs__round_offset(float offset, float s, float spread)
     return (int)floor((double)offset + (double)s * (double)spread + 0.5);
 }
 
+/* The plan's derived fields, from its threshold, cutoff, layer_spacing and
+   count (into out, which may be plan itself). float * 255 * S / 4 is exact
+   in double (24 + 8 + 8 bits, a power of two), so the levels are the exact
+   integer bounds of threshold*255 < L*4/S < cutoff*255; no level
+   difference exceeds 255. */
+static void ambs__plan_derive(const ambs_ambient_plan *plan, ambs_ambient_plan *out)
+{
+    int spacing = plan->layer_spacing;
+    out->level_min = (int)floor((double)plan->threshold * 255.0 * spacing / 4.0) + 1;
+    out->level_max = (int)ceil((double)plan->cutoff * 255.0 * spacing / 4.0) - 1;
+    if (out->level_max > 255) out->level_max = 255;
+    out->cutoff_q = (int)floor((double)plan->cutoff * 255.0 * 256.0 + 0.5);
+    out->depth_scale = (float)(4.0 / spacing);
+    out->tap_weight = (float)(16.0 / plan->count);
+}
+
 AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
                                                  const ambs_ambient_params *params)
 {
@@ -1219,26 +1240,21 @@ AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
         plan->dy[at] = ambs__round_offset(params->offset_y * scale, s[2 * i + 1], params->spread_y * scale);
     }
     plan->layer_spacing = params->layer_spacing ? params->layer_spacing : AMBS_SEED_LAYER_SPACING;
-    /* float * 255 * S / 4 is exact in double (24 + 8 + 8 bits, a power of
-       two), so these are the exact integer bounds of
-       threshold*255 < L*4/S < cutoff*255; no level difference exceeds 255. */
-    plan->level_min = (int)floor((double)params->threshold * 255.0 * plan->layer_spacing / 4.0) + 1;
-    plan->level_max = (int)ceil((double)params->cutoff * 255.0 * plan->layer_spacing / 4.0) - 1;
-    if (plan->level_max > 255) plan->level_max = 255;
-    plan->cutoff_q = (int)floor((double)params->cutoff * 255.0 * 256.0 + 0.5);
     plan->threshold = params->threshold;
     plan->cutoff = params->cutoff;
-    plan->depth_scale = (float)(4.0 / plan->layer_spacing);
-    plan->tap_weight = (float)(16.0 / plan->count);
+    ambs__plan_derive(plan, plan);
     return AMBS_OK;
 }
 
-/* A plan is the caller's struct: check what the passes rely on, as
-   ambs_ambient_plan_init makes it (offsets within reach, levels 1..255 at
-   most, so no int overflows and the 16-bit SIMD sums hold). */
+/* A plan is the caller's struct (the manual's section 7 states its rules):
+   count, interleave and half_resolution as plan_init allows them, offsets
+   within reach, threshold, cutoff and layer_spacing in their parameters'
+   ranges, and every derived field exactly what plan_init derives from them
+   (so every path, scalar, vector and GL, reads one consistent plan). */
 static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
 {
     const int reach = 2 * (int)AMBS_MAX_SHIFT + 1;
+    ambs_ambient_plan derived;
     int i;
     if (!plan) return AMBS_ERR_NULL_POINTER;
     if ((plan->interleave != 0 && plan->interleave != 1) ||
@@ -1249,12 +1265,15 @@ static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
     for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i)
         if (plan->dx[i] < -reach || plan->dx[i] > reach || plan->dy[i] < -reach || plan->dy[i] > reach)
             return AMBS_ERR_BAD_OFFSET;
-    if (plan->level_min < 1) return AMBS_ERR_BAD_THRESHOLD;
-    if (plan->level_max > 255 || plan->cutoff_q < 0 || plan->cutoff_q > 255 * 256)
-        return AMBS_ERR_BAD_CUTOFF;
-    if (plan->layer_spacing < 1 || plan->layer_spacing > 255 || !(plan->depth_scale > 0.0f))
-        return AMBS_ERR_BAD_LAYER_SPACING;
-    if (!(plan->tap_weight > 0.0f && plan->tap_weight <= 16.0f)) return AMBS_ERR_BAD_SAMPLE_COUNT;
+    if (!ambs__finite(plan->threshold) || !ambs__finite(plan->cutoff)) return AMBS_ERR_NOT_FINITE;
+    if (plan->threshold < 0.0f || plan->threshold >= 1.0f) return AMBS_ERR_BAD_THRESHOLD;
+    if (plan->cutoff <= plan->threshold || plan->cutoff > 1.0f) return AMBS_ERR_BAD_CUTOFF;
+    if (plan->layer_spacing < 1 || plan->layer_spacing > 255) return AMBS_ERR_BAD_LAYER_SPACING;
+    ambs__plan_derive(plan, &derived);
+    if (plan->level_min != derived.level_min || plan->level_max != derived.level_max ||
+        plan->cutoff_q != derived.cutoff_q || !(plan->depth_scale == derived.depth_scale) ||
+        !(plan->tap_weight == derived.tap_weight))
+        return AMBS_ERR_BAD_PLAN;
     return AMBS_OK;
 }
 
@@ -2825,19 +2844,25 @@ static int ambs__blur_tap_line(const ambs_blur_plan *plan, const unsigned char *
     return (2 * sum + wsum) / (2 * wsum);
 }
 
-/* A blur plan is the caller's struct too: weights in 0..65536 summing to
-   65536 (so sums stay below 2^25), a radius the weight array holds. */
+/* A blur plan is the caller's struct too (section 7): a radius the weight
+   array holds, weights in 0..65536 summing to 65536 (so sums stay below
+   2^25), depth_aware 0 or 1, tolerance_levels 0..255, and for a
+   depth-aware plan a centre weight above 0: the centre is the one tap
+   always kept, so the kept weights never sum to 0. */
 static ambs_result ambs__check_blur_plan(const ambs_blur_plan *plan)
 {
     int k, sum = 0;
     if (!plan) return AMBS_ERR_NULL_POINTER;
-    if (plan->radius < 0 || plan->radius > AMBS_MAX_BLUR_RADIUS) return AMBS_ERR_BAD_SIGMA;
+    if (plan->radius < 0 || plan->radius > AMBS_MAX_BLUR_RADIUS) return AMBS_ERR_BAD_PLAN;
     for (k = 0; k <= 2 * plan->radius; ++k) {
-        if (plan->weight[k] < 0 || plan->weight[k] > 65536) return AMBS_ERR_BAD_SIGMA;
+        if (plan->weight[k] < 0 || plan->weight[k] > 65536) return AMBS_ERR_BAD_PLAN;
         sum += plan->weight[k];
     }
-    if (sum != 65536) return AMBS_ERR_BAD_SIGMA;
-    return plan->tolerance_levels < 0 ? AMBS_ERR_BAD_TOLERANCE : AMBS_OK;
+    if (sum != 65536 || (plan->depth_aware != 0 && plan->depth_aware != 1) ||
+        (plan->depth_aware && plan->weight[plan->radius] == 0) || plan->tolerance_levels < 0 ||
+        plan->tolerance_levels > 255)
+        return AMBS_ERR_BAD_PLAN;
+    return AMBS_OK;
 }
 
 static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
@@ -2883,6 +2908,22 @@ static int ambs__blur_tap_interior(const ambs_blur_plan *plan, const unsigned ch
     return d ? (2 * sum + wsum) / (2 * wsum) : (sum + 32768) >> 16;
 }
 
+/* A plan whose centre weighs all of 65536 (sigma 0, or so small that the
+   other taps round to 0) gives every pixel its own value, plain or
+   depth-aware (the centre is always kept): a copy, exactly. */
+static int ambs__blur_is_identity(const ambs_blur_plan *plan) { return plan->weight[plan->radius] == 65536; }
+
+static void ambs__copy_rows(const unsigned char *src, size_t ss, unsigned char *dst, size_t ds, int width, int y0,
+                            int y1)
+{
+    int y;
+    if (ss == (size_t)width && ds == (size_t)width) { /* packed: one copy */
+        memcpy(dst + (size_t)y0 * ds, src + (size_t)y0 * ss, (size_t)(y1 - y0) * (size_t)width);
+        return;
+    }
+    for (y = y0; y < y1; ++y) memcpy(dst + (size_t)y * ds, src + (size_t)y * ss, (size_t)width);
+}
+
 /* One separable pass over rows y0..y1-1, along x or along y; reference:
    every tap through ambs__blur_tap_line. */
 static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
@@ -2896,10 +2937,17 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     ambs_result res = ambs__check_blur(plan, src, width, height, src_stride, depth, depth_stride,
                                        dst, dst_stride, y0, y1, &ss, &ds, &os);
     if (res != AMBS_OK) return res;
+    if (!reference && ambs__blur_is_identity(plan)) {
+        ambs__copy_rows(src, ss, dst, os, width, y0, y1);
+        return AMBS_OK;
+    }
     r = plan->radius;
-    /* while every weight fits 16 bits (one weight of 65536 means all the
-       others are 0: the identity); a depth-aware plan's kernel takes the
-       plain blur's path where no tap crosses an edge */
+    /* while every weight fits 16 bits: the one plan left with a weight of
+       65536 has it off the centre (a caller's plan that shifts the image by
+       whole pixels, all other weights 0), which the kernel's 16-bit weights
+       cannot hold and no plan_init makes; the scalar pixel takes it. A
+       depth-aware plan's kernel takes the plain blur's path where no tap
+       crosses an edge */
     simd = !reference;
     for (x = 0; x <= 2 * r; ++x) {
         simd &= plan->weight[x] < 65536;
@@ -2972,6 +3020,10 @@ static ambs_result ambs__blur_both(const ambs_blur_plan *plan,
         ambs__overlap(tmp, ts, 1, dst, os, 1, width, height) ||
         (plan->depth_aware && ambs__overlap(tmp, ts, 1, depth, ds, 1, width, height)))
         return AMBS_ERR_OVERLAP;
+    if (!reference && ambs__blur_is_identity(plan)) { /* one copy, tmp unused */
+        ambs__copy_rows(src, ss, dst, os, width, 0, height);
+        return AMBS_OK;
+    }
     r = ambs__blur_pass(plan, src, width, height, src_stride, depth, depth_stride, tmp,
                         tmp_stride, 0, height, 0, reference);
     AMBSHADOW_ASSERT(r == AMBS_OK);
@@ -3207,16 +3259,19 @@ AMBSHADOW_DEF ambs_result ambs_measure_error(const unsigned char *map, int map_s
     for (y = 0; y < height; ++y)
         for (x = 0; x < width; ++x) {
             double v = map[(size_t)y * ms + (size_t)x], f = *ambs__f32_at(ref, rs, x, y), d = v > f ? v - f : f - v;
-            if (!(d <= e->max_abs)) e->max_abs = d; /* a NaN reference shows as NaN */
+            /* a NaN in the reference makes every figure NaN: max keeps the
+               first NaN (no later compare can replace it), the sums carry
+               it, and the pixel counts as shaded */
+            if (e->max_abs == e->max_abs && !(d <= e->max_abs)) e->max_abs = d;
             sum += d;
             sq += d * d;
-            if (v < 255.0 || f < 255.0) {
+            if (v < 255.0 || !(f >= 255.0)) {
                 shaded += d;
                 ++e->shaded_pixels;
             }
         }
     e->mean_abs = sum / ((double)width * height);
-    e->psnr_db = sq > 0.0 ? 10.0 * log10(255.0 * 255.0 * (double)width * height / sq) : 999.0;
+    e->psnr_db = sq != sq ? sq : sq > 0.0 ? 10.0 * log10(255.0 * 255.0 * (double)width * height / sq) : 999.0;
     e->shaded_mean_abs = e->shaded_pixels ? shaded / (double)e->shaded_pixels : 0.0;
     return AMBS_OK;
 }
@@ -3393,7 +3448,7 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int 
     const ambs_ambient_plan *plan;
     const ambs_blur_plan *blur;
     size_t ds, cs, os, need, rows;
-    unsigned char *raw, *tmp, *blurred;
+    unsigned char *raw, *tmp, *blurred, *shaded;
     ambs_result r;
     int w, h, band, radius, b0, done, prev_s0 = 0;
     if (!d) return AMBS_ERR_NULL_POINTER;
@@ -3405,13 +3460,14 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int 
     if ((r = ambs__check_plan(plan)) != AMBS_OK || (r = ambs__check_blur_plan(blur)) != AMBS_OK ||
         (r = ambs__check_composite(&cp)) != AMBS_OK)
         return r;
+    if (plan->half_resolution) return AMBS_ERR_HALF_RESOLUTION; /* its offsets are for the half-size map */
     if ((r = ambs__check_image(d->depth, w, h, d->depth_stride, 1, 1, &ds)) != AMBS_OK ||
         (r = ambs__check_image(d->colour, w, h, d->colour_stride, 4, 1, &cs)) != AMBS_OK ||
         (r = ambs__check_image(d->out, w, h, d->out_stride, 4, 1, &os)) != AMBS_OK ||
         (r = ambs__check_rows(h, y0, y1)) != AMBS_OK)
         return r;
     if (d->band_rows < 0 || d->band_rows > AMBSHADOW_MAX_DIMENSION) return AMBS_ERR_BAD_ARGUMENT;
-    radius = blur->radius;
+    radius = ambs__blur_is_identity(blur) ? 0 : blur->radius; /* no blur: no halo */
     need = ambs__shade_scratch(w, radius, d->band_rows);
     if (!d->scratch || d->scratch_size < need) return AMBS_ERR_SCRATCH_TOO_SMALL;
     if (ambs__overlap(d->depth, ds, 1, d->out, os, 4, w, h) ||
@@ -3438,13 +3494,19 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int 
             memmove(tmp, tmp + (size_t)(s0 - prev_s0) * (size_t)w, (size_t)k * (size_t)w);
         }
         ambs__ambient_rows(plan, d->depth, w, h, ds, s0 + k, s1, raw + (size_t)k * (size_t)w, (size_t)w);
-        r = ambs__blur_pass(blur, raw, w, n, w, dband, (int)ds, tmp, w, k, n, 0, 0);
-        if (r == AMBS_OK) r = ambs__blur_pass(blur, tmp, w, n, w, dband, (int)ds, blurred, w, b0 - s0, b1 - s0, 1, 0);
+        if (radius == 0) { /* the blur is a copy: composite the raw rows */
+            r = AMBS_OK;
+            shaded = raw;
+        } else {
+            r = ambs__blur_pass(blur, raw, w, n, w, dband, (int)ds, tmp, w, k, n, 0, 0);
+            if (r == AMBS_OK) r = ambs__blur_pass(blur, tmp, w, n, w, dband, (int)ds, blurred, w, b0 - s0, b1 - s0, 1, 0);
+            shaded = blurred;
+        }
         prev_s0 = s0;
         done = s1;
         if (r == AMBS_OK)
             r = ambs_composite_rows(&cp, d->colour + (size_t)b0 * cs, w, b1 - b0, (int)cs,
-                                    blurred + (size_t)(b0 - s0) * (size_t)w, w, d->out + (size_t)b0 * os, (int)os,
+                                    shaded + (size_t)(b0 - s0) * (size_t)w, w, d->out + (size_t)b0 * os, (int)os,
                                     0, b1 - b0);
         AMBSHADOW_ASSERT(r == AMBS_OK); /* everything was checked above */
         (void)r;
@@ -3523,8 +3585,18 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
         return r;
     if (colour && depth && ambs__overlap(colour, cs, 4, depth, ds, 1, width, height))
         return AMBS_ERR_OVERLAP;
-    for (i = 0; i < count; ++i)
-        if ((r = ambs__check_sprite(&sprites[i])) != AMBS_OK) return r;
+    for (i = 0; i < count; ++i) {
+        const ambs_sprite *s = &sprites[i];
+        size_t extent;
+        if ((r = ambs__check_sprite(s)) != AMBS_OK) return r;
+        /* a sprite read from the target it draws into would read what this
+           call has already drawn: refused, as every other call's overlap */
+        extent = (s->stride ? (size_t)s->stride : (size_t)s->width * 4) * (size_t)(s->height - 1) +
+                 (size_t)s->width * 4;
+        if ((colour && ambs__overlaps_image(s->rgba, extent, colour, cs, 4, width, height)) ||
+            (depth && ambs__overlaps_image(s->rgba, extent, depth, ds, 1, width, height)))
+            return AMBS_ERR_OVERLAP;
+    }
     for (i = 0; i < count; ++i)
         ambs__draw_sprite(colour, cs, depth, ds, width, height, &sprites[i]);
     return AMBS_OK;

@@ -235,7 +235,7 @@ int main(int argc, char **argv)
     double t_naive, t_naive_before, t_naive_after, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
     size_t d_aware, d_f32;
-    double t_f32_ref, t_f32, t_over1;
+    double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy;
     enum { COUNTED = 4 };
     static const struct { const char *what; int first, last; } counted[COUNTED] = {
         {"ambient", 0, 0}, {"blur, both passes", 1, 2}, {"composite", 3, 3}, {"fused pipeline", 4, 4}};
@@ -318,6 +318,32 @@ int main(int argc, char **argv)
         d_aware = count_diff(ref, f.blurred, n);
         f.blur = plain;
     }
+    { /* sigma 0, the blur turned off: the identity costs a copy (the blur's
+         both passes, src to dst) and the fused call composites the raw rows */
+        ambs_blur_plan plain = f.blur;
+        ambs_blur_params none = ambs_blur_default();
+        double t[MAX_RUNS];
+        int r;
+        none.sigma = 0.0f;
+        ambs_blur_plan_init(&f.blur, &none);
+        {
+            double t0;
+            for (r = 0; r < runs; ++r) {
+                t0 = now_ms();
+                ambs_blur_u8(&f.blur, f.raw, f.w, f.h, 0, f.depth, 0, f.tmp, 0, f.blurred, 0);
+                t[r] = now_ms() - t0;
+            }
+            t_id_blur = median_ms(t, runs);
+            for (r = 0; r < runs; ++r) {
+                t0 = now_ms();
+                memcpy(f.blurred, f.raw, n);
+                t[r] = now_ms() - t0;
+            }
+            t_copy = median_ms(t, runs);
+        }
+        t_id_fused = time_passes(&f, 4, 4, 1, runs);
+        f.blur = plain;
+    }
     { /* the float path on the scene's depth as floats: reference and fast, the same floats */
         float *fd = (float *)malloc(n * sizeof(float)), *fa = (float *)malloc(n * sizeof(float)),
               *fr = (float *)malloc(n * sizeof(float));
@@ -378,6 +404,9 @@ int main(int argc, char **argv)
     printf("| whole pipeline, random depth | %.2f ms | %.0fx | | | |\n", t_worst_all, t_naive / t_worst_all);
     printf("| whole pipeline fused (ambs_shade, bands of 64 rows) | %.2f ms | %.0fx | %.2f ms | %.2fx | %zu from pass by pass |\n",
            t_fused1, t_naive / t_fused1, t_fused2, t_fused1 / t_fused2, d_fused);
+    printf("| blur sigma 0 (off: the identity), ambs_blur_u8 / a memcpy of the map | %.3f ms / %.3f ms | | | | |\n",
+           t_id_blur, t_copy);
+    printf("| whole pipeline fused, sigma 0 | %.2f ms | %.0fx | | | |\n", t_id_fused, t_naive / t_id_fused);
     if (counter >= 0) {
         printf("\nInstructions a pixel (the CPU's counter, one run, one thread, the scene):");
         for (a = 0; a < COUNTED; ++a) printf("%s %s %.2f", a ? "," : "", counted[a].what, ipp[a]);
@@ -405,6 +434,10 @@ int main(int argc, char **argv)
             if (factor <= 1.0) printf("| %s | %s | %.2f%s | met |\n", t[i].what, t[i].wanted, t[i].got, t[i].unit);
             else printf("| %s | %s | %.2f%s | missed by %.2fx |\n", t[i].what, t[i].wanted, t[i].got, t[i].unit, factor);
         }
+        printf("\nSigma 0 (issue 16: the identity costs no more than a copy): ambs_blur_u8 %.2fx a memcpy of "
+               "the map (%s); ambs_shade at sigma 0 %.2fx its time at sigma 2 (%s).\n",
+               t_id_blur / t_copy, t_id_blur <= 1.25 * t_copy ? "met, within 1.25x" : "missed, above 1.25x",
+               t_id_fused / t_fused1, t_id_fused <= t_fused1 ? "met" : "missed");
         printf("\nWhere a target is missed: each of the ambient's 16 taps is 5 vector instructions per 64 "
                "pixels on AVX-512 (7 per 32 on AVX2), plus the flat test, the 16-bit finish and the edge "
                "columns; the exact Gaussian is 13 taps twice with 32-bit sums (16-bit products, pairs of "

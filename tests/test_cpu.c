@@ -69,6 +69,15 @@ static void one_right_params(ambs_ambient_params *p)
     p->offset_y = 0.0f;
 }
 
+/* Whether n bytes still hold the 0xAB a test filled them with. */
+static int untouched(const unsigned char *p, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i)
+        if (p[i] != 0xAB) return 0;
+    return 1;
+}
+
 /* ---- result strings ------------------------------------------------------- */
 
 static void test_result_strings(void)
@@ -690,6 +699,19 @@ static void test_error_blur_levels(void)
     CHECK(fabs(e.psnr_db - 10.0 * log10(255.0 * 255.0 * 4 / (2.5 * 2.5 + 1.0))) < 1e-9);
     CHECK_EQ_INT(ambs_measure_error(map, 0, ref, 0, 1, 1, &e), AMBS_OK);
     CHECK(e.psnr_db == 999.0 && e.shaded_pixels == 0);
+    {   /* a NaN reference pixel, first or later, is never lost */
+        float nan_ref[4];
+        for (i = 0; i < 4; ++i) {
+            memcpy(nan_ref, ref, sizeof nan_ref);
+            nan_ref[i] = NAN;
+            CHECK_EQ_INT(ambs_measure_error(map, 0, nan_ref, 0, 4, 1, &e), AMBS_OK);
+            CHECK(e.max_abs != e.max_abs && e.mean_abs != e.mean_abs && e.psnr_db != e.psnr_db &&
+                  e.shaded_mean_abs != e.shaded_mean_abs);
+        }
+        nan_ref[0] = NAN;
+        CHECK_EQ_INT(ambs_measure_error(map, 0, nan_ref, 0, 1, 1, &e), AMBS_OK); /* the one pixel */
+        CHECK(e.max_abs != e.max_abs && e.psnr_db != e.psnr_db && e.shaded_pixels == 1);
+    }
     for (i = 0; i < W * H; ++i) fs[i] = src[i] = (unsigned char)hash2((unsigned)i, 3u);
     for (q = 0; q < 2; ++q) {
         bp.shape = q ? AMBS_BLUR_BOX : AMBS_BLUR_GAUSSIAN;
@@ -1080,10 +1102,27 @@ static void test_blur_constant_and_identity(void)
         for (i = 0; i < W * H; ++i) CHECK_EQ_INT(out[i], v);
     }
     for (i = 0; i < W * H; ++i) src[i] = (unsigned char)hash2((unsigned)i, 3);
-    bp.sigma = 0.0f;
-    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
-    CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
-    CHECK(memcmp(src, out, sizeof src) == 0);
+    /* sigma 0, and sigma 0.01 (radius 1, weights 0, 65536, 0), plain and
+       depth-aware: the identity, as one copy (tmp never written), in both
+       passes alone and in rows with strides */
+    for (v = 0; v < 4; ++v) {
+        unsigned char depth[W * H], wide[2 * W * H];
+        for (i = 0; i < W * H; ++i) depth[i] = (unsigned char)hash2((unsigned)i, 9);
+        bp.sigma = v & 1 ? 0.01f : 0.0f;
+        bp.depth_aware = v >> 1;
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        CHECK_EQ_INT(plan.weight[plan.radius], 65536);
+        memset(tmp, 0xAB, sizeof tmp);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_OK);
+        CHECK(memcmp(src, out, sizeof src) == 0 && untouched(tmp, sizeof tmp));
+        memset(out, 0, sizeof out);
+        CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, W, H, 0, depth, 0, out, 0, 2, 7), AMBS_OK);
+        CHECK(memcmp(src + 2 * W, out + 2 * W, 5 * W) == 0 && out[0] == 0 && out[7 * W] == 0);
+        memset(wide, 0xAB, sizeof wide);
+        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, src, W, H, 0, depth, 0, wide, 2 * W, 0, H), AMBS_OK);
+        for (i = 0; i < H; ++i)
+            CHECK(memcmp(wide + 2 * W * i, src + W * i, W) == 0 && untouched(wide + 2 * W * i + W, W));
+    }
 }
 
 static void test_blur_depth_aware(void)
@@ -1483,14 +1522,6 @@ static void test_determinism(void)
 
 /* ---- bad input: the code, and nothing written --------------------------------------------- */
 
-static int untouched(const unsigned char *p, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        if (p[i] != 0xAB) return 0;
-    return 1;
-}
-
 /* ---- the fused call ----------------------------------------------------------- */
 
 /* ambs_shade against the three calls one by one: every band size (1, 2, 7,
@@ -1513,15 +1544,15 @@ static void test_shade_matches_passes(void)
     int i, mode, bad = 0;
     layered_depth(depth, W, H, 5u);
     for (i = 0; i < cs * H; ++i) colour[i] = (unsigned char)hash2((unsigned)i, 3u);
-    for (mode = 0; mode < 4; ++mode) {
+    for (mode = 0; mode < 6; ++mode) { /* 4, 5: the blur off (sigma 0), or so narrow that it is a copy */
         bp.depth_aware = mode & 1;
-        bp.sigma = mode == 3 ? 6.0f : 2.0f;
+        bp.sigma = mode == 3 ? 6.0f : mode == 4 ? 0.0f : mode == 5 ? 0.01f : 2.0f;
         cp.blend = mode == 2 ? AMBS_BLEND_OVER : AMBS_BLEND_REPLACE;
         ap.layer_spacing = mode == 3 ? 37 : 4;
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
         CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
         CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
         for (i = 0; i < cs * H; ++i) want[i] = (unsigned char)(i * 7); /* what out held before */
         CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, cs, blurred, 0, want, cs), AMBS_OK);
         for (b = 0; b < sizeof bands / sizeof bands[0]; ++b) {
@@ -1612,6 +1643,15 @@ static void test_shade_errors(void)
     d.composite = &cp;
     CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_BAD_STRENGTH);
     d.composite = NULL;
+    {   /* a half-resolution plan's offsets are for the half-size map */
+        ambs_ambient_params ap = ambs_ambient_default();
+        ambs_ambient_plan half;
+        ap.half_resolution = 1;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&half, &ap), AMBS_OK);
+        d.ambient = &half;
+        CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_HALF_RESOLUTION);
+        d.ambient = NULL;
+    }
     CHECK_EQ_INT(ambs_shade_rows(&d, 3, 2), AMBS_ERR_BAD_ROWS);
     CHECK(untouched(out, sizeof out));
     CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
@@ -1697,10 +1737,10 @@ static void test_bad_images(void)
         EXPECT_U8(ambs_ambient_u8_reference_rows(&broken, depth, W, H, 0, out, 0, 0, H), AMBS_ERR_BAD_OFFSET);
         broken = plan;
         broken.level_min = 0;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_THRESHOLD);
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.level_max = 256;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_CUTOFF);
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.layer_spacing = 0;
         EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_LAYER_SPACING);
@@ -1708,7 +1748,25 @@ static void test_bad_images(void)
         EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_LAYER_SPACING);
         broken = plan;
         broken.cutoff_q = -1;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_CUTOFF);
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        /* the hostile trial's case: cutoff_q below what level_max implies
+           (the vector path said 255, the reference a wrapped 239) */
+        broken = plan;
+        broken.cutoff_q = 100;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_U8(ambs_ambient_u8_reference_rows(&broken, depth, W, H, 0, out, 0, 0, H), AMBS_ERR_BAD_PLAN);
+        broken = plan;
+        broken.depth_scale = 2.0f;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        broken = plan;
+        broken.tap_weight = 0.5f;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        broken = plan;
+        broken.threshold = NAN;
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_NOT_FINITE);
+        broken = plan;
+        broken.cutoff = 0.5f; /* a new cutoff without its derived fields */
+        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
     }
     /* float: alignment of the pointer and of the stride */
     CHECK_EQ_INT(ambs_ambient_f32(&plan, (const float *)(const void *)((const char *)fbuf + 1), W, H,
@@ -1757,17 +1815,33 @@ static void test_bad_blur(void)
     {
         ambs_blur_plan broken = plan;
         broken.weight[0] += 1; /* no longer sums to 65536 */
-        EXPECT_BLUR(ambs_blur_u8(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_SIGMA);
+        EXPECT_BLUR(ambs_blur_u8(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.weight[0] = -broken.weight[0];
         broken.weight[1] += 2 * plan.weight[0];
-        EXPECT_BLUR(ambs_blur_u8_reference(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_SIGMA);
+        EXPECT_BLUR(ambs_blur_u8_reference(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.radius = AMBS_MAX_BLUR_RADIUS + 1;
-        EXPECT_BLUR(ambs_blur_u8_h_rows(&broken, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_BAD_SIGMA);
+        EXPECT_BLUR(ambs_blur_u8_h_rows(&broken, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.tolerance_levels = -1;
-        EXPECT_BLUR(ambs_blur_u8_v_rows(&broken, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_BAD_TOLERANCE);
+        EXPECT_BLUR(ambs_blur_u8_v_rows(&broken, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_BAD_PLAN);
+        broken = plan;
+        broken.depth_aware = 2;
+        EXPECT_BLUR(ambs_blur_u8(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        /* the hostile trial's SIGFPE: a depth-aware plan whose centre
+           weighs 0, on a pixel whose every other tap crosses a depth edge */
+        memset(&broken, 0, sizeof broken);
+        broken.radius = 1;
+        broken.weight[0] = broken.weight[2] = 32768;
+        broken.depth_aware = 1;
+        memset(depth, 0, sizeof depth);
+        depth[1] = 200;
+        EXPECT_BLUR(ambs_blur_u8(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_BLUR(ambs_blur_u8_reference(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_BLUR(ambs_blur_u8_h_rows(&broken, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_BAD_PLAN);
+        broken.depth_aware = 0; /* the plain blur has no division: allowed */
+        CHECK_EQ_INT(ambs_blur_u8(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_OK);
     }
 }
 
@@ -1803,6 +1877,18 @@ static void test_bad_composite_and_sprites(void)
     EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, &s, -1), AMBS_ERR_BAD_SPRITE);
     EXPECT_U8(ambs_draw_sprites(out, 0, out + 2, 0, W, H, &s, 1), AMBS_ERR_OVERLAP);
     EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, 0, H, &s, 1), AMBS_ERR_BAD_SIZE);
+    {   /* a sprite whose pixels lie in a target it is drawn into */
+        ambs_sprite inside = s;
+        inside.rgba = out + 4 * W; /* the colour target's second row */
+        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, &inside, 1), AMBS_ERR_OVERLAP);
+        inside.rgba = out + 4 * W * H - 1; /* its last byte only */
+        inside.width = inside.height = 1;
+        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, &inside, 1), AMBS_ERR_OVERLAP);
+        inside.rgba = depth; /* the depth target */
+        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, &inside, 1), AMBS_ERR_OVERLAP);
+        inside.rgba = out + 4 * W * (H - 1); /* just past a target of H - 1 rows: fine */
+        CHECK_EQ_INT(ambs_draw_sprites(out, 0, NULL, 0, W, H - 1, &inside, 1), AMBS_OK);
+    }
     {
         ambs_sprite two[2];
         two[0] = s;
