@@ -1260,7 +1260,7 @@ static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
     if ((plan->interleave != 0 && plan->interleave != 1) ||
         (plan->half_resolution != 0 && plan->half_resolution != 1))
         return AMBS_ERR_BAD_ARGUMENT;
-    if (plan->count < 1 || plan->count * (plan->interleave ? 4 : 1) > AMBS_MAX_SAMPLES)
+    if (plan->count < 1 || plan->count > AMBS_MAX_SAMPLES / (plan->interleave ? 4 : 1)) /* no overflow */
         return AMBS_ERR_BAD_SAMPLE_COUNT;
     for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i)
         if (plan->dx[i] < -reach || plan->dx[i] > reach || plan->dy[i] < -reach || plan->dy[i] > reach)

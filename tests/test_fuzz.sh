@@ -1,5 +1,6 @@
 #!/bin/sh
-# test_fuzz.sh - the fuzz targets in make test: the regression corpus
+# test_fuzz.sh - the fuzz targets (pnm: the image reader; params: every
+# parameter; plans: caller-edited plans) in make check: the regression corpus
 # (tests/corpus/) replayed under AddressSanitizer + UBSan with the plain
 # driver, then a short bounded libFuzzer run of each target (clang with
 # libclang-rt: .ci/run installs it). `make fuzz` runs them for longer.
@@ -9,7 +10,7 @@ secs=${2:-10}
 pass=0
 fail=0
 san="-g -O1 -fsanitize=address,undefined -fno-sanitize-recover=all"
-for t in pnm params; do
+for t in pnm params plans; do
     if ${CC:-cc} -std=c99 $san tests/fuzz/fuzz_$t.c tests/fuzz/fuzz_main.c -o "$b/replay_$t" -lm &&
        "$b/replay_$t" "tests/corpus/$t" >/dev/null; then
         pass=$((pass + 1))
