@@ -873,8 +873,12 @@ AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_
    compile log in log[0..log_size-1]. */
 AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc,
                                          char *log, int log_size);
+/* Deletes everything the context made, in its GL context (current). Like
+   free(): NULL is harmless, a second call on the same pointer is not. */
 AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *gl);
-/* (Re)creates the screen-sized textures and FBOs. */
+/* (Re)creates the screen-sized textures and FBOs; on any error (a size
+   above GL_MAX_TEXTURE_SIZE, no memory, an incomplete framebuffer) the
+   context keeps the ones it had, untouched. */
 AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *gl, int width, int height);
 AMBSHADOW_DEF unsigned int ambs_gl_texture(const ambs_gl *gl, ambs_gl_texture_id id);
 
@@ -3685,8 +3689,14 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
     X(void, UseProgram, (unsigned int program))                                            \
     X(void, Viewport, (int x, int y, int w, int h))
 
+/* Desktop GL's own, absent from GLES: may stay NULL (then unused). */
+#define AMBS__GL_DESKTOP_FUNCTIONS(X) X(void, PolygonMode, (unsigned int face, unsigned int mode))
+
 #define AMBS__GL_MEMBER(ret, name, args) ret (AMBS__APIENTRY *name) args;
-typedef struct ambs__gl_table { AMBS__GL_FUNCTIONS(AMBS__GL_MEMBER) } ambs__gl_table;
+typedef struct ambs__gl_table {
+    AMBS__GL_FUNCTIONS(AMBS__GL_MEMBER)
+    AMBS__GL_DESKTOP_FUNCTIONS(AMBS__GL_MEMBER)
+} ambs__gl_table;
 #undef AMBS__GL_MEMBER
 
 /* GL enum values (from the GL registry; the same in GL 3.3 and GLES 3.0). */
@@ -3718,6 +3728,10 @@ enum {
     AMBS__GL_CURRENT_PROGRAM = 0x8B8D, AMBS__GL_DRAW_FRAMEBUFFER_BINDING = 0x8CA6,
     AMBS__GL_READ_FRAMEBUFFER = 0x8CA8, AMBS__GL_DRAW_FRAMEBUFFER = 0x8CA9,
     AMBS__GL_READ_FRAMEBUFFER_BINDING = 0x8CAA, AMBS__GL_FRAMEBUFFER_COMPLETE = 0x8CD5,
+    /* desktop GL only */
+    AMBS__GL_FRONT_AND_BACK = 0x0408, AMBS__GL_POLYGON_MODE = 0x0B40, AMBS__GL_COLOR_LOGIC_OP = 0x0BF2,
+    AMBS__GL_UNPACK_SWAP_BYTES = 0x0CF0, AMBS__GL_UNPACK_LSB_FIRST = 0x0CF1, AMBS__GL_PACK_SWAP_BYTES = 0x0D00,
+    AMBS__GL_PACK_LSB_FIRST = 0x0D01, AMBS__GL_FILL = 0x1B02,
     AMBS__GL_COLOR_ATTACHMENT0 = 0x8CE0, AMBS__GL_COLOR_ATTACHMENT1 = 0x8CE1,
     AMBS__GL_FRAMEBUFFER = 0x8D40, AMBS__GL_RASTERIZER_DISCARD = 0x8C89
 };
@@ -4076,6 +4090,7 @@ struct ambs_gl {
     int uniform[AMBS__PROG_COUNT][AMBS__U_NAMES]; /* -1 where a program lacks it */
     unsigned int vao;
     int caller_resets_state;                 /* ambs_gl_desc's: no save/restore */
+    int desktop;                             /* desktop GL, not GLES: more state */
     unsigned int sampler;                    /* NEAREST, CLAMP_TO_EDGE: on
                                                 units 0..2 during our passes */
     int width, height;
@@ -4097,6 +4112,8 @@ typedef struct ambs__gl_state {
     int vao, array_buffer, unpack_buffer, pack_buffer, unpack[6], pack[4];
     int blend_func[4], blend_eq[2];
     unsigned char enabled[7], mask[4];
+    int swap_lsb[4], polygon_mode[2]; /* desktop GL */
+    unsigned char logic_op;
 } ambs__gl_state;
 
 static const unsigned int ambs__gl_caps[7] = {
@@ -4108,6 +4125,9 @@ static const unsigned int ambs__gl_unpack[6] = {
 static const unsigned int ambs__gl_pack[4] = {
     AMBS__GL_PACK_ALIGNMENT, AMBS__GL_PACK_ROW_LENGTH, AMBS__GL_PACK_SKIP_ROWS,
     AMBS__GL_PACK_SKIP_PIXELS};
+/* Desktop GL's pixel-store switches that reorder bytes or bits. */
+static const unsigned int ambs__gl_swap_lsb[4] = {
+    AMBS__GL_UNPACK_SWAP_BYTES, AMBS__GL_UNPACK_LSB_FIRST, AMBS__GL_PACK_SWAP_BYTES, AMBS__GL_PACK_LSB_FIRST};
 
 /* Saves the caller's state, then sets the neutral state every pass starts
    from: no blending, tests, culling, dithering (it may change bytes) or
@@ -4140,6 +4160,11 @@ static void ambs__gl_save(ambs_gl *g, ambs__gl_state *s)
     gl->GetIntegerv(AMBS__GL_BLEND_EQUATION_ALPHA, &s->blend_eq[1]);
     gl->GetBooleanv(AMBS__GL_COLOR_WRITEMASK, s->mask);
     for (i = 0; i < 7; ++i) s->enabled[i] = gl->IsEnabled(ambs__gl_caps[i]);
+    if (g->desktop) {
+        for (i = 0; i < 4; ++i) gl->GetIntegerv(ambs__gl_swap_lsb[i], &s->swap_lsb[i]);
+        s->logic_op = gl->IsEnabled(AMBS__GL_COLOR_LOGIC_OP);
+        if (gl->PolygonMode) gl->GetIntegerv(AMBS__GL_POLYGON_MODE, s->polygon_mode);
+    }
 }
 
 /* The state the passes need; saved first unless the caller resets state
@@ -4156,6 +4181,11 @@ static void ambs__gl_begin(ambs_gl *g, ambs__gl_state *s)
     gl->BindBuffer(AMBS__GL_PIXEL_PACK_BUFFER, 0);
     for (i = 0; i < 6; ++i) gl->PixelStorei(ambs__gl_unpack[i], i == 0 ? 1 : 0);
     for (i = 0; i < 4; ++i) gl->PixelStorei(ambs__gl_pack[i], i == 0 ? 1 : 0);
+    if (g->desktop) { /* byte order, logic ops and line or point polygons change every pass */
+        for (i = 0; i < 4; ++i) gl->PixelStorei(ambs__gl_swap_lsb[i], 0);
+        gl->Disable(AMBS__GL_COLOR_LOGIC_OP);
+        if (gl->PolygonMode) gl->PolygonMode(AMBS__GL_FRONT_AND_BACK, AMBS__GL_FILL);
+    }
     gl->BindVertexArray(g->vao);
 }
 
@@ -4194,6 +4224,12 @@ static void ambs__gl_end(ambs_gl *g, const ambs__gl_state *s)
         if (s->enabled[i]) gl->Enable(ambs__gl_caps[i]);
         else gl->Disable(ambs__gl_caps[i]);
     }
+    if (g->desktop) {
+        for (i = 0; i < 4; ++i) gl->PixelStorei(ambs__gl_swap_lsb[i], s->swap_lsb[i]);
+        if (s->logic_op) gl->Enable(AMBS__GL_COLOR_LOGIC_OP);
+        /* a core profile keeps one mode for both faces */
+        if (gl->PolygonMode) gl->PolygonMode(AMBS__GL_FRONT_AND_BACK, (unsigned int)s->polygon_mode[0]);
+    }
 }
 
 static ambs_result ambs__gl_load(ambs__gl_table *t, ambs_gl_loader get)
@@ -4201,6 +4237,11 @@ static ambs_result ambs__gl_load(ambs__gl_table *t, ambs_gl_loader get)
 #ifdef AMBSHADOW_GL_DIRECT
 #define AMBS__GL_DIRECT(ret, name, args) t->name = gl##name;
     AMBS__GL_FUNCTIONS(AMBS__GL_DIRECT)
+#ifdef GL_POLYGON_MODE /* desktop GL headers: glPolygonMode is declared */
+    AMBS__GL_DESKTOP_FUNCTIONS(AMBS__GL_DIRECT)
+#else
+    t->PolygonMode = NULL;
+#endif
 #undef AMBS__GL_DIRECT
     (void)get;
     return AMBS_OK;
@@ -4213,6 +4254,9 @@ static ambs_result ambs__gl_load(ambs__gl_table *t, ambs_gl_loader get)
     if (!get) return AMBS_ERR_NULL_POINTER;
     AMBS__GL_FUNCTIONS(AMBS__GL_GET)
 #undef AMBS__GL_GET
+#define AMBS__GL_GET_DESKTOP(ret, name, args) t->name = (ret (AMBS__APIENTRY *) args)get("gl" #name);
+    AMBS__GL_DESKTOP_FUNCTIONS(AMBS__GL_GET_DESKTOP)
+#undef AMBS__GL_GET_DESKTOP
     return AMBS_OK;
 #endif
 }
@@ -4403,17 +4447,52 @@ static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambie
     return slot;
 }
 
-static void ambs__gl_free_targets(ambs_gl *g)
+/* The screen-sized set: resize makes a new one beside the one in use. */
+typedef struct ambs__gl_targets {
+    unsigned int texture[AMBS_GL_TEXTURE_COUNT], fbo[AMBS_GL_TEXTURE_COUNT], fbo_sprites;
+    unsigned char *scratch;
+    int width, height;
+} ambs__gl_targets;
+
+/* Moves the context's set into t, leaving the context none. */
+static void ambs__gl_take_targets(ambs_gl *g, ambs__gl_targets *t)
 {
-    g->gl.DeleteFramebuffers(AMBS_GL_TEXTURE_COUNT, g->fbo);
-    g->gl.DeleteFramebuffers(1, &g->fbo_sprites);
-    g->gl.DeleteTextures(AMBS_GL_TEXTURE_COUNT, g->texture);
-    memset(g->fbo, 0, sizeof g->fbo);
+    memcpy(t->texture, g->texture, sizeof t->texture);
+    memcpy(t->fbo, g->fbo, sizeof t->fbo);
+    t->fbo_sprites = g->fbo_sprites;
+    t->scratch = g->scratch;
+    t->width = g->width;
+    t->height = g->height;
     memset(g->texture, 0, sizeof g->texture);
+    memset(g->fbo, 0, sizeof g->fbo);
     g->fbo_sprites = 0;
-    AMBSHADOW_FREE(g->scratch);
     g->scratch = NULL;
     g->width = g->height = 0;
+}
+
+static void ambs__gl_put_targets(ambs_gl *g, const ambs__gl_targets *t)
+{
+    memcpy(g->texture, t->texture, sizeof g->texture);
+    memcpy(g->fbo, t->fbo, sizeof g->fbo);
+    g->fbo_sprites = t->fbo_sprites;
+    g->scratch = t->scratch;
+    g->width = t->width;
+    g->height = t->height;
+}
+
+static void ambs__gl_delete_targets(const ambs__gl_table *gl, ambs__gl_targets *t)
+{
+    gl->DeleteFramebuffers(AMBS_GL_TEXTURE_COUNT, t->fbo); /* 0 names are ignored */
+    gl->DeleteFramebuffers(1, &t->fbo_sprites);
+    gl->DeleteTextures(AMBS_GL_TEXTURE_COUNT, t->texture);
+    AMBSHADOW_FREE(t->scratch);
+}
+
+static void ambs__gl_free_targets(ambs_gl *g)
+{
+    ambs__gl_targets t;
+    ambs__gl_take_targets(g, &t);
+    ambs__gl_delete_targets(&g->gl, &t);
 }
 
 AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *g)
@@ -4450,11 +4529,11 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
         AMBSHADOW_FREE(g);
         return r;
     }
-    version = desc->glsl_version;
-    if (!version) {
+    {
         const char *v = (const char *)g->gl.GetString(AMBS__GL_VERSION);
-        version = v && strstr(v, "OpenGL ES") ? "#version 300 es" : "#version 330 core";
+        g->desktop = !v || !strstr(v, "OpenGL ES");
     }
+    version = desc->glsl_version ? desc->glsl_version : g->desktop ? "#version 330 core" : "#version 300 es";
     if (strlen(version) >= sizeof g->version) {
         AMBSHADOW_FREE(g);
         return AMBS_ERR_BAD_ARGUMENT;
@@ -4539,6 +4618,7 @@ static ambs_result ambs__gl_make_targets(ambs_gl *g)
 AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *g, int width, int height)
 {
     ambs__gl_state s;
+    ambs__gl_targets old;
     ambs_result r;
     if (!g) return AMBS_ERR_NULL_POINTER;
     /* Checked before any GL call: a texture above the driver's limit would
@@ -4546,18 +4626,25 @@ AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *g, int width, int height)
     if (width <= 0 || height <= 0 || width > AMBSHADOW_MAX_DIMENSION || height > AMBSHADOW_MAX_DIMENSION ||
         width > g->max_size || height > g->max_size)
         return AMBS_ERR_BAD_SIZE;
-    ambs__gl_begin(g, &s);
-    ambs__gl_free_targets(g);
+    /* The new set is made beside the one in use, which goes only once the
+       new one is complete: on any error the context is as it was. */
+    ambs__gl_take_targets(g, &old);
     g->scratch = (unsigned char *)AMBSHADOW_MALLOC((size_t)width * (size_t)height * 4);
     if (!g->scratch) {
-        ambs__gl_end(g, &s);
+        ambs__gl_put_targets(g, &old);
         return AMBS_ERR_OUT_OF_MEMORY;
     }
     g->width = width;
     g->height = height;
+    ambs__gl_begin(g, &s);
     g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
     r = ambs__gl_make_targets(g);
-    if (r != AMBS_OK) ambs__gl_free_targets(g);
+    if (r != AMBS_OK) {
+        ambs__gl_free_targets(g);
+        ambs__gl_put_targets(g, &old);
+    } else {
+        ambs__gl_delete_targets(&g->gl, &old);
+    }
     ambs__gl_end(g, &s);
     return r;
 }
@@ -4639,6 +4726,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *g, const unsigned c
     int y;
     if (!g || !texture) return AMBS_ERR_NULL_POINTER;
     if ((r = ambs__check_image(rgba, width, height, stride, 4, 1, &st)) != AMBS_OK) return r;
+    if (width > g->max_size || height > g->max_size) return AMBS_ERR_BAD_SIZE; /* before any GL call */
     ambs__gl_begin(g, &s);
     g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
     g->gl.GenTextures(1, texture);
@@ -4789,6 +4877,15 @@ static ambs_result ambs__gl_target_rect(const ambs_gl *g, const ambs_gl_target *
     h = t->height ? t->height : fh - t->y;
     if (w <= 0 || h <= 0 || w > AMBSHADOW_MAX_DIMENSION || h > AMBSHADOW_MAX_DIMENSION) return AMBS_ERR_BAD_SIZE;
     if ((r = ambs__gl_check_name(g, t->framebuffer, 1)) != AMBS_OK) return r;
+    if (t->framebuffer) { /* drawing into an incomplete one is a GL error: refuse it instead */
+        int bound = 0;
+        unsigned int status;
+        g->gl.GetIntegerv(AMBS__GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+        g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, t->framebuffer);
+        status = g->gl.CheckFramebufferStatus(AMBS__GL_DRAW_FRAMEBUFFER);
+        g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, (unsigned int)bound);
+        if (status != AMBS__GL_FRAMEBUFFER_COMPLETE) return AMBS_ERR_GL_FRAMEBUFFER;
+    }
     out->fbo = t->framebuffer;
     out->x = t->x;
     out->y = fh - t->y - h; /* may lie partly outside: GL clips */

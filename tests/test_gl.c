@@ -7,6 +7,13 @@
    No EGL display: the test says so and fails (tests/have.sh skips it first
    where no context can open). Built with emscripten it runs in a browser
    on a WebGL2 context instead (GLES 3.0 only; tests/web/). */
+#include <stdlib.h>
+/* An allocator that fails on demand: the helpers' allocation failures
+   must leave the context as it was. */
+static int fail_allocation; /* the fail_allocation-th call from now fails */
+static void *test_malloc(size_t n) { return fail_allocation && --fail_allocation == 0 ? NULL : malloc(n); }
+#define AMBSHADOW_MALLOC(n) test_malloc(n)
+#define AMBSHADOW_FREE(p) free(p)
 #define AMBSHADOW_IMPLEMENTATION
 #include "../ambshadow.h"
 #include "../examples/scene_build.h"
@@ -50,8 +57,16 @@
     X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate) X(PFNGLCOLORMASKPROC, ColorMask) \
     X(PFNGLGETPROGRAMIVPROC, GetProgramiv) X(PFNGLCLEARCOLORPROC, ClearColor) X(PFNGLCLEARPROC, Clear)
 
+/* Desktop GL's own (not in GLES or WebGL2): loaded where they exist. */
+#ifdef __EMSCRIPTEN__
+#define TEST_GL_DESKTOP_FUNCTIONS(X)
+#else
+#define TEST_GL_DESKTOP_FUNCTIONS(X) X(PFNGLPOLYGONMODEPROC, PolygonMode) X(PFNGLLOGICOPPROC, LogicOp)
+#endif
+
 #define TEST_GL_MEMBER(type, name) type name;
-static struct { TEST_GL_FUNCTIONS(TEST_GL_MEMBER) } gl;
+static struct { TEST_GL_FUNCTIONS(TEST_GL_MEMBER) TEST_GL_DESKTOP_FUNCTIONS(TEST_GL_MEMBER) } gl;
+static int desktop; /* this context is desktop GL: its extra state is tested too */
 
 /* One GL context at a time: EGL natively, WebGL2 on the page's canvas in a
    browser. */
@@ -92,6 +107,8 @@ static int load_test_gl(void)
         return 0;                                                \
     }
     TEST_GL_FUNCTIONS(TEST_GL_LOAD)
+#define TEST_GL_LOAD_DESKTOP(type, name) gl.name = (type)loader("gl" #name);
+    TEST_GL_DESKTOP_FUNCTIONS(TEST_GL_LOAD_DESKTOP)
     return 1;
 }
 
@@ -716,6 +733,16 @@ static void snapshot(gl_snapshot *s)
     gl.ActiveTexture((GLenum)active);
     gl.GetBooleanv(GL_COLOR_WRITEMASK, s->mask);
     gl.GetFloatv(GL_COLOR_CLEAR_VALUE, s->clear);
+#ifndef __EMSCRIPTEN__
+    if (desktop) {
+        static const GLenum store[] = {GL_UNPACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST, GL_PACK_SWAP_BYTES,
+                                       GL_PACK_LSB_FIRST, GL_LOGIC_OP_MODE};
+        for (i = 0; i < sizeof store / sizeof store[0]; ++i) gl.GetIntegerv(store[i], &s->v[s->n++]);
+        s->v[s->n++] = gl.IsEnabled(GL_COLOR_LOGIC_OP);
+        gl.GetIntegerv(GL_POLYGON_MODE, &s->v[s->n]);
+        s->n += 2;
+    }
+#endif
 }
 
 static GLuint tiny_program(int es)
@@ -795,6 +822,17 @@ static void set_caller_state(caller_state *c, int es)
     gl.Enable(GL_CULL_FACE);
     gl.Disable(GL_DITHER);
     gl.Enable(GL_RASTERIZER_DISCARD);
+#ifndef __EMSCRIPTEN__
+    if (desktop) { /* bytes swapped in transfers, an inverting logic op, outlines only */
+        gl.PixelStorei(GL_UNPACK_SWAP_BYTES, 1);
+        gl.PixelStorei(GL_UNPACK_LSB_FIRST, 1);
+        gl.PixelStorei(GL_PACK_SWAP_BYTES, 1);
+        gl.PixelStorei(GL_PACK_LSB_FIRST, 1);
+        gl.Enable(GL_COLOR_LOGIC_OP);
+        gl.LogicOp(GL_INVERT);
+        gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    }
+#endif
 }
 
 static void clear_caller_state(caller_state *c)
@@ -835,6 +873,17 @@ static void clear_caller_state(caller_state *c)
     gl.PixelStorei(GL_PACK_SKIP_ROWS, 0);
     gl.Viewport(0, 0, 8, 8);
     gl.ActiveTexture(GL_TEXTURE0);
+#ifndef __EMSCRIPTEN__
+    if (desktop) {
+        gl.PixelStorei(GL_UNPACK_SWAP_BYTES, 0);
+        gl.PixelStorei(GL_UNPACK_LSB_FIRST, 0);
+        gl.PixelStorei(GL_PACK_SWAP_BYTES, 0);
+        gl.PixelStorei(GL_PACK_LSB_FIRST, 0);
+        gl.Disable(GL_COLOR_LOGIC_OP);
+        gl.LogicOp(GL_COPY);
+        gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    }
+#endif
 }
 
 static void check_state_kept(const char *what, const gl_snapshot *before)
@@ -856,7 +905,7 @@ static void check_state_kept(const char *what, const gl_snapshot *before)
 static void test_state_restored(ambs_gl *ctx, int es)
 {
     enum { W = 61, H = 37 };
-    static unsigned char depth[W * H], colour[W * H * 4], raw[W * H], got[W * H * 4];
+    static unsigned char depth[W * H], colour[W * H * 4], raw[W * H], got[W * H * 4], float_raw[W * H];
     ambs_ambient_params ap = ambs_ambient_default();
     ambs_ambient_plan plan;
     ambs_blur_params bp = ambs_blur_default();
@@ -884,6 +933,11 @@ static void test_state_restored(ambs_gl *ctx, int es)
     passes.composite = &cp;
     fpasses = passes;
     fpasses.depth_is_float = 1;
+    /* the float path from a clean state, to hold the hostile state's to */
+    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fdepth, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, &fpasses), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, float_raw, 0), AMBS_OK);
 
     set_caller_state(&c, es);
     snapshot(&before);
@@ -905,6 +959,8 @@ static void test_state_restored(ambs_gl *ctx, int es)
     KEPT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fdepth, 0));
     KEPT(ambs_gl_upload(ctx, AMBS_GL_COLOUR, colour, 0));
     KEPT(ambs_gl_ambient(ctx, &fpasses));
+    KEPT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, got, 0));
+    CHECK_SAME_BYTES("float ambient under caller state", got, float_raw, (size_t)W * H);
     KEPT(ambs_gl_ambient(ctx, &passes));
     KEPT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, got, 0));
     /* Even from this hostile state the pass gave the reference's bytes. */
@@ -924,6 +980,21 @@ static void test_state_restored(ambs_gl *ctx, int es)
     rect.x = 2;
     rect.width = rect.height = 3;
     KEPT(ambs_gl_show(ctx, AMBS_GL_AMBIENT, &rect));
+    {   /* a caller framebuffer with nothing attached: refused, nothing drawn, no GL error */
+        GLuint empty = 0;
+        gl.GenFramebuffers(1, &empty);
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, empty); /* a name becomes a framebuffer when bound */
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c.draw.fbo);
+        memset(&passes.target, 0, sizeof passes.target);
+        passes.target.framebuffer = empty;
+        passes.target.fb_width = passes.target.fb_height = 8;
+        CHECK_EQ_INT(ambs_gl_run_passes(ctx, &passes), AMBS_ERR_GL_FRAMEBUFFER);
+        check_state_kept("run_passes into an incomplete framebuffer", &before);
+        CHECK_EQ_INT(ambs_gl_composite(ctx, &passes), AMBS_ERR_GL_FRAMEBUFFER);
+        CHECK_EQ_INT(ambs_gl_show(ctx, AMBS_GL_AMBIENT, &passes.target), AMBS_ERR_GL_FRAMEBUFFER);
+        check_state_kept("composite into an incomplete framebuffer", &before);
+        gl.DeleteFramebuffers(1, &empty);
+    }
     memset(&passes.target, 0, sizeof passes.target);
     passes.target.framebuffer = c.draw.fbo;
     passes.target.fb_width = passes.target.fb_height = 8;
@@ -978,11 +1049,33 @@ static void test_errors(int es)
         GLint max = 0;
         gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
         if (max < AMBSHADOW_MAX_DIMENSION) {
+            unsigned char *wide = (unsigned char *)calloc((size_t)max + 1, 4);
+            unsigned int tex = 12345u;
             CHECK_EQ_INT(ambs_gl_resize(ctx, max + 1, 4), AMBS_ERR_BAD_SIZE);
+            CHECK(wide != NULL);
+            CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, wide, max + 1, 1, 0, &tex), AMBS_ERR_BAD_SIZE);
+            CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, wide, 1, max + 1, 4, &tex), AMBS_ERR_BAD_SIZE);
+            CHECK_EQ_INT(tex, 12345u);
             CHECK_NO_GL_ERROR();
+            free(wide);
         }
     }
     CHECK_EQ_INT(ambs_gl_resize(ctx, 1, 1), AMBS_OK);
+    {   /* a resize that fails (its allocation) leaves the context as it was */
+        static const unsigned char level[1] = {77};
+        unsigned int names[AMBS_GL_TEXTURE_COUNT];
+        int t;
+        CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, level, 0), AMBS_OK);
+        for (t = 0; t < AMBS_GL_TEXTURE_COUNT; ++t) names[t] = ambs_gl_texture(ctx, (ambs_gl_texture_id)t);
+        fail_allocation = 1;
+        CHECK_EQ_INT(ambs_gl_resize(ctx, 7, 5), AMBS_ERR_OUT_OF_MEMORY);
+        fail_allocation = 0;
+        for (t = 0; t < AMBS_GL_TEXTURE_COUNT; ++t) CHECK(names[t] == ambs_gl_texture(ctx, (ambs_gl_texture_id)t));
+        px[0] = 0;
+        CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH, px, 0), AMBS_OK); /* still 1x1, still holding 77 */
+        CHECK_EQ_INT(px[0], 77);
+        CHECK_NO_GL_ERROR();
+    }
     CHECK_EQ_INT(ambs_gl_ambient(ctx, NULL), AMBS_OK); /* NULL: every default */
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH_F32, px, 0), AMBS_ERR_BAD_ARGUMENT);
     CHECK_EQ_INT(ambs_gl_read(ctx, (ambs_gl_texture_id)99, px, 0), AMBS_ERR_BAD_ARGUMENT);
@@ -1116,6 +1209,7 @@ static int run_api(int es)
         return 0;
     }
     suite_es = es;
+    desktop = !es;
     TEST(suite_scene);
     TEST(suite_hard_cases);
     TEST(suite_float_path);
