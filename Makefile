@@ -107,7 +107,7 @@ CHECK_SUITES := \
     "test_cli_asan_ubsan|sanitizers|$(SUB) $(B)/san/ambshadow_cli && sh tests/test_cli.sh $(B)/san/ambshadow_cli test_cli_asan_ubsan" \
     "test_gl_asan_ubsan|egl sanitizers|$(SUB) $(B)/san/test_gl && ASAN_OPTIONS=detect_leaks=0 $(B)/san/test_gl test_gl_asan_ubsan" \
     "test_cpu_valgrind|valgrind|$(SUB) $(B)/vg/test_cpu && $(VALGRIND) $(B)/vg/test_cpu test_cpu_valgrind" \
-    "test_cli_valgrind|valgrind|$(SUB) $(B)/vg/ambshadow_cli && sh tests/test_cli.sh tests/valgrind_cli.sh test_cli_valgrind" \
+    "test_cli_valgrind|valgrind|$(SUB) $(B)/vg/ambshadow_cli && CLI_WRAP='$(VALGRIND)' sh tests/test_cli.sh $(B)/vg/ambshadow_cli test_cli_valgrind" \
     "test_gl_valgrind|egl valgrind|$(SUB) $(B)/vg/test_gl && AMBS_TEST_QUICK=1 MESA_SHADER_CACHE_DISABLE=true $(VALGRIND) --keep-debuginfo=yes --suppressions=tests/valgrind.supp $(B)/vg/test_gl test_gl_valgrind" \
     "test_fuzz|libfuzzer sanitizers|sh tests/test_fuzz.sh $(B) 10" \
     "test_cpu_aarch64|aarch64|$(SUB) $(B)/aarch64/test_cpu && qemu-aarch64 -L /usr/aarch64-linux-gnu $(B)/aarch64/test_cpu test_cpu_aarch64" \

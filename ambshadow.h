@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.8 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.9 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -174,9 +174,13 @@
    and sampler bound on units 0..2, VAO, array, pixel-pack and pixel-unpack
    buffers, all pack/unpack pixel-store values, blend enable, functions and
    equations, depth/stencil/scissor/cull/dither/rasterizer-discard enables
-   and the colour mask. A name the caller deleted meanwhile (e.g. a program
-   deleted while current) is left unbound. The helpers never call
-   glGetError (that would eat the caller's errors). A chain
+   and the colour mask; on desktop GL also the SWAP_BYTES and LSB_FIRST
+   pixel-store values, the COLOR_LOGIC_OP enable and the polygon mode
+   (FILL for our draws). The caller's own target keeps what only it can
+   mean: its sRGB conversion (GL_FRAMEBUFFER_SRGB) and multisampling apply
+   to the composite as to any draw there. A name the caller deleted
+   meanwhile (e.g. a program deleted while current) is left unbound. The
+   helpers never call glGetError (that would eat the caller's errors). A chain
    (ambs_gl_run_passes) saves and restores once. A caller that resets its
    own state after our calls (as sokol_gfx asks) sets
    ambs_gl_desc.caller_resets_state: then nothing is saved or restored.
@@ -231,8 +235,8 @@
    7. ERRORS
    ======================================================================
    Every call validates all of its input first and returns an ambs_result;
-   on any error it writes nothing. ambs_result_string(r) gives a readable
-   sentence. Rejected: NULL pointers, width/height <= 0 or above
+   on any error it writes nothing, and no input makes it crash.
+   ambs_result_string(r) gives a readable sentence. Rejected: NULL pointers, width/height <= 0 or above
    AMBSHADOW_MAX_DIMENSION, stride < 0 or smaller than a row, a float
    stride or pointer not aligned to float, extents that overflow size_t,
    bad row ranges, an output overlapping an input it must not, NaN or
@@ -242,12 +246,43 @@
    of that interleaved), interleave or half_resolution not 0 or 1, sample
    points outside [-1, 1], spread < 0, |offset| or spread above
    AMBS_MAX_SHIFT pixels, sigma outside 0..AMBS_MAX_BLUR_RADIUS/3,
-   depth_tolerance outside [0, 1], bad sprites. The GL
-   helpers add: a GL function missing, a shader that does not compile
-   (the log is returned with its #version line), an incomplete FBO,
-   passes before ambs_gl_resize, texture or framebuffer names GL does not
-   know, sizes above GL_MAX_TEXTURE_SIZE, rectangles outside their
-   framebuffer, a blend mode out of range.
+   depth_tolerance outside [0, 1], bad sprites, a sprite whose pixels lie
+   in a target it is drawn into (AMBS_ERR_OVERLAP: it would read what the
+   call drew).
+
+   Plans are public structs. Every call that takes one checks all of it,
+   so an edited plan is refused or gives the reference's bytes on every
+   path, never a signal (tests/fuzz/fuzz_plans.c puts random bytes in
+   every field). AMBS_ERR_BAD_PLAN where one of these rules is broken, the
+   field's own code where a value is outside its parameter's range:
+     ambs_ambient_plan: count 1..AMBS_MAX_SAMPLES (a quarter with
+       interleave); interleave and half_resolution 0 or 1; each dx, dy
+       within +-(2 AMBS_MAX_SHIFT + 1); threshold, cutoff as the params'
+       (0 <= threshold < cutoff <= 1), layer_spacing 1..255; and
+       level_min, level_max, cutoff_q, depth_scale and tap_weight exactly
+       what ambs_ambient_plan_init derives from those four. dx, dy and
+       pattern_x, pattern_y are yours to edit; change the rest through
+       ambs_ambient_plan_init.
+     ambs_blur_plan: radius 0..AMBS_MAX_BLUR_RADIUS; weight[0..2 radius]
+       each 0..65536, summing to 65536; depth_aware 0 or 1;
+       tolerance_levels 0..255; a depth-aware plan's centre weight
+       (weight[radius], the one tap always kept) above 0.
+   ambs_shade takes full-size ambient plans (a half-resolution one:
+   AMBS_ERR_HALF_RESOLUTION; run ambs_downsample_u8, ambs_ambient_u8 and
+   ambs_upsample_u8 for it). A blur plan whose centre weighs all 65536
+   (sigma 0: no blur) costs one copy (ambs_shade composites the raw
+   ambient). ambs_measure_error: a NaN in the reference gives NaN max,
+   means and PSNR.
+
+   The GL helpers add: a GL function missing, a shader that does not
+   compile (the log is returned with its #version line), an incomplete
+   framebuffer (ours, or a caller's target: AMBS_ERR_GL_FRAMEBUFFER,
+   nothing drawn), passes before ambs_gl_resize, texture or framebuffer
+   names GL does not know, sizes above GL_MAX_TEXTURE_SIZE (resize and
+   sprite textures, before any GL call), rectangles outside their
+   framebuffer, a blend mode out of range. A failed ambs_gl_resize keeps
+   the targets the context had. ambs_gl_destroy is free(): NULL is
+   harmless, a second call on one context is not.
 
    ======================================================================
    8. EXACTNESS (appendix: the formulas every path computes)
@@ -363,6 +398,15 @@
    ======================================================================
    9. REVISIONS
    ======================================================================
+     0.9 (2026-12-15)  Plans checked whole (AMBS_ERR_BAD_PLAN; section 7's
+                       rules); ambs_shade refuses half-resolution plans
+                       (AMBS_ERR_HALF_RESOLUTION); sigma 0 costs a copy;
+                       sprites inside their targets refused;
+                       ambs_measure_error keeps NaN. GL: incomplete caller
+                       framebuffers and over-size sprite textures refused, a
+                       failed resize keeps the old targets, desktop GL's
+                       byte-order, logic-op and polygon-mode state
+                       neutralised. C++ -O2 clean with -Werror.
      0.8 (2026-12-13)  AVX-512BW kernels (64 byte lanes, compares to bit
                        masks), picked at run time before AVX2;
                        AMBSHADOW_NO_AVX512. The edge columns read their
@@ -1056,7 +1100,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_NOT_FINITE:       return "a parameter is NaN or infinite";
     case AMBS_ERR_BAD_SAMPLE_COUNT: return "sample_count is not in 1..AMBS_MAX_SAMPLES (1..16 with the seed table)";
     case AMBS_ERR_BAD_SAMPLES:      return "a sample point lies outside [-1, 1]";
-    case AMBS_ERR_BAD_SPREAD:       return "spread is negative or above AMBS_MAX_SHIFT pixels";
+    case AMBS_ERR_BAD_SPREAD:       return "spread is negative or above AMBS_MAX_SHIFT pixels (256 for ambs_ambient_converged)";
     case AMBS_ERR_BAD_OFFSET:       return "offset is above AMBS_MAX_SHIFT pixels";
     case AMBS_ERR_BAD_THRESHOLD:    return "threshold is not in [0, 1)";
     case AMBS_ERR_BAD_CUTOFF:       return "cutoff is not in (threshold, 1]";

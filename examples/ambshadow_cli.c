@@ -4,7 +4,19 @@
    Writes the raw ambient (--raw), the blurred ambient (--ambient) and the
    composite of the colour image (--out) as PNG (.png) or PGM/PPM, then one
    line saying what it did (unless --quiet). Every error is one line on
-   stderr naming the value and what is allowed, and a non-zero exit. */
+   stderr naming the value and what is allowed, and a non-zero exit; the
+   inputs and parameters are checked before the outputs are.
+
+   Outputs are all or nothing: each is written to a new file beside it and
+   renamed into place only once every output is complete, so a failed run
+   leaves none of them and never removes or truncates a file it did not
+   create. Two outputs, or an output and an input, that name one file (by
+   device and inode where it exists, by resolved path where it does not)
+   are refused. */
+#if defined(__unix__) || defined(__APPLE__)
+#define _XOPEN_SOURCE 700 /* POSIX 2008 with realpath: open, fdopen, fchmod, access, getpid */
+#define CLI_POSIX 1
+#endif
 #define AMBSHADOW_IMPLEMENTATION
 #include "../ambshadow.h"
 #include "image_io.h"
@@ -16,8 +28,14 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#if defined(__unix__) || defined(__APPLE__)
+#ifdef CLI_POSIX
+#include <fcntl.h>
+#include <limits.h>
 #include <sys/stat.h>
+#include <unistd.h>
+#endif
+#ifndef PATH_MAX
+#define PATH_MAX 4096
 #endif
 
 /* Every option: the flag, its value's name ("" for none), its help. The
@@ -37,8 +55,8 @@
     X("--offset", "DX,DY", "drop offset in pixels, +y down (default 0.8,-1.8)")               \
     X("--threshold", "T", "a caster must be nearer by more than T, depth units (default 0.01)") \
     X("--cutoff", "C", "... and by less than C, depth units, (T, 1] (default 0.08)")          \
-    X("--layer-spacing", "S", "levels between your adjacent layers, 1..255 (default 4, the\n" \
-      "                        seed's: a caster 1 to 5 layers nearer casts)")                 \
+    X("--layer-spacing", "S", "levels between your adjacent layers, 1..255, 0 = 4 (default 4,\n" \
+      "                        the seed's: a caster 1 to 5 layers nearer casts)")             \
     X("--seed-shader", "", "the seed shader's UV geometry for this image size\n"              \
       "                        (a later --spread/--offset overrides it)")                     \
     X("--float", "", "run the float ambient path on the same depth")                          \
@@ -47,7 +65,7 @@
     X("--tolerance", "T", "depth-aware tolerance, depth units 0..1 (default 0.01)")           \
     X("--strength", "S", "composite strength, (0, 1] (default 1)")                            \
     X("--tint", "R,G,B", "shadow colour, 0..255 each (default 0,0,0)")                        \
-    X("--raw", "FILE", "write the raw ambient map (.pgm or .png)")                            \
+    X("--raw", "FILE", "write the raw ambient map (.pgm or .png; a file, not -)")             \
     X("--ambient", "FILE", "write the blurred ambient map (.pgm or .png)")                    \
     X("--out", "FILE", "write the composite (.ppm or .png; needs COLOUR)")                    \
     X("--quiet", "", "print nothing on success")                                              \
@@ -57,7 +75,8 @@ static void print_usage(void)
 {
     fputs("usage: ambshadow_cli [options] DEPTH.pgm [COLOUR.ppm|COLOUR.pam]\n"
           "Ambient shadows from an 8-bit depth map (255 = nearest); the composite darkens\n"
-          "COLOUR by them. Depth and colour are binary PGM/PPM/PAM, maxval 255.\n",
+          "COLOUR by them. Depth and colour are binary PGM/PPM/PAM files, maxval 255\n"
+          "(standard input and output are not read or written).\n",
           stdout);
 #define CLI_USAGE(flag, value, help) printf("  %-22s%s\n", flag " " value, help);
     CLI_OPTIONS(CLI_USAGE)
@@ -91,7 +110,8 @@ static int parse_float(const char *s, float *out)
     double v;
     errno = 0;
     v = strtod(s, &end);
-    if (end == s || *end || errno || !(v == v) || v > 1e30 || v < -1e30) return 0;
+    if (end == s || *end || !(v == v) || v > 1e30 || v < -1e30) return 0;
+    if (errno == ERANGE && !(v > -1.0 && v < 1.0)) return 0; /* overflow; underflow is a tiny number */
     *out = (float)v;
     return 1;
 }
@@ -129,17 +149,6 @@ static int ends_with(const char *s, const char *tail)
     return 1;
 }
 
-/* Whether two paths name the same file: the same string, or (on POSIX)
-   the same device and inode. */
-static int same_file(const char *a, const char *b)
-{
-#if defined(__unix__) || defined(__APPLE__)
-    struct stat sa, sb;
-    if (stat(a, &sa) == 0 && stat(b, &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
-#endif
-    return strcmp(a, b) == 0;
-}
-
 typedef struct options {
     const char *depth_path, *colour_path, *raw_path, *ambient_path, *out_path;
     int use_float, seed_shader, have_spread, have_offset, quiet;
@@ -149,31 +158,6 @@ typedef struct options {
     ambs_blur_params blur;
     ambs_composite_params composite;
 } options;
-
-/* An output path: a file type the CLI writes for that output, and not one
-   of the inputs or of the other outputs. */
-static int check_output(const options *o, const char *flag, const char *path, int colour)
-{
-    const char *inputs[2];
-    const char *outputs[3];
-    int i;
-    inputs[0] = o->depth_path;
-    inputs[1] = o->colour_path;
-    outputs[0] = o->raw_path;
-    outputs[1] = o->ambient_path;
-    outputs[2] = o->out_path;
-    if (!path) return 0;
-    if (!ends_with(path, ".png") && !ends_with(path, colour ? ".ppm" : ".pgm"))
-        return fail(colour ? "%s %s: writes .png or .ppm files only" : "%s %s: writes .png or .pgm files only",
-                    flag, path);
-    for (i = 0; i < 2; ++i)
-        if (inputs[i] && same_file(path, inputs[i]))
-            return fail("%s %s: is an input file; refusing to overwrite it", flag, path);
-    for (i = 0; i < 3; ++i)
-        if (outputs[i] && outputs[i] != path && strcmp(outputs[i], path) == 0)
-            return fail("%s %s: is named for two outputs", flag, path);
-    return 0;
-}
 
 /* Returns 0 to go on, 1 after --help, 2 on a bad flag (message printed). */
 static int parse_args(int argc, char **argv, options *o)
@@ -223,8 +207,8 @@ static int parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(a, "--cutoff")) {
             if (!parse_float(v, &o->ambient.cutoff)) return fail("--cutoff %s: needs a number in (threshold, 1]", v);
         } else if (!strcmp(a, "--layer-spacing")) {
-            if (!parse_int(v, 1, 255, &o->ambient.layer_spacing))
-                return fail("--layer-spacing %s: needs an integer 1..255 (depth levels between layers)", v);
+            if (!parse_int(v, 0, 255, &o->ambient.layer_spacing))
+                return fail("--layer-spacing %s: needs an integer 0..255 (depth levels between layers; 0 = 4)", v);
         } else if (!strcmp(a, "--blur")) {
             if (!parse_float(v, &o->blur.sigma)) return fail("--blur %s: needs a number 0..21.3 (pixels)", v);
         } else if (!strcmp(a, "--tolerance")) {
@@ -270,14 +254,7 @@ static int parse_args(int argc, char **argv, options *o)
         if (with_value) ++i;
     }
     if (!o->depth_path) return fail("no depth map given (try --help)");
-    if (!o->raw_path && !o->ambient_path && !o->out_path)
-        return fail("nothing to write: give --raw, --ambient or --out");
-    if (o->out_path && !o->colour_path) return fail("--out %s: needs a colour image after the depth map", o->out_path);
-    if (o->use_float && o->half) return fail("--float --half-res: the float path has no half resolution");
-    if (check_output(o, "--raw", o->raw_path, 0) || check_output(o, "--ambient", o->ambient_path, 0) ||
-        check_output(o, "--out", o->out_path, 1))
-        return 2;
-    return 0;
+    return 0; /* the inputs, the parameters, then the outputs: run() checks them in that order */
 }
 
 /* One line for a rejected parameter set: the value given and what is
@@ -340,54 +317,240 @@ static ambs_result ambient_half(const ambs_ambient_plan *plan, const img *depth,
     return r;
 }
 
-/* --report: the passes' times and the error of the raw and blurred maps
-   against the converged reference (blurred by the Gaussian of the chosen
-   sigma: the look every setting approximates). */
-static int report(const options *o, const img *depth, const unsigned char *raw, const unsigned char *blurred,
-                  float sigma, double t_ambient, double t_blur, double t_composite)
+/* --report's measurement: the error of the raw and blurred maps against
+   the converged reference (blurred by the Gaussian of the chosen sigma: the
+   look every setting approximates). Computed before anything is written,
+   so that a report that cannot be made leaves no output behind. */
+typedef struct report_data { ambs_error e[2]; } report_data;
+
+static int measure_report(const options *o, const img *depth, const unsigned char *raw, const unsigned char *blurred,
+                          float sigma, report_data *rd)
 {
-    int w = depth->width, h = depth->height, k;
+    int w = depth->width, h = depth->height;
     size_t n = (size_t)w * (size_t)h;
     float *conv = (float *)malloc(n * sizeof(float)), *tmp = (float *)malloc(n * sizeof(float));
     float *conv_blurred = (float *)malloc(n * sizeof(float));
     ambs_blur_params bp = ambs_blur_default();
     ambs_blur_plan gauss;
-    ambs_error e[2];
     ambs_result r = AMBS_ERR_OUT_OF_MEMORY;
     bp.sigma = sigma;
     if (conv && tmp && conv_blurred && (r = ambs_ambient_converged(&o->ambient, depth->pixels, w, h, 0, conv, 0)) == AMBS_OK &&
         (r = ambs_blur_plan_init(&gauss, &bp)) == AMBS_OK &&
         (r = ambs_blur_f32(&gauss, conv, w, h, 0, tmp, 0, conv_blurred, 0)) == AMBS_OK &&
-        (r = ambs_measure_error(raw, 0, conv, 0, w, h, &e[0])) == AMBS_OK)
-        r = ambs_measure_error(blurred, 0, conv_blurred, 0, w, h, &e[1]);
+        (r = ambs_measure_error(raw, 0, conv, 0, w, h, &rd->e[0])) == AMBS_OK)
+        r = ambs_measure_error(blurred, 0, conv_blurred, 0, w, h, &rd->e[1]);
     free(conv);
     free(tmp);
     free(conv_blurred);
-    if (r != AMBS_OK) {
-        fprintf(stderr, "ambshadow_cli: --report: %s\n", ambs_result_string(r));
-        return 0;
-    }
-    printf("report: %dx%d, %d taps a pixel%s%s (%s); ambient %.2f ms, blur %.2f ms, composite %.2f ms\n", w, h,
-           o->ambient.sample_count, o->ambient.interleave ? ", interleaved" : "",
+    if (r != AMBS_OK) fprintf(stderr, "ambshadow_cli: --report: %s\n", ambs_result_string(r));
+    return r == AMBS_OK;
+}
+
+static void print_report(const options *o, const img *depth, const report_data *rd, double t_ambient,
+                         double t_blur, double t_composite)
+{
+    int k;
+    printf("report: %dx%d, %d taps a pixel%s%s (%s); ambient %.2f ms, blur %.2f ms, composite %.2f ms\n",
+           depth->width, depth->height, o->ambient.sample_count, o->ambient.interleave ? ", interleaved" : "",
            o->ambient.half_resolution ? ", half resolution" : "", ambs_cpu_path(), t_ambient, t_blur, t_composite);
     printf("report: error against the converged reference, in levels of 255:\n");
     for (k = 0; k < 2; ++k)
         printf("report:   %-8s max %.1f, mean %.3f, PSNR %.1f dB, mean over the %ld shaded pixels %.3f\n",
-               k ? "blurred" : "raw", e[k].max_abs, e[k].mean_abs, e[k].psnr_db, e[k].shaded_pixels,
-               e[k].shaded_mean_abs);
-    return 1;
+               k ? "blurred" : "raw", rd->e[k].max_abs, rd->e[k].mean_abs, rd->e[k].psnr_db, rd->e[k].shaded_pixels,
+               rd->e[k].shaded_mean_abs);
 }
 
 static double ms_since(clock_t t0) { return 1000.0 * (double)(clock() - t0) / CLOCKS_PER_SEC; }
 
-/* Writes one output; on failure says which file and why. */
-static int write_output(const char *path, const unsigned char *pixels, int w, int h, int channels)
+/* ---- files ------------------------------------------------------------------ */
+
+/* What names a file, for telling whether two paths are one file: its
+   device and inode where it exists; else (POSIX) the resolved path of its
+   directory joined with its own name; elsewhere the path as given. */
+typedef struct file_id {
+    int exists;
+#ifdef CLI_POSIX
+    dev_t dev;
+    ino_t ino;
+#endif
+    char where[2 * PATH_MAX + 8]; /* a directory (PATH_MAX), "/", a name */
+} file_id;
+
+static void identify(const char *path, file_id *id)
 {
-    errno = 0;
-    if (img_write_any(path, pixels, w, h, channels)) return 1;
-    fprintf(stderr, "ambshadow_cli: cannot write %s: %s\n", path, errno ? strerror(errno) : "write failed");
-    remove(path); /* no half-written file */
+#ifdef CLI_POSIX
+    struct stat st;
+    char dir[PATH_MAX], resolved[PATH_MAX];
+    const char *slash = strrchr(path, '/'), *base = slash ? slash + 1 : path;
+    memset(id, 0, sizeof *id);
+    if (stat(path, &st) == 0) {
+        id->exists = 1;
+        id->dev = st.st_dev;
+        id->ino = st.st_ino;
+        return;
+    }
+    if (!slash) snprintf(dir, sizeof dir, ".");
+    else if (slash == path) snprintf(dir, sizeof dir, "/");
+    else snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+    snprintf(id->where, sizeof id->where, "%s/%s", realpath(dir, resolved) ? resolved : dir, base);
+#else
+    memset(id, 0, sizeof *id);
+    snprintf(id->where, sizeof id->where, "%s", path);
+#endif
+}
+
+static int same_file(const file_id *a, const file_id *b)
+{
+    if (a->exists != b->exists) return 0;
+#ifdef CLI_POSIX
+    if (a->exists) return a->dev == b->dev && a->ino == b->ino;
+#endif
+    return strcmp(a->where, b->where) == 0;
+}
+
+/* One output: where it goes, what it holds, and the new file it is written
+   to first (temp[0] == 0 until that file exists). */
+typedef struct output {
+    const char *flag, *path;
+    int colour; /* RGBA composite, else one-channel map */
+    const unsigned char *pixels;
+    char temp[PATH_MAX + 512];
+} output;
+
+/* Says why an output cannot be written; errno holds the reason. */
+static int cannot_write(const output *out)
+{
+    fprintf(stderr, "ambshadow_cli: cannot write %s: %s\n", out->path, errno ? strerror(errno) : "write failed");
     return 0;
+}
+
+/* Creates out's new file beside out->path (a name no file has: created
+   exclusively) and writes the image into it. The final path is checked
+   first: a directory or a file this user may not write is an error, as
+   it would be for a program writing it in place. */
+static int write_temp(output *out, int w, int h)
+{
+    FILE *f;
+    int ok;
+#ifdef CLI_POSIX
+    struct stat st;
+    const char *slash = strrchr(out->path, '/');
+    int k, fd = -1, exists;
+    mode_t mode = 0666; /* less the umask, as any new file */
+    errno = 0;
+    exists = stat(out->path, &st) == 0;
+    if (exists && S_ISDIR(st.st_mode)) {
+        errno = EISDIR;
+        return cannot_write(out);
+    }
+    if (exists && access(out->path, W_OK) != 0) return cannot_write(out);
+    if (exists) mode = st.st_mode & 07777; /* a replaced file keeps its mode */
+    for (k = 0; k < 100 && fd < 0; ++k) {
+        snprintf(out->temp, sizeof out->temp, "%.*s.%s.ambs-%ld-%d.tmp", slash ? (int)(slash + 1 - out->path) : 0,
+                 out->path, slash ? slash + 1 : out->path, (long)getpid(), k);
+        errno = 0;
+        fd = open(out->temp, O_WRONLY | O_CREAT | O_EXCL, mode);
+        if (fd < 0 && errno != EEXIST) break;
+    }
+    if (fd < 0) {
+        out->temp[0] = 0;
+        return cannot_write(out);
+    }
+    if (exists) fchmod(fd, mode); /* open applied the umask */
+    f = fdopen(fd, "wb");
+    if (!f) {
+        close(fd);
+        remove(out->temp);
+        out->temp[0] = 0;
+        return cannot_write(out);
+    }
+#else
+    snprintf(out->temp, sizeof out->temp, "%s.ambs-tmp", out->path);
+    errno = 0;
+    f = fopen(out->temp, "wb");
+    if (!f) {
+        out->temp[0] = 0;
+        return cannot_write(out);
+    }
+#endif
+    errno = 0;
+    ok = img_write_any(f, img_is_png_path(out->path), out->pixels, w, h, out->colour ? 4 : 1);
+    ok = fclose(f) == 0 && ok;
+    return ok ? 1 : cannot_write(out);
+}
+
+/* Every output or none: each written to its new file, then all renamed
+   into place. On failure the new files go and the old ones stay as they
+   were (a rename within one directory does not fail once its file is
+   written, short of the disk going away mid-run). */
+static int write_outputs(output *outs, int n, int w, int h)
+{
+    int i, ok = 1;
+    for (i = 0; i < n && ok; ++i) ok = write_temp(&outs[i], w, h);
+    for (i = 0; i < n && ok; ++i) {
+#ifndef CLI_POSIX
+        remove(outs[i].path); /* rename does not replace a file everywhere */
+#endif
+        errno = 0;
+        if (rename(outs[i].temp, outs[i].path) == 0) outs[i].temp[0] = 0;
+        else ok = cannot_write(&outs[i]);
+    }
+    for (i = 0; i < n; ++i)
+        if (outs[i].temp[0]) remove(outs[i].temp); /* only files this run created */
+    return ok;
+}
+
+/* An output's name: the file type it writes, a file (not "-"), and no
+   other input's or output's file. */
+static int check_outputs(const options *o, output *outs, int n)
+{
+    const char *inputs[2];
+    file_id ids[5], in_ids[2];
+    int i, j;
+    inputs[0] = o->depth_path;
+    inputs[1] = o->colour_path;
+    for (i = 0; i < 2; ++i)
+        if (inputs[i]) identify(inputs[i], &in_ids[i]);
+    for (i = 0; i < n; ++i) {
+        const char *path = outs[i].path, *flag = outs[i].flag;
+        if (!strcmp(path, "-")) return fail("%s -: writing to standard output is not supported; give a file name", flag);
+        if (!ends_with(path, ".png") && !ends_with(path, outs[i].colour ? ".ppm" : ".pgm"))
+            return fail(outs[i].colour ? "%s %s: writes .png or .ppm files only" : "%s %s: writes .png or .pgm files only",
+                        flag, path);
+        identify(path, &ids[i]);
+        for (j = 0; j < 2; ++j)
+            if (inputs[j] && same_file(&ids[i], &in_ids[j]))
+                return fail("%s %s: is an input file (%s); refusing to overwrite it", flag, path, inputs[j]);
+        for (j = 0; j < i; ++j)
+            if (same_file(&ids[i], &ids[j]))
+                return fail("%s %s: names the same file as %s %s", flag, path, outs[j].flag, outs[j].path);
+    }
+    return 0;
+}
+
+/* An input file, or why not. */
+static int load_input(const char *path, img *im)
+{
+    char err[256];
+    memset(im, 0, sizeof *im);
+    if (!strcmp(path, "-")) {
+        fprintf(stderr, "ambshadow_cli: -: reading standard input is not supported; give a file name\n");
+        return 0;
+    }
+    if (img_load_pnm(path, im, err, sizeof err)) return 1;
+    fprintf(stderr, "ambshadow_cli: %s: %s\n", path, err);
+    return 0;
+}
+
+/* The composite's parameters, by the library's own check on one pixel:
+   refused before anything runs, whether or not --out is given. */
+static int composite_params_ok(const options *o)
+{
+    static const unsigned char px[4] = {0, 0, 0, 255}, one = 255;
+    unsigned char out[4];
+    ambs_result r = ambs_composite(&o->composite, px, 1, 1, 0, &one, 0, out, 0);
+    if (r != AMBS_OK) explain(r, o);
+    return r == AMBS_OK;
 }
 
 static int run(const options *o_in)
@@ -395,20 +558,19 @@ static int run(const options *o_in)
     options o = *o_in;
     img depth, colour;
     unsigned char *raw = NULL, *tmp = NULL, *blurred = NULL, *rgba = NULL, *final_rgba = NULL;
-    char err[256];
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
     ambs_result r = AMBS_OK;
-    int status = 1, w, h;
+    output outs[3];
+    report_data rd;
+    int status = 1, w, h, n_out = 0;
     size_t n, i, shaded = 0;
     double t_ambient, t_blur, t_composite = 0.0;
     float reference_sigma;
     clock_t t0;
     memset(&colour, 0, sizeof colour);
-    if (!img_load_pnm(o.depth_path, &depth, err, sizeof err)) {
-        fprintf(stderr, "ambshadow_cli: %s: %s\n", o.depth_path, err);
-        return 1;
-    }
+    /* 1. the inputs */
+    if (!load_input(o.depth_path, &depth)) return 1;
     w = depth.width;
     h = depth.height;
     n = (size_t)w * (size_t)h;
@@ -418,16 +580,14 @@ static int run(const options *o_in)
         goto done;
     }
     if (o.colour_path) {
-        if (!img_load_pnm(o.colour_path, &colour, err, sizeof err)) {
-            fprintf(stderr, "ambshadow_cli: %s: %s\n", o.colour_path, err);
-            goto done;
-        }
+        if (!load_input(o.colour_path, &colour)) goto done;
         if (colour.width != w || colour.height != h || colour.channels == 1) {
             fprintf(stderr, "ambshadow_cli: %s: %dx%d with %d channel(s); needs RGB or RGBA of the depth map's %dx%d\n",
                     o.colour_path, colour.width, colour.height, colour.channels, w, h);
             goto done;
         }
     }
+    /* 2. the parameters */
     if (o.seed_shader) {
         ambs_ambient_params seed = ambs_ambient_seed_shader(w, h);
         o.ambient.spread_x = seed.spread_x;
@@ -454,9 +614,29 @@ static int run(const options *o_in)
     if (o.box) o.blur.shape = AMBS_BLUR_BOX;
     reference_sigma = o.blur.sigma; /* the look the report measures against */
     if (o.no_blur) o.blur.sigma = 0.0f;
+    if (o.use_float && o.half) {
+        fail("--float --half-res: the float path has no half resolution");
+        status = 2;
+        goto done;
+    }
     if ((r = ambs_ambient_plan_init(&plan, &o.ambient)) != AMBS_OK ||
         (r = ambs_blur_plan_init(&blur, &o.blur)) != AMBS_OK) {
         explain(r, &o);
+        goto done;
+    }
+    if (!composite_params_ok(&o)) goto done;
+    if (o.report && (o.ambient.spread_x > 256.0f || o.ambient.spread_y > 256.0f)) {
+        fprintf(stderr, "ambshadow_cli: --report --spread %g,%g: the converged reference takes spreads up to 256 pixels\n",
+                o.ambient.spread_x, o.ambient.spread_y);
+        goto done;
+    }
+    /* 3. the outputs */
+    if (!o.raw_path && !o.ambient_path && !o.out_path) {
+        status = fail("nothing to write: give --raw, --ambient or --out");
+        goto done;
+    }
+    if (o.out_path && !o.colour_path) {
+        status = fail("--out %s: needs a colour image after the depth map", o.out_path);
         goto done;
     }
     raw = (unsigned char *)malloc(n);
@@ -466,6 +646,15 @@ static int run(const options *o_in)
         fprintf(stderr, "ambshadow_cli: out of memory for a %dx%d image\n", w, h);
         goto done;
     }
+    memset(outs, 0, sizeof outs);
+    if (o.raw_path) outs[n_out].flag = "--raw", outs[n_out].path = o.raw_path, outs[n_out++].pixels = raw;
+    if (o.ambient_path) outs[n_out].flag = "--ambient", outs[n_out].path = o.ambient_path, outs[n_out++].pixels = blurred;
+    if (o.out_path) outs[n_out].flag = "--out", outs[n_out].path = o.out_path, outs[n_out++].colour = 1;
+    if (check_outputs(&o, outs, n_out)) {
+        status = 2;
+        goto done;
+    }
+    /* 4. the work, all of it before the first file */
     t0 = clock();
     r = o.use_float ? ambient_via_float(&plan, &depth, raw)
         : o.half    ? ambient_half(&plan, &depth, raw)
@@ -495,13 +684,13 @@ static int run(const options *o_in)
             goto done;
         }
         t_composite = ms_since(t0);
+        outs[n_out - 1].pixels = final_rgba;
     }
-    if ((o.raw_path && !write_output(o.raw_path, raw, w, h, 1)) ||
-        (o.ambient_path && !write_output(o.ambient_path, blurred, w, h, 1)) ||
-        (o.out_path && !write_output(o.out_path, final_rgba, w, h, 4)))
-        goto done;
+    if (o.report && !measure_report(&o, &depth, raw, blurred, reference_sigma, &rd)) goto done;
+    /* 5. the files, all or none */
+    if (!write_outputs(outs, n_out, w, h)) goto done;
     for (i = 0; i < n; ++i) shaded += blurred[i] < 255;
-    if (o.report && !report(&o, &depth, raw, blurred, reference_sigma, t_ambient, t_blur, t_composite)) goto done;
+    if (o.report) print_report(&o, &depth, &rd, t_ambient, t_blur, t_composite);
     if (!o.quiet)
         printf("ambshadow_cli: %s %dx%d: ambient %.1f ms, blur %.1f ms, composite %.1f ms; "
                "%.1f%% of pixels shaded; wrote%s%s%s%s%s%s\n",

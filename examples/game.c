@@ -125,7 +125,7 @@ static int save_window(const char *path, int fb_w, int fb_h)
         for (y = 0; y < fb_h; ++y) /* GL's rows run bottom-up */
             memcpy(flipped + (size_t)y * (size_t)fb_w * 4, px + (size_t)(fb_h - 1 - y) * (size_t)fb_w * 4,
                    (size_t)fb_w * 4);
-        ok = img_write_any(path, flipped, fb_w, fb_h, 4);
+        ok = img_write_path(path, flipped, fb_w, fb_h, 4);
     }
     free(px);
     free(flipped);

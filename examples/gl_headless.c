@@ -129,7 +129,7 @@ int main(int argc, char **argv)
     for (y = 0; y < H; ++y) /* GL row 0 is the bottom */
         read_pixels(0, H - 1 - y, W, 1, GL_RGBA, GL_UNSIGNED_BYTE, gpu + (size_t)y * W * 4);
     bind_fbo(GL_READ_FRAMEBUFFER, 0);
-    if (!img_write_png(out, gpu, W, H, 4)) {
+    if (!img_write_path(out, gpu, W, H, 4)) {
         fprintf(stderr, "gl_headless: cannot write %s\n", out);
         goto done;
     }

@@ -2,12 +2,15 @@
    and writing, and an uncompressed (stored-deflate) PNG writer.
    Single header for the examples and tests only; not part of ambshadow.h.
 
-   img_read_pnm parses P5 (PGM), P6 (PPM) and P7 (PAM) with maxval 255 from
-   memory, so a fuzzer can drive it; it rejects anything else with a
-   one-line reason and never reads past the buffer. */
+   img_read_pnm parses P5 (PGM), P6 (PPM) and P7 (PAM: GRAYSCALE, RGB or
+   RGB_ALPHA) with maxval 255 from memory, so a fuzzer can drive it; it
+   rejects anything else with a one-line reason naming what it found, and
+   never reads past the buffer. The writers write to an open FILE, or to a
+   path (the _path forms). */
 #ifndef IMAGE_IO_H
 #define IMAGE_IO_H
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -93,22 +96,67 @@ static inline long img__parse_long(const char *s)
     return digits ? v : -1;
 }
 
+/* One numeric PAM field; its text is reported if it is not a number. */
+static inline int img__pam_number(const char *key, const char *value, long *out, char *err, size_t errlen)
+{
+    *out = img__parse_long(value);
+    if (*out >= 0) return 1;
+    if (err && errlen) snprintf(err, errlen, "PAM %s '%s' is not a whole number", key, value);
+    return 0;
+}
+
+/* The channels a PAM TUPLTYPE means, 0 for one this reader does not take. */
+static inline long img__tupltype_depth(const char *t)
+{
+    if (!strcmp(t, "GRAYSCALE")) return 1;
+    if (!strcmp(t, "RGB")) return 3;
+    if (!strcmp(t, "RGB_ALPHA")) return 4;
+    return 0;
+}
+
 static inline int img__pam_header(img__cursor *c, long *w, long *h, long *depth, long *maxval,
                            char *err, size_t errlen)
 {
-    char key[16], value[64];
-    *w = *h = *depth = *maxval = -1;
+    static const char *const names[4] = {"WIDTH", "HEIGHT", "DEPTH", "MAXVAL"};
+    long *fields[4];
+    char key[16], value[64], tupltype[64] = "";
+    int i;
+    fields[0] = w;
+    fields[1] = h;
+    fields[2] = depth;
+    fields[3] = maxval;
+    *w = *h = *depth = *maxval = -1; /* -1: not given */
     for (;;) {
         if (!img__pam_line(c, key, sizeof key, value, sizeof value))
             return img__fail(err, errlen, "truncated PAM header (no ENDHDR)");
-        if (!strcmp(key, "ENDHDR")) return 1;
-        if (!strcmp(key, "WIDTH")) *w = img__parse_long(value);
-        else if (!strcmp(key, "HEIGHT")) *h = img__parse_long(value);
-        else if (!strcmp(key, "DEPTH")) *depth = img__parse_long(value);
-        else if (!strcmp(key, "MAXVAL")) *maxval = img__parse_long(value);
-        else if (!strcmp(key, "TUPLTYPE") || key[0] == 0) continue;
-        else return img__fail(err, errlen, "unknown PAM header field");
+        if (!strcmp(key, "ENDHDR")) break;
+        for (i = 0; i < 4 && strcmp(key, names[i]); ++i) {}
+        if (i < 4) {
+            if (!img__pam_number(key, value, fields[i], err, errlen)) return 0;
+        } else if (!strcmp(key, "TUPLTYPE")) {
+            snprintf(tupltype, sizeof tupltype, "%s", value);
+        } else if (key[0] != 0) {
+            if (err && errlen) snprintf(err, errlen, "unknown PAM header field %s", key);
+            return 0;
+        }
     }
+    for (i = 0; i < 4; ++i)
+        if (*fields[i] < 0) {
+            if (err && errlen) snprintf(err, errlen, "PAM header has no %s", names[i]);
+            return 0;
+        }
+    if (tupltype[0]) {
+        long want = img__tupltype_depth(tupltype);
+        if (!want) {
+            if (err && errlen) snprintf(err, errlen, "PAM TUPLTYPE %s: only GRAYSCALE, RGB and RGB_ALPHA are read", tupltype);
+            return 0;
+        }
+        if (want != *depth) {
+            if (err && errlen) snprintf(err, errlen, "PAM TUPLTYPE %s needs DEPTH %ld, the header says %ld", tupltype, want, *depth);
+            return 0;
+        }
+    }
+    return 1;
 }
 
 /* Parses a whole PNM file held in memory. On success fills *out (free
@@ -134,6 +182,8 @@ static inline int img_read_pnm(const unsigned char *data, size_t size, img *out,
         h = img__number(&c);
         maxval = img__number(&c);
         if (w < 0 || h < 0 || maxval < 0) return img__fail(err, errlen, "malformed PNM header");
+        if (c.p < c.end && *c.p == '#') /* a comment right after maxval: its newline ends the header */
+            while (c.p < c.end && *c.p != '\n') c.p++;
         if (c.p >= c.end || !img__space(*c.p)) return img__fail(err, errlen, "malformed PNM header");
         c.p++; /* exactly one whitespace byte before the raster */
     }
@@ -156,14 +206,23 @@ static inline int img_read_pnm(const unsigned char *data, size_t size, img *out,
 }
 
 /* Reads a whole file (at most IMG_MAX_FILE_BYTES) and parses it. */
+/* "what: the system's reason" (errno), e.g. "cannot open: No such file or directory". */
+static inline int img__fail_errno(char *err, size_t errlen, const char *what)
+{
+    if (err && errlen) snprintf(err, errlen, "%s: %s", what, errno ? strerror(errno) : "unknown error");
+    return 0;
+}
+
 static inline int img_load_pnm(const char *path, img *out, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "rb");
+    FILE *f;
     unsigned char *buf = NULL;
     size_t size = 0, cap = 0;
     int ok;
     memset(out, 0, sizeof *out);
-    if (!f) return img__fail(err, errlen, "cannot open file");
+    errno = 0;
+    f = fopen(path, "rb");
+    if (!f) return img__fail_errno(err, errlen, "cannot open");
     for (;;) {
         size_t n;
         if (size == cap) {
@@ -182,33 +241,25 @@ static inline int img_load_pnm(const char *path, img *out, char *err, size_t err
             }
             buf = grown;
         }
+        errno = 0;
         n = fread(buf + size, 1, cap - size, f);
         size += n;
         if (n == 0) break;
     }
-    ok = !ferror(f);
+    ok = !ferror(f); /* a directory opens, then fails here: "Is a directory" */
+    if (!ok) img__fail_errno(err, errlen, "cannot read");
     fclose(f);
-    ok = ok ? img_read_pnm(buf, size, out, err, errlen) : img__fail(err, errlen, "read error");
+    if (ok) ok = img_read_pnm(buf, size, out, err, errlen);
     free(buf);
     return ok;
 }
 
-static inline int img__write_all(const char *path, const void *head, size_t head_len, const void *body,
-                          size_t body_len)
+/* Writes P5 (1 channel) or P6 (3 channels) from packed pixels to f. */
+static inline int img_write_pnm(FILE *f, const unsigned char *pixels, int w, int h, int channels)
 {
-    FILE *f = fopen(path, "wb");
-    int ok;
-    if (!f) return 0;
-    ok = fwrite(head, 1, head_len, f) == head_len && fwrite(body, 1, body_len, f) == body_len;
-    return fclose(f) == 0 && ok;
-}
-
-/* Writes P5 (1 channel) or P6 (3 channels) from packed pixels. */
-static inline int img_write_pnm(const char *path, const unsigned char *pixels, int w, int h, int channels)
-{
-    char head[64];
-    int n = snprintf(head, sizeof head, "P%c\n%d %d\n255\n", channels == 1 ? '5' : '6', w, h);
-    return img__write_all(path, head, (size_t)n, pixels, (size_t)w * (size_t)h * (size_t)channels);
+    size_t body = (size_t)w * (size_t)h * (size_t)channels;
+    return fprintf(f, "P%c\n%d %d\n255\n", channels == 1 ? '5' : '6', w, h) > 0 &&
+           fwrite(pixels, 1, body, f) == body;
 }
 
 static inline unsigned long img__crc(unsigned long crc, const unsigned char *p, size_t n)
@@ -251,8 +302,8 @@ static inline void img__chunk(FILE *f, const char *type, const unsigned char *da
 }
 
 /* Writes an 8-bit PNG, 1 (grey), 3 (RGB) or 4 (RGBA) channels, with the
-   image data in stored (uncompressed) deflate blocks. */
-static inline int img_write_png(const char *path, const unsigned char *pixels, int w, int h, int channels)
+   image data in stored (uncompressed) deflate blocks, to f. */
+static inline int img_write_png(FILE *f, const unsigned char *pixels, int w, int h, int channels)
 {
     static const unsigned char signature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
     static const unsigned char colour_type[5] = {0, 0, 0, 2, 6};
@@ -260,7 +311,6 @@ static inline int img_write_png(const char *path, const unsigned char *pixels, i
     size_t blocks = raw / 65535 + 1, zlen = 2 + raw + 5 * blocks + 4, i, z = 0, done = 0;
     unsigned long a = 1, b = 0;
     unsigned char ihdr[13], *zbuf;
-    FILE *f;
     int ok = 1;
     zbuf = (unsigned char *)malloc(zlen);
     if (!zbuf) return 0;
@@ -283,11 +333,6 @@ static inline int img_write_png(const char *path, const unsigned char *pixels, i
     } while (done < raw);
     img__be32(zbuf + z, (b << 16) | a);
     z += 4;
-    f = fopen(path, "wb");
-    if (!f) {
-        free(zbuf);
-        return 0;
-    }
     img__be32(ihdr, (unsigned long)w);
     img__be32(ihdr + 4, (unsigned long)h);
     ihdr[8] = 8;
@@ -298,7 +343,7 @@ static inline int img_write_png(const char *path, const unsigned char *pixels, i
     img__chunk(f, "IDAT", zbuf, z, &ok);
     img__chunk(f, "IEND", ihdr, 0, &ok); /* no data; fwrite wants a pointer */
     free(zbuf);
-    return fclose(f) == 0 && ok;
+    return ok;
 }
 
 /* Whether path ends in ".png" (any case). */
@@ -309,22 +354,33 @@ static inline int img_is_png_path(const char *path)
            (path[n - 1] | 32) == 'g';
 }
 
-/* PNG by extension (keeping alpha), else PNM: P5 for grey, P6 for RGB or
-   RGBA (alpha dropped). */
-static inline int img_write_any(const char *path, const unsigned char *pixels, int w, int h, int channels)
+/* PNG (keeping alpha) or PNM: P5 for grey, P6 for RGB or RGBA (alpha
+   dropped), to f. */
+static inline int img_write_any(FILE *f, int png, const unsigned char *pixels, int w, int h, int channels)
 {
-    if (img_is_png_path(path)) return img_write_png(path, pixels, w, h, channels);
+    if (png) return img_write_png(f, pixels, w, h, channels);
     if (channels == 4) {
         size_t n = (size_t)w * (size_t)h, i;
         unsigned char *rgb = (unsigned char *)malloc(n * 3);
         int ok;
         if (!rgb) return 0;
         for (i = 0; i < n; ++i) memcpy(rgb + 3 * i, pixels + 4 * i, 3);
-        ok = img_write_pnm(path, rgb, w, h, 3);
+        ok = img_write_pnm(f, rgb, w, h, 3);
         free(rgb);
         return ok;
     }
-    return img_write_pnm(path, pixels, w, h, channels);
+    return img_write_pnm(f, pixels, w, h, channels);
+}
+
+/* img_write_any to a new file at path (PNG if it ends in .png); 0 on any
+   error, errno saying why where the system said. */
+static inline int img_write_path(const char *path, const unsigned char *pixels, int w, int h, int channels)
+{
+    FILE *f = fopen(path, "wb");
+    int ok;
+    if (!f) return 0;
+    ok = img_write_any(f, img_is_png_path(path), pixels, w, h, channels);
+    return fclose(f) == 0 && ok;
 }
 
 #endif /* IMAGE_IO_H */

@@ -15,7 +15,7 @@ static int write_stage(const char *dir, const char *name, const unsigned char *p
 {
     char path[4096];
     snprintf(path, sizeof path, "%s/%s", dir, name);
-    if (!img_write_png(path, px, w, h, channels)) {
+    if (!img_write_path(path, px, w, h, channels)) {
         fprintf(stderr, "scene: cannot write %s\n", path);
         return 0;
     }

@@ -1,12 +1,15 @@
 #!/bin/sh
 # test_cli.sh - ambshadow_cli against good and bad files and flags.
 # A bad case passes when the CLI exits 1 or 2 (not a crash), prints exactly
-# one line on stderr and writes no output file.
-# usage: tests/test_cli.sh path/to/ambshadow_cli [suite-name]
-cli=${1:-build/ambshadow_cli}
+# one line on stderr and writes no output file. The cases about file
+# permissions run as the user nobody when this runs as root (runuser or
+# setpriv, from util-linux), since root writes where nobody else may.
+# usage: [CLI_WRAP="valgrind ..."] tests/test_cli.sh path/to/ambshadow_cli [suite-name]
+cli_bin=${1:-build/ambshadow_cli}
 suite=${2:-test_cli}
 dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+trap 'chmod -R u+w "$dir" 2>/dev/null; rm -rf "$dir"' EXIT
+cli() { $CLI_WRAP "$cli_bin" "$@"; }
 pass=0
 fail=0
 
@@ -18,7 +21,7 @@ expect_error() {
     name=$1
     shift
     rm -f "$dir/out.pgm"
-    "$cli" "$@" >"$dir/stdout" 2>"$dir/stderr"
+    cli "$@" >"$dir/stdout" 2>"$dir/stderr"
     rc=$?
     lines=$(wc -l <"$dir/stderr")
     if [ "$rc" -ne 1 ] && [ "$rc" -ne 2 ]; then bad "$name: exit $rc"; return; fi
@@ -53,22 +56,22 @@ one="--quiet $loud"
 
 # Good runs: the raw map of a hand-computed case (x=0 sees L=10 with all 4
 # taps, each weighing 4 seed samples: 255 - 16 * 10.4 = 88.6 -> 89).
-if "$cli" $one --raw "$dir/raw.pgm" "$dir/d.pgm" && printf 'P5\n2 1\n255\n\131\377' | cmp -s - "$dir/raw.pgm"; then ok; else bad "raw map of the hand case"; fi
-if "$cli" $one --raw "$dir/raw2.pgm" "$dir/comment.pgm" && cmp -s "$dir/raw.pgm" "$dir/raw2.pgm"; then ok; else bad "PGM with a comment"; fi
-if "$cli" $one --float --raw "$dir/rawf.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$dir/rawf.pgm"; then ok; else bad "--float on the hand case"; fi
+if cli $one --raw "$dir/raw.pgm" "$dir/d.pgm" && printf 'P5\n2 1\n255\n\131\377' | cmp -s - "$dir/raw.pgm"; then ok; else bad "raw map of the hand case"; fi
+if cli $one --raw "$dir/raw2.pgm" "$dir/comment.pgm" && cmp -s "$dir/raw.pgm" "$dir/raw2.pgm"; then ok; else bad "PGM with a comment"; fi
+if cli $one --float --raw "$dir/rawf.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$dir/rawf.pgm"; then ok; else bad "--float on the hand case"; fi
 # Composite: 200 * 89 / 255 = 69.8 -> 70, alpha kept from the PAM.
-if "$cli" $one --out "$dir/o.ppm" "$dir/d.pgm" "$dir/c.ppm" && printf 'P6\n2 1\n255\n\106\106\106\310\310\310' | cmp -s - "$dir/o.ppm"; then ok; else bad "PPM composite"; fi
-if "$cli" $one --out "$dir/o.png" --ambient "$dir/a.png" "$dir/d.pgm" "$dir/c.pam" && [ "$(head -c 4 "$dir/o.png" | od -An -c | tr -d ' ')" = "211PNG" ]; then ok; else bad "PNG outputs"; fi
-if "$cli" --quiet --seed-shader --depth-aware --blur 1.5 --ambient "$dir/a.pgm" "$dir/d.pgm" && [ -s "$dir/a.pgm" ]; then ok; else bad "seed shader + depth-aware"; fi
-if "$cli" --help | grep -q -- '--seed-shader'; then ok; else bad "--help"; fi
+if cli $one --out "$dir/o.ppm" "$dir/d.pgm" "$dir/c.ppm" && printf 'P6\n2 1\n255\n\106\106\106\310\310\310' | cmp -s - "$dir/o.ppm"; then ok; else bad "PPM composite"; fi
+if cli $one --out "$dir/o.png" --ambient "$dir/a.png" "$dir/d.pgm" "$dir/c.pam" && [ "$(head -c 4 "$dir/o.png" | od -An -c | tr -d ' ')" = "211PNG" ]; then ok; else bad "PNG outputs"; fi
+if cli --quiet --seed-shader --depth-aware --blur 1.5 --ambient "$dir/a.pgm" "$dir/d.pgm" && [ -s "$dir/a.pgm" ]; then ok; else bad "seed shader + depth-aware"; fi
+if cli --help | grep -q -- '--seed-shader'; then ok; else bad "--help"; fi
 # Quality levels and variants run; --report measures against the converged reference.
 for q in seed low medium high ultra; do
-    if "$cli" --quiet --quality $q --ambient "$dir/q.pgm" "$dir/d.pgm" && [ -s "$dir/q.pgm" ]; then ok; else bad "--quality $q"; fi
+    if cli --quiet --quality $q --ambient "$dir/q.pgm" "$dir/d.pgm" && [ -s "$dir/q.pgm" ]; then ok; else bad "--quality $q"; fi
 done
-if "$cli" --quiet --half-res --samples 12 --blur-approx box --ambient "$dir/h.pgm" "$dir/d.pgm" && [ -s "$dir/h.pgm" ]; then ok; else bad "--half-res"; fi
-if "$cli" --quiet --interleave --samples 32 --blur-approx none --ambient "$dir/i.pgm" "$dir/d.pgm" && [ -s "$dir/i.pgm" ]; then ok; else bad "--interleave"; fi
+if cli --quiet --half-res --samples 12 --blur-approx box --ambient "$dir/h.pgm" "$dir/d.pgm" && [ -s "$dir/h.pgm" ]; then ok; else bad "--half-res"; fi
+if cli --quiet --interleave --samples 32 --blur-approx none --ambient "$dir/i.pgm" "$dir/d.pgm" && [ -s "$dir/i.pgm" ]; then ok; else bad "--interleave"; fi
 # the hand case's converged reference: 255 - 16 (5222 - 2560) / 256 = 88.625; 89 is 0.375 off
-if "$cli" $one --report --raw "$dir/r.pgm" "$dir/d.pgm" | grep -q 'raw      max 0.4, mean 0.188'; then ok; else bad "--report"; fi
+if cli $one --report --raw "$dir/r.pgm" "$dir/d.pgm" | grep -q 'raw      max 0.4, mean 0.188'; then ok; else bad "--report"; fi
 
 o="--raw $dir/out.pgm"
 # Bad files.
@@ -122,7 +125,6 @@ expect_error "strength" --strength 2 --out "$dir/out.pgm" "$dir/d.pgm" "$dir/c.p
 expect_error "tint pair" --tint 1,2 $o "$dir/d.pgm"
 expect_error "tint range" --tint 1,2,300 $o "$dir/d.pgm"
 expect_error "unwritable output" --raw "$dir/no/such/dir/x.pgm" "$dir/d.pgm"
-expect_error "layer spacing 0" --layer-spacing 0 $o "$dir/d.pgm"
 expect_error "layer spacing 256" --layer-spacing 256 $o "$dir/d.pgm"
 expect_error "strength 0" --strength 0 --out "$dir/out.ppm" "$dir/d.pgm" "$dir/c.ppm"
 expect_error "output over the input" --raw "$dir/d.pgm" "$dir/d.pgm"
@@ -137,7 +139,7 @@ says() {
     name=$1
     pattern=$2
     shift 2
-    "$cli" "$@" >"$dir/stdout" 2>"$dir/stderr"
+    cli "$@" >"$dir/stdout" 2>"$dir/stderr"
     if grep -qE -- "$pattern" "$dir/stderr" && ! grep -q 'AMBS_' "$dir/stderr"; then ok; else bad "$name: '$(cat "$dir/stderr")' does not match '$pattern'"; fi
 }
 says "cutoff names both values" '--cutoff 0.1: .*threshold \(0.2\)' --threshold 0.2 --cutoff 0.1 $o "$dir/d.pgm"
@@ -150,16 +152,98 @@ says "colour size named" '3x1 with 3 channel.*2x1' --out "$dir/out.ppm" "$dir/d.
 if [ "$(cat "$dir/d.pgm" | od -An -tu1 | tr -s ' ')" = " 80 53 10 50 32 49 10 50 53 53 10 100 110" ]; then ok; else bad "the input survived"; fi
 
 # -h, the summary line and --quiet.
-if "$cli" -h | grep -q -- '--layer-spacing'; then ok; else bad "-h"; fi
-if "$cli" $loud --raw "$dir/r.pgm" "$dir/d.pgm" >"$dir/stdout" && [ "$(wc -l <"$dir/stdout")" -eq 1 ] &&
+if cli -h | grep -q -- '--layer-spacing'; then ok; else bad "-h"; fi
+if cli $loud --raw "$dir/r.pgm" "$dir/d.pgm" >"$dir/stdout" && [ "$(wc -l <"$dir/stdout")" -eq 1 ] &&
    grep -qE '2x1: ambient [0-9.]+ ms, blur [0-9.]+ ms, composite [0-9.]+ ms; 50.0% of pixels shaded; wrote .*r.pgm' "$dir/stdout"; then ok; else bad "summary line: $(cat "$dir/stdout")"; fi
-if "$cli" --quiet $one --raw "$dir/r.pgm" "$dir/d.pgm" >"$dir/stdout" && [ ! -s "$dir/stdout" ]; then ok; else bad "--quiet"; fi
+if cli --quiet $one --raw "$dir/r.pgm" "$dir/d.pgm" >"$dir/stdout" && [ ! -s "$dir/stdout" ]; then ok; else bad "--quiet"; fi
 
 # Layer spacing, a hand case: depth 0 then 64 at spacing 64 is the seed's
 # 4-level gap; 16 samples' worth of it: 65280 - 16 (5222 - 1024) < 0 -> 0.
 printf 'P5\n2 1\n255\n\000\100' >"$dir/d64.pgm"
-if "$cli" $one --layer-spacing 64 --raw "$dir/r64.pgm" "$dir/d64.pgm" >/dev/null && printf 'P5\n2 1\n255\n\000\377' | cmp -s - "$dir/r64.pgm"; then ok; else bad "--layer-spacing 64 hand case"; fi
-if "$cli" $one --raw "$dir/r64s.pgm" "$dir/d64.pgm" >/dev/null && printf 'P5\n2 1\n255\n\377\377' | cmp -s - "$dir/r64s.pgm"; then ok; else bad "a 64-level gap casts nothing at the seed's spacing"; fi
+if cli $one --layer-spacing 64 --raw "$dir/r64.pgm" "$dir/d64.pgm" >/dev/null && printf 'P5\n2 1\n255\n\000\377' | cmp -s - "$dir/r64.pgm"; then ok; else bad "--layer-spacing 64 hand case"; fi
+if cli $one --raw "$dir/r64s.pgm" "$dir/d64.pgm" >/dev/null && printf 'P5\n2 1\n255\n\377\377' | cmp -s - "$dir/r64s.pgm"; then ok; else bad "a 64-level gap casts nothing at the seed's spacing"; fi
+
+# --layer-spacing 0 is the library's 0: the seed's 4.
+if cli $one --layer-spacing 0 --raw "$dir/r0.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$dir/r0.pgm"; then ok; else bad "--layer-spacing 0 is 4"; fi
+# A comment right after maxval ends at the newline that ends the header.
+printf 'P5\n2 1\n255#c\n\144\156' >"$dir/maxcomment.pgm"
+if cli $one --raw "$dir/rc.pgm" "$dir/maxcomment.pgm" && cmp -s "$dir/raw.pgm" "$dir/rc.pgm"; then ok; else bad "255#comment"; fi
+# A number that underflows to 0 is a number: sigma 1e-320 is no blur.
+if cli --quiet --samples 4 --spread 0 --offset 1,0 --blur 1e-320 --raw "$dir/ru.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$dir/ru.pgm"; then ok; else bad "--blur 1e-320"; fi
+
+# The real reason first: inputs and parameters are checked before "nothing to write".
+says "missing input before no output" "none.pgm: cannot open: No such file or directory" "$dir/none.pgm"
+says "directory as input" "cannot read: Is a directory" --raw "$dir/out.pgm" "$dir"
+says "strength before no output" '--strength 0: must be in \(0, 1\]' --strength 0 "$dir/d.pgm"
+says "blur before no output" '--blur 30: must be 0..21.33' --blur 30 "$dir/d.pgm"
+says "stdin refused by name" 'standard input is not supported' --raw "$dir/out.pgm" -
+says "stdout refused by name" '--raw -: writing to standard output is not supported' --raw - "$dir/d.pgm"
+says "report's spread limit" 'converged reference takes spreads up to 256 pixels' --report --spread 300 --raw "$dir/out.pgm" "$dir/d.pgm"
+expect_error "report's spread limit writes nothing" --report --spread 300 --raw "$dir/out.pgm" "$dir/d.pgm"
+printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 1\nENDHDR\n\144\156' >"$dir/nomax.pam"
+printf 'P7\nWIDTH 20x\nHEIGHT 1\nDEPTH 1\nMAXVAL 255\nENDHDR\n\144\156' >"$dir/w20x.pam"
+printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 3\nMAXVAL 255\nTUPLTYPE GRAYSCALE\nENDHDR\n\144\156\144\156\144\156' >"$dir/tuple.pam"
+printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 1\nMAXVAL 255\nTUPLTYPE GRAYSCALE\nENDHDR\n\144\156' >"$dir/grey.pam"
+says "PAM without MAXVAL" 'PAM header has no MAXVAL' $o "$dir/nomax.pam"
+says "PAM WIDTH 20x" "PAM WIDTH '20x' is not a whole number" $o "$dir/w20x.pam"
+says "PAM TUPLTYPE against DEPTH" 'TUPLTYPE GRAYSCALE needs DEPTH 1, the header says 3' $o "$dir/tuple.pam"
+if cli $one --raw "$dir/rp.pgm" "$dir/grey.pam" && cmp -s "$dir/raw.pgm" "$dir/rp.pgm"; then ok; else bad "a GRAYSCALE PAM as depth"; fi
+
+# Outputs are all or none, and never remove what the run did not create.
+mkdir -p "$dir/o"
+# no_temp: no new file of a run is left in o/
+no_temp() { if ls -a "$dir/o" | grep -q 'ambs-'; then bad "$1: a new file left behind: $(ls -a "$dir/o")"; else ok; fi; }
+expect_error "second output unwritable" --raw "$dir/o/r.pgm" --ambient "$dir/nodir/a.pgm" "$dir/d.pgm"
+if [ -e "$dir/o/r.pgm" ]; then bad "a failed run left its first output"; else ok; fi
+no_temp "second output unwritable"
+printf 'old' >"$dir/o/keep.pgm"
+expect_error "failed run keeps an old file" --raw "$dir/o/keep.pgm" --ambient "$dir/nodir/a.pgm" "$dir/d.pgm"
+if [ "$(cat "$dir/o/keep.pgm")" = old ]; then ok; else bad "a failed run changed a file it did not create"; fi
+mkdir "$dir/o/sub.pgm"
+says "directory as output" "cannot write $dir/o/sub.pgm: Is a directory" --raw "$dir/o/sub.pgm" "$dir/d.pgm"
+if [ -d "$dir/o/sub.pgm" ]; then ok; else bad "the directory named as output is gone"; fi
+says "two outputs, one file by two names" "--ambient $dir/./o/x.pgm: names the same file as --raw $dir/o/x.pgm" --raw "$dir/o/x.pgm" --ambient "$dir/./o/x.pgm" "$dir/d.pgm"
+if [ -e "$dir/o/x.pgm" ]; then bad "two names of one file: written"; else ok; fi
+printf 'old' >"$dir/o/y.pgm"
+ln -s y.pgm "$dir/o/link.pgm"
+says "an existing file by a link" "--ambient $dir/o/link.pgm: names the same file as --raw" --raw "$dir/o/y.pgm" --ambient "$dir/o/link.pgm" "$dir/d.pgm"
+ln -s ../d.pgm "$dir/o/input.pgm"
+says "the input by a link" "--raw $dir/o/input.pgm: is an input file" --raw "$dir/o/input.pgm" "$dir/d.pgm"
+# a successful run replaces an old file whole, keeping its mode
+printf 'a much longer old content than the new map' >"$dir/o/replace.pgm"
+chmod 640 "$dir/o/replace.pgm"
+if cli $one --raw "$dir/o/replace.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$dir/o/replace.pgm" &&
+   [ "$(stat -c %a "$dir/o/replace.pgm")" = 640 ]; then ok; else bad "replacing an old output"; fi
+no_temp "successful runs"
+
+# Permissions, as a user root's rights do not hide: a read-only file, a
+# read-only directory. Run as nobody when root.
+as_user=""
+if [ "$(id -u)" = 0 ]; then
+    if command -v runuser >/dev/null 2>&1; then as_user="runuser -u nobody --"
+    elif command -v setpriv >/dev/null 2>&1; then as_user="setpriv --reuid=nobody --regid=nogroup --clear-groups"
+    else bad "running as root without runuser or setpriv (util-linux): the permission cases cannot run"; fi
+fi
+if [ "$(id -u)" != 0 ] || [ -n "$as_user" ]; then
+    chmod 755 "$dir"
+    mkdir -p "$dir/u" "$dir/u/bin" "$dir/u/ro"
+    cp "$cli_bin" "$dir/u/bin/ambshadow_cli"
+    chmod 755 "$dir/u/bin" "$dir/u/bin/ambshadow_cli"
+    printf 'keep me' >"$dir/u/readonly.pgm"
+    [ "$(id -u)" = 0 ] && chown -R nobody "$dir/u"
+    chmod 444 "$dir/u/readonly.pgm"
+    chmod 555 "$dir/u/ro"
+    ucli() { $as_user $CLI_WRAP "$dir/u/bin/ambshadow_cli" "$@"; }
+    ucli $one --raw "$dir/u/readonly.pgm" "$dir/d.pgm" >"$dir/stdout" 2>"$dir/stderr"
+    if [ $? -eq 1 ] && grep -q "cannot write $dir/u/readonly.pgm: Permission denied" "$dir/stderr" &&
+       [ "$(cat "$dir/u/readonly.pgm")" = "keep me" ]; then ok; else bad "read-only output: $(cat "$dir/stderr")"; fi
+    ucli $one --raw "$dir/u/ro/x.pgm" "$dir/d.pgm" >"$dir/stdout" 2>"$dir/stderr"
+    if [ $? -eq 1 ] && grep -q "cannot write $dir/u/ro/x.pgm: Permission denied" "$dir/stderr" &&
+       [ -z "$(ls -A "$dir/u/ro")" ]; then ok; else bad "read-only directory: $(cat "$dir/stderr")"; fi
+    ucli $one --raw "$dir/u/fine.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$dir/u/fine.pgm" && ok || bad "as nobody, a writable place"
+    ucli $one --raw "$dir/u/fine2.pgm" --ambient "$dir/u/readonly.pgm" "$dir/d.pgm" 2>/dev/null
+    if [ ! -e "$dir/u/fine2.pgm" ] && [ "$(cat "$dir/u/readonly.pgm")" = "keep me" ]; then ok; else bad "read-only second output: the first was written"; fi
+fi
 
 echo "$suite: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -121,7 +121,7 @@ static void test_png_writer(void)
             CHECK(px != NULL);
             if (!px) return;
             for (i = 0; i < n; ++i) px[i] = (unsigned char)(i * 2654435761u >> 13);
-            CHECK(img_write_png("build/test_image_io.png", px, w, h, c));
+            CHECK(img_write_path("build/test_image_io.png", px, w, h, c));
             check_png("build/test_image_io.png", px, w, h, c);
             free(px);
         }
@@ -136,7 +136,7 @@ static void test_pnm_round_trip(void)
     size_t i;
     for (i = 0; i < sizeof px; ++i) px[i] = (unsigned char)(i * 37);
     for (c = 1; c <= 3; c += 2) {
-        CHECK(img_write_pnm("build/test_image_io.pnm", px, 5, 4, c));
+        CHECK(img_write_path("build/test_image_io.pnm", px, 5, 4, c));
         CHECK(img_load_pnm("build/test_image_io.pnm", &back, err, sizeof err));
         CHECK(back.width == 5 && back.height == 4 && back.channels == c);
         CHECK(back.pixels && memcmp(back.pixels, px, (size_t)(5 * 4 * c)) == 0);
