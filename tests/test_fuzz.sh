@@ -11,12 +11,17 @@ pass=0
 fail=0
 san="-g -O1 -fsanitize=address,undefined -fno-sanitize-recover=all"
 for t in pnm params plans; do
-    if ${CC:-cc} -std=c99 $san tests/fuzz/fuzz_$t.c tests/fuzz/fuzz_main.c -o "$b/replay_$t" -lm &&
-       "$b/replay_$t" "tests/corpus/$t" >/dev/null; then
-        pass=$((pass + 1))
-    else
-        fail=$((fail + 1)); echo "FAIL: corpus replay of fuzz_$t" >&2
-    fi
+    # the corpus in each build the library has on this machine: the default
+    # (vector kernels, dispatched), without AVX-512, and scalar
+    for build in "" "-DAMBSHADOW_NO_AVX512" "-DAMBSHADOW_NO_SIMD"; do
+        [ "$t" = pnm ] && [ -n "$build" ] && continue # the reader has no kernels
+        if ${CC:-cc} -std=c99 $san $build tests/fuzz/fuzz_$t.c tests/fuzz/fuzz_main.c -o "$b/replay_$t" -lm &&
+           "$b/replay_$t" "tests/corpus/$t" >/dev/null; then
+            pass=$((pass + 1))
+        else
+            fail=$((fail + 1)); echo "FAIL: corpus replay of fuzz_$t ${build:-(default build)}" >&2
+        fi
+    done
     if ! clang $san -fsanitize=fuzzer tests/fuzz/fuzz_$t.c -o "$b/fuzz_$t" -lm 2>"$b/fuzz_$t.log"; then
         fail=$((fail + 1)); echo "FAIL: cannot build fuzz_$t with libFuzzer (clang, libclang-rt-14-dev): $(head -n 3 "$b/fuzz_$t.log")" >&2
         continue
