@@ -23,7 +23,7 @@ LIBS     = -lm
 EGL_PROGRAMS := test_gl gl_headless
 $(foreach v,/ /san/ /vg/,$(foreach p,$(EGL_PROGRAMS),$(B)$(v)$(p))): LIBS = -lEGL -lm
 
-.PHONY: all test check docs clean examples fuzz bench web
+.PHONY: all test check docs clean examples fuzz bench web glsl
 
 all: $(B)/scene $(B)/ambshadow_cli
 	$(B)/scene $(B)
@@ -66,9 +66,10 @@ $(B)/wasm/test_cpu.js $(B)/wasm/test_cpu_simd128.js: tests/test_cpu.c $(DEPS)
 $(B)/web/test_gl.html: tests/test_gl.c $(DEPS)
 	@mkdir -p $(@D)
 	$(EMCC) $(WARN) -Wno-pedantic $< -o $@ $(EMFLAGS) $(WEBGL)
+# The demo: SIMD128 for its CPU path; gnu99 for EM_ASM (its blit into the 2D canvas).
 $(B)/web/index.html: examples/web/web_demo.c examples/web/shell.html $(DEPS)
 	@mkdir -p $(@D)
-	$(EMCC) $(WARN) -Wno-pedantic $< -o $@ $(EMFLAGS) $(WEBGL) --shell-file examples/web/shell.html \
+	$(EMCC) -msimd128 $(WARN) -Wno-pedantic $< -o $@ $(EMFLAGS) -std=gnu99 $(WEBGL) --shell-file examples/web/shell.html \
 	    -sEXPORTED_RUNTIME_METHODS=UTF8ToString
 web: $(B)/web/index.html $(B)/web/test_gl.html
 
@@ -98,6 +99,7 @@ TEST_SUITES := \
     "test_scene||sh tests/test_scene.sh $(B)/scene" \
     "test_image_io||$(B)/test_image_io" \
     "test_glsl|glslang|sh tests/test_glsl.sh $(B)/dump_glsl" \
+    "test_docs_glsl||sh tests/test_docs_current.sh glsl $(B)" \
     "test_gl|egl|$(SUB) $(B)/test_gl && $(B)/test_gl" \
     "test_gl_headless|egl|$(SUB) $(B)/gl_headless && sh tests/test_gl_headless.sh $(B)/gl_headless"
 CHECK_SUITES := \
@@ -115,7 +117,8 @@ CHECK_SUITES := \
     "test_game|glfw xvfb|$(SUB) $(B)/game && sh tests/test_game.sh $(B)/game" \
     "test_cpu_wasm|emscripten|$(SUB) $(B)/wasm/test_cpu.js && node $(B)/wasm/test_cpu.js test_cpu_wasm" \
     "test_cpu_wasm_simd128|emscripten|$(SUB) $(B)/wasm/test_cpu_simd128.js && node $(B)/wasm/test_cpu_simd128.js test_cpu_wasm_simd128" \
-    "webgl2|emscripten chromium|$(SUB) web && node tests/web/browser_test.mjs $(B)/web"
+    "webgl2|emscripten chromium|$(SUB) web && node tests/web/browser_test.mjs $(B)/web" \
+    "test_docs_web|emscripten|$(SUB) web && sh tests/test_docs_current.sh web $(B)"
 
 test: $(CORE)
 	@B=$(B) sh tests/run_all.sh $(TEST_SUITES)
@@ -159,7 +162,14 @@ bench: $(BENCH_CPU) $(B)/bench_quality
 
 # The pictures, and a servable copy of the web page with its screenshot
 # (taken by the browser test).
-docs: $(B)/scene $(B)/gl_headless web
+# docs/glsl/: every shader's text for GLSL 3.30 and ES 3.00, from the
+# header's own strings (test_docs_glsl holds the copy to them).
+glsl: $(B)/dump_glsl
+	mkdir -p docs/glsl
+	rm -f docs/glsl/*.vert docs/glsl/*.frag
+	$(B)/dump_glsl docs/glsl >/dev/null
+
+docs: $(B)/scene $(B)/gl_headless web glsl
 	mkdir -p docs/web
 	$(B)/scene docs
 	$(B)/gl_headless docs/gl_final.png

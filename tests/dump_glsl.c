@@ -1,5 +1,7 @@
 /* dump_glsl.c - writes every embedded shader, for each GLSL version the
-   library targets, into DIR as NAME.VERSION.vert|frag, for glslangValidator.
+   library targets, into DIR as NAME.VERSION.vert|frag: for glslangValidator
+   (tests/test_glsl.sh) and for docs/glsl/ (make glsl), the shader text a
+   web developer's engine takes.
    usage: dump_glsl DIR */
 #define AMBSHADOW_IMPLEMENTATION
 #include "../ambshadow.h"
@@ -8,12 +10,15 @@
 
 int main(int argc, char **argv)
 {
-    static const char *const names[AMBS_GL_SHADER_COUNT] = {
-        "fullscreen", "sprite", "sprite_depth", "sprite_colour_depth", 
-        "ambient_u8", "ambient_f32", "blur", "composite", "show"};
+    /* in ambs_gl_shader_id's order; the array's size must be the count */
+    static const char *const names[] = {
+        "fullscreen", "sprite", "sprite_depth", "sprite_colour_depth",
+        "ambient_u8", "ambient_f32", "blur", "composite", "show", "upsample"};
+    typedef char one_name_a_shader[sizeof names / sizeof names[0] == AMBS_GL_SHADER_COUNT ? 1 : -1];
     static const char *const versions[2][2] = {{"#version 330 core", "330"}, {"#version 300 es", "300es"}};
     char text[8192], path[4096];
     int id, v;
+    (void)sizeof(one_name_a_shader);
     if (argc != 2) {
         fprintf(stderr, "usage: dump_glsl DIR\n");
         return 2;

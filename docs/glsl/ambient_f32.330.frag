@@ -1,0 +1,26 @@
+#version 330 core
+int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
+int ambs_div255(int x) { return (x + 127) / 255; }
+uniform sampler2D u_depth;
+uniform int u_count;
+uniform ivec2 u_offset[64];
+uniform float u_threshold;
+uniform float u_cutoff;
+uniform float u_depth_scale;
+uniform float u_tap_weight;
+uniform int u_interleave;
+uniform ivec2 u_pattern;
+out vec4 o_ambient;
+void main() {
+    ivec2 size = textureSize(u_depth, 0);
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    int first = u_interleave != 0 ? u_count * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;
+    float base = texelFetch(u_depth, p, 0).r;
+    float ambient = 1.0;
+    for (int i = 0; i < u_count; ++i) {
+        ivec2 q = clamp(p + u_offset[first + i], ivec2(0), size - 1);
+        float diff = (texelFetch(u_depth, q, 0).r - base) * u_depth_scale;
+        if (diff < u_cutoff && diff > u_threshold) ambient -= (u_cutoff - diff) * u_tap_weight;
+    }
+    o_ambient = vec4(clamp(ambient, 0.0, 1.0));
+}

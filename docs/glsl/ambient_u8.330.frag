@@ -1,0 +1,62 @@
+#version 330 core
+int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
+int ambs_div255(int x) { return (x + 127) / 255; }
+uniform sampler2D u_depth;
+uniform ivec2 u_pattern;
+#ifndef AMBS_N
+uniform int u_count;
+uniform ivec2 u_offset[64];
+uniform int u_level_min;
+uniform int u_level_max;
+uniform int u_cutoff_q;
+uniform int u_spacing;
+uniform int u_interleave;
+uniform int u_half;
+#define AMBS_N u_count
+#define AMBS_OFF(i) u_offset[i]
+#define AMBS_LMIN u_level_min
+#define AMBS_LMAX u_level_max
+#define AMBS_CUTOFF_Q u_cutoff_q
+#define AMBS_SPACING u_spacing
+#define AMBS_IL (u_interleave != 0)
+#define AMBS_HALF (u_half != 0)
+#endif
+out vec4 o_ambient;
+float ambs_depth(ivec2 q, ivec2 full, ivec2 size) {
+    ivec2 t = AMBS_HALF ? ivec2(2 * q.x, full.y - 1 - 2 * (size.y - 1 - q.y)) : q;
+    return floor(texelFetch(u_depth, t, 0).r * 255.0 + 0.5);
+}
+void main() {
+    ivec2 full = textureSize(u_depth, 0);
+    ivec2 size = AMBS_HALF ? (full + 1) / 2 : full;
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    int first = AMBS_IL ? AMBS_N * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;
+    float nf = 0.0;
+    float lf = 0.0;
+    if (AMBS_HALF) {
+        float base = ambs_depth(p, full, size);
+        for (int i = 0; i < AMBS_N; ++i) {
+            ivec2 q = clamp(p + AMBS_OFF(first + i), ivec2(0), size - 1);
+            float level = ambs_depth(q, full, size) - base;
+            float c = float(level >= float(AMBS_LMIN) && level <= float(AMBS_LMAX));
+            nf += c;
+            lf += c * level;
+        }
+        lf /= 255.0;
+    } else {
+        vec2 inv = 1.0 / vec2(full);
+        float base = texelFetch(u_depth, p, 0).r;
+        float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;
+        for (int i = 0; i < AMBS_N; ++i) {
+            float d = texture(u_depth, (gl_FragCoord.xy + vec2(AMBS_OFF(first + i))) * inv).r - base;
+            float c = float(d > lo && d < hi);
+            nf += c;
+            lf += c * d;
+        }
+    }
+    int n = int(nf);
+    int lsum = int(floor(lf * 255.0 + 0.5));
+    int seed_q = (1024 * lsum + AMBS_SPACING / 2) / AMBS_SPACING;
+    int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));
+    o_ambient = vec4(float((a + 128 * AMBS_N) / (256 * AMBS_N)) / 255.0);
+}

@@ -1,0 +1,36 @@
+#version 330 core
+int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
+int ambs_div255(int x) { return (x + 127) / 255; }
+uniform sampler2D u_src;
+uniform sampler2D u_depth;
+uniform ivec2 u_dir;
+#ifndef AMBS_R
+uniform int u_radius;
+uniform int u_weight[2 * 64 + 1];
+uniform int u_aware;
+uniform int u_tolerance;
+#define AMBS_R u_radius
+#define AMBS_W(k) u_weight[k]
+#define AMBS_AWARE (u_aware != 0)
+#define AMBS_TOL u_tolerance
+#endif
+out vec4 o_value;
+void main() {
+    vec2 inv = 1.0 / vec2(textureSize(u_src, 0));
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    float centre = AMBS_AWARE ? floor(texelFetch(u_depth, p, 0).r * 255.0 + 0.5) : 0.0;
+    float sum = 0.0;
+    float wsum = 0.0;
+    for (int k = -AMBS_R; k <= AMBS_R; ++k) {
+        vec2 q = (gl_FragCoord.xy + float(k) * vec2(u_dir)) * inv;
+        float w = float(AMBS_W(k + AMBS_R));
+        if (AMBS_AWARE) {
+            float d = abs(floor(texture(u_depth, q).r * 255.0 + 0.5) - centre);
+            w *= float(d <= float(AMBS_TOL));
+            wsum += w;
+        }
+        sum += w * floor(texture(u_src, q).r * 255.0 + 0.5);
+    }
+    int v = AMBS_AWARE ? (2 * int(sum) + int(wsum)) / (2 * int(wsum)) : (int(sum) + 32768) >> 16;
+    o_value = vec4(float(v) / 255.0);
+}

@@ -1,0 +1,22 @@
+#version 330 core
+int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
+int ambs_div255(int x) { return (x + 127) / 255; }
+uniform sampler2D u_colour;
+uniform sampler2D u_ambient;
+uniform ivec4 u_view;
+uniform int u_strength;
+uniform ivec3 u_tint;
+out vec4 o_colour;
+void main() {
+    ivec2 size = textureSize(u_ambient, 0);
+    ivec2 p = clamp((ivec2(gl_FragCoord.xy) - u_view.xy) * size / u_view.zw, ivec2(0), size - 1);
+    vec4 cf = texelFetch(u_colour, p, 0);
+    ivec4 c = ivec4(floor(cf * 255.0 + 0.5));
+    int a = ambs_level(texelFetch(u_ambient, p, 0).r);
+    int ae = 255 - ambs_div255((255 - a) * u_strength);
+    ivec3 f = ivec3(ae) + ivec3(ambs_div255((255 - ae) * u_tint.r),
+                                ambs_div255((255 - ae) * u_tint.g),
+                                ambs_div255((255 - ae) * u_tint.b));
+    ivec3 o = ivec3(ambs_div255(c.r * f.r), ambs_div255(c.g * f.g), ambs_div255(c.b * f.b));
+    o_colour = vec4(vec3(o), float(c.a)) / 255.0;
+}

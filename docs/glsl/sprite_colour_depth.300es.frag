@@ -1,0 +1,18 @@
+#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
+int ambs_div255(int x) { return (x + 127) / 255; }
+uniform sampler2D u_sprite;
+uniform ivec2 u_origin;
+uniform ivec2 u_target;
+uniform float u_layer;
+layout(location = 0) out vec4 o_colour;
+layout(location = 1) out vec4 o_depth;
+void main() {
+    ivec2 screen = ivec2(int(gl_FragCoord.x), u_target.y - 1 - int(gl_FragCoord.y));
+    vec4 c = texelFetch(u_sprite, screen - u_origin, 0);
+    o_colour = c;
+    o_depth = vec4(u_layer, 0.0, 0.0, ambs_level(c.a) >= 128 ? 1.0 : 0.0);
+}
