@@ -71,7 +71,11 @@ $(B)/web/index.html: examples/web/web_demo.c examples/web/shell.html $(DEPS)
 	@mkdir -p $(@D)
 	$(EMCC) -msimd128 $(WARN) -Wno-pedantic $< -o $@ $(EMFLAGS) -std=gnu99 $(WEBGL) --shell-file examples/web/shell.html \
 	    -sEXPORTED_RUNTIME_METHODS=UTF8ToString
-web: $(B)/web/index.html $(B)/web/test_gl.html
+# The shortest WebGL2 program on the helpers, on emscripten's own page.
+$(B)/web/minimal.html: examples/web/minimal.c $(DEPS)
+	@mkdir -p $(@D)
+	$(EMCC) $(WARN) -Wno-pedantic $< -o $@ $(EMFLAGS) $(WEBGL)
+web: $(B)/web/index.html $(B)/web/test_gl.html $(B)/web/minimal.html
 
 # The windowed demo and the game a user can copy, where pkg-config finds
 # GLFW (the game's own drawing links libGL).

@@ -14,7 +14,9 @@
 //   3. the page on a phone (390x844 at DPR 3, touch): laid out for the
 //      narrow screen (build/web/phone.png);
 //   4. the page in a browser without WebGL: the CPU fallback draws a shaded
-//      scene and says so (build/web/no_webgl.png).
+//      scene and says so (build/web/no_webgl.png);
+//   5. minimal.html, examples/web/minimal.c: runs, and its box casts a
+//      shadow on the ground.
 // Prints "webgl2: N passed, N failed"; exits non-zero on any failure.
 // usage: node tests/web/browser_test.mjs [build/web]
 import http from 'node:http';
@@ -178,6 +180,27 @@ try {
   result(times.gl > 0 && times.cpu > 0 && times.running === times.chose && times.chose === (times.gl <= times.cpu ? 1 : 2),
          `auto renderer: the faster measured one runs (${JSON.stringify(times)})`);
   await d.page.close();
+
+  // 5. The minimal example: running, and a shadow on its ground.
+  const m = await open(`${base}/minimal.html`, /^minimal: (running|no WebGL2.*)$/, 120);
+  const mhit = await m.found;
+  const shade = await m.page.evaluate(() => {
+    const c = document.getElementById('canvas'), t = document.createElement('canvas');
+    t.width = c.width;
+    t.height = c.height;
+    t.getContext('2d').drawImage(c, 0, 0);
+    const px = t.getContext('2d').getImageData(0, 0, t.width, t.height).data;
+    let ground = 0, shaded = 0;
+    for (let i = 0; i < px.length; i += 4) {
+      const [r, g, b] = [px[i], px[i + 1], px[i + 2]];
+      if (r === 90 && g === 140 && b === 60) ++ground;                                      // the ground, lit
+      else if (r < 90 && g < 140 && b < 60 && g > 20 && Math.abs(g * 90 - r * 140) < 900) ++shaded; // the ground, darker
+    }
+    return { ground, shaded };
+  });
+  console.log(`  minimal.html: ${mhit[1]}; ground pixels lit ${shade.ground}, shaded ${shade.shaded}`);
+  result(mhit[1] === 'running' && shade.ground > 1000 && shade.shaded > 100, `minimal example: shadows drawn (${JSON.stringify(shade)})`);
+  await m.page.close();
 
   // 3. A phone: the layout fits the narrow screen, controls are touch-sized.
   const p = await open(`${base}/index.html`, /^web_demo: running/, 120,
