@@ -485,6 +485,7 @@
 #define AMBS_MAX_BLUR_RADIUS 64
 #define AMBS_MAX_SHIFT 65536.0f
 #define AMBS_SEED_LAYER_SPACING 4 /* levels between the seed's tightly packed layers */
+#define AMBS_MAX_LAYERS 64        /* entries of a layer table: 4 (64 - 1) <= 255 */
 
 #ifdef __cplusplus
 extern "C" {
@@ -522,6 +523,7 @@ typedef enum ambs_result {
     AMBS_ERR_GL_BAD_NAME,
     AMBS_ERR_BAD_PLAN,
     AMBS_ERR_HALF_RESOLUTION,
+    AMBS_ERR_BAD_LAYERS,
     AMBS_RESULT_COUNT
 } ambs_result;
 
@@ -588,6 +590,14 @@ typedef struct ambs_ambient_params {   /* defaults: ambs_ambient_default() */
                                   map of ambs_downsample_u8 (spread and
                                   offset halved); ambs_upsample_u8 brings
                                   its ambient back to full size           */
+    const unsigned char *layers; /* NULL: layers evenly spaced, by
+                                  layer_spacing. Else YOUR layers' depth
+                                  levels, back to front, strictly
+                                  increasing, layer_count of them: a gap
+                                  counts in layers, as if layer i were at
+                                  4 i (section 3); layer_spacing must then
+                                  be 0 or 4                               */
+    int   layer_count;         /* 0; with layers 1..AMBS_MAX_LAYERS        */
 } ambs_ambient_params;
 
 /* The seed's values at the seed's own 800x600 screen: 16 seed samples,
@@ -617,6 +627,13 @@ typedef struct ambs_ambient_plan {
     float threshold, cutoff;    /* float path                             */
     float depth_scale;          /* float path: 4 / S                      */
     float tap_weight;           /* float path: 16 / N                     */
+    int   layer_count;          /* 0, or the layer table's entries (S = 4) */
+    unsigned char layers[AMBS_MAX_LAYERS]; /* the table; 0 past count     */
+    unsigned char level_of[256]; /* depth level -> the level the passes
+                                   compare: d itself without a table; with
+                                   one, layer i's depth -> 4 i, between
+                                   two layers rounded linearly, below the
+                                   first 0, above the last 4 (count - 1)  */
 } ambs_ambient_plan;
 
 AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
@@ -1118,8 +1135,9 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_GL_NOT_SIZED:     return "ambs_gl_resize has not been called";
     case AMBS_ERR_SCRATCH_TOO_SMALL: return "scratch is NULL or smaller than ambs_shade_scratch_size()";
     case AMBS_ERR_GL_BAD_NAME:      return "a texture or framebuffer name is not one this GL context knows (never created, or deleted)";
-    case AMBS_ERR_BAD_PLAN:         return "a plan breaks the rules beside its struct: an ambient plan's level_min, level_max, cutoff_q, depth_scale or tap_weight differs from what ambs_ambient_plan_init derives from its threshold, cutoff, layer_spacing and count; a blur plan's radius is not 0..AMBS_MAX_BLUR_RADIUS, its weights are not 0..65536 summing to 65536, depth_aware is not 0 or 1, tolerance_levels is not 0..255, or a depth-aware plan's centre weight is 0";
+    case AMBS_ERR_BAD_PLAN:         return "a plan breaks the rules beside its struct: an ambient plan's level_min, level_max, cutoff_q, depth_scale or tap_weight differs from what ambs_ambient_plan_init derives from its threshold, cutoff, layer_spacing, count and layer table (level_of included); a blur plan's radius is not 0..AMBS_MAX_BLUR_RADIUS, its weights are not 0..65536 summing to 65536, depth_aware is not 0 or 1, tolerance_levels is not 0..255, or a depth-aware plan's centre weight is 0";
     case AMBS_ERR_HALF_RESOLUTION:  return "a half-resolution ambient plan where a full-size one is needed (ambs_shade: run ambs_downsample_u8, ambs_ambient_u8 and ambs_upsample_u8, then the blur and composite)";
+    case AMBS_ERR_BAD_LAYERS:       return "a layer table is not 1..AMBS_MAX_LAYERS strictly increasing depth levels (or a plan's table was edited without ambs_ambient_plan_init)";
     case AMBS_RESULT_COUNT:         break;
     }
     return "unknown ambshadow result code";
@@ -1199,6 +1217,8 @@ AMBSHADOW_DEF ambs_ambient_params ambs_ambient_default(void)
     p.layer_spacing = AMBS_SEED_LAYER_SPACING;
     p.interleave = 0;
     p.half_resolution = 0;
+    p.layers = NULL;
+    p.layer_count = 0;
     return p;
 }
 
@@ -1216,6 +1236,16 @@ static ambs_result ambs__check_shift(float v, ambs_result err)
 {
     if (!ambs__finite(v)) return AMBS_ERR_NOT_FINITE;
     return (v > AMBS_MAX_SHIFT || v < -AMBS_MAX_SHIFT) ? err : AMBS_OK;
+}
+
+/* A layer table: 1..AMBS_MAX_LAYERS levels, strictly increasing. */
+static int ambs__layers_ok(const unsigned char *layers, int count)
+{
+    int i;
+    if (count < 1 || count > AMBS_MAX_LAYERS) return 0;
+    for (i = 1; i < count; ++i)
+        if (layers[i] <= layers[i - 1]) return 0;
+    return 1;
 }
 
 static ambs_result ambs__check_ambient_params(const ambs_ambient_params *p)
@@ -1242,6 +1272,11 @@ static ambs_result ambs__check_ambient_params(const ambs_ambient_params *p)
     if (p->threshold < 0.0f || p->threshold >= 1.0f) return AMBS_ERR_BAD_THRESHOLD;
     if (p->cutoff <= p->threshold || p->cutoff > 1.0f) return AMBS_ERR_BAD_CUTOFF;
     if (p->layer_spacing < 0 || p->layer_spacing > 255) return AMBS_ERR_BAD_LAYER_SPACING;
+    if (p->layers || p->layer_count) {
+        if (!p->layers) return AMBS_ERR_NULL_POINTER;
+        if (!ambs__layers_ok(p->layers, p->layer_count)) return AMBS_ERR_BAD_LAYERS;
+        if (p->layer_spacing != 0 && p->layer_spacing != AMBS_SEED_LAYER_SPACING) return AMBS_ERR_BAD_LAYER_SPACING;
+    }
     return AMBS_OK;
 }
 
@@ -1250,8 +1285,30 @@ static int ambs__round_offset(float offset, float s, float spread)
     return (int)floor((double)offset + (double)s * (double)spread + 0.5);
 }
 
-/* The plan's derived fields, from its threshold, cutoff, layer_spacing and
-   count (into out, which may be plan itself). float * 255 * S / 4 is exact
+/* The levels the passes compare, for each depth level d: d itself without
+   a table (count 0); with one, layer i's level is 4 i and a level between
+   layers i and i + 1 is 4 i + round(4 (d - L_i) / (L_{i+1} - L_i)), half up
+   (exact integers); below the first layer 0, above the last 4 (count - 1). */
+static void ambs__level_table(const unsigned char *layers, int count, unsigned char level_of[256])
+{
+    int d, i = 0;
+    for (d = 0; d < 256; ++d) {
+        if (!count) {
+            level_of[d] = (unsigned char)d;
+            continue;
+        }
+        while (i + 1 < count && d >= layers[i + 1]) ++i;
+        if (d <= layers[0]) level_of[d] = 0;
+        else if (i + 1 >= count) level_of[d] = (unsigned char)(4 * (count - 1));
+        else {
+            int gap = layers[i + 1] - layers[i];
+            level_of[d] = (unsigned char)(4 * i + (4 * (d - layers[i]) + gap / 2) / gap);
+        }
+    }
+}
+
+/* The plan's derived fields, from its threshold, cutoff, layer_spacing,
+   count and layer table (into out, which may be plan itself). float * 255 * S / 4 is exact
    in double (24 + 8 + 8 bits, a power of two), so the levels are the exact
    integer bounds of threshold*255 < L*4/S < cutoff*255; no level
    difference exceeds 255. */
@@ -1264,6 +1321,7 @@ static void ambs__plan_derive(const ambs_ambient_plan *plan, ambs_ambient_plan *
     out->cutoff_q = (int)floor((double)plan->cutoff * 255.0 * 256.0 + 0.5);
     out->depth_scale = (float)(4.0 / spacing);
     out->tap_weight = (float)(16.0 / plan->count);
+    ambs__level_table(plan->layers, plan->layer_count, out->level_of);
 }
 
 AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
@@ -1288,6 +1346,11 @@ AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
         plan->dy[at] = ambs__round_offset(params->offset_y * scale, s[2 * i + 1], params->spread_y * scale);
     }
     plan->layer_spacing = params->layer_spacing ? params->layer_spacing : AMBS_SEED_LAYER_SPACING;
+    if (params->layers) { /* layer i is the seed's level 4 i: the seed's spacing */
+        plan->layer_count = params->layer_count;
+        memcpy(plan->layers, params->layers, (size_t)params->layer_count);
+        plan->layer_spacing = AMBS_SEED_LAYER_SPACING;
+    }
     plan->threshold = params->threshold;
     plan->cutoff = params->cutoff;
     ambs__plan_derive(plan, plan);
@@ -1317,10 +1380,13 @@ static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
     if (plan->threshold < 0.0f || plan->threshold >= 1.0f) return AMBS_ERR_BAD_THRESHOLD;
     if (plan->cutoff <= plan->threshold || plan->cutoff > 1.0f) return AMBS_ERR_BAD_CUTOFF;
     if (plan->layer_spacing < 1 || plan->layer_spacing > 255) return AMBS_ERR_BAD_LAYER_SPACING;
+    if (plan->layer_count && (!ambs__layers_ok(plan->layers, plan->layer_count) ||
+                              plan->layer_spacing != AMBS_SEED_LAYER_SPACING))
+        return AMBS_ERR_BAD_LAYERS;
     ambs__plan_derive(plan, &derived);
     if (plan->level_min != derived.level_min || plan->level_max != derived.level_max ||
         plan->cutoff_q != derived.cutoff_q || !(plan->depth_scale == derived.depth_scale) ||
-        !(plan->tap_weight == derived.tap_weight))
+        !(plan->tap_weight == derived.tap_weight) || memcmp(plan->level_of, derived.level_of, 256) != 0)
         return AMBS_ERR_BAD_PLAN;
     return AMBS_OK;
 }
@@ -1348,12 +1414,12 @@ static int ambs__subset(const ambs_ambient_plan *plan, int x, int y)
 static int ambs__ambient_u8_pixel(const ambs_ambient_plan *plan, const unsigned char *depth,
                                   size_t stride, int width, int height, int x, int y)
 {
-    int base = depth[(size_t)y * stride + (size_t)x];
+    int base = plan->level_of[depth[(size_t)y * stride + (size_t)x]];
     int n = 0, lsum = 0, i, first = ambs__subset(plan, x, y);
     for (i = first; i < first + plan->count; ++i) {
         int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
         int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
-        int level = depth[(size_t)sy * stride + (size_t)sx] - base;
+        int level = plan->level_of[depth[(size_t)sy * stride + (size_t)sx]] - base;
         if (level >= plan->level_min && level <= plan->level_max) {
             ++n;
             lsum += level;
@@ -2668,6 +2734,59 @@ static void ambs__edge_ring_row(ambs__edge_ring *e, const ambs__amb_k *k, int y,
     }
 }
 
+/* A plan with a layer table: the map's levels go through level_of before
+   the kernels compare them. Tiles of the output are done at a time: every
+   level a tile's taps read, clamped at the image's edges as the reference
+   clamps them and mapped, is gathered into a small block first, so the
+   vector kernel runs on it unclamped (the same integers as the reference
+   pixel, which maps each tap). A reach too wide for the block falls back
+   to the reference pixel itself. */
+enum { AMBS__TILE_BYTES = 16384, AMBS__TILE_ROWS = 32 };
+static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
+                                       int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
+{
+    unsigned char tile[AMBS__TILE_BYTES];
+    ambs__amb_k k, kt;
+    int reach[4], pad_l, pad_r, pad_t, pad_b, rows = AMBS__TILE_ROWS, tw, ty, tx, x, y, r, i;
+    ambs__amb_k_init(&k, plan);
+    ambs__plan_reach(plan, reach);
+    pad_l = -reach[0], pad_r = reach[1], pad_t = -reach[2], pad_b = reach[3];
+    while (rows > 1 && (rows + pad_t + pad_b) * (1 + pad_l + pad_r) * 2 > AMBS__TILE_BYTES) rows /= 2;
+    tw = AMBS__TILE_BYTES / (rows + pad_t + pad_b) - pad_l - pad_r;
+    if (tw < 1) { /* no tile holds one pixel's taps */
+        for (y = y0; y < y1; ++y)
+            for (x = 0; x < width; ++x)
+                first_out[(size_t)(y - y0) * os + (size_t)x] =
+                    (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
+        return;
+    }
+    for (ty = y0; ty < y1; ty += rows) {
+        int th = y1 - ty < rows ? y1 - ty : rows;
+        for (tx = 0; tx < width; tx += tw) {
+            int n = width - tx < tw ? width - tx : tw, bs = n + pad_l + pad_r;
+            for (r = 0; r < th + pad_t + pad_b; ++r) { /* tile row r: image row ty - pad_t + r, clamped */
+                unsigned char *t = tile + (size_t)r * (size_t)bs;
+                int c = ambs__clamp(ty - pad_t + r, 0, height - 1);
+                ambs__gather_clamped(t, depth + (size_t)c * ds, width, tx - pad_l, bs);
+                for (x = 0; x < bs; ++x) t[x] = plan->level_of[t[x]];
+            }
+            kt = k;
+            kt.odd = (tx + k.odd) & 1; /* the tile's first column's parity */
+            for (y = ty; y < ty + th; ++y) {
+                ptrdiff_t row = (ptrdiff_t)(y - ty + pad_t) * bs + pad_l;
+                unsigned char *dst = first_out + (size_t)(y - y0) * os + (size_t)tx;
+                int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
+                for (i = 0; i < plan->count; ++i) { /* within the tile no tap needs a clamp */
+                    kt.off[i] = (ptrdiff_t)plan->dy[even + i] * bs + plan->dx[even + i];
+                    kt.off2[i] = (ptrdiff_t)plan->dy[odd + i] * bs + plan->dx[odd + i];
+                }
+                x = ambs__ambient_span(&kt, tile, row, 0, n, dst);
+                for (; x < n; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&kt, tile, row + x, x);
+            }
+        }
+    }
+}
+
 /* Rows y0..y1-1 of a checked call; row y goes to first_out + (y - y0) os
    (the fused call writes into a band). */
 static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
@@ -2676,6 +2795,10 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
     ambs__amb_k k, ks;
     ambs__edge_ring ring;
     int x, y, i, x_first, x_last, reach[4], use_ring;
+    if (plan->layer_count) {
+        ambs__ambient_rows_layered(plan, depth, width, height, ds, y0, y1, first_out, os);
+        return;
+    }
     ambs__amb_k_init(&k, plan);
     ks = k;
     for (i = 0; i < plan->count; ++i) {
@@ -2730,16 +2853,31 @@ static const float *ambs__f32_at(const float *base, size_t stride, int x, int y)
     return (const float *)(const void *)((const unsigned char *)base + (size_t)y * stride) + x;
 }
 
+/* A float depth through a plan's layer table: layer i's depth L_i / 255
+   goes to 4 i / 255, linearly between two layers, clamped below the first
+   and above the last; NaN stays NaN. (With a table depth_scale is 1.) */
+static float ambs__layer_depth(const ambs_ambient_plan *plan, float d)
+{
+    const unsigned char *layer = plan->layers;
+    float level = d * 255.0f;
+    int i, n = plan->layer_count;
+    if (!n) return d;
+    if (!(level > (float)layer[0])) return level != level ? level : 0.0f;
+    if (level >= (float)layer[n - 1]) return (float)(4 * (n - 1)) / 255.0f;
+    for (i = 0; level >= (float)layer[i + 1]; ++i) {}
+    return (4.0f * (float)i + 4.0f * (level - (float)layer[i]) / (float)(layer[i + 1] - layer[i])) / 255.0f;
+}
+
 static float ambs__ambient_f32_pixel(const ambs_ambient_plan *plan, const float *depth,
                                      size_t stride, int width, int height, int x, int y)
 {
-    float base = *ambs__f32_at(depth, stride, x, y);
+    float base = ambs__layer_depth(plan, *ambs__f32_at(depth, stride, x, y));
     float ambient = 1.0f;
     int i, first = ambs__subset(plan, x, y);
     for (i = first; i < first + plan->count; ++i) {
         int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
         int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
-        float diff = (*ambs__f32_at(depth, stride, sx, sy) - base) * plan->depth_scale;
+        float diff = (ambs__layer_depth(plan, *ambs__f32_at(depth, stride, sx, sy)) - base) * plan->depth_scale;
         if (diff < plan->cutoff && diff > plan->threshold) ambient -= (plan->cutoff - diff) * plan->tap_weight;
     }
     return ambient < 0.0f ? 0.0f : (ambient > 1.0f ? 1.0f : ambient);
@@ -2800,6 +2938,9 @@ AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
     ambs__plan_reach(plan, reach);
     ambs__interior(width, reach[0], reach[1], &x_first, &x_last);
     if (x_last < x_first) x_last = x_first = width; /* no interior column */
+    /* a layer table maps every tap through its piecewise-linear table: the
+       float kernel reads raw depths, so those plans take the pixel */
+    if (plan->layer_count) x_first = x_last = width;
     for (y = y0; y < y1; ++y) {
         const float *row = depth + (size_t)y * fstride;
         float *dst = (float *)(void *)((unsigned char *)out + (size_t)y * os);
@@ -3277,7 +3418,7 @@ AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *para
             int dx = qx0 + q % nx;
             if (share[q] == 0.0) continue;
             for (x = 0; x < width; ++x) {
-                int level = src[ambs__clamp(x + dx, 0, width - 1)] - base[x];
+                int level = plan.level_of[src[ambs__clamp(x + dx, 0, width - 1)]] - plan.level_of[base[x]];
                 if (level >= plan.level_min && level <= plan.level_max)
                     acc[x] += share[q] * ((double)plan.cutoff_q - 1024.0 * level / plan.layer_spacing);
             }
@@ -3724,6 +3865,7 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
     X(void, TexSubImage2D, (unsigned int target, int level, int x, int y, int w, int h,    \
                             unsigned int format, unsigned int type, const void *px))       \
     X(void, Uniform1f, (int loc, float v))                                                 \
+    X(void, Uniform1fv, (int loc, int n, const float *v))                                  \
     X(void, Uniform1i, (int loc, int v))                                                   \
     X(void, Uniform1iv, (int loc, int n, const int *v))                                    \
     X(void, Uniform2i, (int loc, int a, int b))                                            \
@@ -3840,8 +3982,11 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
        its constants in #defines before this text (a loop of constant length
        over a constant array, which a compiler unrolls). */
     "uniform sampler2D u_depth;\n"
+    "uniform sampler2D u_levels;\n" /* a layer table's level_of, 256 x 1 */
     "uniform ivec2 u_pattern;\n"
     "#ifndef AMBS_N\n"
+    "uniform int u_layered;\n"
+    "#define AMBS_LAYERED (u_layered != 0)\n"
     "uniform int u_count;\n"
     "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n"
     "uniform int u_level_min;\n"
@@ -3860,11 +4005,16 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "#define AMBS_HALF (u_half != 0)\n"
     "#endif\n"
     "out vec4 o_ambient;\n"
+    /* a depth (level / 255) as the plan compares it: through the layer
+       table where there is one */
+    "float ambs_mapped(float v) {\n"
+    "    return AMBS_LAYERED ? texelFetch(u_levels, ivec2(ambs_level(v), 0), 0).r : v;\n"
+    "}\n"
     /* the level at q of the map the plan runs on: half size reads the full
        depth at (2i, 2j) of the CPU's rows (row 0 = top) */
     "float ambs_depth(ivec2 q, ivec2 full, ivec2 size) {\n"
     "    ivec2 t = AMBS_HALF ? ivec2(2 * q.x, full.y - 1 - 2 * (size.y - 1 - q.y)) : q;\n"
-    "    return floor(texelFetch(u_depth, t, 0).r * 255.0 + 0.5);\n"
+    "    return floor(ambs_mapped(texelFetch(u_depth, t, 0).r) * 255.0 + 0.5);\n"
     "}\n"
     "void main() {\n"
     "    ivec2 full = textureSize(u_depth, 0);\n"
@@ -3894,10 +4044,10 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
        the bounds and summed (64 taps err by far less than half a level),
        so n and the level sum come out exact */
     "        vec2 inv = 1.0 / vec2(full);\n"
-    "        float base = texelFetch(u_depth, p, 0).r;\n"
+    "        float base = ambs_mapped(texelFetch(u_depth, p, 0).r);\n"
     "        float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;\n"
     "        for (int i = 0; i < AMBS_N; ++i) {\n"
-    "            float d = texture(u_depth, (gl_FragCoord.xy + vec2(AMBS_OFF(first + i))) * inv).r - base;\n"
+    "            float d = ambs_mapped(texture(u_depth, (gl_FragCoord.xy + vec2(AMBS_OFF(first + i))) * inv).r) - base;\n"
     "            float c = float(d > lo && d < hi);\n"
     "            nf += c;\n"
     "            lf += c * d;\n"
@@ -3909,8 +4059,11 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));\n"
     "    o_ambient = vec4(float((a + 128 * AMBS_N) / (256 * AMBS_N)) / 255.0);\n"
     "}\n",
-    /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions. */
+    /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions; a layer table
+       maps each depth as ambs__layer_depth does (u_layers: L_i / 255). */
     "uniform sampler2D u_depth;\n"
+    "uniform int u_layer_count;\n"
+    "uniform float u_layers[" AMBS__STR(AMBS_MAX_LAYERS) "];\n"
     "uniform int u_count;\n"
     "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n"
     "uniform float u_threshold;\n"
@@ -3920,15 +4073,23 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform int u_interleave;\n"
     "uniform ivec2 u_pattern;\n"
     "out vec4 o_ambient;\n"
+    "float ambs_layer_depth(float d) {\n"
+    "    if (u_layer_count == 0) return d;\n"
+    "    if (!(d > u_layers[0])) return 0.0;\n"
+    "    if (d >= u_layers[u_layer_count - 1]) return float(4 * (u_layer_count - 1)) / 255.0;\n"
+    "    int i = 0;\n"
+    "    while (d >= u_layers[i + 1]) ++i;\n"
+    "    return (4.0 * float(i) + 4.0 * (d - u_layers[i]) / (u_layers[i + 1] - u_layers[i])) / 255.0;\n"
+    "}\n"
     "void main() {\n"
     "    ivec2 size = textureSize(u_depth, 0);\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
     "    int first = u_interleave != 0 ? u_count * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;\n"
-    "    float base = texelFetch(u_depth, p, 0).r;\n"
+    "    float base = ambs_layer_depth(texelFetch(u_depth, p, 0).r);\n"
     "    float ambient = 1.0;\n"
     "    for (int i = 0; i < u_count; ++i) {\n"
     "        ivec2 q = clamp(p + u_offset[first + i], ivec2(0), size - 1);\n"
-    "        float diff = (texelFetch(u_depth, q, 0).r - base) * u_depth_scale;\n"
+    "        float diff = (ambs_layer_depth(texelFetch(u_depth, q, 0).r) - base) * u_depth_scale;\n"
     "        if (diff < u_cutoff && diff > u_threshold) ambient -= (u_cutoff - diff) * u_tap_weight;\n"
     "    }\n"
     "    o_ambient = vec4(clamp(ambient, 0.0, 1.0));\n"
@@ -4107,7 +4268,8 @@ static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
     X(THRESHOLD, threshold) X(CUTOFF, cutoff) X(DEPTH_SCALE, depth_scale) X(TAP_WEIGHT, tap_weight) \
     X(INTERLEAVE, interleave) X(PATTERN, pattern) X(SRC, src) X(DIR, dir) X(RADIUS, radius) \
     X(WEIGHT, weight) X(AWARE, aware) X(TOLERANCE, tolerance) X(COLOUR, colour) X(AMBIENT, ambient) X(VIEW, view) \
-    X(STRENGTH, strength) X(TINT, tint) X(GREY, grey) X(HALF, half)
+    X(STRENGTH, strength) X(TINT, tint) X(GREY, grey) X(HALF, half) X(LEVELS, levels) X(LAYERED, layered) \
+    X(LAYER_COUNT, layer_count) X(LAYERS, layers)
 #define AMBS__U_ENUM(NAME, name) AMBS__U_##NAME,
 enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
 #undef AMBS__U_ENUM
@@ -4122,7 +4284,7 @@ enum { AMBS__GL_SPECIAL = 16 };
 typedef struct ambs__gl_special {
     unsigned int program;
     int is_blur;                 /* which plan below is the key            */
-    int depth_loc, src_loc, dir_loc, pattern_loc;
+    int depth_loc, src_loc, dir_loc, pattern_loc, levels_loc;
     unsigned long used;
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
@@ -4148,6 +4310,9 @@ struct ambs_gl {
     char version[64];                        /* the #version line in use    */
     ambs__gl_special special[AMBS__GL_SPECIAL];
     unsigned long clock;                     /* for least recently used     */
+    unsigned int levels;                     /* R8 256 x 1: the last layer
+                                                table's level_of (0: none yet) */
+    unsigned char levels_held[256];
 };
 
 /* The caller's state that a helper may change, saved on entry. */
@@ -4401,8 +4566,8 @@ static int ambs__same_plan(const ambs_ambient_plan *a, const ambs_ambient_plan *
     int i;
     if (a->count != b->count || a->level_min != b->level_min || a->level_max != b->level_max ||
         a->cutoff_q != b->cutoff_q || a->layer_spacing != b->layer_spacing || a->interleave != b->interleave ||
-        a->half_resolution != b->half_resolution)
-        return 0;
+        a->half_resolution != b->half_resolution || (a->layer_count != 0) != (b->layer_count != 0))
+        return 0; /* (a layer table's levels are a texture, not compiled in) */
     for (i = 0; i < a->count * (a->interleave ? 4 : 1); ++i)
         if (a->dx[i] != b->dx[i] || a->dy[i] != b->dy[i]) return 0;
     return 1;
@@ -4415,9 +4580,10 @@ static void ambs__gl_plan_defines(const ambs_ambient_plan *plan, char *buf, size
     size_t n = 0;
     int i, taps = plan->count * (plan->interleave ? 4 : 1);
     n += (size_t)snprintf(buf + n, size - n,
-                          "#define AMBS_N %d\n#define AMBS_IL %s\n#define AMBS_HALF %s\nconst ivec2 ambs_off[%d] = ivec2[%d](",
+                          "#define AMBS_N %d\n#define AMBS_IL %s\n#define AMBS_HALF %s\n#define AMBS_LAYERED %s\n"
+                          "const ivec2 ambs_off[%d] = ivec2[%d](",
                           plan->count, plan->interleave ? "true" : "false", plan->half_resolution ? "true" : "false",
-                          taps, taps);
+                          plan->layer_count ? "true" : "false", taps, taps);
     for (i = 0; i < taps && n < size; ++i)
         n += (size_t)snprintf(buf + n, size - n, "%sivec2(%d, %d)", i ? ", " : "", plan->dx[i], -plan->dy[i]);
     if (n < size)
@@ -4487,6 +4653,7 @@ static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambie
     slot->pattern_loc = g->gl.GetUniformLocation(slot->program, "u_pattern");
     slot->src_loc = g->gl.GetUniformLocation(slot->program, "u_src");
     slot->dir_loc = g->gl.GetUniformLocation(slot->program, "u_dir");
+    slot->levels_loc = g->gl.GetUniformLocation(slot->program, "u_levels");
     slot->used = ++g->clock;
     return slot;
 }
@@ -4549,6 +4716,7 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *g)
     for (i = 0; i < AMBS__GL_SPECIAL; ++i)
         if (g->special[i].program) g->gl.DeleteProgram(g->special[i].program);
     if (g->vao) g->gl.DeleteVertexArrays(1, &g->vao);
+    if (g->levels) g->gl.DeleteTextures(1, &g->levels);
     if (g->sampler) g->gl.DeleteSamplers(1, &g->sampler);
     AMBSHADOW_FREE(g);
 }
@@ -4972,6 +5140,29 @@ static ambs_result ambs__gl_chain_init(const ambs_gl *g, const ambs_gl_passes *p
     return ambs__gl_target_rect(g, &p->target, &c->rect);
 }
 
+/* A layer table's level_of as a 256 x 1 R8 texture, bound on `unit` (made
+   the first time, uploaded again only when the table changes). */
+static void ambs__gl_bind_levels(ambs_gl *g, const ambs_ambient_plan *plan, int unit)
+{
+    const ambs__gl_table *gl = &g->gl;
+    gl->ActiveTexture((unsigned int)(AMBS__GL_TEXTURE0 + unit));
+    if (!g->levels) {
+        gl->GenTextures(1, &g->levels);
+        gl->BindTexture(AMBS__GL_TEXTURE_2D, g->levels);
+        gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MIN_FILTER, AMBS__GL_NEAREST);
+        gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
+        gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, AMBS__GL_R8, 256, 1, 0, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE,
+                       plan->level_of);
+        memcpy(g->levels_held, plan->level_of, 256);
+        return;
+    }
+    gl->BindTexture(AMBS__GL_TEXTURE_2D, g->levels);
+    if (memcmp(g->levels_held, plan->level_of, 256) != 0) {
+        gl->TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, 256, 1, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, plan->level_of);
+        memcpy(g->levels_held, plan->level_of, 256);
+    }
+}
+
 /* The ambient into RAW_AMBIENT; a half-resolution plan's into
    HALF_AMBIENT first, then the nearest-depth upsample. */
 static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
@@ -4986,6 +5177,10 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
         ambs__gl_use(g, sp->program, g->fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
         ambs__gl_bind_at(g, sp->depth_loc, 0, c->depth);
         if (sp->pattern_loc >= 0) g->gl.Uniform2i(sp->pattern_loc, plan->pattern_x, plan->pattern_y);
+        if (plan->layer_count) {
+            ambs__gl_bind_levels(g, plan, 1);
+            g->gl.Uniform1i(sp->levels_loc, 1);
+        }
     } else {
         /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
         for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
@@ -4999,11 +5194,20 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
         g->gl.Uniform1i(u[AMBS__U_INTERLEAVE], plan->interleave);
         g->gl.Uniform2i(u[AMBS__U_PATTERN], plan->pattern_x, plan->pattern_y);
         if (c->depth_is_float) {
+            float layers[AMBS_MAX_LAYERS];
+            for (i = 0; i < plan->layer_count; ++i) layers[i] = (float)plan->layers[i] / 255.0f;
             g->gl.Uniform1f(u[AMBS__U_TAP_WEIGHT], plan->tap_weight);
             g->gl.Uniform1f(u[AMBS__U_THRESHOLD], plan->threshold);
             g->gl.Uniform1f(u[AMBS__U_CUTOFF], plan->cutoff);
             g->gl.Uniform1f(u[AMBS__U_DEPTH_SCALE], plan->depth_scale);
+            g->gl.Uniform1i(u[AMBS__U_LAYER_COUNT], plan->layer_count);
+            if (plan->layer_count) g->gl.Uniform1fv(u[AMBS__U_LAYERS], plan->layer_count, layers);
         } else {
+            g->gl.Uniform1i(u[AMBS__U_LAYERED], plan->layer_count != 0);
+            if (plan->layer_count) {
+                ambs__gl_bind_levels(g, plan, 1);
+                g->gl.Uniform1i(u[AMBS__U_LEVELS], 1);
+            }
             g->gl.Uniform1i(u[AMBS__U_LEVEL_MIN], plan->level_min);
             g->gl.Uniform1i(u[AMBS__U_LEVEL_MAX], plan->level_max);
             g->gl.Uniform1i(u[AMBS__U_CUTOFF_Q], plan->cutoff_q);

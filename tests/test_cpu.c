@@ -749,6 +749,210 @@ static void test_error_blur_levels(void)
     CHECK_EQ_INT(ambs_ambient_plan_init(&p1, &ap), AMBS_ERR_BAD_ARGUMENT);
 }
 
+/* ---- layer tables ------------------------------------------------------------- */
+
+/* A map of layers drawn from a table: block b is layer k(b); `numbers`
+   gets the same blocks at 4 k (the seed's tightly packed layers). */
+static void layer_table_maps(unsigned char *table_map, unsigned char *numbers, int w, int h,
+                             const unsigned char *layers, int count, unsigned seed)
+{
+    int x, y;
+    for (y = 0; y < h; ++y)
+        for (x = 0; x < w; ++x) {
+            int k = (int)(hash2((unsigned)(x / 3) + seed, (unsigned)(y / 2)) % (unsigned)count);
+            table_map[(size_t)y * (size_t)w + (size_t)x] = layers[k];
+            numbers[(size_t)y * (size_t)w + (size_t)x] = (unsigned char)(4 * k);
+        }
+}
+
+/* The game trial's layer sets: any listed depths give the bytes of the
+   same layers 4 levels apart with the seed's values, on every CPU path
+   (reference, fast with splits and strides, the fused call, the float
+   path on the same depths as floats, the converged reference), for
+   plain and interleaved plans and reaches past the fast path's tile. */
+static void test_layer_table_is_the_seed_look(void)
+{
+    enum { W = 150, H = 40, S = W + 7 };
+    static const unsigned char uneven[5] = {0, 30, 100, 180, 250}, even[5] = {10, 60, 110, 160, 210};
+    static const unsigned char many[40] = {1,  3,  5,  9,  12, 20, 21, 22, 30, 31, 40, 50, 60, 70,
+                                           71, 80, 90, 99, 100, 110, 120, 121, 130, 140, 150, 160, 170, 180,
+                                           181, 190, 200, 201, 210, 220, 230, 240, 250, 252, 254, 255};
+    static const struct { const unsigned char *layers; int count; } tables[3] = {{uneven, 5}, {even, 5}, {many, 40}};
+    static unsigned char map[S * H], numbers[W * H], got[S * H], want[W * H], colour[W * H * 4], a[W * H * 4],
+        b[W * H * 4], raw[W * H], tmp[W * H], blurred[W * H], scratch[1 << 16];
+    static float fmap[W * H], fnum[W * H], fgot[W * H], fwant[W * H], cgot[W * H], cwant[W * H];
+    int t, v, i, x, y;
+    for (i = 0; i < W * H * 4; ++i) colour[i] = (unsigned char)hash2((unsigned)i, 77u);
+    for (t = 0; t < 3; ++t)
+        for (v = 0; v < 4; ++v) { /* the seed; an interleaved level; a wide reach; the widest */
+            ambs_ambient_params lp = ambs_ambient_default(), sp;
+            ambs_ambient_plan lplan, splan;
+            ambs_blur_params bp = ambs_blur_default();
+            ambs_blur_plan blur;
+            ambs_composite_params cp = ambs_composite_default();
+            if (v == 1) CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_HIGH, &lp, &bp), AMBS_OK);
+            if (v >= 2) lp.spread_x = lp.spread_y = v == 2 ? 30.0f : 3000.0f;
+            lp.cutoff = 0.3f; /* farther layers cast too */
+            sp = lp;
+            lp.layers = tables[t].layers;
+            lp.layer_count = tables[t].count;
+            CHECK_EQ_INT(ambs_ambient_plan_init(&lplan, &lp), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_plan_init(&splan, &sp), AMBS_OK);
+            lplan.pattern_x = splan.pattern_x = 3;
+            lplan.pattern_y = splan.pattern_y = 6;
+            layer_table_maps(map, numbers, W, H, tables[t].layers, tables[t].count, (unsigned)(t * 4 + v));
+            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&splan, numbers, W, H, 0, want, 0, 0, H), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&lplan, map, W, H, 0, got, 0, 0, H), AMBS_OK);
+            CHECK(memcmp(got, want, sizeof want) == 0);
+            memset(got, 0, sizeof got);
+            CHECK_EQ_INT(ambs_ambient_u8(&lplan, map, W, H, 0, got, 0), AMBS_OK);
+            CHECK(memcmp(got, want, sizeof want) == 0);
+            for (y = 0; y < H; ++y) /* strided, rows split */
+                for (x = 0; x < W; ++x) map[(size_t)y * S + (size_t)x] = tables[t].layers[numbers[y * W + x] / 4];
+            memset(got, 0xAB, sizeof got);
+            CHECK_EQ_INT(ambs_ambient_u8_rows(&lplan, map, W, H, S, got, S, 0, 13), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_rows(&lplan, map, W, H, S, got, S, 13, H), AMBS_OK);
+            for (y = 0; y < H; ++y) CHECK(memcmp(got + (size_t)y * S, want + (size_t)y * W, W) == 0);
+            layer_table_maps(map, numbers, W, H, tables[t].layers, tables[t].count, (unsigned)(t * 4 + v));
+            /* the fused call: the layered frame is the seed frame of the numbers */
+            CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+            {
+                ambs_shade_desc d;
+                memset(&d, 0, sizeof d);
+                d.depth = map;
+                d.colour = colour;
+                d.out = a;
+                d.width = W;
+                d.height = H;
+                d.ambient = &lplan;
+                d.blur = &blur;
+                d.scratch = scratch;
+                d.scratch_size = sizeof scratch;
+                CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&splan, numbers, W, H, 0, raw, 0, 0, H), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_reference(&blur, raw, W, H, 0, numbers, 0, tmp, 0, blurred, 0), AMBS_OK);
+                CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, 0, blurred, 0, b, 0), AMBS_OK);
+                CHECK(memcmp(a, b, sizeof a) == 0);
+            }
+            /* float: the same depths as floats give the same floats */
+            for (i = 0; i < W * H; ++i) {
+                fmap[i] = (float)map[i] / 255.0f;
+                fnum[i] = (float)numbers[i] / 255.0f;
+            }
+            CHECK_EQ_INT(ambs_ambient_f32_reference_rows(&splan, fnum, W, H, 0, fwant, 0, 0, H), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_f32(&lplan, fmap, W, H, 0, fgot, 0), AMBS_OK);
+            CHECK(memcmp(fgot, fwant, sizeof fwant) == 0);
+            if (v < 3) { /* the converged reference too */
+                CHECK_EQ_INT(ambs_ambient_converged(&sp, numbers, W, H, 0, cwant, 0), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_converged(&lp, map, W, H, 0, cgot, 0), AMBS_OK);
+                CHECK(memcmp(cgot, cwant, sizeof cwant) == 0);
+            }
+        }
+}
+
+/* The fast path's tiles across a wide row, for many reaches (so tiles of
+   odd and even widths), interleaved: the reference's bytes. */
+static void test_layer_table_tiles(void)
+{
+    enum { W = 1000, H = 9 };
+    static const unsigned char layers[4] = {5, 40, 41, 200};
+    static unsigned char map[W * H], numbers[W * H], got[W * H], want[W * H];
+    int spread;
+    layer_table_maps(map, numbers, W, H, layers, 4, 99u);
+    for (spread = 1; spread <= 40; spread += 3) {
+        ambs_ambient_params p = ambs_ambient_default();
+        ambs_ambient_plan plan;
+        CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_ULTRA, &p, NULL), AMBS_OK);
+        p.spread_x = (float)spread;
+        p.spread_y = (float)(spread % 7);
+        p.cutoff = 0.2f;
+        p.layers = layers;
+        p.layer_count = 4;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        plan.pattern_x = spread;
+        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, map, W, H, 0, want, 0, 0, H), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, map, W, H, 0, got, 0), AMBS_OK);
+        CHECK(memcmp(got, want, sizeof want) == 0);
+    }
+}
+
+/* Between two listed layers a depth rounds linearly (half up), below the
+   first it is the first, above the last the last: level_of by hand. */
+static void test_layer_table_between_layers(void)
+{
+    static const unsigned char layers[3] = {20, 120, 123};
+    ambs_ambient_params p = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    static const struct { int depth, level; } want[] = {
+        {0, 0}, {19, 0}, {20, 0}, {32, 0},  /* 4 * 12 / 100 = 0.48 */
+        {33, 1},                            /* 0.52 */
+        {45, 1}, {70, 2}, {95, 3}, {107, 3}, {108, 4}, /* 3.52 rounds up to 4 */
+        {119, 4}, {120, 4}, {121, 5},       /* 4 + 4 / 3 = 5.33 */
+        {122, 7},                           /* 4 + 8 / 3 = 6.67 */
+        {123, 8}, {200, 8}, {255, 8}};
+    ambs_ambient_plan one;
+    float f;
+    size_t i;
+    p.layers = layers;
+    p.layer_count = 3;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    CHECK_EQ_INT(plan.layer_spacing, 4);
+    for (i = 0; i < sizeof want / sizeof want[0]; ++i) CHECK_EQ_INT(plan.level_of[want[i].depth], want[i].level);
+    /* the float path: linearly, unrounded, clamped; a listed depth exactly its level */
+    CHECK(ambs__layer_depth(&plan, 70.0f / 255.0f) == 2.0f / 255.0f);
+    f = ambs__layer_depth(&plan, 32.0f / 255.0f);
+    CHECK(fabsf(f - 0.48f / 255.0f) < 1e-6f);
+    CHECK(ambs__layer_depth(&plan, 120.0f / 255.0f) == 4.0f / 255.0f);
+    CHECK(ambs__layer_depth(&plan, 0.0f) == 0.0f && ambs__layer_depth(&plan, 1.0f) == 8.0f / 255.0f);
+    CHECK(ambs__layer_depth(&plan, INFINITY) == 8.0f / 255.0f && ambs__layer_depth(&plan, -INFINITY) == 0.0f);
+    f = ambs__layer_depth(&plan, NAN);
+    CHECK(f != f);
+    /* one layer: nothing can be nearer than anything */
+    p.layer_count = 1;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&one, &p), AMBS_OK);
+    for (i = 0; i < 256; ++i) CHECK_EQ_INT(one.level_of[i], 0);
+    /* without a table, level_of is the identity */
+    p = ambs_ambient_default();
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    for (i = 0; i < 256; ++i) CHECK_EQ_INT(plan.level_of[i], (int)i);
+}
+
+static void test_bad_layer_tables(void)
+{
+    static const unsigned char up[3] = {0, 50, 200}, flat[3] = {0, 50, 50}, down[3] = {0, 60, 50};
+    static unsigned char depth[8 * 4], out[8 * 4];
+    ambs_ambient_params p = ambs_ambient_default();
+    ambs_ambient_plan plan, broken;
+    p.layers = flat;
+    p.layer_count = 3;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_BAD_LAYERS);
+    p.layers = down;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_BAD_LAYERS);
+    p.layers = up;
+    p.layer_count = 0;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_BAD_LAYERS);
+    p.layer_count = AMBS_MAX_LAYERS + 1;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_BAD_LAYERS);
+    p.layers = NULL;
+    p.layer_count = 3;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_NULL_POINTER);
+    p.layers = up;
+    p.layer_spacing = 8; /* a table and another spacing: which one? */
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_BAD_LAYER_SPACING);
+    p.layer_spacing = 0;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    broken = plan;
+    broken.level_of[60] = 9; /* a table edited by hand */
+    CHECK_EQ_INT(ambs_ambient_u8(&broken, depth, 8, 4, 0, out, 0), AMBS_ERR_BAD_PLAN);
+    broken = plan;
+    broken.layers[1] = 0;
+    CHECK_EQ_INT(ambs_ambient_u8(&broken, depth, 8, 4, 0, out, 0), AMBS_ERR_BAD_LAYERS);
+    broken = plan;
+    broken.layer_spacing = 8;
+    CHECK_EQ_INT(ambs_ambient_f32_reference_rows(&broken, (const float *)(const void *)depth, 2, 4, 0,
+                                                 (float *)(void *)out, 0, 0, 4), AMBS_ERR_BAD_LAYERS);
+}
+
 /* ---- layer spacing ------------------------------------------------------------- */
 
 /* A map of layer numbers 0..layers-1 in blocks, each times spacing. */
@@ -1932,6 +2136,10 @@ int main(int argc, char **argv)
     TEST(test_layer_spacing_double);
     TEST(test_layer_spacing_natural_depths);
     TEST(test_layer_spacing_float_division);
+    TEST(test_layer_table_is_the_seed_look);
+    TEST(test_layer_table_tiles);
+    TEST(test_layer_table_between_layers);
+    TEST(test_bad_layer_tables);
     TEST(test_scroll_shifts_ambient);
     TEST(test_row_splits_match_whole);
     TEST(test_blur_weights);

@@ -698,6 +698,86 @@ static void test_float_path(ambs_gl *ctx)
     CHECK_NO_GL_ERROR();
 }
 
+/* ---- layer tables: the CPU's bytes ------------------------------------------------ */
+
+/* Maps of layers from a game's own depths (evenly and unevenly spaced, many
+   layers), through every 8-bit variant (plain, interleaved, half
+   resolution, depth-aware blur), one table after another (the table's
+   texture changes between calls); then the float path within its bound. */
+static void test_layer_tables(ambs_gl *ctx)
+{
+    enum { W = 97, H = 41 };
+    static const unsigned char even[5] = {10, 60, 110, 160, 210}, uneven[5] = {0, 30, 100, 180, 250};
+    static const unsigned char many[12] = {3, 9, 40, 41, 42, 90, 130, 131, 180, 200, 230, 255};
+    static const struct { const unsigned char *layers; int count; } tables[3] = {{even, 5}, {uneven, 5}, {many, 12}};
+    static unsigned char depth[W * H], colour[W * H * 4], want[W * H], gpu[W * H];
+    static float fd[W * H], fa[W * H];
+    int t, v, i, max_diff;
+    size_t diff;
+    for (i = 0; i < W * H * 4; ++i) colour[i] = (unsigned char)hash2((unsigned)i, 5u);
+    for (t = 0; t < 3; ++t) {
+        for (i = 0; i < W * H; ++i) /* blocks of layers, with depths between them on some */
+            depth[i] = tables[t].layers[hash2((unsigned)(i % W / 4), (unsigned)(i / W / 3) + (unsigned)t) % (unsigned)tables[t].count] +
+                       (unsigned char)(i % 17 == 0 && tables[t].layers[0] < 200 ? 1 : 0);
+        for (v = 0; v < 4; ++v) {
+            pipeline_case pc;
+            memset(&pc, 0, sizeof pc);
+            pc.name = v == 0 ? "layer table" : v == 1 ? "layer table, interleaved" : v == 2 ? "layer table, half resolution" : "layer table, depth-aware blur";
+            pc.w = W;
+            pc.h = H;
+            pc.depth = depth;
+            pc.colour = colour;
+            pc.ambient = ambs_ambient_default();
+            pc.blur = ambs_blur_default();
+            pc.composite = ambs_composite_default();
+            if (v == 1) CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_MEDIUM, &pc.ambient, &pc.blur), AMBS_OK);
+            pc.ambient.half_resolution = v == 2;
+            pc.blur.depth_aware = v == 3;
+            pc.ambient.cutoff = 0.25f;
+            pc.ambient.layers = tables[t].layers;
+            pc.ambient.layer_count = tables[t].count;
+            pc.pattern_x = t;
+            pc.pattern_y = v;
+            check_pipeline(ctx, &pc);
+        }
+        { /* the float path on the same depths as floats */
+            ambs_ambient_params p = ambs_ambient_default();
+            ambs_ambient_plan plan;
+            ambs_gl_passes fp;
+            p.cutoff = 0.25f;
+            p.layers = tables[t].layers;
+            p.layer_count = tables[t].count;
+            CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+            for (i = 0; i < W * H; ++i) fd[i] = (float)depth[i] / 255.0f;
+            CHECK_EQ_INT(ambs_ambient_f32(&plan, fd, W, H, 0, fa, 0), AMBS_OK);
+            for (i = 0; i < W * H; ++i) want[i] = (unsigned char)floor((double)fa[i] * 255.0 + 0.5);
+            CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+            CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fd, 0), AMBS_OK);
+            memset(&fp, 0, sizeof fp);
+            fp.ambient = &plan;
+            fp.depth_is_float = 1;
+            CHECK_EQ_INT(ambs_gl_ambient(ctx, &fp), AMBS_OK);
+            CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, gpu, 0), AMBS_OK);
+            diff = count_diff(gpu, want, (size_t)W * H, &max_diff);
+            {   /* layers' whole levels make many ambients land on exact halves of a
+                   level (n taps of cutoff 0.25 = 63.75 levels), where the GPU's
+                   conversion to 8 bits may round either way: the other
+                   differences are what the bound holds to */
+                size_t off_half = 0;
+                for (i = 0; i < W * H; ++i) {
+                    double x = (double)fa[i] * 255.0, frac = x - floor(x);
+                    off_half += gpu[i] != want[i] && fabs(frac - 0.5) > 1e-4;
+                }
+                printf("  float path, layer table %d: %zu of %d pixels differ from the CPU float path rounded to 8 bits, "
+                       "max %d; %zu not on a half level\n", t, diff, W * H, max_diff, off_half);
+                CHECK(max_diff <= 1); /* the float path's bound (test_float_path) */
+                CHECK(off_half * 100 <= (size_t)W * H);
+            }
+        }
+    }
+    CHECK_NO_GL_ERROR();
+}
+
 /* ---- the caller's GL state -------------------------------------------------------- */
 
 typedef struct gl_snapshot { GLint v[64]; GLboolean mask[4]; GLfloat clear[4]; int n; } gl_snapshot;
@@ -1147,6 +1227,7 @@ static void suite_scene(void) { test_scene(suite_ctx); }
 static void suite_hard_cases(void) { test_hard_cases(suite_ctx); }
 static void suite_float_path(void) { test_float_path(suite_ctx); }
 static void suite_caller_frame(void) { test_caller_frame(suite_ctx); }
+static void suite_layer_tables(void) { test_layer_tables(suite_ctx); }
 /* Every case, unless AMBS_TEST_QUICK is set: the valgrind run, where every
    new plan's program (and every new context's) takes llvmpipe's compiler
    seconds; there one map, one half-resolution interleaved plan and the
@@ -1214,6 +1295,7 @@ static int run_api(int es)
     TEST(suite_hard_cases);
     TEST(suite_float_path);
     TEST(suite_caller_frame);
+    TEST(suite_layer_tables);
     TEST(suite_quality_variants);
     TEST(suite_caller_resets_state);
     TEST(suite_state_restored);

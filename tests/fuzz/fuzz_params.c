@@ -57,6 +57,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     size_t k;
     r.p = data;
     r.n = size;
+    ap = ambs_ambient_default(); /* every field the input does not give */
+    bp = ambs_blur_default();
     ap.sample_count = take_int(&r);
     use_custom = take_int(&r) & 1;
     for (i = 0; i < 2 * AMBS_MAX_SAMPLES; ++i) samples[i] = take_float(&r);
@@ -79,6 +81,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     take(&r, depth, sizeof depth);
     take(&r, rgba, sizeof rgba);
     ap.layer_spacing = take_int(&r); /* last, so older corpus entries keep 0 = 4 */
+    ap.layer_count = take_int(&r);   /* after it, a layer table (0: none): bytes as they come */
+    {
+        static unsigned char table[AMBS_MAX_LAYERS + 1];
+        take(&r, table, sizeof table);
+        ap.layers = ap.layer_count ? table : NULL;
+        if (ap.layer_count > 0) ap.layer_count = 1 + ap.layer_count % (AMBS_MAX_LAYERS + 1); /* now and then too many */
+    }
 
     memset(&plan, 0xAB, sizeof plan);
     if (ambs_ambient_plan_init(&plan, &ap) != AMBS_OK) {

@@ -41,7 +41,8 @@ static const struct { size_t at, n; } amb_fields[] = {
     AMB_FIELD(count), AMB_FIELD(dx), AMB_FIELD(dy), AMB_FIELD(interleave), AMB_FIELD(pattern_x),
     AMB_FIELD(pattern_y), AMB_FIELD(half_resolution), AMB_FIELD(level_min), AMB_FIELD(level_max),
     AMB_FIELD(cutoff_q), AMB_FIELD(layer_spacing), AMB_FIELD(threshold), AMB_FIELD(cutoff),
-    AMB_FIELD(depth_scale), AMB_FIELD(tap_weight)};
+    AMB_FIELD(depth_scale), AMB_FIELD(tap_weight), AMB_FIELD(layer_count), AMB_FIELD(layers),
+    AMB_FIELD(level_of)};
 #define BLUR_FIELD(f) {offsetof(ambs_blur_plan, f), sizeof(((ambs_blur_plan *)0)->f)}
 static const struct { size_t at, n; } blur_fields[] = {
     BLUR_FIELD(radius), BLUR_FIELD(weight), BLUR_FIELD(depth_aware), BLUR_FIELD(tolerance_levels)};
@@ -65,6 +66,18 @@ static void edited_ambient(reader *r, ambs_ambient_plan *plan)
     if (ap.interleave) ap.sample_count = 4;
     ap.threshold = (float)((pick >> 9) & 63) / 256.0f;
     ap.cutoff = ap.threshold + (float)(1 + ((pick >> 15) & 63)) / 256.0f;
+    if (pick >> 21 & 1) { /* a layer table: sorted distinct bytes of the input */
+        static unsigned char table[AMBS_MAX_LAYERS];
+        unsigned char raw[AMBS_MAX_LAYERS];
+        int seen[256] = {0}, n = 0, v;
+        take(r, raw, sizeof raw);
+        for (v = 0; v < (int)sizeof raw && v < 1 + (int)(pick >> 22 & 63); ++v) seen[raw[v]] = 1;
+        for (v = 0; v < 256; ++v)
+            if (seen[v]) table[n++] = (unsigned char)v;
+        ap.layers = table;
+        ap.layer_count = n;
+        ap.layer_spacing = 0;
+    }
     if (ambs_ambient_plan_init(plan, &ap) != AMBS_OK) abort(); /* every pick is in range */
     for (i = 0; i < sizeof amb_fields / sizeof amb_fields[0]; ++i)
         if (mask >> i & 1) take(r, (unsigned char *)plan + amb_fields[i].at, amb_fields[i].n);
@@ -76,6 +89,8 @@ static void edited_ambient(reader *r, ambs_ambient_plan *plan)
         ap.sample_count = plan->count;
         ap.interleave = 0;
         ap.samples = NULL;
+        ap.layers = plan->layer_count ? plan->layers : NULL;
+        ap.layer_count = plan->layer_count;
         if (plan->count >= 1 && plan->count <= AMBS_SEED_SAMPLE_COUNT &&
             ambs_ambient_plan_init(&derived, &ap) == AMBS_OK) {
             plan->level_min = derived.level_min;
