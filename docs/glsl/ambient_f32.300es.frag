@@ -5,6 +5,8 @@ precision highp sampler2D;
 int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
 int ambs_div255(int x) { return (x + 127) / 255; }
 uniform sampler2D u_depth;
+uniform int u_layer_count;
+uniform float u_layers[64];
 uniform int u_count;
 uniform ivec2 u_offset[64];
 uniform float u_threshold;
@@ -14,15 +16,23 @@ uniform float u_tap_weight;
 uniform int u_interleave;
 uniform ivec2 u_pattern;
 out vec4 o_ambient;
+float ambs_layer_depth(float d) {
+    if (u_layer_count == 0) return d;
+    if (!(d > u_layers[0])) return 0.0;
+    if (d >= u_layers[u_layer_count - 1]) return float(4 * (u_layer_count - 1)) / 255.0;
+    int i = 0;
+    while (d >= u_layers[i + 1]) ++i;
+    return (4.0 * float(i) + 4.0 * (d - u_layers[i]) / (u_layers[i + 1] - u_layers[i])) / 255.0;
+}
 void main() {
     ivec2 size = textureSize(u_depth, 0);
     ivec2 p = ivec2(gl_FragCoord.xy);
     int first = u_interleave != 0 ? u_count * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;
-    float base = texelFetch(u_depth, p, 0).r;
+    float base = ambs_layer_depth(texelFetch(u_depth, p, 0).r);
     float ambient = 1.0;
     for (int i = 0; i < u_count; ++i) {
         ivec2 q = clamp(p + u_offset[first + i], ivec2(0), size - 1);
-        float diff = (texelFetch(u_depth, q, 0).r - base) * u_depth_scale;
+        float diff = (ambs_layer_depth(texelFetch(u_depth, q, 0).r) - base) * u_depth_scale;
         if (diff < u_cutoff && diff > u_threshold) ambient -= (u_cutoff - diff) * u_tap_weight;
     }
     o_ambient = vec4(clamp(ambient, 0.0, 1.0));

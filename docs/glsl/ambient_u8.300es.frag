@@ -5,8 +5,11 @@ precision highp sampler2D;
 int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
 int ambs_div255(int x) { return (x + 127) / 255; }
 uniform sampler2D u_depth;
+uniform sampler2D u_levels;
 uniform ivec2 u_pattern;
 #ifndef AMBS_N
+uniform int u_layered;
+#define AMBS_LAYERED (u_layered != 0)
 uniform int u_count;
 uniform ivec2 u_offset[64];
 uniform int u_level_min;
@@ -25,9 +28,12 @@ uniform int u_half;
 #define AMBS_HALF (u_half != 0)
 #endif
 out vec4 o_ambient;
+float ambs_mapped(float v) {
+    return AMBS_LAYERED ? texelFetch(u_levels, ivec2(ambs_level(v), 0), 0).r : v;
+}
 float ambs_depth(ivec2 q, ivec2 full, ivec2 size) {
     ivec2 t = AMBS_HALF ? ivec2(2 * q.x, full.y - 1 - 2 * (size.y - 1 - q.y)) : q;
-    return floor(texelFetch(u_depth, t, 0).r * 255.0 + 0.5);
+    return floor(ambs_mapped(texelFetch(u_depth, t, 0).r) * 255.0 + 0.5);
 }
 void main() {
     ivec2 full = textureSize(u_depth, 0);
@@ -48,10 +54,10 @@ void main() {
         lf /= 255.0;
     } else {
         vec2 inv = 1.0 / vec2(full);
-        float base = texelFetch(u_depth, p, 0).r;
+        float base = ambs_mapped(texelFetch(u_depth, p, 0).r);
         float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;
         for (int i = 0; i < AMBS_N; ++i) {
-            float d = texture(u_depth, (gl_FragCoord.xy + vec2(AMBS_OFF(first + i))) * inv).r - base;
+            float d = ambs_mapped(texture(u_depth, (gl_FragCoord.xy + vec2(AMBS_OFF(first + i))) * inv).r) - base;
             float c = float(d > lo && d < hi);
             nf += c;
             lf += c * d;
