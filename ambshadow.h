@@ -600,6 +600,14 @@ typedef struct ambs_ambient_params {   /* defaults: ambs_ambient_default() */
     int   layer_count;         /* 0; with layers 1..AMBS_MAX_LAYERS        */
 } ambs_ambient_params;
 
+/* The depth levels a map holds, back to front: levels[0..*count-1],
+   strictly increasing (256 at most). For a map of layers that is the layer
+   table (ambs_ambient_params.layers, up to AMBS_MAX_LAYERS of them); where
+   the levels are evenly spaced *spacing is their gap (the layer_spacing
+   that fits), else 0. spacing may be NULL. */
+AMBSHADOW_DEF ambs_result ambs_depth_layers(const unsigned char *depth, int width, int height, int stride,
+                                            unsigned char levels[256], int *count, int *spacing);
+
 /* The seed's values at the seed's own 800x600 screen: 16 seed samples,
    spread (5.6, 4.2) px, offset (0.8, -1.8) px, threshold 0.01, cutoff 0.08,
    layer spacing 4 levels (a caster 1 to 5 layers nearer casts, darkest at
@@ -1277,6 +1285,29 @@ static ambs_result ambs__check_ambient_params(const ambs_ambient_params *p)
         if (!ambs__layers_ok(p->layers, p->layer_count)) return AMBS_ERR_BAD_LAYERS;
         if (p->layer_spacing != 0 && p->layer_spacing != AMBS_SEED_LAYER_SPACING) return AMBS_ERR_BAD_LAYER_SPACING;
     }
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_depth_layers(const unsigned char *depth, int width, int height, int stride,
+                                            unsigned char levels[256], int *count, int *spacing)
+{
+    unsigned char seen[256];
+    size_t ds;
+    ambs_result r;
+    int x, y, n = 0, gap = 0, d;
+    if (!levels || !count) return AMBS_ERR_NULL_POINTER;
+    if ((r = ambs__check_image(depth, width, height, stride, 1, 1, &ds)) != AMBS_OK) return r;
+    memset(seen, 0, sizeof seen);
+    for (y = 0; y < height; ++y)
+        for (x = 0; x < width; ++x) seen[depth[(size_t)y * ds + (size_t)x]] = 1;
+    for (d = 0; d < 256; ++d)
+        if (seen[d]) levels[n++] = (unsigned char)d;
+    for (d = 1; d < n; ++d) { /* evenly spaced: every gap the first one */
+        int g = levels[d] - levels[d - 1];
+        gap = d == 1 ? g : gap == g ? gap : -1;
+    }
+    *count = n;
+    if (spacing) *spacing = gap > 0 ? gap : 0;
     return AMBS_OK;
 }
 

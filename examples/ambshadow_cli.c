@@ -57,6 +57,8 @@
     X("--cutoff", "C", "... and by less than C, depth units, (T, 1] (default 0.08)")          \
     X("--layer-spacing", "S", "levels between your adjacent layers, 1..255, 0 = 4 (default 4,\n" \
       "                        the seed's: a caster 1 to 5 layers nearer casts)")             \
+    X("--layers", "D0,D1,...", "YOUR layers' depth levels, back to front (0..255, increasing,\n" \
+      "                        at most 64): a gap counts in layers, however far apart")     \
     X("--seed-shader", "", "the seed shader's UV geometry for this image size\n"              \
       "                        (a later --spread/--offset overrides it)")                     \
     X("--float", "", "run the float ambient path on the same depth")                          \
@@ -151,6 +153,8 @@ static int ends_with(const char *s, const char *tail)
 
 typedef struct options {
     const char *depth_path, *colour_path, *raw_path, *ambient_path, *out_path;
+    unsigned char layers[AMBS_MAX_LAYERS];
+    int have_spacing; /* --layer-spacing or --layers given: no hint about them */
     int use_float, seed_shader, have_spread, have_offset, quiet;
     int quality, set, interleave, half, no_blur, box, report; /* quality -1: none */
     float spread[2], offset[2];
@@ -209,6 +213,24 @@ static int parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(a, "--layer-spacing")) {
             if (!parse_int(v, 0, 255, &o->ambient.layer_spacing))
                 return fail("--layer-spacing %s: needs an integer 0..255 (depth levels between layers; 0 = 4)", v);
+            o->have_spacing = 1;
+        } else if (!strcmp(a, "--layers")) {
+            char buf[1024], *p = buf, *next;
+            int n = 0, level;
+            if (strlen(v) >= sizeof buf) return fail("--layers %s: needs at most 64 depth levels 0..255", v);
+            strcpy(buf, v);
+            for (;;) {
+                next = strchr(p, ',');
+                if (next) *next = 0;
+                if (n == AMBS_MAX_LAYERS || !parse_int(p, 0, 255, &level))
+                    return fail("--layers %s: needs 1 to 64 depth levels 0..255, comma-separated", v);
+                o->layers[n++] = (unsigned char)level;
+                if (!next) break;
+                p = next + 1;
+            }
+            o->ambient.layers = o->layers;
+            o->ambient.layer_count = n;
+            o->have_spacing = 1;
         } else if (!strcmp(a, "--blur")) {
             if (!parse_float(v, &o->blur.sigma)) return fail("--blur %s: needs a number 0..21.3 (pixels)", v);
         } else if (!strcmp(a, "--tolerance")) {
@@ -280,6 +302,11 @@ static void explain(ambs_result r, const options *o)
         break;
     case AMBS_ERR_BAD_TOLERANCE: fprintf(stderr, "--tolerance %g: must be in [0, 1]\n", o->blur.depth_tolerance); break;
     case AMBS_ERR_BAD_STRENGTH: fprintf(stderr, "--strength %g: must be in (0, 1]\n", o->composite.strength); break;
+    case AMBS_ERR_BAD_LAYERS: fputs("--layers: the levels must increase, back to front (each nearer than the last)\n", stderr); break;
+    case AMBS_ERR_BAD_LAYER_SPACING:
+        fprintf(stderr, "--layer-spacing %d with --layers: give one of them (a table's layers are the seed's 4 apart)\n",
+                a->layer_spacing);
+        break;
     default: fprintf(stderr, "%s\n", ambs_result_string(r)); break;
     }
 }
@@ -553,6 +580,25 @@ static int composite_params_ok(const options *o)
     return r == AMBS_OK;
 }
 
+/* Nothing shaded with the default spacing: the option that fits the map's
+   own layers, if it has some (from ambs_depth_layers). */
+static void hint_layers(const img *depth)
+{
+    unsigned char levels[256];
+    int count, spacing, i;
+    if (ambs_depth_layers(depth->pixels, depth->width, depth->height, 0, levels, &count, &spacing) != AMBS_OK ||
+        count < 2)
+        return;
+    if (spacing && spacing != AMBS_SEED_LAYER_SPACING) {
+        printf("ambshadow_cli: hint: nothing is shaded; this map's %d layers are %d levels apart: try --layer-spacing %d\n",
+               count, spacing, spacing);
+    } else if (count <= AMBS_MAX_LAYERS) {
+        printf("ambshadow_cli: hint: nothing is shaded; this map has %d layers, unevenly spaced: try --layers ", count);
+        for (i = 0; i < count; ++i) printf("%s%d", i ? "," : "", levels[i]);
+        printf("\n");
+    }
+}
+
 static int run(const options *o_in)
 {
     options o = *o_in;
@@ -697,6 +743,7 @@ static int run(const options *o_in)
                o.depth_path, w, h, t_ambient, t_blur, t_composite, 100.0 * (double)shaded / (double)n,
                o.raw_path ? " " : "", o.raw_path ? o.raw_path : "", o.ambient_path ? " " : "",
                o.ambient_path ? o.ambient_path : "", o.out_path ? " " : "", o.out_path ? o.out_path : "");
+    if (!shaded && !o.have_spacing && !o.quiet) hint_layers(&depth);
     status = 0;
 done:
     free(depth.pixels);

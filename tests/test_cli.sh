@@ -245,5 +245,22 @@ if [ "$(id -u)" != 0 ] || [ -n "$as_user" ]; then
     if [ ! -e "$dir/u/fine2.pgm" ] && [ "$(cat "$dir/u/readonly.pgm")" = "keep me" ]; then ok; else bad "read-only second output: the first was written"; fi
 fi
 
+# --layers: a game's own layer depths give the bytes of the same layers 4
+# levels apart with the seed's values (depths 0, 30, 100, 180 as 0, 4, 8, 12).
+printf 'P5\n4 1\n255\n\000\036\144\264' >"$dir/uneven.pgm"
+printf 'P5\n4 1\n255\n\000\004\010\014' >"$dir/seedlayers.pgm"
+if cli $one --layers 0,30,100,180 --raw "$dir/ul.pgm" "$dir/uneven.pgm" && cli $one --raw "$dir/sl.pgm" "$dir/seedlayers.pgm" &&
+   cmp -s "$dir/ul.pgm" "$dir/sl.pgm" && cli $one --raw "$dir/ul0.pgm" "$dir/uneven.pgm" >/dev/null &&
+   ! cmp -s "$dir/ul.pgm" "$dir/ul0.pgm"; then ok; else bad "--layers is the seed's look (and shades what the default does not)"; fi
+expect_error "layers not increasing" --layers 0,30,20 $o "$dir/d.pgm"
+expect_error "layers and a spacing" --layers 0,30 --layer-spacing 8 $o "$dir/d.pgm"
+expect_error "layers out of range" --layers 0,300 $o "$dir/d.pgm"
+says "layers and a spacing named" '--layer-spacing 8 with --layers: give one' --layers 0,30 --layer-spacing 8 $o "$dir/d.pgm"
+# Nothing shaded at the default spacing: the hint names the option that fits.
+if cli $loud --raw "$dir/h1.pgm" "$dir/uneven.pgm" | grep -q 'hint: .*unevenly spaced: try --layers 0,30,100,180$'; then ok; else bad "hint for uneven layers"; fi
+printf 'P5\n3 1\n255\n\012\074\156' >"$dir/even50.pgm"
+if cli $loud --raw "$dir/h2.pgm" "$dir/even50.pgm" | grep -q 'hint: .*3 layers are 50 levels apart: try --layer-spacing 50$'; then ok; else bad "hint for even layers"; fi
+if [ -z "$(cli $loud --layer-spacing 4 --raw "$dir/h3.pgm" "$dir/even50.pgm" | grep hint)" ]; then ok; else bad "no hint once a spacing is given"; fi
+
 echo "$suite: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

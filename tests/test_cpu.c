@@ -917,6 +917,22 @@ static void test_layer_table_between_layers(void)
     for (i = 0; i < 256; ++i) CHECK_EQ_INT(plan.level_of[i], (int)i);
 }
 
+/* A map's own layer set, for the table or the spacing that fits it. */
+static void test_depth_layers(void)
+{
+    static const unsigned char map[2 * 6] = {110, 10, 60, 10, 60, 110, 9, 9, 9, 9, 9, 9};
+    unsigned char levels[256];
+    int count = -1, spacing = -1;
+    CHECK_EQ_INT(ambs_depth_layers(map, 3, 1, 0, levels, &count, &spacing), AMBS_OK);
+    CHECK(count == 3 && levels[0] == 10 && levels[1] == 60 && levels[2] == 110 && spacing == 50);
+    CHECK_EQ_INT(ambs_depth_layers(map + 3, 3, 2, 6, levels, &count, &spacing), AMBS_OK); /* 10 60 110 / 9 9 9 */
+    CHECK(count == 4 && levels[0] == 9 && levels[1] == 10 && spacing == 0); /* 9, 10, 60, 110: uneven */
+    CHECK_EQ_INT(ambs_depth_layers(map + 6, 6, 1, 0, levels, &count, NULL), AMBS_OK);
+    CHECK(count == 1 && levels[0] == 9);
+    CHECK_EQ_INT(ambs_depth_layers(map, 6, 2, 0, levels, NULL, &spacing), AMBS_ERR_NULL_POINTER);
+    CHECK_EQ_INT(ambs_depth_layers(map, 6, 2, 5, levels, &count, &spacing), AMBS_ERR_BAD_STRIDE);
+}
+
 static void test_bad_layer_tables(void)
 {
     static const unsigned char up[3] = {0, 50, 200}, flat[3] = {0, 50, 50}, down[3] = {0, 60, 50};
@@ -2140,6 +2156,7 @@ int main(int argc, char **argv)
     TEST(test_layer_table_tiles);
     TEST(test_layer_table_between_layers);
     TEST(test_bad_layer_tables);
+    TEST(test_depth_layers);
     TEST(test_scroll_shifts_ambient);
     TEST(test_row_splits_match_whole);
     TEST(test_blur_weights);
