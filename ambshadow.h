@@ -43,7 +43,9 @@
    frame). The passes one by one, with your own parameters:
 
        ambs_ambient_params ap = ambs_ambient_default();  // seed values
-       ap.layer_spacing = 64;       // YOUR layers' spacing (section 3)
+       ap.layer_spacing = 64;       // YOUR layers' spacing (section 3), or
+       // static const unsigned char mine[] = {0, 30, 100, 180, 250};
+       // ap.layers = mine; ap.layer_count = 5;   // YOUR layers' depths
        ambs_ambient_plan   plan;
        ambs_blur_params    bp = ambs_blur_default();     // sigma 2 px
        ambs_blur_plan      blur;
@@ -89,8 +91,15 @@
    ambs_ambient_params.layer_spacing to the difference between adjacent
    layers (64 for layers at 0, 64, 128, 192; with the default those cast
    NOTHING) and threshold and cutoff act on your gaps as on the seed's:
-   the same bytes as the same layers 4 apart. Raise cutoff to let farther
-   layers cast; raise threshold so that near-equal depths do not shade.
+   the same bytes as the same layers 4 apart. Layers at uneven depths
+   (0, 30, 100, 180, 250) take a layer table instead: ambs_ambient_params
+   .layers lists them back to front, and a gap counts in layers however
+   far apart they are (layer i is compared as the seed's level 4 i; a
+   depth between two listed layers as its linear share of the gap, rounded;
+   below the first as the first, above the last as the last): the same
+   bytes as the same layers 4 apart, on every path. ambs_depth_layers reads
+   a map's own layer set. Raise cutoff to let farther layers cast; raise
+   threshold so that near-equal depths do not shade.
 
    Quality. The seed's 16 fixed points are one estimate of an average over
    the sample disc; ambs_ambient_converged computes that average itself
@@ -258,9 +267,11 @@
      ambs_ambient_plan: count 1..AMBS_MAX_SAMPLES (a quarter with
        interleave); interleave and half_resolution 0 or 1; each dx, dy
        within +-(2 AMBS_MAX_SHIFT + 1); threshold, cutoff as the params'
-       (0 <= threshold < cutoff <= 1), layer_spacing 1..255; and
-       level_min, level_max, cutoff_q, depth_scale and tap_weight exactly
-       what ambs_ambient_plan_init derives from those four. dx, dy and
+       (0 <= threshold < cutoff <= 1), layer_spacing 1..255; layer_count 0
+       or 1..AMBS_MAX_LAYERS with layers[0..count-1] strictly increasing
+       and layer_spacing 4 (else AMBS_ERR_BAD_LAYERS); and level_min,
+       level_max, cutoff_q, depth_scale, tap_weight and level_of exactly
+       what ambs_ambient_plan_init derives from those. dx, dy and
        pattern_x, pattern_y are yours to edit; change the rest through
        ambs_ambient_plan_init.
      ambs_blur_plan: radius 0..AMBS_MAX_BLUR_RADIUS; weight[0..2 radius]
@@ -398,7 +409,10 @@
    ======================================================================
    9. REVISIONS
    ======================================================================
-     0.9 (2026-12-15)  Plans checked whole (AMBS_ERR_BAD_PLAN; section 7's
+     0.9 (2026-12-15)  Layer tables (ambs_ambient_params.layers: a game's
+                       own layer depths, the seed's look), ambs_depth_layers,
+                       AMBS_ERR_BAD_LAYERS. Plans checked whole
+                       (AMBS_ERR_BAD_PLAN; section 7's
                        rules); ambs_shade refuses half-resolution plans
                        (AMBS_ERR_HALF_RESOLUTION); sigma 0 costs a copy;
                        sprites inside their targets refused;
