@@ -159,6 +159,27 @@
    them into GL viewports. examples/game.c is a whole game loop: its own
    background, its own layer numbers, the shadows over its frame.
 
+   Your own sprite renderer (atlases, transforms, your shaders) draws
+   colour and depth in one draw instead of ambs_gl_draw_sprites: bind
+   ambs_gl_sprite_framebuffer(gl) (COLOUR at location 0, DEPTH at 1), a
+   viewport of the context's size, and the blending that makes depth
+   write-or-keep while colour goes "over":
+
+       glEnable(GL_BLEND);
+       glBlendEquation(GL_FUNC_ADD);
+       glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA,
+                           GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+   and give your fragment shader the two outputs of AMBS_GL_FS_GAME_SPRITE
+   (ambs_gl_shader_text):
+
+       layout(location = 0) out vec4 o_colour;  // the sprite's colour
+       layout(location = 1) out vec4 o_depth;   // vec4(layer / 255, 0, 0,
+                                                //      alpha >= 128 ? 1 : 0)
+
+   Then ambs_gl_run_passes as above. With nearest sampling at whole-pixel
+   positions it is ambs_gl_draw_sprites's frame byte for byte (tested).
+
    Textures: the context's screen-sized maps follow GL (row 0 = bottom);
    ambs_gl_upload / ambs_gl_read flip to and from the CPU convention, so
    the same parameters give the same picture on screen in both paths.
@@ -560,7 +581,9 @@ AMBSHADOW_DEF const float *ambs_seed_samples(void);
 AMBSHADOW_DEF const float *ambs_sample_set(int count);
 
 /* ---- colour + depth pass ----------------------------------------------- */
-/* One sprite for both paths: the CPU draws rgba, the GL path texture. */
+/* One sprite for both paths: the CPU draws rgba, the GL path texture.
+   width, height (and stride) are the image's; src_* pick the cell of a
+   sprite sheet, flip mirrors it. */
 typedef struct ambs_sprite {
     const unsigned char *rgba; /* CPU: straight-alpha RGBA8 pixels        */
     unsigned int texture;      /* GL: an RGBA8 texture, row 0 = the
@@ -571,7 +594,14 @@ typedef struct ambs_sprite {
     int x, y;                  /* top-left on screen, pixels, +y down;
                                   may be off screen                       */
     unsigned char depth;       /* layer depth level, 255 = nearest        */
+    int src_x, src_y;          /* the part of the image drawn (a sprite
+                                  sheet's cell), top-left in it, +y down  */
+    int src_width, src_height; /* its size, drawn at (x, y); 0 = the whole
+                                  image (width x height)                  */
+    int flip;                  /* AMBS_FLIP_X | AMBS_FLIP_Y: mirrored     */
 } ambs_sprite;
+#define AMBS_FLIP_X 1 /* left-right */
+#define AMBS_FLIP_Y 2 /* upside down */
 
 /* Draws sprites[0..count-1] in order (back to front). colour (RGBA8) or
    depth (8-bit) may be NULL to skip that target; the caller clears them. */
@@ -942,7 +972,9 @@ typedef struct ambs_gl_passes {
 typedef enum ambs_gl_shader_id {
     AMBS_GL_VS_FULLSCREEN = 0, AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_DEPTH,
     AMBS_GL_FS_SPRITE_COLOUR_DEPTH, AMBS_GL_FS_AMBIENT_U8, AMBS_GL_FS_AMBIENT_F32,
-    AMBS_GL_FS_BLUR, AMBS_GL_FS_COMPOSITE, AMBS_GL_FS_SHOW, AMBS_GL_FS_UPSAMPLE, AMBS_GL_SHADER_COUNT
+    AMBS_GL_FS_BLUR, AMBS_GL_FS_COMPOSITE, AMBS_GL_FS_SHOW, AMBS_GL_FS_UPSAMPLE,
+    AMBS_GL_FS_GAME_SPRITE, /* yours to copy: a game's sprite shader (section 4) */
+    AMBS_GL_SHADER_COUNT
 } ambs_gl_shader_id;
 
 /* The whole source of one shader for a "#version ..." line: writes at most
@@ -983,6 +1015,11 @@ AMBSHADOW_DEF void ambs_gl_delete_texture(ambs_gl *gl, unsigned int texture);
    your own GL (one colour attachment, location 0), DEPTH's to write depth
    levels (red = level / 255) for your own drawing. Restore your state. */
 AMBSHADOW_DEF unsigned int ambs_gl_framebuffer(const ambs_gl *gl, ambs_gl_texture_id id);
+/* The framebuffer of the sprite pass: COLOUR at location 0 and DEPTH at
+   location 1, so that your own sprite shader (atlases, transforms) writes
+   both in one draw, as ambs_gl_draw_sprites does: the lines it needs are
+   AMBS_GL_FS_GAME_SPRITE, the blending is section 4's. 0 before resize. */
+AMBSHADOW_DEF unsigned int ambs_gl_sprite_framebuffer(const ambs_gl *gl);
 
 /* The passes, in pipeline order. Each saves and restores the GL state it
    touches. */
@@ -3755,10 +3792,31 @@ AMBSHADOW_DEF ambs_result ambs_shade(const ambs_shade_desc *d)
 
 /* ---- colour + depth pass ----------------------------------------------- */
 
+/* The cell a sprite draws: its source rectangle in the image (0 size:
+   all of it). */
+static void ambs__sprite_cell(const ambs_sprite *s, int cell[4])
+{
+    cell[0] = s->src_x;
+    cell[1] = s->src_y;
+    cell[2] = s->src_width ? s->src_width : s->width;
+    cell[3] = s->src_height ? s->src_height : s->height;
+}
+
+/* Both paths: a cell inside the image, flip bits only. */
+static ambs_result ambs__check_sprite_cell(const ambs_sprite *s)
+{
+    int cell[4];
+    if (s->width <= 0 || s->height <= 0 || s->src_width < 0 || s->src_height < 0 || (s->flip & ~3)) return AMBS_ERR_BAD_SPRITE;
+    ambs__sprite_cell(s, cell);
+    return cell[0] < 0 || cell[1] < 0 || cell[2] <= 0 || cell[3] <= 0 || cell[0] > s->width - cell[2] ||
+                   cell[1] > s->height - cell[3]
+               ? AMBS_ERR_BAD_SPRITE : AMBS_OK;
+}
+
 static ambs_result ambs__check_sprite(const ambs_sprite *s)
 {
     size_t stride;
-    if (!s->rgba) return AMBS_ERR_BAD_SPRITE;
+    if (!s->rgba || ambs__check_sprite_cell(s) != AMBS_OK) return AMBS_ERR_BAD_SPRITE;
     return ambs__check_image(s->rgba, s->width, s->height, s->stride, 4, 1, &stride) == AMBS_OK
                ? AMBS_OK : AMBS_ERR_BAD_SPRITE;
 }
@@ -3769,7 +3827,11 @@ static ambs_result ambs__check_sprite(const ambs_sprite *s)
 static int ambs__clip_sprite(const ambs_sprite *s, int width, int height, int *x0, int *y0, int *x1,
                              int *y1)
 {
-    long long r = (long long)s->x + s->width, b = (long long)s->y + s->height;
+    int cell[4];
+    long long r, b;
+    ambs__sprite_cell(s, cell);
+    r = (long long)s->x + cell[2];
+    b = (long long)s->y + cell[3];
     *x0 = s->x < 0 ? 0 : s->x;
     *y0 = s->y < 0 ? 0 : s->y;
     *x1 = (int)(r > width ? width : r);
@@ -3781,12 +3843,15 @@ static void ambs__draw_sprite(unsigned char *colour, size_t cs, unsigned char *d
                               size_t ds, int width, int height, const ambs_sprite *s)
 {
     size_t ss = s->stride ? (size_t)s->stride : (size_t)s->width * 4;
-    int x0, y0, x1, y1, x, y;
+    int x0, y0, x1, y1, x, y, cell[4];
     if (!ambs__clip_sprite(s, width, height, &x0, &y0, &x1, &y1)) return;
+    ambs__sprite_cell(s, cell);
     for (y = y0; y < y1; ++y) {
-        const unsigned char *src = s->rgba + (size_t)((long long)y - s->y) * ss;
+        long long ly = (long long)y - s->y; /* the cell's row on screen, then in the image */
+        const unsigned char *src = s->rgba + (size_t)(cell[1] + (s->flip & AMBS_FLIP_Y ? cell[3] - 1 - ly : ly)) * ss;
         for (x = x0; x < x1; ++x) {
-            const unsigned char *p = src + (size_t)((long long)x - s->x) * 4;
+            long long lx = (long long)x - s->x;
+            const unsigned char *p = src + (size_t)(cell[0] + (s->flip & AMBS_FLIP_X ? cell[2] - 1 - lx : lx)) * 4;
             int a = p[3];
             if (colour) {
                 unsigned char *q = colour + (size_t)y * cs + (size_t)x * 4;
@@ -3826,7 +3891,7 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
         /* a sprite read from the target it draws into would read what this
            call has already drawn: refused, as every other call's overlap */
         extent = (s->stride ? (size_t)s->stride : (size_t)s->width * 4) * (size_t)(s->height - 1) +
-                 (size_t)s->width * 4;
+                 (size_t)s->width * 4; /* the whole image, whatever cell it draws */
         if ((colour && ambs__overlaps_image(s->rgba, extent, colour, cs, 4, width, height)) ||
             (depth && ambs__overlaps_image(s->rgba, extent, depth, ds, 1, width, height)))
             return AMBS_ERR_OVERLAP;
@@ -4001,10 +4066,14 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform ivec2 u_origin;\n"
     "uniform ivec2 u_target;\n"
     "uniform float u_layer;\n"
+    "uniform ivec4 u_cell;\n" /* the source rectangle in the image, +y down */
+    "uniform ivec2 u_flip;\n"
     "out vec4 o_depth;\n"
     "void main() {\n"
     "    ivec2 screen = ivec2(int(gl_FragCoord.x), u_target.y - 1 - int(gl_FragCoord.y));\n"
-    "    vec4 c = texelFetch(u_sprite, screen - u_origin, 0);\n"
+    "    ivec2 local = screen - u_origin;\n"
+    "    vec4 c = texelFetch(u_sprite, u_cell.xy + ivec2(u_flip.x != 0 ? u_cell.z - 1 - local.x : local.x,\n"
+    "                                                      u_flip.y != 0 ? u_cell.w - 1 - local.y : local.y), 0);\n"
     "    if (ambs_level(c.a) < 128) discard;\n"
     "    o_depth = vec4(u_layer, 0.0, 0.0, 1.0);\n"
     "}\n",
@@ -4014,11 +4083,15 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform ivec2 u_origin;\n"
     "uniform ivec2 u_target;\n"
     "uniform float u_layer;\n"
+    "uniform ivec4 u_cell;\n"
+    "uniform ivec2 u_flip;\n"
     "layout(location = 0) out vec4 o_colour;\n"
     "layout(location = 1) out vec4 o_depth;\n"
     "void main() {\n"
     "    ivec2 screen = ivec2(int(gl_FragCoord.x), u_target.y - 1 - int(gl_FragCoord.y));\n"
-    "    vec4 c = texelFetch(u_sprite, screen - u_origin, 0);\n"
+    "    ivec2 local = screen - u_origin;\n"
+    "    vec4 c = texelFetch(u_sprite, u_cell.xy + ivec2(u_flip.x != 0 ? u_cell.z - 1 - local.x : local.x,\n"
+    "                                                      u_flip.y != 0 ? u_cell.w - 1 - local.y : local.y), 0);\n"
     "    o_colour = c;\n"
     "    o_depth = vec4(u_layer, 0.0, 0.0, ambs_level(c.a) >= 128 ? 1.0 : 0.0);\n"
     "}\n",
@@ -4233,6 +4306,21 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "        }\n"
     "    }\n"
     "    o_value = vec4(texelFetch(u_src, ivec2(best.x, hs.y - 1 - best.y), 0).r);\n"
+    "}\n",
+    /* AMBS_GL_FS_GAME_SPRITE: not one the helpers run: the fragment shader
+       of a game's own sprite renderer, to copy (section 4): it writes
+       colour and depth in one draw into ambs_gl_sprite_framebuffer. Your
+       vertex shader gives v_texel, the image texel under the pixel's
+       centre (+y down from the image's top, as loaded). */
+    "in vec2 v_texel;\n"
+    "uniform sampler2D u_image;\n" /* the sprite or its sheet, row 0 = its top */
+    "uniform float u_layer;\n"     /* the sprite's depth level / 255 */
+    "layout(location = 0) out vec4 o_colour;\n" /* straight alpha, blended "over" */
+    "layout(location = 1) out vec4 o_depth;\n"  /* alpha 1 writes the layer, 0 keeps */
+    "void main() {\n"
+    "    vec4 c = texelFetch(u_image, ivec2(floor(v_texel)), 0);\n"
+    "    o_colour = c;\n"
+    "    o_depth = vec4(u_layer, 0.0, 0.0, ambs_level(c.a) >= 128 ? 1.0 : 0.0);\n"
     "}\n"};
 
 static int ambs__is_es_version(const char *version_line)
@@ -4314,7 +4402,7 @@ static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
     X(INTERLEAVE, interleave) X(PATTERN, pattern) X(SRC, src) X(DIR, dir) X(RADIUS, radius) \
     X(WEIGHT, weight) X(AWARE, aware) X(TOLERANCE, tolerance) X(COLOUR, colour) X(AMBIENT, ambient) X(VIEW, view) \
     X(STRENGTH, strength) X(TINT, tint) X(GREY, grey) X(HALF, half) X(LEVELS, levels) X(LAYERED, layered) \
-    X(LAYER_COUNT, layer_count) X(LAYERS, layers)
+    X(LAYER_COUNT, layer_count) X(LAYERS, layers) X(CELL, cell) X(FLIP, flip)
 #define AMBS__U_ENUM(NAME, name) AMBS__U_##NAME,
 enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
 #undef AMBS__U_ENUM
@@ -5064,6 +5152,8 @@ AMBSHADOW_DEF unsigned int ambs_gl_framebuffer(const ambs_gl *g, ambs_gl_texture
     return g->fbo[id];
 }
 
+AMBSHADOW_DEF unsigned int ambs_gl_sprite_framebuffer(const ambs_gl *g) { return g ? g->fbo_sprites : 0; }
+
 AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_sprite *sprites,
                                                int count, int with_colour)
 {
@@ -5077,8 +5167,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_sprite *sp
     /* A name GL does not know would draw nothing and leave an error in the
        caller's queue. */
     for (i = 0; i < count; ++i)
-        if (!sprites[i].texture || !g->gl.IsTexture(sprites[i].texture) || sprites[i].width <= 0 ||
-            sprites[i].height <= 0)
+        if (!sprites[i].texture || !g->gl.IsTexture(sprites[i].texture) || ambs__check_sprite_cell(&sprites[i]) != AMBS_OK)
             return AMBS_ERR_BAD_SPRITE;
     u = g->uniform[prog];
     ambs__gl_begin(g, &s);
@@ -5095,12 +5184,15 @@ AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_sprite *sp
     g->gl.Uniform2i(u[AMBS__U_TARGET], g->width, g->height);
     for (i = 0; i < count; ++i) {
         const ambs_sprite *sp = &sprites[i];
-        int x0, y0, x1, y1; /* clipped on the CPU so no shader int can overflow */
+        int x0, y0, x1, y1, cell[4]; /* clipped on the CPU so no shader int can overflow */
         if (!ambs__clip_sprite(sp, g->width, g->height, &x0, &y0, &x1, &y1)) continue;
         ambs__gl_bind(g, prog, AMBS__U_SPRITE, 0, sp->texture);
         g->gl.Uniform4i(u[AMBS__U_RECT], x0, y0, x1 - x0, y1 - y0);
+        ambs__sprite_cell(sp, cell);
         g->gl.Uniform2i(u[AMBS__U_ORIGIN], sp->x, sp->y);
         g->gl.Uniform1f(u[AMBS__U_LAYER], (float)sp->depth / 255.0f);
+        g->gl.Uniform4i(u[AMBS__U_CELL], cell[0], cell[1], cell[2], cell[3]);
+        g->gl.Uniform2i(u[AMBS__U_FLIP], (sp->flip & AMBS_FLIP_X) != 0, (sp->flip & AMBS_FLIP_Y) != 0);
         g->gl.DrawArrays(AMBS__GL_TRIANGLE_STRIP, 0, 4);
     }
     ambs__gl_end(g, &s);

@@ -55,7 +55,11 @@ static void *test_malloc(size_t n) { return fail_allocation && --fail_allocation
     X(PFNGLUSEPROGRAMPROC, UseProgram) X(PFNGLDELETEPROGRAMPROC, DeleteProgram)               \
     X(PFNGLDELETESHADERPROC, DeleteShader) X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)   \
     X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate) X(PFNGLCOLORMASKPROC, ColorMask) \
-    X(PFNGLGETPROGRAMIVPROC, GetProgramiv) X(PFNGLCLEARCOLORPROC, ClearColor) X(PFNGLCLEARPROC, Clear)
+    X(PFNGLGETPROGRAMIVPROC, GetProgramiv) X(PFNGLCLEARCOLORPROC, ClearColor) X(PFNGLCLEARPROC, Clear)   \
+    X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer) X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) \
+    X(PFNGLBINDATTRIBLOCATIONPROC, BindAttribLocation) X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)     \
+    X(PFNGLUNIFORM1IPROC, Uniform1i) X(PFNGLUNIFORM1FPROC, Uniform1f) X(PFNGLUNIFORM2FPROC, Uniform2f)          \
+    X(PFNGLDRAWARRAYSPROC, DrawArrays) X(PFNGLBLENDEQUATIONPROC, BlendEquation)
 
 /* Desktop GL's own (not in GLES or WebGL2): loaded where they exist. */
 #ifdef __EMSCRIPTEN__
@@ -698,6 +702,146 @@ static void test_float_path(ambs_gl *ctx)
     CHECK_NO_GL_ERROR();
 }
 
+/* ---- sprite sheets, flips, and a game's own sprite shader ---------------------------- */
+
+/* A game's vertex shader: quads in screen pixels (+y down) with the image
+   texel at each corner; the fragment shader is the library's
+   AMBS_GL_FS_GAME_SPRITE, as a game would copy it. */
+static GLuint game_sprite_program(int es)
+{
+    static const char vs_body[] =
+        "in vec2 a_pos;\nin vec2 a_texel;\nuniform vec2 u_screen;\nout vec2 v_texel;\n"
+        "void main() {\n    v_texel = a_texel;\n"
+        "    gl_Position = vec4(a_pos.x * 2.0 / u_screen.x - 1.0, 1.0 - a_pos.y * 2.0 / u_screen.y, 0.0, 1.0);\n}\n";
+    const char *version = es ? "#version 300 es\n" : "#version 330 core\n";
+    char vs[1024], fs[4096];
+    const char *vsp = vs, *fsp = fs;
+    GLuint p = gl.CreateProgram(), v = gl.CreateShader(GL_VERTEX_SHADER), f = gl.CreateShader(GL_FRAGMENT_SHADER);
+    GLint ok = 0;
+    snprintf(vs, sizeof vs, "%s%s", version, vs_body);
+    CHECK(ambs_gl_shader_text(AMBS_GL_FS_GAME_SPRITE, es ? "#version 300 es" : "#version 330 core", fs, sizeof fs) < (int)sizeof fs);
+    gl.ShaderSource(v, 1, &vsp, NULL);
+    gl.ShaderSource(f, 1, &fsp, NULL);
+    gl.CompileShader(v);
+    gl.CompileShader(f);
+    gl.AttachShader(p, v);
+    gl.AttachShader(p, f);
+    gl.BindAttribLocation(p, 0, "a_pos");
+    gl.BindAttribLocation(p, 1, "a_texel");
+    gl.LinkProgram(p);
+    gl.DeleteShader(v);
+    gl.DeleteShader(f);
+    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
+    CHECK(ok);
+    return p;
+}
+
+/* Sheet cells, flipped every way, partly off screen: ambs_gl_draw_sprites
+   gives the CPU's depth exactly and its colour within GPU blending's one
+   level (exactly where alpha is 0 or 255); a game's own shader drawing the
+   same sprites into ambs_gl_sprite_framebuffer gives ambs_gl_draw_sprites's
+   bytes, colour and depth. */
+static void test_sprite_sheets(ambs_gl *ctx, int es)
+{
+    enum { W = 40, H = 30, SW = 16, SH = 12, N = 6 };
+    static unsigned char sheet[SW * SH * 4], cpu_c[W * H * 4], cpu_d[W * H], gl_c[W * H * 4], gl_d[W * H];
+    static unsigned char own_c[W * H * 4], own_d[W * H];
+    static const unsigned char clear[4] = {20, 40, 60, 255};
+    ambs_sprite sp[N];
+    unsigned int tex = 0;
+    float quads[N * 6 * 4];
+    GLuint prog, vao, vbo;
+    int i, k, max_diff;
+    size_t diff;
+    for (i = 0; i < SW * SH * 4; ++i) sheet[i] = (unsigned char)hash2((unsigned)i, 21u);
+    for (i = 0; i < SW * SH; ++i) sheet[4 * i + 3] = (unsigned char)(i % 5 == 0 ? 0 : i % 7 == 0 ? 90 : 255);
+    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, sheet, SW, SH, 0, &tex), AMBS_OK);
+    for (i = 0; i < N; ++i) {
+        memset(&sp[i], 0, sizeof sp[i]);
+        sp[i].rgba = sheet;
+        sp[i].texture = tex;
+        sp[i].width = SW;
+        sp[i].height = SH;
+        sp[i].src_x = 4 * (i % 3);
+        sp[i].src_y = 3 * (i % 2);
+        sp[i].src_width = 5 + i % 2;
+        sp[i].src_height = 7 + i % 3;
+        sp[i].flip = i % 4;
+        sp[i].x = i == 5 ? -3 : 6 * i;
+        sp[i].y = i == 4 ? H - 4 : 3 + 2 * i;
+        sp[i].depth = (unsigned char)(40 * i + 30);
+    }
+    for (i = 0; i < W * H; ++i) memcpy(cpu_c + 4 * i, clear, 4);
+    memset(cpu_d, 5, sizeof cpu_d);
+    CHECK_EQ_INT(ambs_draw_sprites(cpu_c, 0, cpu_d, 0, W, H, sp, N), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_clear(ctx, clear, 5), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, N, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, gl_c, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH, gl_d, 0), AMBS_OK);
+    CHECK_SAME_BYTES("sheet cells and flips, depth", gl_d, cpu_d, (size_t)W * H);
+    diff = count_diff(gl_c, cpu_c, (size_t)W * H * 4, &max_diff);
+    CHECK(max_diff <= 1);
+    printf("  sheet cells and flips: colour %zu bytes within 1 of the CPU (GPU blending of alpha 90)\n", diff);
+    /* the game's own renderer: one quad a sprite, two triangles */
+    for (i = 0; i < N; ++i) {
+        float x0 = (float)sp[i].x, y0 = (float)sp[i].y, x1 = x0 + (float)sp[i].src_width, y1 = y0 + (float)sp[i].src_height;
+        float u0 = (float)sp[i].src_x, v0 = (float)sp[i].src_y;
+        float u1 = u0 + (float)sp[i].src_width, v1 = v0 + (float)sp[i].src_height, t;
+        float corner[6][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 0}, {1, 1}, {0, 1}};
+        if (sp[i].flip & AMBS_FLIP_X) t = u0, u0 = u1, u1 = t;
+        if (sp[i].flip & AMBS_FLIP_Y) t = v0, v0 = v1, v1 = t;
+        for (k = 0; k < 6; ++k) {
+            float *q = quads + (i * 6 + k) * 4;
+            q[0] = corner[k][0] ? x1 : x0;
+            q[1] = corner[k][1] ? y1 : y0;
+            q[2] = corner[k][0] ? u1 : u0;
+            q[3] = corner[k][1] ? v1 : v0;
+        }
+    }
+    prog = game_sprite_program(es);
+    gl.GenVertexArrays(1, &vao);
+    gl.BindVertexArray(vao);
+    gl.GenBuffers(1, &vbo);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)sizeof quads, quads, GL_STATIC_DRAW);
+    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 16, (const void *)0);
+    gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 16, (const void *)8);
+    gl.EnableVertexAttribArray(0);
+    gl.EnableVertexAttribArray(1);
+    CHECK_EQ_INT(ambs_gl_clear(ctx, clear, 5), AMBS_OK);
+    CHECK(ambs_gl_sprite_framebuffer(ctx) != 0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, ambs_gl_sprite_framebuffer(ctx));
+    gl.Viewport(0, 0, W, H);
+    gl.Enable(GL_BLEND); /* the manual's blending, section 4 */
+    gl.BlendEquation(GL_FUNC_ADD);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl.UseProgram(prog);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, tex);
+    gl.Uniform1i(gl.GetUniformLocation(prog, "u_image"), 0);
+    gl.Uniform2f(gl.GetUniformLocation(prog, "u_screen"), (float)W, (float)H);
+    for (i = 0; i < N; ++i) { /* one draw a sprite: its layer is a uniform */
+        gl.Uniform1f(gl.GetUniformLocation(prog, "u_layer"), (float)sp[i].depth / 255.0f);
+        gl.DrawArrays(GL_TRIANGLES, i * 6, 6);
+    }
+    gl.Disable(GL_BLEND);
+    gl.BlendFuncSeparate(GL_ONE, GL_ZERO, GL_ONE, GL_ZERO);
+    gl.UseProgram(0);
+    gl.BindVertexArray(0);
+    gl.BindBuffer(GL_ARRAY_BUFFER, 0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, own_c, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH, own_d, 0), AMBS_OK);
+    CHECK_SAME_BYTES("a game's own sprite shader, colour", own_c, gl_c, (size_t)W * H * 4);
+    CHECK_SAME_BYTES("a game's own sprite shader, depth", own_d, gl_d, (size_t)W * H);
+    gl.DeleteBuffers(1, &vbo);
+    gl.DeleteVertexArrays(1, &vao);
+    gl.DeleteProgram(prog);
+    ambs_gl_delete_texture(ctx, tex);
+    CHECK_NO_GL_ERROR();
+}
+
 /* ---- layer tables: the CPU's bytes ------------------------------------------------ */
 
 /* Maps of layers from a game's own depths (evenly and unevenly spaced, many
@@ -1228,6 +1372,7 @@ static void suite_hard_cases(void) { test_hard_cases(suite_ctx); }
 static void suite_float_path(void) { test_float_path(suite_ctx); }
 static void suite_caller_frame(void) { test_caller_frame(suite_ctx); }
 static void suite_layer_tables(void) { test_layer_tables(suite_ctx); }
+static void suite_sprite_sheets(void) { test_sprite_sheets(suite_ctx, suite_es); }
 /* Every case, unless AMBS_TEST_QUICK is set: the valgrind run, where every
    new plan's program (and every new context's) takes llvmpipe's compiler
    seconds; there one map, one half-resolution interleaved plan and the
@@ -1296,6 +1441,7 @@ static int run_api(int es)
     TEST(suite_float_path);
     TEST(suite_caller_frame);
     TEST(suite_layer_tables);
+    TEST(suite_sprite_sheets);
     TEST(suite_quality_variants);
     TEST(suite_caller_resets_state);
     TEST(suite_state_restored);
