@@ -991,6 +991,16 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
 /* Deletes everything the context made, in its GL context (current). Like
    free(): NULL is harmless, a second call on the same pointer is not. */
 AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *gl);
+/* Programs are made for a plan's structure (taps a pixel, interleave, half
+   resolution, a layer table; a blur's radius and depth-awareness); its
+   values (spread, offset, threshold, cutoff, sigma's weights, strength,
+   tint, the pattern) are uniforms, so a plan whose values change every
+   frame compiles nothing. ambs_gl_create compiles the named levels'
+   structures (at the default sigma); the first frame of any other
+   structure compiles its programs then, unless prepared here first.
+   Preparing also compiles this plan's values in: a plan that stays as it
+   is runs fastest prepared (on llvmpipe its ambient about 1.7x faster). */
+AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *gl, const ambs_gl_passes *passes);
 /* (Re)creates the screen-sized textures and FBOs; on any error (a size
    above GL_MAX_TEXTURE_SIZE, no memory, an incomplete framebuffer) the
    context keeps the ones it had, untouched. */
@@ -3980,6 +3990,7 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
     X(void, Uniform1iv, (int loc, int n, const int *v))                                    \
     X(void, Uniform2i, (int loc, int a, int b))                                            \
     X(void, Uniform2iv, (int loc, int n, const int *v))                                    \
+    X(void, Uniform2fv, (int loc, int n, const float *v))                                  \
     X(void, Uniform3i, (int loc, int a, int b, int c))                                     \
     X(void, Uniform4i, (int loc, int a, int b, int c, int d))                              \
     X(void, UseProgram, (unsigned int program))                                            \
@@ -4095,32 +4106,39 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    o_colour = c;\n"
     "    o_depth = vec4(u_layer, 0.0, 0.0, ambs_level(c.a) >= 128 ? 1.0 : 0.0);\n"
     "}\n",
-    /* AMBS_GL_FS_AMBIENT_U8: the 8-bit model of section 8, in ints. A plan
-       reaches it as uniforms, or compiled in: ambs__gl_plan_defines puts
-       its constants in #defines before this text (a loop of constant length
-       over a constant array, which a compiler unrolls). */
+    /* AMBS_GL_FS_AMBIENT_U8: the 8-bit model of section 8, in ints. A plan's
+       structure (taps a pixel, interleave, half resolution, a layer table)
+       is uniforms here, or compiled in: ambs__gl_plan_defines puts it in
+       #defines before this text (a loop of constant length, which a
+       compiler unrolls). Its values (offsets, levels, cutoff, spacing, the
+       pattern) are uniforms either way, so that a plan whose spread,
+       offset, threshold or cutoff moves every frame compiles nothing. */
     "uniform sampler2D u_depth;\n"
     "uniform sampler2D u_levels;\n" /* a layer table's level_of, 256 x 1 */
     "uniform ivec2 u_pattern;\n"
-    "#ifndef AMBS_N\n"
-    "uniform int u_layered;\n"
-    "#define AMBS_LAYERED (u_layered != 0)\n"
-    "uniform int u_count;\n"
-    "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n"
+    "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n" /* in texels, GL rows (half size) */
+    "uniform vec2 u_offset_uv[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n" /* the same / the map's size (full size) */
+    "#ifndef AMBS_LMIN\n" /* the values, unless a prepared plan compiles them in */
     "uniform int u_level_min;\n"
     "uniform int u_level_max;\n"
     "uniform int u_cutoff_q;\n"
     "uniform int u_spacing;\n"
-    "uniform int u_interleave;\n"
-    "uniform int u_half;\n"
-    "#define AMBS_N u_count\n"
     "#define AMBS_OFF(i) u_offset[i]\n"
+    "#define AMBS_TAP_UV(i) u_offset_uv[i]\n"
     "#define AMBS_LMIN u_level_min\n"
     "#define AMBS_LMAX u_level_max\n"
     "#define AMBS_CUTOFF_Q u_cutoff_q\n"
     "#define AMBS_SPACING u_spacing\n"
+    "#endif\n"
+    "#ifndef AMBS_N\n"
+    "uniform int u_count;\n"
+    "uniform int u_interleave;\n"
+    "uniform int u_half;\n"
+    "uniform int u_layered;\n"
+    "#define AMBS_N u_count\n"
     "#define AMBS_IL (u_interleave != 0)\n"
     "#define AMBS_HALF (u_half != 0)\n"
+    "#define AMBS_LAYERED (u_layered != 0)\n"
     "#endif\n"
     "out vec4 o_ambient;\n"
     /* a depth (level / 255) as the plan compares it: through the layer
@@ -4161,11 +4179,11 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
        texel; differences of levels / 255 are compared half a level from
        the bounds and summed (64 taps err by far less than half a level),
        so n and the level sum come out exact */
-    "        vec2 inv = 1.0 / vec2(full);\n"
+    "        vec2 inv = 1.0 / vec2(full), uv = gl_FragCoord.xy * inv;\n"
     "        float base = ambs_mapped(texelFetch(u_depth, p, 0).r);\n"
     "        float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;\n"
     "        for (int i = 0; i < AMBS_N; ++i) {\n"
-    "            float d = ambs_mapped(texture(u_depth, (gl_FragCoord.xy + vec2(AMBS_OFF(first + i))) * inv).r) - base;\n"
+    "            float d = ambs_mapped(texture(u_depth, uv + AMBS_TAP_UV(first + i)).r) - base;\n"
     "            float c = float(d > lo && d < hi);\n"
     "            nf += c;\n"
     "            lf += c * d;\n"
@@ -4218,28 +4236,31 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform sampler2D u_src;\n"
     "uniform sampler2D u_depth;\n"
     "uniform ivec2 u_dir;\n"
-    "#ifndef AMBS_R\n"
-    "uniform int u_radius;\n"
-    "uniform int u_weight[2 * " AMBS__STR(AMBS_MAX_BLUR_RADIUS) " + 1];\n"
-    "uniform int u_aware;\n"
+    "#ifndef AMBS_TOL\n" /* the values, unless a prepared plan compiles them in */
+    "uniform float u_weight[2 * " AMBS__STR(AMBS_MAX_BLUR_RADIUS) " + 1];\n" /* integers 0..65536, exact */
     "uniform int u_tolerance;\n"
-    "#define AMBS_R u_radius\n"
     "#define AMBS_W(k) u_weight[k]\n"
-    "#define AMBS_AWARE (u_aware != 0)\n"
     "#define AMBS_TOL u_tolerance\n"
+    "#endif\n"
+    "#ifndef AMBS_R\n" /* the structure (radius, depth-aware) compiled in, or uniforms */
+    "uniform int u_radius;\n"
+    "uniform int u_aware;\n"
+    "#define AMBS_R u_radius\n"
+    "#define AMBS_AWARE (u_aware != 0)\n"
     "#endif\n"
     "out vec4 o_value;\n"
     "void main() {\n"
     /* taps at texel centres through the context's NEAREST / CLAMP_TO_EDGE
        sampler: the clamped texels, with no clamp per tap */
     "    vec2 inv = 1.0 / vec2(textureSize(u_src, 0));\n"
+    "    vec2 uv = gl_FragCoord.xy * inv, step = vec2(u_dir) * inv;\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
     "    float centre = AMBS_AWARE ? floor(texelFetch(u_depth, p, 0).r * 255.0 + 0.5) : 0.0;\n"
     "    float sum = 0.0;\n"
     "    float wsum = 0.0;\n"
     "    for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
-    "        vec2 q = (gl_FragCoord.xy + float(k) * vec2(u_dir)) * inv;\n"
-    "        float w = float(AMBS_W(k + AMBS_R));\n"
+    "        vec2 q = uv + float(k) * step;\n"
+    "        float w = AMBS_W(k + AMBS_R);\n"
     "        if (AMBS_AWARE) {\n"
     "            float d = abs(floor(texture(u_depth, q).r * 255.0 + 0.5) - centre);\n"
     "            w *= float(d <= float(AMBS_TOL));\n"
@@ -4402,7 +4423,7 @@ static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
     X(INTERLEAVE, interleave) X(PATTERN, pattern) X(SRC, src) X(DIR, dir) X(RADIUS, radius) \
     X(WEIGHT, weight) X(AWARE, aware) X(TOLERANCE, tolerance) X(COLOUR, colour) X(AMBIENT, ambient) X(VIEW, view) \
     X(STRENGTH, strength) X(TINT, tint) X(GREY, grey) X(HALF, half) X(LEVELS, levels) X(LAYERED, layered) \
-    X(LAYER_COUNT, layer_count) X(LAYERS, layers) X(CELL, cell) X(FLIP, flip)
+    X(LAYER_COUNT, layer_count) X(LAYERS, layers) X(CELL, cell) X(FLIP, flip) X(OFFSET_UV, offset_uv)
 #define AMBS__U_ENUM(NAME, name) AMBS__U_##NAME,
 enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
 #undef AMBS__U_ENUM
@@ -4410,14 +4431,17 @@ enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
 static const char *const ambs__uniform_names[AMBS__U_NAMES] = {AMBS__UNIFORMS(AMBS__U_STRING)};
 #undef AMBS__U_STRING
 
-/* A specialised program: a plan's constants compiled in (ambs__gl_special_for).
-   16 of them: a frame needs two (ambient, blur), and a game's few plans and
-   quality levels fit side by side before anything recompiles. */
+/* A specialised program: a plan's structure compiled in (taps a pixel,
+   interleave, half resolution, a layer table; a blur's radius and
+   depth-awareness), its values uniforms (ambs__gl_special_for). 16 of them:
+   the named levels' structures are compiled at ambs_gl_create, and a
+   game's few other structures (ambs_gl_prepare) fit beside them. */
 enum { AMBS__GL_SPECIAL = 16 };
 typedef struct ambs__gl_special {
     unsigned int program;
     int is_blur;                 /* which plan below is the key            */
-    int depth_loc, src_loc, dir_loc, pattern_loc, levels_loc;
+    int exact;                   /* a prepared plan's: its values compiled in */
+    int uniform[AMBS__U_NAMES];  /* -1 where the program has none          */
     unsigned long used;
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
@@ -4694,75 +4718,87 @@ static ambs_result ambs__gl_program(ambs_gl *g, int prog, ambs_gl_shader_id vs_i
 /* The 8-bit ambient program with a plan's constants compiled in, kept in
    a small cache (least recently used out): a frame's plan is usually the
    last frame's, and the compile happens on its first use only. */
-static int ambs__same_plan(const ambs_ambient_plan *a, const ambs_ambient_plan *b)
+/* A plan as #defines for AMBS_GL_FS_AMBIENT_U8: its structure, and for a
+   prepared plan its values too (GL rows run bottom-up: a screen offset dy
+   is -dy in texels). */
+static void ambs__gl_plan_defines(const ambs_ambient_plan *plan, int exact, char *buf, size_t size)
+{
+    size_t n = 0;
+    int i, taps = plan->count * (plan->interleave ? 4 : 1);
+    n += (size_t)snprintf(buf, size, "#define AMBS_N %d\n#define AMBS_IL %s\n#define AMBS_HALF %s\n#define AMBS_LAYERED %s\n",
+                          plan->count, plan->interleave ? "true" : "false", plan->half_resolution ? "true" : "false",
+                          plan->layer_count ? "true" : "false");
+    if (!exact || n >= size) return;
+    n += (size_t)snprintf(buf + n, size - n, "const ivec2 ambs_off[%d] = ivec2[%d](", taps, taps);
+    for (i = 0; i < taps && n < size; ++i)
+        n += (size_t)snprintf(buf + n, size - n, "%sivec2(%d, %d)", i ? ", " : "", plan->dx[i], -plan->dy[i]);
+    if (n < size)
+        snprintf(buf + n, size - n,
+                 ");\n#define AMBS_OFF(i) ambs_off[i]\n#define AMBS_TAP_UV(i) (vec2(ambs_off[i]) * inv)\n"
+                 "#define AMBS_LMIN %d\n#define AMBS_LMAX %d\n#define AMBS_CUTOFF_Q %d\n#define AMBS_SPACING %d\n",
+                 plan->level_min, plan->level_max, plan->cutoff_q, plan->layer_spacing);
+}
+
+/* Whether a program made for plan a serves plan b: the same structure;
+   for a prepared (exact) program, the same values too. */
+static int ambs__same_plan(const ambs_ambient_plan *a, const ambs_ambient_plan *b, int exact)
 {
     int i;
-    if (a->count != b->count || a->level_min != b->level_min || a->level_max != b->level_max ||
-        a->cutoff_q != b->cutoff_q || a->layer_spacing != b->layer_spacing || a->interleave != b->interleave ||
-        a->half_resolution != b->half_resolution || (a->layer_count != 0) != (b->layer_count != 0))
-        return 0; /* (a layer table's levels are a texture, not compiled in) */
+    if (a->count != b->count || a->interleave != b->interleave || a->half_resolution != b->half_resolution ||
+        (a->layer_count != 0) != (b->layer_count != 0))
+        return 0;
+    if (!exact) return 1;
+    if (a->level_min != b->level_min || a->level_max != b->level_max || a->cutoff_q != b->cutoff_q ||
+        a->layer_spacing != b->layer_spacing)
+        return 0;
     for (i = 0; i < a->count * (a->interleave ? 4 : 1); ++i)
         if (a->dx[i] != b->dx[i] || a->dy[i] != b->dy[i]) return 0;
     return 1;
 }
 
-/* The #defines of section 8's constants for AMBS_GL_FS_AMBIENT_U8 (GL
-   rows run bottom-up: a screen offset dy is -dy in texels). */
-static void ambs__gl_plan_defines(const ambs_ambient_plan *plan, char *buf, size_t size)
-{
-    size_t n = 0;
-    int i, taps = plan->count * (plan->interleave ? 4 : 1);
-    n += (size_t)snprintf(buf + n, size - n,
-                          "#define AMBS_N %d\n#define AMBS_IL %s\n#define AMBS_HALF %s\n#define AMBS_LAYERED %s\n"
-                          "const ivec2 ambs_off[%d] = ivec2[%d](",
-                          plan->count, plan->interleave ? "true" : "false", plan->half_resolution ? "true" : "false",
-                          plan->layer_count ? "true" : "false", taps, taps);
-    for (i = 0; i < taps && n < size; ++i)
-        n += (size_t)snprintf(buf + n, size - n, "%sivec2(%d, %d)", i ? ", " : "", plan->dx[i], -plan->dy[i]);
-    if (n < size)
-        snprintf(buf + n, size - n,
-                 ");\n#define AMBS_OFF(i) ambs_off[i]\n#define AMBS_LMIN %d\n#define AMBS_LMAX %d\n"
-                 "#define AMBS_CUTOFF_Q %d\n#define AMBS_SPACING %d\n",
-                 plan->level_min, plan->level_max, plan->cutoff_q, plan->layer_spacing);
-}
-
-static int ambs__same_blur(const ambs_blur_plan *a, const ambs_blur_plan *b)
+static int ambs__same_blur(const ambs_blur_plan *a, const ambs_blur_plan *b, int exact)
 {
     int k;
-    if (a->radius != b->radius || (a->depth_aware != 0) != (b->depth_aware != 0) ||
-        a->tolerance_levels != b->tolerance_levels)
-        return 0;
+    if (a->radius != b->radius || (a->depth_aware != 0) != (b->depth_aware != 0)) return 0;
+    if (!exact) return 1;
+    if (a->tolerance_levels != b->tolerance_levels) return 0;
     for (k = 0; k <= 2 * a->radius; ++k)
         if (a->weight[k] != b->weight[k]) return 0;
     return 1;
 }
 
-static void ambs__gl_blur_defines(const ambs_blur_plan *plan, char *buf, size_t size)
+static void ambs__gl_blur_defines(const ambs_blur_plan *plan, int exact, char *buf, size_t size)
 {
     size_t n = 0;
     int k, taps = 2 * plan->radius + 1;
-    n += (size_t)snprintf(buf + n, size - n, "#define AMBS_R %d\nconst int ambs_w[%d] = int[%d](", plan->radius,
-                          taps, taps);
-    for (k = 0; k < taps && n < size; ++k) n += (size_t)snprintf(buf + n, size - n, "%s%d", k ? ", " : "", plan->weight[k]);
+    n += (size_t)snprintf(buf, size, "#define AMBS_R %d\n#define AMBS_AWARE %s\n", plan->radius,
+                          plan->depth_aware ? "true" : "false");
+    if (!exact || n >= size) return;
+    n += (size_t)snprintf(buf + n, size - n, "const float ambs_w[%d] = float[%d](", taps, taps);
+    for (k = 0; k < taps && n < size; ++k) n += (size_t)snprintf(buf + n, size - n, "%s%d.0", k ? ", " : "", plan->weight[k]);
     if (n < size)
-        snprintf(buf + n, size - n, ");\n#define AMBS_W(k) ambs_w[k]\n#define AMBS_AWARE %s\n#define AMBS_TOL %d\n",
-                 plan->depth_aware ? "true" : "false", plan->tolerance_levels);
+        snprintf(buf + n, size - n, ");\n#define AMBS_W(k) ambs_w[k]\n#define AMBS_TOL %d\n", plan->tolerance_levels);
 }
 
-/* The cached program for an ambient plan (blur NULL) or a blur plan. */
+/* The cached program for an ambient plan (blur NULL) or a blur plan: a
+   prepared plan's own (values compiled in) where there is one, else its
+   structure's, compiled now if need be (exact: make the prepared one).
+   NULL where a compile failed: the uniform program serves. */
 static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambient_plan *plan,
-                                                    const ambs_blur_plan *blur)
+                                                    const ambs_blur_plan *blur, int exact)
 {
     char defines[4096];
-    ambs__gl_special *slot = NULL;
+    ambs__gl_special *slot = NULL, *found = NULL;
     int i;
     for (i = 0; i < AMBS__GL_SPECIAL; ++i) {
         ambs__gl_special *c = &g->special[i];
-        if (c->program && c->is_blur == (blur != NULL) &&
-            (blur ? ambs__same_blur(&c->blur, blur) : ambs__same_plan(&c->plan, plan))) {
-            c->used = ++g->clock;
-            return c;
-        }
+        if (!c->program || c->is_blur != (blur != NULL) || (exact && !c->exact)) continue;
+        if (blur ? ambs__same_blur(&c->blur, blur, c->exact) : ambs__same_plan(&c->plan, plan, c->exact))
+            if (!found || c->exact > found->exact) found = c; /* a prepared plan's own first */
+    }
+    if (found) {
+        found->used = ++g->clock;
+        return found;
     }
     for (i = 0; i < AMBS__GL_SPECIAL; ++i) { /* an empty slot, else the least recently used */
         ambs__gl_special *c = &g->special[i];
@@ -4774,19 +4810,17 @@ static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambie
     }
     if (slot->program) g->gl.DeleteProgram(slot->program);
     memset(slot, 0, sizeof *slot);
-    if (blur) ambs__gl_blur_defines(blur, defines, sizeof defines);
-    else ambs__gl_plan_defines(plan, defines, sizeof defines);
+    if (blur) ambs__gl_blur_defines(blur, exact, defines, sizeof defines);
+    else ambs__gl_plan_defines(plan, exact, defines, sizeof defines);
     if (ambs__gl_link(g, AMBS_GL_VS_FULLSCREEN, blur ? AMBS_GL_FS_BLUR : AMBS_GL_FS_AMBIENT_U8, g->version,
                       defines, NULL, 0, &slot->program) != AMBS_OK)
-        return NULL; /* the uniform program serves */
+        return NULL;
     slot->is_blur = blur != NULL;
+    slot->exact = exact;
     if (blur) slot->blur = *blur;
     else slot->plan = *plan;
-    slot->depth_loc = g->gl.GetUniformLocation(slot->program, "u_depth");
-    slot->pattern_loc = g->gl.GetUniformLocation(slot->program, "u_pattern");
-    slot->src_loc = g->gl.GetUniformLocation(slot->program, "u_src");
-    slot->dir_loc = g->gl.GetUniformLocation(slot->program, "u_dir");
-    slot->levels_loc = g->gl.GetUniformLocation(slot->program, "u_levels");
+    for (i = 0; i < AMBS__U_NAMES; ++i)
+        slot->uniform[i] = g->gl.GetUniformLocation(slot->program, ambs__uniform_names[i]);
     slot->used = ++g->clock;
     return slot;
 }
@@ -4854,6 +4888,27 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *g)
     AMBSHADOW_FREE(g);
 }
 
+/* The structures of the named levels, plain and depth-aware, at the
+   default sigma: compiled once, so a level's first frame compiles nothing.
+   A failure here leaves the uniform programs to serve. */
+static void ambs__gl_prepare_levels(ambs_gl *g)
+{
+    int q, aware;
+    for (q = 0; q < AMBS_QUALITY_COUNT; ++q)
+        for (aware = 0; aware < 2; ++aware) {
+            ambs_ambient_params ap = ambs_ambient_default();
+            ambs_blur_params bp = ambs_blur_default();
+            ambs_ambient_plan plan;
+            ambs_blur_plan blur;
+            bp.depth_aware = aware;
+            if (ambs_quality_apply((ambs_quality)q, &ap, &bp) != AMBS_OK || ambs_ambient_plan_init(&plan, &ap) != AMBS_OK ||
+                ambs_blur_plan_init(&blur, &bp) != AMBS_OK)
+                continue;
+            ambs__gl_special_for(g, &plan, NULL, 0);
+            ambs__gl_special_for(g, NULL, &blur, 0);
+        }
+}
+
 AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc, char *log,
                                          int log_size)
 {
@@ -4904,9 +4959,12 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
     g->gl.GetIntegerv(AMBS__GL_MAX_TEXTURE_SIZE, &g->max_size);
     ambs__ambient_or_default(NULL, &g->default_ambient);
     ambs__blur_or_default(NULL, &g->default_blur);
+    ambs__gl_prepare_levels(g);
     *out = g;
     return AMBS_OK;
 }
+
+
 
 /* A context texture's size: the context's, or half of it. */
 static int ambs__gl_w(const ambs_gl *g, ambs_gl_texture_id id) { return ambs__gl_formats[id].half ? AMBS_HALF_SIZE(g->width) : g->width; }
@@ -5306,50 +5364,49 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
 {
     const ambs_ambient_plan *plan = c->ambient;
     int offsets[2 * AMBS_MAX_SAMPLES], i;
+    float uv[2 * AMBS_MAX_SAMPLES];
     int prog = c->depth_is_float ? AMBS__PROG_AMBIENT_F32 : AMBS__PROG_AMBIENT_U8;
     ambs_gl_texture_id to = plan->half_resolution ? AMBS_GL_HALF_AMBIENT : AMBS_GL_RAW_AMBIENT;
-    const int *u = g->uniform[prog];
-    const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan, NULL);
-    if (sp) { /* the plan compiled in: no uniforms but the depth texture and the pattern */
-        ambs__gl_use(g, sp->program, g->fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
-        ambs__gl_bind_at(g, sp->depth_loc, 0, c->depth);
-        if (sp->pattern_loc >= 0) g->gl.Uniform2i(sp->pattern_loc, plan->pattern_x, plan->pattern_y);
+    /* the plan's structure compiled in where it can be, else every value
+       as a uniform: the same uniforms either way (a name the program lacks
+       is -1, which GL ignores) */
+    const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan, NULL, 0);
+    const int *u = sp ? sp->uniform : g->uniform[prog];
+    ambs__gl_use(g, sp ? sp->program : g->program[prog], g->fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
+    /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
+    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
+        offsets[2 * i] = plan->dx[i];
+        offsets[2 * i + 1] = -plan->dy[i];
+        /* one add a tap in the shader; a tap lands at most a rounding's
+           width from a texel centre, half a texel from its edges */
+        uv[2 * i] = (float)plan->dx[i] / (float)g->width;
+        uv[2 * i + 1] = (float)-plan->dy[i] / (float)g->height;
+    }
+    ambs__gl_bind_at(g, u[AMBS__U_DEPTH], 0, c->depth);
+    g->gl.Uniform1i(u[AMBS__U_COUNT], plan->count);
+    g->gl.Uniform2iv(u[AMBS__U_OFFSET], plan->count * (plan->interleave ? 4 : 1), offsets);
+    g->gl.Uniform2fv(u[AMBS__U_OFFSET_UV], plan->count * (plan->interleave ? 4 : 1), uv);
+    g->gl.Uniform1i(u[AMBS__U_INTERLEAVE], plan->interleave);
+    g->gl.Uniform2i(u[AMBS__U_PATTERN], plan->pattern_x, plan->pattern_y);
+    if (c->depth_is_float) {
+        float layers[AMBS_MAX_LAYERS];
+        for (i = 0; i < plan->layer_count; ++i) layers[i] = (float)plan->layers[i] / 255.0f;
+        g->gl.Uniform1f(u[AMBS__U_TAP_WEIGHT], plan->tap_weight);
+        g->gl.Uniform1f(u[AMBS__U_THRESHOLD], plan->threshold);
+        g->gl.Uniform1f(u[AMBS__U_CUTOFF], plan->cutoff);
+        g->gl.Uniform1f(u[AMBS__U_DEPTH_SCALE], plan->depth_scale);
+        g->gl.Uniform1i(u[AMBS__U_LAYER_COUNT], plan->layer_count);
+        if (plan->layer_count) g->gl.Uniform1fv(u[AMBS__U_LAYERS], plan->layer_count, layers);
+    } else {
+        g->gl.Uniform1i(u[AMBS__U_LEVEL_MIN], plan->level_min);
+        g->gl.Uniform1i(u[AMBS__U_LEVEL_MAX], plan->level_max);
+        g->gl.Uniform1i(u[AMBS__U_CUTOFF_Q], plan->cutoff_q);
+        g->gl.Uniform1i(u[AMBS__U_SPACING], plan->layer_spacing);
+        g->gl.Uniform1i(u[AMBS__U_HALF], plan->half_resolution);
+        g->gl.Uniform1i(u[AMBS__U_LAYERED], plan->layer_count != 0);
         if (plan->layer_count) {
             ambs__gl_bind_levels(g, plan, 1);
-            g->gl.Uniform1i(sp->levels_loc, 1);
-        }
-    } else {
-        /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
-        for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
-            offsets[2 * i] = plan->dx[i];
-            offsets[2 * i + 1] = -plan->dy[i];
-        }
-        ambs__gl_pass(g, prog, g->fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
-        ambs__gl_bind(g, prog, AMBS__U_DEPTH, 0, c->depth);
-        g->gl.Uniform1i(u[AMBS__U_COUNT], plan->count);
-        g->gl.Uniform2iv(u[AMBS__U_OFFSET], plan->count * (plan->interleave ? 4 : 1), offsets);
-        g->gl.Uniform1i(u[AMBS__U_INTERLEAVE], plan->interleave);
-        g->gl.Uniform2i(u[AMBS__U_PATTERN], plan->pattern_x, plan->pattern_y);
-        if (c->depth_is_float) {
-            float layers[AMBS_MAX_LAYERS];
-            for (i = 0; i < plan->layer_count; ++i) layers[i] = (float)plan->layers[i] / 255.0f;
-            g->gl.Uniform1f(u[AMBS__U_TAP_WEIGHT], plan->tap_weight);
-            g->gl.Uniform1f(u[AMBS__U_THRESHOLD], plan->threshold);
-            g->gl.Uniform1f(u[AMBS__U_CUTOFF], plan->cutoff);
-            g->gl.Uniform1f(u[AMBS__U_DEPTH_SCALE], plan->depth_scale);
-            g->gl.Uniform1i(u[AMBS__U_LAYER_COUNT], plan->layer_count);
-            if (plan->layer_count) g->gl.Uniform1fv(u[AMBS__U_LAYERS], plan->layer_count, layers);
-        } else {
-            g->gl.Uniform1i(u[AMBS__U_LAYERED], plan->layer_count != 0);
-            if (plan->layer_count) {
-                ambs__gl_bind_levels(g, plan, 1);
-                g->gl.Uniform1i(u[AMBS__U_LEVELS], 1);
-            }
-            g->gl.Uniform1i(u[AMBS__U_LEVEL_MIN], plan->level_min);
-            g->gl.Uniform1i(u[AMBS__U_LEVEL_MAX], plan->level_max);
-            g->gl.Uniform1i(u[AMBS__U_CUTOFF_Q], plan->cutoff_q);
-            g->gl.Uniform1i(u[AMBS__U_SPACING], plan->layer_spacing);
-            g->gl.Uniform1i(u[AMBS__U_HALF], plan->half_resolution);
+            g->gl.Uniform1i(u[AMBS__U_LEVELS], 1);
         }
     }
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
@@ -5363,27 +5420,20 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
 static void ambs__gl_blur_passes(ambs_gl *g, const ambs__gl_chain *c)
 {
     const ambs_blur_plan *plan = c->blur;
-    const int *u = g->uniform[AMBS__PROG_BLUR];
-    const ambs__gl_special *sp = ambs__gl_special_for(g, NULL, plan);
-    int pass;
+    const ambs__gl_special *sp = ambs__gl_special_for(g, NULL, plan, 0); /* as for the ambient */
+    const int *u = sp ? sp->uniform : g->uniform[AMBS__PROG_BLUR];
+    float weight[2 * AMBS_MAX_BLUR_RADIUS + 1];
+    int pass, k;
+    for (k = 0; k <= 2 * plan->radius; ++k) weight[k] = (float)plan->weight[k]; /* exact: <= 2^16 */
     for (pass = 0; pass < 2; ++pass) {
         ambs_gl_texture_id src = pass ? AMBS_GL_BLUR_TMP : AMBS_GL_RAW_AMBIENT;
-        if (sp) { /* the plan compiled in: textures and direction only */
-            ambs__gl_use(g, sp->program, g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP], 0, 0, g->width,
-                         g->height);
-            ambs__gl_bind_at(g, sp->src_loc, 0, g->texture[src]);
-            ambs__gl_bind_at(g, sp->depth_loc, 1, c->depth8);
-            g->gl.Uniform2i(sp->dir_loc, pass ? 0 : 1, pass ? 1 : 0);
-            g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
-            continue;
-        }
-        ambs__gl_pass(g, AMBS__PROG_BLUR, g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP], 0, 0,
-                      g->width, g->height);
-        ambs__gl_bind(g, AMBS__PROG_BLUR, AMBS__U_SRC, 0, g->texture[src]);
-        ambs__gl_bind(g, AMBS__PROG_BLUR, AMBS__U_DEPTH, 1, c->depth8);
+        ambs__gl_use(g, sp ? sp->program : g->program[AMBS__PROG_BLUR], g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP],
+                     0, 0, g->width, g->height);
+        ambs__gl_bind_at(g, u[AMBS__U_SRC], 0, g->texture[src]);
+        ambs__gl_bind_at(g, u[AMBS__U_DEPTH], 1, c->depth8);
         g->gl.Uniform2i(u[AMBS__U_DIR], pass ? 0 : 1, pass ? 1 : 0);
         g->gl.Uniform1i(u[AMBS__U_RADIUS], plan->radius);
-        g->gl.Uniform1iv(u[AMBS__U_WEIGHT], 2 * plan->radius + 1, plan->weight);
+        g->gl.Uniform1fv(u[AMBS__U_WEIGHT], 2 * plan->radius + 1, weight);
         g->gl.Uniform1i(u[AMBS__U_AWARE], plan->depth_aware);
         g->gl.Uniform1i(u[AMBS__U_TOLERANCE], plan->tolerance_levels);
         g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
@@ -5423,6 +5473,20 @@ static ambs_result ambs__gl_run(ambs_gl *g, const ambs_gl_passes *p, int mask)
     if (mask & 4) ambs__gl_composite_pass(g, &c);
     ambs__gl_end(g, &s);
     return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *g, const ambs_gl_passes *passes)
+{
+    ambs__gl_chain c;
+    ambs__gl_state s;
+    ambs_result r;
+    if ((r = ambs__gl_chain_init(g, passes, &c)) != AMBS_OK) return r;
+    ambs__gl_begin(g, &s); /* a link leaves nothing bound, but be sure */
+    r = (c.depth_is_float || ambs__gl_special_for(g, c.ambient, NULL, 0)) && ambs__gl_special_for(g, NULL, c.blur, 0) &&
+                (c.depth_is_float || ambs__gl_special_for(g, c.ambient, NULL, 1)) && ambs__gl_special_for(g, NULL, c.blur, 1)
+            ? AMBS_OK : AMBS_ERR_GL_COMPILE;
+    ambs__gl_end(g, &s);
+    return r;
 }
 
 AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *g, const ambs_gl_passes *p) { return ambs__gl_run(g, p, 1); }

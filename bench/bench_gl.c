@@ -239,6 +239,100 @@ int main(int argc, char **argv)
                "and runs as two passes through an R8 texture, as the CPU's bytes require; the composite "
                "writes RGBA8 with the exact integer arithmetic of section 8.\n");
     }
+    { /* live parameters (issue 17): the chain with a new plan every frame
+         (spread and offset moving, as a jumping sprite's shadow would)
+         against the same plan every frame, each frame timed to glFinish;
+         then the first frame of each named level on a new context against
+         its steady frames; then a fixed plan prepared (its values compiled in) */
+        enum { FRAMES = 9 };
+        double fixed[FRAMES], live[FRAMES], first[AMBS_QUALITY_COUNT], steady[AMBS_QUALITY_COUNT], prepared[FRAMES];
+        double worst_first = 0.0, r_live, r_prepared, create_ms;
+        ambs_ambient_plan moving;
+        ambs_gl *fresh = NULL;
+        int k, q, worst = 0;
+        passes.ambient = &plan;
+        passes.blur = NULL;
+        run_once(ctx, CHAIN, seed, vao, &passes);
+        for (k = 0; k < FRAMES; ++k) {
+            double t0 = now_ms();
+            run_once(ctx, CHAIN, seed, vao, &passes);
+            gl.Finish();
+            fixed[k] = now_ms() - t0;
+        }
+        for (k = 0; k < FRAMES; ++k) {
+            ambs_ambient_params mp = ap;
+            double t0;
+            mp.spread_x = ap.spread_x + 0.37f * (float)(k + 1);
+            mp.offset_y = ap.offset_y - 0.5f * (float)(k + 1);
+            mp.cutoff = ap.cutoff + 0.01f * (float)(k % 3);
+            if (ambs_ambient_plan_init(&moving, &mp) != AMBS_OK) return 1;
+            passes.ambient = &moving;
+            t0 = now_ms();
+            run_once(ctx, CHAIN, seed, vao, &passes);
+            gl.Finish();
+            live[k] = now_ms() - t0;
+        }
+        passes.ambient = &plan;
+        if (ambs_gl_prepare(ctx, &passes) != AMBS_OK) return 1;
+        run_once(ctx, CHAIN, seed, vao, &passes);
+        for (k = 0; k < FRAMES; ++k) {
+            double t0 = now_ms();
+            run_once(ctx, CHAIN, seed, vao, &passes);
+            gl.Finish();
+            prepared[k] = now_ms() - t0;
+        }
+        {
+            double t0 = now_ms();
+            if (ambs_gl_create(&fresh, &desc, log, sizeof log) != AMBS_OK || ambs_gl_resize(fresh, W, H) != AMBS_OK) return 1;
+            create_ms = now_ms() - t0;
+        }
+        ambs_gl_upload(fresh, AMBS_GL_DEPTH, depth, 0);
+        ambs_gl_upload(fresh, AMBS_GL_COLOUR, colour, 0);
+        for (q = 0; q < AMBS_QUALITY_COUNT; ++q) {
+            ambs_ambient_params lp = ap;
+            ambs_blur_params bp = ambs_blur_default();
+            ambs_ambient_plan lplan;
+            ambs_blur_plan lblur;
+            double t0, runs5[5];
+            if (ambs_quality_apply((ambs_quality)q, &lp, &bp) != AMBS_OK || ambs_ambient_plan_init(&lplan, &lp) != AMBS_OK ||
+                ambs_blur_plan_init(&lblur, &bp) != AMBS_OK)
+                return 1;
+            passes.ambient = &lplan;
+            passes.blur = &lblur;
+            t0 = now_ms();
+            run_once(fresh, CHAIN, seed, vao, &passes);
+            gl.Finish();
+            first[q] = now_ms() - t0;
+            for (k = 0; k < 5; ++k) {
+                t0 = now_ms();
+                run_once(fresh, CHAIN, seed, vao, &passes);
+                gl.Finish();
+                runs5[k] = now_ms() - t0;
+            }
+            steady[q] = median_ms(runs5, 5);
+            if (first[q] / steady[q] > worst_first) {
+                worst_first = first[q] / steady[q];
+                worst = q;
+            }
+        }
+        ambs_gl_destroy(fresh);
+        passes.ambient = &plan;
+        passes.blur = NULL;
+        r_live = median_ms(live, FRAMES) / median_ms(fixed, FRAMES);
+        r_prepared = median_ms(prepared, FRAMES) / median_ms(fixed, FRAMES);
+        printf("\nLive parameters (issue 17), the chain to glFinish, medians of %d frames: the same plan every "
+               "frame %.2f ms; a new plan every frame (spread, offset and cutoff moving) %.2f ms, %.2fx (%s, "
+               "wanted <= 1.25x); that plan prepared (ambs_gl_prepare: its values compiled in) %.2f ms, %.2fx. "
+               "The first frame of each named level on a new context (ambs_gl_create took %.1f ms, compiling "
+               "the levels' programs), against its steady frames:", FRAMES, median_ms(fixed, FRAMES),
+               median_ms(live, FRAMES), r_live, r_live <= 1.25 ? "met" : "missed", median_ms(prepared, FRAMES),
+               r_prepared, create_ms);
+        for (q = 0; q < AMBS_QUALITY_COUNT; ++q)
+            printf(" %s %.1f / %.1f ms%s", ambs_quality_name((ambs_quality)q), first[q], steady[q],
+                   q + 1 < AMBS_QUALITY_COUNT ? ";" : ".");
+        printf(" Worst %.2fx (%s) (%s, wanted <= 2x).\n", worst_first, ambs_quality_name((ambs_quality)worst),
+               worst_first <= 2.0 ? "met" : "missed");
+    }
     { /* every quality variant's chain (bench_common.h's table), on the same context */
         int v;
         printf("\n| quality variant on GL (ambs_gl_run_passes) | GPU time (query) | to glFinish | vs the seed's ambient shader |\n"

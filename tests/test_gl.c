@@ -702,6 +702,69 @@ static void test_float_path(ambs_gl *ctx)
     CHECK_NO_GL_ERROR();
 }
 
+/* ---- live parameters and prepared plans ---------------------------------------------- */
+
+/* A plan whose values move every frame (spread, offset, threshold, cutoff,
+   sigma's weights at one radius, the pattern) runs on its structure's
+   program with the values as uniforms; a prepared plan on a program with
+   them compiled in: the CPU's bytes both ways, frame after frame. */
+static void test_live_and_prepared(ambs_gl *ctx)
+{
+    enum { W = 83, H = 47 };
+    static unsigned char depth[W * H], raw[W * H], tmp[W * H], blurred[W * H], gpu[W * H];
+    int frame, prepared, v;
+    hard_depth(depth, W, H, 2);
+    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, depth, 0), AMBS_OK);
+    for (v = 0; v < 3; ++v)
+        for (prepared = 0; prepared < 2; ++prepared)
+            for (frame = 0; frame < 4; ++frame) {
+                ambs_ambient_params ap = ambs_ambient_default();
+                ambs_blur_params bp = ambs_blur_default();
+                ambs_ambient_plan plan;
+                ambs_blur_plan blur;
+                ambs_gl_passes p;
+                char what[96];
+                if (v == 1) CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_HIGH, &ap, &bp), AMBS_OK);
+                ap.spread_x += 0.9f * (float)frame;
+                ap.offset_y -= 0.6f * (float)frame;
+                ap.threshold += 0.004f * (float)frame;
+                ap.cutoff += 0.03f * (float)frame;
+                ap.layer_spacing = v == 2 ? 3 + frame : 4;
+                ap.half_resolution = v == 2;
+                bp.sigma = 1.7f + 0.1f * (float)frame; /* radius 6 throughout: one structure */
+                bp.depth_aware = v == 1;
+                CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+                CHECK_EQ_INT(blur.radius, 6);
+                plan.pattern_x = frame;
+                plan.pattern_y = 1 - frame;
+                if (plan.half_resolution) {
+                    static unsigned char half_depth[W * H], half[W * H];
+                    CHECK_EQ_INT(ambs_downsample_u8(depth, W, H, 0, half_depth, 0), AMBS_OK);
+                    CHECK_EQ_INT(ambs_ambient_u8(&plan, half_depth, AMBS_HALF_SIZE(W), AMBS_HALF_SIZE(H), 0, half, 0), AMBS_OK);
+                    CHECK_EQ_INT(ambs_upsample_u8(half, 0, depth, W, H, 0, raw, 0), AMBS_OK);
+                } else {
+                    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
+                }
+                CHECK_EQ_INT(ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
+                memset(&p, 0, sizeof p);
+                p.ambient = &plan;
+                p.blur = &blur;
+                if (prepared) CHECK_EQ_INT(ambs_gl_prepare(ctx, &p), AMBS_OK);
+                CHECK_EQ_INT(ambs_gl_ambient(ctx, &p), AMBS_OK);
+                CHECK_EQ_INT(ambs_gl_blur(ctx, &p), AMBS_OK);
+                CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, gpu, 0), AMBS_OK);
+                snprintf(what, sizeof what, "%s plan %d, frame %d, raw", prepared ? "prepared" : "live", v, frame);
+                CHECK_SAME_BYTES(what, gpu, raw, (size_t)W * H);
+                CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_AMBIENT, gpu, 0), AMBS_OK);
+                snprintf(what, sizeof what, "%s plan %d, frame %d, blurred", prepared ? "prepared" : "live", v, frame);
+                CHECK_SAME_BYTES(what, gpu, blurred, (size_t)W * H);
+            }
+    CHECK_EQ_INT(ambs_gl_prepare(NULL, NULL), AMBS_ERR_NULL_POINTER);
+    CHECK_NO_GL_ERROR();
+}
+
 /* ---- sprite sheets, flips, and a game's own sprite shader ---------------------------- */
 
 /* A game's vertex shader: quads in screen pixels (+y down) with the image
@@ -1373,6 +1436,7 @@ static void suite_float_path(void) { test_float_path(suite_ctx); }
 static void suite_caller_frame(void) { test_caller_frame(suite_ctx); }
 static void suite_layer_tables(void) { test_layer_tables(suite_ctx); }
 static void suite_sprite_sheets(void) { test_sprite_sheets(suite_ctx, suite_es); }
+static void suite_live_and_prepared(void) { test_live_and_prepared(suite_ctx); }
 /* Every case, unless AMBS_TEST_QUICK is set: the valgrind run, where every
    new plan's program (and every new context's) takes llvmpipe's compiler
    seconds; there one map, one half-resolution interleaved plan and the
@@ -1442,6 +1506,7 @@ static int run_api(int es)
     TEST(suite_caller_frame);
     TEST(suite_layer_tables);
     TEST(suite_sprite_sheets);
+    TEST(suite_live_and_prepared);
     TEST(suite_quality_variants);
     TEST(suite_caller_resets_state);
     TEST(suite_state_restored);

@@ -4,25 +4,29 @@ int ambs_div255(int x) { return (x + 127) / 255; }
 uniform sampler2D u_depth;
 uniform sampler2D u_levels;
 uniform ivec2 u_pattern;
-#ifndef AMBS_N
-uniform int u_layered;
-#define AMBS_LAYERED (u_layered != 0)
-uniform int u_count;
 uniform ivec2 u_offset[64];
+uniform vec2 u_offset_uv[64];
+#ifndef AMBS_LMIN
 uniform int u_level_min;
 uniform int u_level_max;
 uniform int u_cutoff_q;
 uniform int u_spacing;
-uniform int u_interleave;
-uniform int u_half;
-#define AMBS_N u_count
 #define AMBS_OFF(i) u_offset[i]
+#define AMBS_TAP_UV(i) u_offset_uv[i]
 #define AMBS_LMIN u_level_min
 #define AMBS_LMAX u_level_max
 #define AMBS_CUTOFF_Q u_cutoff_q
 #define AMBS_SPACING u_spacing
+#endif
+#ifndef AMBS_N
+uniform int u_count;
+uniform int u_interleave;
+uniform int u_half;
+uniform int u_layered;
+#define AMBS_N u_count
 #define AMBS_IL (u_interleave != 0)
 #define AMBS_HALF (u_half != 0)
+#define AMBS_LAYERED (u_layered != 0)
 #endif
 out vec4 o_ambient;
 float ambs_mapped(float v) {
@@ -50,11 +54,11 @@ void main() {
         }
         lf /= 255.0;
     } else {
-        vec2 inv = 1.0 / vec2(full);
+        vec2 inv = 1.0 / vec2(full), uv = gl_FragCoord.xy * inv;
         float base = ambs_mapped(texelFetch(u_depth, p, 0).r);
         float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;
         for (int i = 0; i < AMBS_N; ++i) {
-            float d = ambs_mapped(texture(u_depth, (gl_FragCoord.xy + vec2(AMBS_OFF(first + i))) * inv).r) - base;
+            float d = ambs_mapped(texture(u_depth, uv + AMBS_TAP_UV(first + i)).r) - base;
             float c = float(d > lo && d < hi);
             nf += c;
             lf += c * d;
