@@ -22,6 +22,7 @@ DEPS    := ambshadow.h $(wildcard examples/*.h) tests/test.h
 LIBS     = -lm
 EGL_PROGRAMS := test_gl gl_headless
 $(foreach v,/ /san/ /vg/,$(foreach p,$(EGL_PROGRAMS),$(B)$(v)$(p))): LIBS = -lEGL -lm
+$(foreach v,/ /san/ /vg/ /nosimd/,$(B)$(v)soft_game): LIBS = -lpthread -lm
 
 .PHONY: all test check docs clean examples fuzz bench web glsl
 
@@ -84,7 +85,13 @@ $(GLFW_PROGRAMS): $(B)/%: examples/%.c $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(WARN) $$(pkg-config --cflags glfw3) $< -o $@ $$(pkg-config --libs glfw3) -lGL -lm
 
-examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(if $(shell pkg-config --libs glfw3 2>/dev/null),$(GLFW_PROGRAMS))
+# The software-rendered game in a window, where pkg-config finds SDL2.
+$(B)/soft_game_sdl: examples/soft_game.c $(DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(WARN) -DSOFT_GAME_SDL $$(pkg-config --cflags sdl2) $< -o $@ $$(pkg-config --libs sdl2) -lpthread -lm
+
+examples: $(B)/scene $(B)/ambshadow_cli $(B)/gl_headless $(B)/soft_game $(if $(shell pkg-config --libs glfw3 2>/dev/null),$(GLFW_PROGRAMS)) \
+          $(if $(shell pkg-config --libs sdl2 2>/dev/null),$(B)/soft_game_sdl)
 
 # Suites: "NAME|PROBES|COMMAND" (tests/run_all.sh). A suite needing an
 # optional tool builds its program itself, so `make test` never fails for
@@ -105,7 +112,8 @@ TEST_SUITES := \
     "test_glsl|glslang|sh tests/test_glsl.sh $(B)/dump_glsl" \
     "test_docs_glsl||sh tests/test_docs_current.sh glsl $(B)" \
     "test_gl|egl|$(SUB) $(B)/test_gl && $(B)/test_gl" \
-    "test_gl_headless|egl|$(SUB) $(B)/gl_headless && sh tests/test_gl_headless.sh $(B)/gl_headless"
+    "test_gl_headless|egl|$(SUB) $(B)/gl_headless && sh tests/test_gl_headless.sh $(B)/gl_headless" \
+    "test_soft_game||$(SUB) $(B)/soft_game && sh tests/test_soft_game.sh $(B)/soft_game"
 CHECK_SUITES := \
     "compile_matrix|compilers opengl|sh tests/compile_matrix.sh" \
     "test_cpu_asan_ubsan|sanitizers|$(SUB) $(B)/san/test_cpu && $(B)/san/test_cpu test_cpu_asan_ubsan" \
@@ -119,6 +127,7 @@ CHECK_SUITES := \
     "test_cpu_aarch64|aarch64|$(SUB) $(B)/aarch64/test_cpu && qemu-aarch64 -L /usr/aarch64-linux-gnu $(B)/aarch64/test_cpu test_cpu_aarch64" \
     "gl_demo_builds|glfw|$(SUB) $(B)/gl_demo && echo 'gl_demo_builds: 1 passed, 0 failed'" \
     "test_game|glfw xvfb|$(SUB) $(B)/game && sh tests/test_game.sh $(B)/game" \
+    "test_soft_game_sdl|sdl2|$(SUB) $(B)/soft_game $(B)/soft_game_sdl && sh tests/test_soft_game.sh $(B)/soft_game $(B)/soft_game_sdl" \
     "test_cpu_wasm|emscripten|$(SUB) $(B)/wasm/test_cpu.js && node $(B)/wasm/test_cpu.js test_cpu_wasm" \
     "test_cpu_wasm_simd128|emscripten|$(SUB) $(B)/wasm/test_cpu_simd128.js && node $(B)/wasm/test_cpu_simd128.js test_cpu_wasm_simd128" \
     "webgl2|emscripten chromium|$(SUB) web && node tests/web/browser_test.mjs $(B)/web" \

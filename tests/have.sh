@@ -35,6 +35,7 @@ case $1 in
     compilers)  # the compile matrix: gcc and clang, C and C++
         has gcc && has g++ && has clang || missing "gcc g++ clang" ;;
     glfw) pkg-config --exists glfw3 2>/dev/null || missing "libglfw3-dev pkg-config" ;;
+    sdl2) pkg-config --exists sdl2 2>/dev/null || missing "libsdl2-dev pkg-config" ;;
     xvfb) has xvfb-run && has Xvfb && has xauth || missing "xvfb xauth" ;;
     aarch64)  # AArch64 cross build run under qemu-user
         printf 'int main(void){return 0;}\n' >"$b/a64.c"
