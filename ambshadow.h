@@ -616,8 +616,14 @@ typedef struct ambs_ambient_params {   /* defaults: ambs_ambient_default() */
                                   seed table)                             */
     const float *samples;      /* NULL = the seed table; else sample_count
                                   (x, y) pairs in [-1, 1], +y down        */
-    float spread_x, spread_y;  /* 5.6, 4.2: disc radius in pixels, >= 0   */
-    float offset_x, offset_y;  /* 0.8, -1.8: drop offset in pixels, +y down */
+    float spread_x, spread_y;  /* 5.6, 4.2: disc radius in pixels, >= 0;
+                                  pixels of YOUR map: the same look at
+                                  another size wants other values, and
+                                  ambs_ambient_seed_shader(W, H) gives the
+                                  seed's screen-relative geometry for any
+                                  W x H (spread 0.007 W, 0.007 H)         */
+    float offset_x, offset_y;  /* 0.8, -1.8: drop offset in pixels, +y down
+                                  (seed shader: 0.001 W, -0.003 H)        */
     float threshold;           /* 0.01: depth units, [0, 1): a caster must
                                   be nearer by more than this ...         */
     float cutoff;              /* 0.08: ... and by less than this, (t, 1] */
@@ -861,7 +867,12 @@ typedef enum ambs_blend {
 typedef struct ambs_composite_params { /* defaults: ambs_composite_default() */
     float         strength; /* 1: how much of the shade, (0, 1]           */
     unsigned char tint[3];  /* 0, 0, 0: the colour of full shadow         */
-    ambs_blend    blend;    /* AMBS_BLEND_REPLACE                         */
+    ambs_blend    blend;    /* AMBS_BLEND_REPLACE: the composite is the
+                               frame (ambs_shade's whole output, the CPU
+                               and GL alike); a game that draws its own
+                               background into the window first sets
+                               AMBS_BLEND_OVER, or the library's clear
+                               colour shows where no sprite is          */
 } ambs_composite_params;
 
 AMBSHADOW_DEF ambs_composite_params ambs_composite_default(void);
