@@ -116,6 +116,7 @@ TEST_SUITES := \
     "test_soft_game||$(SUB) $(B)/soft_game && sh tests/test_soft_game.sh $(B)/soft_game"
 CHECK_SUITES := \
     "compile_matrix|compilers opengl|sh tests/compile_matrix.sh" \
+    "test_cpu_clang_fma|compilers avx2|mkdir -p $(B)/clang && clang $(CFLAGS) -mavx2 -mfma $(WARN) tests/test_cpu.c -o $(B)/clang/test_cpu -lm && $(B)/clang/test_cpu test_cpu_clang_fma" \
     "test_cpu_asan_ubsan|sanitizers|$(SUB) $(B)/san/test_cpu && $(B)/san/test_cpu test_cpu_asan_ubsan" \
     "test_image_io_asan_ubsan|sanitizers|$(SUB) $(B)/san/test_image_io && $(B)/san/test_image_io test_image_io_asan_ubsan" \
     "test_cli_asan_ubsan|sanitizers|$(SUB) $(B)/san/ambshadow_cli && sh tests/test_cli.sh $(B)/san/ambshadow_cli test_cli_asan_ubsan" \

@@ -353,8 +353,10 @@
    the interior; scalar on ARMv7, whose NEON flushes denormals),
    ambs_ambient_f32_reference_rows the transcription; they give the same
    floats (tested, NaN, infinities and denormals among the depths) where
-   the compiler keeps each operation separate, as ISO C modes do: a build
-   that fuses a * b - c into one instruction may round either differently.
+   the compiler keeps each operation separate: GCC in ISO C modes, clang
+   always (the implementation turns its contraction off); a GCC GNU-mode
+   build for an FMA target (-std=gnu99 -march=native) fuses a * b - c and
+   wants -ffp-contract=off for the same floats.
 
    Blur (ambs_blur_u8). Weights w_k = exp(-k^2 / (2 sigma^2)), k = -R..R,
    R = ceil(3 sigma), quantised to q_k = floor(w_k / SUM w * 65536 + 0.5);
@@ -1089,6 +1091,16 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id,
 #endif
 #include <string.h>
 
+/* The float path rounds each operation on its own (section 8), so that its
+   kernels give its reference's floats: clang fuses a * b - c into one
+   instruction unless told not to, within this implementation only. (GCC
+   does not in ISO C modes; a GNU-mode build for an FMA target may: build
+   the implementation with -ffp-contract=off there.) */
+#if defined(__clang__)
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
+
 #if defined(AMBSHADOW_MALLOC) != defined(AMBSHADOW_FREE)
 #error "ambshadow.h: define both AMBSHADOW_MALLOC and AMBSHADOW_FREE, or neither"
 #endif
@@ -1548,10 +1560,14 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
     const unsigned char *depth, int width, int height, int depth_stride,
     unsigned char *out, int out_stride, int y0, int y1)
 {
+    ambs_ambient_plan own;
     size_t ds, os;
     int x, y;
-    ambs_result r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out,
-                                           out_stride, y0, y1, &ds, &os);
+    ambs_result r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
+    r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
     if (r != AMBS_OK) return r;
     for (y = y0; y < y1; ++y)
         for (x = 0; x < width; ++x)
@@ -2935,9 +2951,13 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
     const unsigned char *depth, int width, int height, int depth_stride,
     unsigned char *out, int out_stride, int y0, int y1)
 {
+    ambs_ambient_plan own;
     size_t ds, os;
-    ambs_result r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out,
-                                           out_stride, y0, y1, &ds, &os);
+    ambs_result r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
+    r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
     if (r != AMBS_OK) return r;
     ambs__ambient_rows(plan, depth, width, height, ds, y0, y1, out + (size_t)y0 * os, os);
     return AMBS_OK;
@@ -3004,10 +3024,14 @@ AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(const ambs_ambient_pla
     const float *depth, int width, int height, int depth_stride,
     float *out, int out_stride, int y0, int y1)
 {
+    ambs_ambient_plan own;
     size_t ds, os;
     int x, y;
-    ambs_result r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1,
-                                            &ds, &os);
+    ambs_result r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
+    r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
     if (r != AMBS_OK) return r;
     for (y = y0; y < y1; ++y) {
         float *row = (float *)(void *)((unsigned char *)out + (size_t)y * os);
@@ -3024,11 +3048,15 @@ AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
     const float *depth, int width, int height, int depth_stride,
     float *out, int out_stride, int y0, int y1)
 {
+    ambs_ambient_plan own;
     size_t ds, os, fstride;
     ambs__f32_k k;
     int x, y, i, x_first, x_last, reach[4];
-    ambs_result r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1,
-                                            &ds, &os);
+    ambs_result r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
+    r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
     if (r != AMBS_OK) return r;
     fstride = ds / sizeof(float);
     k.plan = plan;
@@ -3223,11 +3251,16 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     const unsigned char *depth, int depth_stride,
     unsigned char *dst, int dst_stride, int y0, int y1, int vertical, int reference)
 {
+    ambs_blur_plan own;
     size_t ss, ds = 0, os;
     ambs__blur_k bk;
     int x, y, r, simd, symmetric = 1;
-    ambs_result res = ambs__check_blur(plan, src, width, height, src_stride, depth, depth_stride,
-                                       dst, dst_stride, y0, y1, &ss, &ds, &os);
+    ambs_result res;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
+    res = ambs__check_blur(plan, src, width, height, src_stride, depth, depth_stride, dst, dst_stride, y0, y1, &ss, &ds,
+                           &os);
     if (res != AMBS_OK) return res;
     if (!reference && ambs__blur_is_identity(plan)) {
         ambs__copy_rows(src, ss, dst, os, width, y0, y1);
@@ -3303,9 +3336,14 @@ static ambs_result ambs__blur_both(const ambs_blur_plan *plan,
     unsigned char *tmp, int tmp_stride,
     unsigned char *dst, int dst_stride, int reference)
 {
+    ambs_blur_plan own;
     size_t ss, ds = 0, ts, os;
-    ambs_result r = ambs__check_blur(plan, src, width, height, src_stride, depth, depth_stride,
-                                     dst, dst_stride, 0, height, &ss, &ds, &os);
+    ambs_result r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
+    r = ambs__check_blur(plan, src, width, height, src_stride, depth, depth_stride, dst, dst_stride, 0, height, &ss, &ds,
+                         &os);
     if (r != AMBS_OK) return r;
     if ((r = ambs__check_image(tmp, width, height, tmp_stride, 1, 1, &ts)) != AMBS_OK) return r;
     if (ambs__overlap(tmp, ts, 1, src, ss, 1, width, height) ||
@@ -3350,9 +3388,13 @@ AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
     float *tmp, int tmp_stride, float *dst, int dst_stride)
 {
     const int fs = (int)sizeof(float);
+    ambs_blur_plan own;
     size_t ss, ts, os;
     ambs_result r;
     int pass, x, y, k;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
     if ((r = ambs__check_blur_plan(plan)) != AMBS_OK) return r;
     if ((r = ambs__check_image(src, width, height, src_stride, fs, fs, &ss)) != AMBS_OK ||
         (r = ambs__check_image(tmp, width, height, tmp_stride, fs, fs, &ts)) != AMBS_OK ||
@@ -3633,10 +3675,14 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     const unsigned char *ambient, int ambient_stride,
     unsigned char *out, int out_stride, int y0, int y1)
 {
+    ambs_composite_params own;
     size_t cs, as, os;
     ambs_result r;
     int x, y, c, strength_q, factor[3][256];
     ambs__comp_k ck;
+    if (!params) return AMBS_ERR_NULL_POINTER;
+    own = *params; /* the call's own copy: an output may hold the caller's struct */
+    params = &own;
     if ((r = ambs__check_composite(params)) != AMBS_OK) return r;
     if ((r = ambs__check_image(rgba, width, height, rgba_stride, 4, 1, &cs)) != AMBS_OK) return r;
     if ((r = ambs__check_image(ambient, width, height, ambient_stride, 1, 1, &as)) != AMBS_OK) return r;
@@ -3737,6 +3783,7 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int 
     ambs_ambient_plan def_ambient;
     ambs_blur_plan def_blur;
     ambs_composite_params cp;
+    ambs_shade_desc own;
     const ambs_ambient_plan *plan;
     const ambs_blur_plan *blur;
     size_t ds, cs, os, need, rows;
@@ -3744,10 +3791,14 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int 
     ambs_result r;
     int w, h, band, radius, b0, done, prev_s0 = 0;
     if (!d) return AMBS_ERR_NULL_POINTER;
+    own = *d; /* the call's own copy: an output may hold the caller's struct */
+    d = &own;
     w = d->width;
     h = d->height;
     plan = ambs__ambient_or_default(d->ambient, &def_ambient);
     blur = ambs__blur_or_default(d->blur, &def_blur);
+    if (plan != &def_ambient) def_ambient = *plan, plan = &def_ambient; /* copies, as above */
+    if (blur != &def_blur) def_blur = *blur, blur = &def_blur;
     cp = d->composite ? *d->composite : ambs_composite_default();
     if ((r = ambs__check_plan(plan)) != AMBS_OK || (r = ambs__check_blur_plan(blur)) != AMBS_OK ||
         (r = ambs__check_composite(&cp)) != AMBS_OK)
@@ -3904,6 +3955,11 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
         (r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK)
         return r;
     if (colour && depth && ambs__overlap(colour, cs, 4, depth, ds, 1, width, height))
+        return AMBS_ERR_OVERLAP;
+    /* the sprites themselves must not lie in a target: drawing one would
+       rewrite the next one's fields */
+    if ((colour && ambs__overlaps_image(sprites, (size_t)count * sizeof *sprites, colour, cs, 4, width, height)) ||
+        (depth && ambs__overlaps_image(sprites, (size_t)count * sizeof *sprites, depth, ds, 1, width, height)))
         return AMBS_ERR_OVERLAP;
     for (i = 0; i < count; ++i) {
         const ambs_sprite *s = &sprites[i];
@@ -5295,21 +5351,26 @@ static ambs_result ambs__gl_target_rect(const ambs_gl *g, const ambs_gl_target *
     h = t->height ? t->height : fh - t->y;
     if (w <= 0 || h <= 0 || w > AMBSHADOW_MAX_DIMENSION || h > AMBSHADOW_MAX_DIMENSION) return AMBS_ERR_BAD_SIZE;
     if ((r = ambs__gl_check_name(g, t->framebuffer, 1)) != AMBS_OK) return r;
-    if (t->framebuffer) { /* drawing into an incomplete one is a GL error: refuse it instead */
-        int bound = 0;
-        unsigned int status;
-        g->gl.GetIntegerv(AMBS__GL_DRAW_FRAMEBUFFER_BINDING, &bound);
-        g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, t->framebuffer);
-        status = g->gl.CheckFramebufferStatus(AMBS__GL_DRAW_FRAMEBUFFER);
-        g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, (unsigned int)bound);
-        if (status != AMBS__GL_FRAMEBUFFER_COMPLETE) return AMBS_ERR_GL_FRAMEBUFFER;
-    }
     out->fbo = t->framebuffer;
     out->x = t->x;
     out->y = fh - t->y - h; /* may lie partly outside: GL clips */
     out->w = w;
     out->h = h;
     return AMBS_OK;
+}
+
+/* A framebuffer the caller gives as a target is complete: drawing into an
+   incomplete one (the default framebuffer too, which a surfaceless context
+   lacks) is a GL error, so the call refuses it instead. */
+static ambs_result ambs__gl_target_complete(const ambs_gl *g, unsigned int framebuffer)
+{
+    int bound = 0;
+    unsigned int status;
+    g->gl.GetIntegerv(AMBS__GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, framebuffer);
+    status = g->gl.CheckFramebufferStatus(AMBS__GL_DRAW_FRAMEBUFFER);
+    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, (unsigned int)bound);
+    return status == AMBS__GL_FRAMEBUFFER_COMPLETE ? AMBS_OK : AMBS_ERR_GL_FRAMEBUFFER;
 }
 
 /* Everything a chain needs, defaults filled in and checked, so that
@@ -5478,6 +5539,7 @@ static ambs_result ambs__gl_run(ambs_gl *g, const ambs_gl_passes *p, int mask)
     ambs__gl_chain c;
     ambs_result r;
     if ((r = ambs__gl_chain_init(g, p, &c)) != AMBS_OK) return r;
+    if ((mask & 4) && (r = ambs__gl_target_complete(g, c.rect.fbo)) != AMBS_OK) return r;
     ambs__gl_begin(g, &s);
     if (mask & 1) ambs__gl_ambient_pass(g, &c);
     if (mask & 2) ambs__gl_blur_passes(g, &c);
@@ -5513,7 +5575,8 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *g, ambs_gl_texture_id id, const 
     if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
     if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT || id == AMBS_GL_DEPTH_F32)
         return AMBS_ERR_BAD_ARGUMENT;
-    if ((r = ambs__gl_target_rect(g, target, &t)) != AMBS_OK) return r;
+    if ((r = ambs__gl_target_rect(g, target, &t)) != AMBS_OK || (r = ambs__gl_target_complete(g, t.fbo)) != AMBS_OK)
+        return r;
     ambs__gl_begin(g, &s);
     ambs__gl_pass(g, AMBS__PROG_SHOW, t.fbo, t.x, t.y, t.w, t.h);
     ambs__gl_bind(g, AMBS__PROG_SHOW, AMBS__U_SRC, 0, g->texture[id]);
@@ -5524,6 +5587,10 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *g, ambs_gl_texture_id id, const 
 }
 
 #endif /* AMBSHADOW_NO_GL */
+
+#if defined(__clang__)
+#pragma float_control(pop)
+#endif
 
 #ifdef __cplusplus
 }

@@ -1348,6 +1348,23 @@ static void test_errors(int es)
         }
     }
     CHECK_EQ_INT(ambs_gl_resize(ctx, 1, 1), AMBS_OK);
+    {   /* the default framebuffer as the target: refused where it is incomplete
+           (a surfaceless context has none), with no GL error left behind */
+        ambs_gl_passes p;
+        GLenum status;
+        memset(&p, 0, sizeof p);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+        status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
+            CHECK_EQ_INT(ambs_gl_composite(ctx, &p), AMBS_ERR_GL_FRAMEBUFFER);
+            CHECK_EQ_INT(ambs_gl_run_passes(ctx, &p), AMBS_ERR_GL_FRAMEBUFFER);
+            CHECK_EQ_INT(ambs_gl_show(ctx, AMBS_GL_AMBIENT, NULL), AMBS_ERR_GL_FRAMEBUFFER);
+        } else {
+            CHECK_EQ_INT(ambs_gl_composite(ctx, &p), AMBS_OK);
+        }
+        CHECK_EQ_INT(ambs_gl_ambient(ctx, &p), AMBS_OK); /* no target: no check */
+        CHECK_NO_GL_ERROR();
+    }
     {   /* a resize that fails (its allocation) leaves the context as it was */
         static const unsigned char level[1] = {77};
         unsigned int names[AMBS_GL_TEXTURE_COUNT];
