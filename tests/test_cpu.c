@@ -2123,6 +2123,78 @@ static void test_bad_blur(void)
     }
 }
 
+/* A caller's struct inside the very buffer a call writes (the hostile
+   trial's crash and hang): each call reads its own copy, so the bytes are
+   those of the struct kept elsewhere; sprites inside a target are refused. */
+static void test_structs_in_outputs(void)
+{
+    enum { W = 64, H = 40 };
+    /* allocated: memory whose type is what was last copied into it */
+    struct { unsigned char *b; } out, want;
+    static unsigned char depth[W * H], colour[W * H * 4], tmp[W * H], scratch[1 << 16];
+    ambs_ambient_params ap = ambs_ambient_default();
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_ambient_plan plan;
+    ambs_blur_plan blur;
+    ambs_composite_params cp = ambs_composite_default();
+    ambs_shade_desc d;
+    int i;
+    out.b = (unsigned char *)malloc(W * H * 4);
+    want.b = (unsigned char *)malloc(W * H * 4);
+    CHECK(out.b && want.b);
+    if (!out.b || !want.b) return;
+    layered_depth(depth, W, H, 8u);
+    for (i = 0; i < W * H * 4; ++i) colour[i] = (unsigned char)hash2((unsigned)i, 6u);
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+    /* the ambient plan inside the ambient's output */
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, want.b, 0), AMBS_OK);
+    memcpy(out.b, &plan, sizeof plan);
+    CHECK_EQ_INT(ambs_ambient_u8((const ambs_ambient_plan *)(const void *)out.b, depth, W, H, 0, out.b, 0), AMBS_OK);
+    CHECK(memcmp(out.b, want.b, W * H) == 0);
+    memcpy(out.b, &plan, sizeof plan);
+    CHECK_EQ_INT(ambs_ambient_u8_reference_rows((const ambs_ambient_plan *)(const void *)out.b, depth, W, H, 0, out.b, 0, 0, H),
+                 AMBS_OK);
+    CHECK(memcmp(out.b, want.b, W * H) == 0);
+    /* the blur plan inside the blur's output, and inside its tmp */
+    CHECK_EQ_INT(ambs_blur_u8(&blur, depth, W, H, 0, NULL, 0, tmp, 0, want.b, 0), AMBS_OK);
+    memcpy(out.b, &blur, sizeof blur);
+    CHECK_EQ_INT(ambs_blur_u8((const ambs_blur_plan *)(const void *)out.b, depth, W, H, 0, NULL, 0, tmp, 0, out.b, 0), AMBS_OK);
+    CHECK(memcmp(out.b, want.b, W * H) == 0);
+    /* the composite's params and the fused call's desc inside its output */
+    CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, 0, depth, 0, want.b, 0), AMBS_OK);
+    memcpy(out.b, &cp, sizeof cp);
+    CHECK_EQ_INT(ambs_composite((const ambs_composite_params *)(const void *)out.b, colour, W, H, 0, depth, 0, out.b, 0), AMBS_OK);
+    CHECK(memcmp(out.b, want.b, W * H * 4) == 0);
+    memset(&d, 0, sizeof d);
+    d.depth = depth;
+    d.colour = colour;
+    d.out = want.b;
+    d.width = W;
+    d.height = H;
+    d.ambient = &plan;
+    d.blur = &blur;
+    d.scratch = scratch;
+    d.scratch_size = sizeof scratch;
+    CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
+    d.out = out.b;
+    memcpy(out.b, &d, sizeof d);
+    memcpy(out.b + 512, &plan, sizeof plan); /* and its plan after it */
+    ((ambs_shade_desc *)(void *)out.b)->ambient = (const ambs_ambient_plan *)(const void *)(out.b + 512);
+    CHECK_EQ_INT(ambs_shade((const ambs_shade_desc *)(const void *)out.b), AMBS_OK);
+    CHECK(memcmp(out.b, want.b, W * H * 4) == 0);
+    {   /* sprites inside the colour target they are drawn into */
+        ambs_sprite *s = (ambs_sprite *)(void *)out.b;
+        memset(s, 0, 2 * sizeof *s);
+        s[0].rgba = s[1].rgba = colour;
+        s[0].width = s[1].width = 8;
+        s[0].height = s[1].height = 8;
+        CHECK_EQ_INT(ambs_draw_sprites(out.b, 0, NULL, 0, W, H, s, 2), AMBS_ERR_OVERLAP);
+    }
+    free(out.b);
+    free(want.b);
+}
+
 static void test_bad_composite_and_sprites(void)
 {
     enum { W = 4, H = 2 };
@@ -2239,5 +2311,6 @@ int main(int argc, char **argv)
     TEST(test_bad_images);
     TEST(test_bad_blur);
     TEST(test_bad_composite_and_sprites);
+    TEST(test_structs_in_outputs);
     return test_summary(argc > 1 ? argv[1] : "test_cpu");
 }
