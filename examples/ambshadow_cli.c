@@ -31,6 +31,7 @@
 #ifdef CLI_POSIX
 #include <fcntl.h>
 #include <limits.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #endif
@@ -50,7 +51,8 @@
     X("--half-res", "", "the ambient at half resolution, upsampled by nearest depth")         \
     X("--blur-approx", "KIND", "box (a box of the sigma's variance, fewer taps) or none")     \
     X("--report", "", "print each pass's time and the error against the converged\n"         \
-      "                        reference (the mean over infinitely many samples)")            \
+      "                        reference (the mean over infinitely many samples; it costs\n"  \
+      "                        about 4 spread_x spread_y operations a pixel: minutes at 256)") \
     X("--spread", "PX[,PY]", "sample disc radius in pixels (default 5.6,4.2)")                \
     X("--offset", "DX,DY", "drop offset in pixels, +y down (default 0.8,-1.8)")               \
     X("--threshold", "T", "a caster must be nearer by more than T, depth units (default 0.01)") \
@@ -93,15 +95,28 @@ static int takes_value(const char *a)
     return 0;
 }
 
+/* One line on stderr, "ambshadow_cli: " first: a control character in it
+   (a newline in a file name or value) shows as '?', so an error stays one
+   line. */
+static void one_line(const char *text)
+{
+    char line[8192];
+    size_t i;
+    snprintf(line, sizeof line, "%s", text);
+    for (i = 0; line[i]; ++i)
+        if ((unsigned char)line[i] < 32 || line[i] == 127) line[i] = '?';
+    fprintf(stderr, "ambshadow_cli: %s\n", line);
+}
+
 /* One line on stderr; returns the exit status for a bad command line. */
 static int fail(const char *fmt, ...)
 {
+    char text[8192];
     va_list ap;
-    fputs("ambshadow_cli: ", stderr);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    vsnprintf(text, sizeof text, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
+    one_line(text);
     return 2;
 }
 
@@ -155,6 +170,7 @@ typedef struct options {
     const char *depth_path, *colour_path, *raw_path, *ambient_path, *out_path;
     unsigned char layers[AMBS_MAX_LAYERS];
     int have_spacing; /* --layer-spacing or --layers given: no hint about them */
+    struct { const char *threshold, *cutoff, *blur, *tolerance, *strength; } text; /* as given */
     int use_float, seed_shader, have_spread, have_offset, quiet;
     int quality, set, interleave, half, no_blur, box, report; /* quality -1: none */
     float spread[2], offset[2];
@@ -208,8 +224,10 @@ static int parse_args(int argc, char **argv, options *o)
             o->have_offset = 1;
         } else if (!strcmp(a, "--threshold")) {
             if (!parse_float(v, &o->ambient.threshold)) return fail("--threshold %s: needs a number in [0, 1)", v);
+            o->text.threshold = v;
         } else if (!strcmp(a, "--cutoff")) {
             if (!parse_float(v, &o->ambient.cutoff)) return fail("--cutoff %s: needs a number in (threshold, 1]", v);
+            o->text.cutoff = v;
         } else if (!strcmp(a, "--layer-spacing")) {
             if (!parse_int(v, 0, 255, &o->ambient.layer_spacing))
                 return fail("--layer-spacing %s: needs an integer 0..255 (depth levels between layers; 0 = 4)", v);
@@ -233,10 +251,13 @@ static int parse_args(int argc, char **argv, options *o)
             o->have_spacing = 1;
         } else if (!strcmp(a, "--blur")) {
             if (!parse_float(v, &o->blur.sigma)) return fail("--blur %s: needs a number 0..21.3 (pixels)", v);
+            o->text.blur = v;
         } else if (!strcmp(a, "--tolerance")) {
             if (!parse_float(v, &o->blur.depth_tolerance)) return fail("--tolerance %s: needs a number in [0, 1]", v);
+            o->text.tolerance = v;
         } else if (!strcmp(a, "--strength")) {
             if (!parse_float(v, &o->composite.strength)) return fail("--strength %s: needs a number in (0, 1]", v);
+            o->text.strength = v;
         } else if (!strcmp(a, "--tint")) {
             int c[3], k;
             char buf[64], *p = buf, *next;
@@ -279,35 +300,40 @@ static int parse_args(int argc, char **argv, options *o)
     return 0; /* the inputs, the parameters, then the outputs: run() checks them in that order */
 }
 
+/* A value as the user gave it, where a flag gave it (so that 1.0000001 is
+   not shown as 1), else as the float in force. */
+static const char *shown(const char *given, float v, char *buf, size_t n)
+{
+    if (given) return given;
+    snprintf(buf, n, "%.9g", (double)v);
+    return buf;
+}
+
 /* One line for a rejected parameter set: the value given and what is
    allowed, in the CLI's own terms. */
 static void explain(ambs_result r, const options *o)
 {
     const ambs_ambient_params *a = &o->ambient;
-    fputs("ambshadow_cli: ", stderr);
+    char b1[64], b2[64];
     switch (r) {
-    case AMBS_ERR_BAD_THRESHOLD: fprintf(stderr, "--threshold %g: must be in [0, 1)\n", a->threshold); break;
+    case AMBS_ERR_BAD_THRESHOLD: fail("--threshold %s: must be in [0, 1)", shown(o->text.threshold, a->threshold, b1, 64)); break;
     case AMBS_ERR_BAD_CUTOFF:
-        fprintf(stderr, "--cutoff %g: must be above the threshold (%g) and at most 1\n", a->cutoff, a->threshold);
+        fail("--cutoff %s: must be above the threshold (%s) and at most 1", shown(o->text.cutoff, a->cutoff, b1, 64),
+             shown(o->text.threshold, a->threshold, b2, 64));
         break;
-    case AMBS_ERR_BAD_SPREAD:
-        fprintf(stderr, "--spread %g,%g: must be 0..%g pixels\n", a->spread_x, a->spread_y, AMBS_MAX_SHIFT);
-        break;
-    case AMBS_ERR_BAD_OFFSET:
-        fprintf(stderr, "--offset %g,%g: must be within +-%g pixels\n", a->offset_x, a->offset_y, AMBS_MAX_SHIFT);
-        break;
+    case AMBS_ERR_BAD_SPREAD: fail("--spread %g,%g: must be 0..%g pixels", a->spread_x, a->spread_y, AMBS_MAX_SHIFT); break;
+    case AMBS_ERR_BAD_OFFSET: fail("--offset %g,%g: must be within +-%g pixels", a->offset_x, a->offset_y, AMBS_MAX_SHIFT); break;
     case AMBS_ERR_BAD_SIGMA:
-        fprintf(stderr, "--blur %g: must be 0..%.2f pixels (the kernel reaches 3 sigma, at most %d pixels)\n",
-                o->blur.sigma, AMBS_MAX_BLUR_RADIUS / 3.0, AMBS_MAX_BLUR_RADIUS);
+        fail("--blur %s: must be 0..%.2f pixels (the kernel reaches 3 sigma, at most %d pixels)",
+             shown(o->text.blur, o->blur.sigma, b1, 64), AMBS_MAX_BLUR_RADIUS / 3.0, AMBS_MAX_BLUR_RADIUS);
         break;
-    case AMBS_ERR_BAD_TOLERANCE: fprintf(stderr, "--tolerance %g: must be in [0, 1]\n", o->blur.depth_tolerance); break;
-    case AMBS_ERR_BAD_STRENGTH: fprintf(stderr, "--strength %g: must be in (0, 1]\n", o->composite.strength); break;
-    case AMBS_ERR_BAD_LAYERS: fputs("--layers: the levels must increase, back to front (each nearer than the last)\n", stderr); break;
+    case AMBS_ERR_BAD_TOLERANCE: fail("--tolerance %s: must be in [0, 1]", shown(o->text.tolerance, o->blur.depth_tolerance, b1, 64)); break;
+    case AMBS_ERR_BAD_STRENGTH: fail("--strength %s: must be in (0, 1]", shown(o->text.strength, o->composite.strength, b1, 64)); break;
+    case AMBS_ERR_BAD_LAYERS: fail("--layers: the levels must increase, back to front (each nearer than the last)"); break;
     case AMBS_ERR_BAD_LAYER_SPACING:
-        fprintf(stderr, "--layer-spacing %d with --layers: give one of them (a table's layers are the seed's 4 apart)\n",
-                a->layer_spacing);
+        fail("--layer-spacing %d with --layers: give one of them (a table's layers are the seed's 4 apart)", a->layer_spacing);
         break;
-    default: fprintf(stderr, "%s\n", ambs_result_string(r)); break;
+    default: fail("%s", ambs_result_string(r)); break;
     }
 }
 
@@ -369,7 +395,7 @@ static int measure_report(const options *o, const img *depth, const unsigned cha
     free(conv);
     free(tmp);
     free(conv_blurred);
-    if (r != AMBS_OK) fprintf(stderr, "ambshadow_cli: --report: %s\n", ambs_result_string(r));
+    if (r != AMBS_OK) (void)fail("--report: %s", ambs_result_string(r));
     return r == AMBS_OK;
 }
 
@@ -441,57 +467,122 @@ typedef struct output {
     const char *flag, *path;
     int colour; /* RGBA composite, else one-channel map */
     const unsigned char *pixels;
-    char temp[PATH_MAX + 512];
+    char target[PATH_MAX];      /* the file replaced: path, or what its link names */
+    char temp[PATH_MAX + 64];   /* its new file, beside it ("" until made) */
 } output;
 
-/* Says why an output cannot be written; errno holds the reason. */
-static int cannot_write(const output *out)
+/* Says why an output cannot be written: `why`, or errno's reason. */
+static int cannot_write_because(const output *out, const char *why)
 {
-    fprintf(stderr, "ambshadow_cli: cannot write %s: %s\n", out->path, errno ? strerror(errno) : "write failed");
+    char line[PATH_MAX + 256];
+    snprintf(line, sizeof line, "cannot write %s: %s", out->path, why ? why : errno ? strerror(errno) : "write failed");
+    one_line(line);
     return 0;
 }
 
-/* Creates out's new file beside out->path (a name no file has: created
-   exclusively) and writes the image into it. The final path is checked
-   first: a directory or a file this user may not write is an error, as
-   it would be for a program writing it in place. */
+static int cannot_write(const output *out) { return cannot_write_because(out, NULL); }
+
+#ifdef CLI_POSIX
+/* A signal that ends the run removes the new files it made first (their
+   names are in outs), so that a killed run leaves nothing of its own. */
+static output *signal_outs;
+static int signal_count;
+
+static void remove_temps_and_die(int sig)
+{
+    int i;
+    for (i = 0; i < signal_count; ++i)
+        if (signal_outs[i].temp[0]) unlink(signal_outs[i].temp); /* async-signal-safe */
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static const int fatal_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGXFSZ, SIGPIPE};
+
+static void watch_signals(output *outs, int n)
+{
+    struct sigaction sa;
+    size_t i;
+    signal_outs = outs;
+    signal_count = n;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = remove_temps_and_die;
+    sigemptyset(&sa.sa_mask);
+    for (i = 0; i < sizeof fatal_signals / sizeof fatal_signals[0]; ++i) sigaction(fatal_signals[i], &sa, NULL);
+}
+
+/* Blocks (1) or lets through (0) those signals: the renames go as a group. */
+static void hold_signals(int hold)
+{
+    sigset_t set;
+    size_t i;
+    sigemptyset(&set);
+    for (i = 0; i < sizeof fatal_signals / sizeof fatal_signals[0]; ++i) sigaddset(&set, fatal_signals[i]);
+    sigprocmask(hold ? SIG_BLOCK : SIG_UNBLOCK, &set, NULL);
+}
+#endif
+
+/* Creates out's new file beside the file it replaces (a name no file has:
+   created exclusively) and writes the image into it. The file replaced is
+   out->path, or the file its symbolic link names (the link stays a link).
+   It is checked first, as a program writing it in place would be refused:
+   a directory, something not a regular file, a link to nothing, a file
+   this user may not write, another user's file in a sticky directory (a
+   rename over it fails). A replaced file keeps its mode and, where the
+   user may give it, its owner and group. */
 static int write_temp(output *out, int w, int h)
 {
     FILE *f;
     int ok;
 #ifdef CLI_POSIX
-    struct stat st;
-    const char *slash = strrchr(out->path, '/');
+    struct stat st, dir_st;
+    char dir[PATH_MAX];
+    const char *slash;
     int k, fd = -1, exists;
     mode_t mode = 0666; /* less the umask, as any new file */
     errno = 0;
-    exists = stat(out->path, &st) == 0;
-    if (exists && S_ISDIR(st.st_mode)) {
-        errno = EISDIR;
-        return cannot_write(out);
-    }
-    if (exists && access(out->path, W_OK) != 0) return cannot_write(out);
+    snprintf(out->target, sizeof out->target, "%s", out->path);
+    if (lstat(out->path, &st) == 0 && S_ISLNK(st.st_mode) && !realpath(out->path, out->target))
+        return cannot_write_because(out, "a symbolic link to nothing");
+    exists = stat(out->target, &st) == 0;
+    if (exists && S_ISDIR(st.st_mode)) return cannot_write_because(out, strerror(EISDIR));
+    if (exists && !S_ISREG(st.st_mode)) return cannot_write_because(out, "not a regular file");
+    if (exists && access(out->target, W_OK) != 0) return cannot_write(out);
+    slash = strrchr(out->target, '/');
+    if (!slash) snprintf(dir, sizeof dir, ".");
+    else snprintf(dir, sizeof dir, "%.*s", slash == out->target ? 1 : (int)(slash - out->target), out->target);
+    if (exists && stat(dir, &dir_st) == 0 && (dir_st.st_mode & S_ISVTX) && geteuid() != 0 && st.st_uid != geteuid() &&
+        dir_st.st_uid != geteuid())
+        return cannot_write_because(out, "another user's file in a sticky directory (only its owner may replace it)");
     if (exists) mode = st.st_mode & 07777; /* a replaced file keeps its mode */
     for (k = 0; k < 100 && fd < 0; ++k) {
-        snprintf(out->temp, sizeof out->temp, "%.*s.%s.ambs-%ld-%d.tmp", slash ? (int)(slash + 1 - out->path) : 0,
-                 out->path, slash ? slash + 1 : out->path, (long)getpid(), k);
+        snprintf(out->temp, sizeof out->temp, "%s/.ambs-%ld-%d.tmp", dir, (long)getpid(), k);
         errno = 0;
         fd = open(out->temp, O_WRONLY | O_CREAT | O_EXCL, mode);
         if (fd < 0 && errno != EEXIST) break;
     }
     if (fd < 0) {
+        int why = errno;
         out->temp[0] = 0;
+        errno = why;
+        if (exists && (why == EACCES || why == EROFS))
+            return cannot_write_because(out, "its directory is not writable (each output is written beside its "
+                                             "name, then renamed into place)");
         return cannot_write(out);
     }
-    if (exists) fchmod(fd, mode); /* open applied the umask */
+    if (exists) { /* open applied the umask; a new file is the user's own */
+        fchmod(fd, mode);
+        if (fchown(fd, st.st_uid, st.st_gid) != 0 && fchown(fd, (uid_t)-1, st.st_gid) != 0) {} /* best effort */
+    }
     f = fdopen(fd, "wb");
     if (!f) {
         close(fd);
-        remove(out->temp);
+        unlink(out->temp);
         out->temp[0] = 0;
         return cannot_write(out);
     }
 #else
+    snprintf(out->target, sizeof out->target, "%s", out->path);
     snprintf(out->temp, sizeof out->temp, "%s.ambs-tmp", out->path);
     errno = 0;
     f = fopen(out->temp, "wb");
@@ -507,23 +598,33 @@ static int write_temp(output *out, int w, int h)
 }
 
 /* Every output or none: each written to its new file, then all renamed
-   into place. On failure the new files go and the old ones stay as they
-   were (a rename within one directory does not fail once its file is
-   written, short of the disk going away mid-run). */
+   into place, with the signals that end a run held meanwhile (a killed run
+   removes its new files first). On failure the new files go and the old
+   ones stay as they were: write_temp has refused what a rename would fail
+   on, short of the disk going away mid-run. */
 static int write_outputs(output *outs, int n, int w, int h)
 {
     int i, ok = 1;
+#ifdef CLI_POSIX
+    watch_signals(outs, n);
+#endif
     for (i = 0; i < n && ok; ++i) ok = write_temp(&outs[i], w, h);
+#ifdef CLI_POSIX
+    hold_signals(1);
+#endif
     for (i = 0; i < n && ok; ++i) {
 #ifndef CLI_POSIX
-        remove(outs[i].path); /* rename does not replace a file everywhere */
+        remove(outs[i].target); /* rename does not replace a file everywhere */
 #endif
         errno = 0;
-        if (rename(outs[i].temp, outs[i].path) == 0) outs[i].temp[0] = 0;
+        if (rename(outs[i].temp, outs[i].target) == 0) outs[i].temp[0] = 0;
         else ok = cannot_write(&outs[i]);
     }
     for (i = 0; i < n; ++i)
         if (outs[i].temp[0]) remove(outs[i].temp); /* only files this run created */
+#ifdef CLI_POSIX
+    hold_signals(0);
+#endif
     return ok;
 }
 
@@ -561,11 +662,11 @@ static int load_input(const char *path, img *im)
     char err[256];
     memset(im, 0, sizeof *im);
     if (!strcmp(path, "-")) {
-        fprintf(stderr, "ambshadow_cli: -: reading standard input is not supported; give a file name\n");
+        (void)fail("-: reading standard input is not supported; give a file name");
         return 0;
     }
     if (img_load_pnm(path, im, err, sizeof err)) return 1;
-    fprintf(stderr, "ambshadow_cli: %s: %s\n", path, err);
+    (void)fail("%s: %s", path, err);
     return 0;
 }
 
@@ -621,14 +722,14 @@ static int run(const options *o_in)
     h = depth.height;
     n = (size_t)w * (size_t)h;
     if (depth.channels != 1) {
-        fprintf(stderr, "ambshadow_cli: %s: the depth map must be a greyscale PGM (it has %d channels)\n",
+        (void)fail("%s: the depth map must be a greyscale PGM (it has %d channels)",
                 o.depth_path, depth.channels);
         goto done;
     }
     if (o.colour_path) {
         if (!load_input(o.colour_path, &colour)) goto done;
         if (colour.width != w || colour.height != h || colour.channels == 1) {
-            fprintf(stderr, "ambshadow_cli: %s: %dx%d with %d channel(s); needs RGB or RGBA of the depth map's %dx%d\n",
+            (void)fail("%s: %dx%d with %d channel(s); needs RGB or RGBA of the depth map's %dx%d",
                     o.colour_path, colour.width, colour.height, colour.channels, w, h);
             goto done;
         }
@@ -672,7 +773,7 @@ static int run(const options *o_in)
     }
     if (!composite_params_ok(&o)) goto done;
     if (o.report && (o.ambient.spread_x > 256.0f || o.ambient.spread_y > 256.0f)) {
-        fprintf(stderr, "ambshadow_cli: --report --spread %g,%g: the converged reference takes spreads up to 256 pixels\n",
+        (void)fail("--report --spread %g,%g: the converged reference takes spreads up to 256 pixels",
                 o.ambient.spread_x, o.ambient.spread_y);
         goto done;
     }
@@ -689,7 +790,7 @@ static int run(const options *o_in)
     tmp = (unsigned char *)malloc(n);
     blurred = (unsigned char *)malloc(n);
     if (!raw || !tmp || !blurred) {
-        fprintf(stderr, "ambshadow_cli: out of memory for a %dx%d image\n", w, h);
+        (void)fail("out of memory for a %dx%d image", w, h);
         goto done;
     }
     memset(outs, 0, sizeof outs);
@@ -710,14 +811,14 @@ static int run(const options *o_in)
     if (r == AMBS_OK) r = ambs_blur_u8(&blur, raw, w, h, 0, depth.pixels, 0, tmp, 0, blurred, 0);
     t_blur = ms_since(t0);
     if (r != AMBS_OK) {
-        fprintf(stderr, "ambshadow_cli: %s\n", ambs_result_string(r));
+        (void)fail("%s", ambs_result_string(r));
         goto done;
     }
     if (o.out_path) {
         rgba = (unsigned char *)malloc(n * 4);
         final_rgba = (unsigned char *)malloc(n * 4);
         if (!rgba || !final_rgba) {
-            fprintf(stderr, "ambshadow_cli: out of memory for a %dx%d image\n", w, h);
+            (void)fail("out of memory for a %dx%d image", w, h);
             goto done;
         }
         for (i = 0; i < n; ++i) {

@@ -58,10 +58,12 @@ static inline int img__fail(char *err, size_t errlen, const char *msg)
     return 0;
 }
 
-/* Reads one PAM header line "KEY value" into key/value; 0 at end of data. */
+/* Reads one PAM header line "KEY value" into key/value; 0 at end of data,
+   -1 for a key or value longer than its buffer (never cut short). */
 static inline int img__pam_line(img__cursor *c, char *key, size_t keylen, char *value, size_t vallen)
 {
     size_t k = 0, v = 0;
+    int too_long = 0;
     while (c->p < c->end && (*c->p == '\n' || *c->p == ' ' || *c->p == '\t' || *c->p == '\r')) c->p++;
     if (c->p >= c->end) return 0;
     if (*c->p == '#') {
@@ -71,18 +73,20 @@ static inline int img__pam_line(img__cursor *c, char *key, size_t keylen, char *
     }
     while (c->p < c->end && !img__space(*c->p)) {
         if (k + 1 < keylen) key[k++] = (char)*c->p;
+        else too_long = 1;
         c->p++;
     }
     key[k] = 0;
     while (c->p < c->end && (*c->p == ' ' || *c->p == '\t')) c->p++;
     while (c->p < c->end && *c->p != '\n') {
         if (v + 1 < vallen) value[v++] = (char)*c->p;
+        else too_long = 1;
         c->p++;
     }
     while (v > 0 && img__space(value[v - 1])) v--;
     value[v] = 0;
     if (c->p < c->end) c->p++; /* the newline */
-    return 1;
+    return too_long ? -1 : 1;
 }
 
 static inline long img__parse_long(const char *s)
@@ -127,13 +131,22 @@ static inline int img__pam_header(img__cursor *c, long *w, long *h, long *depth,
     fields[3] = maxval;
     *w = *h = *depth = *maxval = -1; /* -1: not given */
     for (;;) {
-        if (!img__pam_line(c, key, sizeof key, value, sizeof value))
-            return img__fail(err, errlen, "truncated PAM header (no ENDHDR)");
-        if (!strcmp(key, "ENDHDR")) break;
+        int line = img__pam_line(c, key, sizeof key, value, sizeof value);
+        if (!line) return img__fail(err, errlen, "truncated PAM header (no ENDHDR)");
+        if (line < 0) return img__fail(err, errlen, "PAM header line too long");
+        if (!strcmp(key, "ENDHDR")) {
+            if (value[0]) return img__fail(err, errlen, "PAM ENDHDR with more on its line");
+            break;
+        }
         for (i = 0; i < 4 && strcmp(key, names[i]); ++i) {}
         if (i < 4) {
+            if (*fields[i] >= 0) {
+                if (err && errlen) snprintf(err, errlen, "PAM %s given twice", key);
+                return 0;
+            }
             if (!img__pam_number(key, value, fields[i], err, errlen)) return 0;
         } else if (!strcmp(key, "TUPLTYPE")) {
+            if (tupltype[0]) return img__fail(err, errlen, "PAM TUPLTYPE given twice");
             snprintf(tupltype, sizeof tupltype, "%s", value);
         } else if (key[0] != 0) {
             if (err && errlen) snprintf(err, errlen, "unknown PAM header field %s", key);
@@ -178,6 +191,8 @@ static inline int img_read_pnm(const unsigned char *data, size_t size, img *out,
             return img__fail(err, errlen, "PAM DEPTH must be 1, 3 or 4");
     } else {
         channels = data[1] == '5' ? 1 : 3;
+        if (c.p >= c.end || !(img__space(*c.p) || *c.p == '#'))
+            return img__fail(err, errlen, "malformed PNM header (no space after the magic number)");
         w = img__number(&c);
         h = img__number(&c);
         maxval = img__number(&c);

@@ -216,6 +216,41 @@ if cli $one --raw "$dir/o/replace.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$d
    [ "$(stat -c %a "$dir/o/replace.pgm")" = 640 ]; then ok; else bad "replacing an old output"; fi
 no_temp "successful runs"
 
+# Links and special files: a link's file is replaced and the link stays a
+# link; a link to nothing and a FIFO are refused; a long name works (the new
+# file beside it has a short name of its own).
+printf 'old' >"$dir/o/real.pgm"
+ln -s real.pgm "$dir/o/via.pgm"
+if cli $one --raw "$dir/o/via.pgm" "$dir/d.pgm" && [ -L "$dir/o/via.pgm" ] && cmp -s "$dir/raw.pgm" "$dir/o/real.pgm"; then ok
+else bad "an output through a symbolic link"; fi
+ln -s nothing.pgm "$dir/o/dangling.pgm"
+says "a link to nothing" "cannot write $dir/o/dangling.pgm: a symbolic link to nothing" --raw "$dir/o/dangling.pgm" "$dir/d.pgm"
+if [ -L "$dir/o/dangling.pgm" ] && [ ! -e "$dir/o/nothing.pgm" ]; then ok; else bad "the dangling link changed"; fi
+mkfifo "$dir/o/fifo.pgm"
+says "a FIFO as output" "cannot write $dir/o/fifo.pgm: not a regular file" --raw "$dir/o/fifo.pgm" "$dir/d.pgm"
+if [ -p "$dir/o/fifo.pgm" ]; then ok; else bad "the FIFO was replaced"; fi
+long="$dir/o/$(printf '%0245d' 0).pgm"
+if cli $one --raw "$long" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$long"; then ok; else bad "a 249-character file name"; fi
+no_temp "links, FIFOs and long names"
+# A run killed while writing (here by its file-size limit) removes its new files.
+{ printf 'P5\n64 64\n255\n'; head -c 4096 /dev/zero; } >"$dir/big.pgm"
+( ulimit -f 1; cli $one --raw "$dir/o/big.pgm" "$dir/big.pgm" ) >/dev/null 2>&1
+if [ ! -e "$dir/o/big.pgm" ]; then ok; else bad "a killed run left its output"; fi
+no_temp "a killed run"
+# One line, the value as given.
+says "a newline in a value stays one line" '--quality x\?y: needs seed' --quality "$(printf 'x\ny')" $o "$dir/d.pgm"
+expect_error "a newline in a value: one line" --quality "$(printf 'x\ny')" $o "$dir/d.pgm"
+says "strength as given" '--strength 1.0000001: must be in \(0, 1\]' --strength 1.0000001 --out "$dir/out.ppm" "$dir/d.pgm" "$dir/c.ppm"
+# PAM and PNM headers read strictly.
+printf 'P7\nWIDTH 2%070dx\nHEIGHT 1\nDEPTH 1\nMAXVAL 255\nENDHDR\n\144\156' 0 | tr 0 ' ' >"$dir/padded.pam"
+says "a PAM line too long is not cut short" 'PAM header line too long' $o "$dir/padded.pam"
+printf 'P7\nWIDTH 2\nWIDTH 2\nHEIGHT 1\nDEPTH 1\nMAXVAL 255\nENDHDR\n\144\156' >"$dir/twice.pam"
+says "a PAM field twice" 'PAM WIDTH given twice' $o "$dir/twice.pam"
+printf 'P7\nWIDTH 2\nHEIGHT 1\nDEPTH 1\nMAXVAL 255\nENDHDR junk\n\144\156' >"$dir/endjunk.pam"
+says "ENDHDR with more" 'PAM ENDHDR with more on its line' $o "$dir/endjunk.pam"
+printf 'P52 1 255\n\144\156' >"$dir/nospace.pgm"
+says "no space after the magic" 'no space after the magic number' $o "$dir/nospace.pgm"
+
 # Permissions, as a user root's rights do not hide: a read-only file, a
 # read-only directory. Run as nobody when root.
 as_user=""
@@ -243,6 +278,16 @@ if [ "$(id -u)" != 0 ] || [ -n "$as_user" ]; then
     ucli $one --raw "$dir/u/fine.pgm" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$dir/u/fine.pgm" && ok || bad "as nobody, a writable place"
     ucli $one --raw "$dir/u/fine2.pgm" --ambient "$dir/u/readonly.pgm" "$dir/d.pgm" 2>/dev/null
     if [ ! -e "$dir/u/fine2.pgm" ] && [ "$(cat "$dir/u/readonly.pgm")" = "keep me" ]; then ok; else bad "read-only second output: the first was written"; fi
+    if [ "$(id -u)" = 0 ]; then # a sticky directory: another user's writable file cannot be renamed over
+        mkdir -m 1777 "$dir/u/sticky"
+        printf 'roots' >"$dir/u/sticky/b.pgm"
+        chmod 666 "$dir/u/sticky/b.pgm"
+        $as_user sh -c "printf old >'$dir/u/sticky/a.pgm'"
+        ucli $one --raw "$dir/u/sticky/a.pgm" --ambient "$dir/u/sticky/b.pgm" "$dir/d.pgm" >"$dir/stdout" 2>"$dir/stderr"
+        if [ $? -eq 1 ] && grep -q "sticky directory" "$dir/stderr" && [ "$(cat "$dir/u/sticky/a.pgm")" = old ] &&
+           [ "$(cat "$dir/u/sticky/b.pgm")" = roots ] && ! ls -a "$dir/u/sticky" | grep -q ambs-; then ok
+        else bad "a sticky directory: $(cat "$dir/stderr")"; fi
+    fi
 fi
 
 # --layers: a game's own layer depths give the bytes of the same layers 4
