@@ -313,7 +313,11 @@
    names GL does not know, sizes above GL_MAX_TEXTURE_SIZE (resize and
    sprite textures, before any GL call), rectangles outside their
    framebuffer, a blend mode out of range. A failed ambs_gl_resize keeps
-   the targets the context had. ambs_gl_destroy is free(): NULL is
+   the targets the context had. The helpers never call glGetError (it
+   would take your errors from you), so a driver out of memory shows as an
+   incomplete framebuffer where there is one (ambs_gl_resize) and otherwise
+   only in your glGetError (ambs_gl_texture_from_rgba returns AMBS_OK with
+   GL_OUT_OF_MEMORY queued). ambs_gl_destroy is free(): NULL is
    harmless, a second call on one context is not.
 
    ======================================================================
