@@ -113,7 +113,8 @@ TEST_SUITES := \
     "test_docs_glsl||sh tests/test_docs_current.sh glsl $(B)" \
     "test_gl|egl|$(SUB) $(B)/test_gl && $(B)/test_gl" \
     "test_gl_headless|egl|$(SUB) $(B)/gl_headless && sh tests/test_gl_headless.sh $(B)/gl_headless" \
-    "test_soft_game||$(SUB) $(B)/soft_game && sh tests/test_soft_game.sh $(B)/soft_game"
+    "test_soft_game||$(SUB) $(B)/soft_game && sh tests/test_soft_game.sh $(B)/soft_game" \
+    "test_readme||sh tests/test_readme.sh cpu"
 CHECK_SUITES := \
     "compile_matrix|compilers opengl|sh tests/compile_matrix.sh" \
     "test_cpu_clang_fma|compilers avx2|mkdir -p $(B)/clang && clang $(CFLAGS) -mavx2 -mfma $(WARN) tests/test_cpu.c -o $(B)/clang/test_cpu -lm && $(B)/clang/test_cpu test_cpu_clang_fma" \
@@ -128,6 +129,7 @@ CHECK_SUITES := \
     "test_cpu_aarch64|aarch64|$(SUB) $(B)/aarch64/test_cpu && qemu-aarch64 -L /usr/aarch64-linux-gnu $(B)/aarch64/test_cpu test_cpu_aarch64" \
     "gl_demo_builds|glfw|$(SUB) $(B)/gl_demo && echo 'gl_demo_builds: 1 passed, 0 failed'" \
     "test_game|glfw xvfb|$(SUB) $(B)/game && sh tests/test_game.sh $(B)/game" \
+    "test_readme_windowed|glfw sdl2|sh tests/test_readme.sh windowed" \
     "test_soft_game_sdl|sdl2|$(SUB) $(B)/soft_game $(B)/soft_game_sdl && sh tests/test_soft_game.sh $(B)/soft_game $(B)/soft_game_sdl" \
     "test_cpu_wasm|emscripten|$(SUB) $(B)/wasm/test_cpu.js && node $(B)/wasm/test_cpu.js test_cpu_wasm" \
     "test_cpu_wasm_simd128|emscripten|$(SUB) $(B)/wasm/test_cpu_simd128.js && node $(B)/wasm/test_cpu_simd128.js test_cpu_wasm_simd128" \
