@@ -1099,8 +1099,9 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id,
    kernels give its reference's floats: clang fuses a * b - c into one
    instruction unless told not to, within this implementation only. (GCC
    does not in ISO C modes; a GNU-mode build for an FMA target may: build
-   the implementation with -ffp-contract=off there.) */
-#if defined(__clang__)
+   the implementation with -ffp-contract=off there; wasm has no fused
+   instruction to contract into, and no float_control.) */
+#if defined(__clang__) && !defined(__wasm__)
 #pragma float_control(push)
 #pragma clang fp contract(off)
 #endif
@@ -5592,7 +5593,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *g, ambs_gl_texture_id id, const 
 
 #endif /* AMBSHADOW_NO_GL */
 
-#if defined(__clang__)
+#if defined(__clang__) && !defined(__wasm__)
 #pragma float_control(pop)
 #endif
 
