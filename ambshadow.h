@@ -4285,8 +4285,9 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    if (u_layer_count == 0) return d;\n"
     "    if (!(d > u_layers[0])) return 0.0;\n"
     "    if (d >= u_layers[u_layer_count - 1]) return float(4 * (u_layer_count - 1)) / 255.0;\n"
-    "    int i = 0;\n"
-    "    while (d >= u_layers[i + 1]) ++i;\n"
+    "    int i = 0;\n" /* the layers at or below d, counted in a loop of uniform length (no
+                         data-dependent exit: SwiftShader's WebGL got one wrong) */
+    "    for (int j = 1; j < u_layer_count - 1; ++j) i += int(d >= u_layers[j]);\n"
     "    return (4.0 * float(i) + 4.0 * (d - u_layers[i]) / (u_layers[i + 1] - u_layers[i])) / 255.0;\n"
     "}\n"
     "void main() {\n"

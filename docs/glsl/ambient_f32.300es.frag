@@ -21,7 +21,7 @@ float ambs_layer_depth(float d) {
     if (!(d > u_layers[0])) return 0.0;
     if (d >= u_layers[u_layer_count - 1]) return float(4 * (u_layer_count - 1)) / 255.0;
     int i = 0;
-    while (d >= u_layers[i + 1]) ++i;
+    for (int j = 1; j < u_layer_count - 1; ++j) i += int(d >= u_layers[j]);
     return (4.0 * float(i) + 4.0 * (d - u_layers[i]) / (u_layers[i + 1] - u_layers[i])) / 255.0;
 }
 void main() {
