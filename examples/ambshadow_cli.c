@@ -12,7 +12,12 @@
    leaves none of them and never removes or truncates a file it did not
    create. Two outputs, or an output and an input, that name one file (by
    device and inode where it exists, by resolved path where it does not)
-   are refused. */
+   are refused. An output through a symbolic link replaces the file it
+   names; a file with other hard links is replaced under this name only
+   (the other names keep the old bytes), as any write-then-rename does. A
+   run killed by a signal it can catch removes its new files; one killed
+   outright (SIGKILL, a power cut) may leave a .ambs-PID-N.tmp beside an
+   output, never a changed output. */
 #if defined(__unix__) || defined(__APPLE__)
 #define _XOPEN_SOURCE 700 /* POSIX 2008 with realpath: open, fdopen, fchmod, access, getpid */
 #define CLI_POSIX 1
