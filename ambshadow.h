@@ -4520,6 +4520,15 @@ typedef struct ambs__gl_special {
     ambs_blur_plan blur;
 } ambs__gl_special;
 
+/* The screen-sized set: resize makes a new one beside the one in use. */
+typedef struct ambs__gl_targets {
+    int width, height;
+    unsigned int texture[AMBS_GL_TEXTURE_COUNT];
+    unsigned int fbo[AMBS_GL_TEXTURE_COUNT]; /* each texture alone          */
+    unsigned int fbo_sprites;                /* COLOUR + DEPTH, the sprites */
+    unsigned char *scratch;                  /* W x H RGBA for copies       */
+} ambs__gl_targets;
+
 struct ambs_gl {
     ambs__gl_table gl;
     unsigned int program[AMBS__PROG_COUNT];
@@ -4529,12 +4538,8 @@ struct ambs_gl {
     int desktop;                             /* desktop GL, not GLES: more state */
     unsigned int sampler;                    /* NEAREST, CLAMP_TO_EDGE: on
                                                 units 0..2 during our passes */
-    int width, height;
+    ambs__gl_targets t;                      /* 0 sizes before ambs_gl_resize */
     int max_size;                            /* GL_MAX_TEXTURE_SIZE         */
-    unsigned int texture[AMBS_GL_TEXTURE_COUNT];
-    unsigned int fbo[AMBS_GL_TEXTURE_COUNT]; /* each texture alone          */
-    unsigned int fbo_sprites;                /* COLOUR + DEPTH, the sprites */
-    unsigned char *scratch;                  /* W x H RGBA for copies       */
     ambs_ambient_plan default_ambient;       /* what NULL plans mean        */
     ambs_blur_plan default_blur;
     char version[64];                        /* the #version line in use    */
@@ -4898,39 +4903,6 @@ static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambie
     return slot;
 }
 
-/* The screen-sized set: resize makes a new one beside the one in use. */
-typedef struct ambs__gl_targets {
-    unsigned int texture[AMBS_GL_TEXTURE_COUNT], fbo[AMBS_GL_TEXTURE_COUNT], fbo_sprites;
-    unsigned char *scratch;
-    int width, height;
-} ambs__gl_targets;
-
-/* Moves the context's set into t, leaving the context none. */
-static void ambs__gl_take_targets(ambs_gl *g, ambs__gl_targets *t)
-{
-    memcpy(t->texture, g->texture, sizeof t->texture);
-    memcpy(t->fbo, g->fbo, sizeof t->fbo);
-    t->fbo_sprites = g->fbo_sprites;
-    t->scratch = g->scratch;
-    t->width = g->width;
-    t->height = g->height;
-    memset(g->texture, 0, sizeof g->texture);
-    memset(g->fbo, 0, sizeof g->fbo);
-    g->fbo_sprites = 0;
-    g->scratch = NULL;
-    g->width = g->height = 0;
-}
-
-static void ambs__gl_put_targets(ambs_gl *g, const ambs__gl_targets *t)
-{
-    memcpy(g->texture, t->texture, sizeof g->texture);
-    memcpy(g->fbo, t->fbo, sizeof g->fbo);
-    g->fbo_sprites = t->fbo_sprites;
-    g->scratch = t->scratch;
-    g->width = t->width;
-    g->height = t->height;
-}
-
 static void ambs__gl_delete_targets(const ambs__gl_table *gl, ambs__gl_targets *t)
 {
     gl->DeleteFramebuffers(AMBS_GL_TEXTURE_COUNT, t->fbo); /* 0 names are ignored */
@@ -4941,9 +4913,8 @@ static void ambs__gl_delete_targets(const ambs__gl_table *gl, ambs__gl_targets *
 
 static void ambs__gl_free_targets(ambs_gl *g)
 {
-    ambs__gl_targets t;
-    ambs__gl_take_targets(g, &t);
-    ambs__gl_delete_targets(&g->gl, &t);
+    ambs__gl_delete_targets(&g->gl, &g->t);
+    memset(&g->t, 0, sizeof g->t);
 }
 
 AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *g)
@@ -5040,15 +5011,15 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
 
 
 /* A context texture's size: the context's, or half of it. */
-static int ambs__gl_w(const ambs_gl *g, ambs_gl_texture_id id) { return ambs__gl_formats[id].half ? AMBS_HALF_SIZE(g->width) : g->width; }
-static int ambs__gl_h(const ambs_gl *g, ambs_gl_texture_id id) { return ambs__gl_formats[id].half ? AMBS_HALF_SIZE(g->height) : g->height; }
+static int ambs__gl_w(const ambs_gl *g, ambs_gl_texture_id id) { return ambs__gl_formats[id].half ? AMBS_HALF_SIZE(g->t.width) : g->t.width; }
+static int ambs__gl_h(const ambs_gl *g, ambs_gl_texture_id id) { return ambs__gl_formats[id].half ? AMBS_HALF_SIZE(g->t.height) : g->t.height; }
 
 static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id)
 {
     const ambs__gl_table *gl = &g->gl;
     const ambs__gl_format *f = &ambs__gl_formats[id];
-    gl->GenTextures(1, &g->texture[id]);
-    gl->BindTexture(AMBS__GL_TEXTURE_2D, g->texture[id]);
+    gl->GenTextures(1, &g->t.texture[id]);
+    gl->BindTexture(AMBS__GL_TEXTURE_2D, g->t.texture[id]);
     /* NEAREST: no mipmaps needed for completeness (texelFetch needs it). */
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MIN_FILTER, AMBS__GL_NEAREST);
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
@@ -5074,19 +5045,19 @@ static ambs_result ambs__gl_make_targets(ambs_gl *g)
     for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i) ambs__gl_target(g, (ambs_gl_texture_id)i);
     for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i) {
         if (!ambs__gl_formats[i].renderable) continue;
-        gl->GenFramebuffers(1, &g->fbo[i]);
-        gl->BindFramebuffer(AMBS__GL_FRAMEBUFFER, g->fbo[i]);
+        gl->GenFramebuffers(1, &g->t.fbo[i]);
+        gl->BindFramebuffer(AMBS__GL_FRAMEBUFFER, g->t.fbo[i]);
         gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT0,
-                                 AMBS__GL_TEXTURE_2D, g->texture[i], 0);
+                                 AMBS__GL_TEXTURE_2D, g->t.texture[i], 0);
         if ((r = ambs__gl_complete(g)) != AMBS_OK) return r;
     }
     /* The sprite pass writes colour and depth in one draw. */
-    gl->GenFramebuffers(1, &g->fbo_sprites);
-    gl->BindFramebuffer(AMBS__GL_FRAMEBUFFER, g->fbo_sprites);
+    gl->GenFramebuffers(1, &g->t.fbo_sprites);
+    gl->BindFramebuffer(AMBS__GL_FRAMEBUFFER, g->t.fbo_sprites);
     gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT0, AMBS__GL_TEXTURE_2D,
-                             g->texture[AMBS_GL_COLOUR], 0);
+                             g->t.texture[AMBS_GL_COLOUR], 0);
     gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT1, AMBS__GL_TEXTURE_2D,
-                             g->texture[AMBS_GL_DEPTH], 0);
+                             g->t.texture[AMBS_GL_DEPTH], 0);
     gl->DrawBuffers(2, both);
     return ambs__gl_complete(g);
 }
@@ -5104,20 +5075,21 @@ AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *g, int width, int height)
         return AMBS_ERR_BAD_SIZE;
     /* The new set is made beside the one in use, which goes only once the
        new one is complete: on any error the context is as it was. */
-    ambs__gl_take_targets(g, &old);
-    g->scratch = (unsigned char *)AMBSHADOW_MALLOC((size_t)width * (size_t)height * 4);
-    if (!g->scratch) {
-        ambs__gl_put_targets(g, &old);
+    old = g->t;
+    memset(&g->t, 0, sizeof g->t);
+    g->t.scratch = (unsigned char *)AMBSHADOW_MALLOC((size_t)width * (size_t)height * 4);
+    if (!g->t.scratch) {
+        g->t = old;
         return AMBS_ERR_OUT_OF_MEMORY;
     }
-    g->width = width;
-    g->height = height;
+    g->t.width = width;
+    g->t.height = height;
     ambs__gl_begin(g, &s);
     g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
     r = ambs__gl_make_targets(g);
     if (r != AMBS_OK) {
         ambs__gl_free_targets(g);
-        ambs__gl_put_targets(g, &old);
+        g->t = old;
     } else {
         ambs__gl_delete_targets(&g->gl, &old);
     }
@@ -5128,13 +5100,13 @@ AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *g, int width, int height)
 AMBSHADOW_DEF unsigned int ambs_gl_texture(const ambs_gl *g, ambs_gl_texture_id id)
 {
     if (!g || (int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return 0;
-    return g->texture[id];
+    return g->t.texture[id];
 }
 
 static ambs_result ambs__gl_check(const ambs_gl *g)
 {
     if (!g) return AMBS_ERR_NULL_POINTER;
-    return g->width ? AMBS_OK : AMBS_ERR_GL_NOT_SIZED;
+    return g->t.width ? AMBS_OK : AMBS_ERR_GL_NOT_SIZED;
 }
 
 
@@ -5155,11 +5127,11 @@ AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *g, ambs_gl_texture_id id, cons
     if (r != AMBS_OK) return r;
     row = (size_t)w * (size_t)f->bytes;
     for (y = 0; y < h; ++y) /* CPU row y is GL row h-1-y */
-        memcpy(g->scratch + (size_t)(h - 1 - y) * row, (const unsigned char *)pixels + (size_t)y * st, row);
+        memcpy(g->t.scratch + (size_t)(h - 1 - y) * row, (const unsigned char *)pixels + (size_t)y * st, row);
     ambs__gl_begin(g, &s);
     g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
-    g->gl.BindTexture(AMBS__GL_TEXTURE_2D, g->texture[id]);
-    g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, w, h, f->format, f->type, g->scratch);
+    g->gl.BindTexture(AMBS__GL_TEXTURE_2D, g->t.texture[id]);
+    g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, w, h, f->format, f->type, g->t.scratch);
     ambs__gl_end(g, &s);
     return AMBS_OK;
 }
@@ -5181,11 +5153,11 @@ AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *g, ambs_gl_texture_id id, void *
     /* One read of the whole image (a read per row costs a GPU round trip
        each); RGBA/UNSIGNED_BYTE is the one read format every GLES 3.0
        accepts. */
-    g->gl.BindFramebuffer(AMBS__GL_READ_FRAMEBUFFER, g->fbo[id]);
-    g->gl.ReadPixels(0, 0, w, h, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, g->scratch);
+    g->gl.BindFramebuffer(AMBS__GL_READ_FRAMEBUFFER, g->t.fbo[id]);
+    g->gl.ReadPixels(0, 0, w, h, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, g->t.scratch);
     ambs__gl_end(g, &s);
     for (y = 0; y < h; ++y) { /* GL row h-1-y is CPU row y */
-        const unsigned char *src = g->scratch + (size_t)(h - 1 - y) * (size_t)w * 4;
+        const unsigned char *src = g->t.scratch + (size_t)(h - 1 - y) * (size_t)w * 4;
         unsigned char *dst = (unsigned char *)pixels + (size_t)y * st;
         if (bytes == 4) memcpy(dst, src, (size_t)w * 4);
         else for (x = 0; x < w; ++x) dst[x] = src[4 * x];
@@ -5270,7 +5242,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_clear(ambs_gl *g, const unsigned char rgba[4],
     for (i = 0; i < 4; ++i) c[i] = (float)rgba[i] / 255.0f;
     d[0] = d[1] = d[2] = d[3] = (float)depth / 255.0f;
     ambs__gl_begin(g, &s);
-    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->fbo_sprites);
+    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->t.fbo_sprites);
     g->gl.ClearBufferfv(AMBS__GL_COLOR, 0, c);
     g->gl.ClearBufferfv(AMBS__GL_COLOR, 1, d);
     ambs__gl_end(g, &s);
@@ -5280,10 +5252,10 @@ AMBSHADOW_DEF ambs_result ambs_gl_clear(ambs_gl *g, const unsigned char rgba[4],
 AMBSHADOW_DEF unsigned int ambs_gl_framebuffer(const ambs_gl *g, ambs_gl_texture_id id)
 {
     if (!g || (int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return 0;
-    return g->fbo[id];
+    return g->t.fbo[id];
 }
 
-AMBSHADOW_DEF unsigned int ambs_gl_sprite_framebuffer(const ambs_gl *g) { return g ? g->fbo_sprites : 0; }
+AMBSHADOW_DEF unsigned int ambs_gl_sprite_framebuffer(const ambs_gl *g) { return g ? g->t.fbo_sprites : 0; }
 
 AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_sprite *sprites,
                                                int count, int with_colour)
@@ -5302,8 +5274,8 @@ AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_sprite *sp
             return AMBS_ERR_BAD_SPRITE;
     u = g->uniform[prog];
     ambs__gl_begin(g, &s);
-    ambs__gl_pass(g, prog, with_colour ? g->fbo_sprites : g->fbo[AMBS_GL_DEPTH], 0, 0, g->width,
-                  g->height);
+    ambs__gl_pass(g, prog, with_colour ? g->t.fbo_sprites : g->t.fbo[AMBS_GL_DEPTH], 0, 0, g->t.width,
+                  g->t.height);
     if (with_colour) {
         /* Straight-alpha "over" for colour; on the depth target the fragment
            alpha is exactly 1 (write) or 0 (keep). */
@@ -5312,11 +5284,11 @@ AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_sprite *sp
         g->gl.BlendFuncSeparate(AMBS__GL_SRC_ALPHA, AMBS__GL_ONE_MINUS_SRC_ALPHA, AMBS__GL_ONE,
                                 AMBS__GL_ONE_MINUS_SRC_ALPHA);
     }
-    g->gl.Uniform2i(u[AMBS__U_TARGET], g->width, g->height);
+    g->gl.Uniform2i(u[AMBS__U_TARGET], g->t.width, g->t.height);
     for (i = 0; i < count; ++i) {
         const ambs_sprite *sp = &sprites[i];
         int x0, y0, x1, y1, cell[4]; /* clipped on the CPU so no shader int can overflow */
-        if (!ambs__clip_sprite(sp, g->width, g->height, &x0, &y0, &x1, &y1)) continue;
+        if (!ambs__clip_sprite(sp, g->t.width, g->t.height, &x0, &y0, &x1, &y1)) continue;
         ambs__gl_bind(g, prog, AMBS__U_SPRITE, 0, sp->texture);
         g->gl.Uniform4i(u[AMBS__U_RECT], x0, y0, x1 - x0, y1 - y0);
         ambs__sprite_cell(sp, cell);
@@ -5348,8 +5320,8 @@ static ambs_result ambs__gl_target_rect(const ambs_gl *g, const ambs_gl_target *
     int fw, fh, w, h;
     ambs_result r;
     if (!t) t = &window;
-    fw = t->fb_width ? t->fb_width : g->width;
-    fh = t->fb_height ? t->fb_height : g->height;
+    fw = t->fb_width ? t->fb_width : g->t.width;
+    fh = t->fb_height ? t->fb_height : g->t.height;
     if (fw <= 0 || fh <= 0 || fw > AMBSHADOW_MAX_DIMENSION || fh > AMBSHADOW_MAX_DIMENSION ||
         t->x < 0 || t->y < 0 || t->x >= fw || t->y >= fh)
         return AMBS_ERR_BAD_SIZE;
@@ -5400,10 +5372,10 @@ static ambs_result ambs__gl_chain_init(const ambs_gl *g, const ambs_gl_passes *p
     c->blur = p->blur ? p->blur : &g->default_blur;
     c->composite = p->composite ? *p->composite : ambs_composite_default();
     c->depth_is_float = p->depth_is_float != 0;
-    c->depth8 = p->depth_texture && !c->depth_is_float ? p->depth_texture : g->texture[AMBS_GL_DEPTH];
+    c->depth8 = p->depth_texture && !c->depth_is_float ? p->depth_texture : g->t.texture[AMBS_GL_DEPTH];
     c->depth = p->depth_texture ? p->depth_texture
-                                : g->texture[c->depth_is_float ? AMBS_GL_DEPTH_F32 : AMBS_GL_DEPTH];
-    c->colour = p->colour_texture ? p->colour_texture : g->texture[AMBS_GL_COLOUR];
+                                : g->t.texture[c->depth_is_float ? AMBS_GL_DEPTH_F32 : AMBS_GL_DEPTH];
+    c->colour = p->colour_texture ? p->colour_texture : g->t.texture[AMBS_GL_COLOUR];
     if ((r = ambs__check_plan(c->ambient)) != AMBS_OK || (r = ambs__check_blur_plan(c->blur)) != AMBS_OK ||
         (r = ambs__check_composite(&c->composite)) != AMBS_OK ||
         (r = c->ambient->half_resolution && c->depth_is_float ? AMBS_ERR_BAD_ARGUMENT : AMBS_OK) != AMBS_OK ||
@@ -5450,15 +5422,15 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
        is -1, which GL ignores) */
     const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan, NULL, 0);
     const int *u = sp ? sp->uniform : g->uniform[prog];
-    ambs__gl_use(g, sp ? sp->program : g->program[prog], g->fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
+    ambs__gl_use(g, sp ? sp->program : g->program[prog], g->t.fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
     /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
     for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
         offsets[2 * i] = plan->dx[i];
         offsets[2 * i + 1] = -plan->dy[i];
         /* one add a tap in the shader; a tap lands at most a rounding's
            width from a texel centre, half a texel from its edges */
-        uv[2 * i] = (float)plan->dx[i] / (float)g->width;
-        uv[2 * i + 1] = (float)-plan->dy[i] / (float)g->height;
+        uv[2 * i] = (float)plan->dx[i] / (float)g->t.width;
+        uv[2 * i + 1] = (float)-plan->dy[i] / (float)g->t.height;
     }
     ambs__gl_bind_at(g, u[AMBS__U_DEPTH], 0, c->depth);
     g->gl.Uniform1i(u[AMBS__U_COUNT], plan->count);
@@ -5489,8 +5461,8 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
     }
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
     if (!plan->half_resolution) return;
-    ambs__gl_pass(g, AMBS__PROG_UPSAMPLE, g->fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->width, g->height);
-    ambs__gl_bind(g, AMBS__PROG_UPSAMPLE, AMBS__U_SRC, 0, g->texture[AMBS_GL_HALF_AMBIENT]);
+    ambs__gl_pass(g, AMBS__PROG_UPSAMPLE, g->t.fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->t.width, g->t.height);
+    ambs__gl_bind(g, AMBS__PROG_UPSAMPLE, AMBS__U_SRC, 0, g->t.texture[AMBS_GL_HALF_AMBIENT]);
     ambs__gl_bind(g, AMBS__PROG_UPSAMPLE, AMBS__U_DEPTH, 1, c->depth);
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
 }
@@ -5505,9 +5477,9 @@ static void ambs__gl_blur_passes(ambs_gl *g, const ambs__gl_chain *c)
     for (k = 0; k <= 2 * plan->radius; ++k) weight[k] = (float)plan->weight[k]; /* exact: <= 2^16 */
     for (pass = 0; pass < 2; ++pass) {
         ambs_gl_texture_id src = pass ? AMBS_GL_BLUR_TMP : AMBS_GL_RAW_AMBIENT;
-        ambs__gl_use(g, sp ? sp->program : g->program[AMBS__PROG_BLUR], g->fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP],
-                     0, 0, g->width, g->height);
-        ambs__gl_bind_at(g, u[AMBS__U_SRC], 0, g->texture[src]);
+        ambs__gl_use(g, sp ? sp->program : g->program[AMBS__PROG_BLUR], g->t.fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP],
+                     0, 0, g->t.width, g->t.height);
+        ambs__gl_bind_at(g, u[AMBS__U_SRC], 0, g->t.texture[src]);
         ambs__gl_bind_at(g, u[AMBS__U_DEPTH], 1, c->depth8);
         g->gl.Uniform2i(u[AMBS__U_DIR], pass ? 0 : 1, pass ? 1 : 0);
         g->gl.Uniform1i(u[AMBS__U_RADIUS], plan->radius);
@@ -5530,7 +5502,7 @@ static void ambs__gl_composite_pass(ambs_gl *g, const ambs__gl_chain *c)
                                 AMBS__GL_ONE_MINUS_SRC_ALPHA);
     }
     ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_COLOUR, 0, c->colour);
-    ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_AMBIENT, 1, g->texture[AMBS_GL_AMBIENT]);
+    ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_AMBIENT, 1, g->t.texture[AMBS_GL_AMBIENT]);
     g->gl.Uniform1i(u[AMBS__U_STRENGTH], ambs__strength_q(&c->composite));
     g->gl.Uniform3i(u[AMBS__U_TINT], c->composite.tint[0], c->composite.tint[1], c->composite.tint[2]);
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
@@ -5585,7 +5557,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *g, ambs_gl_texture_id id, const 
         return r;
     ambs__gl_begin(g, &s);
     ambs__gl_pass(g, AMBS__PROG_SHOW, t.fbo, t.x, t.y, t.w, t.h);
-    ambs__gl_bind(g, AMBS__PROG_SHOW, AMBS__U_SRC, 0, g->texture[id]);
+    ambs__gl_bind(g, AMBS__PROG_SHOW, AMBS__U_SRC, 0, g->t.texture[id]);
     g->gl.Uniform1i(g->uniform[AMBS__PROG_SHOW][AMBS__U_GREY], id != AMBS_GL_COLOUR);
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
     ambs__gl_end(g, &s);

@@ -69,6 +69,26 @@ static void one_right_params(ambs_ambient_params *p)
     p->offset_y = 0.0f;
 }
 
+/* A fused call on packed images: the fields every test sets (the rest 0,
+   the defaults). */
+static ambs_shade_desc shade_desc(const unsigned char *depth, const unsigned char *colour, unsigned char *out, int w,
+                                  int h, const ambs_ambient_plan *plan, const ambs_blur_plan *blur, void *scratch,
+                                  size_t scratch_size)
+{
+    ambs_shade_desc d;
+    memset(&d, 0, sizeof d);
+    d.depth = depth;
+    d.colour = colour;
+    d.out = out;
+    d.width = w;
+    d.height = h;
+    d.ambient = plan;
+    d.blur = blur;
+    d.scratch = scratch;
+    d.scratch_size = scratch_size;
+    return d;
+}
+
 /* Whether n bytes still hold the 0xAB a test filled them with. */
 static int untouched(const unsigned char *p, size_t n)
 {
@@ -817,17 +837,7 @@ static void test_layer_table_is_the_seed_look(void)
             /* the fused call: the layered frame is the seed frame of the numbers */
             CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
             {
-                ambs_shade_desc d;
-                memset(&d, 0, sizeof d);
-                d.depth = map;
-                d.colour = colour;
-                d.out = a;
-                d.width = W;
-                d.height = H;
-                d.ambient = &lplan;
-                d.blur = &blur;
-                d.scratch = scratch;
-                d.scratch_size = sizeof scratch;
+                ambs_shade_desc d = shade_desc(map, colour, a, W, H, &lplan, &blur, scratch, sizeof scratch);
                 CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
                 CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&splan, numbers, W, H, 0, raw, 0, 0, H), AMBS_OK);
                 CHECK_EQ_INT(ambs_blur_u8_reference(&blur, raw, W, H, 0, numbers, 0, tmp, 0, blurred, 0), AMBS_OK);
@@ -1871,13 +1881,7 @@ static void test_shade_matches_passes(void)
         CHECK_EQ_INT(ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
         cp = ambs_composite_default();
         CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, cs, blurred, 0, want, 0), AMBS_OK);
-        memset(&d, 0, sizeof d);
-        d.depth = depth;
-        d.colour = d.out = inplace;
-        d.width = W;
-        d.height = H;
-        d.scratch = scratch;
-        d.scratch_size = sizeof scratch;
+        d = shade_desc(depth, inplace, inplace, W, H, NULL, NULL, scratch, sizeof scratch);
         for (i = 0; i < H; ++i) memcpy(inplace + i * W * 4, colour + i * cs, (size_t)W * 4);
         CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
         CHECK(memcmp(inplace, want, sizeof inplace) == 0);
@@ -1893,14 +1897,7 @@ static void test_shade_errors(void)
     ambs_composite_params cp = ambs_composite_default();
     memset(depth, 50, sizeof depth);
     memset(out, 0xAB, sizeof out);
-    memset(&d, 0, sizeof d);
-    d.depth = depth;
-    d.colour = colour;
-    d.out = out;
-    d.width = W;
-    d.height = H;
-    d.scratch = scratch;
-    d.scratch_size = 10;
+    d = shade_desc(depth, colour, out, W, H, NULL, NULL, scratch, 10);
     CHECK_EQ_INT(ambs_shade(NULL), AMBS_ERR_NULL_POINTER);
     CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_SCRATCH_TOO_SMALL);
     d.scratch_size = ambs_shade_scratch_size(W, NULL, 0);
@@ -2166,16 +2163,7 @@ static void test_structs_in_outputs(void)
     memcpy(out.b, &cp, sizeof cp);
     CHECK_EQ_INT(ambs_composite((const ambs_composite_params *)(const void *)out.b, colour, W, H, 0, depth, 0, out.b, 0), AMBS_OK);
     CHECK(memcmp(out.b, want.b, W * H * 4) == 0);
-    memset(&d, 0, sizeof d);
-    d.depth = depth;
-    d.colour = colour;
-    d.out = want.b;
-    d.width = W;
-    d.height = H;
-    d.ambient = &plan;
-    d.blur = &blur;
-    d.scratch = scratch;
-    d.scratch_size = sizeof scratch;
+    d = shade_desc(depth, colour, want.b, W, H, &plan, &blur, scratch, sizeof scratch);
     CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
     d.out = out.b;
     memcpy(out.b, &d, sizeof d);

@@ -1059,6 +1059,25 @@ static GLuint tiny_program(int es)
    sampler, a bound unpack buffer, colour writes masked, rasterizer discard). */
 typedef struct caller_state { GLuint program, tex[4], sampler, vao, vbo, ebo, unpack, pack; target draw, read; } caller_state;
 
+/* Desktop GL's own state, hostile (1: bytes swapped in transfers, an
+   inverting logic op, outlines only) or back to GL's defaults (0). */
+static void desktop_state(int hostile)
+{
+#ifndef __EMSCRIPTEN__
+    if (!desktop) return;
+    gl.PixelStorei(GL_UNPACK_SWAP_BYTES, hostile);
+    gl.PixelStorei(GL_UNPACK_LSB_FIRST, hostile);
+    gl.PixelStorei(GL_PACK_SWAP_BYTES, hostile);
+    gl.PixelStorei(GL_PACK_LSB_FIRST, hostile);
+    if (hostile) gl.Enable(GL_COLOR_LOGIC_OP);
+    else gl.Disable(GL_COLOR_LOGIC_OP);
+    gl.LogicOp(hostile ? GL_INVERT : GL_COPY);
+    gl.PolygonMode(GL_FRONT_AND_BACK, hostile ? GL_LINE : GL_FILL);
+#else
+    (void)hostile;
+#endif
+}
+
 static void set_caller_state(caller_state *c, int es)
 {
     int u;
@@ -1109,17 +1128,7 @@ static void set_caller_state(caller_state *c, int es)
     gl.Enable(GL_CULL_FACE);
     gl.Disable(GL_DITHER);
     gl.Enable(GL_RASTERIZER_DISCARD);
-#ifndef __EMSCRIPTEN__
-    if (desktop) { /* bytes swapped in transfers, an inverting logic op, outlines only */
-        gl.PixelStorei(GL_UNPACK_SWAP_BYTES, 1);
-        gl.PixelStorei(GL_UNPACK_LSB_FIRST, 1);
-        gl.PixelStorei(GL_PACK_SWAP_BYTES, 1);
-        gl.PixelStorei(GL_PACK_LSB_FIRST, 1);
-        gl.Enable(GL_COLOR_LOGIC_OP);
-        gl.LogicOp(GL_INVERT);
-        gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    }
-#endif
+    desktop_state(1);
 }
 
 static void clear_caller_state(caller_state *c)
@@ -1160,17 +1169,7 @@ static void clear_caller_state(caller_state *c)
     gl.PixelStorei(GL_PACK_SKIP_ROWS, 0);
     gl.Viewport(0, 0, 8, 8);
     gl.ActiveTexture(GL_TEXTURE0);
-#ifndef __EMSCRIPTEN__
-    if (desktop) {
-        gl.PixelStorei(GL_UNPACK_SWAP_BYTES, 0);
-        gl.PixelStorei(GL_UNPACK_LSB_FIRST, 0);
-        gl.PixelStorei(GL_PACK_SWAP_BYTES, 0);
-        gl.PixelStorei(GL_PACK_LSB_FIRST, 0);
-        gl.Disable(GL_COLOR_LOGIC_OP);
-        gl.LogicOp(GL_COPY);
-        gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    }
-#endif
+    desktop_state(0);
 }
 
 static void check_state_kept(const char *what, const gl_snapshot *before)

@@ -18,20 +18,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz_reader.h"
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-typedef struct reader { const uint8_t *p; size_t n; } reader;
-
-static void take(reader *r, void *out, size_t k)
-{
-    memset(out, 0, k);
-    if (r->n < k) k = r->n;
-    memcpy(out, r->p, k);
-    r->p += k;
-    r->n -= k;
-}
-
-static uint32_t take_u32(reader *r) { uint32_t v; take(r, &v, sizeof v); return v; }
 
 enum { W = 80, H = 20 };
 
