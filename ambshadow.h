@@ -97,8 +97,11 @@
    far apart they are (layer i is compared as the seed's level 4 i; a
    depth between two listed layers as its linear share of the gap, rounded;
    below the first as the first, above the last as the last): the same
-   bytes as the same layers 4 apart, on every path. ambs_depth_layers reads
-   a map's own layer set. Raise cutoff to let farther layers cast; raise
+   bytes as the same layers 4 apart, on every path of the ambient pass.
+   Two passes still read your map's raw levels, not layers: a half-
+   resolution plan's upsample picks the candidate of nearest raw depth,
+   and the depth-aware blur's tolerance is in raw levels (set it for your
+   gaps: 0.01 is 2 levels). ambs_depth_layers reads a map's own layer set. Raise cutoff to let farther layers cast; raise
    threshold so that near-equal depths do not shade.
 
    Quality. The seed's 16 fixed points are one estimate of an average over
@@ -177,8 +180,12 @@
        layout(location = 1) out vec4 o_depth;   // vec4(layer / 255, 0, 0,
                                                 //      alpha >= 128 ? 1 : 0)
 
-   Then ambs_gl_run_passes as above. With nearest sampling at whole-pixel
-   positions it is ambs_gl_draw_sprites's frame byte for byte (tested).
+   (the whole AMBS_GL_FS_GAME_SPRITE text defines the ambs_level it uses).
+   Your vertex shader maps screen pixels, top-left origin and +y down, to
+   clip space as (2 x / W - 1, 1 - 2 y / H): the framebuffer's row 0 is
+   the bottom, as GL's. Then ambs_gl_run_passes as above. With nearest
+   sampling at whole-pixel positions it is ambs_gl_draw_sprites's frame
+   byte for byte (tested).
 
    Textures: the context's screen-sized maps follow GL (row 0 = bottom);
    ambs_gl_upload / ambs_gl_read flip to and from the CPU convention, so
@@ -602,8 +609,8 @@ typedef struct ambs_sprite {
     unsigned char depth;       /* layer depth level, 255 = nearest        */
     int src_x, src_y;          /* the part of the image drawn (a sprite
                                   sheet's cell), top-left in it, +y down  */
-    int src_width, src_height; /* its size, drawn at (x, y); 0 = the whole
-                                  image (width x height)                  */
+    int src_width, src_height; /* its size, drawn at (x, y); 0 = the
+                                  image's width (height), each on its own */
     int flip;                  /* AMBS_FLIP_X | AMBS_FLIP_Y: mirrored     */
 } ambs_sprite;
 #define AMBS_FLIP_X 1 /* left-right */
@@ -1222,7 +1229,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_BAD_TOLERANCE:    return "depth_tolerance is not in [0, 1]";
     case AMBS_ERR_BAD_STRENGTH:     return "strength is not in (0, 1] (a zeroed ambs_composite_params: start from ambs_composite_default())";
     case AMBS_ERR_BAD_LAYER_SPACING: return "layer_spacing is not in 0..255 levels (0 = the seed's 4)";
-    case AMBS_ERR_BAD_SPRITE:       return "a sprite has no pixels (CPU) or no texture GL knows (GL), a bad size or a bad stride";
+    case AMBS_ERR_BAD_SPRITE:       return "a sprite has no pixels (CPU) or no texture GL knows (GL), a bad size or stride, a cell (src_*) outside its image, or a flip other than AMBS_FLIP_X | AMBS_FLIP_Y";
     case AMBS_ERR_BAD_ARGUMENT:     return "an enum argument is out of range";
     case AMBS_ERR_OUT_OF_MEMORY:    return "out of memory";
     case AMBS_ERR_GL_LOAD:          return "a required GL function could not be loaded (GL 3.3 or GLES 3.0 needed)";
@@ -1234,7 +1241,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_GL_BAD_NAME:      return "a texture or framebuffer name is not one this GL context knows (never created, or deleted)";
     case AMBS_ERR_BAD_PLAN:         return "a plan breaks the rules beside its struct: an ambient plan's level_min, level_max, cutoff_q, depth_scale or tap_weight differs from what ambs_ambient_plan_init derives from its threshold, cutoff, layer_spacing, count and layer table (level_of included); a blur plan's radius is not 0..AMBS_MAX_BLUR_RADIUS, its weights are not 0..65536 summing to 65536, depth_aware is not 0 or 1, tolerance_levels is not 0..255, or a depth-aware plan's centre weight is 0";
     case AMBS_ERR_HALF_RESOLUTION:  return "a half-resolution ambient plan where a full-size one is needed (ambs_shade: run ambs_downsample_u8, ambs_ambient_u8 and ambs_upsample_u8, then the blur and composite)";
-    case AMBS_ERR_BAD_LAYERS:       return "a layer table is not 1..AMBS_MAX_LAYERS strictly increasing depth levels (or a plan's table was edited without ambs_ambient_plan_init)";
+    case AMBS_ERR_BAD_LAYERS:       return "a layer table is not 1..AMBS_MAX_LAYERS strictly increasing depth levels, or comes with a layer_spacing other than 0 or 4 (the table replaces the spacing), or a plan's table was edited without ambs_ambient_plan_init";
     case AMBS_RESULT_COUNT:         break;
     }
     return "unknown ambshadow result code";
@@ -1372,7 +1379,7 @@ static ambs_result ambs__check_ambient_params(const ambs_ambient_params *p)
     if (p->layers || p->layer_count) {
         if (!p->layers) return AMBS_ERR_NULL_POINTER;
         if (!ambs__layers_ok(p->layers, p->layer_count)) return AMBS_ERR_BAD_LAYERS;
-        if (p->layer_spacing != 0 && p->layer_spacing != AMBS_SEED_LAYER_SPACING) return AMBS_ERR_BAD_LAYER_SPACING;
+        if (p->layer_spacing != 0 && p->layer_spacing != AMBS_SEED_LAYER_SPACING) return AMBS_ERR_BAD_LAYERS;
     }
     return AMBS_OK;
 }
@@ -4268,7 +4275,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    o_ambient = vec4(float((a + 128 * AMBS_N) / (256 * AMBS_N)) / 255.0);\n"
     "}\n",
     /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions; a layer table
-       maps each depth as ambs__layer_depth does (u_layers: L_i / 255). */
+       maps each depth as ambs__layer_depth does, the same operations in the
+       same order (u_layers: the levels L_i). */
     "uniform sampler2D u_depth;\n"
     "uniform int u_layer_count;\n"
     "uniform float u_layers[" AMBS__STR(AMBS_MAX_LAYERS) "];\n"
@@ -4283,12 +4291,13 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "out vec4 o_ambient;\n"
     "float ambs_layer_depth(float d) {\n"
     "    if (u_layer_count == 0) return d;\n"
-    "    if (!(d > u_layers[0])) return 0.0;\n"
-    "    if (d >= u_layers[u_layer_count - 1]) return float(4 * (u_layer_count - 1)) / 255.0;\n"
+    "    float level = d * 255.0;\n"
+    "    if (!(level > u_layers[0])) return 0.0;\n"
+    "    if (level >= u_layers[u_layer_count - 1]) return float(4 * (u_layer_count - 1)) / 255.0;\n"
     "    int i = 0;\n" /* the layers at or below d, counted in a loop of uniform length (no
                          data-dependent exit: SwiftShader's WebGL got one wrong) */
-    "    for (int j = 1; j < u_layer_count - 1; ++j) i += int(d >= u_layers[j]);\n"
-    "    return (4.0 * float(i) + 4.0 * (d - u_layers[i]) / (u_layers[i + 1] - u_layers[i])) / 255.0;\n"
+    "    for (int j = 1; j < u_layer_count - 1; ++j) i += int(level >= u_layers[j]);\n"
+    "    return (4.0 * float(i) + 4.0 * (level - u_layers[i]) / (u_layers[i + 1] - u_layers[i])) / 255.0;\n"
     "}\n"
     "void main() {\n"
     "    ivec2 size = textureSize(u_depth, 0);\n"
@@ -5440,7 +5449,7 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
     g->gl.Uniform2i(u[AMBS__U_PATTERN], plan->pattern_x, plan->pattern_y);
     if (c->depth_is_float) {
         float layers[AMBS_MAX_LAYERS];
-        for (i = 0; i < plan->layer_count; ++i) layers[i] = (float)plan->layers[i] / 255.0f;
+        for (i = 0; i < plan->layer_count; ++i) layers[i] = (float)plan->layers[i];
         g->gl.Uniform1f(u[AMBS__U_TAP_WEIGHT], plan->tap_weight);
         g->gl.Uniform1f(u[AMBS__U_THRESHOLD], plan->threshold);
         g->gl.Uniform1f(u[AMBS__U_CUTOFF], plan->cutoff);

@@ -334,9 +334,11 @@ static void explain(ambs_result r, const options *o)
         break;
     case AMBS_ERR_BAD_TOLERANCE: fail("--tolerance %s: must be in [0, 1]", shown(o->text.tolerance, o->blur.depth_tolerance, b1, 64)); break;
     case AMBS_ERR_BAD_STRENGTH: fail("--strength %s: must be in (0, 1]", shown(o->text.strength, o->composite.strength, b1, 64)); break;
-    case AMBS_ERR_BAD_LAYERS: fail("--layers: the levels must increase, back to front (each nearer than the last)"); break;
-    case AMBS_ERR_BAD_LAYER_SPACING:
-        fail("--layer-spacing %d with --layers: give one of them (a table's layers are the seed's 4 apart)", a->layer_spacing);
+    case AMBS_ERR_BAD_LAYERS:
+        if (a->layer_spacing != 0 && a->layer_spacing != AMBS_SEED_LAYER_SPACING)
+            fail("--layer-spacing %d with --layers: give one of them (a table's layers are the seed's 4 apart)", a->layer_spacing);
+        else
+            fail("--layers: the levels must increase, back to front (each nearer than the last)");
         break;
     default: fail("%s", ambs_result_string(r)); break;
     }

@@ -27,8 +27,12 @@
 
 enum { W = 640, H = 360, LAYERS = 5, PER_LAYER = 7, SHEET_W = 96, SHEET_H = 48, BAND_W = W + 64, BAND_H = 140 };
 
-/* The game's own depths, back to front: whatever its author picked. */
+/* The game's own depths, back to front: whatever its author picked. The
+   layer table also lists the sky (0), the farthest layer: a depth below
+   the first listed layer counts as that layer, and the sky must be one
+   behind the hills to receive their shadows. */
 static const unsigned char layer_depth[LAYERS] = {20, 70, 150, 200, 250};
+static const unsigned char layer_table[LAYERS + 1] = {0, 20, 70, 150, 200, 250};
 static const int layer_speed[LAYERS] = {1, 2, 3, 5, 8}; /* pixels a frame: parallax */
 
 /* The sheet: three 32x48 cells (a hill, a tree, a crate), drawn by code. */
@@ -75,19 +79,29 @@ typedef struct game {
     int quality, threads, frame;
 } game;
 
-/* The plans for a quality level, at the game's own layer depths. */
+/* The plans for a quality level, at the game's own layer depths; 0 where
+   the library refuses a value (the message says which). */
 static int set_quality(game *g, int q, float strength)
 {
     ambs_ambient_params ap = ambs_ambient_seed_shader(W, H); /* the seed's look at this size */
     ambs_blur_params bp = ambs_blur_default();
-    ap.layers = layer_depth;
-    ap.layer_count = LAYERS;
+    ambs_result r;
+    ap.layers = layer_table;
+    ap.layer_count = LAYERS + 1;
     ap.cutoff = 0.12f; /* up to 7 layers in front cast (0.08: 5) */
     g->quality = q % AMBS_QUALITY_COUNT;
     g->composite = ambs_composite_default();
     g->composite.strength = strength;
-    return ambs_quality_apply((ambs_quality)g->quality, &ap, &bp) == AMBS_OK &&
-           ambs_ambient_plan_init(&g->plan, &ap) == AMBS_OK && ambs_blur_plan_init(&g->blur, &bp) == AMBS_OK;
+    if ((r = ambs_quality_apply((ambs_quality)g->quality, &ap, &bp)) != AMBS_OK ||
+        (r = ambs_ambient_plan_init(&g->plan, &ap)) != AMBS_OK || (r = ambs_blur_plan_init(&g->blur, &bp)) != AMBS_OK) {
+        fprintf(stderr, "soft_game: %s\n", ambs_result_string(r));
+        return 0;
+    }
+    if (!(strength > 0.0f && strength <= 1.0f)) { /* the composite checks it per call; say it once, here */
+        fprintf(stderr, "soft_game: --strength %g: must be in (0, 1]\n", (double)strength);
+        return 0;
+    }
+    return 1;
 }
 
 /* The world at frame f: each layer's sprites scrolled by its own speed. */
@@ -124,7 +138,7 @@ static void place(game *g)
     g->plan.pattern_x = g->frame * layer_speed[LAYERS - 1];
 }
 
-typedef struct job { game *g; int y0, y1, k; } job;
+typedef struct job { game *g; int y0, y1, k; ambs_result r; } job;
 
 static void *shade_band(void *arg)
 {
@@ -141,13 +155,15 @@ static void *shade_band(void *arg)
     d.composite = &j->g->composite;
     d.scratch = j->g->scratch[j->k];
     d.scratch_size = j->g->scratch_size;
-    ambs_shade_rows(&d, j->y0, j->y1); /* any split gives the same bytes */
+    ((job *)arg)->r = ambs_shade_rows(&d, j->y0, j->y1); /* any split gives the same bytes */
     return NULL;
 }
 
-/* One frame: sky and ground, the sprites back to front, then the shading. */
-static void draw(game *g)
+/* One frame: sky and ground, the sprites back to front, then the shading;
+   0 (with the library's reason said) where a call refuses. */
+static int draw(game *g)
 {
+    ambs_result r;
     job jobs[2];
     pthread_t t;
     int y, x, k;
@@ -158,7 +174,10 @@ static void draw(game *g)
             g->depth[y * W + x] = 0; /* the sky: behind every layer */
         }
     place(g);
-    ambs_draw_sprites(g->colour, 0, g->depth, 0, W, H, g->sprites, LAYERS * (PER_LAYER + 1));
+    if ((r = ambs_draw_sprites(g->colour, 0, g->depth, 0, W, H, g->sprites, LAYERS * (PER_LAYER + 1))) != AMBS_OK) {
+        fprintf(stderr, "soft_game: %s\n", ambs_result_string(r));
+        return 0;
+    }
     for (k = 0; k < 2; ++k) { /* the top and bottom halves (one thread: both here, in turn) */
         jobs[k].g = g;
         jobs[k].k = k;
@@ -173,6 +192,12 @@ static void draw(game *g)
         shade_band(&jobs[1]);
     }
     ++g->frame;
+    for (k = 0; k < 2; ++k)
+        if (jobs[k].r != AMBS_OK) {
+            fprintf(stderr, "soft_game: %s\n", ambs_result_string(jobs[k].r));
+            return 0;
+        }
+    return 1;
 }
 
 int main(int argc, char **argv)
@@ -196,15 +221,20 @@ int main(int argc, char **argv)
     }
     if (g.threads != 1) g.threads = 2;
     g.colour = (unsigned char *)malloc((size_t)W * H * 4);
-    g.out = (unsigned char *)malloc((size_t)W * H * 4);
+    g.out = (unsigned char *)calloc((size_t)W * H, 4);
     g.depth = (unsigned char *)malloc((size_t)W * H);
     make_sheet(g.sheet);
     for (i = 0; i < LAYERS; ++i) make_band(g.band[i], i);
-    if (!g.colour || !g.out || !g.depth || q < 0 || q >= AMBS_QUALITY_COUNT || !set_quality(&g, q, strength)) {
-        fprintf(stderr, "soft_game: bad --quality or --strength, or out of memory\n");
+    if (!g.colour || !g.out || !g.depth) {
+        fprintf(stderr, "soft_game: out of memory\n");
         return 1;
     }
-    { /* scratch for the widest blur of any level */
+    if (q < 0 || q >= AMBS_QUALITY_COUNT) {
+        fprintf(stderr, "soft_game: --quality %d: needs 0..%d\n", q, AMBS_QUALITY_COUNT - 1);
+        return 1;
+    }
+    if (!set_quality(&g, q, strength)) return 1;
+    { /* scratch for the levels' blur: each uses the default sigma (2), so one size serves them all */
         ambs_blur_params bp = ambs_blur_default();
         ambs_blur_plan widest;
         ambs_blur_plan_init(&widest, &bp);
@@ -237,7 +267,7 @@ int main(int argc, char **argv)
                 if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_l) set_quality(&g, g.quality + 1, strength);
                 if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_SPACE) paused = !paused;
             }
-            if (!paused) draw(&g);
+            if (!paused && !draw(&g)) return 1;
             SDL_UpdateTexture(tex, NULL, g.out, W * 4); /* RGBA bytes: ABGR8888 on little-endian */
             SDL_RenderCopy(ren, tex, NULL, NULL);
             SDL_RenderPresent(ren);
@@ -251,7 +281,8 @@ int main(int argc, char **argv)
     }
 #else
     (void)frames_given; /* frames into a PNG: always N of them */
-    for (i = 0; i < frames; ++i) draw(&g);
+    for (i = 0; i < frames; ++i)
+        if (!draw(&g)) return 1;
     printf("soft_game: %d frames, %d thread(s), quality %s, CPU path %s\n", frames, g.threads,
            ambs_quality_name((ambs_quality)g.quality), ambs_cpu_path());
 #endif

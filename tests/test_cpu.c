@@ -964,7 +964,7 @@ static void test_bad_layer_tables(void)
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_NULL_POINTER);
     p.layers = up;
     p.layer_spacing = 8; /* a table and another spacing: which one? */
-    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_BAD_LAYER_SPACING);
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_ERR_BAD_LAYERS);
     p.layer_spacing = 0;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
     broken = plan;

@@ -982,6 +982,30 @@ static void test_layer_tables(ambs_gl *ctx)
             }
         }
     }
+    {   /* the game trial's tie: 129 sits exactly the threshold (0.6375 layers)
+           below 180; the GPU must map it with the CPU's operations */
+        static float tie[16 * 16], tie_a[16 * 16];
+        static unsigned char tie_gpu[16 * 16];
+        ambs_ambient_params p = ambs_ambient_default();
+        ambs_ambient_plan plan;
+        ambs_gl_passes fp;
+        int d;
+        p.layers = uneven;
+        p.layer_count = 5;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        for (i = 0; i < 16 * 16; ++i) tie[i] = 180.0f / 255.0f;
+        tie[8 * 16 + 8] = 129.0f / 255.0f;
+        CHECK_EQ_INT(ambs_ambient_f32(&plan, tie, 16, 16, 0, tie_a, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_gl_resize(ctx, 16, 16), AMBS_OK);
+        CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, tie, 0), AMBS_OK);
+        memset(&fp, 0, sizeof fp);
+        fp.ambient = &plan;
+        fp.depth_is_float = 1;
+        CHECK_EQ_INT(ambs_gl_ambient(ctx, &fp), AMBS_OK);
+        CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, tie_gpu, 0), AMBS_OK);
+        d = abs((int)tie_gpu[8 * 16 + 8] - (int)floor((double)tie_a[8 * 16 + 8] * 255.0 + 0.5));
+        CHECK(d <= 1);
+    }
     CHECK_NO_GL_ERROR();
 }
 

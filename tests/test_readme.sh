@@ -40,7 +40,8 @@ program() {
         echo '    return 0;'
         echo '}'
     } >"$out.c"
-    if ${CC:-cc} $flags "$out.c" -o "$out" -lm 2>"$out.log" && "$out" >/dev/null 2>&1; then pass=$((pass + 1))
+    # it runs, and says nothing on stderr (a snippet's error message means its call failed)
+    if ${CC:-cc} $flags "$out.c" -o "$out" -lm 2>"$out.log" && "$out" >/dev/null 2>>"$out.log" && [ ! -s "$out.log" ]; then pass=$((pass + 1))
     else fail=$((fail + 1)); echo "FAIL: README snippet $(basename "$1"): $(head -c 600 "$out.log")" >&2; fi
 }
 # windowed FILE MODE: compiled only, with its library's header

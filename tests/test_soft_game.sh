@@ -41,5 +41,8 @@ for q in 1 2 3 4; do
        ! cmp -s "$dir/q$q.ppm" "$dir/flat.ppm"; then ok; else bad "--quality $q"; fi
 done
 if ! "$exe" --quality 9 >/dev/null 2>&1 && ! "$exe" --bogus >/dev/null 2>&1; then ok; else bad "bad arguments accepted"; fi
+# a value the library refuses: said, exit 1, nothing saved
+if ! "$exe" --frames 1 --strength 0 --save "$dir/s0.ppm" >/dev/null 2>"$dir/err" && grep -q 'strength 0' "$dir/err" &&
+   [ ! -e "$dir/s0.ppm" ]; then ok; else bad "--strength 0 accepted"; fi
 echo "test_soft_game: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -15,11 +15,12 @@ uniform ivec2 u_pattern;
 out vec4 o_ambient;
 float ambs_layer_depth(float d) {
     if (u_layer_count == 0) return d;
-    if (!(d > u_layers[0])) return 0.0;
-    if (d >= u_layers[u_layer_count - 1]) return float(4 * (u_layer_count - 1)) / 255.0;
+    float level = d * 255.0;
+    if (!(level > u_layers[0])) return 0.0;
+    if (level >= u_layers[u_layer_count - 1]) return float(4 * (u_layer_count - 1)) / 255.0;
     int i = 0;
-    for (int j = 1; j < u_layer_count - 1; ++j) i += int(d >= u_layers[j]);
-    return (4.0 * float(i) + 4.0 * (d - u_layers[i]) / (u_layers[i + 1] - u_layers[i])) / 255.0;
+    for (int j = 1; j < u_layer_count - 1; ++j) i += int(level >= u_layers[j]);
+    return (4.0 * float(i) + 4.0 * (level - u_layers[i]) / (u_layers[i + 1] - u_layers[i])) / 255.0;
 }
 void main() {
     ivec2 size = textureSize(u_depth, 0);

@@ -70,6 +70,8 @@ async function open(url, until, seconds, viewport) {
     if (hit) done(hit);
   });
   page.on('pageerror', (e) => console.log(`  page error: ${e.message}`));
+  page.failed = []; // resources that did not load (a favicon's 404 included)
+  page.on('response', (r) => { if (r.status() >= 400) page.failed.push(`${r.status()} ${r.url()}`); });
   await page.setViewport(viewport || { width: 1280, height: 760 });
   await page.goto(url);
   return { page, found };
@@ -173,6 +175,7 @@ try {
   await new Promise((ok) => setTimeout(ok, 1500)); // a few frames of scrolling
   await d.page.screenshot({ path: path.join(root, 'screenshot.png') });
   result(fs.statSync(path.join(root, 'screenshot.png')).size > 10000, 'screenshot written');
+  result(d.page.failed.length === 0, `demo page: every resource loads (${d.page.failed.join(', ') || 'none failed'})`);
   await controls(d.page, true);
   const times = await d.page.evaluate(() => { const M = window.Module;
     return { running: M._demo_running(), chose: M._demo_auto_choice(), gl: M._demo_auto_ms(1), cpu: M._demo_auto_ms(2) }; });
