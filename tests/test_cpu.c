@@ -2244,6 +2244,7 @@ static void test_bad_composite_and_sprites(void)
 
 int main(int argc, char **argv)
 {
+    const char *suite = test_args(argc, argv, "test_cpu");
     TEST(test_result_strings);
     TEST(test_offset_rounding_half_up);
     TEST(test_level_bounds_brute_force);
@@ -2300,5 +2301,5 @@ int main(int argc, char **argv)
     TEST(test_bad_blur);
     TEST(test_bad_composite_and_sprites);
     TEST(test_structs_in_outputs);
-    return test_summary(argc > 1 ? argv[1] : "test_cpu");
+    return test_summary(suite);
 }

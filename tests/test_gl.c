@@ -1558,6 +1558,7 @@ static int run_api(int es)
 
 int main(int argc, char **argv)
 {
+    const char *suite = test_args(argc, argv, "test_gl");
     int api, opened = 0;
 #ifdef __EMSCRIPTEN__
     for (api = 1; api < 2; ++api) { /* WebGL2 is GLES 3.0 */
@@ -1568,5 +1569,5 @@ int main(int argc, char **argv)
         else ++test__failed;
     }
     if (!opened) fprintf(stderr, "test_gl: *** NO GL CONTEXT COULD BE OPENED: 0 GL tests ran ***\n");
-    return test_summary(argc > 1 ? argv[1] : "test_gl");
+    return test_summary(suite);
 }

@@ -147,7 +147,8 @@ static void test_pnm_round_trip(void)
 
 int main(int argc, char **argv)
 {
+    const char *suite = test_args(argc, argv, "test_image_io");
     TEST(test_png_writer);
     TEST(test_pnm_round_trip);
-    return test_summary(argc > 1 ? argv[1] : "test_image_io");
+    return test_summary(suite);
 }
