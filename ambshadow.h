@@ -2098,7 +2098,7 @@ static int ambs__cpu_has_avx512(void)
    the one before it (recomputing a few pixels from the same input), so a
    span of at least one block needs no scalar tail.
 
-   Flat blocks (shared/DESIGN.md: regions that cast nothing on themselves):
+   Flat blocks (regions that cast nothing on themselves: a 2D scene's sky and layer insides):
    where no sample of any pixel of a block is nearer than its base by
    level_min or more (max over the samples, minus the base, saturating),
    nothing casts and the block is 255, exactly. The test costs a max a
