@@ -302,6 +302,14 @@ static int parse_args(int argc, char **argv, options *o)
         if (with_value) ++i;
     }
     if (!o->depth_path) return fail("no depth map given (try --help)");
+    if (o->ambient.layers) { /* a bad table is a bad command line, as a bad number is */
+        if (o->ambient.layer_spacing != 0 && o->ambient.layer_spacing != AMBS_SEED_LAYER_SPACING)
+            return fail("--layer-spacing %d with --layers: give one of them (a table's layers are the seed's 4 apart)",
+                        o->ambient.layer_spacing);
+        for (i = 1; i < o->ambient.layer_count; ++i)
+            if (o->layers[i] <= o->layers[i - 1])
+                return fail("--layers: %d after %d: the levels must increase, back to front", o->layers[i], o->layers[i - 1]);
+    }
     return 0; /* the inputs, the parameters, then the outputs: run() checks them in that order */
 }
 

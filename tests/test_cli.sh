@@ -298,6 +298,9 @@ if cli $one --layers 0,30,100,180 --raw "$dir/ul.pgm" "$dir/uneven.pgm" && cli $
    cmp -s "$dir/ul.pgm" "$dir/sl.pgm" && cli $one --raw "$dir/ul0.pgm" "$dir/uneven.pgm" >/dev/null &&
    ! cmp -s "$dir/ul.pgm" "$dir/ul0.pgm"; then ok; else bad "--layers is the seed's look (and shades what the default does not)"; fi
 expect_error "layers not increasing" --layers 0,30,20 $o "$dir/d.pgm"
+cli --layers 0,30,20 $o "$dir/d.pgm" 2>/dev/null
+if [ $? -eq 2 ]; then ok; else bad "a bad table is a command-line error (exit 2)"; fi
+says "layers not increasing named" '--layers: 20 after 30: the levels must increase' --layers 0,30,20 $o "$dir/d.pgm"
 expect_error "layers and a spacing" --layers 0,30 --layer-spacing 8 $o "$dir/d.pgm"
 expect_error "layers out of range" --layers 0,300 $o "$dir/d.pgm"
 says "layers and a spacing named" '--layer-spacing 8 with --layers: give one' --layers 0,30 --layer-spacing 8 $o "$dir/d.pgm"
