@@ -1845,20 +1845,10 @@ static void test_shade_matches_passes(void)
         CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, cs, blurred, 0, want, cs), AMBS_OK);
         for (b = 0; b < sizeof bands / sizeof bands[0]; ++b) {
             int split;
-            memset(&d, 0, sizeof d);
-            d.depth = depth;
-            d.colour = colour;
-            d.colour_stride = cs;
-            d.out = got;
-            d.out_stride = cs;
-            d.width = W;
-            d.height = H;
-            d.ambient = &plan;
-            d.blur = &blur;
+            d = shade_desc(depth, colour, got, W, H, &plan, &blur, scratch, ambs_shade_scratch_size(W, &blur, bands[b]));
+            d.colour_stride = d.out_stride = cs;
             d.composite = &cp;
-            d.scratch = scratch;
             d.band_rows = bands[b];
-            d.scratch_size = ambs_shade_scratch_size(W, &blur, bands[b]);
             CHECK(d.scratch_size > 0 && d.scratch_size <= sizeof scratch);
             for (split = 0; split <= H; split += 20) {
                 for (i = 0; i < cs * H; ++i) got[i] = (unsigned char)(i * 7);

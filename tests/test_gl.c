@@ -767,24 +767,14 @@ static void test_live_and_prepared(ambs_gl *ctx)
 
 /* ---- sprite sheets, flips, and a game's own sprite shader ---------------------------- */
 
-/* A game's vertex shader: quads in screen pixels (+y down) with the image
-   texel at each corner; the fragment shader is the library's
-   AMBS_GL_FS_GAME_SPRITE, as a game would copy it. */
-static GLuint game_sprite_program(int es)
+/* The test's own program from two shaders' text, linked (checked); the
+   attributes a_pos and a_texel, where it has them, at locations 0 and 1. */
+static GLuint link_program(const char *vs, const char *fs)
 {
-    static const char vs_body[] =
-        "in vec2 a_pos;\nin vec2 a_texel;\nuniform vec2 u_screen;\nout vec2 v_texel;\n"
-        "void main() {\n    v_texel = a_texel;\n"
-        "    gl_Position = vec4(a_pos.x * 2.0 / u_screen.x - 1.0, 1.0 - a_pos.y * 2.0 / u_screen.y, 0.0, 1.0);\n}\n";
-    const char *version = es ? "#version 300 es\n" : "#version 330 core\n";
-    char vs[1024], fs[4096];
-    const char *vsp = vs, *fsp = fs;
     GLuint p = gl.CreateProgram(), v = gl.CreateShader(GL_VERTEX_SHADER), f = gl.CreateShader(GL_FRAGMENT_SHADER);
     GLint ok = 0;
-    snprintf(vs, sizeof vs, "%s%s", version, vs_body);
-    CHECK(ambs_gl_shader_text(AMBS_GL_FS_GAME_SPRITE, es ? "#version 300 es" : "#version 330 core", fs, sizeof fs) < (int)sizeof fs);
-    gl.ShaderSource(v, 1, &vsp, NULL);
-    gl.ShaderSource(f, 1, &fsp, NULL);
+    gl.ShaderSource(v, 1, &vs, NULL);
+    gl.ShaderSource(f, 1, &fs, NULL);
     gl.CompileShader(v);
     gl.CompileShader(f);
     gl.AttachShader(p, v);
@@ -797,6 +787,22 @@ static GLuint game_sprite_program(int es)
     gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
     CHECK(ok);
     return p;
+}
+
+/* A game's vertex shader: quads in screen pixels (+y down) with the image
+   texel at each corner; the fragment shader is the library's
+   AMBS_GL_FS_GAME_SPRITE, as a game would copy it. */
+static GLuint game_sprite_program(int es)
+{
+    static const char vs_body[] =
+        "in vec2 a_pos;\nin vec2 a_texel;\nuniform vec2 u_screen;\nout vec2 v_texel;\n"
+        "void main() {\n    v_texel = a_texel;\n"
+        "    gl_Position = vec4(a_pos.x * 2.0 / u_screen.x - 1.0, 1.0 - a_pos.y * 2.0 / u_screen.y, 0.0, 1.0);\n}\n";
+    const char *version = es ? "#version 300 es\n" : "#version 330 core\n";
+    char vs[1024], fs[4096];
+    snprintf(vs, sizeof vs, "%s%s", version, vs_body);
+    CHECK(ambs_gl_shader_text(AMBS_GL_FS_GAME_SPRITE, es ? "#version 300 es" : "#version 330 core", fs, sizeof fs) < (int)sizeof fs);
+    return link_program(vs, fs);
 }
 
 /* Sheet cells, flipped every way, partly off screen: ambs_gl_draw_sprites
@@ -1062,20 +1068,7 @@ static GLuint tiny_program(int es)
                         : "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n";
     const char *fs = es ? "#version 300 es\nprecision mediump float;\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n"
                         : "#version 330 core\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n";
-    GLuint p = gl.CreateProgram(), v = gl.CreateShader(GL_VERTEX_SHADER), f = gl.CreateShader(GL_FRAGMENT_SHADER);
-    GLint ok = 0;
-    gl.ShaderSource(v, 1, &vs, NULL);
-    gl.ShaderSource(f, 1, &fs, NULL);
-    gl.CompileShader(v);
-    gl.CompileShader(f);
-    gl.AttachShader(p, v);
-    gl.AttachShader(p, f);
-    gl.LinkProgram(p);
-    gl.DeleteShader(v);
-    gl.DeleteShader(f);
-    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
-    CHECK(ok);
-    return p;
+    return link_program(vs, fs);
 }
 
 /* The state a game might have when it calls the helpers: everything away
