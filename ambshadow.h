@@ -3006,13 +3006,16 @@ static float ambs__layer_depth(const ambs_ambient_plan *plan, float d)
 static float ambs__ambient_f32_pixel(const ambs_ambient_plan *plan, const float *depth,
                                      size_t stride, int width, int height, int x, int y)
 {
-    float base = ambs__layer_depth(plan, *ambs__f32_at(depth, stride, x, y));
+    const int layered = plan->layer_count != 0; /* most plans: no call a tap */
+    float base = *ambs__f32_at(depth, stride, x, y);
     float ambient = 1.0f;
     int i, first = ambs__subset(plan, x, y);
+    if (layered) base = ambs__layer_depth(plan, base);
     for (i = first; i < first + plan->count; ++i) {
         int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
         int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
-        float diff = (ambs__layer_depth(plan, *ambs__f32_at(depth, stride, sx, sy)) - base) * plan->depth_scale;
+        float tap = *ambs__f32_at(depth, stride, sx, sy);
+        float diff = ((layered ? ambs__layer_depth(plan, tap) : tap) - base) * plan->depth_scale;
         if (diff < plan->cutoff && diff > plan->threshold) ambient -= (plan->cutoff - diff) * plan->tap_weight;
     }
     return ambient < 0.0f ? 0.0f : (ambient > 1.0f ? 1.0f : ambient);
