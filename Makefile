@@ -52,6 +52,9 @@ $(foreach d,tests examples,$(eval $(call program_rules,vg/,$(d),$$(VGFLAGS))))
 $(B)/aarch64/test_cpu: tests/test_cpu.c $(DEPS)
 	@mkdir -p $(@D)
 	aarch64-linux-gnu-gcc $(CFLAGS) -DAMBS_TEST_EXPECT_PATH='"neon"' $(WARN) $< -o $@ -lm
+$(B)/armv7/test_cpu: tests/test_cpu.c $(DEPS)
+	@mkdir -p $(@D)
+	arm-linux-gnueabihf-gcc $(CFLAGS) -mfpu=neon -DAMBS_TEST_EXPECT_PATH='"neon"' $(WARN) $< -o $@ -lm
 
 # emscripten: the CPU tests as wasm for node (plain, and with SIMD128), the
 # GL tests and the demo page for a browser's WebGL2. NODE_PATH lets Debian's
@@ -127,6 +130,7 @@ CHECK_SUITES := \
     "test_gl_valgrind|egl valgrind|$(SUB) $(B)/vg/test_gl && AMBS_TEST_QUICK=1 MESA_SHADER_CACHE_DISABLE=true $(VALGRIND) --keep-debuginfo=yes --suppressions=tests/valgrind.supp $(B)/vg/test_gl test_gl_valgrind" \
     "test_fuzz|libfuzzer sanitizers|sh tests/test_fuzz.sh $(B) 10" \
     "test_cpu_aarch64|aarch64|$(SUB) $(B)/aarch64/test_cpu && qemu-aarch64 -L /usr/aarch64-linux-gnu $(B)/aarch64/test_cpu test_cpu_aarch64" \
+    "test_cpu_armv7|armv7|$(SUB) $(B)/armv7/test_cpu && qemu-arm -L /usr/arm-linux-gnueabihf $(B)/armv7/test_cpu test_cpu_armv7" \
     "gl_demo_builds|glfw|$(SUB) $(B)/gl_demo && echo 'gl_demo_builds: 1 passed, 0 failed'" \
     "test_game|glfw xvfb|$(SUB) $(B)/game && sh tests/test_game.sh $(B)/game" \
     "test_readme_windowed|glfw sdl2|sh tests/test_readme.sh windowed" \

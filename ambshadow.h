@@ -381,8 +381,10 @@
    With every tap counted that equals the plain blur.
    ambs_blur_u8 and its _rows passes are the fast path (unclamped interior
    taps; the SIMD layer's kernel for the plain blur, the two taps of equal
-   weight added first; for the depth-aware blur the same kernel, with the
-   scalar pixel only where a tap lies across a depth edge),
+   weight added first; for the depth-aware blur the same kernel, and where
+   a block's taps span more depths than the tolerance the same kernel over
+   the kept taps and their weights, with the division above per lane, in
+   floats made exact by one integer step),
    ambs_blur_u8_reference the transcription above, held to the same bytes
    by the tests.
 
@@ -1712,6 +1714,12 @@ typedef __m128 ambs__s2_MF;
 #define ambs__s2_subf_where(a, m, t) _mm_sub_ps(a, _mm_and_ps(t, m))
 #define ambs__s2_maskf(p) _mm_loadu_ps((const float *)(const void *)(p)) /* 32-bit lanes of all-ones / 0 */
 #define ambs__s2_self(m, a, b) _mm_or_ps(_mm_andnot_ps(m, a), _mm_and_ps(m, b))
+/* 32-bit lanes to floats and back (truncating), for the depth-aware division */
+#define ambs__s2_i2f(v) _mm_cvtepi32_ps(v)
+#define ambs__s2_f2i(v) _mm_cvttps_epi32(v)
+#define ambs__s2_addf(a, b) _mm_add_ps(a, b)
+#define ambs__s2_divf(a, b) _mm_div_ps(a, b)
+#define ambs__s2_gtf(a, b) _mm_cmpgt_ps(a, b)
 #if AMBS__AVX2 != 1
 /* 4 bytes, each repeated 4 times (one ambient byte per RGBA pixel) */
 static __m128i ambs__s2_spread(const unsigned char *p)
@@ -1790,6 +1798,11 @@ typedef __m256 ambs__a2_MF;
 #define ambs__a2_subf_where(a, m, t) _mm256_sub_ps(a, _mm256_and_ps(t, m))
 #define ambs__a2_maskf(p) _mm256_loadu_ps((const float *)(const void *)(p))
 #define ambs__a2_self(m, a, b) _mm256_blendv_ps(a, b, m)
+#define ambs__a2_i2f(v) _mm256_cvtepi32_ps(v)
+#define ambs__a2_f2i(v) _mm256_cvttps_epi32(v)
+#define ambs__a2_addf(a, b) _mm256_add_ps(a, b)
+#define ambs__a2_divf(a, b) _mm256_div_ps(a, b)
+#define ambs__a2_gtf(a, b) _mm256_cmp_ps(a, b, _CMP_GT_OQ)
 #if AMBS__AVX512 != 1
 /* 8 bytes, each repeated 4 times */
 static AMBS__A2_ATTR __m256i ambs__a2_spread(const unsigned char *p)
@@ -1872,6 +1885,11 @@ typedef __mmask16 ambs__a5_MF;
 #define ambs__a5_subf_where(a, m, t) _mm512_mask_sub_ps(a, m, a, t)
 #define ambs__a5_maskf(p) _mm512_test_epi32_mask(_mm512_loadu_si512(p), _mm512_loadu_si512(p))
 #define ambs__a5_self(m, a, b) _mm512_mask_blend_ps(m, a, b)
+#define ambs__a5_i2f(v) _mm512_maskz_cvtepi32_ps((__mmask16)-1, v)
+#define ambs__a5_f2i(v) _mm512_maskz_cvttps_epi32((__mmask16)-1, v)
+#define ambs__a5_addf(a, b) _mm512_add_ps(a, b)
+#define ambs__a5_divf(a, b) _mm512_maskz_div_ps((__mmask16)-1, a, b)
+#define ambs__a5_gtf(a, b) _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ)
 /* 16 bytes, each repeated 4 times: every 128-bit lane holds them all, and
    lane l takes bytes 4l .. 4l + 3 */
 static AMBS__A5_ATTR __m512i ambs__a5_spread(const unsigned char *p)
@@ -1952,6 +1970,17 @@ static uint16x8_t ambs__ne_alpha16(uint16x8_t v)
 }
 #ifdef __aarch64__ /* ARMv7's NEON flushes denormal floats to zero: no float kernel there */
 #define AMBS__NEON_F32 1
+#define ambs__ne_divf(a, b) vdivq_f32(a, b)
+#else /* ARMv7 has no division: the reciprocal's estimate and two Newton steps (near 2^-22; the
+         blur's division, the one user, needs an error below 2^-9) */
+static float32x4_t ambs__ne_divf(float32x4_t a, float32x4_t b)
+{
+    float32x4_t r = vrecpeq_f32(b);
+    r = vmulq_f32(r, vrecpsq_f32(b, r));
+    r = vmulq_f32(r, vrecpsq_f32(b, r));
+    return vmulq_f32(a, r);
+}
+#endif
 typedef float32x4_t ambs__ne_VF;
 typedef uint32x4_t ambs__ne_MF;
 #define ambs__ne_loadf(p) vld1q_f32(p)
@@ -1965,7 +1994,10 @@ typedef uint32x4_t ambs__ne_MF;
 #define ambs__ne_subf_where(a, m, t) vsubq_f32(a, vreinterpretq_f32_u32(vandq_u32(vreinterpretq_u32_f32(t), m)))
 #define ambs__ne_maskf(p) vld1q_u32((const uint32_t *)(const void *)(p))
 #define ambs__ne_self(m, a, b) vbslq_f32(m, b, a)
-#endif
+#define ambs__ne_i2f(v) vcvtq_f32_s32(vreinterpretq_s32_u32(v))
+#define ambs__ne_f2i(v) vreinterpretq_u32_s32(vcvtq_s32_f32(v))
+#define ambs__ne_addf(a, b) vaddq_f32(a, b)
+#define ambs__ne_gtf(a, b) vcgtq_f32(a, b)
 static uint8x16_t ambs__ne_spread(const unsigned char *p)
 {
     static const uint8_t lo[8] = {0, 0, 0, 0, 1, 1, 1, 1}, hi[8] = {2, 2, 2, 2, 3, 3, 3, 3};
@@ -2042,6 +2074,11 @@ typedef v128_t ambs__wa_MF;
 #define ambs__wa_subf_where(a, m, t) wasm_f32x4_sub(a, wasm_v128_and(t, m))
 #define ambs__wa_maskf(p) wasm_v128_load(p)
 #define ambs__wa_self(m, a, b) wasm_v128_bitselect(b, a, m)
+#define ambs__wa_i2f(v) wasm_f32x4_convert_i32x4(v)
+#define ambs__wa_f2i(v) wasm_i32x4_trunc_sat_f32x4(v)
+#define ambs__wa_addf(a, b) wasm_f32x4_add(a, b)
+#define ambs__wa_divf(a, b) wasm_f32x4_div(a, b)
+#define ambs__wa_gtf(a, b) wasm_f32x4_gt(a, b)
 static v128_t ambs__wa_spread(const unsigned char *p)
 {
     int v;
@@ -2507,20 +2544,17 @@ typedef struct ambs__blur_k {
     int terms, madd, weight[2 * AMBS_MAX_BLUR_RADIUS + 2];
     int pair[AMBS_MAX_BLUR_RADIUS + 1];
     ptrdiff_t tap[2 * AMBS_MAX_BLUR_RADIUS + 2], twin[2 * AMBS_MAX_BLUR_RADIUS + 2]; /* -1: none */
-    /* depth-aware: the depth taps, and what the scalar pixel needs */
-    const ambs_blur_plan *plan;
+    /* depth-aware: where each term's depth taps are */
+    ptrdiff_t dtap[2 * AMBS_MAX_BLUR_RADIUS + 2], dtwin[2 * AMBS_MAX_BLUR_RADIUS + 2];
     ptrdiff_t step, dstep;
-    int tolerance;
+    int radius, tolerance;
 } ambs__blur_k;
-
-static int ambs__blur_tap_interior(const ambs_blur_plan *plan, const unsigned char *v,
-                                   ptrdiff_t vstep, const unsigned char *d, ptrdiff_t dstep);
 
 static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int symmetric, ptrdiff_t step,
                               ptrdiff_t dstep)
 {
     int r = plan->radius, t;
-    k->plan = plan;
+    k->radius = r;
     k->step = step;
     k->dstep = dstep;
     k->tolerance = plan->tolerance_levels;
@@ -2530,40 +2564,81 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
         k->weight[t] = plan->weight[t];
         k->tap[t] = t * step;
         k->twin[t] = symmetric && t < r ? (2 * r - t) * step : -1;
+        k->dtap[t] = t * dstep;
+        k->dtwin[t] = symmetric && t < r ? (2 * r - t) * dstep : -1;
         k->madd &= plan->weight[t] < 32768;
     }
     k->weight[k->terms] = 0; /* an odd count pairs the last term with nothing */
     k->tap[k->terms] = 0; /* tap 0, weight 0 */
+    k->dtap[k->terms] = 0;
     k->twin[k->terms] = -1;
     for (t = 0; t < k->terms; t += 2)
         k->pair[t / 2] = (int)((unsigned)k->weight[t] | ((unsigned)k->weight[t + 1] << 16));
 }
 
 #define AMBS__BLUR_KERNEL(P)                                                                          \
-    /* term t of the block at p, both halves of its lanes widened */                                  \
+    /* term t of the block at p, both halves of its lanes widened; with dp                          \
+       (depth-aware, a block across a depth edge) only the taps within the                          \
+       tolerance of the centre depth c, and in *mlo, *mhi how many (0..2) */                        \
     static AMBS__##P##_ATTR void ambs__##P##_blur_term(const ambs__blur_k *k, const unsigned char *p, int t, \
-                                                       ambs__##P##_V16 *lo, ambs__##P##_V16 *hi)     \
+        const unsigned char *dp, ambs__##P##_V8 c, ambs__##P##_V16 *lo, ambs__##P##_V16 *hi,        \
+        ambs__##P##_V16 *mlo, ambs__##P##_V16 *mhi)                                                  \
     {                                                                                                 \
-        ambs__##P##_V8 v = ambs__##P##_load(p + k->tap[t]);                                           \
-        *lo = ambs__##P##_lo16(v);                                                                    \
-        *hi = ambs__##P##_hi16(v);                                                                    \
-        if (k->twin[t] >= 0) {                                                                        \
-            ambs__##P##_V8 u = ambs__##P##_load(p + k->twin[t]);                                      \
-            *lo = ambs__##P##_add16(*lo, ambs__##P##_lo16(u));                                        \
-            *hi = ambs__##P##_add16(*hi, ambs__##P##_hi16(u));                                        \
+        ambs__##P##_V8 v = ambs__##P##_load(p + k->tap[t]), u, m = ambs__##P##_zero();                \
+        if (dp) {                                                                                     \
+            ambs__##P##_V8 d = ambs__##P##_load(dp + k->dtap[t]);                                     \
+            ambs__##P##_M keep = ambs__##P##_le8(                                                     \
+                ambs__##P##_max_u8(ambs__##P##_subs_u8(d, c), ambs__##P##_subs_u8(c, d)), ambs__##P##_splat8(k->tolerance)); \
+            v = ambs__##P##_add_where(ambs__##P##_zero(), keep, v);                                   \
+            m = ambs__##P##_add_where(m, keep, ambs__##P##_splat8(1));                                \
         }                                                                                             \
+        if (k->twin[t] >= 0) {                                                                        \
+            u = ambs__##P##_load(p + k->twin[t]);                                                     \
+            if (dp) {                                                                                 \
+                ambs__##P##_V8 d = ambs__##P##_load(dp + k->dtwin[t]);                                \
+                ambs__##P##_M keep = ambs__##P##_le8(                                                 \
+                    ambs__##P##_max_u8(ambs__##P##_subs_u8(d, c), ambs__##P##_subs_u8(c, d)), ambs__##P##_splat8(k->tolerance)); \
+                u = ambs__##P##_add_where(ambs__##P##_zero(), keep, u);                               \
+                m = ambs__##P##_add_where(m, keep, ambs__##P##_splat8(1));                            \
+            }                                                                                         \
+            *lo = ambs__##P##_add16(ambs__##P##_lo16(v), ambs__##P##_lo16(u));                        \
+            *hi = ambs__##P##_add16(ambs__##P##_hi16(v), ambs__##P##_hi16(u));                        \
+        } else {                                                                                      \
+            *lo = ambs__##P##_lo16(v);                                                                \
+            *hi = ambs__##P##_hi16(v);                                                                \
+        }                                                                                             \
+        *mlo = ambs__##P##_lo16(m);                                                                   \
+        *mhi = ambs__##P##_hi16(m);                                                                   \
+    }                                                                                                 \
+    /* (2 s + q) / (2 q) per lane, exactly (the depth-aware rounding; s <=                          \
+       255 q, 0 < q <= 65536): e = trunc(s / q + 1/2) in floats is the                              \
+       quotient or one off (s and q are exact, the error below 2^-15), and                          \
+       e q - s, 2 (e q - s) and the tests on them are exact integers below                          \
+       2^25, so one step either way makes it exact */                                               \
+    static AMBS__##P##_ATTR ambs__##P##_V32 ambs__##P##_blur_divide(ambs__##P##_V32 s, ambs__##P##_V32 q) \
+    {                                                                                                 \
+        const ambs__##P##_VF sf = ambs__##P##_i2f(s), qf = ambs__##P##_i2f(q), one = ambs__##P##_splatf(1.0f); \
+        ambs__##P##_VF e = ambs__##P##_i2f(ambs__##P##_f2i(                                           \
+            ambs__##P##_addf(ambs__##P##_divf(sf, qf), ambs__##P##_splatf(0.5f))));                   \
+        ambs__##P##_VF err = ambs__##P##_subf(ambs__##P##_mulf(e, qf), sf);                          \
+        err = ambs__##P##_addf(err, err);                                                             \
+        e = ambs__##P##_subf_where(e, ambs__##P##_gtf(err, qf), one); /* 2 (e q - s) > q: one less */ \
+        e = ambs__##P##_subf_where(e, ambs__##P##_gtf(ambs__##P##_subf(one, qf), err),                \
+                                   ambs__##P##_splatf(-1.0f)); /* 2 (e q - s) <= -q: one more */     \
+        return ambs__##P##_f2i(e);                                                                    \
     }                                                                                                 \
     static AMBS__##P##_ATTR int ambs__##P##_blur_span(const ambs__blur_k *k, const unsigned char *first, \
         ptrdiff_t span, int x, int x1, unsigned char *out, const unsigned char *dfirst)               \
     {                                                                                                 \
-        unsigned char crossing[AMBS__##P##_LANES];                                                   \
-        int flat = 1, block = 0, t, j, edge = 0;                                                      \
+        int flat = 1, block = 0, t;                                                                   \
         const int start = x;                                                                          \
         for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                             \
             AMBS__LAST_BLOCK(AMBS__##P##_LANES, start, x, x1);                                        \
-            const unsigned char *p = first + x;                                                       \
+            const unsigned char *p = first + x, *dp = NULL;                                           \
             ambs__##P##_V32 a0 = ambs__##P##_splat32(32768), a1 = a0, a2 = a0, a3 = a0;              \
-            ambs__##P##_V16 lo, hi, lo2, hi2;                                                         \
+            ambs__##P##_V32 q0 = ambs__##P##_splat32(0), q1 = q0, q2 = q0, q3 = q0;                  \
+            ambs__##P##_V16 lo, hi, lo2, hi2, mlo, mhi, mlo2, mhi2;                                   \
+            ambs__##P##_V8 c = ambs__##P##_zero();                                                    \
             if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */           \
                 ambs__##P##_V8 m = ambs__##P##_load(p);                                               \
                 ptrdiff_t o;                                                                          \
@@ -2575,49 +2650,81 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
                     continue;                                                                         \
                 }                                                                                     \
             }                                                                                         \
-            if (dfirst) { /* depth-aware: the lanes with a tap across a depth edge (beyond the      \
-                             tolerance), to redo below; the others are the plain blur's */            \
-                const unsigned char *dp = dfirst + x;                                                 \
-                const ambs__##P##_V8 c = ambs__##P##_load(dp + k->plan->radius * k->dstep);           \
-                const ambs__##P##_V8 tol = ambs__##P##_splat8(k->tolerance);                          \
-                ambs__##P##_V8 over = ambs__##P##_zero();                                             \
-                for (t = 0; t <= 2 * k->plan->radius; ++t) {                                          \
-                    ambs__##P##_V8 d = ambs__##P##_load(dp + t * k->dstep);                           \
-                    ambs__##P##_V8 ad = ambs__##P##_max_u8(ambs__##P##_subs_u8(d, c), ambs__##P##_subs_u8(c, d)); \
-                    over = ambs__##P##_max_u8(over, ambs__##P##_subs_u8(ad, tol));                    \
+            if (dfirst) { /* depth-aware: a block whose lanes' taps span more depths than the       \
+                             tolerance (so that a tap may lie across an edge) sums only the taps     \
+                             within it of the centre; the others are the plain blur */               \
+                ambs__##P##_V8 dmin = ambs__##P##_load(dfirst + x), dmax = dmin, spread;              \
+                int limit = k->tolerance;                                                             \
+                if (k->dstep == 1) { /* taps side by side: the depths the block reads (a few loads,    \
+                                        not one a tap), each within tol / 2 of the first */          \
+                    const ambs__##P##_V8 d0 = ambs__##P##_splat8(dfirst[x]);                          \
+                    ptrdiff_t o;                                                                      \
+                    for (o = AMBS__##P##_LANES; o < 2 * k->radius; o += AMBS__##P##_LANES) {          \
+                        dmin = ambs__##P##_min_u8(dmin, ambs__##P##_load(dfirst + x + o));            \
+                        dmax = ambs__##P##_max_u8(dmax, ambs__##P##_load(dfirst + x + o));            \
+                    }                                                                                 \
+                    dmin = ambs__##P##_min_u8(dmin, ambs__##P##_load(dfirst + x + 2 * k->radius));    \
+                    dmax = ambs__##P##_max_u8(dmax, ambs__##P##_load(dfirst + x + 2 * k->radius));    \
+                    spread = ambs__##P##_max_u8(ambs__##P##_subs_u8(dmax, d0), ambs__##P##_subs_u8(d0, dmin)); \
+                    limit /= 2;                                                                       \
+                } else { /* one row a tap: each lane's depths within tol of each other */             \
+                    for (t = 1; t <= 2 * k->radius; ++t) {                                            \
+                        ambs__##P##_V8 d = ambs__##P##_load(dfirst + x + t * k->dstep);               \
+                        dmin = ambs__##P##_min_u8(dmin, d);                                           \
+                        dmax = ambs__##P##_max_u8(dmax, d);                                           \
+                    }                                                                                 \
+                    spread = ambs__##P##_subs_u8(dmax, dmin);                                         \
                 }                                                                                     \
-                edge = !ambs__##P##_allzero(over);                                                    \
-                if (edge) ambs__##P##_store(crossing, over);                                          \
+                if (!ambs__##P##_allzero(ambs__##P##_subs_u8(spread, ambs__##P##_splat8(limit)))) {   \
+                    c = ambs__##P##_load(dfirst + x + k->dtap[k->radius]);                            \
+                    dp = dfirst + x;                                                                  \
+                    a0 = a1 = a2 = a3 = q0;                                                           \
+                }                                                                                     \
             }                                                                                         \
             if (k->madd)                                                                              \
                 for (t = 0; t < k->terms; t += 2) {                                                   \
                     const ambs__##P##_V32 w = ambs__##P##_splat32(k->pair[t / 2]);                    \
-                    ambs__##P##_blur_term(k, p, t, &lo, &hi);                                         \
-                    ambs__##P##_blur_term(k, p, t + 1, &lo2, &hi2);                                   \
-                    if (t + 1 == k->terms) lo2 = hi2 = ambs__##P##_splat16(0);                        \
+                    ambs__##P##_blur_term(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);                      \
+                    ambs__##P##_blur_term(k, p, t + 1, dp, c, &lo2, &hi2, &mlo2, &mhi2);              \
                     a0 = ambs__##P##_add32(a0, ambs__##P##_madd16(ambs__##P##_zip16_lo(lo, lo2), w)); \
                     a1 = ambs__##P##_add32(a1, ambs__##P##_madd16(ambs__##P##_zip16_hi(lo, lo2), w)); \
                     a2 = ambs__##P##_add32(a2, ambs__##P##_madd16(ambs__##P##_zip16_lo(hi, hi2), w)); \
                     a3 = ambs__##P##_add32(a3, ambs__##P##_madd16(ambs__##P##_zip16_hi(hi, hi2), w)); \
+                    if (dp) {                                                                         \
+                        q0 = ambs__##P##_add32(q0, ambs__##P##_madd16(ambs__##P##_zip16_lo(mlo, mlo2), w)); \
+                        q1 = ambs__##P##_add32(q1, ambs__##P##_madd16(ambs__##P##_zip16_hi(mlo, mlo2), w)); \
+                        q2 = ambs__##P##_add32(q2, ambs__##P##_madd16(ambs__##P##_zip16_lo(mhi, mhi2), w)); \
+                        q3 = ambs__##P##_add32(q3, ambs__##P##_madd16(ambs__##P##_zip16_hi(mhi, mhi2), w)); \
+                    }                                                                                 \
                 }                                                                                     \
             else                                                                                      \
                 for (t = 0; t < k->terms; ++t) {                                                      \
                     const ambs__##P##_V16 w = ambs__##P##_splat16(k->weight[t]);                      \
-                    ambs__##P##_blur_term(k, p, t, &lo, &hi);                                         \
+                    ambs__##P##_blur_term(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);                      \
                     a0 = ambs__##P##_add32(a0, ambs__##P##_mulw_lo(lo, w));                           \
                     a1 = ambs__##P##_add32(a1, ambs__##P##_mulw_hi(lo, w));                           \
                     a2 = ambs__##P##_add32(a2, ambs__##P##_mulw_lo(hi, w));                           \
                     a3 = ambs__##P##_add32(a3, ambs__##P##_mulw_hi(hi, w));                           \
+                    if (dp) {                                                                         \
+                        q0 = ambs__##P##_add32(q0, ambs__##P##_mulw_lo(mlo, w));                      \
+                        q1 = ambs__##P##_add32(q1, ambs__##P##_mulw_hi(mlo, w));                      \
+                        q2 = ambs__##P##_add32(q2, ambs__##P##_mulw_lo(mhi, w));                      \
+                        q3 = ambs__##P##_add32(q3, ambs__##P##_mulw_hi(mhi, w));                      \
+                    }                                                                                 \
                 }                                                                                     \
-            ambs__##P##_store(out + x, ambs__##P##_pack16(                                            \
-                ambs__##P##_pack32(ambs__##P##_shr32_16(a0), ambs__##P##_shr32_16(a1)),                \
-                ambs__##P##_pack32(ambs__##P##_shr32_16(a2), ambs__##P##_shr32_16(a3))));              \
-            if (edge) /* the pixels whose taps cross an edge: the scalar pixel */                     \
-                for (j = 0; j < AMBS__##P##_LANES; ++j)                                               \
-                    if (crossing[j])                                                                  \
-                        out[x + j] = (unsigned char)ambs__blur_tap_interior(                          \
-                            k->plan, p + k->plan->radius * k->step + j, k->step,                      \
-                            dfirst + x + k->plan->radius * k->dstep + j, k->dstep);                   \
+            if (dp) { /* sums of the kept taps (a) and of their weights (q) */                        \
+                a0 = ambs__##P##_blur_divide(a0, q0);                                                 \
+                a1 = ambs__##P##_blur_divide(a1, q1);                                                 \
+                a2 = ambs__##P##_blur_divide(a2, q2);                                                 \
+                a3 = ambs__##P##_blur_divide(a3, q3);                                                 \
+            } else {                                                                                  \
+                a0 = ambs__##P##_shr32_16(a0);                                                        \
+                a1 = ambs__##P##_shr32_16(a1);                                                        \
+                a2 = ambs__##P##_shr32_16(a2);                                                        \
+                a3 = ambs__##P##_shr32_16(a3);                                                        \
+            }                                                                                         \
+            ambs__##P##_store(out + x, ambs__##P##_pack16(ambs__##P##_pack32(a0, a1),                 \
+                                                          ambs__##P##_pack32(a2, a3)));                \
         }                                                                                             \
         return x;                                                                                     \
     }
@@ -3285,9 +3392,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     /* while every weight fits 16 bits: the one plan left with a weight of
        65536 has it off the centre (a caller's plan that shifts the image by
        whole pixels, all other weights 0), which the kernel's 16-bit weights
-       cannot hold and no plan_init makes; the scalar pixel takes it. A
-       depth-aware plan's kernel takes the plain blur's path where no tap
-       crosses an edge */
+       cannot hold and no plan_init makes; the scalar pixel takes it */
     simd = !reference;
     for (x = 0; x <= 2 * r; ++x) {
         simd &= plan->weight[x] < 65536;

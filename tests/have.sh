@@ -42,6 +42,11 @@ case $1 in
         has qemu-aarch64 && aarch64-linux-gnu-gcc "$b/a64.c" -o "$b/a64" >/dev/null 2>&1 &&
             qemu-aarch64 -L /usr/aarch64-linux-gnu "$b/a64" ||
             missing "gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user" ;;
+    armv7)  # 32-bit ARM (NEON without AArch64's float division) cross build run under qemu-user
+        printf 'int main(void){return 0;}\n' >"$b/a32.c"
+        has qemu-arm && arm-linux-gnueabihf-gcc "$b/a32.c" -o "$b/a32" >/dev/null 2>&1 &&
+            qemu-arm -L /usr/arm-linux-gnueabihf "$b/a32" ||
+            missing "gcc-arm-linux-gnueabihf libc6-dev-armhf-cross qemu-user" ;;
     emscripten)  # emcc, and node to run what it builds
         printf 'int main(void){return 0;}\n' >"$b/em.c"
         has node && NODE_PATH=/usr/share/nodejs emcc "$b/em.c" -o "$b/em.js" >/dev/null 2>&1 || missing "emscripten nodejs" ;;

@@ -1471,6 +1471,53 @@ static void test_blur_fast_matches_reference(void)
     CHECK_EQ_INT(bad, 0);
 }
 
+/* The depth-aware blur's vector path sums only the kept taps and divides
+   per lane: held to the reference where that is hardest. Depths from a
+   few levels (long runs and sharp edges) to noise, tolerances 0..255,
+   the plans plan_init makes (symmetric; sigma 0.5 has a centre weight
+   above 32768) and caller-made ones (asymmetric, weights of 0, a tiny
+   centre so that the kept weights sum to almost nothing), values 0 and
+   255 in runs (the flat-block exit) and noise; rows wider than a 64-lane
+   block, with a stride. */
+static void test_blur_depth_aware_hard(void)
+{
+    enum { W = 203, H = 37, S = 211 };
+    static unsigned char src[S * H], depth[S * H], tmp[S * H], fast[S * H], ref[S * H];
+    static const float sigmas[] = {0.5f, 1.0f, 2.0f, 4.5f};
+    static const int tolerances[] = {0, 1, 5, 40, 254, 255}, level_counts[] = {2, 5, 256, 256};
+    int trial, i, bad = 0;
+    for (trial = 0; trial < 48; ++trial) {
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_blur_plan plan;
+        int kind = trial % 4, levels = level_counts[trial / 12 % 4];
+        bp.sigma = sigmas[trial % 4];
+        bp.depth_aware = 1;
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        plan.tolerance_levels = tolerances[trial % 6];
+        if (trial % 3 == 2) { /* a caller's plan: asymmetric, some weights 0, a centre of 1 */
+            int k, sum = 0, r = plan.radius;
+            for (k = 0; k <= 2 * r; ++k) {
+                plan.weight[k] = k == r ? 1 : (int)(hash2((unsigned)trial, (unsigned)k) % 3 == 0 ? 0 : hash2((unsigned)k, (unsigned)trial) % 9000);
+                sum += plan.weight[k];
+            }
+            plan.weight[0] += 65536 - sum; /* may pass 32768: the widening path */
+            if (plan.weight[0] < 0 || plan.weight[0] > 65535) continue;
+        }
+        for (i = 0; i < S * H; ++i) {
+            unsigned hsh = hash2((unsigned)i, (unsigned)trial + 77u);
+            int x = i % S, y = i / S;
+            depth[i] = (unsigned char)(levels == 256 && kind < 2 ? (int)(hsh >> 8 & 255) : (x / 9 + y / 5) % levels * (255 / (levels - 1)));
+            src[i] = (unsigned char)((x / 70 + trial) % 3 == 0 ? 255 : (x / 70 + trial) % 3 == 1 ? 0 : (int)(hsh >> 16 & 255));
+        }
+        memset(fast, 7, sizeof fast);
+        memset(ref, 9, sizeof ref);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, H, S, depth, S, tmp, S, ref, S), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, S, depth, S, tmp, S, fast, S), AMBS_OK);
+        for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
+    }
+    CHECK_EQ_INT(bad, 0);
+}
+
 /* ---- composite ------------------------------------------------------------------------ */
 
 static void test_composite_rounding_exhaustive(void)
@@ -2275,6 +2322,7 @@ int main(int argc, char **argv)
     TEST(test_blur_strides);
     TEST(test_blur_fast_matches_reference);
     TEST(test_blur_ties_round_up);
+    TEST(test_blur_depth_aware_hard);
     TEST(test_composite_rounding_exhaustive);
     TEST(test_composite_strength_tint);
     TEST(test_composite_formula);
