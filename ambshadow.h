@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.9 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.10 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -100,8 +100,10 @@
    bytes as the same layers 4 apart, on every path of the ambient pass.
    Two passes still read your map's raw levels, not layers: a half-
    resolution plan's upsample picks the candidate of nearest raw depth,
-   and the depth-aware blur's tolerance is in raw levels (set it for your
-   gaps: 0.01 is 2 levels). ambs_depth_layers reads a map's own layer set. Raise cutoff to let farther layers cast; raise
+   and the depth-aware blur's tolerance is in raw levels (0.01 is 2
+   levels: with a layer table whose layers lie that close, set
+   depth_tolerance below the smallest gap, 0 for a map of listed depths
+   only, or two layers blur as one). ambs_depth_layers reads a map's own layer set. Raise cutoff to let farther layers cast; raise
    threshold so that near-equal depths do not shade.
 
    Quality. The seed's 16 fixed points are one estimate of an average over
@@ -110,15 +112,16 @@
    time and its error against it (the seed's own set: about 5 levels mean
    error over the shaded pixels after the blur, on the 1080p scene). The
    levels (AMBS_QUALITIES, ambs_quality_apply):
-     SEED    the seed's points, the defaults: its look exactly.
+     SEED    the seed's points, the defaults: its look exactly, halos
+             included (the plain blur darkens a caster's own edge).
      LOW     4 taps a pixel, interleaved, box blur: a quarter of the
-             taps, a third of SEED's error. Handhelds, 4K on weak GPUs.
-     MEDIUM  the same 4 taps, the Gaussian: a quarter of SEED's error.
-     HIGH    8 taps interleaved from 32 points: a sixth of its error.
-     ULTRA   16 taps interleaved from 64 points: SEED's taps, a twelfth
-             of its error.
-   (Errors of the 1920x1080 scene after the blur; each level is on the
-   measured front of speed against error; docs/bench.md has all.) The
+             taps. Handhelds, 4K on weak GPUs.
+     MEDIUM  the same 4 taps, the Gaussian.
+     HIGH    8 taps interleaved from 32 points.
+     ULTRA   16 taps interleaved from 64 points: SEED's taps.
+   LOW..ULTRA blur depth-aware (depth_tolerance 0.01): no halo.
+   docs/bench.md has every level's time, error (against the converged
+   reference blurred the same way) and halo, measured. The
    interleaved levels need the blur: with sigma 0 take the 16-point
    spiral instead (ambs_sample_set(16): the seed's cost, a third of its
    raw error).
@@ -445,6 +448,9 @@
    ======================================================================
    9. REVISIONS
    ======================================================================
+     0.10 (2026-12-15) LOW..ULTRA blur depth-aware: no halo (their bytes
+                       change; SEED's do not). The depth-aware blur's blocks
+                       across an edge in the vector kernel (no scalar pixel).
      0.9 (2026-12-15)  Layer tables (ambs_ambient_params.layers: a game's
                        own layer depths, the seed's look), ambs_depth_layers,
                        AMBS_ERR_BAD_LAYERS. Plans checked whole
@@ -833,22 +839,25 @@ AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
 /* ---- quality levels -------------------------------------------------- */
 /* Named settings, chosen from docs/bench.md's measured speed against
    error (README: which to pick when). SEED is the seed's own 16 points:
-   exactly the defaults. */
+   exactly the defaults. LOW..ULTRA blur depth-aware: no halo (a shadow
+   never bleeds onto its own caster, nor onto a layer nothing is nearer
+   than). */
 /*  X(NAME, name, taps a pixel, sample set (0: the seed's), interleave,
-      half_resolution, blur shape, what it is)                             */
+      half_resolution, blur shape, depth-aware blur, what it is)           */
 #define AMBS_QUALITIES(X)                                                                  \
-    X(SEED, "seed", 16, 0, 0, 0, AMBS_BLUR_GAUSSIAN, "the seed's 16 Poisson points (the defaults)") \
-    X(LOW, "low", 4, 16, 1, 0, AMBS_BLUR_BOX, "4 taps a pixel, 4 subsets of the 16-point spiral, box blur") \
-    X(MEDIUM, "medium", 4, 16, 1, 0, AMBS_BLUR_GAUSSIAN, "4 taps a pixel, 4 subsets of the 16-point spiral") \
-    X(HIGH, "high", 8, 32, 1, 0, AMBS_BLUR_GAUSSIAN, "8 taps a pixel, 4 subsets of the 32-point spiral") \
-    X(ULTRA, "ultra", 16, 64, 1, 0, AMBS_BLUR_GAUSSIAN, "16 taps a pixel, 4 subsets of the 64-point spiral")
-#define AMBS__QUALITY_ENUM(NAME, name, taps, set, il, half, shape, what) AMBS_QUALITY_##NAME,
+    X(SEED, "seed", 16, 0, 0, 0, AMBS_BLUR_GAUSSIAN, 0, "the seed's 16 Poisson points (the defaults)") \
+    X(LOW, "low", 4, 16, 1, 0, AMBS_BLUR_BOX, 1, "4 taps a pixel, 4 subsets of the 16-point spiral, box blur, no halo") \
+    X(MEDIUM, "medium", 4, 16, 1, 0, AMBS_BLUR_GAUSSIAN, 1, "4 taps a pixel, 4 subsets of the 16-point spiral, no halo") \
+    X(HIGH, "high", 8, 32, 1, 0, AMBS_BLUR_GAUSSIAN, 1, "8 taps a pixel, 4 subsets of the 32-point spiral, no halo") \
+    X(ULTRA, "ultra", 16, 64, 1, 0, AMBS_BLUR_GAUSSIAN, 1, "16 taps a pixel, 4 subsets of the 64-point spiral, no halo")
+#define AMBS__QUALITY_ENUM(NAME, name, taps, set, il, half, shape, aware, what) AMBS_QUALITY_##NAME,
 typedef enum ambs_quality { AMBS_QUALITIES(AMBS__QUALITY_ENUM) AMBS_QUALITY_COUNT } ambs_quality;
 #undef AMBS__QUALITY_ENUM
 
-/* Sets the sample set, interleave, resolution and blur shape of level q in
-   the params you have filled (geometry, threshold, cutoff, spacing, sigma
-   untouched); either pointer may be NULL. AMBS_ERR_BAD_ARGUMENT for an
+/* Sets the sample set, interleave, resolution, blur shape and depth-aware
+   flag of level q in the params you have filled (geometry, threshold,
+   cutoff, spacing, sigma, depth_tolerance untouched); either pointer may
+   be NULL. AMBS_ERR_BAD_ARGUMENT for an
    unknown q. */
 AMBSHADOW_DEF ambs_result ambs_quality_apply(ambs_quality q, ambs_ambient_params *ambient,
                                              ambs_blur_params *blur);
@@ -1649,6 +1658,15 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
 #endif
 #endif
 
+/* Kept out of line: a rarer path that would crowd the hot loop it sits in. */
+#if defined(_MSC_VER) && !defined(__clang__)
+#define AMBS__NOINLINE __declspec(noinline)
+#elif defined(__GNUC__) || defined(__clang__)
+#define AMBS__NOINLINE __attribute__((noinline))
+#else
+#define AMBS__NOINLINE
+#endif
+
 #ifdef AMBS__SSE2
 typedef __m128i ambs__s2_V8;
 typedef __m128i ambs__s2_M; /* a lane mask: 255 or 0 */
@@ -1718,7 +1736,7 @@ typedef __m128 ambs__s2_MF;
 #define ambs__s2_i2f(v) _mm_cvtepi32_ps(v)
 #define ambs__s2_f2i(v) _mm_cvttps_epi32(v)
 #define ambs__s2_addf(a, b) _mm_add_ps(a, b)
-#define ambs__s2_divf(a, b) _mm_div_ps(a, b)
+#define ambs__s2_recipf(a) _mm_rcp_ps(a) /* 1 / a within 1.5 * 2^-12 */
 #define ambs__s2_gtf(a, b) _mm_cmpgt_ps(a, b)
 #if AMBS__AVX2 != 1
 /* 4 bytes, each repeated 4 times (one ambient byte per RGBA pixel) */
@@ -1801,7 +1819,7 @@ typedef __m256 ambs__a2_MF;
 #define ambs__a2_i2f(v) _mm256_cvtepi32_ps(v)
 #define ambs__a2_f2i(v) _mm256_cvttps_epi32(v)
 #define ambs__a2_addf(a, b) _mm256_add_ps(a, b)
-#define ambs__a2_divf(a, b) _mm256_div_ps(a, b)
+#define ambs__a2_recipf(a) _mm256_rcp_ps(a)
 #define ambs__a2_gtf(a, b) _mm256_cmp_ps(a, b, _CMP_GT_OQ)
 #if AMBS__AVX512 != 1
 /* 8 bytes, each repeated 4 times */
@@ -1888,7 +1906,7 @@ typedef __mmask16 ambs__a5_MF;
 #define ambs__a5_i2f(v) _mm512_maskz_cvtepi32_ps((__mmask16)-1, v)
 #define ambs__a5_f2i(v) _mm512_maskz_cvttps_epi32((__mmask16)-1, v)
 #define ambs__a5_addf(a, b) _mm512_add_ps(a, b)
-#define ambs__a5_divf(a, b) _mm512_maskz_div_ps((__mmask16)-1, a, b)
+#define ambs__a5_recipf(a) _mm512_maskz_rcp14_ps((__mmask16)-1, a) /* within 2^-14 */
 #define ambs__a5_gtf(a, b) _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ)
 /* 16 bytes, each repeated 4 times: every 128-bit lane holds them all, and
    lane l takes bytes 4l .. 4l + 3 */
@@ -1970,17 +1988,13 @@ static uint16x8_t ambs__ne_alpha16(uint16x8_t v)
 }
 #ifdef __aarch64__ /* ARMv7's NEON flushes denormal floats to zero: no float kernel there */
 #define AMBS__NEON_F32 1
-#define ambs__ne_divf(a, b) vdivq_f32(a, b)
-#else /* ARMv7 has no division: the reciprocal's estimate and two Newton steps (near 2^-22; the
-         blur's division, the one user, needs an error below 2^-9) */
-static float32x4_t ambs__ne_divf(float32x4_t a, float32x4_t b)
-{
-    float32x4_t r = vrecpeq_f32(b);
-    r = vmulq_f32(r, vrecpsq_f32(b, r));
-    r = vmulq_f32(r, vrecpsq_f32(b, r));
-    return vmulq_f32(a, r);
-}
 #endif
+/* 1 / a: the estimate (2^-8) and one Newton step, within about 2^-16 */
+static float32x4_t ambs__ne_recipf(float32x4_t a)
+{
+    float32x4_t r = vrecpeq_f32(a);
+    return vmulq_f32(r, vrecpsq_f32(a, r));
+}
 typedef float32x4_t ambs__ne_VF;
 typedef uint32x4_t ambs__ne_MF;
 #define ambs__ne_loadf(p) vld1q_f32(p)
@@ -2077,7 +2091,7 @@ typedef v128_t ambs__wa_MF;
 #define ambs__wa_i2f(v) wasm_f32x4_convert_i32x4(v)
 #define ambs__wa_f2i(v) wasm_i32x4_trunc_sat_f32x4(v)
 #define ambs__wa_addf(a, b) wasm_f32x4_add(a, b)
-#define ambs__wa_divf(a, b) wasm_f32x4_div(a, b)
+#define ambs__wa_recipf(a) wasm_f32x4_div(wasm_f32x4_splat(1.0f), a)
 #define ambs__wa_gtf(a, b) wasm_f32x4_gt(a, b)
 static v128_t ambs__wa_spread(const unsigned char *p)
 {
@@ -2548,13 +2562,26 @@ typedef struct ambs__blur_k {
     ptrdiff_t dtap[2 * AMBS_MAX_BLUR_RADIUS + 2], dtwin[2 * AMBS_MAX_BLUR_RADIUS + 2];
     ptrdiff_t step, dstep;
     int radius, tolerance;
+    struct ambs__blur_runs *runs; /* the vertical depth-aware pass's, else NULL */
 } ambs__blur_k;
+
+/* The vertical depth-aware pass, row after row: for each block of the row
+   (the first AMBS__RUNS), the run of rows [first, last] whose depths there
+   lie, lane by lane, within tolerance / 2 of row first's, so that a block's
+   edge test reads one new row, not 2R + 1: no tap crosses an edge while
+   the run holds the block's whole window. */
+enum { AMBS__RUNS = 512 };
+typedef struct ambs__blur_runs {
+    int row; /* the row being blurred */
+    int first[AMBS__RUNS], last[AMBS__RUNS];
+} ambs__blur_runs;
 
 static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int symmetric, ptrdiff_t step,
                               ptrdiff_t dstep)
 {
     int r = plan->radius, t;
     k->radius = r;
+    k->runs = NULL;
     k->step = step;
     k->dstep = dstep;
     k->tolerance = plan->tolerance_levels;
@@ -2576,158 +2603,200 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
         k->pair[t / 2] = (int)((unsigned)k->weight[t] | ((unsigned)k->weight[t + 1] << 16));
 }
 
-#define AMBS__BLUR_KERNEL(P)                                                                          \
-    /* term t of the block at p, both halves of its lanes widened; with dp                          \
-       (depth-aware, a block across a depth edge) only the taps within the                          \
-       tolerance of the centre depth c, and in *mlo, *mhi how many (0..2) */                        \
+#define AMBS__BLUR_KERNEL(P)                                                                      \
+    /* term t of the block at p, both halves of its lanes widened */                              \
     static AMBS__##P##_ATTR void ambs__##P##_blur_term(const ambs__blur_k *k, const unsigned char *p, int t, \
-        const unsigned char *dp, ambs__##P##_V8 c, ambs__##P##_V16 *lo, ambs__##P##_V16 *hi,        \
-        ambs__##P##_V16 *mlo, ambs__##P##_V16 *mhi)                                                  \
-    {                                                                                                 \
-        ambs__##P##_V8 v = ambs__##P##_load(p + k->tap[t]), u, m = ambs__##P##_zero();                \
-        if (dp) {                                                                                     \
-            ambs__##P##_V8 d = ambs__##P##_load(dp + k->dtap[t]);                                     \
-            ambs__##P##_M keep = ambs__##P##_le8(                                                     \
-                ambs__##P##_max_u8(ambs__##P##_subs_u8(d, c), ambs__##P##_subs_u8(c, d)), ambs__##P##_splat8(k->tolerance)); \
-            v = ambs__##P##_add_where(ambs__##P##_zero(), keep, v);                                   \
-            m = ambs__##P##_add_where(m, keep, ambs__##P##_splat8(1));                                \
-        }                                                                                             \
-        if (k->twin[t] >= 0) {                                                                        \
-            u = ambs__##P##_load(p + k->twin[t]);                                                     \
-            if (dp) {                                                                                 \
-                ambs__##P##_V8 d = ambs__##P##_load(dp + k->dtwin[t]);                                \
-                ambs__##P##_M keep = ambs__##P##_le8(                                                 \
-                    ambs__##P##_max_u8(ambs__##P##_subs_u8(d, c), ambs__##P##_subs_u8(c, d)), ambs__##P##_splat8(k->tolerance)); \
-                u = ambs__##P##_add_where(ambs__##P##_zero(), keep, u);                               \
-                m = ambs__##P##_add_where(m, keep, ambs__##P##_splat8(1));                            \
-            }                                                                                         \
-            *lo = ambs__##P##_add16(ambs__##P##_lo16(v), ambs__##P##_lo16(u));                        \
-            *hi = ambs__##P##_add16(ambs__##P##_hi16(v), ambs__##P##_hi16(u));                        \
-        } else {                                                                                      \
-            *lo = ambs__##P##_lo16(v);                                                                \
-            *hi = ambs__##P##_hi16(v);                                                                \
-        }                                                                                             \
-        *mlo = ambs__##P##_lo16(m);                                                                   \
-        *mhi = ambs__##P##_hi16(m);                                                                   \
-    }                                                                                                 \
-    /* (2 s + q) / (2 q) per lane, exactly (the depth-aware rounding; s <=                          \
-       255 q, 0 < q <= 65536): e = trunc(s / q + 1/2) in floats is the                              \
-       quotient or one off (s and q are exact, the error below 2^-15), and                          \
-       e q - s, 2 (e q - s) and the tests on them are exact integers below                          \
-       2^25, so one step either way makes it exact */                                               \
+                                                       ambs__##P##_V16 *lo, ambs__##P##_V16 *hi)  \
+    {                                                                                             \
+        ambs__##P##_V8 v = ambs__##P##_load(p + k->tap[t]);                                       \
+        *lo = ambs__##P##_lo16(v);                                                                \
+        *hi = ambs__##P##_hi16(v);                                                                \
+        if (k->twin[t] >= 0) {                                                                    \
+            ambs__##P##_V8 u = ambs__##P##_load(p + k->twin[t]);                                  \
+            *lo = ambs__##P##_add16(*lo, ambs__##P##_lo16(u));                                    \
+            *hi = ambs__##P##_add16(*hi, ambs__##P##_hi16(u));                                    \
+        }                                                                                         \
+    }                                                                                             \
+    /* the same over the taps within the tolerance of the centre depth c                          \
+       (depths at dp), and in *mlo, *mhi how many of its taps (0..2) those are */                 \
+    static AMBS__##P##_ATTR void ambs__##P##_blur_term_kept(const ambs__blur_k *k, const unsigned char *p, int t, \
+        const unsigned char *dp, ambs__##P##_V8 c, ambs__##P##_V16 *lo, ambs__##P##_V16 *hi,      \
+        ambs__##P##_V16 *mlo, ambs__##P##_V16 *mhi)                                               \
+    {                                                                                             \
+        const ambs__##P##_V8 tol = ambs__##P##_splat8(k->tolerance), one = ambs__##P##_splat8(1); \
+        ambs__##P##_V8 d = ambs__##P##_load(dp + k->dtap[t]);                                     \
+        ambs__##P##_M keep = ambs__##P##_le8(ambs__##P##_max_u8(ambs__##P##_subs_u8(d, c), ambs__##P##_subs_u8(c, d)), tol); \
+        ambs__##P##_V8 v = ambs__##P##_add_where(ambs__##P##_zero(), keep, ambs__##P##_load(p + k->tap[t])); \
+        ambs__##P##_V8 m = ambs__##P##_add_where(ambs__##P##_zero(), keep, one);                  \
+        *lo = ambs__##P##_lo16(v);                                                                \
+        *hi = ambs__##P##_hi16(v);                                                                \
+        if (k->twin[t] >= 0) {                                                                    \
+            d = ambs__##P##_load(dp + k->dtwin[t]);                                               \
+            keep = ambs__##P##_le8(ambs__##P##_max_u8(ambs__##P##_subs_u8(d, c), ambs__##P##_subs_u8(c, d)), tol); \
+            v = ambs__##P##_add_where(ambs__##P##_zero(), keep, ambs__##P##_load(p + k->twin[t])); \
+            m = ambs__##P##_add_where(m, keep, one);                                              \
+            *lo = ambs__##P##_add16(*lo, ambs__##P##_lo16(v));                                    \
+            *hi = ambs__##P##_add16(*hi, ambs__##P##_hi16(v));                                    \
+        }                                                                                         \
+        *mlo = ambs__##P##_lo16(m);                                                               \
+        *mhi = ambs__##P##_hi16(m);                                                               \
+    }                                                                                             \
+    /* (2 s + q) / (2 q) per lane, exactly (the depth-aware rounding; s <=                        \
+       255 q, 0 < q <= 65536): e = trunc(s / q + 1/2) in floats, with the                         \
+       target's quick reciprocal of q (relative error below 2^-11), is the                        \
+       quotient or one off (s and q are exact, the error below 1/8); e q - s,                     \
+       2 (e q - s) and the tests on them are exact integers below 2^25, so                        \
+       one step either way makes it exact */                                                      \
     static AMBS__##P##_ATTR ambs__##P##_V32 ambs__##P##_blur_divide(ambs__##P##_V32 s, ambs__##P##_V32 q) \
-    {                                                                                                 \
+    {                                                                                             \
         const ambs__##P##_VF sf = ambs__##P##_i2f(s), qf = ambs__##P##_i2f(q), one = ambs__##P##_splatf(1.0f); \
-        ambs__##P##_VF e = ambs__##P##_i2f(ambs__##P##_f2i(                                           \
-            ambs__##P##_addf(ambs__##P##_divf(sf, qf), ambs__##P##_splatf(0.5f))));                   \
-        ambs__##P##_VF err = ambs__##P##_subf(ambs__##P##_mulf(e, qf), sf);                          \
-        err = ambs__##P##_addf(err, err);                                                             \
+        ambs__##P##_VF e = ambs__##P##_i2f(ambs__##P##_f2i(                                       \
+            ambs__##P##_addf(ambs__##P##_mulf(sf, ambs__##P##_recipf(qf)), ambs__##P##_splatf(0.5f)))); \
+        ambs__##P##_VF err = ambs__##P##_subf(ambs__##P##_mulf(e, qf), sf);                       \
+        err = ambs__##P##_addf(err, err);                                                         \
         e = ambs__##P##_subf_where(e, ambs__##P##_gtf(err, qf), one); /* 2 (e q - s) > q: one less */ \
-        e = ambs__##P##_subf_where(e, ambs__##P##_gtf(ambs__##P##_subf(one, qf), err),                \
-                                   ambs__##P##_splatf(-1.0f)); /* 2 (e q - s) <= -q: one more */     \
-        return ambs__##P##_f2i(e);                                                                    \
-    }                                                                                                 \
+        e = ambs__##P##_subf_where(e, ambs__##P##_gtf(ambs__##P##_subf(one, qf), err),            \
+                                   ambs__##P##_splatf(-1.0f)); /* 2 (e q - s) <= -q: one more */  \
+        return ambs__##P##_f2i(e);                                                                \
+    }                                                                                             \
+    /* a block whose taps may cross a depth edge: the sums of the kept taps                       \
+       and of their weights, then the division; the block's 8-bit results.                        \
+       Out of line, so that the plain blur's loop stays as tight as without it */                 \
+    static AMBS__NOINLINE AMBS__##P##_ATTR ambs__##P##_V8 ambs__##P##_blur_block_kept(const ambs__blur_k *k, const unsigned char *p, \
+                                                                      const unsigned char *dp)    \
+    {                                                                                             \
+        const ambs__##P##_V8 c = ambs__##P##_load(dp + k->dtap[k->radius]);                       \
+        ambs__##P##_V32 a0 = ambs__##P##_splat32(0), a1 = a0, a2 = a0, a3 = a0, q0 = a0, q1 = a0, q2 = a0, q3 = a0; \
+        ambs__##P##_V16 lo, hi, lo2, hi2, mlo, mhi, mlo2, mhi2;                                   \
+        int t;                                                                                    \
+        if (k->madd)                                                                              \
+            for (t = 0; t < k->terms; t += 2) {                                                   \
+                const ambs__##P##_V32 w = ambs__##P##_splat32(k->pair[t / 2]);                    \
+                ambs__##P##_blur_term_kept(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);                 \
+                ambs__##P##_blur_term_kept(k, p, t + 1, dp, c, &lo2, &hi2, &mlo2, &mhi2); /* past the last: weight 0 */ \
+                a0 = ambs__##P##_add32(a0, ambs__##P##_madd16(ambs__##P##_zip16_lo(lo, lo2), w)); \
+                a1 = ambs__##P##_add32(a1, ambs__##P##_madd16(ambs__##P##_zip16_hi(lo, lo2), w)); \
+                a2 = ambs__##P##_add32(a2, ambs__##P##_madd16(ambs__##P##_zip16_lo(hi, hi2), w)); \
+                a3 = ambs__##P##_add32(a3, ambs__##P##_madd16(ambs__##P##_zip16_hi(hi, hi2), w)); \
+                q0 = ambs__##P##_add32(q0, ambs__##P##_madd16(ambs__##P##_zip16_lo(mlo, mlo2), w)); \
+                q1 = ambs__##P##_add32(q1, ambs__##P##_madd16(ambs__##P##_zip16_hi(mlo, mlo2), w)); \
+                q2 = ambs__##P##_add32(q2, ambs__##P##_madd16(ambs__##P##_zip16_lo(mhi, mhi2), w)); \
+                q3 = ambs__##P##_add32(q3, ambs__##P##_madd16(ambs__##P##_zip16_hi(mhi, mhi2), w)); \
+            }                                                                                     \
+        else                                                                                      \
+            for (t = 0; t < k->terms; ++t) {                                                      \
+                const ambs__##P##_V16 w = ambs__##P##_splat16(k->weight[t]);                      \
+                ambs__##P##_blur_term_kept(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);                 \
+                a0 = ambs__##P##_add32(a0, ambs__##P##_mulw_lo(lo, w));                           \
+                a1 = ambs__##P##_add32(a1, ambs__##P##_mulw_hi(lo, w));                           \
+                a2 = ambs__##P##_add32(a2, ambs__##P##_mulw_lo(hi, w));                           \
+                a3 = ambs__##P##_add32(a3, ambs__##P##_mulw_hi(hi, w));                           \
+                q0 = ambs__##P##_add32(q0, ambs__##P##_mulw_lo(mlo, w));                          \
+                q1 = ambs__##P##_add32(q1, ambs__##P##_mulw_hi(mlo, w));                          \
+                q2 = ambs__##P##_add32(q2, ambs__##P##_mulw_lo(mhi, w));                          \
+                q3 = ambs__##P##_add32(q3, ambs__##P##_mulw_hi(mhi, w));                          \
+            }                                                                                     \
+        return ambs__##P##_pack16(ambs__##P##_pack32(ambs__##P##_blur_divide(a0, q0), ambs__##P##_blur_divide(a1, q1)), \
+                                  ambs__##P##_pack32(ambs__##P##_blur_divide(a2, q2), ambs__##P##_blur_divide(a3, q3))); \
+    }                                                                                             \
+    /* depth-aware: a block whose taps may lie across a depth edge (their                         \
+       depths span more than the tolerance) is blurred over the kept taps                         \
+       into out (1); else 0, and the block is the plain blur's */                                 \
+    static AMBS__##P##_ATTR int ambs__##P##_blur_aware_block(const ambs__blur_k *k,               \
+        const unsigned char *p, const unsigned char *dfirst, int x, int block, unsigned char *out) \
+    {                                                                                             \
+        int t;                                                                                    \
+        ambs__##P##_V8 dmin = ambs__##P##_load(dfirst + x), dmax = dmin, spread;                  \
+        int limit = k->tolerance;                                                                 \
+        if (k->dstep == 1) { /* taps side by side: the depths the block reads (a few loads,       \
+                                not one a tap), each within tol / 2 of the first */               \
+            const ambs__##P##_V8 d0 = ambs__##P##_splat8(dfirst[x]);                              \
+            ptrdiff_t o;                                                                          \
+            for (o = AMBS__##P##_LANES; o < 2 * k->radius; o += AMBS__##P##_LANES) {              \
+                dmin = ambs__##P##_min_u8(dmin, ambs__##P##_load(dfirst + x + o));                \
+                dmax = ambs__##P##_max_u8(dmax, ambs__##P##_load(dfirst + x + o));                \
+            }                                                                                     \
+            dmin = ambs__##P##_min_u8(dmin, ambs__##P##_load(dfirst + x + 2 * k->radius));        \
+            dmax = ambs__##P##_max_u8(dmax, ambs__##P##_load(dfirst + x + 2 * k->radius));        \
+            spread = ambs__##P##_max_u8(ambs__##P##_subs_u8(dmax, d0), ambs__##P##_subs_u8(d0, dmin)); \
+            limit /= 2;                                                                           \
+        } else if (k->runs && block < AMBS__RUNS) { /* one row a tap, row after row: the run */   \
+            ambs__blur_runs *rs = k->runs;                                                        \
+            const ambs__##P##_V8 lim = ambs__##P##_splat8(k->tolerance / 2);                      \
+            int y = rs->row, rr = rs->last[block] == y + k->radius - 1 ? y + k->radius : y - k->radius; \
+            if (rr == y - k->radius) rs->first[block] = rr++; /* a new run, from the window's top */ \
+            for (; rr <= y + k->radius; ++rr) { /* in the run: each lane within tol / 2 of its first row's */ \
+                ambs__##P##_V8 d = ambs__##P##_load(dfirst + x + (ptrdiff_t)(rr - y + k->radius) * k->dstep); \
+                ambs__##P##_V8 v = ambs__##P##_load(dfirst + x + (ptrdiff_t)(rs->first[block] - y + k->radius) * k->dstep); \
+                if (!ambs__##P##_allzero(ambs__##P##_subs_u8(                                     \
+                        ambs__##P##_max_u8(ambs__##P##_subs_u8(d, v), ambs__##P##_subs_u8(v, d)), lim))) \
+                    rs->first[block] = rr; /* a new run from this row */                          \
+            }                                                                                     \
+            rs->last[block] = y + k->radius;                                                      \
+            spread = rs->first[block] <= y - k->radius ? ambs__##P##_zero() : ambs__##P##_splat8(255); \
+        } else { /* one row a tap: each lane's depths within tol of each other */                 \
+            for (t = 1; t <= 2 * k->radius; ++t) {                                                \
+                ambs__##P##_V8 d = ambs__##P##_load(dfirst + x + t * k->dstep);                   \
+                dmin = ambs__##P##_min_u8(dmin, d);                                               \
+                dmax = ambs__##P##_max_u8(dmax, d);                                               \
+            }                                                                                     \
+            spread = ambs__##P##_subs_u8(dmax, dmin);                                             \
+        }                                                                                         \
+        if (!ambs__##P##_allzero(ambs__##P##_subs_u8(spread, ambs__##P##_splat8(limit)))) {       \
+            ambs__##P##_store(out, ambs__##P##_blur_block_kept(k, p, dfirst + x));                \
+            return 1;                                                                             \
+        }                                                                                         \
+        return 0;                                                                                 \
+    }                                                                                             \
     static AMBS__##P##_ATTR int ambs__##P##_blur_span(const ambs__blur_k *k, const unsigned char *first, \
-        ptrdiff_t span, int x, int x1, unsigned char *out, const unsigned char *dfirst)               \
-    {                                                                                                 \
-        int flat = 1, block = 0, t;                                                                   \
-        const int start = x;                                                                          \
-        for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                             \
-            AMBS__LAST_BLOCK(AMBS__##P##_LANES, start, x, x1);                                        \
-            const unsigned char *p = first + x, *dp = NULL;                                           \
-            ambs__##P##_V32 a0 = ambs__##P##_splat32(32768), a1 = a0, a2 = a0, a3 = a0;              \
-            ambs__##P##_V32 q0 = ambs__##P##_splat32(0), q1 = q0, q2 = q0, q3 = q0;                  \
-            ambs__##P##_V16 lo, hi, lo2, hi2, mlo, mhi, mlo2, mhi2;                                   \
-            ambs__##P##_V8 c = ambs__##P##_zero();                                                    \
-            if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */           \
-                ambs__##P##_V8 m = ambs__##P##_load(p);                                               \
-                ptrdiff_t o;                                                                          \
-                for (o = k->step; o <= span; o += k->step)                                           \
-                    m = ambs__##P##_min_u8(m, ambs__##P##_load(p + o));                               \
-                flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255), m));          \
-                if (flat) {                                                                           \
-                    ambs__##P##_store(out + x, m);                                                    \
-                    continue;                                                                         \
-                }                                                                                     \
-            }                                                                                         \
-            if (dfirst) { /* depth-aware: a block whose lanes' taps span more depths than the       \
-                             tolerance (so that a tap may lie across an edge) sums only the taps     \
-                             within it of the centre; the others are the plain blur */               \
-                ambs__##P##_V8 dmin = ambs__##P##_load(dfirst + x), dmax = dmin, spread;              \
-                int limit = k->tolerance;                                                             \
-                if (k->dstep == 1) { /* taps side by side: the depths the block reads (a few loads,    \
-                                        not one a tap), each within tol / 2 of the first */          \
-                    const ambs__##P##_V8 d0 = ambs__##P##_splat8(dfirst[x]);                          \
-                    ptrdiff_t o;                                                                      \
-                    for (o = AMBS__##P##_LANES; o < 2 * k->radius; o += AMBS__##P##_LANES) {          \
-                        dmin = ambs__##P##_min_u8(dmin, ambs__##P##_load(dfirst + x + o));            \
-                        dmax = ambs__##P##_max_u8(dmax, ambs__##P##_load(dfirst + x + o));            \
-                    }                                                                                 \
-                    dmin = ambs__##P##_min_u8(dmin, ambs__##P##_load(dfirst + x + 2 * k->radius));    \
-                    dmax = ambs__##P##_max_u8(dmax, ambs__##P##_load(dfirst + x + 2 * k->radius));    \
-                    spread = ambs__##P##_max_u8(ambs__##P##_subs_u8(dmax, d0), ambs__##P##_subs_u8(d0, dmin)); \
-                    limit /= 2;                                                                       \
-                } else { /* one row a tap: each lane's depths within tol of each other */             \
-                    for (t = 1; t <= 2 * k->radius; ++t) {                                            \
-                        ambs__##P##_V8 d = ambs__##P##_load(dfirst + x + t * k->dstep);               \
-                        dmin = ambs__##P##_min_u8(dmin, d);                                           \
-                        dmax = ambs__##P##_max_u8(dmax, d);                                           \
-                    }                                                                                 \
-                    spread = ambs__##P##_subs_u8(dmax, dmin);                                         \
-                }                                                                                     \
-                if (!ambs__##P##_allzero(ambs__##P##_subs_u8(spread, ambs__##P##_splat8(limit)))) {   \
-                    c = ambs__##P##_load(dfirst + x + k->dtap[k->radius]);                            \
-                    dp = dfirst + x;                                                                  \
-                    a0 = a1 = a2 = a3 = q0;                                                           \
-                }                                                                                     \
-            }                                                                                         \
-            if (k->madd)                                                                              \
-                for (t = 0; t < k->terms; t += 2) {                                                   \
-                    const ambs__##P##_V32 w = ambs__##P##_splat32(k->pair[t / 2]);                    \
-                    ambs__##P##_blur_term(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);                      \
-                    ambs__##P##_blur_term(k, p, t + 1, dp, c, &lo2, &hi2, &mlo2, &mhi2);              \
+        ptrdiff_t span, int x, int x1, unsigned char *out, const unsigned char *dfirst)           \
+    {                                                                                             \
+        int flat = 1, block = 0, t;                                                               \
+        const int start = x;                                                                      \
+        for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                         \
+            AMBS__LAST_BLOCK(AMBS__##P##_LANES, start, x, x1);                                    \
+            const unsigned char *p = first + x;                                                   \
+            ambs__##P##_V32 a0 = ambs__##P##_splat32(32768), a1 = a0, a2 = a0, a3 = a0;           \
+            ambs__##P##_V16 lo, hi, lo2, hi2;                                                     \
+            if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */       \
+                ambs__##P##_V8 m = ambs__##P##_load(p);                                           \
+                ptrdiff_t o;                                                                      \
+                for (o = k->step; o <= span; o += k->step)                                        \
+                    m = ambs__##P##_min_u8(m, ambs__##P##_load(p + o));                           \
+                flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255), m));      \
+                if (flat) {                                                                       \
+                    ambs__##P##_store(out + x, m);                                                \
+                    continue;                                                                     \
+                }                                                                                 \
+            }                                                                                     \
+            if (dfirst && ambs__##P##_blur_aware_block(k, p, dfirst, x, block, out + x)) continue; \
+            if (k->madd)                                                                          \
+                for (t = 0; t < k->terms; t += 2) {                                               \
+                    const ambs__##P##_V32 w = ambs__##P##_splat32(k->pair[t / 2]);                \
+                    ambs__##P##_blur_term(k, p, t, &lo, &hi);                                     \
+                    ambs__##P##_blur_term(k, p, t + 1, &lo2, &hi2);                               \
+                    if (t + 1 == k->terms) lo2 = hi2 = ambs__##P##_splat16(0);                    \
                     a0 = ambs__##P##_add32(a0, ambs__##P##_madd16(ambs__##P##_zip16_lo(lo, lo2), w)); \
                     a1 = ambs__##P##_add32(a1, ambs__##P##_madd16(ambs__##P##_zip16_hi(lo, lo2), w)); \
                     a2 = ambs__##P##_add32(a2, ambs__##P##_madd16(ambs__##P##_zip16_lo(hi, hi2), w)); \
                     a3 = ambs__##P##_add32(a3, ambs__##P##_madd16(ambs__##P##_zip16_hi(hi, hi2), w)); \
-                    if (dp) {                                                                         \
-                        q0 = ambs__##P##_add32(q0, ambs__##P##_madd16(ambs__##P##_zip16_lo(mlo, mlo2), w)); \
-                        q1 = ambs__##P##_add32(q1, ambs__##P##_madd16(ambs__##P##_zip16_hi(mlo, mlo2), w)); \
-                        q2 = ambs__##P##_add32(q2, ambs__##P##_madd16(ambs__##P##_zip16_lo(mhi, mhi2), w)); \
-                        q3 = ambs__##P##_add32(q3, ambs__##P##_madd16(ambs__##P##_zip16_hi(mhi, mhi2), w)); \
-                    }                                                                                 \
-                }                                                                                     \
-            else                                                                                      \
-                for (t = 0; t < k->terms; ++t) {                                                      \
-                    const ambs__##P##_V16 w = ambs__##P##_splat16(k->weight[t]);                      \
-                    ambs__##P##_blur_term(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);                      \
-                    a0 = ambs__##P##_add32(a0, ambs__##P##_mulw_lo(lo, w));                           \
-                    a1 = ambs__##P##_add32(a1, ambs__##P##_mulw_hi(lo, w));                           \
-                    a2 = ambs__##P##_add32(a2, ambs__##P##_mulw_lo(hi, w));                           \
-                    a3 = ambs__##P##_add32(a3, ambs__##P##_mulw_hi(hi, w));                           \
-                    if (dp) {                                                                         \
-                        q0 = ambs__##P##_add32(q0, ambs__##P##_mulw_lo(mlo, w));                      \
-                        q1 = ambs__##P##_add32(q1, ambs__##P##_mulw_hi(mlo, w));                      \
-                        q2 = ambs__##P##_add32(q2, ambs__##P##_mulw_lo(mhi, w));                      \
-                        q3 = ambs__##P##_add32(q3, ambs__##P##_mulw_hi(mhi, w));                      \
-                    }                                                                                 \
-                }                                                                                     \
-            if (dp) { /* sums of the kept taps (a) and of their weights (q) */                        \
-                a0 = ambs__##P##_blur_divide(a0, q0);                                                 \
-                a1 = ambs__##P##_blur_divide(a1, q1);                                                 \
-                a2 = ambs__##P##_blur_divide(a2, q2);                                                 \
-                a3 = ambs__##P##_blur_divide(a3, q3);                                                 \
-            } else {                                                                                  \
-                a0 = ambs__##P##_shr32_16(a0);                                                        \
-                a1 = ambs__##P##_shr32_16(a1);                                                        \
-                a2 = ambs__##P##_shr32_16(a2);                                                        \
-                a3 = ambs__##P##_shr32_16(a3);                                                        \
-            }                                                                                         \
-            ambs__##P##_store(out + x, ambs__##P##_pack16(ambs__##P##_pack32(a0, a1),                 \
-                                                          ambs__##P##_pack32(a2, a3)));                \
-        }                                                                                             \
-        return x;                                                                                     \
+                }                                                                                 \
+            else                                                                                  \
+                for (t = 0; t < k->terms; ++t) {                                                  \
+                    const ambs__##P##_V16 w = ambs__##P##_splat16(k->weight[t]);                  \
+                    ambs__##P##_blur_term(k, p, t, &lo, &hi);                                     \
+                    a0 = ambs__##P##_add32(a0, ambs__##P##_mulw_lo(lo, w));                       \
+                    a1 = ambs__##P##_add32(a1, ambs__##P##_mulw_hi(lo, w));                       \
+                    a2 = ambs__##P##_add32(a2, ambs__##P##_mulw_lo(hi, w));                       \
+                    a3 = ambs__##P##_add32(a3, ambs__##P##_mulw_hi(hi, w));                       \
+                }                                                                                 \
+            ambs__##P##_store(out + x, ambs__##P##_pack16(                                        \
+                ambs__##P##_pack32(ambs__##P##_shr32_16(a0), ambs__##P##_shr32_16(a1)),           \
+                ambs__##P##_pack32(ambs__##P##_shr32_16(a2), ambs__##P##_shr32_16(a3))));         \
+        }                                                                                         \
+        return x;                                                                                 \
     }
+
 #if defined(AMBS__SSE2) && AMBS__AVX2 != 1
 AMBS__BLUR_KERNEL(s2)
 #endif
@@ -3376,6 +3445,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     ambs_blur_plan own;
     size_t ss, ds = 0, os;
     ambs__blur_k bk;
+    ambs__blur_runs runs;
     int x, y, r, simd, symmetric = 1;
     ambs_result res;
     if (!plan) return AMBS_ERR_NULL_POINTER;
@@ -3400,7 +3470,12 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     }
     simd &= r > 0; /* radius 0 is the identity: weight 65536 */
     ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1, vertical ? (ptrdiff_t)ds : 1);
+    if (simd && vertical && plan->depth_aware) {
+        for (x = 0; x < AMBS__RUNS; ++x) runs.last[x] = -2; /* nothing read yet (rows read are >= 0) */
+        bk.runs = &runs;
+    }
     for (y = y0; y < y1; ++y) {
+        runs.row = y;
         const unsigned char *row = src + (size_t)y * ss;
         const unsigned char *drow = plan->depth_aware ? depth + (size_t)y * ds : NULL;
         unsigned char *out = dst + (size_t)y * os;
@@ -3736,8 +3811,9 @@ typedef struct ambs__quality_row {
     const char *name, *what;
     int taps, set, interleave, half;
     ambs_blur_shape shape;
+    int depth_aware;
 } ambs__quality_row;
-#define AMBS__QUALITY_ROW(NAME, name, taps, set, il, half, shape, what) {name, what, taps, set, il, half, shape},
+#define AMBS__QUALITY_ROW(NAME, name, taps, set, il, half, shape, aware, what) {name, what, taps, set, il, half, shape, aware},
 static const ambs__quality_row ambs__qualities[AMBS_QUALITY_COUNT] = {AMBS_QUALITIES(AMBS__QUALITY_ROW)};
 #undef AMBS__QUALITY_ROW
 
@@ -3752,7 +3828,10 @@ AMBSHADOW_DEF ambs_result ambs_quality_apply(ambs_quality q, ambs_ambient_params
         ambient->interleave = row->interleave;
         ambient->half_resolution = row->half;
     }
-    if (blur) blur->shape = row->shape;
+    if (blur) {
+        blur->shape = row->shape;
+        blur->depth_aware = row->depth_aware;
+    }
     return AMBS_OK;
 }
 

@@ -54,30 +54,32 @@ static inline void seed_shader_naive(const unsigned char *depth, int w, int h, u
 }
 
 /* The quality variants every bench measures.  X(label, taps a pixel, sample set (0: the seed's), interleave, half
-   resolution, blur: 0 Gaussian, 1 box, 2 none) */
-#define VARIANTS(X)                          \
-    X("seed 16 (SEED)", 16, 0, 0, 0, 0)      \
-    X("spiral 4", 4, 4, 0, 0, 0)             \
-    X("spiral 8", 8, 8, 0, 0, 0)             \
-    X("spiral 12", 12, 12, 0, 0, 0)          \
-    X("spiral 16", 16, 16, 0, 0, 0)   \
-    X("spiral 24", 24, 24, 0, 0, 0)          \
-    X("spiral 32", 32, 32, 0, 0, 0)          \
-    X("spiral 64", 64, 64, 0, 0, 0)          \
-    X("interleaved 4 of 16 (MEDIUM)", 4, 16, 1, 0, 0) \
-    X("interleaved 4 of 16, box (LOW)", 4, 16, 1, 0, 1) \
-    X("interleaved 8 of 32 (HIGH)", 8, 32, 1, 0, 0) \
-    X("interleaved 16 of 64 (ULTRA)", 16, 64, 1, 0, 0) \
-    X("half res, spiral 16", 16, 16, 0, 1, 0) \
-    X("half res, interleaved 4 of 16", 4, 16, 1, 1, 0) \
-    X("spiral 16, box blur", 16, 16, 0, 0, 1) \
-    X("spiral 16, no blur", 16, 16, 0, 0, 2)
+   resolution, blur: 0 Gaussian, 1 box, 2 none; depth-aware blur) */
+#define VARIANTS(X)                                                 \
+    X("seed 16 (SEED)", 16, 0, 0, 0, 0, 0)                         \
+    X("spiral 4", 4, 4, 0, 0, 0, 0)                                \
+    X("spiral 8", 8, 8, 0, 0, 0, 0)                                \
+    X("spiral 12", 12, 12, 0, 0, 0, 0)                             \
+    X("spiral 16", 16, 16, 0, 0, 0, 0)                             \
+    X("spiral 24", 24, 24, 0, 0, 0, 0)                             \
+    X("spiral 32", 32, 32, 0, 0, 0, 0)                             \
+    X("spiral 64", 64, 64, 0, 0, 0, 0)                             \
+    X("interleaved 4 of 16, plain blur", 4, 16, 1, 0, 0, 0)        \
+    X("interleaved 4 of 16 (MEDIUM)", 4, 16, 1, 0, 0, 1)           \
+    X("interleaved 4 of 16, box (LOW)", 4, 16, 1, 0, 1, 1)         \
+    X("interleaved 8 of 32 (HIGH)", 8, 32, 1, 0, 0, 1)             \
+    X("interleaved 16 of 64 (ULTRA)", 16, 64, 1, 0, 0, 1)          \
+    X("half res, spiral 16", 16, 16, 0, 1, 0, 0)                   \
+    X("half res, interleaved 4 of 16", 4, 16, 1, 1, 0, 0)          \
+    X("spiral 16, box blur", 16, 16, 0, 0, 1, 0)                   \
+    X("spiral 16, depth-aware blur", 16, 16, 0, 0, 0, 1)           \
+    X("spiral 16, no blur", 16, 16, 0, 0, 2, 0)
 
 typedef struct variant {
     const char *label;
-    int taps, set, interleave, half, blur;
+    int taps, set, interleave, half, blur, aware;
 } variant;
-#define VARIANT_ROW(label, taps, set, il, half, blur) {label, taps, set, il, half, blur},
+#define VARIANT_ROW(label, taps, set, il, half, blur, aware) {label, taps, set, il, half, blur, aware},
 static const variant variants[] = {VARIANTS(VARIANT_ROW)};
 enum { NV = sizeof variants / sizeof variants[0] };
 
@@ -93,6 +95,7 @@ static inline void variant_params(const variant *v, int w, int h, ambs_ambient_p
     ap->half_resolution = v->half;
     bp->shape = v->blur == 1 ? AMBS_BLUR_BOX : AMBS_BLUR_GAUSSIAN;
     if (v->blur == 2) bp->sigma = 0.0f;
+    bp->depth_aware = v->aware;
 }
 
 /* The median of n timings (sorts them). */

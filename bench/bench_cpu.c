@@ -416,20 +416,22 @@ int main(int argc, char **argv)
         printf("\nInstructions a pixel: not measured, this machine gives no counter (%s).\n", why);
     }
     if (header) { /* the default build: issue 9's targets against what was just measured */
-        struct { const char *what, *wanted; double got, want; int at_least; const char *unit; } t[5] = {
+        struct { const char *what, *wanted; double got, want; int at_least; const char *unit; } t[6] = {
             {"ambient, 16 samples, vs the naive seed shader", ">= 300x", 0, 300, 1, "x"},
             {"whole pipeline fused, vs the naive seed shader", ">= 120x", 0, 120, 1, "x"},
             {"whole pipeline, random depth, vs the naive seed shader", ">= 60x", 0, 60, 1, "x"},
             {"exact Gaussian sigma 2, both passes", "<= 1 ms", 0, 1, 0, " ms"},
-            {"whole pipeline, 2 threads against 1", ">= 1.8x", 0, 1.8, 1, "x"}};
+            {"whole pipeline, 2 threads against 1", ">= 1.8x", 0, 1.8, 1, "x"},
+            {"depth-aware blur against the plain one (what LOW..ULTRA cost for no halo)", "<= 1.5x", 0, 1.5, 0, "x"}};
         int i;
         t[0].got = t_naive / t_amb1;
         t[1].got = t_naive / t_fused1;
         t[2].got = t_naive / t_worst_all;
         t[3].got = t_blur1;
         t[4].got = t_all1 / t_all2;
-        printf("\n| target (issue 9, this build) | wanted | measured | |\n|---|---|---|---|\n");
-        for (i = 0; i < 5; ++i) {
+        t[5].got = t_aware1 / t_blur1;
+        printf("\n| target (issues 9, 17 and 19, this build) | wanted | measured | |\n|---|---|---|---|\n");
+        for (i = 0; i < 6; ++i) {
             double factor = t[i].at_least ? t[i].want / t[i].got : t[i].got / t[i].want;
             if (factor <= 1.0) printf("| %s | %s | %.2f%s | met |\n", t[i].what, t[i].wanted, t[i].got, t[i].unit);
             else printf("| %s | %s | %.2f%s | missed by %.2fx |\n", t[i].what, t[i].wanted, t[i].got, t[i].unit, factor);
@@ -442,7 +444,9 @@ int main(int argc, char **argv)
                "pixels on AVX-512 (7 per 32 on AVX2), plus the flat test, the 16-bit finish and the edge "
                "columns; the exact Gaussian is 13 taps twice with 32-bit sums (16-bit products, pairs of "
                "equal weights added first), about 100 instructions per 64 pixels a pass, and it is most of "
-               "the fused call's time; two threads share this host's 2 cores with whatever else runs on "
+               "the fused call's time; the depth-aware blur adds an edge test to every block that is not flat (13 depth "
+               "rows a block in the vertical pass) and, on a block whose taps span more depths than the tolerance, "
+               "the kept taps' weights summed beside the values and a division a pixel; two threads share this host's 2 cores with whatever else runs on "
                "it, and the ratios move with the host's load (the baseline is timed before and after).\n");
     }
     scene_free(&s);

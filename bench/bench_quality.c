@@ -208,7 +208,58 @@ typedef struct row {
     double t1, t2, speedup;
     ambs_error raw, blurred, blurred_seed;
     double shimmer_x, shimmer_y;
+    double halo_share; /* of the nearest layer's pixels, darkened */
+    int halo_max;      /* levels */
 } row;
+
+/* The depth-aware blur without rounding: each pass the kept taps (depth
+   within the plan's tolerance of the centre's, raw levels, clamp to edge)
+   weighted q_k and divided by their weights' sum, in double; the float
+   reference a depth-aware variant is measured against (ambs_blur_f32
+   blurs plainly). */
+static void blur_f32_depth_aware(const ambs_blur_plan *p, const float *src, const unsigned char *d, int w, int h,
+                                 float *tmp, float *dst)
+{
+    int pass, x, y, k, r = p->radius;
+    for (pass = 0; pass < 2; ++pass) {
+        const float *in = pass ? tmp : src;
+        float *out = pass ? dst : tmp;
+        for (y = 0; y < h; ++y)
+            for (x = 0; x < w; ++x) {
+                size_t c = (size_t)y * (size_t)w + (size_t)x;
+                double sum = 0.0, q = 0.0;
+                for (k = -r; k <= r; ++k) {
+                    int tx = pass ? x : x + k, ty = pass ? y + k : y;
+                    size_t j;
+                    tx = tx < 0 ? 0 : tx >= w ? w - 1 : tx;
+                    ty = ty < 0 ? 0 : ty >= h ? h - 1 : ty;
+                    j = (size_t)ty * (size_t)w + (size_t)tx;
+                    if (abs(d[j] - d[c]) > p->tolerance_levels) continue;
+                    sum += p->weight[k + r] * (double)in[j];
+                    q += p->weight[k + r];
+                }
+                out[c] = (float)(sum / q);
+            }
+    }
+}
+
+/* The halo: of the pixels on the map's nearest layer (its highest depth;
+   nothing can shade them), the share darkened after the blur, and by how
+   much at most. */
+static void measure_halo(const unsigned char *d, const unsigned char *blurred, size_t n, row *o)
+{
+    size_t i, on = 0, dark = 0;
+    int top = 0;
+    for (i = 0; i < n; ++i) top = d[i] > top ? d[i] : top;
+    o->halo_max = 0;
+    for (i = 0; i < n; ++i)
+        if (d[i] == top) {
+            ++on;
+            dark += blurred[i] < 255;
+            o->halo_max = 255 - blurred[i] > o->halo_max ? 255 - blurred[i] : o->halo_max;
+        }
+    o->halo_share = on ? (double)dark / (double)on : 0.0;
+}
 
 static void to_float(const unsigned char *a, float *f, size_t n)
 {
@@ -298,10 +349,13 @@ int main(int argc, char **argv)
            "composite is the same for all), median of %d runs, one thread and two (the bench's own "
            "threads over the _rows calls); speed-up against the naive per-pixel seed shader timed in "
            "this run. Errors in levels of 255, against the converged reference "
-           "(ambs_ambient_converged, blurred by the exact sigma-2 Gaussian in float) and against the "
+           "(ambs_ambient_converged, blurred by the exact sigma-2 Gaussian in float; for a depth-aware "
+           "variant by the depth-aware Gaussian in float, the kept taps' weights normalised) and against the "
            "seed's 16-point output: max, mean, PSNR, and the mean over the shaded pixels (below 255 in "
            "either map). Shimmer: mean change of the raw ambient when the map scrolls one pixel in x / "
-           "in y (the pattern's origin with it), away from the borders. Vector path: %s.\n",
+           "in y (the pattern's origin with it), away from the borders. Halo: of the nearest layer's "
+           "pixels (the map's highest depth, which nothing can shade), the share the blur darkens and by "
+           "how many levels at most. Vector path: %s.\n",
            runs, ambs_cpu_path());
     for (si = 0; si < 3; ++si) {
         int w = sizes[si][0], h = sizes[si][1];
@@ -309,13 +363,13 @@ int main(int argc, char **argv)
         unsigned char *d = (unsigned char *)malloc(n), *moved = (unsigned char *)malloc(n), *first = (unsigned char *)malloc(n);
         unsigned char *naive = (unsigned char *)malloc(n);
         float *conv = (float *)malloc(n * 4), *conv_b = (float *)malloc(n * 4), *ft = (float *)malloc(n * 4);
-        float *seed_bf = (float *)malloc(n * 4);
+        float *seed_bf = (float *)malloc(n * 4), *conv_ba = (float *)malloc(n * 4);
         double t_naive;
-        if (!d || !moved || !first || !naive || !conv || !conv_b || !ft || !seed_bf) return 1;
+        if (!d || !moved || !first || !naive || !conv || !conv_b || !ft || !seed_bf || !conv_ba) return 1;
         for (m = 0; m < 3; ++m) {
             ambs_ambient_params ap = ambs_ambient_seed_shader(w, h);
             ambs_blur_params bp = ambs_blur_default();
-            ambs_blur_plan gauss;
+            ambs_blur_plan gauss, gauss_aware;
             row rows[NV];
             make_map(0, d, w, h); /* the baseline before each map, on the scene: this host's speed drifts */
             t_naive = time_seed_shader(d, w, h, naive, 3);
@@ -323,9 +377,12 @@ int main(int argc, char **argv)
             ambs_blur_plan_init(&gauss, &bp);
             ambs_ambient_converged(&ap, d, w, h, 0, conv, 0);
             ambs_blur_f32(&gauss, conv, w, h, 0, ft, 0, conv_b, 0);
+            bp.depth_aware = 1;
+            ambs_blur_plan_init(&gauss_aware, &bp);
+            blur_f32_depth_aware(&gauss_aware, conv, d, w, h, ft, conv_ba);
             printf("\n### %s, %dx%d (naive seed shader: %.1f ms)\n\n", map_names[m], w, h, t_naive);
             printf("| variant | taps/px | 1 thread | 2 threads | vs naive | blurred: shaded mean, mean, max, PSNR | raw: shaded mean, max, PSNR "
-                   "| vs seed, blurred: shaded mean, PSNR | shimmer x, y |\n|---|---|---|---|---|---|---|---|---|\n");
+                   "| vs seed, blurred: shaded mean, PSNR | shimmer x, y | halo: share, max |\n|---|---|---|---|---|---|---|---|---|---|\n");
             for (v = 0; v < NV; ++v) {
                 work k;
                 row *o = &rows[v];
@@ -335,23 +392,24 @@ int main(int argc, char **argv)
                 o->speedup = t_naive / o->t1;
                 run_frame(&k, 1);
                 ambs_measure_error(k.raw, 0, conv, 0, w, h, &o->raw);
-                ambs_measure_error(k.blurred, 0, conv_b, 0, w, h, &o->blurred);
+                ambs_measure_error(k.blurred, 0, variants[v].aware ? conv_ba : conv_b, 0, w, h, &o->blurred);
+                measure_halo(d, k.blurred, n, o);
                 if (v == 0) to_float(k.blurred, seed_bf, n); /* the seed's output: the second reference */
                 ambs_measure_error(k.blurred, 0, seed_bf, 0, w, h, &o->blurred_seed);
                 o->shimmer_x = shimmer(&k, moved, first, 0);
                 o->shimmer_y = shimmer(&k, moved, first, 1);
-                printf("| %s | %.2g | %.2f ms | %.2f ms | %.0fx | %.2f, %.3f, %.0f, %.1f dB | %.2f, %.0f, %.1f dB | %.2f, %.1f dB | %.3f, %.3f |\n",
+                printf("| %s | %.2g | %.2f ms | %.2f ms | %.0fx | %.2f, %.3f, %.0f, %.1f dB | %.2f, %.0f, %.1f dB | %.2f, %.1f dB | %.3f, %.3f | %.1f%%, %d |\n",
                        variants[v].label, variants[v].taps / (variants[v].half ? 4.0 : 1.0), o->t1, o->t2, o->speedup,
                        o->blurred.shaded_mean_abs, o->blurred.mean_abs, o->blurred.max_abs, o->blurred.psnr_db,
                        o->raw.shaded_mean_abs, o->raw.max_abs, o->raw.psnr_db, o->blurred_seed.shaded_mean_abs,
-                       o->blurred_seed.psnr_db, o->shimmer_x, o->shimmer_y);
+                       o->blurred_seed.psnr_db, o->shimmer_x, o->shimmer_y, 100.0 * o->halo_share, o->halo_max);
                 fflush(stdout);
                 work_free(&k);
             }
             if (si == 1 && m == 0) memcpy(plot, rows, sizeof plot);
         }
         free(d); free(moved); free(first); free(naive);
-        free(conv); free(conv_b); free(ft); free(seed_bf);
+        free(conv); free(conv_b); free(ft); free(seed_bf); free(conv_ba);
     }
     write_svg(svg, plot, sizes[1][0], sizes[1][1], map_names[0]);
     printf("\n![speed against error](speed_vs_error.svg)\n\n`%s`: the 1920x1080 scene's rows, drawn by the bench.\n", svg);

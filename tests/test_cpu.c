@@ -785,6 +785,41 @@ static void layer_table_maps(unsigned char *table_map, unsigned char *numbers, i
         }
 }
 
+/* LOW..ULTRA are halo-free: on the nearest layer (nothing can shade it)
+   every pixel stays 255 after the blur, while the layers behind are
+   shaded; SEED's plain blur darkens the nearest layer's edges (the halo
+   the levels remove, so this test can fail). */
+static void test_levels_halo_free(void)
+{
+    enum { W = 160, H = 90 };
+    static unsigned char depth[W * H], raw[W * H], tmp[W * H], out[W * H];
+    int q, x, y;
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x) /* far 40, a mid layer 44, a near one 48 over both */
+            depth[y * W + x] = (unsigned char)(x >= 60 && x < 110 && y >= 25 && y < 65 ? 48
+                                               : (x / 20 + y / 15) % 2 ? 44 : 40);
+    for (q = 0; q < AMBS_QUALITY_COUNT; ++q) {
+        ambs_ambient_params ap = ambs_ambient_default();
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_ambient_plan plan;
+        ambs_blur_plan blur;
+        int halo = 0, shaded = 0, i;
+        CHECK_EQ_INT(ambs_quality_apply((ambs_quality)q, &ap, &bp), AMBS_OK);
+        ap.spread_x = ap.spread_y = 4.0f;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_OK);
+        for (i = 0; i < W * H; ++i) {
+            halo += depth[i] == 48 && out[i] < 255;
+            shaded += depth[i] < 48 && out[i] < 255;
+        }
+        CHECK(shaded > 100);
+        if (q == AMBS_QUALITY_SEED) CHECK(halo > 0);
+        else CHECK_EQ_INT(halo, 0);
+    }
+}
+
 /* The game trial's layer sets: any listed depths give the bytes of the
    same layers 4 levels apart with the seed's values, on every CPU path
    (reference, fast with splits and strides, the fused call, the float
@@ -811,6 +846,9 @@ static void test_layer_table_is_the_seed_look(void)
             ambs_blur_plan blur;
             ambs_composite_params cp = ambs_composite_default();
             if (v == 1) CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_HIGH, &lp, &bp), AMBS_OK);
+            if (v == 1 && t == 2) /* the depth-aware blur reads raw depths: its tolerance below the
+                                     smallest gap (the manual's rule), here layers 1 apart */
+                bp.depth_tolerance = 0.0f;
             if (v >= 2) lp.spread_x = lp.spread_y = v == 2 ? 30.0f : 3000.0f;
             lp.cutoff = 0.3f; /* farther layers cast too */
             sp = lp;
@@ -1481,7 +1519,7 @@ static void test_blur_fast_matches_reference(void)
    block, with a stride. */
 static void test_blur_depth_aware_hard(void)
 {
-    enum { W = 203, H = 37, S = 211 };
+    enum { W = 203, H = 57, S = 211 };
     static unsigned char src[S * H], depth[S * H], tmp[S * H], fast[S * H], ref[S * H];
     static const float sigmas[] = {0.5f, 1.0f, 2.0f, 4.5f};
     static const int tolerances[] = {0, 1, 5, 40, 254, 255}, level_counts[] = {2, 5, 256, 256};
@@ -1506,13 +1544,23 @@ static void test_blur_depth_aware_hard(void)
         for (i = 0; i < S * H; ++i) {
             unsigned hsh = hash2((unsigned)i, (unsigned)trial + 77u);
             int x = i % S, y = i / S;
-            depth[i] = (unsigned char)(levels == 256 && kind < 2 ? (int)(hsh >> 8 & 255) : (x / 9 + y / 5) % levels * (255 / (levels - 1)));
+            if (levels == 256 && kind < 2) /* noise */
+                depth[i] = (unsigned char)(hsh >> 8 & 255);
+            else if (trial % 8 >= 4) /* flat layers with sprites on them: long runs of rows */
+                depth[i] = (unsigned char)((x >= 40 && x < 120 && y >= 8 && y < 30 ? 2 : x >= 150 && y >= 20 ? 1 : 0) *
+                                           (255 / (levels - 1)) / 2 + (kind == 3 && x % 37 == 0));
+            else
+                depth[i] = (unsigned char)((x / 9 + y / 5) % levels * (255 / (levels - 1)));
             src[i] = (unsigned char)((x / 70 + trial) % 3 == 0 ? 255 : (x / 70 + trial) % 3 == 1 ? 0 : (int)(hsh >> 16 & 255));
         }
         memset(fast, 7, sizeof fast);
         memset(ref, 9, sizeof ref);
         CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, H, S, depth, S, tmp, S, ref, S), AMBS_OK);
         CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, S, depth, S, tmp, S, fast, S), AMBS_OK);
+        for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
+        memset(fast, 7, sizeof fast); /* the vertical pass in bands: each starts its runs afresh */
+        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, W, H, S, depth, S, fast, S, 0, 19), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, W, H, S, depth, S, fast, S, 19, H), AMBS_OK);
         for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
     }
     CHECK_EQ_INT(bad, 0);
@@ -2323,6 +2371,7 @@ int main(int argc, char **argv)
     TEST(test_blur_fast_matches_reference);
     TEST(test_blur_ties_round_up);
     TEST(test_blur_depth_aware_hard);
+    TEST(test_levels_halo_free);
     TEST(test_composite_rounding_exhaustive);
     TEST(test_composite_strength_tint);
     TEST(test_composite_formula);
