@@ -2562,18 +2562,21 @@ typedef struct ambs__blur_k {
     ptrdiff_t dtap[2 * AMBS_MAX_BLUR_RADIUS + 2], dtwin[2 * AMBS_MAX_BLUR_RADIUS + 2];
     ptrdiff_t step, dstep;
     int radius, tolerance;
-    struct ambs__blur_runs *runs; /* the vertical depth-aware pass's, else NULL */
+    struct ambs__blur_runs *runs; /* the vertical pass's, else NULL */
 } ambs__blur_k;
 
-/* The vertical depth-aware pass, row after row: for each block of the row
-   (the first AMBS__RUNS), the run of rows [first, last] whose depths there
-   lie, lane by lane, within tolerance / 2 of row first's, so that a block's
-   edge test reads one new row, not 2R + 1: no tap crosses an edge while
-   the run holds the block's whole window. */
+/* The vertical pass, row after row: for each block of the row (the first
+   AMBS__RUNS), the run of rows [flat_first, flat_last] all 255 there, and
+   (depth-aware) the run [first, last] whose depths lie, lane by lane,
+   within tolerance / 2 of row first's; so that a block's flat test and
+   edge test each read one new row, not 2R + 1: while a run holds the
+   block's whole window, every tap is 255 (the result is 255) or no tap
+   crosses an edge. */
 enum { AMBS__RUNS = 512 };
 typedef struct ambs__blur_runs {
     int row; /* the row being blurred */
     int first[AMBS__RUNS], last[AMBS__RUNS];
+    int flat_first[AMBS__RUNS], flat_last[AMBS__RUNS]; /* the rows all 255 (unshaded) */
 } ambs__blur_runs;
 
 static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int symmetric, ptrdiff_t step,
@@ -2758,11 +2761,29 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
             const unsigned char *p = first + x;                                                   \
             ambs__##P##_V32 a0 = ambs__##P##_splat32(32768), a1 = a0, a2 = a0, a3 = a0;           \
             ambs__##P##_V16 lo, hi, lo2, hi2;                                                     \
-            if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */       \
+            if (k->runs && block < AMBS__RUNS) { /* row after row: the run of rows all 255 */     \
+                ambs__blur_runs *rs = k->runs;                                                    \
+                int y = rs->row, rr = rs->flat_last[block] == y + k->radius - 1 ? y + k->radius : y - k->radius;\
+                if (rr == y - k->radius) rs->flat_first[block] = rr;                              \
+                for (; rr <= y + k->radius; ++rr)                                                 \
+                    if (!ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255),         \
+                            ambs__##P##_load(p + (ptrdiff_t)(rr - y + k->radius) * k->step))))    \
+                        rs->flat_first[block] = rr + 1;                                           \
+                rs->flat_last[block] = y + k->radius;                                             \
+                if (rs->flat_first[block] <= y - k->radius) {                                     \
+                    ambs__##P##_store(out + x, ambs__##P##_splat8(255));                          \
+                    continue;                                                                     \
+                }                                                                                 \
+            } else if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */\
                 ambs__##P##_V8 m = ambs__##P##_load(p);                                           \
                 ptrdiff_t o;                                                                      \
-                for (o = k->step; o <= span; o += k->step)                                        \
-                    m = ambs__##P##_min_u8(m, ambs__##P##_load(p + o));                           \
+                if (k->step == 1) { /* taps side by side: a few loads hold them all */            \
+                    for (o = AMBS__##P##_LANES; o < span; o += AMBS__##P##_LANES)                 \
+                        m = ambs__##P##_min_u8(m, ambs__##P##_load(p + o));                       \
+                    m = ambs__##P##_min_u8(m, ambs__##P##_load(p + span));                        \
+                } else                                                                            \
+                    for (o = k->step; o <= span; o += k->step)                                    \
+                        m = ambs__##P##_min_u8(m, ambs__##P##_load(p + o));                       \
                 flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255), m));      \
                 if (flat) {                                                                       \
                     ambs__##P##_store(out + x, m);                                                \
@@ -3470,8 +3491,8 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     }
     simd &= r > 0; /* radius 0 is the identity: weight 65536 */
     ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1, vertical ? (ptrdiff_t)ds : 1);
-    if (simd && vertical && plan->depth_aware) {
-        for (x = 0; x < AMBS__RUNS; ++x) runs.last[x] = -2; /* nothing read yet (rows read are >= 0) */
+    if (simd && vertical) {
+        for (x = 0; x < AMBS__RUNS; ++x) runs.last[x] = runs.flat_last[x] = -2; /* nothing read yet (rows are >= 0) */
         bk.runs = &runs;
     }
     for (y = y0; y < y1; ++y) {

@@ -1515,7 +1515,7 @@ static void test_blur_fast_matches_reference(void)
    the plans plan_init makes (symmetric; sigma 0.5 has a centre weight
    above 32768) and caller-made ones (asymmetric, weights of 0, a tiny
    centre so that the kept weights sum to almost nothing), values 0 and
-   255 in runs (the flat-block exit) and noise; rows wider than a 64-lane
+   255 in runs of columns and of rows (the flat exits) and noise; rows wider than a 64-lane
    block, with a stride. */
 static void test_blur_depth_aware_hard(void)
 {
@@ -1551,13 +1551,25 @@ static void test_blur_depth_aware_hard(void)
                                            (255 / (levels - 1)) / 2 + (kind == 3 && x % 37 == 0));
             else
                 depth[i] = (unsigned char)((x / 9 + y / 5) % levels * (255 / (levels - 1)));
-            src[i] = (unsigned char)((x / 70 + trial) % 3 == 0 ? 255 : (x / 70 + trial) % 3 == 1 ? 0 : (int)(hsh >> 16 & 255));
+            if (trial % 5 == 4) /* bands of rows, 0 then 255: the vertical pass's flat runs start and end */
+                src[i] = (unsigned char)(x < 150 ? (y / 11 % 2) * 255 : (int)(hsh >> 16 & 255));
+            else
+                src[i] = (unsigned char)((x / 70 + trial) % 3 == 0 ? 255 : (x / 70 + trial) % 3 == 1 ? 0 : (int)(hsh >> 16 & 255));
         }
         memset(fast, 7, sizeof fast);
         memset(ref, 9, sizeof ref);
         CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, H, S, depth, S, tmp, S, ref, S), AMBS_OK);
         CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, S, depth, S, tmp, S, fast, S), AMBS_OK);
         for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
+        { /* the same plan, plain: the flat exits and the symmetric or caller's weights */
+            ambs_blur_plan plain = plan;
+            plain.depth_aware = 0;
+            CHECK_EQ_INT(ambs_blur_u8_reference(&plain, src, W, H, S, NULL, 0, tmp, S, ref, S), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8(&plain, src, W, H, S, NULL, 0, tmp, S, fast, S), AMBS_OK);
+            for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
+            CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, H, S, depth, S, tmp, S, ref, S), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, W, H, S, depth, S, tmp, S, 0, H), AMBS_OK);
+        }
         memset(fast, 7, sizeof fast); /* the vertical pass in bands: each starts its runs afresh */
         CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, W, H, S, depth, S, fast, S, 0, 19), AMBS_OK);
         CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, W, H, S, depth, S, fast, S, 19, H), AMBS_OK);
