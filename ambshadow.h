@@ -838,7 +838,7 @@ AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
 
 /* ---- quality levels -------------------------------------------------- */
 /* Named settings, chosen from docs/bench.md's measured speed against
-   error (README: which to pick when). SEED is the seed's own 16 points:
+   error (README, "Quality levels": which to pick when). SEED is the seed's own 16 points:
    exactly the defaults. LOW..ULTRA blur depth-aware: no halo (a shadow
    never bleeds onto its own caster, nor onto a layer nothing is nearer
    than). */

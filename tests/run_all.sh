@@ -88,6 +88,6 @@ while [ "$i" -lt "$n" ]; do
 done
 [ "$total_fail" -eq 0 ] || status=1
 [ "$total_skip" -eq 0 ] || [ "${AMBSHADOW_REQUIRE_ALL:-0}" = 1 ] ||
-    echo "Skipped suites need the packages (or the CPU) named above; README.md, 'Build and test', has the line that brings them all."
+    echo "Skipped suites need the packages (or the CPU) named above; docs/testing.md has the line that brings them all."
 echo "$total_pass passed, $total_fail failed, $total_skip skipped ($(awk -v a="$start" -v b="$(now)" 'BEGIN { printf "%.0f", b - a }') s)"
 exit $status

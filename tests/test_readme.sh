@@ -6,6 +6,7 @@
 #       after a prelude declaring the buffers it names), built and run;
 # more: the same program, continued (appended to the last main);
 # glfw, sdl: compiled only, with that library's header (`windowed`).
+# cpu also holds README.md to 15000 bytes.
 # usage: tests/test_readme.sh cpu|windowed
 what=${1:-cpu}
 dir=$(mktemp -d)
@@ -80,5 +81,11 @@ for f in "$dir"/*.*; do
     esac
 done
 [ "$what" = cpu ] && flush
+# a README for users: its first screen what they need, the rest in docs/
+if [ "$what" = cpu ]; then
+    size=$(wc -c <README.md)
+    if [ "$size" -le 15000 ]; then pass=$((pass + 1))
+    else fail=$((fail + 1)); echo "FAIL: README.md is $size bytes, above 15000 (move detail to docs/)" >&2; fi
+fi
 echo "test_readme_$what: $pass passed, $fail failed"
 [ "$fail" -eq 0 ] && [ "$pass" -gt 0 ]

@@ -3,8 +3,9 @@
    frame. `make web` builds it into build/web/minimal.html (emscripten's own
    page). web_demo.c is the full demo; this is the part to copy.
 
-   What a WebGL2 program adds to the native GL loop (README, section 4 of
-   the manual): a context from emscripten_webgl_create_context, the loader
+   What a WebGL2 program adds to the native GL loop (README, "In a game
+   (GL)"; section 4 of the manual): a context from
+   emscripten_webgl_create_context, the loader
    from emscripten_webgl_get_proc_address, and a main loop the browser
    drives (emscripten_set_main_loop), since a page must not block. */
 #define AMBSHADOW_IMPLEMENTATION
