@@ -67,6 +67,11 @@ $(B)/wasm/test_cpu_simd128.js: WASM_TARGET = -msimd128 -DAMBS_TEST_EXPECT_PATH='
 $(B)/wasm/test_cpu.js $(B)/wasm/test_cpu_simd128.js: tests/test_cpu.c $(DEPS)
 	@mkdir -p $(@D)
 	$(EMCC) $(WASM_TARGET) $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
+# The wasm CPU path timed in node (make bench), plain and SIMD128.
+$(B)/wasm/bench_wasm_simd128.js: WASM_TARGET = -msimd128
+$(B)/wasm/bench_wasm.js $(B)/wasm/bench_wasm_simd128.js: bench/bench_wasm.c bench/bench_common.h $(DEPS)
+	@mkdir -p $(@D)
+	$(EMCC) $(WASM_TARGET) $(WARN) $< -o $@ $(EMFLAGS) -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0 -sENVIRONMENT=node
 $(B)/web/test_gl.html: tests/test_gl.c $(DEPS)
 	@mkdir -p $(@D)
 	$(EMCC) $(WARN) -Wno-pedantic $< -o $@ $(EMFLAGS) $(WEBGL)
@@ -178,7 +183,10 @@ bench: $(BENCH_CPU) $(B)/bench_quality
 	@mkdir -p docs
 	{ $(B)/bench_cpu --header && $(B)/noavx512/bench_cpu && $(B)/sse2/bench_cpu && $(B)/nosimd/bench_cpu && $(B)/bench_quality 7 docs/speed_vs_error.svg && \
 	  if B=$(B) sh tests/have.sh egl >/dev/null; then $(SUB) $(B)/bench_gl && $(B)/bench_gl; \
-	  else echo; echo "GL passes: not measured (no EGL context: $$(B=$(B) sh tests/have.sh egl))"; fi; } | tee docs/bench.md
+	  else echo; echo "GL passes: not measured (no EGL context: $$(B=$(B) sh tests/have.sh egl))"; fi; \
+	  if B=$(B) sh tests/have.sh emscripten >/dev/null; then $(SUB) $(B)/wasm/bench_wasm.js $(B)/wasm/bench_wasm_simd128.js && \
+	    node $(B)/wasm/bench_wasm_simd128.js --header && node $(B)/wasm/bench_wasm.js; \
+	  else echo; echo "WebAssembly: not measured (needs $$(B=$(B) sh tests/have.sh emscripten))"; fi; } | tee docs/bench.md
 
 # The pictures, and a servable copy of the web page with its screenshot
 # (taken by the browser test).

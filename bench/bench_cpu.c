@@ -197,6 +197,65 @@ static size_t count_diff(const unsigned char *a, const unsigned char *b, size_t 
     return d;
 }
 
+/* Issue 19's game loop: at each size the game draws its frame (the
+   scene's background and sprites, colour and depth, scrolled a pixel a
+   frame) and then calls ambs_shade, so that its inputs are as fresh or
+   as cold in the caches as a game leaves them; the time is ambs_shade's
+   alone, against the same call repeated on one frame (warm), and the
+   naive seed shader at that size timed in the same run. */
+static void game_loop_rows(int runs)
+{
+    static const int sizes[3][2] = {{1280, 720}, {1920, 1080}, {3840, 2160}};
+    int si;
+    printf("\n| game loop: the frame drawn, then ambs_shade (one thread) | ambs_shade, drawn each frame | "
+           "ambs_shade, repeated on one frame | vs naive seed shader (drawn each frame) |\n|---|---|---|---|\n");
+    for (si = 0; si < 3; ++si) {
+        int w = sizes[si][0], h = sizes[si][1], r;
+        size_t n = (size_t)w * (size_t)h;
+        unsigned char *colour = (unsigned char *)malloc(4 * n), *depth = (unsigned char *)malloc(n);
+        unsigned char *out = (unsigned char *)malloc(4 * n), *naive = (unsigned char *)malloc(n);
+        ambs_ambient_params ap = ambs_ambient_seed_shader(w, h);
+        ambs_ambient_plan plan;
+        ambs_shade_desc d;
+        double cold[MAX_RUNS], warm[MAX_RUNS], t_naive;
+        scene sc;
+        memset(&d, 0, sizeof d);
+        d.scratch_size = ambs_shade_scratch_size(w, NULL, 0);
+        d.scratch = malloc(d.scratch_size);
+        if (!colour || !depth || !out || !naive || !d.scratch || !scene_build(&sc, w, h) ||
+            ambs_ambient_plan_init(&plan, &ap) != AMBS_OK) {
+            printf("| %dx%d | (no memory) | | |\n", w, h);
+            return;
+        }
+        d.depth = depth;
+        d.colour = colour;
+        d.out = out;
+        d.width = w;
+        d.height = h;
+        d.ambient = &plan;
+        for (r = 0; r < runs; ++r) {
+            double t0;
+            scene_scroll(&sc, (double)r);
+            scene_clear(&sc, colour, depth);
+            ambs_draw_sprites(colour, 0, depth, 0, w, h, sc.sprite, sc.count);
+            t0 = now_ms();
+            ambs_shade(&d);
+            cold[r] = now_ms() - t0;
+        }
+        ambs_shade(&d); /* warm: the last frame again and again */
+        for (r = 0; r < runs; ++r) {
+            double t0 = now_ms();
+            ambs_shade(&d);
+            warm[r] = now_ms() - t0;
+        }
+        t_naive = time_seed_shader(depth, w, h, naive, si == 2 ? 3 : 5);
+        printf("| %dx%d | %.2f ms | %.2f ms | %.0fx |\n", w, h, median_ms(cold, runs), median_ms(warm, runs),
+               t_naive / median_ms(cold, runs));
+        scene_free(&sc);
+        free(colour); free(depth); free(out); free(naive); free(d.scratch);
+    }
+}
+
 static void print_header(void)
 {
     char model[256] = "unknown";
@@ -415,6 +474,7 @@ int main(int argc, char **argv)
     } else {
         printf("\nInstructions a pixel: not measured, this machine gives no counter (%s).\n", why);
     }
+    if (header) game_loop_rows(runs < 9 ? runs : 9);
     if (header) { /* the default build: issue 9's targets against what was just measured */
         struct { const char *what, *wanted; double got, want; int at_least; const char *unit; } t[6] = {
             {"ambient, 16 samples, vs the naive seed shader", ">= 300x", 0, 300, 1, "x"},

@@ -5,7 +5,7 @@
    reference (ambs_ambient_converged, blurred by the exact sigma-2
    Gaussian in float) and against the seed's own 16-point output.
 
-   usage: bench_quality [runs] [svg path]
+   usage: bench_quality [runs] [svg path] | bench_quality --parallax
    Prints markdown (make bench appends it to docs/bench.md) and draws
    docs/speed_vs_error.svg from the 1920x1080 scene's rows. */
 #define _POSIX_C_SOURCE 200112L
@@ -267,6 +267,101 @@ static void to_float(const unsigned char *a, float *f, size_t n)
     for (i = 0; i < n; ++i) f[i] = a[i];
 }
 
+/* ---- parallax ------------------------------------------------------------------ */
+
+/* Four layers scrolling left at their own whole-pixel speeds, wrapping
+   (issue 17's parallax): the far one (depth 40, flat) 1 px a frame,
+   rectangles at 44 and at 48 together 2 px (so 48's shadows stand still
+   on 44), rectangles at 100 (too near to cast on the others) 3 px; the
+   camera (pattern_x) follows the front layer. */
+enum { PAR_W = 1280, PAR_H = 720, PAR_FRAMES = 6, PAR_MARGIN = 40, PAR_LAYERS = 4 };
+static const int par_depth[PAR_LAYERS] = {40, 44, 48, 100}, par_speed[PAR_LAYERS] = {1, 2, 2, 3};
+static void parallax_map(unsigned char *d, int frame)
+{
+    unsigned s = 777u;
+    int layer, i, x, y;
+    memset(d, par_depth[0], (size_t)PAR_W * PAR_H);
+    for (layer = 1; layer < PAR_LAYERS; ++layer)
+        for (i = 0; i < 40; ++i) {
+            int x0 = (int)(rnd(&s) % PAR_W) - par_speed[layer] * frame, y0 = (int)(rnd(&s) % PAR_H);
+            int rw = 24 + (int)(rnd(&s) % 64u), rh = 16 + (int)(rnd(&s) % 48u);
+            for (y = y0; y < y0 + rh && y < PAR_H; ++y)
+                for (x = x0; x < x0 + rw; ++x)
+                    d[(size_t)y * PAR_W + (size_t)(((x % PAR_W) + PAR_W) % PAR_W)] = (unsigned char)par_depth[layer];
+        }
+}
+
+/* The blurred ambient's frame-to-frame change in receiving layer `layer`'s
+   own frame (pixel x of frame f + 1 against x + speed of frame f, where
+   both are that layer's), away from the borders, over PAR_FRAMES frames:
+   the mean, the largest, and the share of pixels that change. */
+typedef struct par_change { double mean, share; int max; } par_change;
+static int parallax_change(const variant *v, par_change change[2])
+{
+    static unsigned char maps[PAR_FRAMES + 1][PAR_W * PAR_H], out[PAR_FRAMES + 1][PAR_W * PAR_H];
+    work k;
+    int f, layer, x, y;
+    for (f = 0; f <= PAR_FRAMES; ++f) {
+        parallax_map(maps[f], f);
+        if (!work_init(&k, v, maps[f], PAR_W, PAR_H)) return 0;
+        k.plan.pattern_x = par_speed[PAR_LAYERS - 1] * f;
+        run_frame(&k, 1);
+        memcpy(out[f], k.blurred, sizeof out[f]);
+        work_free(&k);
+    }
+    for (layer = 0; layer < 2; ++layer) {
+        double sum = 0.0;
+        long n = 0, moved = 0;
+        change[layer].max = 0;
+        for (f = 0; f < PAR_FRAMES; ++f)
+            for (y = PAR_MARGIN; y < PAR_H - PAR_MARGIN; ++y)
+                for (x = PAR_MARGIN; x < PAR_W - PAR_MARGIN - 3; ++x) {
+                    size_t now = (size_t)y * PAR_W + (size_t)x, before = now + (size_t)par_speed[layer];
+                    int dv;
+                    if (maps[f + 1][now] != par_depth[layer] || maps[f][before] != par_depth[layer]) continue;
+                    dv = abs(out[f + 1][now] - out[f][before]);
+                    sum += dv;
+                    moved += dv != 0;
+                    change[layer].max = dv > change[layer].max ? dv : change[layer].max;
+                    ++n;
+                }
+        change[layer].mean = n ? sum / (double)n : 0.0;
+        change[layer].share = n ? (double)moved / (double)n : 0.0;
+    }
+    return 1;
+}
+
+static void parallax_bench(void)
+{
+    int v, layer;
+    printf("\n## Parallax: the interleave pattern on layers the camera does not follow (issue 17)\n\n"
+           "%dx%d, %d frames, four layers scrolling left: depth 40 (flat) at 1 px a frame, rectangles at 44 "
+           "and 48 together at 2 px (48's shadows stand still on 44), rectangles at 100 (too near to cast) at "
+           "3 px, the pattern's origin (pattern_x) following that front layer. Change: the |difference| of the "
+           "blurred ambient between a frame and the next in each receiving layer's own frame (a pixel against "
+           "the one it was, on that layer in both), away from the borders: mean, largest, share of pixels that "
+           "change. Twin: the same points not interleaved (4 times the taps), the same blur; what changes in "
+           "it is the shadows' own motion (none on 44). Target: each interleaved level's mean within 1.2x of "
+           "its twin's.\n\n"
+           "| level | receiving layer | change: mean, max, share | twin's | target |\n|---|---|---|---|---|\n",
+           PAR_W, PAR_H, PAR_FRAMES);
+    for (v = 0; v < NV; ++v) {
+        variant twin = variants[v];
+        par_change a[2], b[2];
+        if (!variants[v].interleave || variants[v].half || !strchr(variants[v].label, '(')) continue; /* the named levels */
+        twin.taps *= 4;
+        twin.interleave = 0;
+        if (!parallax_change(&variants[v], a) || !parallax_change(&twin, b)) return;
+        for (layer = 0; layer < 2; ++layer) {
+            int met = a[layer].mean <= 1.2 * b[layer].mean;
+            printf("| %s | %d (%d px a frame) | %.3f, %d, %.1f%% | %.3f, %d, %.1f%% | %s |\n", variants[v].label,
+                   par_depth[layer], par_speed[layer], a[layer].mean, a[layer].max, 100.0 * a[layer].share,
+                   b[layer].mean, b[layer].max, 100.0 * b[layer].share,
+                   met ? "met" : b[layer].mean > 0.0 ? "missed" : "missed (the twin does not change)");
+        }
+    }
+}
+
 /* ---- the plot ------------------------------------------------------------------- */
 
 /* Time (log axis) against blurred shaded error, one labelled point per
@@ -342,6 +437,10 @@ int main(int argc, char **argv)
     int runs = argc > 1 ? atoi(argv[1]) : 7, si, m, v;
     const char *svg = argc > 2 ? argv[2] : "docs/speed_vs_error.svg";
     row plot[NV];
+    if (argc > 1 && !strcmp(argv[1], "--parallax")) { /* that table alone */
+        parallax_bench();
+        return 0;
+    }
     if (runs < 1 || runs > 64) runs = 7;
     printf("\n## Speed against error (bench/bench_quality.c)\n\n"
            "Every variant on three depth maps at three sizes, the seed shader's geometry for each size "
@@ -413,5 +512,6 @@ int main(int argc, char **argv)
     }
     write_svg(svg, plot, sizes[1][0], sizes[1][1], map_names[0]);
     printf("\n![speed against error](speed_vs_error.svg)\n\n`%s`: the 1920x1080 scene's rows, drawn by the bench.\n", svg);
+    parallax_bench();
     return 0;
 }
