@@ -18,7 +18,7 @@ WARN    := -Wall -Wextra -Wpedantic -Wshadow -Werror
 SAN     := -std=c99 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all
 VGFLAGS := -std=c99 -O1 -g
 B       := build
-DEPS    := ambshadow.h $(wildcard examples/*.h) tests/test.h
+DEPS    := ambshadow.h $(wildcard examples/*.h) tests/test.h $(wildcard tests/cpu/*.c)
 LIBS     = -lm
 EGL_PROGRAMS := test_gl gl_headless
 $(foreach v,/ /san/ /vg/,$(foreach p,$(EGL_PROGRAMS),$(B)$(v)$(p))): LIBS = -lEGL -lm

@@ -67,6 +67,28 @@
    Each call returns AMBS_OK or an error code (section 7). A stride of 0
    means "tightly packed". Nothing allocates; plans are plain structs.
 
+   Every function, by task (declared in this order below):
+     set up        ambs_ambient_default, ambs_ambient_seed_shader,
+                   ambs_ambient_plan_init, ambs_blur_default,
+                   ambs_blur_plan_init, ambs_composite_default,
+                   ambs_quality_apply / _name / _description,
+                   ambs_sample_set, ambs_seed_samples, ambs_depth_layers
+     a whole frame ambs_shade, ambs_shade_rows, ambs_shade_scratch_size
+     pass by pass  ambs_draw_sprites; ambs_ambient_u8 (_rows,
+                   _reference_rows); ambs_blur_u8 (_h_rows, _v_rows,
+                   _reference); ambs_composite (_rows)
+     float depth   ambs_ambient_f32 (_rows, _reference_rows), ambs_blur_f32
+     half size     ambs_downsample_u8, ambs_upsample_u8 (_rows)
+     measure       ambs_ambient_converged, ambs_measure_error, ambs_cpu_path,
+                   ambs_result_string
+     GL (section 4) ambs_gl_create / _destroy / _resize / _prepare,
+                   ambs_gl_clear, ambs_gl_draw_sprites,
+                   ambs_gl_sprite_framebuffer, ambs_gl_framebuffer,
+                   ambs_gl_run_passes, ambs_gl_ambient / _blur / _composite,
+                   ambs_gl_show, ambs_gl_texture_from_rgba, ambs_gl_texture,
+                   ambs_gl_upload, ambs_gl_read, ambs_gl_delete_texture,
+                   ambs_gl_shader_text
+
    ======================================================================
    3. THE PIPELINE
    ======================================================================
@@ -244,9 +266,10 @@
                                says which)
      AMBSHADOW_NO_RUNTIME_DISPATCH  no AVX2 or AVX-512 kernels unless the
                                compiler targets them (-mavx2, -mavx512bw);
-                               otherwise an x86-64 build with GCC 7+,
-                               Clang or MSVC carries them beside SSE2 and
-                               asks the CPU at each call
+                               otherwise an x86-64 build with Clang,
+                               MSVC or GCC 5+ (AVX-512: GCC 7+, MSVC
+                               2019+) carries them beside SSE2 and asks
+                               the CPU at each call
      AMBSHADOW_NO_AVX512       no AVX-512 kernels (AVX2 stays)
      AMBSHADOW_GL_DIRECT       call the gl* functions the caller declares
                                instead of loading them (section 4)
@@ -448,70 +471,17 @@
    ======================================================================
    9. REVISIONS
    ======================================================================
-     0.10 (2026-12-15) LOW..ULTRA blur depth-aware: no halo (their bytes
-                       change; SEED's do not). The depth-aware blur's blocks
-                       across an edge in the vector kernel (no scalar pixel).
-     0.9 (2026-12-15)  Layer tables (ambs_ambient_params.layers: a game's
-                       own layer depths, the seed's look), ambs_depth_layers,
-                       AMBS_ERR_BAD_LAYERS. Plans checked whole
-                       (AMBS_ERR_BAD_PLAN; section 7's
-                       rules); ambs_shade refuses half-resolution plans
-                       (AMBS_ERR_HALF_RESOLUTION); sigma 0 costs a copy;
-                       sprites inside their targets refused;
-                       ambs_measure_error keeps NaN. GL: incomplete caller
-                       framebuffers and over-size sprite textures refused, a
-                       failed resize keeps the old targets, desktop GL's
-                       byte-order, logic-op and polygon-mode state
-                       neutralised. C++ -O2 clean with -Werror.
-     0.8 (2026-12-13)  AVX-512BW kernels (64 byte lanes, compares to bit
-                       masks), picked at run time before AVX2;
-                       AMBSHADOW_NO_AVX512. The edge columns read their
-                       clamped samples from a ring of strips (each row
-                       gathered once); ambs_shade's bands reuse the last
-                       band's blur halo. The same bytes. The float ambient
-                       through the vector kernels (same floats);
-                       ambs_ambient_f32_reference_rows. The "over"
-                       composite through the vector kernel too.
-     0.7 (2026-12-13)  Quality levels: the project's sample sets (spirals of
-                       4..64, ambs_sample_set), taps weighted 16 / N (so a
-                       custom set of N != 16 is now as dark as 16: changed
-                       bytes for such sets), interleaved 2x2 subsets with
-                       pattern_x/y, half resolution, the box blur,
-                       ambs_quality_apply. The converged reference,
-                       ambs_blur_f32, ambs_measure_error. GL: every level
-                       and variant, CPU bytes; AMBS_GL_HALF_AMBIENT; taps
-                       through the context's own sampler (no clamp a tap;
-                       caller textures of any filter or wrap);
-                       ambs_gl_desc.caller_resets_state. The depth-aware
-                       blur through the vector kernel (scalar only across
-                       depth edges); a 32-bit vector finish for 12, 24,
-                       32, 48, 64 taps.
-     0.6 (2026-12-13)  One SIMD layer (SSE2, AVX2 picked at run time, NEON,
-                       WASM SIMD128) with the ambient, blur and composite
-                       kernels written once against it; ambs_cpu_path.
-                       ambs_shade / ambs_shade_rows: the fused pipeline in
-                       bands, caller-owned scratch; AMBS_ERR_SCRATCH_TOO_SMALL.
-     0.5 (2026-12-13)  GL API: one description struct per call, zero =
-                       default: ambs_gl_ambient / _blur / _composite /
-                       _run_passes take an ambs_gl_passes (plans, textures,
-                       target); ambs_gl_show an ambs_gl_target. Targets are
-                       top-left, +y down. ambs_gl_sprite is gone: one
-                       ambs_sprite (rgba for the CPU, texture for GL).
-                       ambs_composite_params.blend: AMBS_BLEND_OVER puts the
-                       composite over the caller's frame (CPU and GL).
-                       ambs_gl_framebuffer for the caller's own drawing.
-                       Unknown texture/framebuffer names (AMBS_ERR_GL_BAD_NAME,
-                       AMBS_ERR_BAD_SPRITE) and sizes above
-                       GL_MAX_TEXTURE_SIZE are refused; read/upload move the
-                       whole image in one GL call.
-     0.4 (2026-12-13)  layer_spacing in ambs_ambient_params (and the plan):
-                       the seed's look for any spacing of layers; default
-                       4 gives 0.3's bytes. Composite strength 0 (a zeroed
-                       struct) is rejected instead of drawing no shadow.
-                       New result AMBS_ERR_BAD_LAYER_SPACING.
-     0.3 (2026-12-12)  fast 8-bit ambient and blur paths (SSE2), same bytes.
-     0.2 (2026-12-12)  GL path: embedded GLSL, GL helpers.
-     0.1 (2026-12-12)  CPU reference pipeline.
+   (one line each; the commits say the rest)
+     0.10 2026-12-15  LOW..ULTRA halo-free (their bytes change); vector depth-aware blur
+     0.9  2026-12-15  layer tables; plans checked whole; sigma 0 a copy; GL hardening
+     0.8  2026-12-13  AVX-512BW kernels; strips for the edge columns; vector float ambient
+     0.7  2026-12-13  quality levels, sample sets (N taps weigh 16/N), converged reference
+     0.6  2026-12-13  one SIMD op layer (SSE2, AVX2, NEON, WASM); ambs_shade in bands
+     0.5  2026-12-13  GL calls take description structs; one ambs_sprite; blend over
+     0.4  2026-12-13  layer_spacing (the seed's look for any spacing); strength 0 refused
+     0.3  2026-12-12  fast 8-bit ambient and blur (SSE2), the same bytes
+     0.2  2026-12-12  GL path: embedded GLSL, GL helpers
+     0.1  2026-12-12  CPU reference pipeline
 
    LICENSE: MIT, see end of file.
 */
@@ -765,7 +735,7 @@ AMBSHADOW_DEF ambs_result ambs_ambient_f32(const ambs_ambient_plan *plan,
 AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
     const float *depth, int width, int height, int depth_stride,
     float *out, int out_stride, int y0, int y1);
-/* The scalar transcription of section 3's float expressions, pixel by
+/* The scalar transcription of section 8's float expressions, pixel by
    pixel with clamped taps: what the fast path must give (the same floats
    where the compiler does not fuse multiply-adds). */
 AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(const ambs_ambient_plan *plan,
@@ -1034,7 +1004,7 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *gl);
    structures (at the default sigma); the first frame of any other
    structure compiles its programs then, unless prepared here first.
    Preparing also compiles this plan's values in: a plan that stays as it
-   is runs fastest prepared (on llvmpipe its ambient about 1.7x faster). */
+   is runs fastest prepared (docs/bench.md measures how much). */
 AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *gl, const ambs_gl_passes *passes);
 /* (Re)creates the screen-sized textures and FBOs; on any error (a size
    above GL_MAX_TEXTURE_SIZE, no memory, an incomplete framebuffer) the
@@ -2139,8 +2109,9 @@ static int ambs__cpu_has_avx512(void)
    the one before it (recomputing a few pixels from the same input), so a
    span of at least one block needs no scalar tail.
 
-   Flat blocks (regions that cast nothing on themselves: a 2D scene's sky and layer insides):
-   where no sample of any pixel of a block is nearer than its base by
+   Flat blocks (regions that cast nothing on themselves: a 2D scene's sky
+   and the insides of its layers): where no sample of any pixel of a block
+   is nearer than its base by
    level_min or more (max over the samples, minus the base, saturating),
    nothing casts and the block is 255, exactly. The test costs a max a
    sample; after a block that was not flat it is tried every 8th block.
@@ -2536,9 +2507,11 @@ AMBS__COMPOSITE_KERNEL(wa)
    adds the two taps of equal weight first (<= 510) and multiplies once.
    Every weight is below 65536 (the identity plan is not sent here).
    Flat blocks: where every tap is 255 (no shade anywhere near), the sum is
-   255 * 65536 and the result exactly 255; the test costs one min a tap,
-   and after a block that was not flat it is tried only every 8th block, so
-   a frame with no flat region pays little for it. */
+   255 * 65536 and the result exactly 255. Along a row the taps lie side by
+   side and a few loads hold them all (after a block that was not flat the
+   test is tried only every 8th block, so a frame with no flat region pays
+   little for it); the vertical pass keeps a run of rows all 255 per block
+   (ambs__blur_runs), one new row a block. */
 /* The taps a kernel sums, as terms: a symmetric kernel's pairs of equal
    weight added first (t < R: taps t and 2R - t; t = R: the centre), else
    each tap; the weights of two terms side by side as one 32-bit pattern

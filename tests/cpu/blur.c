@@ -1,0 +1,278 @@
+/* tests/cpu/blur.c - part of test_cpu.c (one program: tests/test_cpu.c
+   includes every part, then runs the tests in main): the blur: weights, hand
+   cases, depth-aware, strides, ties, the fast path against the reference and
+   its hard cases. */
+
+/* ---- blur ----------------------------------------------------------------------------- */
+
+static void test_blur_weights(void)
+{
+    static const float sigmas[] = {0.0f, 0.01f, 0.3f, 0.5f, 1.0f, 1.5f, 2.0f, 3.3f, 7.0f, 21.3f};
+    size_t i;
+    for (i = 0; i < sizeof sigmas / sizeof sigmas[0]; ++i) {
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_blur_plan plan;
+        double total = 0, s = sigmas[i];
+        int k, sum = 0, r;
+        bp.sigma = sigmas[i];
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        r = plan.radius;
+        CHECK_EQ_INT(r, (int)ceil(3.0 * s));
+        for (k = -r; k <= r; ++k) {
+            sum += plan.weight[k + r];
+            CHECK_EQ_INT(plan.weight[k + r], plan.weight[r - k]);
+            if (k > 0) CHECK(plan.weight[k + r] <= plan.weight[k + r - 1]);
+            if (r) total += exp(-(double)k * k / (2 * s * s));
+        }
+        CHECK_EQ_INT(sum, 65536);
+        for (k = 1; k <= r; ++k) /* off-centre weights: plain rounding */
+            CHECK(fabs(plan.weight[k + r] - exp(-(double)k * k / (2 * s * s)) / total * 65536) <= 0.5);
+    }
+}
+
+static void test_blur_hand(void)
+{
+    /* sigma 0.3f: R = 1, q = {251, 65034, 251} (the centre takes the 1 the
+       rounding lost). Impulse 255: sides 255*251/65536 = 0.98 -> 1, centre
+       255*65034/65536 = 253.05 -> 253. Edge pixel 255 of {255, 0, 0}: the
+       clamped left tap is 255 again: 255*65285/65536 = 254.02 -> 254. */
+    static const unsigned char impulse[5] = {0, 0, 255, 0, 0}, edge[3] = {255, 0, 0};
+    unsigned char tmp[5], out[5];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    bp.sigma = 0.3f;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(plan.radius, 1);
+    CHECK_EQ_INT(plan.weight[0], 251);
+    CHECK_EQ_INT(plan.weight[1], 65034);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, impulse, 5, 1, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+    CHECK(out[0] == 0 && out[1] == 1 && out[2] == 253 && out[3] == 1 && out[4] == 0);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, edge, 3, 1, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(out[0], 254);
+    /* The vertical pass does the same down a column. */
+    CHECK_EQ_INT(ambs_blur_u8(&plan, impulse, 1, 5, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+    CHECK(out[0] == 0 && out[1] == 1 && out[2] == 253 && out[3] == 1 && out[4] == 0);
+}
+
+static void test_blur_constant_and_identity(void)
+{
+    enum { W = 19, H = 11 };
+    unsigned char src[W * H], tmp[W * H], out[W * H];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    int i, v;
+    for (v = 0; v < 256; v += 51) {
+        memset(src, v, sizeof src);
+        bp.sigma = v == 255 ? 21.3f : 5.0f; /* the largest radius: 255 * 65536 sums */
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+        for (i = 0; i < W * H; ++i) CHECK_EQ_INT(out[i], v);
+    }
+    for (i = 0; i < W * H; ++i) src[i] = (unsigned char)hash2((unsigned)i, 3);
+    /* sigma 0, and sigma 0.01 (radius 1, weights 0, 65536, 0), plain and
+       depth-aware: the identity, as one copy (tmp never written), in both
+       passes alone and in rows with strides */
+    for (v = 0; v < 4; ++v) {
+        unsigned char depth[W * H], wide[2 * W * H];
+        for (i = 0; i < W * H; ++i) depth[i] = (unsigned char)hash2((unsigned)i, 9);
+        bp.sigma = v & 1 ? 0.01f : 0.0f;
+        bp.depth_aware = v >> 1;
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        CHECK_EQ_INT(plan.weight[plan.radius], 65536);
+        memset(tmp, 0xAB, sizeof tmp);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_OK);
+        CHECK(memcmp(src, out, sizeof src) == 0 && untouched(tmp, sizeof tmp));
+        memset(out, 0, sizeof out);
+        CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, W, H, 0, depth, 0, out, 0, 2, 7), AMBS_OK);
+        CHECK(memcmp(src + 2 * W, out + 2 * W, 5 * W) == 0 && out[0] == 0 && out[7 * W] == 0);
+        memset(wide, 0xAB, sizeof wide);
+        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, src, W, H, 0, depth, 0, wide, 2 * W, 0, H), AMBS_OK);
+        for (i = 0; i < H; ++i)
+            CHECK(memcmp(wide + 2 * W * i, src + W * i, W) == 0 && untouched(wide + 2 * W * i + W, W));
+    }
+}
+
+static void test_blur_depth_aware(void)
+{
+    enum { W = 12, H = 3 };
+    unsigned char amb[W * H], depth[W * H], tmp[W * H], plain[W * H], aware[W * H];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    int x, y;
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x) {
+            amb[y * W + x] = x < 6 ? 100 : 200;
+            depth[y * W + x] = x < 6 ? 10 : 50;
+        }
+    bp.sigma = 1.0f;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, plain, 0), AMBS_OK);
+    CHECK(plain[5] > 100 && plain[6] < 200); /* the plain blur bleeds across */
+    bp.depth_aware = 1;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(plan.tolerance_levels, 2);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, aware, 0), AMBS_OK);
+    CHECK(memcmp(aware, amb, sizeof amb) == 0); /* each side keeps its value */
+    /* Within tolerance (2 levels) every tap counts: the plain blur's bytes. */
+    for (x = 0; x < W * H; ++x) depth[x] = (unsigned char)(10 + (x % W >= 6) * 2);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, aware, 0), AMBS_OK);
+    CHECK(memcmp(aware, plain, sizeof amb) == 0);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, NULL, 0, tmp, 0, aware, 0),
+                 AMBS_ERR_NULL_POINTER);
+}
+
+/* Every buffer of the blur with its own stride: the bytes of the packed run. */
+static void test_blur_strides(void)
+{
+    enum { W = 13, H = 11 };
+    static unsigned char amb[W * H], depth[W * H], tmp[W * H], want[W * H];
+    static unsigned char amb_s[H * 17], depth_s[H * 29], tmp_s[H * 19], out_s[H * 23];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    int x, y, aware;
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x) {
+            amb[y * W + x] = amb_s[y * 17 + x] = (unsigned char)hash2((unsigned)x, (unsigned)y);
+            depth[y * W + x] = depth_s[y * 29 + x] = (unsigned char)((x + 2 * y) / 5 * 9);
+        }
+    for (aware = 0; aware < 2; ++aware) {
+        bp.sigma = 1.7f;
+        bp.depth_aware = aware;
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, want, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, amb_s, W, H, 17, depth_s, 29, tmp_s, 19, out_s, 23), AMBS_OK);
+        for (y = 0; y < H; ++y)
+            for (x = 0; x < W; ++x) CHECK_EQ_INT(out_s[y * 23 + x], want[y * W + x]);
+    }
+}
+
+/* Exact halves round up, in every path: with weights {1/4, 1/2, 1/4} a
+   row 1,0,1,0,... sums to exactly half a level everywhere inside, so
+   (sum + 32768) >> 16 gives 1 (and 0 if a path rounded halves down). The
+   plan is made by hand: its fields are public. */
+static void test_blur_ties_round_up(void)
+{
+    enum { N = 40 };
+    unsigned char line[N], tmp[N], out[N], ref[N];
+    ambs_blur_plan plan;
+    int i;
+    memset(&plan, 0, sizeof plan);
+    plan.radius = 1;
+    plan.weight[0] = 16384;
+    plan.weight[1] = 32768;
+    plan.weight[2] = 16384;
+    for (i = 0; i < N; ++i) line[i] = (unsigned char)(i % 2 == 0);
+    /* as a row (horizontal pass), then as a column (vertical pass) */
+    CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, line, N, 1, 0, NULL, 0, out, 0, 0, 1), AMBS_OK);
+    for (i = 1; i < N - 1; ++i) CHECK_EQ_INT(out[i], 1);
+    CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, line, 1, N, 0, NULL, 0, out, 0, 0, N), AMBS_OK);
+    for (i = 1; i < N - 1; ++i) CHECK_EQ_INT(out[i], 1);
+    CHECK_EQ_INT(ambs_blur_u8_reference(&plan, line, N, 1, 0, NULL, 0, tmp, 0, ref, 0), AMBS_OK);
+    for (i = 1; i < N - 1; ++i) CHECK_EQ_INT(ref[i], 1);
+}
+
+/* The fast blur (unclamped interior, SSE2 for the plain blur) against the
+   reference: every sigma class (identity weights of 65536, R = 1, wide
+   kernels wider than the image), plain and depth-aware, strides, splits. */
+static void test_blur_fast_matches_reference(void)
+{
+    static const float sigmas[] = {0.0f, 0.01f, 0.3f, 1.0f, 2.0f, 5.0f, 21.3f};
+    static const int sizes[][2] = {{1, 1}, {7, 3}, {16, 16}, {17, 40}, {90, 33}, {300, 5}};
+    static unsigned char src[310 * 50], depth[310 * 50], tmp[310 * 50], fast[310 * 50], ref[310 * 50];
+    size_t a, k;
+    int aware, bad = 0, i;
+    for (a = 0; a < sizeof sigmas / sizeof sigmas[0]; ++a)
+        for (k = 0; k < sizeof sizes / sizeof sizes[0]; ++k)
+            for (aware = 0; aware < 2; ++aware) {
+                int w = sizes[k][0], h = sizes[k][1], stride = w + (int)(a % 3) * 3, half = h / 2;
+                ambs_blur_params bp = ambs_blur_default();
+                ambs_blur_plan plan;
+                bp.sigma = sigmas[a];
+                bp.depth_aware = aware;
+                bp.depth_tolerance = 0.02f;
+                CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+                for (i = 0; i < stride * h; ++i) {
+                    src[i] = (unsigned char)hash2((unsigned)i, (unsigned)a);
+                    depth[i] = (unsigned char)(((i % stride) / 4 + (i / stride) / 3) * 3 % 40);
+                }
+                memset(fast, 7, sizeof fast);
+                memset(ref, 7, sizeof ref);
+                CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, w, h, stride, depth, stride, tmp, stride, ref, stride), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, w, h, stride, depth, stride, tmp, stride, half, h), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, w, h, stride, depth, stride, tmp, stride, 0, half), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, w, h, stride, depth, stride, fast, stride, 0, h), AMBS_OK);
+                bad += memcmp(fast, ref, (size_t)(stride * h)) != 0;
+                CHECK_EQ_INT(ambs_blur_u8(&plan, src, w, h, stride, depth, stride, tmp, stride, fast, stride), AMBS_OK);
+                bad += memcmp(fast, ref, (size_t)(stride * h)) != 0;
+            }
+    CHECK_EQ_INT(bad, 0);
+}
+
+/* The depth-aware blur's vector path sums only the kept taps and divides
+   per lane: held to the reference where that is hardest. Depths from a
+   few levels (long runs and sharp edges) to noise, tolerances 0..255,
+   the plans plan_init makes (symmetric; sigma 0.5 has a centre weight
+   above 32768) and caller-made ones (asymmetric, weights of 0, a tiny
+   centre so that the kept weights sum to almost nothing), values 0 and
+   255 in runs of columns and of rows (the flat exits) and noise; rows wider than a 64-lane
+   block, with a stride. */
+static void test_blur_depth_aware_hard(void)
+{
+    enum { W = 203, H = 57, S = 211 };
+    static unsigned char src[S * H], depth[S * H], tmp[S * H], fast[S * H], ref[S * H];
+    static const float sigmas[] = {0.5f, 1.0f, 2.0f, 4.5f};
+    static const int tolerances[] = {0, 1, 5, 40, 254, 255}, level_counts[] = {2, 5, 256, 256};
+    int trial, i, bad = 0;
+    for (trial = 0; trial < 48; ++trial) {
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_blur_plan plan;
+        int kind = trial % 4, levels = level_counts[trial / 12 % 4];
+        bp.sigma = sigmas[trial % 4];
+        bp.depth_aware = 1;
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        plan.tolerance_levels = tolerances[trial % 6];
+        if (trial % 3 == 2) { /* a caller's plan: asymmetric, some weights 0, a centre of 1 */
+            int k, sum = 0, r = plan.radius;
+            for (k = 0; k <= 2 * r; ++k) {
+                plan.weight[k] = k == r ? 1 : (int)(hash2((unsigned)trial, (unsigned)k) % 3 == 0 ? 0 : hash2((unsigned)k, (unsigned)trial) % 9000);
+                sum += plan.weight[k];
+            }
+            plan.weight[0] += 65536 - sum; /* may pass 32768: the widening path */
+            if (plan.weight[0] < 0 || plan.weight[0] > 65535) continue;
+        }
+        for (i = 0; i < S * H; ++i) {
+            unsigned hsh = hash2((unsigned)i, (unsigned)trial + 77u);
+            int x = i % S, y = i / S;
+            if (levels == 256 && kind < 2) /* noise */
+                depth[i] = (unsigned char)(hsh >> 8 & 255);
+            else if (trial % 8 >= 4) /* flat layers with sprites on them: long runs of rows */
+                depth[i] = (unsigned char)((x >= 40 && x < 120 && y >= 8 && y < 30 ? 2 : x >= 150 && y >= 20 ? 1 : 0) *
+                                           (255 / (levels - 1)) / 2 + (kind == 3 && x % 37 == 0));
+            else
+                depth[i] = (unsigned char)((x / 9 + y / 5) % levels * (255 / (levels - 1)));
+            if (trial % 5 == 4) /* bands of rows, 0 then 255: the vertical pass's flat runs start and end */
+                src[i] = (unsigned char)(x < 150 ? (y / 11 % 2) * 255 : (int)(hsh >> 16 & 255));
+            else
+                src[i] = (unsigned char)((x / 70 + trial) % 3 == 0 ? 255 : (x / 70 + trial) % 3 == 1 ? 0 : (int)(hsh >> 16 & 255));
+        }
+        memset(fast, 7, sizeof fast);
+        memset(ref, 9, sizeof ref);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, H, S, depth, S, tmp, S, ref, S), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, S, depth, S, tmp, S, fast, S), AMBS_OK);
+        for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
+        { /* the same plan, plain: the flat exits and the symmetric or caller's weights */
+            ambs_blur_plan plain = plan;
+            plain.depth_aware = 0;
+            CHECK_EQ_INT(ambs_blur_u8_reference(&plain, src, W, H, S, NULL, 0, tmp, S, ref, S), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8(&plain, src, W, H, S, NULL, 0, tmp, S, fast, S), AMBS_OK);
+            for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
+            CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, H, S, depth, S, tmp, S, ref, S), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, W, H, S, depth, S, tmp, S, 0, H), AMBS_OK);
+        }
+        memset(fast, 7, sizeof fast); /* the vertical pass in bands: each starts its runs afresh */
+        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, W, H, S, depth, S, fast, S, 0, 19), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, W, H, S, depth, S, fast, S, 19, H), AMBS_OK);
+        for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
+    }
+    CHECK_EQ_INT(bad, 0);
+}

@@ -1,0 +1,116 @@
+/* tests/cpu/shade.c - part of test_cpu.c (one program: tests/test_cpu.c
+   includes every part, then runs the tests in main): the fused call against
+   the passes, and its errors. */
+
+/* ---- the fused call ----------------------------------------------------------- */
+
+/* ambs_shade against the three calls one by one: every band size (1, 2, 7,
+   the default, larger than the image), row splits, depth-aware and plain,
+   OVER onto what out holds, in place (out = colour), odd strides. */
+static void test_shade_matches_passes(void)
+{
+    enum { W = 97, H = 61 };
+    static const int bands[] = {1, 2, 7, 0, 500};
+    static unsigned char depth[W * H], colour[(W + 3) * 4 * H], raw[W * H], tmp[W * H], blurred[W * H];
+    static unsigned char want[(W + 3) * 4 * H], got[(W + 3) * 4 * H], scratch[3 * (500 + 2 * 64) * W];
+    ambs_ambient_params ap = ambs_ambient_default();
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_ambient_plan plan;
+    ambs_blur_plan blur;
+    ambs_composite_params cp = ambs_composite_default();
+    ambs_shade_desc d;
+    const int cs = (W + 3) * 4;
+    size_t b;
+    int i, mode, bad = 0;
+    layered_depth(depth, W, H, 5u);
+    for (i = 0; i < cs * H; ++i) colour[i] = (unsigned char)hash2((unsigned)i, 3u);
+    for (mode = 0; mode < 6; ++mode) { /* 4, 5: the blur off (sigma 0), or so narrow that it is a copy */
+        bp.depth_aware = mode & 1;
+        bp.sigma = mode == 3 ? 6.0f : mode == 4 ? 0.0f : mode == 5 ? 0.01f : 2.0f;
+        cp.blend = mode == 2 ? AMBS_BLEND_OVER : AMBS_BLEND_REPLACE;
+        ap.layer_spacing = mode == 3 ? 37 : 4;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
+        for (i = 0; i < cs * H; ++i) want[i] = (unsigned char)(i * 7); /* what out held before */
+        CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, cs, blurred, 0, want, cs), AMBS_OK);
+        for (b = 0; b < sizeof bands / sizeof bands[0]; ++b) {
+            int split;
+            d = shade_desc(depth, colour, got, W, H, &plan, &blur, scratch, ambs_shade_scratch_size(W, &blur, bands[b]));
+            d.colour_stride = d.out_stride = cs;
+            d.composite = &cp;
+            d.band_rows = bands[b];
+            CHECK(d.scratch_size > 0 && d.scratch_size <= sizeof scratch);
+            for (split = 0; split <= H; split += 20) {
+                for (i = 0; i < cs * H; ++i) got[i] = (unsigned char)(i * 7);
+                CHECK_EQ_INT(ambs_shade_rows(&d, 0, split), AMBS_OK);
+                CHECK_EQ_INT(ambs_shade_rows(&d, split, H), AMBS_OK);
+                for (i = 0; i < H; ++i) bad += memcmp(got + i * cs, want + i * cs, (size_t)W * 4) != 0;
+            }
+        }
+    }
+    CHECK_EQ_INT(bad, 0);
+    /* in place, and every default (seed plan, sigma 2, default composite) */
+    {
+        static unsigned char inplace[W * 4 * H];
+        ambs_ambient_params dap = ambs_ambient_default();
+        ambs_blur_params dbp = ambs_blur_default();
+        memcpy(inplace, colour, sizeof inplace);
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &dap), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &dbp), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
+        cp = ambs_composite_default();
+        CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, cs, blurred, 0, want, 0), AMBS_OK);
+        d = shade_desc(depth, inplace, inplace, W, H, NULL, NULL, scratch, sizeof scratch);
+        for (i = 0; i < H; ++i) memcpy(inplace + i * W * 4, colour + i * cs, (size_t)W * 4);
+        CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
+        CHECK(memcmp(inplace, want, sizeof inplace) == 0);
+    }
+}
+
+/* Bad descriptions: a named error and nothing written. */
+static void test_shade_errors(void)
+{
+    enum { W = 20, H = 10 };
+    static unsigned char depth[W * H], colour[W * H * 4], out[W * H * 4], scratch[8192];
+    ambs_shade_desc d;
+    ambs_composite_params cp = ambs_composite_default();
+    memset(depth, 50, sizeof depth);
+    memset(out, 0xAB, sizeof out);
+    d = shade_desc(depth, colour, out, W, H, NULL, NULL, scratch, 10);
+    CHECK_EQ_INT(ambs_shade(NULL), AMBS_ERR_NULL_POINTER);
+    CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_SCRATCH_TOO_SMALL);
+    d.scratch_size = ambs_shade_scratch_size(W, NULL, 0);
+    CHECK(d.scratch_size > 0 && d.scratch_size <= sizeof scratch);
+    d.height = 0;
+    CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_BAD_SIZE);
+    d.height = H;
+    d.band_rows = -1;
+    CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_BAD_ARGUMENT);
+    d.band_rows = 0;
+    d.out = colour + 4; /* overlaps colour, not the same image */
+    CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_OVERLAP);
+    d.out = out;
+    d.scratch = out;
+    CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_OVERLAP);
+    d.scratch = scratch;
+    cp.strength = 0.0f;
+    d.composite = &cp;
+    CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_BAD_STRENGTH);
+    d.composite = NULL;
+    {   /* a half-resolution plan's offsets are for the half-size map */
+        ambs_ambient_params ap = ambs_ambient_default();
+        ambs_ambient_plan half;
+        ap.half_resolution = 1;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&half, &ap), AMBS_OK);
+        d.ambient = &half;
+        CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_HALF_RESOLUTION);
+        d.ambient = NULL;
+    }
+    CHECK_EQ_INT(ambs_shade_rows(&d, 3, 2), AMBS_ERR_BAD_ROWS);
+    CHECK(untouched(out, sizeof out));
+    CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
+    CHECK_EQ_INT(ambs_shade_scratch_size(0, NULL, 0), 0);
+}
