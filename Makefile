@@ -1,6 +1,6 @@
 # ambshadow
 #   make            builds and runs the scene example (PNGs into build/)
-#   make test       the tests that prove the library, in under a minute; a
+#   make test       the tests that prove the library, in about a minute; a
 #                   suite whose tool is missing is reported as skipped
 #   make check      everything: + sanitizers, valgrind, compile matrix, fuzz
 #                   replay and a short fuzz run, the AArch64 build under qemu

@@ -59,6 +59,7 @@
        }
        // every frame; each buffer is W*H (colour W*H*4), caller-owned:
        memset(depth, 0, W * H);                         // background = 0
+       memset(colour, 0, W * H * 4);                    // or your background
        ambs_draw_sprites(colour, 0, depth, 0, W, H, sprites, nsprites);
        ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0);
        ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0);
@@ -67,7 +68,7 @@
    Each call returns AMBS_OK or an error code (section 7). A stride of 0
    means "tightly packed". Nothing allocates; plans are plain structs.
 
-   Every function, by task (declared in this order below):
+   Every function, by task:
      set up        ambs_ambient_default, ambs_ambient_seed_shader,
                    ambs_ambient_plan_init, ambs_blur_default,
                    ambs_blur_plan_init, ambs_composite_default,

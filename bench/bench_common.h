@@ -6,6 +6,7 @@
 #define BENCH_COMMON_H
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 static inline double now_ms(void)
@@ -96,6 +97,26 @@ static inline void variant_params(const variant *v, int w, int h, ambs_ambient_p
     bp->shape = v->blur == 1 ? AMBS_BLUR_BOX : AMBS_BLUR_GAUSSIAN;
     if (v->blur == 2) bp->sigma = 0.0f;
     bp->depth_aware = v->aware;
+}
+
+/* A fused call's description: the images, the plans (NULL: defaults) and
+   the scratch (sized for the plan's blur). Needs ambshadow.h first. */
+static inline ambs_shade_desc bench_shade_desc(const unsigned char *depth, const unsigned char *colour,
+                                               unsigned char *out, int w, int h, const ambs_ambient_plan *plan,
+                                               const ambs_blur_plan *blur, void *scratch, size_t scratch_size)
+{
+    ambs_shade_desc d;
+    memset(&d, 0, sizeof d);
+    d.depth = depth;
+    d.colour = colour;
+    d.out = out;
+    d.width = w;
+    d.height = h;
+    d.ambient = plan;
+    d.blur = blur;
+    d.scratch = scratch;
+    d.scratch_size = scratch_size;
+    return d;
 }
 
 /* The median of n timings (sorts them). */

@@ -76,18 +76,9 @@ static void run_stripe(const job *j)
     case 2: ambs_blur_u8_v_rows(&f->blur, f->tmp, f->w, f->h, 0, f->depth, 0, f->blurred, 0, j->y0, j->y1); break;
     case 3: ambs_composite_rows(&f->cp, f->colour, f->w, f->h, 0, f->blurred, 0, f->final_rgba, 0, j->y0, j->y1); break;
     default: { /* the fused call; each thread its own scratch */
-        ambs_shade_desc d;
-        memset(&d, 0, sizeof d);
-        d.depth = f->depth;
-        d.colour = f->colour;
-        d.out = f->final_rgba;
-        d.width = f->w;
-        d.height = f->h;
-        d.ambient = &f->plan;
-        d.blur = &f->blur;
+        ambs_shade_desc d = bench_shade_desc(f->depth, f->colour, f->final_rgba, f->w, f->h, &f->plan, &f->blur,
+                                             f->scratch[j->first], f->scratch_size);
         d.composite = &f->cp;
-        d.scratch = f->scratch[j->first];
-        d.scratch_size = f->scratch_size;
         ambs_shade_rows(&d, j->y0, j->y1);
     } break;
     }
@@ -216,23 +207,15 @@ static void game_loop_rows(int runs)
         unsigned char *out = (unsigned char *)malloc(4 * n), *naive = (unsigned char *)malloc(n);
         ambs_ambient_params ap = ambs_ambient_seed_shader(w, h);
         ambs_ambient_plan plan;
-        ambs_shade_desc d;
+        size_t scratch_size = ambs_shade_scratch_size(w, NULL, 0);
+        ambs_shade_desc d = bench_shade_desc(depth, colour, out, w, h, &plan, NULL, malloc(scratch_size), scratch_size);
         double cold[MAX_RUNS], warm[MAX_RUNS], t_naive;
         scene sc;
-        memset(&d, 0, sizeof d);
-        d.scratch_size = ambs_shade_scratch_size(w, NULL, 0);
-        d.scratch = malloc(d.scratch_size);
         if (!colour || !depth || !out || !naive || !d.scratch || !scene_build(&sc, w, h) ||
             ambs_ambient_plan_init(&plan, &ap) != AMBS_OK) {
             printf("| %dx%d | (no memory) | | |\n", w, h);
             return;
         }
-        d.depth = depth;
-        d.colour = colour;
-        d.out = out;
-        d.width = w;
-        d.height = h;
-        d.ambient = &plan;
         for (r = 0; r < runs; ++r) {
             double t0;
             scene_scroll(&sc, (double)r);

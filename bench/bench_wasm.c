@@ -37,16 +37,8 @@ int main(int argc, char **argv)
     scene_scroll(&sc, 0.0);
     scene_clear(&sc, colour, depth);
     ambs_draw_sprites(colour, 0, depth, 0, W, H, sc.sprite, sc.count);
-    memset(&d, 0, sizeof d);
-    d.depth = depth;
-    d.colour = colour;
-    d.out = out;
-    d.width = W;
-    d.height = H;
-    d.ambient = &plan;
-    d.blur = &blur;
-    d.scratch_size = ambs_shade_scratch_size(W, &blur, 0);
-    d.scratch = malloc(d.scratch_size);
+    d = bench_shade_desc(depth, colour, out, W, H, &plan, &blur, malloc(ambs_shade_scratch_size(W, &blur, 0)),
+                         ambs_shade_scratch_size(W, &blur, 0));
     if (!d.scratch) return 1;
     t_naive = time_seed_shader(depth, W, H, naive, 3);
     for (r = 0; r < RUNS; ++r) {
