@@ -276,3 +276,37 @@ static void test_blur_depth_aware_hard(void)
     }
     CHECK_EQ_INT(bad, 0);
 }
+
+/* The kept taps' division, (2 S + Q) / (2 Q) per lane, where it is
+   closest to a tie: radius-1 plans with every split of the weights (the
+   centre above and below 32768: both product paths), depths A A B
+   repeating so that a pixel keeps its left tap, its right one or neither,
+   random values; the fast pass against the reference. */
+static void test_blur_kept_division(void)
+{
+    enum { W = 259 };
+    static unsigned char src[W * 2], depth[W * 2], fast[W * 2], ref[W * 2];
+    int trial, i, bad = 0;
+    for (i = 0; i < W * 2; ++i) depth[i] = (unsigned char)(i % W % 3 == 2 ? 90 : 10);
+    for (trial = 0; trial < 3000; ++trial) {
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_blur_plan plan;
+        int w0 = 1 + (int)(hash2((unsigned)trial, 1u) % 40000u), w2 = 1 + (int)(hash2((unsigned)trial, 2u) % 25000u);
+        bp.sigma = 1.0f;
+        bp.depth_aware = 1;
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        if (w0 + w2 >= 65536) continue;
+        plan.radius = 1;
+        plan.weight[0] = w0;
+        plan.weight[2] = w2;
+        plan.weight[1] = 65536 - w0 - w2;
+        plan.tolerance_levels = 2;
+        for (i = 0; i < W * 2; ++i) src[i] = (unsigned char)(hash2((unsigned)i, (unsigned)trial + 5u) >> 4);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, 2, 0, depth, 0, fast, 0, ref, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, W, 2, 0, depth, 0, fast, 0, 0, 2), AMBS_OK);
+        /* the reference's horizontal pass alone: its vertical one, the identity here, is not */
+        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, 1, 0, depth, 0, ref + W, 0, ref, 0), AMBS_OK);
+        for (i = 0; i < W; ++i) bad += fast[i] != ref[i];
+    }
+    CHECK_EQ_INT(bad, 0);
+}
