@@ -294,6 +294,14 @@
    - ambs_ambient_seed_shader(W, H) converts the seed shader's UV geometry
      (spread 0.007, offset (0.001, 0.003), GL +y up, anisotropic on a
      non-square screen) into these pixel units for a W x H screen.
+   - Defaults, one rule: a struct that describes a call (ambs_shade_desc,
+     ambs_gl_desc, ambs_gl_passes, ambs_gl_target) may be zeroed, and every
+     zero field means its default (a NULL plan: the defaults' plan), the
+     one field it cannot default aside: ambs_gl_desc's loader. A
+     parameter struct (ambs_ambient_params, ambs_blur_params,
+     ambs_composite_params) starts from its ambs_*_default(); its zero is a
+     value like any other (no samples and zero strength are refused, sigma
+     0 is no blur), never "default".
 
    ======================================================================
    7. ERRORS
@@ -3758,35 +3766,35 @@ AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *para
 }
 
 AMBSHADOW_DEF ambs_result ambs_measure_error(const unsigned char *map, int map_stride,
-    const float *ref, int ref_stride, int width, int height, ambs_error *e)
+    const float *ref, int ref_stride, int width, int height, ambs_error *out)
 {
     const int fs = (int)sizeof(float);
     size_t ms, rs;
     ambs_result r;
     double sum = 0.0, sq = 0.0, shaded = 0.0;
     int x, y;
-    if (!e) return AMBS_ERR_NULL_POINTER;
+    if (!out) return AMBS_ERR_NULL_POINTER;
     if ((r = ambs__check_image(map, width, height, map_stride, 1, 1, &ms)) != AMBS_OK ||
         (r = ambs__check_image(ref, width, height, ref_stride, fs, fs, &rs)) != AMBS_OK)
         return r;
-    memset(e, 0, sizeof *e);
+    memset(out, 0, sizeof *out);
     for (y = 0; y < height; ++y)
         for (x = 0; x < width; ++x) {
             double v = map[(size_t)y * ms + (size_t)x], f = *ambs__f32_at(ref, rs, x, y), d = v > f ? v - f : f - v;
             /* a NaN in the reference makes every figure NaN: max keeps the
                first NaN (no later compare can replace it), the sums carry
                it, and the pixel counts as shaded */
-            if (e->max_abs == e->max_abs && !(d <= e->max_abs)) e->max_abs = d;
+            if (out->max_abs == out->max_abs && !(d <= out->max_abs)) out->max_abs = d;
             sum += d;
             sq += d * d;
             if (v < 255.0 || !(f >= 255.0)) {
                 shaded += d;
-                ++e->shaded_pixels;
+                ++out->shaded_pixels;
             }
         }
-    e->mean_abs = sum / ((double)width * height);
-    e->psnr_db = sq != sq ? sq : sq > 0.0 ? 10.0 * log10(255.0 * 255.0 * (double)width * height / sq) : 999.0;
-    e->shaded_mean_abs = e->shaded_pixels ? shaded / (double)e->shaded_pixels : 0.0;
+    out->mean_abs = sum / ((double)width * height);
+    out->psnr_db = sq != sq ? sq : sq > 0.0 ? 10.0 * log10(255.0 * 255.0 * (double)width * height / sq) : 999.0;
+    out->shaded_mean_abs = out->shaded_pixels ? shaded / (double)out->shaded_pixels : 0.0;
     return AMBS_OK;
 }
 
@@ -3962,20 +3970,21 @@ AMBSHADOW_DEF size_t ambs_shade_scratch_size(int width, const ambs_blur_plan *bl
     return ambs__shade_scratch(width, blur->radius, band_rows);
 }
 
-AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int y1)
+AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, int y1)
 {
     ambs_ambient_plan def_ambient;
     ambs_blur_plan def_blur;
     ambs_composite_params cp;
     ambs_shade_desc own;
+    const ambs_shade_desc *d;
     const ambs_ambient_plan *plan;
     const ambs_blur_plan *blur;
     size_t ds, cs, os, need, rows;
     unsigned char *raw, *tmp, *blurred, *shaded;
     ambs_result r;
     int w, h, band, radius, b0, done, prev_s0 = 0;
-    if (!d) return AMBS_ERR_NULL_POINTER;
-    own = *d; /* the call's own copy: an output may hold the caller's struct */
+    if (!desc) return AMBS_ERR_NULL_POINTER;
+    own = *desc; /* the call's own copy: an output may hold the caller's struct */
     d = &own;
     w = d->width;
     h = d->height;
@@ -4041,9 +4050,9 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *d, int y0, int 
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_shade(const ambs_shade_desc *d)
+AMBSHADOW_DEF ambs_result ambs_shade(const ambs_shade_desc *desc)
 {
-    return ambs_shade_rows(d, 0, d ? d->height : 0);
+    return ambs_shade_rows(desc, 0, desc ? desc->height : 0);
 }
 
 /* ---- colour + depth pass ----------------------------------------------- */
@@ -5098,19 +5107,19 @@ static void ambs__gl_free_targets(ambs_gl *g)
     memset(&g->t, 0, sizeof g->t);
 }
 
-AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *g)
+AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *gl)
 {
     int i;
-    if (!g) return;
-    ambs__gl_free_targets(g);
+    if (!gl) return;
+    ambs__gl_free_targets(gl);
     for (i = 0; i < AMBS__PROG_COUNT; ++i)
-        if (g->program[i]) g->gl.DeleteProgram(g->program[i]);
+        if (gl->program[i]) gl->gl.DeleteProgram(gl->program[i]);
     for (i = 0; i < AMBS__GL_SPECIAL; ++i)
-        if (g->special[i].program) g->gl.DeleteProgram(g->special[i].program);
-    if (g->vao) g->gl.DeleteVertexArrays(1, &g->vao);
-    if (g->levels) g->gl.DeleteTextures(1, &g->levels);
-    if (g->sampler) g->gl.DeleteSamplers(1, &g->sampler);
-    AMBSHADOW_FREE(g);
+        if (gl->special[i].program) gl->gl.DeleteProgram(gl->special[i].program);
+    if (gl->vao) gl->gl.DeleteVertexArrays(1, &gl->vao);
+    if (gl->levels) gl->gl.DeleteTextures(1, &gl->levels);
+    if (gl->sampler) gl->gl.DeleteSamplers(1, &gl->sampler);
+    AMBSHADOW_FREE(gl);
 }
 
 /* The structures of the named levels, plain and depth-aware, at the
@@ -5243,45 +5252,45 @@ static ambs_result ambs__gl_make_targets(ambs_gl *g)
     return ambs__gl_complete(g);
 }
 
-AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *g, int width, int height)
+AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *gl, int width, int height)
 {
     ambs__gl_state s;
     ambs__gl_targets old;
     ambs_result r;
-    if (!g) return AMBS_ERR_NULL_POINTER;
+    if (!gl) return AMBS_ERR_NULL_POINTER;
     /* Checked before any GL call: a texture above the driver's limit would
        leave GL errors and an incomplete framebuffer behind. */
     if (width <= 0 || height <= 0 || width > AMBSHADOW_MAX_DIMENSION || height > AMBSHADOW_MAX_DIMENSION ||
-        width > g->max_size || height > g->max_size)
+        width > gl->max_size || height > gl->max_size)
         return AMBS_ERR_BAD_SIZE;
     /* The new set is made beside the one in use, which goes only once the
        new one is complete: on any error the context is as it was. */
-    old = g->t;
-    memset(&g->t, 0, sizeof g->t);
-    g->t.scratch = (unsigned char *)AMBSHADOW_MALLOC((size_t)width * (size_t)height * 4);
-    if (!g->t.scratch) {
-        g->t = old;
+    old = gl->t;
+    memset(&gl->t, 0, sizeof gl->t);
+    gl->t.scratch = (unsigned char *)AMBSHADOW_MALLOC((size_t)width * (size_t)height * 4);
+    if (!gl->t.scratch) {
+        gl->t = old;
         return AMBS_ERR_OUT_OF_MEMORY;
     }
-    g->t.width = width;
-    g->t.height = height;
-    ambs__gl_begin(g, &s);
-    g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
-    r = ambs__gl_make_targets(g);
+    gl->t.width = width;
+    gl->t.height = height;
+    ambs__gl_begin(gl, &s);
+    gl->gl.ActiveTexture(AMBS__GL_TEXTURE0);
+    r = ambs__gl_make_targets(gl);
     if (r != AMBS_OK) {
-        ambs__gl_free_targets(g);
-        g->t = old;
+        ambs__gl_free_targets(gl);
+        gl->t = old;
     } else {
-        ambs__gl_delete_targets(&g->gl, &old);
+        ambs__gl_delete_targets(&gl->gl, &old);
     }
-    ambs__gl_end(g, &s);
+    ambs__gl_end(gl, &s);
     return r;
 }
 
-AMBSHADOW_DEF unsigned int ambs_gl_texture(const ambs_gl *g, ambs_gl_texture_id id)
+AMBSHADOW_DEF unsigned int ambs_gl_texture(const ambs_gl *gl, ambs_gl_texture_id id)
 {
-    if (!g || (int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return 0;
-    return g->t.texture[id];
+    if (!gl || (int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return 0;
+    return gl->t.texture[id];
 }
 
 static ambs_result ambs__gl_check(const ambs_gl *g)
@@ -5291,7 +5300,7 @@ static ambs_result ambs__gl_check(const ambs_gl *g)
 }
 
 
-AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *g, ambs_gl_texture_id id, const void *pixels,
+AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *gl, ambs_gl_texture_id id, const void *pixels,
                                          int stride)
 {
     ambs__gl_state s;
@@ -5299,46 +5308,46 @@ AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *g, ambs_gl_texture_id id, cons
     size_t st, row;
     ambs_result r;
     int y, w, h;
-    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if ((r = ambs__gl_check(gl)) != AMBS_OK) return r;
     if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return AMBS_ERR_BAD_ARGUMENT;
     f = &ambs__gl_formats[id];
-    w = ambs__gl_w(g, id);
-    h = ambs__gl_h(g, id);
+    w = ambs__gl_w(gl, id);
+    h = ambs__gl_h(gl, id);
     r = ambs__check_image(pixels, w, h, stride, f->bytes, f->type == AMBS__GL_FLOAT ? 4 : 1, &st);
     if (r != AMBS_OK) return r;
     row = (size_t)w * (size_t)f->bytes;
     for (y = 0; y < h; ++y) /* CPU row y is GL row h-1-y */
-        memcpy(g->t.scratch + (size_t)(h - 1 - y) * row, (const unsigned char *)pixels + (size_t)y * st, row);
-    ambs__gl_begin(g, &s);
-    g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
-    g->gl.BindTexture(AMBS__GL_TEXTURE_2D, g->t.texture[id]);
-    g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, w, h, f->format, f->type, g->t.scratch);
-    ambs__gl_end(g, &s);
+        memcpy(gl->t.scratch + (size_t)(h - 1 - y) * row, (const unsigned char *)pixels + (size_t)y * st, row);
+    ambs__gl_begin(gl, &s);
+    gl->gl.ActiveTexture(AMBS__GL_TEXTURE0);
+    gl->gl.BindTexture(AMBS__GL_TEXTURE_2D, gl->t.texture[id]);
+    gl->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, w, h, f->format, f->type, gl->t.scratch);
+    ambs__gl_end(gl, &s);
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *g, ambs_gl_texture_id id, void *pixels, int stride)
+AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *gl, ambs_gl_texture_id id, void *pixels, int stride)
 {
     ambs__gl_state s;
     size_t st;
     ambs_result r;
     int bytes, x, y, w, h;
-    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if ((r = ambs__gl_check(gl)) != AMBS_OK) return r;
     if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT || id == AMBS_GL_DEPTH_F32)
         return AMBS_ERR_BAD_ARGUMENT;
     bytes = ambs__gl_formats[id].bytes;
-    w = ambs__gl_w(g, id);
-    h = ambs__gl_h(g, id);
+    w = ambs__gl_w(gl, id);
+    h = ambs__gl_h(gl, id);
     if ((r = ambs__check_image(pixels, w, h, stride, bytes, 1, &st)) != AMBS_OK) return r;
-    ambs__gl_begin(g, &s);
+    ambs__gl_begin(gl, &s);
     /* One read of the whole image (a read per row costs a GPU round trip
        each); RGBA/UNSIGNED_BYTE is the one read format every GLES 3.0
        accepts. */
-    g->gl.BindFramebuffer(AMBS__GL_READ_FRAMEBUFFER, g->t.fbo[id]);
-    g->gl.ReadPixels(0, 0, w, h, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, g->t.scratch);
-    ambs__gl_end(g, &s);
+    gl->gl.BindFramebuffer(AMBS__GL_READ_FRAMEBUFFER, gl->t.fbo[id]);
+    gl->gl.ReadPixels(0, 0, w, h, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, gl->t.scratch);
+    ambs__gl_end(gl, &s);
     for (y = 0; y < h; ++y) { /* GL row h-1-y is CPU row y */
-        const unsigned char *src = g->t.scratch + (size_t)(h - 1 - y) * (size_t)w * 4;
+        const unsigned char *src = gl->t.scratch + (size_t)(h - 1 - y) * (size_t)w * 4;
         unsigned char *dst = (unsigned char *)pixels + (size_t)y * st;
         if (bytes == 4) memcpy(dst, src, (size_t)w * 4);
         else for (x = 0; x < w; ++x) dst[x] = src[4 * x];
@@ -5346,40 +5355,40 @@ AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *g, ambs_gl_texture_id id, void *
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *g, const unsigned char *rgba,
+AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *gl, const unsigned char *rgba,
     int width, int height, int stride, unsigned int *texture)
 {
     ambs__gl_state s;
     size_t st;
     ambs_result r;
     int y;
-    if (!g || !texture) return AMBS_ERR_NULL_POINTER;
+    if (!gl || !texture) return AMBS_ERR_NULL_POINTER;
     if ((r = ambs__check_image(rgba, width, height, stride, 4, 1, &st)) != AMBS_OK) return r;
-    if (width > g->max_size || height > g->max_size) return AMBS_ERR_BAD_SIZE; /* before any GL call */
-    ambs__gl_begin(g, &s);
-    g->gl.ActiveTexture(AMBS__GL_TEXTURE0);
-    g->gl.GenTextures(1, texture);
-    g->gl.BindTexture(AMBS__GL_TEXTURE_2D, *texture);
-    g->gl.TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MIN_FILTER, AMBS__GL_NEAREST);
-    g->gl.TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
-    g->gl.TexImage2D(AMBS__GL_TEXTURE_2D, 0, AMBS__GL_RGBA8, width, height, 0, AMBS__GL_RGBA,
+    if (width > gl->max_size || height > gl->max_size) return AMBS_ERR_BAD_SIZE; /* before any GL call */
+    ambs__gl_begin(gl, &s);
+    gl->gl.ActiveTexture(AMBS__GL_TEXTURE0);
+    gl->gl.GenTextures(1, texture);
+    gl->gl.BindTexture(AMBS__GL_TEXTURE_2D, *texture);
+    gl->gl.TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MIN_FILTER, AMBS__GL_NEAREST);
+    gl->gl.TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
+    gl->gl.TexImage2D(AMBS__GL_TEXTURE_2D, 0, AMBS__GL_RGBA8, width, height, 0, AMBS__GL_RGBA,
                      AMBS__GL_UNSIGNED_BYTE, NULL);
     /* sprite textures keep row 0 = top; rows of any stride in one call */
-    g->gl.PixelStorei(AMBS__GL_UNPACK_ROW_LENGTH, (int)(st / 4));
+    gl->gl.PixelStorei(AMBS__GL_UNPACK_ROW_LENGTH, (int)(st / 4));
     if (st % 4 == 0)
-        g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, width, height, AMBS__GL_RGBA,
+        gl->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, width, height, AMBS__GL_RGBA,
                             AMBS__GL_UNSIGNED_BYTE, rgba);
     else
         for (y = 0; y < height; ++y)
-            g->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, y, width, 1, AMBS__GL_RGBA,
+            gl->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, y, width, 1, AMBS__GL_RGBA,
                                 AMBS__GL_UNSIGNED_BYTE, rgba + (size_t)y * st);
-    ambs__gl_end(g, &s);
+    ambs__gl_end(gl, &s);
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF void ambs_gl_delete_texture(ambs_gl *g, unsigned int texture)
+AMBSHADOW_DEF void ambs_gl_delete_texture(ambs_gl *gl, unsigned int texture)
 {
-    if (g && texture) g->gl.DeleteTextures(1, &texture);
+    if (gl && texture) gl->gl.DeleteTextures(1, &texture);
 }
 
 /* Binds a program and the framebuffer it draws into at a viewport; the
@@ -5412,74 +5421,74 @@ static void ambs__gl_bind(ambs_gl *g, int prog, int uniform, int unit, unsigned 
     ambs__gl_bind_at(g, g->uniform[prog][uniform], unit, texture);
 }
 
-AMBSHADOW_DEF ambs_result ambs_gl_clear(ambs_gl *g, const unsigned char rgba[4], unsigned char depth)
+AMBSHADOW_DEF ambs_result ambs_gl_clear(ambs_gl *gl, const unsigned char rgba[4], unsigned char depth)
 {
     ambs__gl_state s;
     float c[4], d[4];
     ambs_result r;
     int i;
-    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if ((r = ambs__gl_check(gl)) != AMBS_OK) return r;
     if (!rgba) return AMBS_ERR_NULL_POINTER;
     for (i = 0; i < 4; ++i) c[i] = (float)rgba[i] / 255.0f;
     d[0] = d[1] = d[2] = d[3] = (float)depth / 255.0f;
-    ambs__gl_begin(g, &s);
-    g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, g->t.fbo_sprites);
-    g->gl.ClearBufferfv(AMBS__GL_COLOR, 0, c);
-    g->gl.ClearBufferfv(AMBS__GL_COLOR, 1, d);
-    ambs__gl_end(g, &s);
+    ambs__gl_begin(gl, &s);
+    gl->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, gl->t.fbo_sprites);
+    gl->gl.ClearBufferfv(AMBS__GL_COLOR, 0, c);
+    gl->gl.ClearBufferfv(AMBS__GL_COLOR, 1, d);
+    ambs__gl_end(gl, &s);
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF unsigned int ambs_gl_framebuffer(const ambs_gl *g, ambs_gl_texture_id id)
+AMBSHADOW_DEF unsigned int ambs_gl_framebuffer(const ambs_gl *gl, ambs_gl_texture_id id)
 {
-    if (!g || (int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return 0;
-    return g->t.fbo[id];
+    if (!gl || (int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT) return 0;
+    return gl->t.fbo[id];
 }
 
-AMBSHADOW_DEF unsigned int ambs_gl_sprite_framebuffer(const ambs_gl *g) { return g ? g->t.fbo_sprites : 0; }
+AMBSHADOW_DEF unsigned int ambs_gl_sprite_framebuffer(const ambs_gl *gl) { return gl ? gl->t.fbo_sprites : 0; }
 
-AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *g, const ambs_sprite *sprites,
+AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *gl, const ambs_sprite *sprites,
                                                int count, int with_colour)
 {
     ambs__gl_state s;
     ambs_result r;
     int prog = with_colour ? AMBS__PROG_SPRITE_BOTH : AMBS__PROG_SPRITE_DEPTH, i;
     const int *u;
-    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if ((r = ambs__gl_check(gl)) != AMBS_OK) return r;
     if (count < 0) return AMBS_ERR_BAD_SPRITE;
     if (count > 0 && !sprites) return AMBS_ERR_NULL_POINTER;
     /* A name GL does not know would draw nothing and leave an error in the
        caller's queue. */
     for (i = 0; i < count; ++i)
-        if (!sprites[i].texture || !g->gl.IsTexture(sprites[i].texture) || ambs__check_sprite_cell(&sprites[i]) != AMBS_OK)
+        if (!sprites[i].texture || !gl->gl.IsTexture(sprites[i].texture) || ambs__check_sprite_cell(&sprites[i]) != AMBS_OK)
             return AMBS_ERR_BAD_SPRITE;
-    u = g->uniform[prog];
-    ambs__gl_begin(g, &s);
-    ambs__gl_pass(g, prog, with_colour ? g->t.fbo_sprites : g->t.fbo[AMBS_GL_DEPTH], 0, 0, g->t.width,
-                  g->t.height);
+    u = gl->uniform[prog];
+    ambs__gl_begin(gl, &s);
+    ambs__gl_pass(gl, prog, with_colour ? gl->t.fbo_sprites : gl->t.fbo[AMBS_GL_DEPTH], 0, 0, gl->t.width,
+                  gl->t.height);
     if (with_colour) {
         /* Straight-alpha "over" for colour; on the depth target the fragment
            alpha is exactly 1 (write) or 0 (keep). */
-        g->gl.Enable(AMBS__GL_BLEND);
-        g->gl.BlendEquationSeparate(AMBS__GL_FUNC_ADD, AMBS__GL_FUNC_ADD);
-        g->gl.BlendFuncSeparate(AMBS__GL_SRC_ALPHA, AMBS__GL_ONE_MINUS_SRC_ALPHA, AMBS__GL_ONE,
+        gl->gl.Enable(AMBS__GL_BLEND);
+        gl->gl.BlendEquationSeparate(AMBS__GL_FUNC_ADD, AMBS__GL_FUNC_ADD);
+        gl->gl.BlendFuncSeparate(AMBS__GL_SRC_ALPHA, AMBS__GL_ONE_MINUS_SRC_ALPHA, AMBS__GL_ONE,
                                 AMBS__GL_ONE_MINUS_SRC_ALPHA);
     }
-    g->gl.Uniform2i(u[AMBS__U_TARGET], g->t.width, g->t.height);
+    gl->gl.Uniform2i(u[AMBS__U_TARGET], gl->t.width, gl->t.height);
     for (i = 0; i < count; ++i) {
         const ambs_sprite *sp = &sprites[i];
         int x0, y0, x1, y1, cell[4]; /* clipped on the CPU so no shader int can overflow */
-        if (!ambs__clip_sprite(sp, g->t.width, g->t.height, &x0, &y0, &x1, &y1)) continue;
-        ambs__gl_bind(g, prog, AMBS__U_SPRITE, 0, sp->texture);
-        g->gl.Uniform4i(u[AMBS__U_RECT], x0, y0, x1 - x0, y1 - y0);
+        if (!ambs__clip_sprite(sp, gl->t.width, gl->t.height, &x0, &y0, &x1, &y1)) continue;
+        ambs__gl_bind(gl, prog, AMBS__U_SPRITE, 0, sp->texture);
+        gl->gl.Uniform4i(u[AMBS__U_RECT], x0, y0, x1 - x0, y1 - y0);
         ambs__sprite_cell(sp, cell);
-        g->gl.Uniform2i(u[AMBS__U_ORIGIN], sp->x, sp->y);
-        g->gl.Uniform1f(u[AMBS__U_LAYER], (float)sp->depth / 255.0f);
-        g->gl.Uniform4i(u[AMBS__U_CELL], cell[0], cell[1], cell[2], cell[3]);
-        g->gl.Uniform2i(u[AMBS__U_FLIP], (sp->flip & AMBS_FLIP_X) != 0, (sp->flip & AMBS_FLIP_Y) != 0);
-        g->gl.DrawArrays(AMBS__GL_TRIANGLE_STRIP, 0, 4);
+        gl->gl.Uniform2i(u[AMBS__U_ORIGIN], sp->x, sp->y);
+        gl->gl.Uniform1f(u[AMBS__U_LAYER], (float)sp->depth / 255.0f);
+        gl->gl.Uniform4i(u[AMBS__U_CELL], cell[0], cell[1], cell[2], cell[3]);
+        gl->gl.Uniform2i(u[AMBS__U_FLIP], (sp->flip & AMBS_FLIP_X) != 0, (sp->flip & AMBS_FLIP_Y) != 0);
+        gl->gl.DrawArrays(AMBS__GL_TRIANGLE_STRIP, 0, 4);
     }
-    ambs__gl_end(g, &s);
+    ambs__gl_end(gl, &s);
     return AMBS_OK;
 }
 
@@ -5692,56 +5701,76 @@ static void ambs__gl_composite_pass(ambs_gl *g, const ambs__gl_chain *c)
 
 /* Checks the chain, then runs the passes in mask (1 ambient, 2 blur,
    4 composite) inside one state save. */
+/* The passes one call runs (a mask). */
+typedef enum ambs__gl_pass_mask {
+    AMBS__GL_PASS_AMBIENT = 1,
+    AMBS__GL_PASS_BLUR = 2,
+    AMBS__GL_PASS_COMPOSITE = 4,
+    AMBS__GL_PASS_ALL = 7
+} ambs__gl_pass_mask;
+
 static ambs_result ambs__gl_run(ambs_gl *g, const ambs_gl_passes *p, int mask)
 {
     ambs__gl_state s;
     ambs__gl_chain c;
     ambs_result r;
     if ((r = ambs__gl_chain_init(g, p, &c)) != AMBS_OK) return r;
-    if ((mask & 4) && (r = ambs__gl_target_complete(g, c.rect.fbo)) != AMBS_OK) return r;
+    if ((mask & AMBS__GL_PASS_COMPOSITE) && (r = ambs__gl_target_complete(g, c.rect.fbo)) != AMBS_OK) return r;
     ambs__gl_begin(g, &s);
-    if (mask & 1) ambs__gl_ambient_pass(g, &c);
-    if (mask & 2) ambs__gl_blur_passes(g, &c);
-    if (mask & 4) ambs__gl_composite_pass(g, &c);
+    if (mask & AMBS__GL_PASS_AMBIENT) ambs__gl_ambient_pass(g, &c);
+    if (mask & AMBS__GL_PASS_BLUR) ambs__gl_blur_passes(g, &c);
+    if (mask & AMBS__GL_PASS_COMPOSITE) ambs__gl_composite_pass(g, &c);
     ambs__gl_end(g, &s);
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *g, const ambs_gl_passes *passes)
+AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *gl, const ambs_gl_passes *passes)
 {
     ambs__gl_chain c;
     ambs__gl_state s;
     ambs_result r;
-    if ((r = ambs__gl_chain_init(g, passes, &c)) != AMBS_OK) return r;
-    ambs__gl_begin(g, &s); /* a link leaves nothing bound, but be sure */
-    r = (c.depth_is_float || ambs__gl_special_for(g, c.ambient, NULL, 0)) && ambs__gl_special_for(g, NULL, c.blur, 0) &&
-                (c.depth_is_float || ambs__gl_special_for(g, c.ambient, NULL, 1)) && ambs__gl_special_for(g, NULL, c.blur, 1)
+    if ((r = ambs__gl_chain_init(gl, passes, &c)) != AMBS_OK) return r;
+    ambs__gl_begin(gl, &s); /* a link leaves nothing bound, but be sure */
+    r = (c.depth_is_float || ambs__gl_special_for(gl, c.ambient, NULL, 0)) && ambs__gl_special_for(gl, NULL, c.blur, 0) &&
+                (c.depth_is_float || ambs__gl_special_for(gl, c.ambient, NULL, 1)) && ambs__gl_special_for(gl, NULL, c.blur, 1)
             ? AMBS_OK : AMBS_ERR_GL_COMPILE;
-    ambs__gl_end(g, &s);
+    ambs__gl_end(gl, &s);
     return r;
 }
 
-AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *g, const ambs_gl_passes *p) { return ambs__gl_run(g, p, 1); }
-AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *g, const ambs_gl_passes *p) { return ambs__gl_run(g, p, 2); }
-AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *g, const ambs_gl_passes *p) { return ambs__gl_run(g, p, 4); }
-AMBSHADOW_DEF ambs_result ambs_gl_run_passes(ambs_gl *g, const ambs_gl_passes *p) { return ambs__gl_run(g, p, 7); }
+AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *gl, const ambs_gl_passes *passes)
+{
+    return ambs__gl_run(gl, passes, AMBS__GL_PASS_AMBIENT);
+}
+AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *gl, const ambs_gl_passes *passes)
+{
+    return ambs__gl_run(gl, passes, AMBS__GL_PASS_BLUR);
+}
+AMBSHADOW_DEF ambs_result ambs_gl_composite(ambs_gl *gl, const ambs_gl_passes *passes)
+{
+    return ambs__gl_run(gl, passes, AMBS__GL_PASS_COMPOSITE);
+}
+AMBSHADOW_DEF ambs_result ambs_gl_run_passes(ambs_gl *gl, const ambs_gl_passes *passes)
+{
+    return ambs__gl_run(gl, passes, AMBS__GL_PASS_ALL);
+}
 
-AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *g, ambs_gl_texture_id id, const ambs_gl_target *target)
+AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id, const ambs_gl_target *target)
 {
     ambs__gl_state s;
     ambs__gl_rect t;
     ambs_result r;
-    if ((r = ambs__gl_check(g)) != AMBS_OK) return r;
+    if ((r = ambs__gl_check(gl)) != AMBS_OK) return r;
     if ((int)id < 0 || id >= AMBS_GL_TEXTURE_COUNT || id == AMBS_GL_DEPTH_F32)
         return AMBS_ERR_BAD_ARGUMENT;
-    if ((r = ambs__gl_target_rect(g, target, &t)) != AMBS_OK || (r = ambs__gl_target_complete(g, t.fbo)) != AMBS_OK)
+    if ((r = ambs__gl_target_rect(gl, target, &t)) != AMBS_OK || (r = ambs__gl_target_complete(gl, t.fbo)) != AMBS_OK)
         return r;
-    ambs__gl_begin(g, &s);
-    ambs__gl_pass(g, AMBS__PROG_SHOW, t.fbo, t.x, t.y, t.w, t.h);
-    ambs__gl_bind(g, AMBS__PROG_SHOW, AMBS__U_SRC, 0, g->t.texture[id]);
-    g->gl.Uniform1i(g->uniform[AMBS__PROG_SHOW][AMBS__U_GREY], id != AMBS_GL_COLOUR);
-    g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
-    ambs__gl_end(g, &s);
+    ambs__gl_begin(gl, &s);
+    ambs__gl_pass(gl, AMBS__PROG_SHOW, t.fbo, t.x, t.y, t.w, t.h);
+    ambs__gl_bind(gl, AMBS__PROG_SHOW, AMBS__U_SRC, 0, gl->t.texture[id]);
+    gl->gl.Uniform1i(gl->uniform[AMBS__PROG_SHOW][AMBS__U_GREY], id != AMBS_GL_COLOUR);
+    gl->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+    ambs__gl_end(gl, &s);
     return AMBS_OK;
 }
 
