@@ -310,3 +310,34 @@ static void test_blur_kept_division(void)
     }
     CHECK_EQ_INT(bad, 0);
 }
+
+/* A row wider than the vertical pass's per-block runs hold (AMBS__RUNS
+   blocks: 8192 pixels at 16 lanes, 16384 at 32): the blocks past them take
+   the per-lane edge test; the bytes are the reference's either way. */
+static void test_blur_past_the_runs(void)
+{
+    enum { W = 32768, H = 16 }; /* the largest width (AMBSHADOW_MAX_DIMENSION) */
+    unsigned char *src = (unsigned char *)malloc(W * H), *depth = (unsigned char *)malloc(W * H);
+    unsigned char *tmp = (unsigned char *)malloc(W * H), *fast = (unsigned char *)malloc(W * H);
+    unsigned char *ref = (unsigned char *)malloc(W * H);
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    int i, aware, bad = 0;
+    CHECK(src && depth && tmp && fast && ref);
+    if (!src || !depth || !tmp || !fast || !ref) goto done;
+    for (i = 0; i < W * H; ++i) {
+        int x = i % W, y = i / W;
+        depth[i] = (unsigned char)((x / 700 + y / 5) % 3 * 40);
+        src[i] = (unsigned char)((x / 300) % 2 ? 255 : hash2((unsigned)i, 9u) >> 8);
+    }
+    for (aware = 0; aware < 2; ++aware) {
+        bp.depth_aware = aware;
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, H, 0, depth, 0, tmp, 0, ref, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, 0, depth, 0, tmp, 0, fast, 0), AMBS_OK);
+        bad += memcmp(fast, ref, (size_t)W * H) != 0;
+    }
+    CHECK_EQ_INT(bad, 0);
+done:
+    free(src); free(depth); free(tmp); free(fast); free(ref);
+}
