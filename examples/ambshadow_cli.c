@@ -48,7 +48,8 @@
    usage text and the "takes a value" test both come from here. */
 #define CLI_OPTIONS(X)                                                                         \
     X("--quality", "NAME", "a named level: seed (the defaults), low, medium, high, ultra\n"    \
-      "                        (docs/bench.md measures each; later flags override it)")       \
+      "                        (low..ultra blur depth-aware: no halo; docs/bench.md measures\n" \
+      "                        each; the other flags override it, wherever they stand)")     \
     X("--samples", "N", "the project's N-point spiral, N = 4, 8, 12, 16, 24, 32 or 64\n"      \
       "                        (default: the seed's own 16 points)")                          \
     X("--interleave", "", "each pixel of a 2x2 tile takes N/4 taps of its own (N from\n"     \
@@ -70,7 +71,8 @@
       "                        (a later --spread/--offset overrides it)")                     \
     X("--float", "", "run the float ambient path on the same depth")                          \
     X("--blur", "SIGMA", "Gaussian sigma in pixels, 0..21.3, 0 = none (default 2)")           \
-    X("--depth-aware", "", "keep the blur from crossing depth edges")                         \
+    X("--depth-aware", "", "keep the blur from crossing depth edges (no halo; low..ultra do)") \
+    X("--no-depth-aware", "", "let the blur cross depth edges, as the seed's (halos)")        \
     X("--tolerance", "T", "depth-aware tolerance, depth units 0..1 (default 0.01)")           \
     X("--strength", "S", "composite strength, (0, 1] (default 1)")                            \
     X("--tint", "R,G,B", "shadow colour, 0..255 each (default 0,0,0)")                        \
@@ -178,6 +180,7 @@ typedef struct options {
     struct { const char *threshold, *cutoff, *blur, *tolerance, *strength; } text; /* as given */
     int use_float, seed_shader, have_spread, have_offset, quiet;
     int quality, set, interleave, half, no_blur, box, report; /* quality -1: none */
+    int depth_aware; /* 0: as the level says, 1: on, 2: off (the last flag given) */
     float spread[2], offset[2];
     ambs_ambient_params ambient;
     ambs_blur_params blur;
@@ -283,7 +286,9 @@ static int parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(a, "--out")) {
             o->out_path = v;
         } else if (!strcmp(a, "--depth-aware")) {
-            o->blur.depth_aware = 1;
+            o->depth_aware = 1;
+        } else if (!strcmp(a, "--no-depth-aware")) {
+            o->depth_aware = 2;
         } else if (!strcmp(a, "--float")) {
             o->use_float = 1;
         } else if (!strcmp(a, "--seed-shader")) {
@@ -774,6 +779,7 @@ static int run(const options *o_in)
     if (o.interleave) o.ambient.interleave = 1;
     if (o.half) o.ambient.half_resolution = 1;
     if (o.box) o.blur.shape = AMBS_BLUR_BOX;
+    if (o.depth_aware) o.blur.depth_aware = o.depth_aware == 1; /* over the level's choice */
     reference_sigma = o.blur.sigma; /* the look the report measures against */
     if (o.no_blur) o.blur.sigma = 0.0f;
     if (o.use_float && o.half) {

@@ -68,6 +68,18 @@ if cli --help | grep -q -- '--seed-shader'; then ok; else bad "--help"; fi
 for q in seed low medium high ultra; do
     if cli --quiet --quality $q --ambient "$dir/q.pgm" "$dir/d.pgm" && [ -s "$dir/q.pgm" ]; then ok; else bad "--quality $q"; fi
 done
+# A near layer (8) below a far one (0): the plain blur darkens the near side's edge, the
+# depth-aware one (low..ultra) does not; --depth-aware and --no-depth-aware win over the
+# level wherever they stand.
+{ printf 'P5\n40 20\n255\n'; head -c 400 /dev/zero; head -c 400 /dev/zero | tr '\0' '\010'; } >"$dir/edge.pgm"
+if cli --quiet --quality seed --depth-aware --ambient "$dir/e1.pgm" "$dir/edge.pgm" &&
+   cli --quiet --depth-aware --ambient "$dir/e2.pgm" "$dir/edge.pgm" && cmp -s "$dir/e1.pgm" "$dir/e2.pgm"; then ok
+else bad "--quality seed --depth-aware is depth-aware"; fi
+if cli --quiet --quality medium --ambient "$dir/e3.pgm" "$dir/edge.pgm" &&
+   cli --quiet --quality medium --no-depth-aware --ambient "$dir/e4.pgm" "$dir/edge.pgm" &&
+   cli --quiet --no-depth-aware --quality medium --ambient "$dir/e5.pgm" "$dir/edge.pgm" &&
+   ! cmp -s "$dir/e3.pgm" "$dir/e4.pgm" && cmp -s "$dir/e4.pgm" "$dir/e5.pgm"; then ok
+else bad "--quality medium is depth-aware, --no-depth-aware turns it off"; fi
 if cli --quiet --half-res --samples 12 --blur-approx box --ambient "$dir/h.pgm" "$dir/d.pgm" && [ -s "$dir/h.pgm" ]; then ok; else bad "--half-res"; fi
 if cli --quiet --interleave --samples 32 --blur-approx none --ambient "$dir/i.pgm" "$dir/d.pgm" && [ -s "$dir/i.pgm" ]; then ok; else bad "--interleave"; fi
 # the hand case's converged reference: 255 - 16 (5222 - 2560) / 256 = 88.625; 89 is 0.375 off
