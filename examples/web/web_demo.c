@@ -43,7 +43,7 @@ enum { W = 800, H = 600, TIMES = 31, TRIAL = 20 /* auto: frames of each renderer
     X(CUTOFF,       "cutoff",                 0.001,  0.5,   0.001, 0.08,   "... and by less than this: casters far in front cast nothing; nearer ones cast darker") \
     X(SPACING,      "layer spacing (levels)", 1,      64,    1,     4,      "depth levels between adjacent layers of the map: threshold and cutoff count in layers of this size") \
     X(SIGMA,        "blur sigma (px)",        0,      21.3,  0.05,  2,      "the Gaussian blur of the raw ambient; 0 = no blur") \
-    X(DEPTH_AWARE,  "depth-aware blur",       0,      1,     1,     0,      "the blur does not cross depth edges: no shadow bleeds onto its own caster") \
+    X(DEPTH_AWARE,  "depth-aware blur",       0,      1,     1,     0,      "the blur does not cross depth edges: no shadow bleeds onto its own caster (low..ultra: always)") \
     X(STRENGTH,     "strength",               0,      1,     0.01,  1,      "how much of the shade the composite applies, (0, 1]") \
     X(TINT_R,       "tint red",               0,      255,   1,     0,      "the colour of full shadow, red") \
     X(TINT_G,       "tint green",             0,      255,   1,     0,      "the colour of full shadow, green") \
