@@ -417,9 +417,11 @@
    ambs_blur_u8 and its _rows passes are the fast path (unclamped interior
    taps; the SIMD layer's kernel for the plain blur, the two taps of equal
    weight added first; for the depth-aware blur the same kernel, and where
-   a block's taps span more depths than the tolerance the same kernel over
-   the kept taps and their weights, with the division above per lane, in
-   floats made exact by one integer step),
+   a block's taps may cross a depth edge (a depth more than tolerance / 2
+   from the first tap's along a row, or from the run's first row in the
+   vertical pass) the same kernel over the kept taps and their weights,
+   with the division above per lane, in floats made exact by one integer
+   step),
    ambs_blur_u8_reference the transcription above, held to the same bytes
    by the tests.
 
@@ -1957,7 +1959,8 @@ static uint16x8_t ambs__ne_alpha16(uint16x8_t v)
     x = vorrq_u64(x, vshlq_n_u64(x, 16));
     return vreinterpretq_u16_u64(vorrq_u64(x, vshlq_n_u64(x, 32)));
 }
-#ifdef __aarch64__ /* ARMv7's NEON flushes denormal floats to zero: no float kernel there */
+#ifdef __aarch64__ /* ARMv7's NEON flushes denormal floats to zero: no float ambient kernel there
+                      (the blur's division below, which meets no denormal, runs on both) */
 #define AMBS__NEON_F32 1
 #endif
 /* 1 / a: the estimate (2^-8) and one Newton step, within about 2^-16 */
@@ -2540,10 +2543,10 @@ typedef struct ambs__blur_k {
 /* The vertical pass, row after row: for each block of the row (the first
    AMBS__RUNS), the run of rows [flat_first, flat_last] all 255 there, and
    (depth-aware) the run [first, last] whose depths lie, lane by lane,
-   within tolerance / 2 of row first's; so that a block's flat test and
-   edge test each read one new row, not 2R + 1: while a run holds the
-   block's whole window, every tap is 255 (the result is 255) or no tap
-   crosses an edge. */
+   within tolerance / 2 of row first's; so that a block's flat test reads
+   one new row and its edge test two (the new one and the run's first),
+   not 2R + 1: while a run holds the block's whole window, every tap is
+   255 (the result is 255) or no tap crosses an edge. */
 enum { AMBS__RUNS = 512 };
 typedef struct ambs__blur_runs {
     int row; /* the row being blurred */
@@ -2674,9 +2677,11 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
         return ambs__##P##_pack16(ambs__##P##_pack32(ambs__##P##_blur_divide(a0, q0), ambs__##P##_blur_divide(a1, q1)), \
                                   ambs__##P##_pack32(ambs__##P##_blur_divide(a2, q2), ambs__##P##_blur_divide(a3, q3))); \
     }                                                                                             \
-    /* depth-aware: a block whose taps may lie across a depth edge (their                         \
-       depths span more than the tolerance) is blurred over the kept taps                         \
-       into out (1); else 0, and the block is the plain blur's */                                 \
+    /* depth-aware: a block whose taps may lie across a depth edge (a depth                       \
+       more than tolerance / 2 from the first tap's along a row, or from                          \
+       the run's first row vertically; else the per-lane spread) is blurred                       \
+       over the kept taps into out (1); else 0, and the block is the plain                        \
+       blur's */                                                                                  \
     static AMBS__##P##_ATTR int ambs__##P##_blur_aware_block(const ambs__blur_k *k,               \
         const unsigned char *p, const unsigned char *dfirst, int x, int block, unsigned char *out) \
     {                                                                                             \
@@ -3391,8 +3396,8 @@ static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
 
 /* ---- the fast blur ----------------------------------------------------------
    Away from the borders no tap needs clamping: taps are fixed offsets, and
-   the plain blur goes through the SIMD layer's kernel (weights below 65536
-   multiply 16-bit values into 32-bit sums). The same integers as the
+   both blurs, plain and depth-aware, go through the SIMD layer's kernel
+   (weights below 65536 multiply 16-bit values into 32-bit sums). The same integers as the
    reference, so the same bytes; pixels near a border take the reference. */
 
 /* One pixel whose taps all lie inside the line: v and d point at it. */

@@ -488,7 +488,7 @@ int main(int argc, char **argv)
                "columns; the exact Gaussian is 13 taps twice with 32-bit sums (16-bit products, pairs of "
                "equal weights added first), about 100 instructions per 64 pixels a pass, and it is most of "
                "the fused call's time; the depth-aware blur adds an edge test to every block that is not flat (a few "
-               "loads along a row, one new row a block in the vertical pass) and, on a block whose taps span more depths than the tolerance, "
+               "loads along a row, two rows a block in the vertical pass) and, on a block whose taps may cross an edge, "
                "the kept taps' weights summed beside the values and a division a pixel; two threads share this host's 2 cores with whatever else runs on "
                "it, and the ratios move with the host's load (the baseline is timed before and after).\n");
     }
