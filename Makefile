@@ -122,7 +122,8 @@ TEST_SUITES := \
     "test_gl|egl|$(SUB) $(B)/test_gl && $(B)/test_gl" \
     "test_gl_headless|egl|$(SUB) $(B)/gl_headless && sh tests/test_gl_headless.sh $(B)/gl_headless" \
     "test_soft_game||$(SUB) $(B)/soft_game && sh tests/test_soft_game.sh $(B)/soft_game" \
-    "test_readme||sh tests/test_readme.sh cpu"
+    "test_readme||sh tests/test_readme.sh cpu" \
+    "test_header_names||sh tests/test_header_names.sh"
 CHECK_SUITES := \
     "compile_matrix|compilers opengl|sh tests/compile_matrix.sh" \
     "test_cpu_clang_fma|compilers avx2|mkdir -p $(B)/clang && clang $(CFLAGS) -mavx2 -mfma $(WARN) tests/test_cpu.c -o $(B)/clang/test_cpu -lm && $(B)/clang/test_cpu test_cpu_clang_fma" \
