@@ -2582,6 +2582,30 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
 }
 
 #define AMBS__BLUR_KERNEL(P)                                                                      \
+    /* |a - b| a byte */                                                                          \
+    static AMBS__##P##_ATTR ambs__##P##_V8 ambs__##P##_absdiff(ambs__##P##_V8 a, ambs__##P##_V8 b) \
+    {                                                                                             \
+        return ambs__##P##_max_u8(ambs__##P##_subs_u8(a, b), ambs__##P##_subs_u8(b, a));          \
+    }                                                                                             \
+    /* two terms side by side into the sums a[0..3], their weights paired in w                    \
+       (madd16: pairwise 16-bit products) */                                                      \
+    static AMBS__##P##_ATTR void ambs__##P##_blur_madd(ambs__##P##_V32 *a, ambs__##P##_V16 lo, ambs__##P##_V16 hi, \
+                                                       ambs__##P##_V16 lo2, ambs__##P##_V16 hi2, ambs__##P##_V32 w) \
+    {                                                                                             \
+        a[0] = ambs__##P##_add32(a[0], ambs__##P##_madd16(ambs__##P##_zip16_lo(lo, lo2), w));     \
+        a[1] = ambs__##P##_add32(a[1], ambs__##P##_madd16(ambs__##P##_zip16_hi(lo, lo2), w));     \
+        a[2] = ambs__##P##_add32(a[2], ambs__##P##_madd16(ambs__##P##_zip16_lo(hi, hi2), w));     \
+        a[3] = ambs__##P##_add32(a[3], ambs__##P##_madd16(ambs__##P##_zip16_hi(hi, hi2), w));     \
+    }                                                                                             \
+    /* one term of weight w (below 65536) into the sums a[0..3] */                                \
+    static AMBS__##P##_ATTR void ambs__##P##_blur_mulw(ambs__##P##_V32 *a, ambs__##P##_V16 lo, ambs__##P##_V16 hi, \
+                                                       ambs__##P##_V16 w)                         \
+    {                                                                                             \
+        a[0] = ambs__##P##_add32(a[0], ambs__##P##_mulw_lo(lo, w));                               \
+        a[1] = ambs__##P##_add32(a[1], ambs__##P##_mulw_hi(lo, w));                               \
+        a[2] = ambs__##P##_add32(a[2], ambs__##P##_mulw_lo(hi, w));                               \
+        a[3] = ambs__##P##_add32(a[3], ambs__##P##_mulw_hi(hi, w));                               \
+    }                                                                                             \
     /* term t of the block at p, both halves of its lanes widened */                              \
     static AMBS__##P##_ATTR void ambs__##P##_blur_term(const ambs__blur_k *k, const unsigned char *p, int t, \
                                                        ambs__##P##_V16 *lo, ambs__##P##_V16 *hi)  \
@@ -2603,14 +2627,14 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
     {                                                                                             \
         const ambs__##P##_V8 tol = ambs__##P##_splat8(k->tolerance), one = ambs__##P##_splat8(1); \
         ambs__##P##_V8 d = ambs__##P##_load(dp + k->dtap[t]);                                     \
-        ambs__##P##_M keep = ambs__##P##_le8(ambs__##P##_max_u8(ambs__##P##_subs_u8(d, c), ambs__##P##_subs_u8(c, d)), tol); \
+        ambs__##P##_M keep = ambs__##P##_le8(ambs__##P##_absdiff(d, c), tol); \
         ambs__##P##_V8 v = ambs__##P##_add_where(ambs__##P##_zero(), keep, ambs__##P##_load(p + k->tap[t])); \
         ambs__##P##_V8 m = ambs__##P##_add_where(ambs__##P##_zero(), keep, one);                  \
         *lo = ambs__##P##_lo16(v);                                                                \
         *hi = ambs__##P##_hi16(v);                                                                \
         if (k->twin[t] >= 0) {                                                                    \
             d = ambs__##P##_load(dp + k->dtwin[t]);                                               \
-            keep = ambs__##P##_le8(ambs__##P##_max_u8(ambs__##P##_subs_u8(d, c), ambs__##P##_subs_u8(c, d)), tol); \
+            keep = ambs__##P##_le8(ambs__##P##_absdiff(d, c), tol); \
             v = ambs__##P##_add_where(ambs__##P##_zero(), keep, ambs__##P##_load(p + k->twin[t])); \
             m = ambs__##P##_add_where(m, keep, one);                                              \
             *lo = ambs__##P##_add16(*lo, ambs__##P##_lo16(v));                                    \
@@ -2644,38 +2668,27 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
                                                                       const unsigned char *dp)    \
     {                                                                                             \
         const ambs__##P##_V8 c = ambs__##P##_load(dp + k->dtap[k->radius]);                       \
-        ambs__##P##_V32 a0 = ambs__##P##_splat32(0), a1 = a0, a2 = a0, a3 = a0, q0 = a0, q1 = a0, q2 = a0, q3 = a0; \
+        ambs__##P##_V32 a[4], q[4];                                                               \
         ambs__##P##_V16 lo, hi, lo2, hi2, mlo, mhi, mlo2, mhi2;                                   \
         int t;                                                                                    \
+        a[0] = a[1] = a[2] = a[3] = q[0] = q[1] = q[2] = q[3] = ambs__##P##_splat32(0);           \
         if (k->madd)                                                                              \
             for (t = 0; t < k->terms; t += 2) {                                                   \
                 const ambs__##P##_V32 w = ambs__##P##_splat32(k->pair[t / 2]);                    \
                 ambs__##P##_blur_term_kept(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);                 \
                 ambs__##P##_blur_term_kept(k, p, t + 1, dp, c, &lo2, &hi2, &mlo2, &mhi2); /* past the last: weight 0 */ \
-                a0 = ambs__##P##_add32(a0, ambs__##P##_madd16(ambs__##P##_zip16_lo(lo, lo2), w)); \
-                a1 = ambs__##P##_add32(a1, ambs__##P##_madd16(ambs__##P##_zip16_hi(lo, lo2), w)); \
-                a2 = ambs__##P##_add32(a2, ambs__##P##_madd16(ambs__##P##_zip16_lo(hi, hi2), w)); \
-                a3 = ambs__##P##_add32(a3, ambs__##P##_madd16(ambs__##P##_zip16_hi(hi, hi2), w)); \
-                q0 = ambs__##P##_add32(q0, ambs__##P##_madd16(ambs__##P##_zip16_lo(mlo, mlo2), w)); \
-                q1 = ambs__##P##_add32(q1, ambs__##P##_madd16(ambs__##P##_zip16_hi(mlo, mlo2), w)); \
-                q2 = ambs__##P##_add32(q2, ambs__##P##_madd16(ambs__##P##_zip16_lo(mhi, mhi2), w)); \
-                q3 = ambs__##P##_add32(q3, ambs__##P##_madd16(ambs__##P##_zip16_hi(mhi, mhi2), w)); \
+                ambs__##P##_blur_madd(a, lo, hi, lo2, hi2, w);                                    \
+                ambs__##P##_blur_madd(q, mlo, mhi, mlo2, mhi2, w);                                \
             }                                                                                     \
         else                                                                                      \
             for (t = 0; t < k->terms; ++t) {                                                      \
                 const ambs__##P##_V16 w = ambs__##P##_splat16(k->weight[t]);                      \
                 ambs__##P##_blur_term_kept(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);                 \
-                a0 = ambs__##P##_add32(a0, ambs__##P##_mulw_lo(lo, w));                           \
-                a1 = ambs__##P##_add32(a1, ambs__##P##_mulw_hi(lo, w));                           \
-                a2 = ambs__##P##_add32(a2, ambs__##P##_mulw_lo(hi, w));                           \
-                a3 = ambs__##P##_add32(a3, ambs__##P##_mulw_hi(hi, w));                           \
-                q0 = ambs__##P##_add32(q0, ambs__##P##_mulw_lo(mlo, w));                          \
-                q1 = ambs__##P##_add32(q1, ambs__##P##_mulw_hi(mlo, w));                          \
-                q2 = ambs__##P##_add32(q2, ambs__##P##_mulw_lo(mhi, w));                          \
-                q3 = ambs__##P##_add32(q3, ambs__##P##_mulw_hi(mhi, w));                          \
+                ambs__##P##_blur_mulw(a, lo, hi, w);                                              \
+                ambs__##P##_blur_mulw(q, mlo, mhi, w);                                            \
             }                                                                                     \
-        return ambs__##P##_pack16(ambs__##P##_pack32(ambs__##P##_blur_divide(a0, q0), ambs__##P##_blur_divide(a1, q1)), \
-                                  ambs__##P##_pack32(ambs__##P##_blur_divide(a2, q2), ambs__##P##_blur_divide(a3, q3))); \
+        return ambs__##P##_pack16(ambs__##P##_pack32(ambs__##P##_blur_divide(a[0], q[0]), ambs__##P##_blur_divide(a[1], q[1])), \
+                                  ambs__##P##_pack32(ambs__##P##_blur_divide(a[2], q[2]), ambs__##P##_blur_divide(a[3], q[3]))); \
     }                                                                                             \
     /* depth-aware: a block whose taps may lie across a depth edge (a depth                       \
        more than tolerance / 2 from the first tap's along a row, or from                          \
@@ -2709,7 +2722,7 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
                 ambs__##P##_V8 d = ambs__##P##_load(dfirst + x + (ptrdiff_t)(rr - y + k->radius) * k->dstep); \
                 ambs__##P##_V8 v = ambs__##P##_load(dfirst + x + (ptrdiff_t)(rs->first[block] - y + k->radius) * k->dstep); \
                 if (!ambs__##P##_allzero(ambs__##P##_subs_u8(                                     \
-                        ambs__##P##_max_u8(ambs__##P##_subs_u8(d, v), ambs__##P##_subs_u8(v, d)), lim))) \
+                        ambs__##P##_absdiff(d, v), lim))) \
                     rs->first[block] = rr; /* a new run from this row */                          \
             }                                                                                     \
             rs->last[block] = y + k->radius;                                                      \
@@ -2736,11 +2749,11 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
         for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                         \
             AMBS__LAST_BLOCK(AMBS__##P##_LANES, start, x, x1);                                    \
             const unsigned char *p = first + x;                                                   \
-            ambs__##P##_V32 a0 = ambs__##P##_splat32(32768), a1 = a0, a2 = a0, a3 = a0;           \
+            ambs__##P##_V32 a[4];                                                                 \
             ambs__##P##_V16 lo, hi, lo2, hi2;                                                     \
             if (k->runs && block < AMBS__RUNS) { /* row after row: the run of rows all 255 */     \
                 ambs__blur_runs *rs = k->runs;                                                    \
-                int y = rs->row, rr = rs->flat_last[block] == y + k->radius - 1 ? y + k->radius : y - k->radius;\
+                int y = rs->row, rr = rs->flat_last[block] == y + k->radius - 1 ? y + k->radius : y - k->radius; \
                 if (rr == y - k->radius) rs->flat_first[block] = rr;                              \
                 for (; rr <= y + k->radius; ++rr)                                                 \
                     if (!ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255),         \
@@ -2751,7 +2764,7 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
                     ambs__##P##_store(out + x, ambs__##P##_splat8(255));                          \
                     continue;                                                                     \
                 }                                                                                 \
-            } else if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */\
+            } else if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */ \
                 ambs__##P##_V8 m = ambs__##P##_load(p);                                           \
                 ptrdiff_t o;                                                                      \
                 if (k->step == 1) { /* taps side by side: a few loads hold them all */            \
@@ -2768,29 +2781,24 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
                 }                                                                                 \
             }                                                                                     \
             if (dfirst && ambs__##P##_blur_aware_block(k, p, dfirst, x, block, out + x)) continue; \
+            a[0] = a[1] = a[2] = a[3] = ambs__##P##_splat32(32768); /* the rounding half */       \
             if (k->madd)                                                                          \
                 for (t = 0; t < k->terms; t += 2) {                                               \
                     const ambs__##P##_V32 w = ambs__##P##_splat32(k->pair[t / 2]);                \
                     ambs__##P##_blur_term(k, p, t, &lo, &hi);                                     \
                     ambs__##P##_blur_term(k, p, t + 1, &lo2, &hi2);                               \
                     if (t + 1 == k->terms) lo2 = hi2 = ambs__##P##_splat16(0);                    \
-                    a0 = ambs__##P##_add32(a0, ambs__##P##_madd16(ambs__##P##_zip16_lo(lo, lo2), w)); \
-                    a1 = ambs__##P##_add32(a1, ambs__##P##_madd16(ambs__##P##_zip16_hi(lo, lo2), w)); \
-                    a2 = ambs__##P##_add32(a2, ambs__##P##_madd16(ambs__##P##_zip16_lo(hi, hi2), w)); \
-                    a3 = ambs__##P##_add32(a3, ambs__##P##_madd16(ambs__##P##_zip16_hi(hi, hi2), w)); \
+                    ambs__##P##_blur_madd(a, lo, hi, lo2, hi2, w);                                \
                 }                                                                                 \
             else                                                                                  \
                 for (t = 0; t < k->terms; ++t) {                                                  \
                     const ambs__##P##_V16 w = ambs__##P##_splat16(k->weight[t]);                  \
                     ambs__##P##_blur_term(k, p, t, &lo, &hi);                                     \
-                    a0 = ambs__##P##_add32(a0, ambs__##P##_mulw_lo(lo, w));                       \
-                    a1 = ambs__##P##_add32(a1, ambs__##P##_mulw_hi(lo, w));                       \
-                    a2 = ambs__##P##_add32(a2, ambs__##P##_mulw_lo(hi, w));                       \
-                    a3 = ambs__##P##_add32(a3, ambs__##P##_mulw_hi(hi, w));                       \
+                    ambs__##P##_blur_mulw(a, lo, hi, w);                                          \
                 }                                                                                 \
             ambs__##P##_store(out + x, ambs__##P##_pack16(                                        \
-                ambs__##P##_pack32(ambs__##P##_shr32_16(a0), ambs__##P##_shr32_16(a1)),           \
-                ambs__##P##_pack32(ambs__##P##_shr32_16(a2), ambs__##P##_shr32_16(a3))));         \
+                ambs__##P##_pack32(ambs__##P##_shr32_16(a[0]), ambs__##P##_shr32_16(a[1])),       \
+                ambs__##P##_pack32(ambs__##P##_shr32_16(a[2]), ambs__##P##_shr32_16(a[3]))));     \
         }                                                                                         \
         return x;                                                                                 \
     }
