@@ -272,6 +272,11 @@
                                2019+) carries them beside SSE2 and asks
                                the CPU at each call
      AMBSHADOW_NO_AVX512       no AVX-512 kernels (AVX2 stays)
+     AMBSHADOW_HEADER_FILE     this file's name as the implementation
+                               includes itself, once per vector target,
+                               to compile its kernels (default
+                               "ambshadow.h"; define it, quoted, if you
+                               rename the file)
      AMBSHADOW_GL_DIRECT       call the gl* functions the caller declares
                                instead of loading them (section 4)
 
@@ -1083,8 +1088,8 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id,
 #endif /* AMBSHADOW_H */
 
 /* ======================================================================== */
-#ifdef AMBSHADOW_IMPLEMENTATION
-#ifndef AMBSHADOW_IMPLEMENTATION_DONE
+#if defined(AMBSHADOW_IMPLEMENTATION) && (!defined(AMBSHADOW_IMPLEMENTATION_DONE) || defined(AMBS__T))
+#ifndef AMBS__T /* (AMBS__T: this header read again for one target's kernels; see the op layer) */
 #define AMBSHADOW_IMPLEMENTATION_DONE
 
 #include <math.h>
@@ -1593,8 +1598,9 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
    lo16/hi16 widen the low/high bytes and pack16 narrows them
    back in the same order (on AVX2 and AVX-512 both work within 128-bit
    lanes, which cancels out).
-   Each kernel below is written once against these and expanded per target;
-   the scalar reference stays the truth (the tests hold every target to it).
+   Each kernel below is written once against these, as code (see "the
+   kernels' names, and the targets"), and compiled once per target; the
+   scalar reference stays the truth (the tests hold every target to it).
    AMBSHADOW_NO_SIMD: none of this. AMBSHADOW_NO_RUNTIME_DISPATCH: no AVX2
    or AVX-512 unless the compiler targets them. AMBSHADOW_NO_AVX512: no
    AVX-512. */
@@ -1638,6 +1644,11 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
 #include <wasm_simd128.h>
 #endif
 #endif
+#if AMBS__AVX2 == 2 || AMBS__AVX512 == 2
+#define AMBS__DISPATCH 1 /* some kernel is picked at run time */
+#else
+#define AMBS__DISPATCH 0
+#endif
 
 /* Kept out of line: a rarer path that would crowd the hot loop it sits in. */
 #if defined(_MSC_VER) && !defined(__clang__)
@@ -1654,6 +1665,10 @@ typedef __m128i ambs__s2_M; /* a lane mask: 255 or 0 */
 typedef __m128i ambs__s2_V16;
 enum { AMBS__s2_LANES = 16 };
 #define AMBS__s2_ATTR
+#define AMBS__s2_NAME "sse2"
+#define AMBS__s2_RUNS 1
+#define AMBS__s2_F32 1
+#define AMBS__s2_SUMIX(j) (j) /* where pixel j's 16-bit sum lands: lo16 then hi16, in order */
 #define ambs__s2_load(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #define ambs__s2_store(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
 #define ambs__s2_store16(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
@@ -1737,6 +1752,15 @@ typedef __m256i ambs__a2_M; /* a lane mask: 255 or 0 */
 typedef __m256i ambs__a2_V16;
 enum { AMBS__a2_LANES = 32 };
 #define AMBS__a2_ATTR AMBS__A2_ATTR
+#define AMBS__a2_NAME "avx2"
+#if AMBS__AVX2 == 2
+#define AMBS__a2_RUNS ambs__cpu_has_avx2()
+#else
+#define AMBS__a2_RUNS 1
+#endif
+#define AMBS__a2_F32 1
+/* AVX2 widens within 128-bit halves, which swaps bits 3 and 4 of the index */
+#define AMBS__a2_SUMIX(j) (((j) & ~24) | (((j) & 8) << 1) | (((j) & 16) >> 1))
 #define ambs__a2_load(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
 #define ambs__a2_store(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
 #define ambs__a2_store16(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), v)
@@ -1821,6 +1845,15 @@ typedef __m512i ambs__a5_V16;
 typedef __mmask64 ambs__a5_M;
 enum { AMBS__a5_LANES = 64 };
 #define AMBS__a5_ATTR AMBS__A5_ATTR
+#define AMBS__a5_NAME "avx512bw"
+#if AMBS__AVX512 == 2
+#define AMBS__a5_RUNS ambs__cpu_has_avx512()
+#else
+#define AMBS__a5_RUNS 1
+#endif
+#define AMBS__a5_F32 1
+/* pixel 16 l + 8 h + i (128-bit lane l, half h) at 32 h + 8 l + i */
+#define AMBS__a5_SUMIX(j) (((j) & 7) | (((j) & 8) << 2) | (((j) & 48) >> 1))
 #define ambs__a5_load(p) _mm512_loadu_si512((const void *)(p))
 #define ambs__a5_store(p, v) _mm512_storeu_si512((void *)(p), v)
 #define ambs__a5_store16(p, v) _mm512_storeu_si512((void *)(p), v)
@@ -1901,6 +1934,9 @@ typedef uint8x16_t ambs__ne_M; /* a lane mask: 255 or 0 */
 typedef uint16x8_t ambs__ne_V16;
 enum { AMBS__ne_LANES = 16 };
 #define AMBS__ne_ATTR
+#define AMBS__ne_NAME "neon"
+#define AMBS__ne_RUNS 1
+#define AMBS__ne_SUMIX(j) (j)
 #define ambs__ne_load(p) vld1q_u8((const uint8_t *)(p))
 #define ambs__ne_store(p, v) vst1q_u8((uint8_t *)(p), v)
 #define ambs__ne_store16(p, v) vst1q_u16((uint16_t *)(void *)(p), v)
@@ -1961,7 +1997,9 @@ static uint16x8_t ambs__ne_alpha16(uint16x8_t v)
 }
 #ifdef __aarch64__ /* ARMv7's NEON flushes denormal floats to zero: no float ambient kernel there
                       (the blur's division below, which meets no denormal, runs on both) */
-#define AMBS__NEON_F32 1
+#define AMBS__ne_F32 1
+#else
+#define AMBS__ne_F32 0
 #endif
 /* 1 / a: the estimate (2^-8) and one Newton step, within about 2^-16 */
 static float32x4_t ambs__ne_recipf(float32x4_t a)
@@ -2003,6 +2041,10 @@ typedef v128_t ambs__wa_M; /* a lane mask: 255 or 0 */
 typedef v128_t ambs__wa_V16;
 enum { AMBS__wa_LANES = 16 };
 #define AMBS__wa_ATTR
+#define AMBS__wa_NAME "wasm-simd128"
+#define AMBS__wa_RUNS 1
+#define AMBS__wa_F32 1
+#define AMBS__wa_SUMIX(j) (j)
 #define ambs__wa_load(p) wasm_v128_load(p)
 #define ambs__wa_store(p, v) wasm_v128_store(p, v)
 #define ambs__wa_store16(p, v) wasm_v128_store(p, v)
@@ -2105,6 +2147,127 @@ static int ambs__cpu_has_avx512(void)
 #endif
 }
 #endif
+
+/* ---- the kernels' names, and the targets ----------------------------------
+   Each kernel is written once below, in the block of its pass, as ordinary
+   code between "#ifdef AMBS__T" and its #endif, calling the op layer by
+   the names listed here (ambs__v_load, ...). At the end of the
+   implementation this header includes itself once per target the build
+   compiles (AMBSHADOW_HEADER_FILE), with AMBS__T its prefix (s2, a2, a5,
+   ne, wa): only the kernels' text is read again, and each ambs__v_NAME
+   becomes that target's ambs__<prefix>_NAME, so the kernels of every
+   target come out of one text, each a function a debugger steps through
+   line by line. Those includes are the one list of targets: each adds its
+   kernel table (ambs__kernels) to a chain, best last, and the chain gives
+   the run-time choice (ambs__best_kernels) and ambs_cpu_path(). */
+#define AMBS__CAT3_(a, b, c) a##b##c
+#define AMBS__CAT3(a, b, c) AMBS__CAT3_(a, b, c)
+#define AMBS__V(name) AMBS__CAT3(ambs__, AMBS__T, _##name)     /* ambs__s2_name while AMBS__T is s2 */
+#define AMBS__VC(name) AMBS__CAT3(AMBS__, AMBS__T, _##name)    /* AMBS__s2_NAME: the target's constants */
+#define AMBS__ATTR AMBS__VC(ATTR)
+#define AMBS__LANES AMBS__VC(LANES)
+#define AMBS__SUMIX AMBS__VC(SUMIX)
+#define AMBS__F32 AMBS__VC(F32)
+#define ambs__v_V8 AMBS__V(V8)     /* bytes */
+#define ambs__v_M AMBS__V(M)       /* a mask of byte lanes */
+#define ambs__v_V16 AMBS__V(V16)   /* 16-bit lanes */
+#define ambs__v_V32 AMBS__V(V32)   /* 32-bit lanes */
+#define ambs__v_VF AMBS__V(VF)     /* floats */
+#define ambs__v_MF AMBS__V(MF)     /* a mask of float lanes */
+#define ambs__v_load AMBS__V(load)
+#define ambs__v_store AMBS__V(store)
+#define ambs__v_zero AMBS__V(zero)
+#define ambs__v_splat8 AMBS__V(splat8)
+#define ambs__v_subs_u8 AMBS__V(subs_u8)
+#define ambs__v_max_u8 AMBS__V(max_u8)
+#define ambs__v_min_u8 AMBS__V(min_u8)
+#define ambs__v_le8 AMBS__V(le8)
+#define ambs__v_dec_where AMBS__V(dec_where)
+#define ambs__v_add_where AMBS__V(add_where)
+#define ambs__v_sub8 AMBS__V(sub8)
+#define ambs__v_allzero AMBS__V(allzero)
+#define ambs__v_sel AMBS__V(sel)
+#define ambs__v_spread AMBS__V(spread)
+#define ambs__v_lo16 AMBS__V(lo16)
+#define ambs__v_hi16 AMBS__V(hi16)
+#define ambs__v_pack16 AMBS__V(pack16)
+#define ambs__v_load16 AMBS__V(load16)
+#define ambs__v_store16 AMBS__V(store16)
+#define ambs__v_splat16 AMBS__V(splat16)
+#define ambs__v_add16 AMBS__V(add16)
+#define ambs__v_sub16 AMBS__V(sub16)
+#define ambs__v_mul16 AMBS__V(mul16)
+#define ambs__v_mulhi16 AMBS__V(mulhi16)
+#define ambs__v_adds_u16 AMBS__V(adds_u16)
+#define ambs__v_subs_u16 AMBS__V(subs_u16)
+#define ambs__v_and16 AMBS__V(and16)
+#define ambs__v_or16 AMBS__V(or16)
+#define ambs__v_shl16 AMBS__V(shl16)
+#define ambs__v_shr16 AMBS__V(shr16)
+#define ambs__v_sar16 AMBS__V(sar16)
+#define ambs__v_alpha16 AMBS__V(alpha16)
+#define ambs__v_zip16_lo AMBS__V(zip16_lo)
+#define ambs__v_zip16_hi AMBS__V(zip16_hi)
+#define ambs__v_madd16 AMBS__V(madd16)
+#define ambs__v_mulw_lo AMBS__V(mulw_lo)
+#define ambs__v_mulw_hi AMBS__V(mulw_hi)
+#define ambs__v_splat32 AMBS__V(splat32)
+#define ambs__v_add32 AMBS__V(add32)
+#define ambs__v_sub32 AMBS__V(sub32)
+#define ambs__v_shr32 AMBS__V(shr32)
+#define ambs__v_shr32_16 AMBS__V(shr32_16)
+#define ambs__v_pack32 AMBS__V(pack32)
+#define ambs__v_loadf AMBS__V(loadf)
+#define ambs__v_storef AMBS__V(storef)
+#define ambs__v_maskf AMBS__V(maskf)
+#define ambs__v_splatf AMBS__V(splatf)
+#define ambs__v_addf AMBS__V(addf)
+#define ambs__v_subf AMBS__V(subf)
+#define ambs__v_mulf AMBS__V(mulf)
+#define ambs__v_minf AMBS__V(minf)
+#define ambs__v_maxf AMBS__V(maxf)
+#define ambs__v_recipf AMBS__V(recipf)
+#define ambs__v_gtf AMBS__V(gtf)
+#define ambs__v_betweenf AMBS__V(betweenf)
+#define ambs__v_subf_where AMBS__V(subf_where)
+#define ambs__v_self AMBS__V(self)
+#define ambs__v_i2f AMBS__V(i2f)
+#define ambs__v_f2i AMBS__V(f2i)
+
+/* A forced inline: a kernel's body made twice with a constant argument
+   (plain and interleaved) folds that constant away in each. */
+#if defined(_MSC_VER) && !defined(__clang__)
+#define AMBS__INLINE __forceinline
+#elif defined(__GNUC__) || defined(__clang__)
+#define AMBS__INLINE inline __attribute__((always_inline))
+#else
+#define AMBS__INLINE inline
+#endif
+
+/* One target's kernels; below: the next best target the build compiled
+   (NULL at the last), so that the run-time choice walks from the best. */
+struct ambs__amb_k;
+struct ambs__f32_k;
+struct ambs__blur_k;
+struct ambs__comp_k;
+typedef struct ambs__kernels {
+    const char *path;  /* what ambs_cpu_path() says */
+    int (*runs)(void); /* this CPU runs it */
+    int (*ambient_span)(const struct ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x, int x1,
+                        unsigned char *dst);
+    int (*ambient_span_il)(const struct ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x, int x1,
+                           unsigned char *dst);
+    int (*ambient_f32_span)(const struct ambs__f32_k *k, const float *row, int x, int x1, float *dst); /* or NULL */
+    int (*blur_span)(const struct ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x, int x1,
+                     unsigned char *out, const unsigned char *dfirst);
+    int (*composite_span)(const struct ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb, int x,
+                          int x1, unsigned char *out);
+    const struct ambs__kernels *below;
+} ambs__kernels;
+
+/* The best kernels this build compiled that this CPU runs; NULL: none
+   (AMBSHADOW_NO_SIMD, or no vector target), the scalar paths only. */
+static const ambs__kernels *ambs__best_kernels(void);
 
 /* ---- the fast 8-bit ambient path ------------------------------------------
    The same integers as the reference, regrouped. A pixel's samples are
@@ -2230,154 +2393,144 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
     return ambs__ambient_finish(k, n, lsum);
 }
 
-/* In a kernel's block loop: the last block overlaps the one before (the
-   same bytes recomputed) instead of leaving a scalar tail. */
-#define AMBS__LAST_BLOCK(lanes, start, x, x1)                                                         \
-    if ((x) + (lanes) > (x1)) {                                                                       \
-        if ((x1) - (start) < (lanes)) break;                                                          \
-        (x) = (x1) - (lanes);                                                                         \
+#endif /* !AMBS__T */
+#ifdef AMBS__T /* ---- the ambient kernel, once per target (AMBS__T; see the op layer) ---- */
+#define ambs__v_ambient_finish AMBS__V(ambient_finish)
+static AMBS__ATTR ambs__v_V16 ambs__v_ambient_finish(const ambs__amb_k *k, ambs__v_V16 n, ambs__v_V16 sl)
+{
+    ambs__v_V16 dh = ambs__v_shl16(ambs__v_shr16(sl, k->down), k->up);
+    ambs__v_V16 dl = ambs__v_and16(ambs__v_shl16(sl, k->low_shift), ambs__v_splat16(k->low_mask));
+    ambs__v_V16 e = ambs__v_sar16(
+        ambs__v_sub16(ambs__v_add16(ambs__v_splat16(128), dl), ambs__v_mul16(n, ambs__v_splat16(k->cl))), 8);
+    ambs__v_V16 t = ambs__v_subs_u16(ambs__v_adds_u16(dh, ambs__v_add16(ambs__v_splat16(255), e)),
+                                     ambs__v_mul16(n, ambs__v_splat16(k->ch)));
+    return ambs__v_sub16(t, ambs__v_subs_u16(t, ambs__v_splat16(255))); /* min 255 */
+}
+
+#define ambs__v_ambient_finish_wide AMBS__V(ambient_finish_wide)
+static AMBS__ATTR ambs__v_V16 ambs__v_ambient_finish_wide(const ambs__amb_k *k, ambs__v_V16 n, ambs__v_V16 sl)
+{
+    const ambs__v_V16 cq = ambs__v_splat16(k->plan->cutoff_q);
+    const ambs__v_V16 d_scale = ambs__v_splat16(1024 / k->plan->layer_spacing);
+    const ambs__v_V32 top = ambs__v_splat32(65536 * k->plan->count + 4088 * k->plan->count);
+    ambs__v_V32 lo = ambs__v_sub32(ambs__v_add32(top, ambs__v_mulw_lo(sl, d_scale)), ambs__v_mulw_lo(n, cq));
+    ambs__v_V32 hi = ambs__v_sub32(ambs__v_add32(top, ambs__v_mulw_hi(sl, d_scale)), ambs__v_mulw_hi(n, cq));
+    ambs__v_V16 y = ambs__v_pack32(ambs__v_shr32(lo, k->wide_shift), ambs__v_shr32(hi, k->wide_shift));
+    if (k->wide_div3) y = ambs__v_mulhi16(y, ambs__v_splat16(21846));
+    return ambs__v_subs_u16(y, ambs__v_splat16(4096));
+}
+
+#define ambs__v_ambient_tap AMBS__V(ambient_tap)
+/* Sample i's depths for the block at p: interleaved (il, a constant once
+   inlined), the odd columns' lanes (alt) from their own subset. */
+static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_ambient_tap(const ambs__amb_k *k, const unsigned char *p,
+                                                              ambs__v_V8 alt, int i, const int il)
+{
+    const ambs__v_V8 v = ambs__v_load(p + k->off[i]);
+    return il ? ambs__v_sel(alt, v, ambs__v_load(p + k->off2[i])) : v;
+}
+
+#define ambs__v_ambient_sample AMBS__V(ambient_sample)
+/* One sample i of the block at p (depths b): u = L - level_min, the mask
+   of the lanes it casts in (u <= range), their count n and the byte sum
+   acc of u. */
+static AMBS__INLINE AMBS__ATTR void ambs__v_ambient_sample(const ambs__amb_k *k, const unsigned char *p,
+                                                           ambs__v_V8 alt, int i, const int il, ambs__v_V8 b,
+                                                           ambs__v_V8 lmin, ambs__v_V8 range, ambs__v_V8 *n,
+                                                           ambs__v_V8 *acc)
+{
+    const ambs__v_V8 u = ambs__v_sub8(ambs__v_subs_u8(ambs__v_ambient_tap(k, p, alt, i, il), b), lmin);
+    const ambs__v_M m = ambs__v_le8(u, range);
+    *n = ambs__v_dec_where(*n, m);
+    *acc = ambs__v_add_where(*acc, m, u);
+}
+
+#define ambs__v_ambient_span_of AMBS__V(ambient_span_of)
+/* Pixels [x, x1) of the row starting at depth + row, in blocks of the
+   target's lanes (the last block overlaps the one before, the same bytes
+   recomputed, instead of leaving a scalar tail); returns where it
+   stopped. Made twice below: plain, and interleaved (il 1). */
+static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_span_of(const ambs__amb_k *k, const unsigned char *depth,
+                                                           ptrdiff_t row, int x, int x1, unsigned char *dst,
+                                                           const int il)
+{
+    const ambs__v_V8 lmin = ambs__v_splat8(k->level_min);
+    const ambs__v_V8 range = ambs__v_splat8(k->level_max - k->level_min);
+    const ambs__v_V8 below = ambs__v_splat8(k->level_min - 1);
+    unsigned short sums[AMBS__LANES];
+    unsigned char counts[AMBS__LANES];
+    int i, j, flat = 1, block = 0;
+    const int start = x;
+    for (; x < x1; x += AMBS__LANES, ++block) {
+        if (x + AMBS__LANES > x1) { /* the last block */
+            if (x1 - start < AMBS__LANES) break;
+            x = x1 - AMBS__LANES;
+        }
+        const unsigned char *p = depth + row + x;
+        const ambs__v_V8 b = ambs__v_load(p);
+        const ambs__v_V8 alt = ambs__v_load(k->alt[(x + k->odd) & 1]);
+        ambs__v_V8 n = ambs__v_zero();
+        if (flat || block % 8 == 0) { /* the block's nearest sample: within threshold? */
+            ambs__v_V8 hi = b;
+            for (i = 0; i < k->count; ++i) hi = ambs__v_max_u8(hi, ambs__v_ambient_tap(k, p, alt, i, il));
+            flat = ambs__v_allzero(ambs__v_subs_u8(ambs__v_subs_u8(hi, b), below));
+            if (flat) {
+                ambs__v_store(dst + x, ambs__v_splat8(255));
+                continue;
+            }
+        }
+        ambs__v_V16 s_lo = ambs__v_splat16(0), s_hi = ambs__v_splat16(0), nl;
+        for (i = 0; i < k->count;) {
+            ambs__v_V8 acc = ambs__v_zero();
+            int end = i + k->chunk < k->count ? i + k->chunk : k->count;
+            for (; i < end; ++i) {
+                ambs__v_ambient_sample(k, p, alt, i, il, b, lmin, range, &n, &acc);
+                if (++i == end) break; /* two a turn: less loop for the same work */
+                ambs__v_ambient_sample(k, p, alt, i, il, b, lmin, range, &n, &acc);
+            }
+            s_lo = ambs__v_add16(s_lo, ambs__v_lo16(acc));
+            s_hi = ambs__v_add16(s_hi, ambs__v_hi16(acc));
+        }
+        nl = ambs__v_lo16(n); /* SL = SUM u + n * level_min */
+        s_lo = ambs__v_add16(s_lo, ambs__v_mul16(nl, ambs__v_splat16(k->level_min)));
+        nl = ambs__v_hi16(n);
+        s_hi = ambs__v_add16(s_hi, ambs__v_mul16(nl, ambs__v_splat16(k->level_min)));
+        if (k->pow2) { /* N | 16 taps count 16 / N times */
+            ambs__v_V16 n_lo = ambs__v_shl16(ambs__v_lo16(n), k->wshift);
+            ambs__v_V16 n_hi = ambs__v_shl16(ambs__v_hi16(n), k->wshift);
+            ambs__v_store(dst + x, ambs__v_pack16(ambs__v_ambient_finish(k, n_lo, ambs__v_shl16(s_lo, k->wshift)),
+                                                  ambs__v_ambient_finish(k, n_hi, ambs__v_shl16(s_hi, k->wshift))));
+            continue;
+        }
+        if (k->wide) {
+            ambs__v_store(dst + x, ambs__v_pack16(ambs__v_ambient_finish_wide(k, ambs__v_lo16(n), s_lo),
+                                                  ambs__v_ambient_finish_wide(k, ambs__v_hi16(n), s_hi)));
+            continue;
+        }
+        ambs__v_store(counts, n);
+        ambs__v_store16(sums, s_lo);
+        ambs__v_store16(sums + AMBS__LANES / 2, s_hi);
+        for (j = 0; j < AMBS__LANES; ++j)
+            dst[x + j] = (unsigned char)ambs__ambient_finish(k, counts[j], sums[AMBS__SUMIX(j)]);
     }
+    return x;
+}
 
-/* Sample i's depths for a block: interleaved (IL, a constant 1), the odd
-   columns' from their own subset. */
-#define AMBS__AMBIENT_TAP(P, IL, i)                                                                   \
-    ((IL) ? ambs__##P##_sel(alt, ambs__##P##_load(p + k->off[i]), ambs__##P##_load(p + k->off2[i]))   \
-          : ambs__##P##_load(p + k->off[i]))
+#define ambs__v_ambient_span AMBS__V(ambient_span)
+static AMBS__ATTR int ambs__v_ambient_span(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
+                                           int x1, unsigned char *dst)
+{
+    return ambs__v_ambient_span_of(k, depth, row, x, x1, dst, 0);
+}
 
-/* One sample i of a block: u = L - level_min, the mask of the casting
-   lanes, the count and the byte sum of u. */
-#define AMBS__AMBIENT_SAMPLE(P, IL, i)                                                                \
-    do {                                                                                              \
-        ambs__##P##_V8 u = ambs__##P##_sub8(ambs__##P##_subs_u8(AMBS__AMBIENT_TAP(P, IL, i), b), lmin); \
-        ambs__##P##_M m = ambs__##P##_le8(u, range);                                                  \
-        n = ambs__##P##_dec_where(n, m);                                                              \
-        acc = ambs__##P##_add_where(acc, m, u);                                                       \
-    } while (0)
-
-/* The vector kernel for target P: pixels [x, x1) of a row starting at
-   depth + row, in blocks of the target's lanes; returns where it stopped.
-   NAME is made twice: plain, and interleaved (IL 1). */
-#define AMBS__AMBIENT_KERNEL(P, SUMIX)                                                                \
-    static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_finish(const ambs__amb_k *k,                  \
-                                                              ambs__##P##_V16 n, ambs__##P##_V16 sl) \
-    {                                                                                                 \
-        ambs__##P##_V16 dh = ambs__##P##_shl16(ambs__##P##_shr16(sl, k->down), k->up);                \
-        ambs__##P##_V16 dl = ambs__##P##_and16(ambs__##P##_shl16(sl, k->low_shift),                   \
-                                               ambs__##P##_splat16(k->low_mask));                     \
-        ambs__##P##_V16 e = ambs__##P##_sar16(                                                        \
-            ambs__##P##_sub16(ambs__##P##_add16(ambs__##P##_splat16(128), dl),                        \
-                              ambs__##P##_mul16(n, ambs__##P##_splat16(k->cl))), 8);                  \
-        ambs__##P##_V16 t = ambs__##P##_subs_u16(                                                     \
-            ambs__##P##_adds_u16(dh, ambs__##P##_add16(ambs__##P##_splat16(255), e)),                 \
-            ambs__##P##_mul16(n, ambs__##P##_splat16(k->ch)));                                        \
-        return ambs__##P##_sub16(t, ambs__##P##_subs_u16(t, ambs__##P##_splat16(255))); /* min 255 */ \
-    }                                                                                                 \
-    static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_finish_wide(const ambs__amb_k *k,             \
-                                                                   ambs__##P##_V16 n, ambs__##P##_V16 sl) \
-    {                                                                                                 \
-        const ambs__##P##_V16 cq = ambs__##P##_splat16(k->plan->cutoff_q);                            \
-        const ambs__##P##_V16 d_scale = ambs__##P##_splat16(1024 / k->plan->layer_spacing);           \
-        const ambs__##P##_V32 top = ambs__##P##_splat32(65536 * k->plan->count + 4088 * k->plan->count); \
-        ambs__##P##_V32 lo = ambs__##P##_sub32(ambs__##P##_add32(top, ambs__##P##_mulw_lo(sl, d_scale)), \
-                                               ambs__##P##_mulw_lo(n, cq));                           \
-        ambs__##P##_V32 hi = ambs__##P##_sub32(ambs__##P##_add32(top, ambs__##P##_mulw_hi(sl, d_scale)), \
-                                               ambs__##P##_mulw_hi(n, cq));                           \
-        ambs__##P##_V16 y = ambs__##P##_pack32(ambs__##P##_shr32(lo, k->wide_shift),                  \
-                                               ambs__##P##_shr32(hi, k->wide_shift));                 \
-        if (k->wide_div3) y = ambs__##P##_mulhi16(y, ambs__##P##_splat16(21846));                     \
-        return ambs__##P##_subs_u16(y, ambs__##P##_splat16(4096));                                    \
-    }                                                                                                 \
-    AMBS__AMBIENT_SPAN(P, SUMIX, ambient_span, 0)                                                     \
-    AMBS__AMBIENT_SPAN(P, SUMIX, ambient_span_il, 1)
-
-#define AMBS__AMBIENT_SPAN(P, SUMIX, NAME, IL)                                                        \
-    static AMBS__##P##_ATTR int ambs__##P##_##NAME(const ambs__amb_k *k, const unsigned char *depth,  \
-                                                   ptrdiff_t row, int x, int x1, unsigned char *dst)  \
-    {                                                                                                 \
-        const ambs__##P##_V8 lmin = ambs__##P##_splat8(k->level_min);                                 \
-        const ambs__##P##_V8 range = ambs__##P##_splat8(k->level_max - k->level_min);                 \
-        const ambs__##P##_V8 below = ambs__##P##_splat8(k->level_min - 1);                            \
-        unsigned short sums[AMBS__##P##_LANES];                                                      \
-        unsigned char counts[AMBS__##P##_LANES];                                                     \
-        int i, j, flat = 1, block = 0;                                                                \
-        const int start = x;                                                                          \
-        for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                             \
-            AMBS__LAST_BLOCK(AMBS__##P##_LANES, start, x, x1);                                        \
-            const unsigned char *p = depth + row + x;                                                 \
-            const ambs__##P##_V8 b = ambs__##P##_load(p);                                             \
-            const ambs__##P##_V8 alt = ambs__##P##_load(k->alt[(x + k->odd) & 1]);                    \
-            ambs__##P##_V8 n = ambs__##P##_zero();                                                    \
-            (void)alt;                                                                                \
-            if (flat || block % 8 == 0) { /* the block's nearest sample: within threshold? */         \
-                ambs__##P##_V8 hi = b;                                                                \
-                for (i = 0; i < k->count; ++i) hi = ambs__##P##_max_u8(hi, AMBS__AMBIENT_TAP(P, IL, i)); \
-                flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_subs_u8(hi, b), below));   \
-                if (flat) {                                                                           \
-                    ambs__##P##_store(dst + x, ambs__##P##_splat8(255));                              \
-                    continue;                                                                         \
-                }                                                                                     \
-            }                                                                                         \
-            ambs__##P##_V16 s_lo = ambs__##P##_splat16(0), s_hi = ambs__##P##_splat16(0), nl;         \
-            for (i = 0; i < k->count;) {                                                              \
-                ambs__##P##_V8 acc = ambs__##P##_zero();                                              \
-                int end = i + k->chunk < k->count ? i + k->chunk : k->count;                          \
-                for (; i < end; ++i) {                                                                \
-                    AMBS__AMBIENT_SAMPLE(P, IL, i);                                                   \
-                    if (++i == end) break; /* two a turn: less loop for the same work */              \
-                    AMBS__AMBIENT_SAMPLE(P, IL, i);                                                   \
-                }                                                                                     \
-                s_lo = ambs__##P##_add16(s_lo, ambs__##P##_lo16(acc));                                \
-                s_hi = ambs__##P##_add16(s_hi, ambs__##P##_hi16(acc));                                \
-            }                                                                                         \
-            nl = ambs__##P##_lo16(n); /* SL = SUM u + n * level_min */                                \
-            s_lo = ambs__##P##_add16(s_lo, ambs__##P##_mul16(nl, ambs__##P##_splat16(k->level_min))); \
-            nl = ambs__##P##_hi16(n);                                                                 \
-            s_hi = ambs__##P##_add16(s_hi, ambs__##P##_mul16(nl, ambs__##P##_splat16(k->level_min))); \
-            if (k->pow2) { /* N | 16 taps count 16 / N times */                                       \
-                ambs__##P##_V16 n_lo = ambs__##P##_shl16(ambs__##P##_lo16(n), k->wshift);             \
-                ambs__##P##_V16 n_hi = ambs__##P##_shl16(ambs__##P##_hi16(n), k->wshift);             \
-                ambs__##P##_store(dst + x, ambs__##P##_pack16(                                        \
-                    ambs__##P##_finish(k, n_lo, ambs__##P##_shl16(s_lo, k->wshift)),                  \
-                    ambs__##P##_finish(k, n_hi, ambs__##P##_shl16(s_hi, k->wshift))));                \
-                continue;                                                                             \
-            }                                                                                         \
-            if (k->wide) {                                                                            \
-                ambs__##P##_store(dst + x, ambs__##P##_pack16(                                        \
-                    ambs__##P##_finish_wide(k, ambs__##P##_lo16(n), s_lo),                            \
-                    ambs__##P##_finish_wide(k, ambs__##P##_hi16(n), s_hi)));                          \
-                continue;                                                                             \
-            }                                                                                         \
-            ambs__##P##_store(counts, n);                                                             \
-            ambs__##P##_store16(sums, s_lo);                                                          \
-            ambs__##P##_store16(sums + AMBS__##P##_LANES / 2, s_hi);                                  \
-            for (j = 0; j < AMBS__##P##_LANES; ++j)                                                   \
-                dst[x + j] = (unsigned char)ambs__ambient_finish(k, counts[j], sums[SUMIX(j)]);       \
-        }                                                                                             \
-        return x;                                                                                     \
-    }
-
-/* Where pixel j's sum lands when lo16/hi16 are stored one after the other:
-   in order on 128-bit targets; AVX2 widens within 128-bit halves, which
-   swaps bits 3 and 4 of the index. */
-#define AMBS__SUMIX_IN_ORDER(j) (j)
-#define AMBS__SUMIX_AVX2(j) (((j) & ~24) | (((j) & 8) << 1) | (((j) & 16) >> 1))
-/* AVX-512: pixel 16 l + 8 h + i (128-bit lane l, half h) at 32 h + 8 l + i */
-#define AMBS__SUMIX_AVX512(j) (((j) & 7) | (((j) & 8) << 2) | (((j) & 48) >> 1))
-#if defined(AMBS__SSE2) && AMBS__AVX2 != 1 /* an AVX2 build needs no SSE2 kernel */
-AMBS__AMBIENT_KERNEL(s2, AMBS__SUMIX_IN_ORDER)
-#endif
-#if defined(AMBS__AVX2) && AMBS__AVX512 != 1 /* nor an AVX-512 build an AVX2 one */
-AMBS__AMBIENT_KERNEL(a2, AMBS__SUMIX_AVX2)
-#endif
-#ifdef AMBS__AVX512
-AMBS__AMBIENT_KERNEL(a5, AMBS__SUMIX_AVX512)
-#endif
-#ifdef AMBS__NEON
-AMBS__AMBIENT_KERNEL(ne, AMBS__SUMIX_IN_ORDER)
-#endif
-#ifdef AMBS__WASM
-AMBS__AMBIENT_KERNEL(wa, AMBS__SUMIX_IN_ORDER)
-#endif
+#define ambs__v_ambient_span_il AMBS__V(ambient_span_il)
+static AMBS__ATTR int ambs__v_ambient_span_il(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row,
+                                              int x, int x1, unsigned char *dst)
+{
+    return ambs__v_ambient_span_of(k, depth, row, x, x1, dst, 1);
+}
+#endif /* AMBS__T */
+#ifndef AMBS__T
 
 /* ---- the fast float ambient path -----------------------------------------
    Section 3's float expressions, lane by lane in sample order: the same
@@ -2393,53 +2546,40 @@ typedef struct ambs__f32_k {
     uint32_t alt[2][16];
 } ambs__f32_k;
 
-#define AMBS__AMBIENT_F32_KERNEL(P)                                                                   \
-    static AMBS__##P##_ATTR int ambs__##P##_ambient_f32_span(const ambs__f32_k *k, const float *row, int x, \
-                                                             int x1, float *dst)                      \
-    {                                                                                                 \
-        const int lanes = AMBS__##P##_LANES / 4;                                                      \
-        const ambs__##P##_VF scale = ambs__##P##_splatf(k->plan->depth_scale);                        \
-        const ambs__##P##_VF lo = ambs__##P##_splatf(k->plan->threshold);                             \
-        const ambs__##P##_VF hi = ambs__##P##_splatf(k->plan->cutoff);                                \
-        const ambs__##P##_VF w = ambs__##P##_splatf(k->plan->tap_weight);                             \
-        const int il = k->plan->interleave;                                                           \
-        const int start = x;                                                                          \
-        int i;                                                                                        \
-        for (; x < x1; x += lanes) {                                                                  \
-            AMBS__LAST_BLOCK(lanes, start, x, x1);                                                    \
-            const float *p = row + x;                                                                 \
-            const ambs__##P##_VF b = ambs__##P##_loadf(p);                                            \
-            const ambs__##P##_MF alt = ambs__##P##_maskf(k->alt[(x + k->odd) & 1]);                   \
-            ambs__##P##_VF a = ambs__##P##_splatf(1.0f);                                              \
-            for (i = 0; i < k->count; ++i) {                                                          \
-                ambs__##P##_VF v = ambs__##P##_loadf(p + k->off[i]), diff;                            \
-                if (il) v = ambs__##P##_self(alt, v, ambs__##P##_loadf(p + k->off2[i]));              \
-                diff = ambs__##P##_mulf(ambs__##P##_subf(v, b), scale);                               \
-                a = ambs__##P##_subf_where(a, ambs__##P##_betweenf(diff, lo, hi),                     \
-                                           ambs__##P##_mulf(ambs__##P##_subf(hi, diff), w));          \
-            }                                                                                         \
-            ambs__##P##_storef(dst + x, ambs__##P##_minf(ambs__##P##_maxf(a, ambs__##P##_splatf(0.0f)), \
-                                                         ambs__##P##_splatf(1.0f)));                  \
-        }                                                                                             \
-        return x;                                                                                     \
+#endif /* !AMBS__T */
+#if defined(AMBS__T) && AMBS__F32 /* ---- the float ambient kernel, once per target ---- */
+#define ambs__v_ambient_f32_span AMBS__V(ambient_f32_span)
+static AMBS__ATTR int ambs__v_ambient_f32_span(const ambs__f32_k *k, const float *row, int x, int x1, float *dst)
+{
+    const int lanes = AMBS__LANES / 4;
+    const ambs__v_VF scale = ambs__v_splatf(k->plan->depth_scale);
+    const ambs__v_VF lo = ambs__v_splatf(k->plan->threshold);
+    const ambs__v_VF hi = ambs__v_splatf(k->plan->cutoff);
+    const ambs__v_VF w = ambs__v_splatf(k->plan->tap_weight);
+    const int il = k->plan->interleave;
+    const int start = x;
+    int i;
+    for (; x < x1; x += lanes) {
+        if (x + lanes > x1) { /* the last block overlaps the one before */
+            if (x1 - start < lanes) break;
+            x = x1 - lanes;
+        }
+        const float *p = row + x;
+        const ambs__v_VF b = ambs__v_loadf(p);
+        const ambs__v_MF alt = ambs__v_maskf(k->alt[(x + k->odd) & 1]);
+        ambs__v_VF a = ambs__v_splatf(1.0f);
+        for (i = 0; i < k->count; ++i) {
+            ambs__v_VF v = ambs__v_loadf(p + k->off[i]), diff;
+            if (il) v = ambs__v_self(alt, v, ambs__v_loadf(p + k->off2[i]));
+            diff = ambs__v_mulf(ambs__v_subf(v, b), scale);
+            a = ambs__v_subf_where(a, ambs__v_betweenf(diff, lo, hi), ambs__v_mulf(ambs__v_subf(hi, diff), w));
+        }
+        ambs__v_storef(dst + x, ambs__v_minf(ambs__v_maxf(a, ambs__v_splatf(0.0f)), ambs__v_splatf(1.0f)));
     }
-#if defined(AMBS__SSE2) && AMBS__AVX2 != 1
-AMBS__AMBIENT_F32_KERNEL(s2)
-#endif
-#if defined(AMBS__AVX2) && AMBS__AVX512 != 1
-AMBS__AMBIENT_F32_KERNEL(a2)
-#endif
-#ifdef AMBS__AVX512
-AMBS__AMBIENT_F32_KERNEL(a5)
-#endif
-#ifdef AMBS__NEON_F32
-AMBS__AMBIENT_F32_KERNEL(ne)
-#elif defined(AMBS__NEON)
-#define ambs__ne_ambient_f32_span(k, row, x, x1, dst) ((void)(k), (void)(row), (void)(x1), (void)(dst), (x))
-#endif
-#ifdef AMBS__WASM
-AMBS__AMBIENT_F32_KERNEL(wa)
-#endif
+    return x;
+}
+#endif /* AMBS__T */
+#ifndef AMBS__T
 
 /* The composite in 16-bit lanes, four channels a pixel: each ambient byte
    spread over its pixel's RGBA, then section 8's ae and f per lane (tint
@@ -2454,64 +2594,56 @@ typedef struct ambs__comp_k {
     unsigned short tint[32], alpha[32]; /* per lane: (t0, t1, t2, 0), (0, 0, 0, 255) */
 } ambs__comp_k;
 
-#define AMBS__COMPOSITE_KERNEL(P)                                                                     \
-    static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_div255(ambs__##P##_V16 x)                     \
-    {                                                                                                 \
-        x = ambs__##P##_add16(x, ambs__##P##_splat16(128));                                           \
-        return ambs__##P##_shr16(ambs__##P##_add16(x, ambs__##P##_shr16(x, 8)), 8);                    \
-    }                                                                                                 \
-    static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_shade(const ambs__comp_k *k, ambs__##P##_V16 c, \
-                                                              ambs__##P##_V16 a)                      \
-    {                                                                                                 \
-        const ambs__##P##_V16 full = ambs__##P##_splat16(255);                                        \
-        ambs__##P##_V16 f = a; /* strength 1, tint black: f = a */                                    \
-        if (!k->plain) {                                                                              \
-            ambs__##P##_V16 ae = ambs__##P##_sub16(full, ambs__##P##_div255(ambs__##P##_mul16(        \
-                ambs__##P##_sub16(full, a), ambs__##P##_splat16(k->strength_q))));                    \
-            f = ambs__##P##_add16(ae, ambs__##P##_div255(ambs__##P##_mul16(                           \
-                ambs__##P##_sub16(full, ae), ambs__##P##_load16(k->tint))));                          \
-        }                                                                                             \
-        f = ambs__##P##_or16(f, ambs__##P##_load16(k->alpha));                                        \
-        return ambs__##P##_div255(ambs__##P##_mul16(c, f));                                           \
-    }                                                                                                 \
-    /* div255(d * (255 - the pixel's alpha)) per lane */                                              \
-    static AMBS__##P##_ATTR ambs__##P##_V16 ambs__##P##_under(ambs__##P##_V16 d, ambs__##P##_V16 c)   \
-    {                                                                                                 \
-        return ambs__##P##_div255(ambs__##P##_mul16(                                                  \
-            d, ambs__##P##_sub16(ambs__##P##_splat16(255), ambs__##P##_alpha16(c))));                 \
-    }                                                                                                 \
-    static AMBS__##P##_ATTR int ambs__##P##_composite_span(const ambs__comp_k *k, const unsigned char *rgba, \
-                                                           const unsigned char *amb, int x, int x1,   \
-                                                           unsigned char *out)                        \
-    {                                                                                                 \
-        for (; x + AMBS__##P##_LANES / 4 <= x1; x += AMBS__##P##_LANES / 4) {                         \
-            ambs__##P##_V8 c = ambs__##P##_load(rgba + 4 * x), a = ambs__##P##_spread(amb + x);       \
-            ambs__##P##_V16 lo = ambs__##P##_shade(k, ambs__##P##_lo16(c), ambs__##P##_lo16(a));      \
-            ambs__##P##_V16 hi = ambs__##P##_shade(k, ambs__##P##_hi16(c), ambs__##P##_hi16(a));      \
-            if (k->over) { /* what out holds, behind; pack16 saturates the sum at 255 */              \
-                ambs__##P##_V8 d = ambs__##P##_load(out + 4 * x);                                     \
-                lo = ambs__##P##_add16(lo, ambs__##P##_under(ambs__##P##_lo16(d), ambs__##P##_lo16(c))); \
-                hi = ambs__##P##_add16(hi, ambs__##P##_under(ambs__##P##_hi16(d), ambs__##P##_hi16(c))); \
-            }                                                                                         \
-            ambs__##P##_store(out + 4 * x, ambs__##P##_pack16(lo, hi));                               \
-        }                                                                                             \
-        return x;                                                                                     \
+#endif /* !AMBS__T */
+#ifdef AMBS__T /* ---- the composite kernel, once per target ---- */
+#define ambs__v_div255 AMBS__V(div255)
+static AMBS__ATTR ambs__v_V16 ambs__v_div255(ambs__v_V16 x)
+{
+    x = ambs__v_add16(x, ambs__v_splat16(128));
+    return ambs__v_shr16(ambs__v_add16(x, ambs__v_shr16(x, 8)), 8);
+}
+
+#define ambs__v_shade AMBS__V(shade)
+static AMBS__ATTR ambs__v_V16 ambs__v_shade(const ambs__comp_k *k, ambs__v_V16 c, ambs__v_V16 a)
+{
+    const ambs__v_V16 full = ambs__v_splat16(255);
+    ambs__v_V16 f = a; /* strength 1, tint black: f = a */
+    if (!k->plain) {
+        ambs__v_V16 ae = ambs__v_sub16(
+            full, ambs__v_div255(ambs__v_mul16(ambs__v_sub16(full, a), ambs__v_splat16(k->strength_q))));
+        f = ambs__v_add16(ae, ambs__v_div255(ambs__v_mul16(ambs__v_sub16(full, ae), ambs__v_load16(k->tint))));
     }
-#if defined(AMBS__SSE2) && AMBS__AVX2 != 1
-AMBS__COMPOSITE_KERNEL(s2)
-#endif
-#if defined(AMBS__AVX2) && AMBS__AVX512 != 1
-AMBS__COMPOSITE_KERNEL(a2)
-#endif
-#ifdef AMBS__AVX512
-AMBS__COMPOSITE_KERNEL(a5)
-#endif
-#ifdef AMBS__NEON
-AMBS__COMPOSITE_KERNEL(ne)
-#endif
-#ifdef AMBS__WASM
-AMBS__COMPOSITE_KERNEL(wa)
-#endif
+    f = ambs__v_or16(f, ambs__v_load16(k->alpha));
+    return ambs__v_div255(ambs__v_mul16(c, f));
+}
+
+#define ambs__v_under AMBS__V(under)
+/* div255(d * (255 - the pixel's alpha)) per lane */
+static AMBS__ATTR ambs__v_V16 ambs__v_under(ambs__v_V16 d, ambs__v_V16 c)
+{
+    return ambs__v_div255(ambs__v_mul16(d, ambs__v_sub16(ambs__v_splat16(255), ambs__v_alpha16(c))));
+}
+
+#define ambs__v_composite_span AMBS__V(composite_span)
+static AMBS__ATTR int ambs__v_composite_span(const ambs__comp_k *k, const unsigned char *rgba,
+                                             const unsigned char *amb, int x, int x1, unsigned char *out)
+{
+    for (; x + AMBS__LANES / 4 <= x1; x += AMBS__LANES / 4) {
+        ambs__v_V8 c = ambs__v_load(rgba + 4 * x), a = ambs__v_spread(amb + x);
+        ambs__v_V16 lo = ambs__v_shade(k, ambs__v_lo16(c), ambs__v_lo16(a));
+        ambs__v_V16 hi = ambs__v_shade(k, ambs__v_hi16(c), ambs__v_hi16(a));
+        if (k->over) { /* what out holds, behind; pack16 saturates the sum at 255 */
+            ambs__v_V8 d = ambs__v_load(out + 4 * x);
+            lo = ambs__v_add16(lo, ambs__v_under(ambs__v_lo16(d), ambs__v_lo16(c)));
+            hi = ambs__v_add16(hi, ambs__v_under(ambs__v_hi16(d), ambs__v_hi16(c)));
+        }
+        ambs__v_store(out + 4 * x, ambs__v_pack16(lo, hi));
+    }
+    return x;
+}
+#endif /* AMBS__T */
+#ifndef AMBS__T
+
 
 
 /* The plain blur in 16-bit lanes with 32-bit sums: tap k of pixel j is
@@ -2581,319 +2713,272 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
         k->pair[t / 2] = (int)((unsigned)k->weight[t] | ((unsigned)k->weight[t + 1] << 16));
 }
 
-#define AMBS__BLUR_KERNEL(P)                                                                      \
-    /* |a - b| a byte */                                                                          \
-    static AMBS__##P##_ATTR ambs__##P##_V8 ambs__##P##_absdiff(ambs__##P##_V8 a, ambs__##P##_V8 b) \
-    {                                                                                             \
-        return ambs__##P##_max_u8(ambs__##P##_subs_u8(a, b), ambs__##P##_subs_u8(b, a));          \
-    }                                                                                             \
-    /* two terms side by side into the sums a[0..3], their weights paired in w                    \
-       (madd16: pairwise 16-bit products) */                                                      \
-    static AMBS__##P##_ATTR void ambs__##P##_blur_madd(ambs__##P##_V32 *a, ambs__##P##_V16 lo, ambs__##P##_V16 hi, \
-                                                       ambs__##P##_V16 lo2, ambs__##P##_V16 hi2, ambs__##P##_V32 w) \
-    {                                                                                             \
-        a[0] = ambs__##P##_add32(a[0], ambs__##P##_madd16(ambs__##P##_zip16_lo(lo, lo2), w));     \
-        a[1] = ambs__##P##_add32(a[1], ambs__##P##_madd16(ambs__##P##_zip16_hi(lo, lo2), w));     \
-        a[2] = ambs__##P##_add32(a[2], ambs__##P##_madd16(ambs__##P##_zip16_lo(hi, hi2), w));     \
-        a[3] = ambs__##P##_add32(a[3], ambs__##P##_madd16(ambs__##P##_zip16_hi(hi, hi2), w));     \
-    }                                                                                             \
-    /* one term of weight w (below 65536) into the sums a[0..3] */                                \
-    static AMBS__##P##_ATTR void ambs__##P##_blur_mulw(ambs__##P##_V32 *a, ambs__##P##_V16 lo, ambs__##P##_V16 hi, \
-                                                       ambs__##P##_V16 w)                         \
-    {                                                                                             \
-        a[0] = ambs__##P##_add32(a[0], ambs__##P##_mulw_lo(lo, w));                               \
-        a[1] = ambs__##P##_add32(a[1], ambs__##P##_mulw_hi(lo, w));                               \
-        a[2] = ambs__##P##_add32(a[2], ambs__##P##_mulw_lo(hi, w));                               \
-        a[3] = ambs__##P##_add32(a[3], ambs__##P##_mulw_hi(hi, w));                               \
-    }                                                                                             \
-    /* term t of the block at p, both halves of its lanes widened */                              \
-    static AMBS__##P##_ATTR void ambs__##P##_blur_term(const ambs__blur_k *k, const unsigned char *p, int t, \
-                                                       ambs__##P##_V16 *lo, ambs__##P##_V16 *hi)  \
-    {                                                                                             \
-        ambs__##P##_V8 v = ambs__##P##_load(p + k->tap[t]);                                       \
-        *lo = ambs__##P##_lo16(v);                                                                \
-        *hi = ambs__##P##_hi16(v);                                                                \
-        if (k->twin[t] >= 0) {                                                                    \
-            ambs__##P##_V8 u = ambs__##P##_load(p + k->twin[t]);                                  \
-            *lo = ambs__##P##_add16(*lo, ambs__##P##_lo16(u));                                    \
-            *hi = ambs__##P##_add16(*hi, ambs__##P##_hi16(u));                                    \
-        }                                                                                         \
-    }                                                                                             \
-    /* the same over the taps within the tolerance of the centre depth c                          \
-       (depths at dp), and in *mlo, *mhi how many of its taps (0..2) those are */                 \
-    static AMBS__##P##_ATTR void ambs__##P##_blur_term_kept(const ambs__blur_k *k, const unsigned char *p, int t, \
-        const unsigned char *dp, ambs__##P##_V8 c, ambs__##P##_V16 *lo, ambs__##P##_V16 *hi,      \
-        ambs__##P##_V16 *mlo, ambs__##P##_V16 *mhi)                                               \
-    {                                                                                             \
-        const ambs__##P##_V8 tol = ambs__##P##_splat8(k->tolerance), one = ambs__##P##_splat8(1); \
-        ambs__##P##_V8 d = ambs__##P##_load(dp + k->dtap[t]);                                     \
-        ambs__##P##_M keep = ambs__##P##_le8(ambs__##P##_absdiff(d, c), tol); \
-        ambs__##P##_V8 v = ambs__##P##_add_where(ambs__##P##_zero(), keep, ambs__##P##_load(p + k->tap[t])); \
-        ambs__##P##_V8 m = ambs__##P##_add_where(ambs__##P##_zero(), keep, one);                  \
-        *lo = ambs__##P##_lo16(v);                                                                \
-        *hi = ambs__##P##_hi16(v);                                                                \
-        if (k->twin[t] >= 0) {                                                                    \
-            d = ambs__##P##_load(dp + k->dtwin[t]);                                               \
-            keep = ambs__##P##_le8(ambs__##P##_absdiff(d, c), tol); \
-            v = ambs__##P##_add_where(ambs__##P##_zero(), keep, ambs__##P##_load(p + k->twin[t])); \
-            m = ambs__##P##_add_where(m, keep, one);                                              \
-            *lo = ambs__##P##_add16(*lo, ambs__##P##_lo16(v));                                    \
-            *hi = ambs__##P##_add16(*hi, ambs__##P##_hi16(v));                                    \
-        }                                                                                         \
-        *mlo = ambs__##P##_lo16(m);                                                               \
-        *mhi = ambs__##P##_hi16(m);                                                               \
-    }                                                                                             \
-    /* (2 s + q) / (2 q) per lane, exactly (the depth-aware rounding; s <=                        \
-       255 q, 0 < q <= 65536): e = trunc(s / q + 1/2) in floats, with the                         \
-       target's quick reciprocal of q (relative error below 2^-11), is the                        \
-       quotient or one off (s and q are exact, the error below 1/8); e q - s,                     \
-       2 (e q - s) and the tests on them are exact integers below 2^25, so                        \
-       one step either way makes it exact */                                                      \
-    static AMBS__##P##_ATTR ambs__##P##_V32 ambs__##P##_blur_divide(ambs__##P##_V32 s, ambs__##P##_V32 q) \
-    {                                                                                             \
-        const ambs__##P##_VF sf = ambs__##P##_i2f(s), qf = ambs__##P##_i2f(q), one = ambs__##P##_splatf(1.0f); \
-        ambs__##P##_VF e = ambs__##P##_i2f(ambs__##P##_f2i(                                       \
-            ambs__##P##_addf(ambs__##P##_mulf(sf, ambs__##P##_recipf(qf)), ambs__##P##_splatf(0.5f)))); \
-        ambs__##P##_VF err = ambs__##P##_subf(ambs__##P##_mulf(e, qf), sf);                       \
-        err = ambs__##P##_addf(err, err);                                                         \
-        e = ambs__##P##_subf_where(e, ambs__##P##_gtf(err, qf), one); /* 2 (e q - s) > q: one less */ \
-        e = ambs__##P##_subf_where(e, ambs__##P##_gtf(ambs__##P##_subf(one, qf), err),            \
-                                   ambs__##P##_splatf(-1.0f)); /* 2 (e q - s) <= -q: one more */  \
-        return ambs__##P##_f2i(e);                                                                \
-    }                                                                                             \
-    /* a block whose taps may cross a depth edge: the sums of the kept taps                       \
-       and of their weights, then the division; the block's 8-bit results.                        \
-       Out of line, so that the plain blur's loop stays as tight as without it */                 \
-    static AMBS__NOINLINE AMBS__##P##_ATTR ambs__##P##_V8 ambs__##P##_blur_block_kept(const ambs__blur_k *k, const unsigned char *p, \
-                                                                      const unsigned char *dp)    \
-    {                                                                                             \
-        const ambs__##P##_V8 c = ambs__##P##_load(dp + k->dtap[k->radius]);                       \
-        ambs__##P##_V32 a[4], q[4];                                                               \
-        ambs__##P##_V16 lo, hi, lo2, hi2, mlo, mhi, mlo2, mhi2;                                   \
-        int t;                                                                                    \
-        a[0] = a[1] = a[2] = a[3] = q[0] = q[1] = q[2] = q[3] = ambs__##P##_splat32(0);           \
-        if (k->madd)                                                                              \
-            for (t = 0; t < k->terms; t += 2) {                                                   \
-                const ambs__##P##_V32 w = ambs__##P##_splat32(k->pair[t / 2]);                    \
-                ambs__##P##_blur_term_kept(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);                 \
-                ambs__##P##_blur_term_kept(k, p, t + 1, dp, c, &lo2, &hi2, &mlo2, &mhi2); /* past the last: weight 0 */ \
-                ambs__##P##_blur_madd(a, lo, hi, lo2, hi2, w);                                    \
-                ambs__##P##_blur_madd(q, mlo, mhi, mlo2, mhi2, w);                                \
-            }                                                                                     \
-        else                                                                                      \
-            for (t = 0; t < k->terms; ++t) {                                                      \
-                const ambs__##P##_V16 w = ambs__##P##_splat16(k->weight[t]);                      \
-                ambs__##P##_blur_term_kept(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);                 \
-                ambs__##P##_blur_mulw(a, lo, hi, w);                                              \
-                ambs__##P##_blur_mulw(q, mlo, mhi, w);                                            \
-            }                                                                                     \
-        return ambs__##P##_pack16(ambs__##P##_pack32(ambs__##P##_blur_divide(a[0], q[0]), ambs__##P##_blur_divide(a[1], q[1])), \
-                                  ambs__##P##_pack32(ambs__##P##_blur_divide(a[2], q[2]), ambs__##P##_blur_divide(a[3], q[3]))); \
-    }                                                                                             \
-    /* depth-aware: a block whose taps may lie across a depth edge (a depth                       \
-       more than tolerance / 2 from the first tap's along a row, or from                          \
-       the run's first row vertically; else the per-lane spread) is blurred                       \
-       over the kept taps into out (1); else 0, and the block is the plain                        \
-       blur's */                                                                                  \
-    static AMBS__##P##_ATTR int ambs__##P##_blur_aware_block(const ambs__blur_k *k,               \
-        const unsigned char *p, const unsigned char *dfirst, int x, int block, unsigned char *out) \
-    {                                                                                             \
-        int t;                                                                                    \
-        ambs__##P##_V8 dmin = ambs__##P##_load(dfirst + x), dmax = dmin, spread;                  \
-        int limit = k->tolerance;                                                                 \
-        if (k->dstep == 1) { /* taps side by side: the depths the block reads (a few loads,       \
-                                not one a tap), each within tol / 2 of the first */               \
-            const ambs__##P##_V8 d0 = ambs__##P##_splat8(dfirst[x]);                              \
-            ptrdiff_t o;                                                                          \
-            for (o = AMBS__##P##_LANES; o < 2 * k->radius; o += AMBS__##P##_LANES) {              \
-                dmin = ambs__##P##_min_u8(dmin, ambs__##P##_load(dfirst + x + o));                \
-                dmax = ambs__##P##_max_u8(dmax, ambs__##P##_load(dfirst + x + o));                \
-            }                                                                                     \
-            dmin = ambs__##P##_min_u8(dmin, ambs__##P##_load(dfirst + x + 2 * k->radius));        \
-            dmax = ambs__##P##_max_u8(dmax, ambs__##P##_load(dfirst + x + 2 * k->radius));        \
-            spread = ambs__##P##_max_u8(ambs__##P##_subs_u8(dmax, d0), ambs__##P##_subs_u8(d0, dmin)); \
-            limit /= 2;                                                                           \
-        } else if (k->runs && block < AMBS__RUNS) { /* one row a tap, row after row: the run */   \
-            ambs__blur_runs *rs = k->runs;                                                        \
-            const ambs__##P##_V8 lim = ambs__##P##_splat8(k->tolerance / 2);                      \
-            int y = rs->row, rr = rs->last[block] == y + k->radius - 1 ? y + k->radius : y - k->radius; \
-            if (rr == y - k->radius) rs->first[block] = rr++; /* a new run, from the window's top */ \
-            for (; rr <= y + k->radius; ++rr) { /* in the run: each lane within tol / 2 of its first row's */ \
-                ambs__##P##_V8 d = ambs__##P##_load(dfirst + x + (ptrdiff_t)(rr - y + k->radius) * k->dstep); \
-                ambs__##P##_V8 v = ambs__##P##_load(dfirst + x + (ptrdiff_t)(rs->first[block] - y + k->radius) * k->dstep); \
-                if (!ambs__##P##_allzero(ambs__##P##_subs_u8(                                     \
-                        ambs__##P##_absdiff(d, v), lim))) \
-                    rs->first[block] = rr; /* a new run from this row */                          \
-            }                                                                                     \
-            rs->last[block] = y + k->radius;                                                      \
-            spread = rs->first[block] <= y - k->radius ? ambs__##P##_zero() : ambs__##P##_splat8(255); \
-        } else { /* one row a tap: each lane's depths within tol of each other */                 \
-            for (t = 1; t <= 2 * k->radius; ++t) {                                                \
-                ambs__##P##_V8 d = ambs__##P##_load(dfirst + x + t * k->dstep);                   \
-                dmin = ambs__##P##_min_u8(dmin, d);                                               \
-                dmax = ambs__##P##_max_u8(dmax, d);                                               \
-            }                                                                                     \
-            spread = ambs__##P##_subs_u8(dmax, dmin);                                             \
-        }                                                                                         \
-        if (!ambs__##P##_allzero(ambs__##P##_subs_u8(spread, ambs__##P##_splat8(limit)))) {       \
-            ambs__##P##_store(out, ambs__##P##_blur_block_kept(k, p, dfirst + x));                \
-            return 1;                                                                             \
-        }                                                                                         \
-        return 0;                                                                                 \
-    }                                                                                             \
-    static AMBS__##P##_ATTR int ambs__##P##_blur_span(const ambs__blur_k *k, const unsigned char *first, \
-        ptrdiff_t span, int x, int x1, unsigned char *out, const unsigned char *dfirst)           \
-    {                                                                                             \
-        int flat = 1, block = 0, t;                                                               \
-        const int start = x;                                                                      \
-        for (; x < x1; x += AMBS__##P##_LANES, ++block) {                                         \
-            AMBS__LAST_BLOCK(AMBS__##P##_LANES, start, x, x1);                                    \
-            const unsigned char *p = first + x;                                                   \
-            ambs__##P##_V32 a[4];                                                                 \
-            ambs__##P##_V16 lo, hi, lo2, hi2;                                                     \
-            if (k->runs && block < AMBS__RUNS) { /* row after row: the run of rows all 255 */     \
-                ambs__blur_runs *rs = k->runs;                                                    \
-                int y = rs->row, rr = rs->flat_last[block] == y + k->radius - 1 ? y + k->radius : y - k->radius; \
-                if (rr == y - k->radius) rs->flat_first[block] = rr;                              \
-                for (; rr <= y + k->radius; ++rr)                                                 \
-                    if (!ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255),         \
-                            ambs__##P##_load(p + (ptrdiff_t)(rr - y + k->radius) * k->step))))    \
-                        rs->flat_first[block] = rr + 1;                                           \
-                rs->flat_last[block] = y + k->radius;                                             \
-                if (rs->flat_first[block] <= y - k->radius) {                                     \
-                    ambs__##P##_store(out + x, ambs__##P##_splat8(255));                          \
-                    continue;                                                                     \
-                }                                                                                 \
-            } else if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */ \
-                ambs__##P##_V8 m = ambs__##P##_load(p);                                           \
-                ptrdiff_t o;                                                                      \
-                if (k->step == 1) { /* taps side by side: a few loads hold them all */            \
-                    for (o = AMBS__##P##_LANES; o < span; o += AMBS__##P##_LANES)                 \
-                        m = ambs__##P##_min_u8(m, ambs__##P##_load(p + o));                       \
-                    m = ambs__##P##_min_u8(m, ambs__##P##_load(p + span));                        \
-                } else                                                                            \
-                    for (o = k->step; o <= span; o += k->step)                                    \
-                        m = ambs__##P##_min_u8(m, ambs__##P##_load(p + o));                       \
-                flat = ambs__##P##_allzero(ambs__##P##_subs_u8(ambs__##P##_splat8(255), m));      \
-                if (flat) {                                                                       \
-                    ambs__##P##_store(out + x, m);                                                \
-                    continue;                                                                     \
-                }                                                                                 \
-            }                                                                                     \
-            if (dfirst && ambs__##P##_blur_aware_block(k, p, dfirst, x, block, out + x)) continue; \
-            a[0] = a[1] = a[2] = a[3] = ambs__##P##_splat32(32768); /* the rounding half */       \
-            if (k->madd)                                                                          \
-                for (t = 0; t < k->terms; t += 2) {                                               \
-                    const ambs__##P##_V32 w = ambs__##P##_splat32(k->pair[t / 2]);                \
-                    ambs__##P##_blur_term(k, p, t, &lo, &hi);                                     \
-                    ambs__##P##_blur_term(k, p, t + 1, &lo2, &hi2);                               \
-                    if (t + 1 == k->terms) lo2 = hi2 = ambs__##P##_splat16(0);                    \
-                    ambs__##P##_blur_madd(a, lo, hi, lo2, hi2, w);                                \
-                }                                                                                 \
-            else                                                                                  \
-                for (t = 0; t < k->terms; ++t) {                                                  \
-                    const ambs__##P##_V16 w = ambs__##P##_splat16(k->weight[t]);                  \
-                    ambs__##P##_blur_term(k, p, t, &lo, &hi);                                     \
-                    ambs__##P##_blur_mulw(a, lo, hi, w);                                          \
-                }                                                                                 \
-            ambs__##P##_store(out + x, ambs__##P##_pack16(                                        \
-                ambs__##P##_pack32(ambs__##P##_shr32_16(a[0]), ambs__##P##_shr32_16(a[1])),       \
-                ambs__##P##_pack32(ambs__##P##_shr32_16(a[2]), ambs__##P##_shr32_16(a[3]))));     \
-        }                                                                                         \
-        return x;                                                                                 \
+#endif /* !AMBS__T */
+#ifdef AMBS__T /* ---- the blur kernel, once per target ---- */
+
+#define ambs__v_absdiff AMBS__V(absdiff)
+/* |a - b| a byte */
+static AMBS__ATTR ambs__v_V8 ambs__v_absdiff(ambs__v_V8 a, ambs__v_V8 b)
+{
+    return ambs__v_max_u8(ambs__v_subs_u8(a, b), ambs__v_subs_u8(b, a));
+}
+
+#define ambs__v_blur_madd AMBS__V(blur_madd)
+/* two terms side by side into the sums a[0..3], their weights paired in w
+   (madd16: pairwise 16-bit products) */
+static AMBS__ATTR void ambs__v_blur_madd(ambs__v_V32 *a, ambs__v_V16 lo, ambs__v_V16 hi, ambs__v_V16 lo2,
+                                         ambs__v_V16 hi2, ambs__v_V32 w)
+{
+    a[0] = ambs__v_add32(a[0], ambs__v_madd16(ambs__v_zip16_lo(lo, lo2), w));
+    a[1] = ambs__v_add32(a[1], ambs__v_madd16(ambs__v_zip16_hi(lo, lo2), w));
+    a[2] = ambs__v_add32(a[2], ambs__v_madd16(ambs__v_zip16_lo(hi, hi2), w));
+    a[3] = ambs__v_add32(a[3], ambs__v_madd16(ambs__v_zip16_hi(hi, hi2), w));
+}
+
+#define ambs__v_blur_mulw AMBS__V(blur_mulw)
+/* one term of weight w (below 65536) into the sums a[0..3] */
+static AMBS__ATTR void ambs__v_blur_mulw(ambs__v_V32 *a, ambs__v_V16 lo, ambs__v_V16 hi, ambs__v_V16 w)
+{
+    a[0] = ambs__v_add32(a[0], ambs__v_mulw_lo(lo, w));
+    a[1] = ambs__v_add32(a[1], ambs__v_mulw_hi(lo, w));
+    a[2] = ambs__v_add32(a[2], ambs__v_mulw_lo(hi, w));
+    a[3] = ambs__v_add32(a[3], ambs__v_mulw_hi(hi, w));
+}
+
+#define ambs__v_blur_term AMBS__V(blur_term)
+/* term t of the block at p, both halves of its lanes widened */
+static AMBS__ATTR void ambs__v_blur_term(const ambs__blur_k *k, const unsigned char *p, int t, ambs__v_V16 *lo,
+                                         ambs__v_V16 *hi)
+{
+    ambs__v_V8 v = ambs__v_load(p + k->tap[t]);
+    *lo = ambs__v_lo16(v);
+    *hi = ambs__v_hi16(v);
+    if (k->twin[t] >= 0) {
+        ambs__v_V8 u = ambs__v_load(p + k->twin[t]);
+        *lo = ambs__v_add16(*lo, ambs__v_lo16(u));
+        *hi = ambs__v_add16(*hi, ambs__v_hi16(u));
     }
+}
 
-#if defined(AMBS__SSE2) && AMBS__AVX2 != 1
-AMBS__BLUR_KERNEL(s2)
-#endif
-#if defined(AMBS__AVX2) && AMBS__AVX512 != 1
-AMBS__BLUR_KERNEL(a2)
-#endif
-#ifdef AMBS__AVX512
-AMBS__BLUR_KERNEL(a5)
-#endif
-#ifdef AMBS__NEON
-AMBS__BLUR_KERNEL(ne)
-#endif
-#ifdef AMBS__WASM
-AMBS__BLUR_KERNEL(wa)
-#endif
+#define ambs__v_blur_term_kept AMBS__V(blur_term_kept)
+/* the same over the taps within the tolerance of the centre depth c
+   (depths at dp), and in *mlo, *mhi how many of its taps (0..2) those are */
+static AMBS__ATTR void ambs__v_blur_term_kept(const ambs__blur_k *k, const unsigned char *p, int t,
+                                              const unsigned char *dp, ambs__v_V8 c, ambs__v_V16 *lo,
+                                              ambs__v_V16 *hi, ambs__v_V16 *mlo, ambs__v_V16 *mhi)
+{
+    const ambs__v_V8 tol = ambs__v_splat8(k->tolerance), one = ambs__v_splat8(1);
+    ambs__v_V8 d = ambs__v_load(dp + k->dtap[t]);
+    ambs__v_M keep = ambs__v_le8(ambs__v_absdiff(d, c), tol);
+    ambs__v_V8 v = ambs__v_add_where(ambs__v_zero(), keep, ambs__v_load(p + k->tap[t]));
+    ambs__v_V8 m = ambs__v_add_where(ambs__v_zero(), keep, one);
+    *lo = ambs__v_lo16(v);
+    *hi = ambs__v_hi16(v);
+    if (k->twin[t] >= 0) {
+        d = ambs__v_load(dp + k->dtwin[t]);
+        keep = ambs__v_le8(ambs__v_absdiff(d, c), tol);
+        v = ambs__v_add_where(ambs__v_zero(), keep, ambs__v_load(p + k->twin[t]));
+        m = ambs__v_add_where(m, keep, one);
+        *lo = ambs__v_add16(*lo, ambs__v_lo16(v));
+        *hi = ambs__v_add16(*hi, ambs__v_hi16(v));
+    }
+    *mlo = ambs__v_lo16(m);
+    *mhi = ambs__v_hi16(m);
+}
 
+#define ambs__v_blur_divide AMBS__V(blur_divide)
+/* (2 s + q) / (2 q) per lane, exactly (the depth-aware rounding; s <=
+   255 q, 0 < q <= 65536): e = trunc(s / q + 1/2) in floats, with the
+   target's quick reciprocal of q (relative error below 2^-11), is the
+   quotient or one off (s and q are exact, the error below 1/8); e q - s,
+   2 (e q - s) and the tests on them are exact integers below 2^25, so
+   one step either way makes it exact */
+static AMBS__ATTR ambs__v_V32 ambs__v_blur_divide(ambs__v_V32 s, ambs__v_V32 q)
+{
+    const ambs__v_VF sf = ambs__v_i2f(s), qf = ambs__v_i2f(q), one = ambs__v_splatf(1.0f);
+    ambs__v_VF e =
+        ambs__v_i2f(ambs__v_f2i(ambs__v_addf(ambs__v_mulf(sf, ambs__v_recipf(qf)), ambs__v_splatf(0.5f))));
+    ambs__v_VF err = ambs__v_subf(ambs__v_mulf(e, qf), sf);
+    err = ambs__v_addf(err, err);
+    e = ambs__v_subf_where(e, ambs__v_gtf(err, qf), one); /* 2 (e q - s) > q: one less */
+    /* 2 (e q - s) <= -q: one more */
+    e = ambs__v_subf_where(e, ambs__v_gtf(ambs__v_subf(one, qf), err), ambs__v_splatf(-1.0f));
+    return ambs__v_f2i(e);
+}
 
+#define ambs__v_blur_block_kept AMBS__V(blur_block_kept)
+/* a block whose taps may cross a depth edge: the sums of the kept taps
+   and of their weights, then the division; the block's 8-bit results.
+   Out of line, so that the plain blur's loop stays as tight as without it */
+static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__blur_k *k, const unsigned char *p,
+                                                                    const unsigned char *dp)
+{
+    const ambs__v_V8 c = ambs__v_load(dp + k->dtap[k->radius]);
+    ambs__v_V32 a[4], q[4];
+    ambs__v_V16 lo, hi, lo2, hi2, mlo, mhi, mlo2, mhi2;
+    int t;
+    a[0] = a[1] = a[2] = a[3] = q[0] = q[1] = q[2] = q[3] = ambs__v_splat32(0);
+    if (k->madd)
+        for (t = 0; t < k->terms; t += 2) {
+            const ambs__v_V32 w = ambs__v_splat32(k->pair[t / 2]);
+            ambs__v_blur_term_kept(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);
+            ambs__v_blur_term_kept(k, p, t + 1, dp, c, &lo2, &hi2, &mlo2, &mhi2); /* past the last: weight 0 */
+            ambs__v_blur_madd(a, lo, hi, lo2, hi2, w);
+            ambs__v_blur_madd(q, mlo, mhi, mlo2, mhi2, w);
+        }
+    else
+        for (t = 0; t < k->terms; ++t) {
+            const ambs__v_V16 w = ambs__v_splat16(k->weight[t]);
+            ambs__v_blur_term_kept(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);
+            ambs__v_blur_mulw(a, lo, hi, w);
+            ambs__v_blur_mulw(q, mlo, mhi, w);
+        }
+    return ambs__v_pack16(ambs__v_pack32(ambs__v_blur_divide(a[0], q[0]), ambs__v_blur_divide(a[1], q[1])),
+                          ambs__v_pack32(ambs__v_blur_divide(a[2], q[2]), ambs__v_blur_divide(a[3], q[3])));
+}
+
+#define ambs__v_blur_aware_block AMBS__V(blur_aware_block)
+/* depth-aware: a block whose taps may lie across a depth edge (a depth
+   more than tolerance / 2 from the first tap's along a row, or from
+   the run's first row vertically; else the per-lane spread) is blurred
+   over the kept taps into out (1); else 0, and the block is the plain
+   blur's */
+static AMBS__ATTR int ambs__v_blur_aware_block(const ambs__blur_k *k, const unsigned char *p,
+                                               const unsigned char *dfirst, int x, int block, unsigned char *out)
+{
+    int t;
+    ambs__v_V8 dmin = ambs__v_load(dfirst + x), dmax = dmin, spread;
+    int limit = k->tolerance;
+    if (k->dstep == 1) { /* taps side by side: the depths the block reads (a few loads,
+                            not one a tap), each within tol / 2 of the first */
+        const ambs__v_V8 d0 = ambs__v_splat8(dfirst[x]);
+        ptrdiff_t o;
+        for (o = AMBS__LANES; o < 2 * k->radius; o += AMBS__LANES) {
+            dmin = ambs__v_min_u8(dmin, ambs__v_load(dfirst + x + o));
+            dmax = ambs__v_max_u8(dmax, ambs__v_load(dfirst + x + o));
+        }
+        dmin = ambs__v_min_u8(dmin, ambs__v_load(dfirst + x + 2 * k->radius));
+        dmax = ambs__v_max_u8(dmax, ambs__v_load(dfirst + x + 2 * k->radius));
+        spread = ambs__v_max_u8(ambs__v_subs_u8(dmax, d0), ambs__v_subs_u8(d0, dmin));
+        limit /= 2;
+    } else if (k->runs && block < AMBS__RUNS) { /* one row a tap, row after row: the run */
+        ambs__blur_runs *rs = k->runs;
+        const ambs__v_V8 lim = ambs__v_splat8(k->tolerance / 2);
+        int y = rs->row, rr = rs->last[block] == y + k->radius - 1 ? y + k->radius : y - k->radius;
+        if (rr == y - k->radius) rs->first[block] = rr++; /* a new run, from the window's top */
+        for (; rr <= y + k->radius; ++rr) { /* in the run: each lane within tol / 2 of its first row's */
+            ambs__v_V8 d = ambs__v_load(dfirst + x + (ptrdiff_t)(rr - y + k->radius) * k->dstep);
+            ambs__v_V8 v = ambs__v_load(dfirst + x + (ptrdiff_t)(rs->first[block] - y + k->radius) * k->dstep);
+            if (!ambs__v_allzero(ambs__v_subs_u8(ambs__v_absdiff(d, v), lim)))
+                rs->first[block] = rr; /* a new run from this row */
+        }
+        rs->last[block] = y + k->radius;
+        spread = rs->first[block] <= y - k->radius ? ambs__v_zero() : ambs__v_splat8(255);
+    } else { /* one row a tap: each lane's depths within tol of each other */
+        for (t = 1; t <= 2 * k->radius; ++t) {
+            ambs__v_V8 d = ambs__v_load(dfirst + x + t * k->dstep);
+            dmin = ambs__v_min_u8(dmin, d);
+            dmax = ambs__v_max_u8(dmax, d);
+        }
+        spread = ambs__v_subs_u8(dmax, dmin);
+    }
+    if (!ambs__v_allzero(ambs__v_subs_u8(spread, ambs__v_splat8(limit)))) {
+        ambs__v_store(out, ambs__v_blur_block_kept(k, p, dfirst + x));
+        return 1;
+    }
+    return 0;
+}
+
+#define ambs__v_blur_span AMBS__V(blur_span)
+static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x,
+                                        int x1, unsigned char *out, const unsigned char *dfirst)
+{
+    int flat = 1, block = 0, t;
+    const int start = x;
+    for (; x < x1; x += AMBS__LANES, ++block) {
+        if (x + AMBS__LANES > x1) { /* the last block overlaps the one before */
+            if (x1 - start < AMBS__LANES) break;
+            x = x1 - AMBS__LANES;
+        }
+        const unsigned char *p = first + x;
+        ambs__v_V32 a[4];
+        ambs__v_V16 lo, hi, lo2, hi2;
+        if (k->runs && block < AMBS__RUNS) { /* row after row: the run of rows all 255 */
+            ambs__blur_runs *rs = k->runs;
+            int y = rs->row, rr = rs->flat_last[block] == y + k->radius - 1 ? y + k->radius : y - k->radius;
+            if (rr == y - k->radius) rs->flat_first[block] = rr;
+            for (; rr <= y + k->radius; ++rr)
+                if (!ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255),
+                                                     ambs__v_load(p + (ptrdiff_t)(rr - y + k->radius) * k->step))))
+                    rs->flat_first[block] = rr + 1;
+            rs->flat_last[block] = y + k->radius;
+            if (rs->flat_first[block] <= y - k->radius) {
+                ambs__v_store(out + x, ambs__v_splat8(255));
+                continue;
+            }
+        } else if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */
+            ambs__v_V8 m = ambs__v_load(p);
+            ptrdiff_t o;
+            if (k->step == 1) { /* taps side by side: a few loads hold them all */
+                for (o = AMBS__LANES; o < span; o += AMBS__LANES) m = ambs__v_min_u8(m, ambs__v_load(p + o));
+                m = ambs__v_min_u8(m, ambs__v_load(p + span));
+            } else
+                for (o = k->step; o <= span; o += k->step) m = ambs__v_min_u8(m, ambs__v_load(p + o));
+            flat = ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), m));
+            if (flat) {
+                ambs__v_store(out + x, m);
+                continue;
+            }
+        }
+        if (dfirst && ambs__v_blur_aware_block(k, p, dfirst, x, block, out + x)) continue;
+        a[0] = a[1] = a[2] = a[3] = ambs__v_splat32(32768); /* the rounding half */
+        if (k->madd)
+            for (t = 0; t < k->terms; t += 2) {
+                const ambs__v_V32 w = ambs__v_splat32(k->pair[t / 2]);
+                ambs__v_blur_term(k, p, t, &lo, &hi);
+                ambs__v_blur_term(k, p, t + 1, &lo2, &hi2);
+                if (t + 1 == k->terms) lo2 = hi2 = ambs__v_splat16(0);
+                ambs__v_blur_madd(a, lo, hi, lo2, hi2, w);
+            }
+        else
+            for (t = 0; t < k->terms; ++t) {
+                const ambs__v_V16 w = ambs__v_splat16(k->weight[t]);
+                ambs__v_blur_term(k, p, t, &lo, &hi);
+                ambs__v_blur_mulw(a, lo, hi, w);
+            }
+        ambs__v_store(out + x, ambs__v_pack16(ambs__v_pack32(ambs__v_shr32_16(a[0]), ambs__v_shr32_16(a[1])),
+                                              ambs__v_pack32(ambs__v_shr32_16(a[2]), ambs__v_shr32_16(a[3]))));
+    }
+    return x;
+}
+#endif /* AMBS__T */
+#ifndef AMBS__T
 
 /* The best kernel this build and this CPU have, over [x, x1); each returns
-   where it stopped (x itself without vector kernels). */
-#if AMBS__AVX512 == 2
-#define AMBS__TRY_A5(name, args) if (ambs__cpu_has_avx512()) return ambs__a5_##name args;
-#else
-#define AMBS__TRY_A5(name, args)
-#endif
-#if AMBS__AVX512 == 1
-#define AMBS__BEST(name, args) return ambs__a5_##name args
-#elif AMBS__AVX2 == 1
-#define AMBS__BEST(name, args) AMBS__TRY_A5(name, args) return ambs__a2_##name args
-#elif AMBS__AVX2 == 2
-#define AMBS__BEST(name, args)                                                                        \
-    AMBS__TRY_A5(name, args) if (ambs__cpu_has_avx2()) return ambs__a2_##name args;                  \
-    return ambs__s2_##name args
-#elif defined(AMBS__SSE2)
-#define AMBS__BEST(name, args) return ambs__s2_##name args
-#elif defined(AMBS__NEON)
-#define AMBS__BEST(name, args) return ambs__ne_##name args
-#elif defined(AMBS__WASM)
-#define AMBS__BEST(name, args) return ambs__wa_##name args
-#endif
-#ifdef AMBS__BEST
+   where it stopped (x itself without one). */
 static int ambs__ambient_span(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
                               int x1, unsigned char *dst)
 {
-    if (k->plan->interleave) {
-        AMBS__BEST(ambient_span_il, (k, depth, row, x, x1, dst));
-    }
-    AMBS__BEST(ambient_span, (k, depth, row, x, x1, dst));
+    const ambs__kernels *v = ambs__best_kernels();
+    if (!v) return x;
+    return (k->plan->interleave ? v->ambient_span_il : v->ambient_span)(k, depth, row, x, x1, dst);
 }
 static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x, int x1,
                            unsigned char *out, const unsigned char *dfirst)
 {
-    AMBS__BEST(blur_span, (k, first, span, x, x1, out, dfirst));
+    const ambs__kernels *v = ambs__best_kernels();
+    return v ? v->blur_span(k, first, span, x, x1, out, dfirst) : x;
 }
 static int ambs__ambient_f32_span(const ambs__f32_k *k, const float *row, int x, int x1, float *dst)
 {
-    AMBS__BEST(ambient_f32_span, (k, row, x, x1, dst));
+    const ambs__kernels *v = ambs__best_kernels();
+    return v && v->ambient_f32_span ? v->ambient_f32_span(k, row, x, x1, dst) : x;
 }
 static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb,
                                 int x, int x1, unsigned char *out)
 {
-    AMBS__BEST(composite_span, (k, rgba, amb, x, x1, out));
-}
-#else
-#define ambs__ambient_span(k, depth, row, x, x1, dst) ((void)(k), (void)(depth), (void)(row), (void)(x1), (void)(dst), (x))
-#define ambs__blur_span(k, first, span, x, x1, out, dfirst) \
-    ((void)(k), (void)(first), (void)(span), (void)(x1), (void)(out), (void)(dfirst), (x))
-#define ambs__composite_span(k, rgba, amb, x, x1, out) ((void)(k), (void)(rgba), (void)(amb), (void)(x1), (void)(out), (x))
-#define ambs__ambient_f32_span(k, row, x, x1, dst) ((void)(k), (void)(row), (void)(x1), (void)(dst), (x))
-#endif
-
-AMBSHADOW_DEF const char *ambs_cpu_path(void)
-{
-#if AMBS__AVX512 == 2
-    if (ambs__cpu_has_avx512()) return "avx512bw (run-time dispatch)";
-#endif
-#if AMBS__AVX512 == 1
-    return "avx512bw";
-#elif AMBS__AVX2 == 1
-    return "avx2";
-#elif AMBS__AVX2 == 2
-    return ambs__cpu_has_avx2() ? "avx2 (run-time dispatch)" : "sse2 (run-time dispatch: no avx2)";
-#elif defined(AMBS__SSE2)
-    return "sse2";
-#elif defined(AMBS__NEON)
-    return "neon";
-#elif defined(AMBS__WASM)
-    return "wasm-simd128";
-#else
-    return "scalar";
-#endif
+    const ambs__kernels *v = ambs__best_kernels();
+    return v ? v->composite_span(k, rgba, amb, x, x1, out) : x;
 }
 
 /* The reach of every subset's samples: reach[0..3] = dx min, dx max,
@@ -5789,6 +5874,87 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id, const
 
 #endif /* AMBSHADOW_NO_GL */
 
+#endif /* !AMBS__T */
+#ifdef AMBS__T /* ---- one target's kernel table, at the end of its kernels ---- */
+#define ambs__v_runs AMBS__V(runs)
+static int ambs__v_runs(void)
+{
+    return AMBS__VC(RUNS);
+}
+static const ambs__kernels AMBS__V(kernels) = {
+#if AMBS__DISPATCH
+    AMBS__VC(NAME) " (run-time dispatch)",
+#else
+    AMBS__VC(NAME),
+#endif
+    ambs__v_runs, ambs__v_ambient_span, ambs__v_ambient_span_il,
+#if AMBS__F32
+    ambs__v_ambient_f32_span,
+#else
+    NULL,
+#endif
+    ambs__v_blur_span, ambs__v_composite_span, AMBS__BEST_SO_FAR};
+#endif /* AMBS__T */
+#ifndef AMBS__T
+
+/* ---- the targets: each one's kernels ---------------------------------------
+   The one list of targets, baseline first: for each the build compiles,
+   this header again with AMBS__T its prefix, which compiles its kernels
+   and its table, linked to the ones before (AMBS__BEST_SO_FAR). An AVX2
+   build needs no SSE2 kernel, nor an AVX-512 build an AVX2 one. */
+#ifndef AMBSHADOW_HEADER_FILE
+#define AMBSHADOW_HEADER_FILE "ambshadow.h"
+#endif
+#define AMBS__BEST_SO_FAR NULL
+#if defined(AMBS__SSE2) && AMBS__AVX2 != 1
+#define AMBS__T s2
+#include AMBSHADOW_HEADER_FILE /* renamed the header? define AMBSHADOW_HEADER_FILE */
+#undef AMBS__T
+#undef AMBS__BEST_SO_FAR
+#define AMBS__BEST_SO_FAR (&ambs__s2_kernels)
+#endif
+#if defined(AMBS__AVX2) && AMBS__AVX512 != 1
+#define AMBS__T a2
+#include AMBSHADOW_HEADER_FILE /* renamed the header? define AMBSHADOW_HEADER_FILE */
+#undef AMBS__T
+#undef AMBS__BEST_SO_FAR
+#define AMBS__BEST_SO_FAR (&ambs__a2_kernels)
+#endif
+#ifdef AMBS__AVX512
+#define AMBS__T a5
+#include AMBSHADOW_HEADER_FILE /* renamed the header? define AMBSHADOW_HEADER_FILE */
+#undef AMBS__T
+#undef AMBS__BEST_SO_FAR
+#define AMBS__BEST_SO_FAR (&ambs__a5_kernels)
+#endif
+#ifdef AMBS__NEON
+#define AMBS__T ne
+#include AMBSHADOW_HEADER_FILE /* renamed the header? define AMBSHADOW_HEADER_FILE */
+#undef AMBS__T
+#undef AMBS__BEST_SO_FAR
+#define AMBS__BEST_SO_FAR (&ambs__ne_kernels)
+#endif
+#ifdef AMBS__WASM
+#define AMBS__T wa
+#include AMBSHADOW_HEADER_FILE /* renamed the header? define AMBSHADOW_HEADER_FILE */
+#undef AMBS__T
+#undef AMBS__BEST_SO_FAR
+#define AMBS__BEST_SO_FAR (&ambs__wa_kernels)
+#endif
+
+static const ambs__kernels *ambs__best_kernels(void)
+{
+    const ambs__kernels *v = AMBS__BEST_SO_FAR;
+    while (v && !v->runs()) v = v->below;
+    return v;
+}
+
+AMBSHADOW_DEF const char *ambs_cpu_path(void)
+{
+    const ambs__kernels *v = ambs__best_kernels();
+    return v ? v->path : "scalar";
+}
+
 #if defined(__clang__) && !defined(__wasm__)
 #pragma float_control(pop)
 #endif
@@ -5796,7 +5962,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id, const
 #ifdef __cplusplus
 }
 #endif
-#endif /* AMBSHADOW_IMPLEMENTATION_DONE */
+#endif /* !AMBS__T */
 #endif /* AMBSHADOW_IMPLEMENTATION */
 
 /*

@@ -41,5 +41,18 @@ for cc in gcc g++ clang clang++; do
         one "$cc -std=$std $opt" $cc $lang -std=$std $opt $warn -c tests/two_tu_impl.c -o "$dir/impl.o"
     done
 done
+# The implementation includes itself once per vector target: renamed, it
+# finds itself through AMBSHADOW_HEADER_FILE, and its kernels are there.
+renamed() {
+    cp ambshadow.h "$dir/my_shadow.h" &&
+    printf '%s\n' '#define AMBSHADOW_IMPLEMENTATION' '#define AMBSHADOW_HEADER_FILE "my_shadow.h"' \
+        '#include "my_shadow.h"' '#include <stdio.h>' '#include <string.h>' \
+        'int main(void) { const char *p = ambs_cpu_path(); printf("%s\n", p); return strcmp(p, "scalar") == 0; }' \
+        >"$dir/renamed.c" &&
+    gcc -std=c99 -O2 $warn "$dir/renamed.c" -o "$dir/renamed" -lm && "$dir/renamed" >/dev/null
+}
+case $(uname -m) in
+    x86_64 | aarch64) one "renamed header (AMBSHADOW_HEADER_FILE)" renamed ;;
+esac
 echo "compile_matrix: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
