@@ -9,7 +9,7 @@
 
    Newcomers: section 2 is the whole CPU pipeline (one call, or the passes
    in twenty lines), section 4 the same on the GPU; section 3 says which
-   depth gaps cast shadows.
+   depth gaps cast shadows; section 9 is the map of the implementation.
 
    ======================================================================
    1. COMPILING & LINKING
@@ -485,7 +485,29 @@
    Gaussian's formulas and kernels, so its bytes hold on every path too.
 
    ======================================================================
-   9. REVISIONS
+   9. THE IMPLEMENTATION, BLOCK BY BLOCK
+   ======================================================================
+   After the declarations the implementation runs in pipeline order, one
+   block per pass, each opened by a banner "[N] NAME" (search for "[5]")
+   that lists what is inside and where its GLSL and its tests are. Within
+   a pass: its checks, its scalar reference (the truth), its kernel
+   (written once, compiled per vector target) and its driver.
+     [0]  common: the seed's samples, result strings, input checks
+     [1]  the op layer and the CPU dispatch: targets and their operations
+     [2]  sprites: the colour + depth pass        tests/cpu/sprites.c
+     [3]  ambient, 8-bit                          tests/cpu/ambient.c, layers.c
+     [4]  ambient, float                          tests/cpu/ambient.c
+     [5]  blur, plain and depth-aware             tests/cpu/blur.c
+     [6]  composite                               tests/cpu/composite.c
+     [7]  the fused call, ambs_shade              tests/cpu/shade.c
+     [8]  half resolution                         tests/cpu/levels.c
+     [9]  quality levels, the converged reference, the error: levels.c
+     [10] GL: every pass's GLSL, the context, the GL passes: tests/test_gl.c
+     [11] the targets: the kernels of [3]..[6] compiled once per target
+   Hard cases and bad input for every pass: tests/cpu/hard.c, bad_input.c.
+
+   ======================================================================
+   10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
      0.10 2026-12-15  LOW..ULTRA halo-free (their bytes change); vector depth-aware blur
@@ -574,7 +596,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r);
 
 /* Which vector kernels the CPU calls take in this build on this CPU:
    "avx512bw", "avx2", "sse2", "neon", "wasm-simd128" or "scalar", with
-   "(run-time dispatch...)" after it where the CPU was asked (section 5). */
+   " (run-time dispatch)" after it where the build asks the CPU (section 5). */
 AMBSHADOW_DEF const char *ambs_cpu_path(void);
 
 /* The seed shader's 16 Poisson disc points: 2 * AMBS_SEED_SAMPLE_COUNT
@@ -1127,6 +1149,13 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id,
 extern "C" {
 #endif
 
+/* ==========================================================================
+   [0] COMMON: the seed's samples, result strings, input checks
+   Inside: ambs_seed_samples, ambs_sample_set, ambs_result_string; the
+   image and row checks every pass calls (ambs__check_image, ...) and the
+   integer helpers (ambs__div255).
+   ========================================================================== */
+
 static const float ambs__seed_samples[2 * AMBS_SEED_SAMPLE_COUNT] = {
      0.007937789f, -0.73124397f,   -0.10177308f,  0.6509396f,
     -0.9906806f,    0.63400936f,   -0.5583586f,   0.3614012f,
@@ -1302,288 +1331,16 @@ static int ambs__clamp(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? h
 /* Exact for 0 <= x <= 255 * 255: x / 255 never lies on a half. */
 static int ambs__div255(int x) { return (x + 127) / 255; }
 
-/* ---- ambient ----------------------------------------------------------- */
-
-AMBSHADOW_DEF ambs_ambient_params ambs_ambient_default(void)
-{
-    ambs_ambient_params p;
-    p.sample_count = AMBS_SEED_SAMPLE_COUNT;
-    p.samples = NULL;
-    p.spread_x = 5.6f;
-    p.spread_y = 4.2f;
-    p.offset_x = 0.8f;
-    p.offset_y = -1.8f;
-    p.threshold = 0.01f;
-    p.cutoff = 0.08f;
-    p.layer_spacing = AMBS_SEED_LAYER_SPACING;
-    p.interleave = 0;
-    p.half_resolution = 0;
-    p.layers = NULL;
-    p.layer_count = 0;
-    return p;
-}
-
-AMBSHADOW_DEF ambs_ambient_params ambs_ambient_seed_shader(int width, int height)
-{
-    ambs_ambient_params p = ambs_ambient_default();
-    p.spread_x = 0.007f * (float)width;
-    p.spread_y = 0.007f * (float)height;
-    p.offset_x = 0.001f * (float)width;
-    p.offset_y = -0.003f * (float)height;
-    return p;
-}
-
-static ambs_result ambs__check_shift(float v, ambs_result err)
-{
-    if (!ambs__finite(v)) return AMBS_ERR_NOT_FINITE;
-    return (v > AMBS_MAX_SHIFT || v < -AMBS_MAX_SHIFT) ? err : AMBS_OK;
-}
-
-/* A layer table: 1..AMBS_MAX_LAYERS levels, strictly increasing. */
-static int ambs__layers_ok(const unsigned char *layers, int count)
-{
-    int i;
-    if (count < 1 || count > AMBS_MAX_LAYERS) return 0;
-    for (i = 1; i < count; ++i)
-        if (layers[i] <= layers[i - 1]) return 0;
-    return 1;
-}
-
-static ambs_result ambs__check_ambient_params(const ambs_ambient_params *p)
-{
-    const float *s = p->samples ? p->samples : ambs__seed_samples;
-    int max = p->samples ? AMBS_MAX_SAMPLES : AMBS_SEED_SAMPLE_COUNT;
-    ambs_result r;
-    int i, points;
-    if (p->interleave != 0 && p->interleave != 1) return AMBS_ERR_BAD_ARGUMENT;
-    if (p->half_resolution != 0 && p->half_resolution != 1) return AMBS_ERR_BAD_ARGUMENT;
-    if (p->interleave) max /= 4;
-    if (p->sample_count < 1 || p->sample_count > max) return AMBS_ERR_BAD_SAMPLE_COUNT;
-    points = p->sample_count * (p->interleave ? 4 : 1);
-    for (i = 0; i < 2 * points; ++i) {
-        if (!ambs__finite(s[i])) return AMBS_ERR_NOT_FINITE;
-        if (s[i] < -1.0f || s[i] > 1.0f) return AMBS_ERR_BAD_SAMPLES;
-    }
-    if ((r = ambs__check_shift(p->spread_x, AMBS_ERR_BAD_SPREAD)) != AMBS_OK) return r;
-    if ((r = ambs__check_shift(p->spread_y, AMBS_ERR_BAD_SPREAD)) != AMBS_OK) return r;
-    if (p->spread_x < 0.0f || p->spread_y < 0.0f) return AMBS_ERR_BAD_SPREAD;
-    if ((r = ambs__check_shift(p->offset_x, AMBS_ERR_BAD_OFFSET)) != AMBS_OK) return r;
-    if ((r = ambs__check_shift(p->offset_y, AMBS_ERR_BAD_OFFSET)) != AMBS_OK) return r;
-    if (!ambs__finite(p->threshold) || !ambs__finite(p->cutoff)) return AMBS_ERR_NOT_FINITE;
-    if (p->threshold < 0.0f || p->threshold >= 1.0f) return AMBS_ERR_BAD_THRESHOLD;
-    if (p->cutoff <= p->threshold || p->cutoff > 1.0f) return AMBS_ERR_BAD_CUTOFF;
-    if (p->layer_spacing < 0 || p->layer_spacing > 255) return AMBS_ERR_BAD_LAYER_SPACING;
-    if (p->layers || p->layer_count) {
-        if (!p->layers) return AMBS_ERR_NULL_POINTER;
-        if (!ambs__layers_ok(p->layers, p->layer_count)) return AMBS_ERR_BAD_LAYERS;
-        if (p->layer_spacing != 0 && p->layer_spacing != AMBS_SEED_LAYER_SPACING) return AMBS_ERR_BAD_LAYERS;
-    }
-    return AMBS_OK;
-}
-
-AMBSHADOW_DEF ambs_result ambs_depth_layers(const unsigned char *depth, int width, int height, int stride,
-                                            unsigned char levels[256], int *count, int *spacing)
-{
-    unsigned char seen[256];
-    size_t ds;
-    ambs_result r;
-    int x, y, n = 0, gap = 0, d;
-    if (!levels || !count) return AMBS_ERR_NULL_POINTER;
-    if ((r = ambs__check_image(depth, width, height, stride, 1, 1, &ds)) != AMBS_OK) return r;
-    memset(seen, 0, sizeof seen);
-    for (y = 0; y < height; ++y)
-        for (x = 0; x < width; ++x) seen[depth[(size_t)y * ds + (size_t)x]] = 1;
-    for (d = 0; d < 256; ++d)
-        if (seen[d]) levels[n++] = (unsigned char)d;
-    for (d = 1; d < n; ++d) { /* evenly spaced: every gap the first one */
-        int g = levels[d] - levels[d - 1];
-        gap = d == 1 ? g : gap == g ? gap : -1;
-    }
-    *count = n;
-    if (spacing) *spacing = gap > 0 ? gap : 0;
-    return AMBS_OK;
-}
-
-static int ambs__round_offset(float offset, float s, float spread)
-{
-    return (int)floor((double)offset + (double)s * (double)spread + 0.5);
-}
-
-/* The levels the passes compare, for each depth level d: d itself without
-   a table (count 0); with one, layer i's level is 4 i and a level between
-   layers i and i + 1 is 4 i + round(4 (d - L_i) / (L_{i+1} - L_i)), half up
-   (exact integers); below the first layer 0, above the last 4 (count - 1). */
-static void ambs__level_table(const unsigned char *layers, int count, unsigned char level_of[256])
-{
-    int d, i = 0;
-    for (d = 0; d < 256; ++d) {
-        if (!count) {
-            level_of[d] = (unsigned char)d;
-            continue;
-        }
-        while (i + 1 < count && d >= layers[i + 1]) ++i;
-        if (d <= layers[0]) level_of[d] = 0;
-        else if (i + 1 >= count) level_of[d] = (unsigned char)(4 * (count - 1));
-        else {
-            int gap = layers[i + 1] - layers[i];
-            level_of[d] = (unsigned char)(4 * i + (4 * (d - layers[i]) + gap / 2) / gap);
-        }
-    }
-}
-
-/* The plan's derived fields, from its threshold, cutoff, layer_spacing,
-   count and layer table (into out, which may be plan itself). float * 255 * S / 4 is exact
-   in double (24 + 8 + 8 bits, a power of two), so the levels are the exact
-   integer bounds of threshold*255 < L*4/S < cutoff*255; no level
-   difference exceeds 255. */
-static void ambs__plan_derive(const ambs_ambient_plan *plan, ambs_ambient_plan *out)
-{
-    int spacing = plan->layer_spacing;
-    out->level_min = (int)floor((double)plan->threshold * 255.0 * spacing / 4.0) + 1;
-    out->level_max = (int)ceil((double)plan->cutoff * 255.0 * spacing / 4.0) - 1;
-    if (out->level_max > 255) out->level_max = 255;
-    out->cutoff_q = (int)floor((double)plan->cutoff * 255.0 * 256.0 + 0.5);
-    out->depth_scale = (float)(4.0 / spacing);
-    out->tap_weight = (float)(16.0 / plan->count);
-    ambs__level_table(plan->layers, plan->layer_count, out->level_of);
-}
-
-AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
-                                                 const ambs_ambient_params *params)
-{
-    const float *s;
-    ambs_result r;
-    float scale;
-    int i, subsets, n;
-    if (!plan || !params) return AMBS_ERR_NULL_POINTER;
-    if ((r = ambs__check_ambient_params(params)) != AMBS_OK) return r;
-    s = params->samples ? params->samples : ambs__seed_samples;
-    memset(plan, 0, sizeof *plan);
-    n = plan->count = params->sample_count;
-    plan->interleave = params->interleave;
-    plan->half_resolution = params->half_resolution;
-    subsets = plan->interleave ? 4 : 1;
-    scale = plan->half_resolution ? 0.5f : 1.0f; /* exact: a power of two */
-    for (i = 0; i < n * subsets; ++i) { /* point i is tap i / subsets of subset i % subsets */
-        int at = (i % subsets) * n + i / subsets;
-        plan->dx[at] = ambs__round_offset(params->offset_x * scale, s[2 * i], params->spread_x * scale);
-        plan->dy[at] = ambs__round_offset(params->offset_y * scale, s[2 * i + 1], params->spread_y * scale);
-    }
-    plan->layer_spacing = params->layer_spacing ? params->layer_spacing : AMBS_SEED_LAYER_SPACING;
-    if (params->layers) { /* layer i is the seed's level 4 i: the seed's spacing */
-        plan->layer_count = params->layer_count;
-        memcpy(plan->layers, params->layers, (size_t)params->layer_count);
-        plan->layer_spacing = AMBS_SEED_LAYER_SPACING;
-    }
-    plan->threshold = params->threshold;
-    plan->cutoff = params->cutoff;
-    ambs__plan_derive(plan, plan);
-    return AMBS_OK;
-}
-
-/* A plan is the caller's struct (the manual's section 7 states its rules):
-   count, interleave and half_resolution as plan_init allows them, offsets
-   within reach, threshold, cutoff and layer_spacing in their parameters'
-   ranges, and every derived field exactly what plan_init derives from them
-   (so every path, scalar, vector and GL, reads one consistent plan). */
-static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
-{
-    const int reach = 2 * (int)AMBS_MAX_SHIFT + 1;
-    ambs_ambient_plan derived;
-    int i;
-    if (!plan) return AMBS_ERR_NULL_POINTER;
-    if ((plan->interleave != 0 && plan->interleave != 1) ||
-        (plan->half_resolution != 0 && plan->half_resolution != 1))
-        return AMBS_ERR_BAD_ARGUMENT;
-    if (plan->count < 1 || plan->count > AMBS_MAX_SAMPLES / (plan->interleave ? 4 : 1)) /* no overflow */
-        return AMBS_ERR_BAD_SAMPLE_COUNT;
-    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i)
-        if (plan->dx[i] < -reach || plan->dx[i] > reach || plan->dy[i] < -reach || plan->dy[i] > reach)
-            return AMBS_ERR_BAD_OFFSET;
-    if (!ambs__finite(plan->threshold) || !ambs__finite(plan->cutoff)) return AMBS_ERR_NOT_FINITE;
-    if (plan->threshold < 0.0f || plan->threshold >= 1.0f) return AMBS_ERR_BAD_THRESHOLD;
-    if (plan->cutoff <= plan->threshold || plan->cutoff > 1.0f) return AMBS_ERR_BAD_CUTOFF;
-    if (plan->layer_spacing < 1 || plan->layer_spacing > 255) return AMBS_ERR_BAD_LAYER_SPACING;
-    if (plan->layer_count && (!ambs__layers_ok(plan->layers, plan->layer_count) ||
-                              plan->layer_spacing != AMBS_SEED_LAYER_SPACING))
-        return AMBS_ERR_BAD_LAYERS;
-    ambs__plan_derive(plan, &derived);
-    if (plan->level_min != derived.level_min || plan->level_max != derived.level_max ||
-        plan->cutoff_q != derived.cutoff_q || !(plan->depth_scale == derived.depth_scale) ||
-        !(plan->tap_weight == derived.tap_weight) || memcmp(plan->level_of, derived.level_of, 256) != 0)
-        return AMBS_ERR_BAD_PLAN;
-    return AMBS_OK;
-}
-
-/* Section 8's finish: n casting samples whose level differences sum to
-   lsum. lsum * 1024 / S is the sum of the differences in the seed's
-   1/256 levels, rounded once (no tie for odd S; half up for even S); the
-   sum of N taps weighs 16 / N, rounded once more, to the nearest level. */
-static int ambs__ambient_from_sums(const ambs_ambient_plan *plan, int n, int lsum)
-{
-    int seed_q = (1024 * lsum + plan->layer_spacing / 2) / plan->layer_spacing;
-    int a = 255 * 256 * plan->count - 16 * (n * plan->cutoff_q - seed_q);
-    if (a < 0) a = 0;
-    return (a + 128 * plan->count) / (256 * plan->count);
-}
-
-/* The first of pixel (x, y)'s taps in the plan's offsets. */
-static int ambs__subset(const ambs_ambient_plan *plan, int x, int y)
-{
-    if (!plan->interleave) return 0;
-    return plan->count * (int)((((unsigned)x + (unsigned)plan->pattern_x) & 1u) +
-                               2u * (((unsigned)y + (unsigned)plan->pattern_y) & 1u));
-}
-
-static int ambs__ambient_u8_pixel(const ambs_ambient_plan *plan, const unsigned char *depth,
-                                  size_t stride, int width, int height, int x, int y)
-{
-    int base = plan->level_of[depth[(size_t)y * stride + (size_t)x]];
-    int n = 0, lsum = 0, i, first = ambs__subset(plan, x, y);
-    for (i = first; i < first + plan->count; ++i) {
-        int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
-        int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
-        int level = plan->level_of[depth[(size_t)sy * stride + (size_t)sx]] - base;
-        if (level >= plan->level_min && level <= plan->level_max) {
-            ++n;
-            lsum += level;
-        }
-    }
-    return ambs__ambient_from_sums(plan, n, lsum);
-}
-
-static ambs_result ambs__check_ambient_u8(const ambs_ambient_plan *plan,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride, int y0, int y1, size_t *ds, size_t *os)
-{
-    ambs_result r;
-    if ((r = ambs__check_plan(plan)) != AMBS_OK) return r;
-    if ((r = ambs__check_image(depth, width, height, depth_stride, 1, 1, ds)) != AMBS_OK) return r;
-    if ((r = ambs__check_image(out, width, height, out_stride, 1, 1, os)) != AMBS_OK) return r;
-    if ((r = ambs__check_rows(height, y0, y1)) != AMBS_OK) return r;
-    if (ambs__overlap(depth, *ds, 1, out, *os, 1, width, height)) return AMBS_ERR_OVERLAP;
-    return AMBS_OK;
-}
-
-AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan *plan,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride, int y0, int y1)
-{
-    ambs_ambient_plan own;
-    size_t ds, os;
-    int x, y;
-    ambs_result r;
-    if (!plan) return AMBS_ERR_NULL_POINTER;
-    own = *plan; /* the call's own copy: an output may hold the caller's struct */
-    plan = &own;
-    r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
-    if (r != AMBS_OK) return r;
-    for (y = y0; y < y1; ++y)
-        for (x = 0; x < width; ++x)
-            out[(size_t)y * os + (size_t)x] =
-                (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
-    return AMBS_OK;
-}
+/* ==========================================================================
+   [1] THE OP LAYER AND THE CPU DISPATCH
+   Inside: which vector targets this build compiles (SSE2, AVX2, AVX-512BW,
+   NEON, WASM SIMD128), each target's operations (ambs__s2_load, ...), the
+   kernels' generic names (ambs__v_load, ...) and the kernel table
+   (ambs__kernels). The kernels themselves are written in the blocks of
+   their passes; block [11], at the end, compiles them once per target.
+   Tests: every kernel against its reference on every target (test_cpu_sse2,
+   _avx2, _avx512, _aarch64, _armv7, _wasm_simd128; docs/testing.md).
+   ========================================================================== */
 
 /* ---- the SIMD layer ---------------------------------------------------------
    One set of operations per target, the same names with the target's
@@ -2269,6 +2026,424 @@ typedef struct ambs__kernels {
    (AMBSHADOW_NO_SIMD, or no vector target), the scalar paths only. */
 static const ambs__kernels *ambs__best_kernels(void);
 
+/* ==========================================================================
+   [2] SPRITES: the colour + depth pass
+   Inside: the sprite checks, the cell a sprite draws (sheets, flips) and
+   ambs_draw_sprites (scalar: the reference is the pass).
+   GLSL: AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_DEPTH, AMBS_GL_FS_SPRITE_COLOUR_DEPTH,
+   AMBS_GL_FS_GAME_SPRITE; GL driver: ambs_gl_draw_sprites (block [10]).
+   Tests: tests/cpu/sprites.c; GL == CPU: tests/test_gl.c (test_sprite_sheets).
+   ========================================================================== */
+
+/* The cell a sprite draws: its source rectangle in the image (0 size:
+   all of it). */
+static void ambs__sprite_cell(const ambs_sprite *s, int cell[4])
+{
+    cell[0] = s->src_x;
+    cell[1] = s->src_y;
+    cell[2] = s->src_width ? s->src_width : s->width;
+    cell[3] = s->src_height ? s->src_height : s->height;
+}
+
+/* Both paths: a cell inside the image, flip bits only. */
+static ambs_result ambs__check_sprite_cell(const ambs_sprite *s)
+{
+    int cell[4];
+    if (s->width <= 0 || s->height <= 0 || s->src_width < 0 || s->src_height < 0 || (s->flip & ~3)) return AMBS_ERR_BAD_SPRITE;
+    ambs__sprite_cell(s, cell);
+    return cell[0] < 0 || cell[1] < 0 || cell[2] <= 0 || cell[3] <= 0 || cell[0] > s->width - cell[2] ||
+                   cell[1] > s->height - cell[3]
+               ? AMBS_ERR_BAD_SPRITE : AMBS_OK;
+}
+
+static ambs_result ambs__check_sprite(const ambs_sprite *s)
+{
+    size_t stride;
+    if (!s->rgba || ambs__check_sprite_cell(s) != AMBS_OK) return AMBS_ERR_BAD_SPRITE;
+    return ambs__check_image(s->rgba, s->width, s->height, s->stride, 4, 1, &stride) == AMBS_OK
+               ? AMBS_OK : AMBS_ERR_BAD_SPRITE;
+}
+
+/* The part of a sprite on a width x height screen, [x0, x1) x [y0, y1);
+   0 if none. In long long: x + width may not fit an int for a far-off
+   sprite. Both paths clip with this. */
+static int ambs__clip_sprite(const ambs_sprite *s, int width, int height, int *x0, int *y0, int *x1,
+                             int *y1)
+{
+    int cell[4];
+    long long r, b;
+    ambs__sprite_cell(s, cell);
+    r = (long long)s->x + cell[2];
+    b = (long long)s->y + cell[3];
+    *x0 = s->x < 0 ? 0 : s->x;
+    *y0 = s->y < 0 ? 0 : s->y;
+    *x1 = (int)(r > width ? width : r);
+    *y1 = (int)(b > height ? height : b);
+    return *x0 < *x1 && *y0 < *y1;
+}
+
+static void ambs__draw_sprite(unsigned char *colour, size_t cs, unsigned char *depth,
+                              size_t ds, int width, int height, const ambs_sprite *s)
+{
+    size_t ss = s->stride ? (size_t)s->stride : (size_t)s->width * 4;
+    int x0, y0, x1, y1, x, y, cell[4];
+    if (!ambs__clip_sprite(s, width, height, &x0, &y0, &x1, &y1)) return;
+    ambs__sprite_cell(s, cell);
+    for (y = y0; y < y1; ++y) {
+        long long ly = (long long)y - s->y; /* the cell's row on screen, then in the image */
+        const unsigned char *src = s->rgba + (size_t)(cell[1] + (s->flip & AMBS_FLIP_Y ? cell[3] - 1 - ly : ly)) * ss;
+        for (x = x0; x < x1; ++x) {
+            long long lx = (long long)x - s->x;
+            const unsigned char *p = src + (size_t)(cell[0] + (s->flip & AMBS_FLIP_X ? cell[2] - 1 - lx : lx)) * 4;
+            int a = p[3];
+            if (colour) {
+                unsigned char *q = colour + (size_t)y * cs + (size_t)x * 4;
+                int c;
+                for (c = 0; c < 3; ++c)
+                    q[c] = (unsigned char)ambs__div255(p[c] * a + q[c] * (255 - a));
+                q[3] = (unsigned char)(a + ambs__div255(q[3] * (255 - a)));
+            }
+            if (depth && a >= 128) depth[(size_t)y * ds + (size_t)x] = s->depth;
+        }
+    }
+}
+
+AMBSHADOW_DEF ambs_result ambs_draw_sprites(
+    unsigned char *colour, int colour_stride,
+    unsigned char *depth, int depth_stride,
+    int width, int height, const ambs_sprite *sprites, int count)
+{
+    size_t cs = 0, ds = 0;
+    ambs_result r;
+    int i;
+    if (!colour && !depth) return AMBS_ERR_NULL_POINTER;
+    if (count < 0) return AMBS_ERR_BAD_SPRITE;
+    if (count > 0 && !sprites) return AMBS_ERR_NULL_POINTER;
+    if (colour &&
+        (r = ambs__check_image(colour, width, height, colour_stride, 4, 1, &cs)) != AMBS_OK)
+        return r;
+    if (depth &&
+        (r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK)
+        return r;
+    if (colour && depth && ambs__overlap(colour, cs, 4, depth, ds, 1, width, height))
+        return AMBS_ERR_OVERLAP;
+    /* the sprites themselves must not lie in a target: drawing one would
+       rewrite the next one's fields */
+    if ((colour && ambs__overlaps_image(sprites, (size_t)count * sizeof *sprites, colour, cs, 4, width, height)) ||
+        (depth && ambs__overlaps_image(sprites, (size_t)count * sizeof *sprites, depth, ds, 1, width, height)))
+        return AMBS_ERR_OVERLAP;
+    for (i = 0; i < count; ++i) {
+        const ambs_sprite *s = &sprites[i];
+        size_t extent;
+        if ((r = ambs__check_sprite(s)) != AMBS_OK) return r;
+        /* a sprite read from the target it draws into would read what this
+           call has already drawn: refused, as every other call's overlap */
+        extent = (s->stride ? (size_t)s->stride : (size_t)s->width * 4) * (size_t)(s->height - 1) +
+                 (size_t)s->width * 4; /* the whole image, whatever cell it draws */
+        if ((colour && ambs__overlaps_image(s->rgba, extent, colour, cs, 4, width, height)) ||
+            (depth && ambs__overlaps_image(s->rgba, extent, depth, ds, 1, width, height)))
+            return AMBS_ERR_OVERLAP;
+    }
+    for (i = 0; i < count; ++i)
+        ambs__draw_sprite(colour, cs, depth, ds, width, height, &sprites[i]);
+    return AMBS_OK;
+}
+
+
+/* ==========================================================================
+   [3] AMBIENT, 8-BIT: the model of manual section 8
+   Inside: the parameters and their checks, the layer table, the plan
+   (ambs_ambient_plan_init), the reference (ambs__ambient_u8_pixel,
+   ambs_ambient_u8_reference_rows), the fast path's state and finish
+   (ambs__amb_k), the kernel (ambs__v_ambient_span, once per target), the
+   driver (ambs__ambient_rows: ambs_ambient_u8_rows, ambs_ambient_u8).
+   GLSL: AMBS_GL_FS_AMBIENT_U8; GL driver: ambs__gl_ambient_pass (block [10]).
+   Tests: tests/cpu/ambient.c, layers.c, hard.c; GL == CPU: tests/test_gl.c.
+   ========================================================================== */
+
+/* ---- the parameters, the plan and the reference ------------------------- */
+
+AMBSHADOW_DEF ambs_ambient_params ambs_ambient_default(void)
+{
+    ambs_ambient_params p;
+    p.sample_count = AMBS_SEED_SAMPLE_COUNT;
+    p.samples = NULL;
+    p.spread_x = 5.6f;
+    p.spread_y = 4.2f;
+    p.offset_x = 0.8f;
+    p.offset_y = -1.8f;
+    p.threshold = 0.01f;
+    p.cutoff = 0.08f;
+    p.layer_spacing = AMBS_SEED_LAYER_SPACING;
+    p.interleave = 0;
+    p.half_resolution = 0;
+    p.layers = NULL;
+    p.layer_count = 0;
+    return p;
+}
+
+AMBSHADOW_DEF ambs_ambient_params ambs_ambient_seed_shader(int width, int height)
+{
+    ambs_ambient_params p = ambs_ambient_default();
+    p.spread_x = 0.007f * (float)width;
+    p.spread_y = 0.007f * (float)height;
+    p.offset_x = 0.001f * (float)width;
+    p.offset_y = -0.003f * (float)height;
+    return p;
+}
+
+static ambs_result ambs__check_shift(float v, ambs_result err)
+{
+    if (!ambs__finite(v)) return AMBS_ERR_NOT_FINITE;
+    return (v > AMBS_MAX_SHIFT || v < -AMBS_MAX_SHIFT) ? err : AMBS_OK;
+}
+
+/* A layer table: 1..AMBS_MAX_LAYERS levels, strictly increasing. */
+static int ambs__layers_ok(const unsigned char *layers, int count)
+{
+    int i;
+    if (count < 1 || count > AMBS_MAX_LAYERS) return 0;
+    for (i = 1; i < count; ++i)
+        if (layers[i] <= layers[i - 1]) return 0;
+    return 1;
+}
+
+static ambs_result ambs__check_ambient_params(const ambs_ambient_params *p)
+{
+    const float *s = p->samples ? p->samples : ambs__seed_samples;
+    int max = p->samples ? AMBS_MAX_SAMPLES : AMBS_SEED_SAMPLE_COUNT;
+    ambs_result r;
+    int i, points;
+    if (p->interleave != 0 && p->interleave != 1) return AMBS_ERR_BAD_ARGUMENT;
+    if (p->half_resolution != 0 && p->half_resolution != 1) return AMBS_ERR_BAD_ARGUMENT;
+    if (p->interleave) max /= 4;
+    if (p->sample_count < 1 || p->sample_count > max) return AMBS_ERR_BAD_SAMPLE_COUNT;
+    points = p->sample_count * (p->interleave ? 4 : 1);
+    for (i = 0; i < 2 * points; ++i) {
+        if (!ambs__finite(s[i])) return AMBS_ERR_NOT_FINITE;
+        if (s[i] < -1.0f || s[i] > 1.0f) return AMBS_ERR_BAD_SAMPLES;
+    }
+    if ((r = ambs__check_shift(p->spread_x, AMBS_ERR_BAD_SPREAD)) != AMBS_OK) return r;
+    if ((r = ambs__check_shift(p->spread_y, AMBS_ERR_BAD_SPREAD)) != AMBS_OK) return r;
+    if (p->spread_x < 0.0f || p->spread_y < 0.0f) return AMBS_ERR_BAD_SPREAD;
+    if ((r = ambs__check_shift(p->offset_x, AMBS_ERR_BAD_OFFSET)) != AMBS_OK) return r;
+    if ((r = ambs__check_shift(p->offset_y, AMBS_ERR_BAD_OFFSET)) != AMBS_OK) return r;
+    if (!ambs__finite(p->threshold) || !ambs__finite(p->cutoff)) return AMBS_ERR_NOT_FINITE;
+    if (p->threshold < 0.0f || p->threshold >= 1.0f) return AMBS_ERR_BAD_THRESHOLD;
+    if (p->cutoff <= p->threshold || p->cutoff > 1.0f) return AMBS_ERR_BAD_CUTOFF;
+    if (p->layer_spacing < 0 || p->layer_spacing > 255) return AMBS_ERR_BAD_LAYER_SPACING;
+    if (p->layers || p->layer_count) {
+        if (!p->layers) return AMBS_ERR_NULL_POINTER;
+        if (!ambs__layers_ok(p->layers, p->layer_count)) return AMBS_ERR_BAD_LAYERS;
+        if (p->layer_spacing != 0 && p->layer_spacing != AMBS_SEED_LAYER_SPACING) return AMBS_ERR_BAD_LAYERS;
+    }
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_depth_layers(const unsigned char *depth, int width, int height, int stride,
+                                            unsigned char levels[256], int *count, int *spacing)
+{
+    unsigned char seen[256];
+    size_t ds;
+    ambs_result r;
+    int x, y, n = 0, gap = 0, d;
+    if (!levels || !count) return AMBS_ERR_NULL_POINTER;
+    if ((r = ambs__check_image(depth, width, height, stride, 1, 1, &ds)) != AMBS_OK) return r;
+    memset(seen, 0, sizeof seen);
+    for (y = 0; y < height; ++y)
+        for (x = 0; x < width; ++x) seen[depth[(size_t)y * ds + (size_t)x]] = 1;
+    for (d = 0; d < 256; ++d)
+        if (seen[d]) levels[n++] = (unsigned char)d;
+    for (d = 1; d < n; ++d) { /* evenly spaced: every gap the first one */
+        int g = levels[d] - levels[d - 1];
+        gap = d == 1 ? g : gap == g ? gap : -1;
+    }
+    *count = n;
+    if (spacing) *spacing = gap > 0 ? gap : 0;
+    return AMBS_OK;
+}
+
+static int ambs__round_offset(float offset, float s, float spread)
+{
+    return (int)floor((double)offset + (double)s * (double)spread + 0.5);
+}
+
+/* The levels the passes compare, for each depth level d: d itself without
+   a table (count 0); with one, layer i's level is 4 i and a level between
+   layers i and i + 1 is 4 i + round(4 (d - L_i) / (L_{i+1} - L_i)), half up
+   (exact integers); below the first layer 0, above the last 4 (count - 1). */
+static void ambs__level_table(const unsigned char *layers, int count, unsigned char level_of[256])
+{
+    int d, i = 0;
+    for (d = 0; d < 256; ++d) {
+        if (!count) {
+            level_of[d] = (unsigned char)d;
+            continue;
+        }
+        while (i + 1 < count && d >= layers[i + 1]) ++i;
+        if (d <= layers[0]) level_of[d] = 0;
+        else if (i + 1 >= count) level_of[d] = (unsigned char)(4 * (count - 1));
+        else {
+            int gap = layers[i + 1] - layers[i];
+            level_of[d] = (unsigned char)(4 * i + (4 * (d - layers[i]) + gap / 2) / gap);
+        }
+    }
+}
+
+/* The plan's derived fields, from its threshold, cutoff, layer_spacing,
+   count and layer table (into out, which may be plan itself). float * 255 * S / 4 is exact
+   in double (24 + 8 + 8 bits, a power of two), so the levels are the exact
+   integer bounds of threshold*255 < L*4/S < cutoff*255; no level
+   difference exceeds 255. */
+static void ambs__plan_derive(const ambs_ambient_plan *plan, ambs_ambient_plan *out)
+{
+    int spacing = plan->layer_spacing;
+    out->level_min = (int)floor((double)plan->threshold * 255.0 * spacing / 4.0) + 1;
+    out->level_max = (int)ceil((double)plan->cutoff * 255.0 * spacing / 4.0) - 1;
+    if (out->level_max > 255) out->level_max = 255;
+    out->cutoff_q = (int)floor((double)plan->cutoff * 255.0 * 256.0 + 0.5);
+    out->depth_scale = (float)(4.0 / spacing);
+    out->tap_weight = (float)(16.0 / plan->count);
+    ambs__level_table(plan->layers, plan->layer_count, out->level_of);
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
+                                                 const ambs_ambient_params *params)
+{
+    const float *s;
+    ambs_result r;
+    float scale;
+    int i, subsets, n;
+    if (!plan || !params) return AMBS_ERR_NULL_POINTER;
+    if ((r = ambs__check_ambient_params(params)) != AMBS_OK) return r;
+    s = params->samples ? params->samples : ambs__seed_samples;
+    memset(plan, 0, sizeof *plan);
+    n = plan->count = params->sample_count;
+    plan->interleave = params->interleave;
+    plan->half_resolution = params->half_resolution;
+    subsets = plan->interleave ? 4 : 1;
+    scale = plan->half_resolution ? 0.5f : 1.0f; /* exact: a power of two */
+    for (i = 0; i < n * subsets; ++i) { /* point i is tap i / subsets of subset i % subsets */
+        int at = (i % subsets) * n + i / subsets;
+        plan->dx[at] = ambs__round_offset(params->offset_x * scale, s[2 * i], params->spread_x * scale);
+        plan->dy[at] = ambs__round_offset(params->offset_y * scale, s[2 * i + 1], params->spread_y * scale);
+    }
+    plan->layer_spacing = params->layer_spacing ? params->layer_spacing : AMBS_SEED_LAYER_SPACING;
+    if (params->layers) { /* layer i is the seed's level 4 i: the seed's spacing */
+        plan->layer_count = params->layer_count;
+        memcpy(plan->layers, params->layers, (size_t)params->layer_count);
+        plan->layer_spacing = AMBS_SEED_LAYER_SPACING;
+    }
+    plan->threshold = params->threshold;
+    plan->cutoff = params->cutoff;
+    ambs__plan_derive(plan, plan);
+    return AMBS_OK;
+}
+
+/* A plan is the caller's struct (the manual's section 7 states its rules):
+   count, interleave and half_resolution as plan_init allows them, offsets
+   within reach, threshold, cutoff and layer_spacing in their parameters'
+   ranges, and every derived field exactly what plan_init derives from them
+   (so every path, scalar, vector and GL, reads one consistent plan). */
+static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
+{
+    const int reach = 2 * (int)AMBS_MAX_SHIFT + 1;
+    ambs_ambient_plan derived;
+    int i;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    if ((plan->interleave != 0 && plan->interleave != 1) ||
+        (plan->half_resolution != 0 && plan->half_resolution != 1))
+        return AMBS_ERR_BAD_ARGUMENT;
+    if (plan->count < 1 || plan->count > AMBS_MAX_SAMPLES / (plan->interleave ? 4 : 1)) /* no overflow */
+        return AMBS_ERR_BAD_SAMPLE_COUNT;
+    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i)
+        if (plan->dx[i] < -reach || plan->dx[i] > reach || plan->dy[i] < -reach || plan->dy[i] > reach)
+            return AMBS_ERR_BAD_OFFSET;
+    if (!ambs__finite(plan->threshold) || !ambs__finite(plan->cutoff)) return AMBS_ERR_NOT_FINITE;
+    if (plan->threshold < 0.0f || plan->threshold >= 1.0f) return AMBS_ERR_BAD_THRESHOLD;
+    if (plan->cutoff <= plan->threshold || plan->cutoff > 1.0f) return AMBS_ERR_BAD_CUTOFF;
+    if (plan->layer_spacing < 1 || plan->layer_spacing > 255) return AMBS_ERR_BAD_LAYER_SPACING;
+    if (plan->layer_count && (!ambs__layers_ok(plan->layers, plan->layer_count) ||
+                              plan->layer_spacing != AMBS_SEED_LAYER_SPACING))
+        return AMBS_ERR_BAD_LAYERS;
+    ambs__plan_derive(plan, &derived);
+    if (plan->level_min != derived.level_min || plan->level_max != derived.level_max ||
+        plan->cutoff_q != derived.cutoff_q || !(plan->depth_scale == derived.depth_scale) ||
+        !(plan->tap_weight == derived.tap_weight) || memcmp(plan->level_of, derived.level_of, 256) != 0)
+        return AMBS_ERR_BAD_PLAN;
+    return AMBS_OK;
+}
+
+/* Section 8's finish: n casting samples whose level differences sum to
+   lsum. lsum * 1024 / S is the sum of the differences in the seed's
+   1/256 levels, rounded once (no tie for odd S; half up for even S); the
+   sum of N taps weighs 16 / N, rounded once more, to the nearest level. */
+static int ambs__ambient_from_sums(const ambs_ambient_plan *plan, int n, int lsum)
+{
+    int seed_q = (1024 * lsum + plan->layer_spacing / 2) / plan->layer_spacing;
+    int a = 255 * 256 * plan->count - 16 * (n * plan->cutoff_q - seed_q);
+    if (a < 0) a = 0;
+    return (a + 128 * plan->count) / (256 * plan->count);
+}
+
+/* The first of pixel (x, y)'s taps in the plan's offsets. */
+static int ambs__subset(const ambs_ambient_plan *plan, int x, int y)
+{
+    if (!plan->interleave) return 0;
+    return plan->count * (int)((((unsigned)x + (unsigned)plan->pattern_x) & 1u) +
+                               2u * (((unsigned)y + (unsigned)plan->pattern_y) & 1u));
+}
+
+static int ambs__ambient_u8_pixel(const ambs_ambient_plan *plan, const unsigned char *depth,
+                                  size_t stride, int width, int height, int x, int y)
+{
+    int base = plan->level_of[depth[(size_t)y * stride + (size_t)x]];
+    int n = 0, lsum = 0, i, first = ambs__subset(plan, x, y);
+    for (i = first; i < first + plan->count; ++i) {
+        int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
+        int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
+        int level = plan->level_of[depth[(size_t)sy * stride + (size_t)sx]] - base;
+        if (level >= plan->level_min && level <= plan->level_max) {
+            ++n;
+            lsum += level;
+        }
+    }
+    return ambs__ambient_from_sums(plan, n, lsum);
+}
+
+static ambs_result ambs__check_ambient_u8(const ambs_ambient_plan *plan,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride, int y0, int y1, size_t *ds, size_t *os)
+{
+    ambs_result r;
+    if ((r = ambs__check_plan(plan)) != AMBS_OK) return r;
+    if ((r = ambs__check_image(depth, width, height, depth_stride, 1, 1, ds)) != AMBS_OK) return r;
+    if ((r = ambs__check_image(out, width, height, out_stride, 1, 1, os)) != AMBS_OK) return r;
+    if ((r = ambs__check_rows(height, y0, y1)) != AMBS_OK) return r;
+    if (ambs__overlap(depth, *ds, 1, out, *os, 1, width, height)) return AMBS_ERR_OVERLAP;
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan *plan,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride, int y0, int y1)
+{
+    ambs_ambient_plan own;
+    size_t ds, os;
+    int x, y;
+    ambs_result r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
+    r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
+    if (r != AMBS_OK) return r;
+    for (y = y0; y < y1; ++y)
+        for (x = 0; x < width; ++x)
+            out[(size_t)y * os + (size_t)x] =
+                (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
+    return AMBS_OK;
+}
+
 /* ---- the fast 8-bit ambient path ------------------------------------------
    The same integers as the reference, regrouped. A pixel's samples are
    fixed offsets from it; row by row, each sample's row is clamped once
@@ -2532,6 +2707,371 @@ static AMBS__ATTR int ambs__v_ambient_span_il(const ambs__amb_k *k, const unsign
 #endif /* AMBS__T */
 #ifndef AMBS__T
 
+/* The best 8-bit ambient kernel this build and this CPU have, over [x, x1);
+   returns where it stopped (x itself without one). */
+static int ambs__ambient_span(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
+                              int x1, unsigned char *dst)
+{
+    const ambs__kernels *v = ambs__best_kernels();
+    if (!v) return x;
+    return (k->plan->interleave ? v->ambient_span_il : v->ambient_span)(k, depth, row, x, x1, dst);
+}
+
+/* ---- the driver --------------------------------------------------------- */
+
+/* The reach of every subset's samples: reach[0..3] = dx min, dx max,
+   dy min, dy max, each including 0 (the pixel itself). */
+static void ambs__plan_reach(const ambs_ambient_plan *plan, int reach[4])
+{
+    int i;
+    reach[0] = reach[1] = reach[2] = reach[3] = 0;
+    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
+        reach[0] = plan->dx[i] < reach[0] ? plan->dx[i] : reach[0];
+        reach[1] = plan->dx[i] > reach[1] ? plan->dx[i] : reach[1];
+        reach[2] = plan->dy[i] < reach[2] ? plan->dy[i] : reach[2];
+        reach[3] = plan->dy[i] > reach[3] ? plan->dy[i] : reach[3];
+    }
+}
+
+/* Row y's samples for the kernels: sy[s][i], sample i's row clamped, and
+   off[s][i], where it is relative to the pixel in elements of a row of
+   `stride` (s = 0: the subset of the even columns, from plan->dx + even;
+   s = 1: the odd ones'). */
+static void ambs__row_samples(const ambs_ambient_plan *plan, int y, int height, ptrdiff_t stride, int even,
+                              int odd, int sy[2][AMBS_MAX_SAMPLES], ptrdiff_t *off, ptrdiff_t *off2)
+{
+    int i;
+    for (i = 0; i < plan->count; ++i) {
+        sy[0][i] = ambs__clamp(y + plan->dy[even + i], 0, height - 1);
+        sy[1][i] = ambs__clamp(y + plan->dy[odd + i], 0, height - 1);
+        off[i] = (ptrdiff_t)(sy[0][i] - y) * stride + plan->dx[even + i];
+        off2[i] = (ptrdiff_t)(sy[1][i] - y) * stride + plan->dx[odd + i];
+    }
+}
+
+/* [first, last) of the positions whose every offset d in [dmin, dmax]
+   stays inside 0..n-1; empty (first >= last) when there are none. */
+static void ambs__interior(int n, int dmin, int dmax, int *first, int *last)
+{
+    *first = dmin < 0 ? -dmin : 0;
+    *last = dmax > 0 ? n - dmax : n;
+}
+
+enum { AMBS__SEG = 64 }; /* a whole block of the widest target */
+
+/* q[j] = r[clamp(first + j, 0, width - 1)] for j < n: the edge bytes
+   repeated, the rest copied. */
+static void ambs__gather_clamped(unsigned char *q, const unsigned char *r, int width, int first, int n)
+{
+    int lo = ambs__clamp(-first, 0, n), hi = ambs__clamp(width - first, 0, n);
+    if (hi < lo) hi = lo;
+    memset(q, r[0], (size_t)lo);
+    if (hi > lo) memcpy(q + lo, r + first + lo, (size_t)(hi - lo));
+    memset(q + hi, r[width - 1], (size_t)(n - hi));
+}
+/* The columns within reach of the left or right edge, [x0, x1) of a row:
+   in segments of SEG pixels whose samples are gathered, clamped, into a
+   small block (segment j of sample i at seg + 2 SEG (i + 1); interleaved, the
+   odd columns' subset after them), so the vector kernel runs there too;
+   ks has those offsets. even, odd: where this row's subsets start in the
+   plan's offsets. */
+static void ambs__ambient_edge(const ambs__amb_k *k, const ambs__amb_k *ks, const unsigned char *depth,
+                               ptrdiff_t row, int width, int x0, int x1, unsigned char *dst, int even, int odd)
+{
+    unsigned char seg[2 * AMBS__SEG * (AMBS_MAX_SAMPLES + 1)], res[AMBS__SEG];
+    const ambs_ambient_plan *plan = k->plan;
+    ambs__amb_k kl = *ks;
+    int x, i, j, n;
+    for (x = x0; x < x1; x += AMBS__SEG) {
+        n = x1 - x < AMBS__SEG ? x1 - x : AMBS__SEG;
+        kl.odd = (x + k->odd) & 1; /* the segment's first column's parity */
+        ambs__gather_clamped(seg, depth + row, width, x, AMBS__SEG);
+        for (i = 0; i < k->count; ++i) { /* sample i's row, from column x + dx */
+            ambs__gather_clamped(seg + 2 * AMBS__SEG * (i + 1), depth + row + k->off[i] - plan->dx[even + i], width,
+                                 x + plan->dx[even + i], AMBS__SEG);
+            if (plan->interleave)
+                ambs__gather_clamped(seg + 2 * AMBS__SEG * (k->count + i + 1), depth + row + k->off2[i] - plan->dx[odd + i],
+                                     width, x + plan->dx[odd + i], AMBS__SEG);
+        }
+        j = ambs__ambient_span(&kl, seg, 0, 0, AMBS__SEG, res);
+        for (; j < n; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(&kl, seg, j, j);
+        memcpy(dst + x, res, (size_t)n);
+    }
+}
+
+/* The edge columns through a ring of strips, where they fit: slot c % rows
+   holds image row c's columns clamped around the left segment [0, SEG)
+   and, after it, around the right one [width - SEG, width), with pad_l and
+   pad_r more on either side for the samples' dx. Each image row is then
+   gathered once, not once for every sample of every row that reads it
+   (at 1080p that was a third of the pass). */
+enum { AMBS__RING_BYTES = 16384, AMBS__RING_ROWS = 128 };
+typedef struct ambs__edge_ring {
+    unsigned char strip[AMBS__RING_BYTES];
+    int held[AMBS__RING_ROWS]; /* the image row in each slot, -1: none */
+    int rows, pad_l, strip_w;  /* slots; pad_l; one strip's width      */
+    ambs__amb_k k;             /* offsets within the ring              */
+    const unsigned char *depth; /* the call's map and its edge columns  */
+    size_t ds;
+    int width, height, x_first, x_last, dy_min, dy_max;
+} ambs__edge_ring;
+
+static int ambs__edge_ring_init(ambs__edge_ring *e, const ambs__amb_k *k, const unsigned char *depth, size_t ds,
+                                int width, int height, int x_first, int x_last, int dx_min, int dx_max,
+                                int dy_min, int dy_max)
+{
+    int i;
+    e->rows = dy_max - dy_min + 1;
+    e->pad_l = -dx_min;
+    e->strip_w = AMBS__SEG + dx_max - dx_min;
+    if (x_first > AMBS__SEG || width - x_last > AMBS__SEG || width < AMBS__SEG || e->rows > AMBS__RING_ROWS ||
+        2 * e->rows * e->strip_w > AMBS__RING_BYTES)
+        return 0;
+    for (i = 0; i < e->rows; ++i) e->held[i] = -1;
+    e->k = *k;
+    e->depth = depth;
+    e->ds = ds;
+    e->width = width;
+    e->height = height;
+    e->x_first = x_first;
+    e->x_last = x_last;
+    e->dy_min = dy_min;
+    e->dy_max = dy_max;
+    return 1;
+}
+
+/* Row y of the edges: sy[s][i] and dx[s][i] are sample i's clamped row
+   and column offset in k's even (s = 0) and odd (s = 1) columns' subset. */
+static void ambs__edge_ring_row(ambs__edge_ring *e, const ambs__amb_k *k, int y, int sy[2][AMBS_MAX_SAMPLES],
+                                const int *const dx[2], unsigned char *dst)
+{
+    unsigned char res[AMBS__SEG];
+    ptrdiff_t pair = 2 * e->strip_w, own = (ptrdiff_t)(y % e->rows) * pair;
+    int c, i, j, side, w = e->width;
+    for (c = ambs__clamp(y + e->dy_min, 0, e->height - 1); c <= ambs__clamp(y + e->dy_max, 0, e->height - 1); ++c)
+        if (e->held[c % e->rows] != c) {
+            unsigned char *s = e->strip + (ptrdiff_t)(c % e->rows) * pair;
+            e->held[c % e->rows] = c;
+            ambs__gather_clamped(s, e->depth + (size_t)c * e->ds, w, -e->pad_l, e->strip_w);
+            ambs__gather_clamped(s + e->strip_w, e->depth + (size_t)c * e->ds, w, w - AMBS__SEG - e->pad_l, e->strip_w);
+        }
+    for (i = 0; i < k->count; ++i) { /* the same samples, within the ring */
+        e->k.off[i] = (ptrdiff_t)(sy[0][i] % e->rows) * pair - own + dx[0][i];
+        e->k.off2[i] = (ptrdiff_t)(sy[1][i] % e->rows) * pair - own + dx[1][i];
+    }
+    for (side = 0; side < 2; ++side) { /* the left segment, then the right */
+        int x0 = side ? w - AMBS__SEG : 0;
+        ptrdiff_t at = own + e->pad_l + (side ? e->strip_w : 0);
+        e->k.odd = (x0 + k->odd) & 1;
+        j = ambs__ambient_span(&e->k, e->strip, at, 0, AMBS__SEG, res);
+        for (; j < AMBS__SEG; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(&e->k, e->strip, at + j, j);
+        if (side) memcpy(dst + e->x_last, res + (e->x_last - x0), (size_t)(w - e->x_last));
+        else memcpy(dst, res, (size_t)e->x_first);
+    }
+}
+
+/* A plan with a layer table: the map's levels go through level_of before
+   the kernels compare them. Tiles of the output are done at a time: every
+   level a tile's taps read, clamped at the image's edges as the reference
+   clamps them and mapped, is gathered into a small block first, so the
+   vector kernel runs on it unclamped (the same integers as the reference
+   pixel, which maps each tap). A reach too wide for the block falls back
+   to the reference pixel itself. */
+enum { AMBS__TILE_BYTES = 16384, AMBS__TILE_ROWS = 32 };
+static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
+                                       int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
+{
+    unsigned char tile[AMBS__TILE_BYTES];
+    ambs__amb_k k, kt;
+    int reach[4], pad_l, pad_r, pad_t, pad_b, rows = AMBS__TILE_ROWS, tw, ty, tx, x, y, r, i;
+    ambs__amb_k_init(&k, plan);
+    ambs__plan_reach(plan, reach);
+    pad_l = -reach[0], pad_r = reach[1], pad_t = -reach[2], pad_b = reach[3];
+    while (rows > 1 && (rows + pad_t + pad_b) * (1 + pad_l + pad_r) * 2 > AMBS__TILE_BYTES) rows /= 2;
+    tw = AMBS__TILE_BYTES / (rows + pad_t + pad_b) - pad_l - pad_r;
+    if (tw < 1) { /* no tile holds one pixel's taps */
+        for (y = y0; y < y1; ++y)
+            for (x = 0; x < width; ++x)
+                first_out[(size_t)(y - y0) * os + (size_t)x] =
+                    (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
+        return;
+    }
+    for (ty = y0; ty < y1; ty += rows) {
+        int th = y1 - ty < rows ? y1 - ty : rows;
+        for (tx = 0; tx < width; tx += tw) {
+            int n = width - tx < tw ? width - tx : tw, bs = n + pad_l + pad_r;
+            for (r = 0; r < th + pad_t + pad_b; ++r) { /* tile row r: image row ty - pad_t + r, clamped */
+                unsigned char *t = tile + (size_t)r * (size_t)bs;
+                int c = ambs__clamp(ty - pad_t + r, 0, height - 1);
+                ambs__gather_clamped(t, depth + (size_t)c * ds, width, tx - pad_l, bs);
+                for (x = 0; x < bs; ++x) t[x] = plan->level_of[t[x]];
+            }
+            kt = k;
+            kt.odd = (tx + k.odd) & 1; /* the tile's first column's parity */
+            for (y = ty; y < ty + th; ++y) {
+                ptrdiff_t row = (ptrdiff_t)(y - ty + pad_t) * bs + pad_l;
+                unsigned char *dst = first_out + (size_t)(y - y0) * os + (size_t)tx;
+                int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
+                for (i = 0; i < plan->count; ++i) { /* within the tile no tap needs a clamp */
+                    kt.off[i] = (ptrdiff_t)plan->dy[even + i] * bs + plan->dx[even + i];
+                    kt.off2[i] = (ptrdiff_t)plan->dy[odd + i] * bs + plan->dx[odd + i];
+                }
+                x = ambs__ambient_span(&kt, tile, row, 0, n, dst);
+                for (; x < n; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&kt, tile, row + x, x);
+            }
+        }
+    }
+}
+
+/* Rows y0..y1-1 of a checked call; row y goes to first_out + (y - y0) os
+   (the fused call writes into a band). */
+static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
+                               int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
+{
+    ambs__amb_k k, ks;
+    ambs__edge_ring ring;
+    int x, y, i, x_first, x_last, reach[4], use_ring;
+    if (plan->layer_count) {
+        ambs__ambient_rows_layered(plan, depth, width, height, ds, y0, y1, first_out, os);
+        return;
+    }
+    ambs__amb_k_init(&k, plan);
+    ks = k;
+    for (i = 0; i < plan->count; ++i) {
+        ks.off[i] = 2 * AMBS__SEG * (i + 1);
+        ks.off2[i] = plan->interleave ? 2 * AMBS__SEG * (plan->count + i + 1) : ks.off[i];
+    }
+    ambs__plan_reach(plan, reach);
+    ambs__interior(width, reach[0], reach[1], &x_first, &x_last);
+    if (x_last < x_first) x_last = x_first = width; /* no interior column */
+    use_ring = ambs__edge_ring_init(&ring, &k, depth, ds, width, height, x_first, x_last, reach[0], reach[1],
+                                    reach[2], reach[3]);
+    for (y = y0; y < y1; ++y) {
+        ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
+        unsigned char *dst = first_out + (size_t)(y - y0) * os;
+        int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
+        int sy[2][AMBS_MAX_SAMPLES];
+        const int *const dx[2] = {plan->dx + even, plan->dx + odd};
+        ambs__row_samples(plan, y, height, (ptrdiff_t)ds, even, odd, sy, k.off, k.off2);
+        if (use_ring) {
+            ambs__edge_ring_row(&ring, &k, y, sy, dx, dst);
+        } else { /* a reach too wide for the ring: each row gathers its own */
+            ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst, even, odd);
+            ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst, even, odd);
+        }
+        x = ambs__ambient_span(&k, depth, row, x_first, x_last, dst);
+        for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x, x);
+    }
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride, int y0, int y1)
+{
+    ambs_ambient_plan own;
+    size_t ds, os;
+    ambs_result r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
+    r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
+    if (r != AMBS_OK) return r;
+    ambs__ambient_rows(plan, depth, width, height, ds, y0, y1, out + (size_t)y0 * os, os);
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_u8(const ambs_ambient_plan *plan,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride)
+{
+    return ambs_ambient_u8_rows(plan, depth, width, height, depth_stride, out, out_stride,
+                                0, height);
+}
+
+/* ==========================================================================
+   [4] AMBIENT, FLOAT: the seed's float expressions
+   Inside: the reference (ambs__ambient_f32_pixel,
+   ambs_ambient_f32_reference_rows), the kernel (ambs__v_ambient_f32_span,
+   once per target), the driver (ambs_ambient_f32_rows, ambs_ambient_f32).
+   GLSL: AMBS_GL_FS_AMBIENT_F32; GL driver: ambs__gl_ambient_pass (block [10]).
+   Tests: tests/cpu/ambient.c, hard.c; GL: tests/test_gl.c (test_float_path).
+   ========================================================================== */
+
+/* ---- the reference ---------------------------------------------------------- */
+
+static const float *ambs__f32_at(const float *base, size_t stride, int x, int y)
+{
+    return (const float *)(const void *)((const unsigned char *)base + (size_t)y * stride) + x;
+}
+
+/* A float depth through a plan's layer table: layer i's depth L_i / 255
+   goes to 4 i / 255, linearly between two layers, clamped below the first
+   and above the last; NaN stays NaN. (With a table depth_scale is 1.) */
+static float ambs__layer_depth(const ambs_ambient_plan *plan, float d)
+{
+    const unsigned char *layer = plan->layers;
+    float level = d * 255.0f;
+    int i, n = plan->layer_count;
+    if (!n) return d;
+    if (!(level > (float)layer[0])) return level != level ? level : 0.0f;
+    if (level >= (float)layer[n - 1]) return (float)(4 * (n - 1)) / 255.0f;
+    for (i = 0; level >= (float)layer[i + 1]; ++i) {}
+    return (4.0f * (float)i + 4.0f * (level - (float)layer[i]) / (float)(layer[i + 1] - layer[i])) / 255.0f;
+}
+
+static float ambs__ambient_f32_pixel(const ambs_ambient_plan *plan, const float *depth,
+                                     size_t stride, int width, int height, int x, int y)
+{
+    const int layered = plan->layer_count != 0; /* most plans: no call a tap */
+    float base = *ambs__f32_at(depth, stride, x, y);
+    float ambient = 1.0f;
+    int i, first = ambs__subset(plan, x, y);
+    if (layered) base = ambs__layer_depth(plan, base);
+    for (i = first; i < first + plan->count; ++i) {
+        int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
+        int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
+        float tap = *ambs__f32_at(depth, stride, sx, sy);
+        float diff = ((layered ? ambs__layer_depth(plan, tap) : tap) - base) * plan->depth_scale;
+        if (diff < plan->cutoff && diff > plan->threshold) ambient -= (plan->cutoff - diff) * plan->tap_weight;
+    }
+    return ambient < 0.0f ? 0.0f : (ambient > 1.0f ? 1.0f : ambient);
+}
+
+static ambs_result ambs__check_ambient_f32(const ambs_ambient_plan *plan, const float *depth, int width,
+                                           int height, int depth_stride, float *out, int out_stride, int y0,
+                                           int y1, size_t *ds, size_t *os)
+{
+    ambs_result r;
+    int fs = (int)sizeof(float);
+    if ((r = ambs__check_plan(plan)) != AMBS_OK) return r;
+    if ((r = ambs__check_image(depth, width, height, depth_stride, fs, fs, ds)) != AMBS_OK) return r;
+    if ((r = ambs__check_image(out, width, height, out_stride, fs, fs, os)) != AMBS_OK) return r;
+    if ((r = ambs__check_rows(height, y0, y1)) != AMBS_OK) return r;
+    if (ambs__overlap(depth, *ds, fs, out, *os, fs, width, height)) return AMBS_ERR_OVERLAP;
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(const ambs_ambient_plan *plan,
+    const float *depth, int width, int height, int depth_stride,
+    float *out, int out_stride, int y0, int y1)
+{
+    ambs_ambient_plan own;
+    size_t ds, os;
+    int x, y;
+    ambs_result r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
+    r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
+    if (r != AMBS_OK) return r;
+    for (y = y0; y < y1; ++y) {
+        float *row = (float *)(void *)((unsigned char *)out + (size_t)y * os);
+        for (x = 0; x < width; ++x)
+            row[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
+    }
+    return AMBS_OK;
+}
+
 /* ---- the fast float ambient path -----------------------------------------
    Section 3's float expressions, lane by lane in sample order: the same
    operations on the same floats as ambs__ambient_f32_pixel, so the same
@@ -2581,70 +3121,186 @@ static AMBS__ATTR int ambs__v_ambient_f32_span(const ambs__f32_k *k, const float
 #endif /* AMBS__T */
 #ifndef AMBS__T
 
-/* The composite in 16-bit lanes, four channels a pixel: each ambient byte
-   spread over its pixel's RGBA, then section 8's ae and f per lane (tint
-   in the channel lanes, f = 255 in the alpha lane, so div255(alpha * 255)
-   keeps alpha), out = div255(c * f); AMBS_BLEND_OVER adds div255(d * (255
-   - alpha)) of what out holds in every lane (alpha included: section 8's
-   a + div255(d_a (255 - a))), saturated at 255. div255(x) is
-   (x + 128 + ((x + 128) >> 8)) >> 8, exact for x <= 255 * 255. */
-typedef struct ambs__comp_k {
-    int strength_q, plain; /* plain: strength 1 and black tint, so f = a */
-    int over;              /* AMBS_BLEND_OVER: + div255(out * (255 - alpha)) */
-    unsigned short tint[32], alpha[32]; /* per lane: (t0, t1, t2, 0), (0, 0, 0, 255) */
-} ambs__comp_k;
-
-#endif /* !AMBS__T */
-#ifdef AMBS__T /* ---- the composite kernel, once per target ---- */
-#define ambs__v_div255 AMBS__V(div255)
-static AMBS__ATTR ambs__v_V16 ambs__v_div255(ambs__v_V16 x)
+/* The best float ambient kernel this build and this CPU have, over [x, x1);
+   returns where it stopped (x itself without one). */
+static int ambs__ambient_f32_span(const ambs__f32_k *k, const float *row, int x, int x1, float *dst)
 {
-    x = ambs__v_add16(x, ambs__v_splat16(128));
-    return ambs__v_shr16(ambs__v_add16(x, ambs__v_shr16(x, 8)), 8);
+    const ambs__kernels *v = ambs__best_kernels();
+    return v && v->ambient_f32_span ? v->ambient_f32_span(k, row, x, x1, dst) : x;
 }
 
-#define ambs__v_shade AMBS__V(shade)
-static AMBS__ATTR ambs__v_V16 ambs__v_shade(const ambs__comp_k *k, ambs__v_V16 c, ambs__v_V16 a)
+/* The fast path: each row's samples clamped once, the interior columns
+   through the vector kernel, the columns within reach of an edge (and the
+   rest of a row too short for a block) by the reference pixel. */
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
+    const float *depth, int width, int height, int depth_stride,
+    float *out, int out_stride, int y0, int y1)
 {
-    const ambs__v_V16 full = ambs__v_splat16(255);
-    ambs__v_V16 f = a; /* strength 1, tint black: f = a */
-    if (!k->plain) {
-        ambs__v_V16 ae = ambs__v_sub16(
-            full, ambs__v_div255(ambs__v_mul16(ambs__v_sub16(full, a), ambs__v_splat16(k->strength_q))));
-        f = ambs__v_add16(ae, ambs__v_div255(ambs__v_mul16(ambs__v_sub16(full, ae), ambs__v_load16(k->tint))));
+    ambs_ambient_plan own;
+    size_t ds, os, fstride;
+    ambs__f32_k k;
+    int x, y, i, x_first, x_last, reach[4];
+    ambs_result r;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    own = *plan; /* the call's own copy: an output may hold the caller's struct */
+    plan = &own;
+    r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
+    if (r != AMBS_OK) return r;
+    fstride = ds / sizeof(float);
+    k.plan = plan;
+    k.count = plan->count;
+    k.odd = (int)((unsigned)plan->pattern_x & 1u);
+    for (i = 0; i < 16; ++i) {
+        k.alt[0][i] = i & 1 ? 0xffffffffu : 0u;
+        k.alt[1][i] = i & 1 ? 0u : 0xffffffffu;
     }
-    f = ambs__v_or16(f, ambs__v_load16(k->alpha));
-    return ambs__v_div255(ambs__v_mul16(c, f));
+    ambs__plan_reach(plan, reach);
+    ambs__interior(width, reach[0], reach[1], &x_first, &x_last);
+    if (x_last < x_first) x_last = x_first = width; /* no interior column */
+    /* a layer table maps every tap through its piecewise-linear table: the
+       float kernel reads raw depths, so those plans take the pixel */
+    if (plan->layer_count) x_first = x_last = width;
+    for (y = y0; y < y1; ++y) {
+        const float *row = depth + (size_t)y * fstride;
+        float *dst = (float *)(void *)((unsigned char *)out + (size_t)y * os);
+        int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
+        int sy[2][AMBS_MAX_SAMPLES];
+        ambs__row_samples(plan, y, height, (ptrdiff_t)fstride, even, odd, sy, k.off, k.off2);
+        for (x = 0; x < x_first; ++x) dst[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
+        for (x = ambs__ambient_f32_span(&k, row, x_first, x_last, dst); x < width; ++x)
+            dst[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
+    }
+    return AMBS_OK;
 }
 
-#define ambs__v_under AMBS__V(under)
-/* div255(d * (255 - the pixel's alpha)) per lane */
-static AMBS__ATTR ambs__v_V16 ambs__v_under(ambs__v_V16 d, ambs__v_V16 c)
+AMBSHADOW_DEF ambs_result ambs_ambient_f32(const ambs_ambient_plan *plan,
+    const float *depth, int width, int height, int depth_stride,
+    float *out, int out_stride)
 {
-    return ambs__v_div255(ambs__v_mul16(d, ambs__v_sub16(ambs__v_splat16(255), ambs__v_alpha16(c))));
+    return ambs_ambient_f32_rows(plan, depth, width, height, depth_stride, out, out_stride,
+                                 0, height);
 }
 
-#define ambs__v_composite_span AMBS__V(composite_span)
-static AMBS__ATTR int ambs__v_composite_span(const ambs__comp_k *k, const unsigned char *rgba,
-                                             const unsigned char *amb, int x, int x1, unsigned char *out)
+/* ==========================================================================
+   [5] BLUR: the separable Gaussian, plain or depth-aware
+   Inside: the parameters and the plan (ambs_blur_plan_init), the checks,
+   the reference (ambs__blur_tap_line, ambs_blur_u8_reference), the kernel
+   (ambs__v_blur_span, once per target), the driver (ambs__blur_pass:
+   ambs_blur_u8, ambs_blur_u8_h_rows, ambs_blur_u8_v_rows), the float blur
+   (ambs_blur_f32).
+   GLSL: AMBS_GL_FS_BLUR; GL driver: ambs__gl_blur_passes (block [10]).
+   Tests: tests/cpu/blur.c, hard.c; GL == CPU: tests/test_gl.c.
+   ========================================================================== */
+
+AMBSHADOW_DEF ambs_blur_params ambs_blur_default(void)
 {
-    for (; x + AMBS__LANES / 4 <= x1; x += AMBS__LANES / 4) {
-        ambs__v_V8 c = ambs__v_load(rgba + 4 * x), a = ambs__v_spread(amb + x);
-        ambs__v_V16 lo = ambs__v_shade(k, ambs__v_lo16(c), ambs__v_lo16(a));
-        ambs__v_V16 hi = ambs__v_shade(k, ambs__v_hi16(c), ambs__v_hi16(a));
-        if (k->over) { /* what out holds, behind; pack16 saturates the sum at 255 */
-            ambs__v_V8 d = ambs__v_load(out + 4 * x);
-            lo = ambs__v_add16(lo, ambs__v_under(ambs__v_lo16(d), ambs__v_lo16(c)));
-            hi = ambs__v_add16(hi, ambs__v_under(ambs__v_hi16(d), ambs__v_hi16(c)));
+    ambs_blur_params p;
+    p.sigma = 2.0f;
+    p.shape = AMBS_BLUR_GAUSSIAN;
+    p.depth_aware = 0;
+    p.depth_tolerance = 0.01f;
+    return p;
+}
+
+AMBSHADOW_DEF ambs_result ambs_blur_plan_init(ambs_blur_plan *plan,
+                                              const ambs_blur_params *params)
+{
+    double w[2 * AMBS_MAX_BLUR_RADIUS + 1], total = 0.0;
+    int k, sum = 0, radius;
+    if (!plan || !params) return AMBS_ERR_NULL_POINTER;
+    if (!ambs__finite(params->sigma) || !ambs__finite(params->depth_tolerance))
+        return AMBS_ERR_NOT_FINITE;
+    if (params->sigma < 0.0f || (double)params->sigma * 3.0 > AMBS_MAX_BLUR_RADIUS)
+        return AMBS_ERR_BAD_SIGMA;
+    if (params->depth_tolerance < 0.0f || params->depth_tolerance > 1.0f)
+        return AMBS_ERR_BAD_TOLERANCE;
+    if (params->shape != AMBS_BLUR_GAUSSIAN && params->shape != AMBS_BLUR_BOX) return AMBS_ERR_BAD_ARGUMENT;
+    radius = (int)ceil((double)params->sigma * 3.0);
+    if (params->shape == AMBS_BLUR_BOX) /* variance r (r + 1) / 3 = sigma^2 */
+        radius = (int)floor((sqrt(1.0 + 12.0 * (double)params->sigma * (double)params->sigma) - 1.0) / 2.0 + 0.5);
+    memset(plan, 0, sizeof *plan);
+    plan->radius = radius;
+    plan->depth_aware = params->depth_aware != 0;
+    plan->tolerance_levels = (int)floor((double)params->depth_tolerance * 255.0);
+    if (radius == 0) {
+        plan->weight[0] = 65536;
+        return AMBS_OK;
+    }
+    for (k = -radius; k <= radius; ++k) {
+        double s = (double)params->sigma;
+        w[k + radius] = params->shape == AMBS_BLUR_BOX ? 1.0 : exp(-(double)(k * k) / (2.0 * s * s));
+        total += w[k + radius];
+    }
+    for (k = 0; k <= 2 * radius; ++k) {
+        plan->weight[k] = (int)floor(w[k] / total * 65536.0 + 0.5);
+        sum += plan->weight[k];
+    }
+    plan->weight[radius] += 65536 - sum; /* weights sum to exactly 1.0 */
+    return AMBS_OK;
+}
+
+/* One output pixel of a blur pass along a line of n pixels: v[i * vstep]
+   are the values, d[i * dstep] the depths (d NULL: the plain blur). */
+static int ambs__blur_tap_line(const ambs_blur_plan *plan, const unsigned char *v,
+                               ptrdiff_t vstep, const unsigned char *d, ptrdiff_t dstep, int n,
+                               int i)
+{
+    int r = plan->radius, k, sum = 0, wsum = 0;
+    int centre = d ? d[(ptrdiff_t)i * dstep] : 0;
+    for (k = -r; k <= r; ++k) {
+        ptrdiff_t j = (ptrdiff_t)ambs__clamp(i + k, 0, n - 1);
+        int q = plan->weight[k + r];
+        if (d) {
+            int dd = d[j * dstep] - centre;
+            if (dd > plan->tolerance_levels || -dd > plan->tolerance_levels) continue;
+            wsum += q;
         }
-        ambs__v_store(out + 4 * x, ambs__v_pack16(lo, hi));
+        sum += q * v[j * vstep];
     }
-    return x;
+    if (!d) return (sum + 32768) >> 16;
+    return (2 * sum + wsum) / (2 * wsum);
 }
-#endif /* AMBS__T */
-#ifndef AMBS__T
 
+/* A blur plan is the caller's struct too (section 7): a radius the weight
+   array holds, weights in 0..65536 summing to 65536 (so sums stay below
+   2^25), depth_aware 0 or 1, tolerance_levels 0..255, and for a
+   depth-aware plan a centre weight above 0: the centre is the one tap
+   always kept, so the kept weights never sum to 0. */
+static ambs_result ambs__check_blur_plan(const ambs_blur_plan *plan)
+{
+    int k, sum = 0;
+    if (!plan) return AMBS_ERR_NULL_POINTER;
+    if (plan->radius < 0 || plan->radius > AMBS_MAX_BLUR_RADIUS) return AMBS_ERR_BAD_PLAN;
+    for (k = 0; k <= 2 * plan->radius; ++k) {
+        if (plan->weight[k] < 0 || plan->weight[k] > 65536) return AMBS_ERR_BAD_PLAN;
+        sum += plan->weight[k];
+    }
+    if (sum != 65536 || (plan->depth_aware != 0 && plan->depth_aware != 1) ||
+        (plan->depth_aware && plan->weight[plan->radius] == 0) || plan->tolerance_levels < 0 ||
+        plan->tolerance_levels > 255)
+        return AMBS_ERR_BAD_PLAN;
+    return AMBS_OK;
+}
 
+static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
+    const unsigned char *src, int width, int height, int src_stride,
+    const unsigned char *depth, int depth_stride,
+    unsigned char *dst, int dst_stride, int y0, int y1,
+    size_t *ss, size_t *ds, size_t *os)
+{
+    ambs_result r;
+    if ((r = ambs__check_blur_plan(plan)) != AMBS_OK) return r;
+    if ((r = ambs__check_image(src, width, height, src_stride, 1, 1, ss)) != AMBS_OK) return r;
+    if (plan->depth_aware &&
+        (r = ambs__check_image(depth, width, height, depth_stride, 1, 1, ds)) != AMBS_OK)
+        return r;
+    if ((r = ambs__check_image(dst, width, height, dst_stride, 1, 1, os)) != AMBS_OK) return r;
+    if ((r = ambs__check_rows(height, y0, y1)) != AMBS_OK) return r;
+    if (ambs__overlap(src, *ss, 1, dst, *os, 1, width, height)) return AMBS_ERR_OVERLAP;
+    if (plan->depth_aware && ambs__overlap(depth, *ds, 1, dst, *os, 1, width, height))
+        return AMBS_ERR_OVERLAP;
+    return AMBS_OK;
+}
 
 /* The plain blur in 16-bit lanes with 32-bit sums: tap k of pixel j is
    first[k * step + j]; a symmetric kernel (what ambs_blur_plan_init makes)
@@ -2954,537 +3610,13 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
 #endif /* AMBS__T */
 #ifndef AMBS__T
 
-/* The best kernel this build and this CPU have, over [x, x1); each returns
-   where it stopped (x itself without one). */
-static int ambs__ambient_span(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
-                              int x1, unsigned char *dst)
-{
-    const ambs__kernels *v = ambs__best_kernels();
-    if (!v) return x;
-    return (k->plan->interleave ? v->ambient_span_il : v->ambient_span)(k, depth, row, x, x1, dst);
-}
+/* The best blur kernel this build and this CPU have, over [x, x1);
+   returns where it stopped (x itself without one). */
 static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x, int x1,
                            unsigned char *out, const unsigned char *dfirst)
 {
     const ambs__kernels *v = ambs__best_kernels();
     return v ? v->blur_span(k, first, span, x, x1, out, dfirst) : x;
-}
-static int ambs__ambient_f32_span(const ambs__f32_k *k, const float *row, int x, int x1, float *dst)
-{
-    const ambs__kernels *v = ambs__best_kernels();
-    return v && v->ambient_f32_span ? v->ambient_f32_span(k, row, x, x1, dst) : x;
-}
-static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb,
-                                int x, int x1, unsigned char *out)
-{
-    const ambs__kernels *v = ambs__best_kernels();
-    return v ? v->composite_span(k, rgba, amb, x, x1, out) : x;
-}
-
-/* The reach of every subset's samples: reach[0..3] = dx min, dx max,
-   dy min, dy max, each including 0 (the pixel itself). */
-static void ambs__plan_reach(const ambs_ambient_plan *plan, int reach[4])
-{
-    int i;
-    reach[0] = reach[1] = reach[2] = reach[3] = 0;
-    for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
-        reach[0] = plan->dx[i] < reach[0] ? plan->dx[i] : reach[0];
-        reach[1] = plan->dx[i] > reach[1] ? plan->dx[i] : reach[1];
-        reach[2] = plan->dy[i] < reach[2] ? plan->dy[i] : reach[2];
-        reach[3] = plan->dy[i] > reach[3] ? plan->dy[i] : reach[3];
-    }
-}
-
-/* Row y's samples for the kernels: sy[s][i], sample i's row clamped, and
-   off[s][i], where it is relative to the pixel in elements of a row of
-   `stride` (s = 0: the subset of the even columns, from plan->dx + even;
-   s = 1: the odd ones'). */
-static void ambs__row_samples(const ambs_ambient_plan *plan, int y, int height, ptrdiff_t stride, int even,
-                              int odd, int sy[2][AMBS_MAX_SAMPLES], ptrdiff_t *off, ptrdiff_t *off2)
-{
-    int i;
-    for (i = 0; i < plan->count; ++i) {
-        sy[0][i] = ambs__clamp(y + plan->dy[even + i], 0, height - 1);
-        sy[1][i] = ambs__clamp(y + plan->dy[odd + i], 0, height - 1);
-        off[i] = (ptrdiff_t)(sy[0][i] - y) * stride + plan->dx[even + i];
-        off2[i] = (ptrdiff_t)(sy[1][i] - y) * stride + plan->dx[odd + i];
-    }
-}
-
-/* [first, last) of the positions whose every offset d in [dmin, dmax]
-   stays inside 0..n-1; empty (first >= last) when there are none. */
-static void ambs__interior(int n, int dmin, int dmax, int *first, int *last)
-{
-    *first = dmin < 0 ? -dmin : 0;
-    *last = dmax > 0 ? n - dmax : n;
-}
-
-enum { AMBS__SEG = 64 }; /* a whole block of the widest target */
-
-/* q[j] = r[clamp(first + j, 0, width - 1)] for j < n: the edge bytes
-   repeated, the rest copied. */
-static void ambs__gather_clamped(unsigned char *q, const unsigned char *r, int width, int first, int n)
-{
-    int lo = ambs__clamp(-first, 0, n), hi = ambs__clamp(width - first, 0, n);
-    if (hi < lo) hi = lo;
-    memset(q, r[0], (size_t)lo);
-    if (hi > lo) memcpy(q + lo, r + first + lo, (size_t)(hi - lo));
-    memset(q + hi, r[width - 1], (size_t)(n - hi));
-}
-/* The columns within reach of the left or right edge, [x0, x1) of a row:
-   in segments of SEG pixels whose samples are gathered, clamped, into a
-   small block (segment j of sample i at seg + 2 SEG (i + 1); interleaved, the
-   odd columns' subset after them), so the vector kernel runs there too;
-   ks has those offsets. even, odd: where this row's subsets start in the
-   plan's offsets. */
-static void ambs__ambient_edge(const ambs__amb_k *k, const ambs__amb_k *ks, const unsigned char *depth,
-                               ptrdiff_t row, int width, int x0, int x1, unsigned char *dst, int even, int odd)
-{
-    unsigned char seg[2 * AMBS__SEG * (AMBS_MAX_SAMPLES + 1)], res[AMBS__SEG];
-    const ambs_ambient_plan *plan = k->plan;
-    ambs__amb_k kl = *ks;
-    int x, i, j, n;
-    for (x = x0; x < x1; x += AMBS__SEG) {
-        n = x1 - x < AMBS__SEG ? x1 - x : AMBS__SEG;
-        kl.odd = (x + k->odd) & 1; /* the segment's first column's parity */
-        ambs__gather_clamped(seg, depth + row, width, x, AMBS__SEG);
-        for (i = 0; i < k->count; ++i) { /* sample i's row, from column x + dx */
-            ambs__gather_clamped(seg + 2 * AMBS__SEG * (i + 1), depth + row + k->off[i] - plan->dx[even + i], width,
-                                 x + plan->dx[even + i], AMBS__SEG);
-            if (plan->interleave)
-                ambs__gather_clamped(seg + 2 * AMBS__SEG * (k->count + i + 1), depth + row + k->off2[i] - plan->dx[odd + i],
-                                     width, x + plan->dx[odd + i], AMBS__SEG);
-        }
-        j = ambs__ambient_span(&kl, seg, 0, 0, AMBS__SEG, res);
-        for (; j < n; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(&kl, seg, j, j);
-        memcpy(dst + x, res, (size_t)n);
-    }
-}
-
-/* The edge columns through a ring of strips, where they fit: slot c % rows
-   holds image row c's columns clamped around the left segment [0, SEG)
-   and, after it, around the right one [width - SEG, width), with pad_l and
-   pad_r more on either side for the samples' dx. Each image row is then
-   gathered once, not once for every sample of every row that reads it
-   (at 1080p that was a third of the pass). */
-enum { AMBS__RING_BYTES = 16384, AMBS__RING_ROWS = 128 };
-typedef struct ambs__edge_ring {
-    unsigned char strip[AMBS__RING_BYTES];
-    int held[AMBS__RING_ROWS]; /* the image row in each slot, -1: none */
-    int rows, pad_l, strip_w;  /* slots; pad_l; one strip's width      */
-    ambs__amb_k k;             /* offsets within the ring              */
-    const unsigned char *depth; /* the call's map and its edge columns  */
-    size_t ds;
-    int width, height, x_first, x_last, dy_min, dy_max;
-} ambs__edge_ring;
-
-static int ambs__edge_ring_init(ambs__edge_ring *e, const ambs__amb_k *k, const unsigned char *depth, size_t ds,
-                                int width, int height, int x_first, int x_last, int dx_min, int dx_max,
-                                int dy_min, int dy_max)
-{
-    int i;
-    e->rows = dy_max - dy_min + 1;
-    e->pad_l = -dx_min;
-    e->strip_w = AMBS__SEG + dx_max - dx_min;
-    if (x_first > AMBS__SEG || width - x_last > AMBS__SEG || width < AMBS__SEG || e->rows > AMBS__RING_ROWS ||
-        2 * e->rows * e->strip_w > AMBS__RING_BYTES)
-        return 0;
-    for (i = 0; i < e->rows; ++i) e->held[i] = -1;
-    e->k = *k;
-    e->depth = depth;
-    e->ds = ds;
-    e->width = width;
-    e->height = height;
-    e->x_first = x_first;
-    e->x_last = x_last;
-    e->dy_min = dy_min;
-    e->dy_max = dy_max;
-    return 1;
-}
-
-/* Row y of the edges: sy[s][i] and dx[s][i] are sample i's clamped row
-   and column offset in k's even (s = 0) and odd (s = 1) columns' subset. */
-static void ambs__edge_ring_row(ambs__edge_ring *e, const ambs__amb_k *k, int y, int sy[2][AMBS_MAX_SAMPLES],
-                                const int *const dx[2], unsigned char *dst)
-{
-    unsigned char res[AMBS__SEG];
-    ptrdiff_t pair = 2 * e->strip_w, own = (ptrdiff_t)(y % e->rows) * pair;
-    int c, i, j, side, w = e->width;
-    for (c = ambs__clamp(y + e->dy_min, 0, e->height - 1); c <= ambs__clamp(y + e->dy_max, 0, e->height - 1); ++c)
-        if (e->held[c % e->rows] != c) {
-            unsigned char *s = e->strip + (ptrdiff_t)(c % e->rows) * pair;
-            e->held[c % e->rows] = c;
-            ambs__gather_clamped(s, e->depth + (size_t)c * e->ds, w, -e->pad_l, e->strip_w);
-            ambs__gather_clamped(s + e->strip_w, e->depth + (size_t)c * e->ds, w, w - AMBS__SEG - e->pad_l, e->strip_w);
-        }
-    for (i = 0; i < k->count; ++i) { /* the same samples, within the ring */
-        e->k.off[i] = (ptrdiff_t)(sy[0][i] % e->rows) * pair - own + dx[0][i];
-        e->k.off2[i] = (ptrdiff_t)(sy[1][i] % e->rows) * pair - own + dx[1][i];
-    }
-    for (side = 0; side < 2; ++side) { /* the left segment, then the right */
-        int x0 = side ? w - AMBS__SEG : 0;
-        ptrdiff_t at = own + e->pad_l + (side ? e->strip_w : 0);
-        e->k.odd = (x0 + k->odd) & 1;
-        j = ambs__ambient_span(&e->k, e->strip, at, 0, AMBS__SEG, res);
-        for (; j < AMBS__SEG; ++j) res[j] = (unsigned char)ambs__ambient_interior_pixel(&e->k, e->strip, at + j, j);
-        if (side) memcpy(dst + e->x_last, res + (e->x_last - x0), (size_t)(w - e->x_last));
-        else memcpy(dst, res, (size_t)e->x_first);
-    }
-}
-
-/* A plan with a layer table: the map's levels go through level_of before
-   the kernels compare them. Tiles of the output are done at a time: every
-   level a tile's taps read, clamped at the image's edges as the reference
-   clamps them and mapped, is gathered into a small block first, so the
-   vector kernel runs on it unclamped (the same integers as the reference
-   pixel, which maps each tap). A reach too wide for the block falls back
-   to the reference pixel itself. */
-enum { AMBS__TILE_BYTES = 16384, AMBS__TILE_ROWS = 32 };
-static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
-                                       int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
-{
-    unsigned char tile[AMBS__TILE_BYTES];
-    ambs__amb_k k, kt;
-    int reach[4], pad_l, pad_r, pad_t, pad_b, rows = AMBS__TILE_ROWS, tw, ty, tx, x, y, r, i;
-    ambs__amb_k_init(&k, plan);
-    ambs__plan_reach(plan, reach);
-    pad_l = -reach[0], pad_r = reach[1], pad_t = -reach[2], pad_b = reach[3];
-    while (rows > 1 && (rows + pad_t + pad_b) * (1 + pad_l + pad_r) * 2 > AMBS__TILE_BYTES) rows /= 2;
-    tw = AMBS__TILE_BYTES / (rows + pad_t + pad_b) - pad_l - pad_r;
-    if (tw < 1) { /* no tile holds one pixel's taps */
-        for (y = y0; y < y1; ++y)
-            for (x = 0; x < width; ++x)
-                first_out[(size_t)(y - y0) * os + (size_t)x] =
-                    (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
-        return;
-    }
-    for (ty = y0; ty < y1; ty += rows) {
-        int th = y1 - ty < rows ? y1 - ty : rows;
-        for (tx = 0; tx < width; tx += tw) {
-            int n = width - tx < tw ? width - tx : tw, bs = n + pad_l + pad_r;
-            for (r = 0; r < th + pad_t + pad_b; ++r) { /* tile row r: image row ty - pad_t + r, clamped */
-                unsigned char *t = tile + (size_t)r * (size_t)bs;
-                int c = ambs__clamp(ty - pad_t + r, 0, height - 1);
-                ambs__gather_clamped(t, depth + (size_t)c * ds, width, tx - pad_l, bs);
-                for (x = 0; x < bs; ++x) t[x] = plan->level_of[t[x]];
-            }
-            kt = k;
-            kt.odd = (tx + k.odd) & 1; /* the tile's first column's parity */
-            for (y = ty; y < ty + th; ++y) {
-                ptrdiff_t row = (ptrdiff_t)(y - ty + pad_t) * bs + pad_l;
-                unsigned char *dst = first_out + (size_t)(y - y0) * os + (size_t)tx;
-                int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
-                for (i = 0; i < plan->count; ++i) { /* within the tile no tap needs a clamp */
-                    kt.off[i] = (ptrdiff_t)plan->dy[even + i] * bs + plan->dx[even + i];
-                    kt.off2[i] = (ptrdiff_t)plan->dy[odd + i] * bs + plan->dx[odd + i];
-                }
-                x = ambs__ambient_span(&kt, tile, row, 0, n, dst);
-                for (; x < n; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&kt, tile, row + x, x);
-            }
-        }
-    }
-}
-
-/* Rows y0..y1-1 of a checked call; row y goes to first_out + (y - y0) os
-   (the fused call writes into a band). */
-static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
-                               int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
-{
-    ambs__amb_k k, ks;
-    ambs__edge_ring ring;
-    int x, y, i, x_first, x_last, reach[4], use_ring;
-    if (plan->layer_count) {
-        ambs__ambient_rows_layered(plan, depth, width, height, ds, y0, y1, first_out, os);
-        return;
-    }
-    ambs__amb_k_init(&k, plan);
-    ks = k;
-    for (i = 0; i < plan->count; ++i) {
-        ks.off[i] = 2 * AMBS__SEG * (i + 1);
-        ks.off2[i] = plan->interleave ? 2 * AMBS__SEG * (plan->count + i + 1) : ks.off[i];
-    }
-    ambs__plan_reach(plan, reach);
-    ambs__interior(width, reach[0], reach[1], &x_first, &x_last);
-    if (x_last < x_first) x_last = x_first = width; /* no interior column */
-    use_ring = ambs__edge_ring_init(&ring, &k, depth, ds, width, height, x_first, x_last, reach[0], reach[1],
-                                    reach[2], reach[3]);
-    for (y = y0; y < y1; ++y) {
-        ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
-        unsigned char *dst = first_out + (size_t)(y - y0) * os;
-        int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
-        int sy[2][AMBS_MAX_SAMPLES];
-        const int *const dx[2] = {plan->dx + even, plan->dx + odd};
-        ambs__row_samples(plan, y, height, (ptrdiff_t)ds, even, odd, sy, k.off, k.off2);
-        if (use_ring) {
-            ambs__edge_ring_row(&ring, &k, y, sy, dx, dst);
-        } else { /* a reach too wide for the ring: each row gathers its own */
-            ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst, even, odd);
-            ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst, even, odd);
-        }
-        x = ambs__ambient_span(&k, depth, row, x_first, x_last, dst);
-        for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x, x);
-    }
-}
-
-AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride, int y0, int y1)
-{
-    ambs_ambient_plan own;
-    size_t ds, os;
-    ambs_result r;
-    if (!plan) return AMBS_ERR_NULL_POINTER;
-    own = *plan; /* the call's own copy: an output may hold the caller's struct */
-    plan = &own;
-    r = ambs__check_ambient_u8(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
-    if (r != AMBS_OK) return r;
-    ambs__ambient_rows(plan, depth, width, height, ds, y0, y1, out + (size_t)y0 * os, os);
-    return AMBS_OK;
-}
-
-AMBSHADOW_DEF ambs_result ambs_ambient_u8(const ambs_ambient_plan *plan,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride)
-{
-    return ambs_ambient_u8_rows(plan, depth, width, height, depth_stride, out, out_stride,
-                                0, height);
-}
-
-static const float *ambs__f32_at(const float *base, size_t stride, int x, int y)
-{
-    return (const float *)(const void *)((const unsigned char *)base + (size_t)y * stride) + x;
-}
-
-/* A float depth through a plan's layer table: layer i's depth L_i / 255
-   goes to 4 i / 255, linearly between two layers, clamped below the first
-   and above the last; NaN stays NaN. (With a table depth_scale is 1.) */
-static float ambs__layer_depth(const ambs_ambient_plan *plan, float d)
-{
-    const unsigned char *layer = plan->layers;
-    float level = d * 255.0f;
-    int i, n = plan->layer_count;
-    if (!n) return d;
-    if (!(level > (float)layer[0])) return level != level ? level : 0.0f;
-    if (level >= (float)layer[n - 1]) return (float)(4 * (n - 1)) / 255.0f;
-    for (i = 0; level >= (float)layer[i + 1]; ++i) {}
-    return (4.0f * (float)i + 4.0f * (level - (float)layer[i]) / (float)(layer[i + 1] - layer[i])) / 255.0f;
-}
-
-static float ambs__ambient_f32_pixel(const ambs_ambient_plan *plan, const float *depth,
-                                     size_t stride, int width, int height, int x, int y)
-{
-    const int layered = plan->layer_count != 0; /* most plans: no call a tap */
-    float base = *ambs__f32_at(depth, stride, x, y);
-    float ambient = 1.0f;
-    int i, first = ambs__subset(plan, x, y);
-    if (layered) base = ambs__layer_depth(plan, base);
-    for (i = first; i < first + plan->count; ++i) {
-        int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
-        int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
-        float tap = *ambs__f32_at(depth, stride, sx, sy);
-        float diff = ((layered ? ambs__layer_depth(plan, tap) : tap) - base) * plan->depth_scale;
-        if (diff < plan->cutoff && diff > plan->threshold) ambient -= (plan->cutoff - diff) * plan->tap_weight;
-    }
-    return ambient < 0.0f ? 0.0f : (ambient > 1.0f ? 1.0f : ambient);
-}
-
-static ambs_result ambs__check_ambient_f32(const ambs_ambient_plan *plan, const float *depth, int width,
-                                           int height, int depth_stride, float *out, int out_stride, int y0,
-                                           int y1, size_t *ds, size_t *os)
-{
-    ambs_result r;
-    int fs = (int)sizeof(float);
-    if ((r = ambs__check_plan(plan)) != AMBS_OK) return r;
-    if ((r = ambs__check_image(depth, width, height, depth_stride, fs, fs, ds)) != AMBS_OK) return r;
-    if ((r = ambs__check_image(out, width, height, out_stride, fs, fs, os)) != AMBS_OK) return r;
-    if ((r = ambs__check_rows(height, y0, y1)) != AMBS_OK) return r;
-    if (ambs__overlap(depth, *ds, fs, out, *os, fs, width, height)) return AMBS_ERR_OVERLAP;
-    return AMBS_OK;
-}
-
-AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(const ambs_ambient_plan *plan,
-    const float *depth, int width, int height, int depth_stride,
-    float *out, int out_stride, int y0, int y1)
-{
-    ambs_ambient_plan own;
-    size_t ds, os;
-    int x, y;
-    ambs_result r;
-    if (!plan) return AMBS_ERR_NULL_POINTER;
-    own = *plan; /* the call's own copy: an output may hold the caller's struct */
-    plan = &own;
-    r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
-    if (r != AMBS_OK) return r;
-    for (y = y0; y < y1; ++y) {
-        float *row = (float *)(void *)((unsigned char *)out + (size_t)y * os);
-        for (x = 0; x < width; ++x)
-            row[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
-    }
-    return AMBS_OK;
-}
-
-/* The fast path: each row's samples clamped once, the interior columns
-   through the vector kernel, the columns within reach of an edge (and the
-   rest of a row too short for a block) by the reference pixel. */
-AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
-    const float *depth, int width, int height, int depth_stride,
-    float *out, int out_stride, int y0, int y1)
-{
-    ambs_ambient_plan own;
-    size_t ds, os, fstride;
-    ambs__f32_k k;
-    int x, y, i, x_first, x_last, reach[4];
-    ambs_result r;
-    if (!plan) return AMBS_ERR_NULL_POINTER;
-    own = *plan; /* the call's own copy: an output may hold the caller's struct */
-    plan = &own;
-    r = ambs__check_ambient_f32(plan, depth, width, height, depth_stride, out, out_stride, y0, y1, &ds, &os);
-    if (r != AMBS_OK) return r;
-    fstride = ds / sizeof(float);
-    k.plan = plan;
-    k.count = plan->count;
-    k.odd = (int)((unsigned)plan->pattern_x & 1u);
-    for (i = 0; i < 16; ++i) {
-        k.alt[0][i] = i & 1 ? 0xffffffffu : 0u;
-        k.alt[1][i] = i & 1 ? 0u : 0xffffffffu;
-    }
-    ambs__plan_reach(plan, reach);
-    ambs__interior(width, reach[0], reach[1], &x_first, &x_last);
-    if (x_last < x_first) x_last = x_first = width; /* no interior column */
-    /* a layer table maps every tap through its piecewise-linear table: the
-       float kernel reads raw depths, so those plans take the pixel */
-    if (plan->layer_count) x_first = x_last = width;
-    for (y = y0; y < y1; ++y) {
-        const float *row = depth + (size_t)y * fstride;
-        float *dst = (float *)(void *)((unsigned char *)out + (size_t)y * os);
-        int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
-        int sy[2][AMBS_MAX_SAMPLES];
-        ambs__row_samples(plan, y, height, (ptrdiff_t)fstride, even, odd, sy, k.off, k.off2);
-        for (x = 0; x < x_first; ++x) dst[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
-        for (x = ambs__ambient_f32_span(&k, row, x_first, x_last, dst); x < width; ++x)
-            dst[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
-    }
-    return AMBS_OK;
-}
-
-AMBSHADOW_DEF ambs_result ambs_ambient_f32(const ambs_ambient_plan *plan,
-    const float *depth, int width, int height, int depth_stride,
-    float *out, int out_stride)
-{
-    return ambs_ambient_f32_rows(plan, depth, width, height, depth_stride, out, out_stride,
-                                 0, height);
-}
-
-/* ---- blur -------------------------------------------------------------- */
-
-AMBSHADOW_DEF ambs_blur_params ambs_blur_default(void)
-{
-    ambs_blur_params p;
-    p.sigma = 2.0f;
-    p.shape = AMBS_BLUR_GAUSSIAN;
-    p.depth_aware = 0;
-    p.depth_tolerance = 0.01f;
-    return p;
-}
-
-AMBSHADOW_DEF ambs_result ambs_blur_plan_init(ambs_blur_plan *plan,
-                                              const ambs_blur_params *params)
-{
-    double w[2 * AMBS_MAX_BLUR_RADIUS + 1], total = 0.0;
-    int k, sum = 0, radius;
-    if (!plan || !params) return AMBS_ERR_NULL_POINTER;
-    if (!ambs__finite(params->sigma) || !ambs__finite(params->depth_tolerance))
-        return AMBS_ERR_NOT_FINITE;
-    if (params->sigma < 0.0f || (double)params->sigma * 3.0 > AMBS_MAX_BLUR_RADIUS)
-        return AMBS_ERR_BAD_SIGMA;
-    if (params->depth_tolerance < 0.0f || params->depth_tolerance > 1.0f)
-        return AMBS_ERR_BAD_TOLERANCE;
-    if (params->shape != AMBS_BLUR_GAUSSIAN && params->shape != AMBS_BLUR_BOX) return AMBS_ERR_BAD_ARGUMENT;
-    radius = (int)ceil((double)params->sigma * 3.0);
-    if (params->shape == AMBS_BLUR_BOX) /* variance r (r + 1) / 3 = sigma^2 */
-        radius = (int)floor((sqrt(1.0 + 12.0 * (double)params->sigma * (double)params->sigma) - 1.0) / 2.0 + 0.5);
-    memset(plan, 0, sizeof *plan);
-    plan->radius = radius;
-    plan->depth_aware = params->depth_aware != 0;
-    plan->tolerance_levels = (int)floor((double)params->depth_tolerance * 255.0);
-    if (radius == 0) {
-        plan->weight[0] = 65536;
-        return AMBS_OK;
-    }
-    for (k = -radius; k <= radius; ++k) {
-        double s = (double)params->sigma;
-        w[k + radius] = params->shape == AMBS_BLUR_BOX ? 1.0 : exp(-(double)(k * k) / (2.0 * s * s));
-        total += w[k + radius];
-    }
-    for (k = 0; k <= 2 * radius; ++k) {
-        plan->weight[k] = (int)floor(w[k] / total * 65536.0 + 0.5);
-        sum += plan->weight[k];
-    }
-    plan->weight[radius] += 65536 - sum; /* weights sum to exactly 1.0 */
-    return AMBS_OK;
-}
-
-/* One output pixel of a blur pass along a line of n pixels: v[i * vstep]
-   are the values, d[i * dstep] the depths (d NULL: the plain blur). */
-static int ambs__blur_tap_line(const ambs_blur_plan *plan, const unsigned char *v,
-                               ptrdiff_t vstep, const unsigned char *d, ptrdiff_t dstep, int n,
-                               int i)
-{
-    int r = plan->radius, k, sum = 0, wsum = 0;
-    int centre = d ? d[(ptrdiff_t)i * dstep] : 0;
-    for (k = -r; k <= r; ++k) {
-        ptrdiff_t j = (ptrdiff_t)ambs__clamp(i + k, 0, n - 1);
-        int q = plan->weight[k + r];
-        if (d) {
-            int dd = d[j * dstep] - centre;
-            if (dd > plan->tolerance_levels || -dd > plan->tolerance_levels) continue;
-            wsum += q;
-        }
-        sum += q * v[j * vstep];
-    }
-    if (!d) return (sum + 32768) >> 16;
-    return (2 * sum + wsum) / (2 * wsum);
-}
-
-/* A blur plan is the caller's struct too (section 7): a radius the weight
-   array holds, weights in 0..65536 summing to 65536 (so sums stay below
-   2^25), depth_aware 0 or 1, tolerance_levels 0..255, and for a
-   depth-aware plan a centre weight above 0: the centre is the one tap
-   always kept, so the kept weights never sum to 0. */
-static ambs_result ambs__check_blur_plan(const ambs_blur_plan *plan)
-{
-    int k, sum = 0;
-    if (!plan) return AMBS_ERR_NULL_POINTER;
-    if (plan->radius < 0 || plan->radius > AMBS_MAX_BLUR_RADIUS) return AMBS_ERR_BAD_PLAN;
-    for (k = 0; k <= 2 * plan->radius; ++k) {
-        if (plan->weight[k] < 0 || plan->weight[k] > 65536) return AMBS_ERR_BAD_PLAN;
-        sum += plan->weight[k];
-    }
-    if (sum != 65536 || (plan->depth_aware != 0 && plan->depth_aware != 1) ||
-        (plan->depth_aware && plan->weight[plan->radius] == 0) || plan->tolerance_levels < 0 ||
-        plan->tolerance_levels > 255)
-        return AMBS_ERR_BAD_PLAN;
-    return AMBS_OK;
-}
-
-static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
-    const unsigned char *src, int width, int height, int src_stride,
-    const unsigned char *depth, int depth_stride,
-    unsigned char *dst, int dst_stride, int y0, int y1,
-    size_t *ss, size_t *ds, size_t *os)
-{
-    ambs_result r;
-    if ((r = ambs__check_blur_plan(plan)) != AMBS_OK) return r;
-    if ((r = ambs__check_image(src, width, height, src_stride, 1, 1, ss)) != AMBS_OK) return r;
-    if (plan->depth_aware &&
-        (r = ambs__check_image(depth, width, height, depth_stride, 1, 1, ds)) != AMBS_OK)
-        return r;
-    if ((r = ambs__check_image(dst, width, height, dst_stride, 1, 1, os)) != AMBS_OK) return r;
-    if ((r = ambs__check_rows(height, y0, y1)) != AMBS_OK) return r;
-    if (ambs__overlap(src, *ss, 1, dst, *os, 1, width, height)) return AMBS_ERR_OVERLAP;
-    if (plan->depth_aware && ambs__overlap(depth, *ds, 1, dst, *os, 1, width, height))
-        return AMBS_ERR_OVERLAP;
-    return AMBS_OK;
 }
 
 /* ---- the fast blur ----------------------------------------------------------
@@ -3667,8 +3799,6 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8_reference(const ambs_blur_plan *plan,
                            tmp_stride, dst, dst_stride, 1);
 }
 
-/* ---- composite --------------------------------------------------------- */
-
 AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
     const float *src, int width, int height, int src_stride,
     float *tmp, int tmp_stride, float *dst, int dst_stride)
@@ -3708,233 +3838,14 @@ AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
     return AMBS_OK;
 }
 
-/* ---- half resolution ------------------------------------------------------ */
-
-AMBSHADOW_DEF ambs_result ambs_downsample_u8(const unsigned char *depth, int width, int height,
-    int depth_stride, unsigned char *half, int half_stride)
-{
-    size_t ds, hs;
-    ambs_result r;
-    int hw = AMBS_HALF_SIZE(width), hh = AMBS_HALF_SIZE(height), x, y;
-    if ((r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||
-        (r = ambs__check_image(half, hw, hh, half_stride, 1, 1, &hs)) != AMBS_OK)
-        return r;
-    if (ambs__overlaps_image(half, hs * (size_t)(hh - 1) + (size_t)hw, depth, ds, 1, width, height))
-        return AMBS_ERR_OVERLAP;
-    for (y = 0; y < hh; ++y)
-        for (x = 0; x < hw; ++x) half[(size_t)y * hs + (size_t)x] = depth[(size_t)(2 * y) * ds + (size_t)(2 * x)];
-    return AMBS_OK;
-}
-
-AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(const unsigned char *half_ambient, int half_stride,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride, int y0, int y1)
-{
-    size_t hs, ds, os;
-    ambs_result r;
-    int hw = AMBS_HALF_SIZE(width), hh = AMBS_HALF_SIZE(height), x, y, c;
-    if ((r = ambs__check_image(half_ambient, hw, hh, half_stride, 1, 1, &hs)) != AMBS_OK ||
-        (r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||
-        (r = ambs__check_image(out, width, height, out_stride, 1, 1, &os)) != AMBS_OK ||
-        (r = ambs__check_rows(height, y0, y1)) != AMBS_OK)
-        return r;
-    if (ambs__overlap(depth, ds, 1, out, os, 1, width, height) ||
-        ambs__overlaps_image(half_ambient, hs * (size_t)(hh - 1) + (size_t)hw, out, os, 1, width, height))
-        return AMBS_ERR_OVERLAP;
-    for (y = y0; y < y1; ++y) {
-        /* the co-located half row first, then the nearer neighbour */
-        const unsigned char *drow = depth + (size_t)y * ds, *crow[2], *arow[2];
-        unsigned char *orow = out + (size_t)y * os;
-        int cy0 = y >> 1, cy1 = ambs__clamp(y & 1 ? cy0 + 1 : cy0 - 1, 0, hh - 1);
-        crow[0] = depth + (size_t)(2 * cy0) * ds;
-        crow[1] = depth + (size_t)(2 * cy1) * ds;
-        arow[0] = half_ambient + (size_t)cy0 * hs;
-        arow[1] = half_ambient + (size_t)cy1 * hs;
-        for (x = 0; x < width; ++x) {
-            int cx[2], d = drow[x], best = 0, best_diff = 256;
-            cx[0] = x >> 1;
-            cx[1] = ambs__clamp(x & 1 ? cx[0] + 1 : cx[0] - 1, 0, hw - 1);
-            for (c = 0; c < 4 && best_diff; ++c) { /* (0,0), (1,0), (0,1), (1,1); the first nearest wins */
-                int diff = crow[c >> 1][2 * cx[c & 1]] - d;
-                if (diff < 0) diff = -diff;
-                if (diff < best_diff) {
-                    best_diff = diff;
-                    best = c;
-                }
-            }
-            orow[x] = arow[best >> 1][cx[best & 1]];
-        }
-    }
-    return AMBS_OK;
-}
-
-AMBSHADOW_DEF ambs_result ambs_upsample_u8(const unsigned char *half_ambient, int half_stride,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride)
-{
-    return ambs_upsample_u8_rows(half_ambient, half_stride, depth, width, height, depth_stride, out,
-                                 out_stride, 0, height);
-}
-
-/* ---- the converged reference ------------------------------------------------ */
-
-/* share[(qy - qy0) * nx + qx - qx0]: the part of the unit disc's area whose
-   point s lands on offset q = floor(offset + s * spread + 0.5), in double:
-   s_x in 1024 strips per cell column (midpoints), each strip's chord
-   split exactly between the cells it crosses. */
-static void ambs__disc_shares(double ox, double sx, double oy, double sy, int qx0, int nx, int qy0, int ny,
-                              double *share)
-{
-    long strips = 1024L * nx, i;
-    double total = 0.0, step = 2.0 / (double)strips;
-    int j;
-    memset(share, 0, sizeof(double) * (size_t)nx * (size_t)ny);
-    for (i = 0; i < strips; ++i) {
-        double s = -1.0 + ((double)i + 0.5) * step, chord = sqrt(1.0 - s * s);
-        int qx = (int)floor(ox + s * sx + 0.5) - qx0;
-        double *col = share + ambs__clamp(qx, 0, nx - 1);
-        if (sy == 0.0) {
-            col[(size_t)ambs__clamp((int)floor(oy + 0.5) - qy0, 0, ny - 1) * (size_t)nx] += 2.0 * chord * step;
-            continue;
-        }
-        for (j = 0; j < ny; ++j) { /* the chord's length inside cell row j, in s units */
-            double lo = ((double)(qy0 + j) - 0.5 - oy) / sy, hi = ((double)(qy0 + j) + 0.5 - oy) / sy;
-            lo = lo < -chord ? -chord : lo;
-            hi = hi > chord ? chord : hi;
-            if (hi > lo) col[(size_t)j * (size_t)nx] += (hi - lo) * step;
-        }
-    }
-    for (j = 0; j < nx * ny; ++j) total += share[j];
-    for (j = 0; j < nx * ny; ++j) share[j] /= total;
-}
-
-AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *params,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    float *out, int out_stride)
-{
-    const int fs = (int)sizeof(float);
-    ambs_ambient_params p;
-    ambs_ambient_plan plan;
-    size_t ds, os;
-    ambs_result r;
-    double *share, *acc;
-    int qx0, qy0, nx, ny, x, y, q;
-    if (!params) return AMBS_ERR_NULL_POINTER;
-    p = *params;
-    /* the reference is of the full-size geometry, whatever set it replaces */
-    p.sample_count = AMBS_SEED_SAMPLE_COUNT;
-    p.samples = NULL;
-    p.interleave = 0;
-    p.half_resolution = 0;
-    if ((r = ambs_ambient_plan_init(&plan, &p)) != AMBS_OK) return r;
-    if (p.spread_x > 256.0f || p.spread_y > 256.0f) return AMBS_ERR_BAD_SPREAD;
-    if ((r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||
-        (r = ambs__check_image(out, width, height, out_stride, fs, fs, &os)) != AMBS_OK)
-        return r;
-    if (ambs__overlap(depth, ds, 1, out, os, fs, width, height)) return AMBS_ERR_OVERLAP;
-    qx0 = (int)floor((double)p.offset_x - (double)p.spread_x + 0.5);
-    qy0 = (int)floor((double)p.offset_y - (double)p.spread_y + 0.5);
-    nx = (int)floor((double)p.offset_x + (double)p.spread_x + 0.5) - qx0 + 1;
-    ny = (int)floor((double)p.offset_y + (double)p.spread_y + 0.5) - qy0 + 1;
-    share = (double *)AMBSHADOW_MALLOC(sizeof(double) * ((size_t)nx * (size_t)ny + (size_t)width));
-    if (!share) return AMBS_ERR_OUT_OF_MEMORY;
-    acc = share + (size_t)nx * (size_t)ny;
-    ambs__disc_shares(p.offset_x, p.spread_x, p.offset_y, p.spread_y, qx0, nx, qy0, ny, share);
-    for (y = 0; y < height; ++y) {
-        const unsigned char *base = depth + (size_t)y * ds;
-        float *row = (float *)(void *)((unsigned char *)out + (size_t)y * os);
-        memset(acc, 0, sizeof(double) * (size_t)width);
-        for (q = 0; q < nx * ny; ++q) { /* section 8's darkness of the offset, by its share */
-            const unsigned char *src = depth + (size_t)ambs__clamp(y + qy0 + q / nx, 0, height - 1) * ds;
-            int dx = qx0 + q % nx;
-            if (share[q] == 0.0) continue;
-            for (x = 0; x < width; ++x) {
-                int level = plan.level_of[src[ambs__clamp(x + dx, 0, width - 1)]] - plan.level_of[base[x]];
-                if (level >= plan.level_min && level <= plan.level_max)
-                    acc[x] += share[q] * ((double)plan.cutoff_q - 1024.0 * level / plan.layer_spacing);
-            }
-        }
-        for (x = 0; x < width; ++x) { /* 16 samples' worth, in levels */
-            double a = 255.0 - 16.0 * acc[x] / 256.0;
-            row[x] = (float)(a < 0.0 ? 0.0 : a);
-        }
-    }
-    AMBSHADOW_FREE(share);
-    return AMBS_OK;
-}
-
-AMBSHADOW_DEF ambs_result ambs_measure_error(const unsigned char *map, int map_stride,
-    const float *ref, int ref_stride, int width, int height, ambs_error *out)
-{
-    const int fs = (int)sizeof(float);
-    size_t ms, rs;
-    ambs_result r;
-    double sum = 0.0, sq = 0.0, shaded = 0.0;
-    int x, y;
-    if (!out) return AMBS_ERR_NULL_POINTER;
-    if ((r = ambs__check_image(map, width, height, map_stride, 1, 1, &ms)) != AMBS_OK ||
-        (r = ambs__check_image(ref, width, height, ref_stride, fs, fs, &rs)) != AMBS_OK)
-        return r;
-    memset(out, 0, sizeof *out);
-    for (y = 0; y < height; ++y)
-        for (x = 0; x < width; ++x) {
-            double v = map[(size_t)y * ms + (size_t)x], f = *ambs__f32_at(ref, rs, x, y), d = v > f ? v - f : f - v;
-            /* a NaN in the reference makes every figure NaN: max keeps the
-               first NaN (no later compare can replace it), the sums carry
-               it, and the pixel counts as shaded */
-            if (out->max_abs == out->max_abs && !(d <= out->max_abs)) out->max_abs = d;
-            sum += d;
-            sq += d * d;
-            if (v < 255.0 || !(f >= 255.0)) {
-                shaded += d;
-                ++out->shaded_pixels;
-            }
-        }
-    out->mean_abs = sum / ((double)width * height);
-    out->psnr_db = sq != sq ? sq : sq > 0.0 ? 10.0 * log10(255.0 * 255.0 * (double)width * height / sq) : 999.0;
-    out->shaded_mean_abs = out->shaded_pixels ? shaded / (double)out->shaded_pixels : 0.0;
-    return AMBS_OK;
-}
-
-/* ---- quality levels ----------------------------------------------------------- */
-
-typedef struct ambs__quality_row {
-    const char *name, *what;
-    int taps, set, interleave, half;
-    ambs_blur_shape shape;
-    int depth_aware;
-} ambs__quality_row;
-#define AMBS__QUALITY_ROW(NAME, name, taps, set, il, half, shape, aware, what) {name, what, taps, set, il, half, shape, aware},
-static const ambs__quality_row ambs__qualities[AMBS_QUALITY_COUNT] = {AMBS_QUALITIES(AMBS__QUALITY_ROW)};
-#undef AMBS__QUALITY_ROW
-
-AMBSHADOW_DEF ambs_result ambs_quality_apply(ambs_quality q, ambs_ambient_params *ambient, ambs_blur_params *blur)
-{
-    const ambs__quality_row *row;
-    if ((int)q < 0 || q >= AMBS_QUALITY_COUNT) return AMBS_ERR_BAD_ARGUMENT;
-    row = &ambs__qualities[q];
-    if (ambient) {
-        ambient->sample_count = row->taps;
-        ambient->samples = row->set ? ambs_sample_set(row->set) : NULL;
-        ambient->interleave = row->interleave;
-        ambient->half_resolution = row->half;
-    }
-    if (blur) {
-        blur->shape = row->shape;
-        blur->depth_aware = row->depth_aware;
-    }
-    return AMBS_OK;
-}
-
-AMBSHADOW_DEF const char *ambs_quality_name(ambs_quality q)
-{
-    return (int)q < 0 || q >= AMBS_QUALITY_COUNT ? NULL : ambs__qualities[q].name;
-}
-
-AMBSHADOW_DEF const char *ambs_quality_description(ambs_quality q)
-{
-    return (int)q < 0 || q >= AMBS_QUALITY_COUNT ? NULL : ambs__qualities[q].what;
-}
+/* ==========================================================================
+   [6] COMPOSITE: the ambient over the colour
+   Inside: the parameters and their checks, the kernel
+   (ambs__v_composite_span, once per target), the driver with its scalar
+   pixel, the reference (ambs_composite_rows, ambs_composite).
+   GLSL: AMBS_GL_FS_COMPOSITE; GL driver: ambs__gl_composite_pass (block [10]).
+   Tests: tests/cpu/composite.c; GL == CPU: tests/test_gl.c (test_caller_frame).
+   ========================================================================== */
 
 AMBSHADOW_DEF ambs_composite_params ambs_composite_default(void)
 {
@@ -3958,6 +3869,80 @@ static ambs_result ambs__check_composite(const ambs_composite_params *params)
 static int ambs__strength_q(const ambs_composite_params *params)
 {
     return (int)floor((double)params->strength * 255.0 + 0.5);
+}
+
+/* The composite in 16-bit lanes, four channels a pixel: each ambient byte
+   spread over its pixel's RGBA, then section 8's ae and f per lane (tint
+   in the channel lanes, f = 255 in the alpha lane, so div255(alpha * 255)
+   keeps alpha), out = div255(c * f); AMBS_BLEND_OVER adds div255(d * (255
+   - alpha)) of what out holds in every lane (alpha included: section 8's
+   a + div255(d_a (255 - a))), saturated at 255. div255(x) is
+   (x + 128 + ((x + 128) >> 8)) >> 8, exact for x <= 255 * 255. */
+typedef struct ambs__comp_k {
+    int strength_q, plain; /* plain: strength 1 and black tint, so f = a */
+    int over;              /* AMBS_BLEND_OVER: + div255(out * (255 - alpha)) */
+    unsigned short tint[32], alpha[32]; /* per lane: (t0, t1, t2, 0), (0, 0, 0, 255) */
+} ambs__comp_k;
+
+#endif /* !AMBS__T */
+#ifdef AMBS__T /* ---- the composite kernel, once per target ---- */
+#define ambs__v_div255 AMBS__V(div255)
+static AMBS__ATTR ambs__v_V16 ambs__v_div255(ambs__v_V16 x)
+{
+    x = ambs__v_add16(x, ambs__v_splat16(128));
+    return ambs__v_shr16(ambs__v_add16(x, ambs__v_shr16(x, 8)), 8);
+}
+
+#define ambs__v_shade AMBS__V(shade)
+static AMBS__ATTR ambs__v_V16 ambs__v_shade(const ambs__comp_k *k, ambs__v_V16 c, ambs__v_V16 a)
+{
+    const ambs__v_V16 full = ambs__v_splat16(255);
+    ambs__v_V16 f = a; /* strength 1, tint black: f = a */
+    if (!k->plain) {
+        ambs__v_V16 ae = ambs__v_sub16(
+            full, ambs__v_div255(ambs__v_mul16(ambs__v_sub16(full, a), ambs__v_splat16(k->strength_q))));
+        f = ambs__v_add16(ae, ambs__v_div255(ambs__v_mul16(ambs__v_sub16(full, ae), ambs__v_load16(k->tint))));
+    }
+    f = ambs__v_or16(f, ambs__v_load16(k->alpha));
+    return ambs__v_div255(ambs__v_mul16(c, f));
+}
+
+#define ambs__v_under AMBS__V(under)
+/* div255(d * (255 - the pixel's alpha)) per lane */
+static AMBS__ATTR ambs__v_V16 ambs__v_under(ambs__v_V16 d, ambs__v_V16 c)
+{
+    return ambs__v_div255(ambs__v_mul16(d, ambs__v_sub16(ambs__v_splat16(255), ambs__v_alpha16(c))));
+}
+
+#define ambs__v_composite_span AMBS__V(composite_span)
+static AMBS__ATTR int ambs__v_composite_span(const ambs__comp_k *k, const unsigned char *rgba,
+                                             const unsigned char *amb, int x, int x1, unsigned char *out)
+{
+    for (; x + AMBS__LANES / 4 <= x1; x += AMBS__LANES / 4) {
+        ambs__v_V8 c = ambs__v_load(rgba + 4 * x), a = ambs__v_spread(amb + x);
+        ambs__v_V16 lo = ambs__v_shade(k, ambs__v_lo16(c), ambs__v_lo16(a));
+        ambs__v_V16 hi = ambs__v_shade(k, ambs__v_hi16(c), ambs__v_hi16(a));
+        if (k->over) { /* what out holds, behind; pack16 saturates the sum at 255 */
+            ambs__v_V8 d = ambs__v_load(out + 4 * x);
+            lo = ambs__v_add16(lo, ambs__v_under(ambs__v_lo16(d), ambs__v_lo16(c)));
+            hi = ambs__v_add16(hi, ambs__v_under(ambs__v_hi16(d), ambs__v_hi16(c)));
+        }
+        ambs__v_store(out + 4 * x, ambs__v_pack16(lo, hi));
+    }
+    return x;
+}
+#endif /* AMBS__T */
+#ifndef AMBS__T
+
+
+
+/* The best composite kernel this build and this CPU have, over [x, x1);
+   returns where it stopped (x itself without one). */
+static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb,
+                                int x, int x1, unsigned char *out)
+{
+    const ambs__kernels *v = ambs__best_kernels();
+    return v ? v->composite_span(k, rgba, amb, x, x1, out) : x;
 }
 
 AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *params,
@@ -4028,7 +4013,13 @@ AMBSHADOW_DEF ambs_result ambs_composite(const ambs_composite_params *params,
                                ambient_stride, out, out_stride, 0, height);
 }
 
-/* ---- the whole pipeline in one call -------------------------------------- */
+/* ==========================================================================
+   [7] THE FUSED CALL: ambs_shade, the whole pipeline in bands
+   Inside: the scratch size, ambs_shade_rows (ambient, blur and composite
+   band by band through the passes' drivers above), ambs_shade.
+   GL: ambs_gl_run_passes (block [10]).
+   Tests: tests/cpu/shade.c (== the passes one by one).
+   ========================================================================== */
 
 static int ambs__band_rows(int band_rows) { return band_rows ? band_rows : 64; }
 
@@ -4153,125 +4144,255 @@ AMBSHADOW_DEF ambs_result ambs_shade(const ambs_shade_desc *desc)
     return ambs_shade_rows(desc, 0, desc ? desc->height : 0);
 }
 
-/* ---- colour + depth pass ----------------------------------------------- */
+/* ==========================================================================
+   [8] HALF RESOLUTION: down- and upsampling
+   Inside: ambs_downsample_u8, ambs_upsample_u8_rows, ambs_upsample_u8.
+   GLSL: AMBS_GL_FS_UPSAMPLE; GL driver: ambs__gl_ambient_pass (block [10]).
+   Tests: tests/cpu/levels.c; GL == CPU: tests/test_gl.c.
+   ========================================================================== */
 
-/* The cell a sprite draws: its source rectangle in the image (0 size:
-   all of it). */
-static void ambs__sprite_cell(const ambs_sprite *s, int cell[4])
+AMBSHADOW_DEF ambs_result ambs_downsample_u8(const unsigned char *depth, int width, int height,
+    int depth_stride, unsigned char *half, int half_stride)
 {
-    cell[0] = s->src_x;
-    cell[1] = s->src_y;
-    cell[2] = s->src_width ? s->src_width : s->width;
-    cell[3] = s->src_height ? s->src_height : s->height;
-}
-
-/* Both paths: a cell inside the image, flip bits only. */
-static ambs_result ambs__check_sprite_cell(const ambs_sprite *s)
-{
-    int cell[4];
-    if (s->width <= 0 || s->height <= 0 || s->src_width < 0 || s->src_height < 0 || (s->flip & ~3)) return AMBS_ERR_BAD_SPRITE;
-    ambs__sprite_cell(s, cell);
-    return cell[0] < 0 || cell[1] < 0 || cell[2] <= 0 || cell[3] <= 0 || cell[0] > s->width - cell[2] ||
-                   cell[1] > s->height - cell[3]
-               ? AMBS_ERR_BAD_SPRITE : AMBS_OK;
-}
-
-static ambs_result ambs__check_sprite(const ambs_sprite *s)
-{
-    size_t stride;
-    if (!s->rgba || ambs__check_sprite_cell(s) != AMBS_OK) return AMBS_ERR_BAD_SPRITE;
-    return ambs__check_image(s->rgba, s->width, s->height, s->stride, 4, 1, &stride) == AMBS_OK
-               ? AMBS_OK : AMBS_ERR_BAD_SPRITE;
-}
-
-/* The part of a sprite on a width x height screen, [x0, x1) x [y0, y1);
-   0 if none. In long long: x + width may not fit an int for a far-off
-   sprite. Both paths clip with this. */
-static int ambs__clip_sprite(const ambs_sprite *s, int width, int height, int *x0, int *y0, int *x1,
-                             int *y1)
-{
-    int cell[4];
-    long long r, b;
-    ambs__sprite_cell(s, cell);
-    r = (long long)s->x + cell[2];
-    b = (long long)s->y + cell[3];
-    *x0 = s->x < 0 ? 0 : s->x;
-    *y0 = s->y < 0 ? 0 : s->y;
-    *x1 = (int)(r > width ? width : r);
-    *y1 = (int)(b > height ? height : b);
-    return *x0 < *x1 && *y0 < *y1;
-}
-
-static void ambs__draw_sprite(unsigned char *colour, size_t cs, unsigned char *depth,
-                              size_t ds, int width, int height, const ambs_sprite *s)
-{
-    size_t ss = s->stride ? (size_t)s->stride : (size_t)s->width * 4;
-    int x0, y0, x1, y1, x, y, cell[4];
-    if (!ambs__clip_sprite(s, width, height, &x0, &y0, &x1, &y1)) return;
-    ambs__sprite_cell(s, cell);
-    for (y = y0; y < y1; ++y) {
-        long long ly = (long long)y - s->y; /* the cell's row on screen, then in the image */
-        const unsigned char *src = s->rgba + (size_t)(cell[1] + (s->flip & AMBS_FLIP_Y ? cell[3] - 1 - ly : ly)) * ss;
-        for (x = x0; x < x1; ++x) {
-            long long lx = (long long)x - s->x;
-            const unsigned char *p = src + (size_t)(cell[0] + (s->flip & AMBS_FLIP_X ? cell[2] - 1 - lx : lx)) * 4;
-            int a = p[3];
-            if (colour) {
-                unsigned char *q = colour + (size_t)y * cs + (size_t)x * 4;
-                int c;
-                for (c = 0; c < 3; ++c)
-                    q[c] = (unsigned char)ambs__div255(p[c] * a + q[c] * (255 - a));
-                q[3] = (unsigned char)(a + ambs__div255(q[3] * (255 - a)));
-            }
-            if (depth && a >= 128) depth[(size_t)y * ds + (size_t)x] = s->depth;
-        }
-    }
-}
-
-AMBSHADOW_DEF ambs_result ambs_draw_sprites(
-    unsigned char *colour, int colour_stride,
-    unsigned char *depth, int depth_stride,
-    int width, int height, const ambs_sprite *sprites, int count)
-{
-    size_t cs = 0, ds = 0;
+    size_t ds, hs;
     ambs_result r;
-    int i;
-    if (!colour && !depth) return AMBS_ERR_NULL_POINTER;
-    if (count < 0) return AMBS_ERR_BAD_SPRITE;
-    if (count > 0 && !sprites) return AMBS_ERR_NULL_POINTER;
-    if (colour &&
-        (r = ambs__check_image(colour, width, height, colour_stride, 4, 1, &cs)) != AMBS_OK)
+    int hw = AMBS_HALF_SIZE(width), hh = AMBS_HALF_SIZE(height), x, y;
+    if ((r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||
+        (r = ambs__check_image(half, hw, hh, half_stride, 1, 1, &hs)) != AMBS_OK)
         return r;
-    if (depth &&
-        (r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK)
-        return r;
-    if (colour && depth && ambs__overlap(colour, cs, 4, depth, ds, 1, width, height))
+    if (ambs__overlaps_image(half, hs * (size_t)(hh - 1) + (size_t)hw, depth, ds, 1, width, height))
         return AMBS_ERR_OVERLAP;
-    /* the sprites themselves must not lie in a target: drawing one would
-       rewrite the next one's fields */
-    if ((colour && ambs__overlaps_image(sprites, (size_t)count * sizeof *sprites, colour, cs, 4, width, height)) ||
-        (depth && ambs__overlaps_image(sprites, (size_t)count * sizeof *sprites, depth, ds, 1, width, height)))
-        return AMBS_ERR_OVERLAP;
-    for (i = 0; i < count; ++i) {
-        const ambs_sprite *s = &sprites[i];
-        size_t extent;
-        if ((r = ambs__check_sprite(s)) != AMBS_OK) return r;
-        /* a sprite read from the target it draws into would read what this
-           call has already drawn: refused, as every other call's overlap */
-        extent = (s->stride ? (size_t)s->stride : (size_t)s->width * 4) * (size_t)(s->height - 1) +
-                 (size_t)s->width * 4; /* the whole image, whatever cell it draws */
-        if ((colour && ambs__overlaps_image(s->rgba, extent, colour, cs, 4, width, height)) ||
-            (depth && ambs__overlaps_image(s->rgba, extent, depth, ds, 1, width, height)))
-            return AMBS_ERR_OVERLAP;
-    }
-    for (i = 0; i < count; ++i)
-        ambs__draw_sprite(colour, cs, depth, ds, width, height, &sprites[i]);
+    for (y = 0; y < hh; ++y)
+        for (x = 0; x < hw; ++x) half[(size_t)y * hs + (size_t)x] = depth[(size_t)(2 * y) * ds + (size_t)(2 * x)];
     return AMBS_OK;
 }
 
+AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(const unsigned char *half_ambient, int half_stride,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride, int y0, int y1)
+{
+    size_t hs, ds, os;
+    ambs_result r;
+    int hw = AMBS_HALF_SIZE(width), hh = AMBS_HALF_SIZE(height), x, y, c;
+    if ((r = ambs__check_image(half_ambient, hw, hh, half_stride, 1, 1, &hs)) != AMBS_OK ||
+        (r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||
+        (r = ambs__check_image(out, width, height, out_stride, 1, 1, &os)) != AMBS_OK ||
+        (r = ambs__check_rows(height, y0, y1)) != AMBS_OK)
+        return r;
+    if (ambs__overlap(depth, ds, 1, out, os, 1, width, height) ||
+        ambs__overlaps_image(half_ambient, hs * (size_t)(hh - 1) + (size_t)hw, out, os, 1, width, height))
+        return AMBS_ERR_OVERLAP;
+    for (y = y0; y < y1; ++y) {
+        /* the co-located half row first, then the nearer neighbour */
+        const unsigned char *drow = depth + (size_t)y * ds, *crow[2], *arow[2];
+        unsigned char *orow = out + (size_t)y * os;
+        int cy0 = y >> 1, cy1 = ambs__clamp(y & 1 ? cy0 + 1 : cy0 - 1, 0, hh - 1);
+        crow[0] = depth + (size_t)(2 * cy0) * ds;
+        crow[1] = depth + (size_t)(2 * cy1) * ds;
+        arow[0] = half_ambient + (size_t)cy0 * hs;
+        arow[1] = half_ambient + (size_t)cy1 * hs;
+        for (x = 0; x < width; ++x) {
+            int cx[2], d = drow[x], best = 0, best_diff = 256;
+            cx[0] = x >> 1;
+            cx[1] = ambs__clamp(x & 1 ? cx[0] + 1 : cx[0] - 1, 0, hw - 1);
+            for (c = 0; c < 4 && best_diff; ++c) { /* (0,0), (1,0), (0,1), (1,1); the first nearest wins */
+                int diff = crow[c >> 1][2 * cx[c & 1]] - d;
+                if (diff < 0) diff = -diff;
+                if (diff < best_diff) {
+                    best_diff = diff;
+                    best = c;
+                }
+            }
+            orow[x] = arow[best >> 1][cx[best & 1]];
+        }
+    }
+    return AMBS_OK;
+}
 
-/* ======================================================================== */
-/* GL helpers                                                                */
+AMBSHADOW_DEF ambs_result ambs_upsample_u8(const unsigned char *half_ambient, int half_stride,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    unsigned char *out, int out_stride)
+{
+    return ambs_upsample_u8_rows(half_ambient, half_stride, depth, width, height, depth_stride, out,
+                                 out_stride, 0, height);
+}
+
+/* ==========================================================================
+   [9] QUALITY LEVELS, THE CONVERGED REFERENCE, THE ERROR
+   Inside: the levels' table (AMBS_QUALITIES), ambs_quality_apply, the
+   converged reference (ambs_ambient_converged), ambs_measure_error.
+   Tests: tests/cpu/levels.c, layers.c; GL at every level: tests/test_gl.c.
+   ========================================================================== */
+
+typedef struct ambs__quality_row {
+    const char *name, *what;
+    int taps, set, interleave, half;
+    ambs_blur_shape shape;
+    int depth_aware;
+} ambs__quality_row;
+#define AMBS__QUALITY_ROW(NAME, name, taps, set, il, half, shape, aware, what) {name, what, taps, set, il, half, shape, aware},
+static const ambs__quality_row ambs__qualities[AMBS_QUALITY_COUNT] = {AMBS_QUALITIES(AMBS__QUALITY_ROW)};
+#undef AMBS__QUALITY_ROW
+
+AMBSHADOW_DEF ambs_result ambs_quality_apply(ambs_quality q, ambs_ambient_params *ambient, ambs_blur_params *blur)
+{
+    const ambs__quality_row *row;
+    if ((int)q < 0 || q >= AMBS_QUALITY_COUNT) return AMBS_ERR_BAD_ARGUMENT;
+    row = &ambs__qualities[q];
+    if (ambient) {
+        ambient->sample_count = row->taps;
+        ambient->samples = row->set ? ambs_sample_set(row->set) : NULL;
+        ambient->interleave = row->interleave;
+        ambient->half_resolution = row->half;
+    }
+    if (blur) {
+        blur->shape = row->shape;
+        blur->depth_aware = row->depth_aware;
+    }
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF const char *ambs_quality_name(ambs_quality q)
+{
+    return (int)q < 0 || q >= AMBS_QUALITY_COUNT ? NULL : ambs__qualities[q].name;
+}
+
+AMBSHADOW_DEF const char *ambs_quality_description(ambs_quality q)
+{
+    return (int)q < 0 || q >= AMBS_QUALITY_COUNT ? NULL : ambs__qualities[q].what;
+}
+
+/* ---- the converged reference ------------------------------------------------ */
+
+/* share[(qy - qy0) * nx + qx - qx0]: the part of the unit disc's area whose
+   point s lands on offset q = floor(offset + s * spread + 0.5), in double:
+   s_x in 1024 strips per cell column (midpoints), each strip's chord
+   split exactly between the cells it crosses. */
+static void ambs__disc_shares(double ox, double sx, double oy, double sy, int qx0, int nx, int qy0, int ny,
+                              double *share)
+{
+    long strips = 1024L * nx, i;
+    double total = 0.0, step = 2.0 / (double)strips;
+    int j;
+    memset(share, 0, sizeof(double) * (size_t)nx * (size_t)ny);
+    for (i = 0; i < strips; ++i) {
+        double s = -1.0 + ((double)i + 0.5) * step, chord = sqrt(1.0 - s * s);
+        int qx = (int)floor(ox + s * sx + 0.5) - qx0;
+        double *col = share + ambs__clamp(qx, 0, nx - 1);
+        if (sy == 0.0) {
+            col[(size_t)ambs__clamp((int)floor(oy + 0.5) - qy0, 0, ny - 1) * (size_t)nx] += 2.0 * chord * step;
+            continue;
+        }
+        for (j = 0; j < ny; ++j) { /* the chord's length inside cell row j, in s units */
+            double lo = ((double)(qy0 + j) - 0.5 - oy) / sy, hi = ((double)(qy0 + j) + 0.5 - oy) / sy;
+            lo = lo < -chord ? -chord : lo;
+            hi = hi > chord ? chord : hi;
+            if (hi > lo) col[(size_t)j * (size_t)nx] += (hi - lo) * step;
+        }
+    }
+    for (j = 0; j < nx * ny; ++j) total += share[j];
+    for (j = 0; j < nx * ny; ++j) share[j] /= total;
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *params,
+    const unsigned char *depth, int width, int height, int depth_stride,
+    float *out, int out_stride)
+{
+    const int fs = (int)sizeof(float);
+    ambs_ambient_params p;
+    ambs_ambient_plan plan;
+    size_t ds, os;
+    ambs_result r;
+    double *share, *acc;
+    int qx0, qy0, nx, ny, x, y, q;
+    if (!params) return AMBS_ERR_NULL_POINTER;
+    p = *params;
+    /* the reference is of the full-size geometry, whatever set it replaces */
+    p.sample_count = AMBS_SEED_SAMPLE_COUNT;
+    p.samples = NULL;
+    p.interleave = 0;
+    p.half_resolution = 0;
+    if ((r = ambs_ambient_plan_init(&plan, &p)) != AMBS_OK) return r;
+    if (p.spread_x > 256.0f || p.spread_y > 256.0f) return AMBS_ERR_BAD_SPREAD;
+    if ((r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||
+        (r = ambs__check_image(out, width, height, out_stride, fs, fs, &os)) != AMBS_OK)
+        return r;
+    if (ambs__overlap(depth, ds, 1, out, os, fs, width, height)) return AMBS_ERR_OVERLAP;
+    qx0 = (int)floor((double)p.offset_x - (double)p.spread_x + 0.5);
+    qy0 = (int)floor((double)p.offset_y - (double)p.spread_y + 0.5);
+    nx = (int)floor((double)p.offset_x + (double)p.spread_x + 0.5) - qx0 + 1;
+    ny = (int)floor((double)p.offset_y + (double)p.spread_y + 0.5) - qy0 + 1;
+    share = (double *)AMBSHADOW_MALLOC(sizeof(double) * ((size_t)nx * (size_t)ny + (size_t)width));
+    if (!share) return AMBS_ERR_OUT_OF_MEMORY;
+    acc = share + (size_t)nx * (size_t)ny;
+    ambs__disc_shares(p.offset_x, p.spread_x, p.offset_y, p.spread_y, qx0, nx, qy0, ny, share);
+    for (y = 0; y < height; ++y) {
+        const unsigned char *base = depth + (size_t)y * ds;
+        float *row = (float *)(void *)((unsigned char *)out + (size_t)y * os);
+        memset(acc, 0, sizeof(double) * (size_t)width);
+        for (q = 0; q < nx * ny; ++q) { /* section 8's darkness of the offset, by its share */
+            const unsigned char *src = depth + (size_t)ambs__clamp(y + qy0 + q / nx, 0, height - 1) * ds;
+            int dx = qx0 + q % nx;
+            if (share[q] == 0.0) continue;
+            for (x = 0; x < width; ++x) {
+                int level = plan.level_of[src[ambs__clamp(x + dx, 0, width - 1)]] - plan.level_of[base[x]];
+                if (level >= plan.level_min && level <= plan.level_max)
+                    acc[x] += share[q] * ((double)plan.cutoff_q - 1024.0 * level / plan.layer_spacing);
+            }
+        }
+        for (x = 0; x < width; ++x) { /* 16 samples' worth, in levels */
+            double a = 255.0 - 16.0 * acc[x] / 256.0;
+            row[x] = (float)(a < 0.0 ? 0.0 : a);
+        }
+    }
+    AMBSHADOW_FREE(share);
+    return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_measure_error(const unsigned char *map, int map_stride,
+    const float *ref, int ref_stride, int width, int height, ambs_error *out)
+{
+    const int fs = (int)sizeof(float);
+    size_t ms, rs;
+    ambs_result r;
+    double sum = 0.0, sq = 0.0, shaded = 0.0;
+    int x, y;
+    if (!out) return AMBS_ERR_NULL_POINTER;
+    if ((r = ambs__check_image(map, width, height, map_stride, 1, 1, &ms)) != AMBS_OK ||
+        (r = ambs__check_image(ref, width, height, ref_stride, fs, fs, &rs)) != AMBS_OK)
+        return r;
+    memset(out, 0, sizeof *out);
+    for (y = 0; y < height; ++y)
+        for (x = 0; x < width; ++x) {
+            double v = map[(size_t)y * ms + (size_t)x], f = *ambs__f32_at(ref, rs, x, y), d = v > f ? v - f : f - v;
+            /* a NaN in the reference makes every figure NaN: max keeps the
+               first NaN (no later compare can replace it), the sums carry
+               it, and the pixel counts as shaded */
+            if (out->max_abs == out->max_abs && !(d <= out->max_abs)) out->max_abs = d;
+            sum += d;
+            sq += d * d;
+            if (v < 255.0 || !(f >= 255.0)) {
+                shaded += d;
+                ++out->shaded_pixels;
+            }
+        }
+    out->mean_abs = sum / ((double)width * height);
+    out->psnr_db = sq != sq ? sq : sq > 0.0 ? 10.0 * log10(255.0 * 255.0 * (double)width * height / sq) : 999.0;
+    out->shaded_mean_abs = out->shaded_pixels ? shaded / (double)out->shaded_pixels : 0.0;
+    return AMBS_OK;
+}
+
+/* ==========================================================================
+   [10] GL: the shaders, the context, the passes
+   Inside: the GL names this header uses, the GLSL text of every pass
+   (ambs__glsl[], one entry per ambs_gl_shader_id), the context (programs
+   compiled at ambs_gl_create, targets, the caller's state saved and
+   restored), each pass's driver (ambs__gl_ambient_pass, ambs__gl_blur_passes,
+   ambs__gl_composite_pass) and the public calls.
+   Tests: tests/test_gl.c (GL == CPU, state kept), test_glsl (glslang),
+   tests/web (WebGL2 in Chromium).
+   ========================================================================== */
+
 #ifndef AMBSHADOW_NO_GL
 
 #if defined(_WIN32) && !defined(__CYGWIN__)
@@ -5897,11 +6018,15 @@ static const ambs__kernels AMBS__V(kernels) = {
 #endif /* AMBS__T */
 #ifndef AMBS__T
 
-/* ---- the targets: each one's kernels ---------------------------------------
-   The one list of targets, baseline first: for each the build compiles,
-   this header again with AMBS__T its prefix, which compiles its kernels
-   and its table, linked to the ones before (AMBS__BEST_SO_FAR). An AVX2
-   build needs no SSE2 kernel, nor an AVX-512 build an AVX2 one. */
+/* ==========================================================================
+   [11] THE TARGETS: each pass's kernels, compiled once per target
+   The header includes itself here once per vector target the build
+   compiles (see block [1]): the kernels in blocks [3] to [6] come out once
+   per target, each with its table, linked to the ones before
+   (AMBS__BEST_SO_FAR); then the run-time choice and ambs_cpu_path(). An
+   AVX2 build needs no SSE2 kernel, nor an AVX-512 build an AVX2 one.
+   ========================================================================== */
+
 #ifndef AMBSHADOW_HEADER_FILE
 #define AMBSHADOW_HEADER_FILE "ambshadow.h"
 #endif
