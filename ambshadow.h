@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.10 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.11 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -57,16 +57,23 @@
            fprintf(stderr, "ambshadow: %s\n", ambs_result_string(r));
            return 1;
        }
-       // every frame; each buffer is W*H (colour W*H*4), caller-owned:
+       // your buffers, W*H bytes each (colour W*H*4): {pixels, W, H, stride}
+       ambs_image d = {depth, W, H, 0}, c = {colour, W, H, 0};   // 0: packed
+       ambs_image a = {raw, W, H, 0}, t = {tmp, W, H, 0}, b = {blurred, W, H, 0};
+       ambs_image f = {final_rgba, W, H, 0};
+       // every frame:
        memset(depth, 0, W * H);                         // background = 0
        memset(colour, 0, W * H * 4);                    // or your background
-       ambs_draw_sprites(colour, 0, depth, 0, W, H, sprites, nsprites);
-       ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0);
-       ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0);
-       ambs_composite(&cp, colour, W, H, 0, blurred, 0, final_rgba, 0);
+       ambs_draw_sprites(c, d, sprites, nsprites);
+       ambs_ambient_u8(&plan, d, a);
+       ambs_blur_u8(&blur, a, d, t, b);                 // d: depth-aware levels
+       ambs_composite(&cp, c, b, f);
 
-   Each call returns AMBS_OK or an error code (section 7). A stride of 0
-   means "tightly packed". Nothing allocates; plans are plain structs.
+   Each call returns AMBS_OK or an error code (section 7). Every pass takes
+   its pictures as ambs_image (pixels, width, height, stride in bytes, 0
+   meaning packed; ambs_image_make for read-only pixels), inputs first,
+   then outputs, then rows y0, y1 where a _rows call takes them. Nothing
+   allocates; plans are plain structs.
 
    Every function, by task:
      set up        ambs_ambient_default, ambs_ambient_seed_shader,
@@ -75,10 +82,12 @@
                    ambs_quality_apply / _name / _description,
                    ambs_sample_set, ambs_seed_samples, ambs_depth_layers
      a whole frame ambs_shade, ambs_shade_rows, ambs_shade_scratch_size
-     pass by pass  ambs_draw_sprites; ambs_ambient_u8 (_rows,
-                   _reference_rows); ambs_blur_u8 (_h_rows, _v_rows,
-                   _reference); ambs_composite (_rows)
-     float depth   ambs_ambient_f32 (_rows, _reference_rows), ambs_blur_f32
+     pass by pass  ambs_image_make; ambs_draw_sprites; ambs_ambient_u8
+                   (_rows, _reference, _reference_rows); ambs_blur_u8
+                   (_h_rows, _v_rows, _reference); ambs_composite (_rows,
+                   _reference, _reference_rows)
+     float depth   ambs_ambient_f32 (_rows, _reference, _reference_rows),
+                   ambs_blur_f32
      half size     ambs_downsample_u8, ambs_upsample_u8 (_rows)
      measure       ambs_ambient_converged, ambs_measure_error, ambs_cpu_path,
                    ambs_result_string
@@ -126,8 +135,9 @@
    and the depth-aware blur's tolerance is in raw levels (0.01 is 2
    levels: with a layer table whose layers lie that close, set
    depth_tolerance below the smallest gap, 0 for a map of listed depths
-   only, or two layers blur as one). ambs_depth_layers reads a map's own layer set. Raise cutoff to let farther layers cast; raise
-   threshold so that near-equal depths do not shade.
+   only, or two layers blur as one). ambs_depth_layers reads a map's own
+   layer set. Raise cutoff to let farther layers cast; raise threshold so
+   that near-equal depths do not shade.
 
    Quality. The seed's 16 fixed points are one estimate of an average over
    the sample disc; ambs_ambient_converged computes that average itself
@@ -283,9 +293,11 @@
    ======================================================================
    6. CONVENTIONS
    ======================================================================
-   - Images are W x H with a row stride in BYTES; memory row 0 is the TOP of
-     the screen. Depth and ambient maps are 1 byte per pixel (or 1 float for
-     float depth), colour is RGBA8, straight (not premultiplied) alpha.
+   - Images (ambs_image) are W x H with a row stride in BYTES (0: packed);
+     memory row 0 is the TOP of the screen. One argument order everywhere:
+     the plan or params, the input images, the output images, then y0, y1.
+     Depth and ambient maps are 1 byte per pixel (or 1 float for float
+     depth), colour is RGBA8, straight (not premultiplied) alpha.
    - Every geometric parameter is in pixels of the depth map, +x right,
      +y DOWN. Depth 255 (1.0) is nearest the viewer, 0 the background.
    - Sampling is nearest with clamp to edge at INTEGER offsets, computed once
@@ -510,6 +522,7 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.11 2026-12-15  ambs_image (calls of <= 7 args); kernels as code; a block a pass
      0.10 2026-12-15  LOW..ULTRA halo-free (their bytes change); vector depth-aware blur
      0.9  2026-12-15  layer tables; plans checked whole; sigma 0 a copy; GL hardening
      0.8  2026-12-13  AVX-512BW kernels; strips for the edge columns; vector float ambient
@@ -594,6 +607,22 @@ typedef enum ambs_result {
 /* A readable sentence for a result code (never NULL). */
 AMBSHADOW_DEF const char *ambs_result_string(ambs_result r);
 
+/* An image: what every CPU pass takes for each picture it reads or
+   writes. A call reads its input images and writes only the ones it names
+   as outputs (out, dst, tmp, ...); the images of one call have one size
+   (a half-resolution image AMBS_HALF_SIZE of it), else AMBS_ERR_BAD_SIZE.
+   Pixels by pass: depth, ambient and maps 1 byte; colour RGBA8, 4 bytes;
+   the float path's depth and ambient 1 float. */
+typedef struct ambs_image {
+    void *pixels;      /* row 0 (the top) first; NULL: none (where a call allows it) */
+    int width, height; /* in pixels, 1..AMBSHADOW_MAX_DIMENSION */
+    int stride;        /* bytes from one row to the next; 0: packed (width pixels) */
+} ambs_image;
+
+/* {pixels, width, height, stride}: an image of your pixels, read-only ones
+   too (a call writes only its output images). */
+AMBSHADOW_DEF ambs_image ambs_image_make(const void *pixels, int width, int height, int stride);
+
 /* Which vector kernels the CPU calls take in this build on this CPU:
    "avx512bw", "avx2", "sse2", "neon", "wasm-simd128" or "scalar", with
    " (run-time dispatch)" after it where the build asks the CPU (section 5). */
@@ -635,9 +664,7 @@ typedef struct ambs_sprite {
 /* Draws sprites[0..count-1] in order (back to front). colour (RGBA8) or
    depth (8-bit) may be NULL to skip that target; the caller clears them. */
 AMBSHADOW_DEF ambs_result ambs_draw_sprites(
-    unsigned char *colour, int colour_stride,
-    unsigned char *depth, int depth_stride,
-    int width, int height, const ambs_sprite *sprites, int count);
+    ambs_image colour, ambs_image depth, const ambs_sprite *sprites, int count);
 
 /* ---- ambient pass ---------------------------------------------------- */
 typedef struct ambs_ambient_params {   /* defaults: ambs_ambient_default() */
@@ -684,8 +711,8 @@ typedef struct ambs_ambient_params {   /* defaults: ambs_ambient_default() */
    table (ambs_ambient_params.layers, up to AMBS_MAX_LAYERS of them); where
    the levels are evenly spaced *spacing is their gap (the layer_spacing
    that fits), else 0. spacing may be NULL. */
-AMBSHADOW_DEF ambs_result ambs_depth_layers(const unsigned char *depth, int width, int height, int stride,
-                                            unsigned char levels[256], int *count, int *spacing);
+AMBSHADOW_DEF ambs_result ambs_depth_layers(
+    ambs_image depth, unsigned char levels[256], int *count, int *spacing);
 
 /* The seed's values at the seed's own 800x600 screen: 16 seed samples,
    spread (5.6, 4.2) px, offset (0.8, -1.8) px, threshold 0.01, cutoff 0.08,
@@ -729,31 +756,24 @@ AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
 /* Raw ambient from 8-bit depth. out must not overlap depth. The fast path:
    unclamped interior loops and the vector kernels of this build and CPU
    (ambs_cpu_path). */
-AMBSHADOW_DEF ambs_result ambs_ambient_u8(const ambs_ambient_plan *plan,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride);
-AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride, int y0, int y1);
+AMBSHADOW_DEF ambs_result ambs_ambient_u8(const ambs_ambient_plan *plan, ambs_image depth, ambs_image out);
+AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(
+    const ambs_ambient_plan *plan, ambs_image depth, ambs_image out, int y0, int y1);
 /* The scalar reference the fast path must match byte for byte: section 8
    transcribed pixel by pixel. Slow; for tests and for doubt. */
-AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan *plan,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride, int y0, int y1);
+AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference(const ambs_ambient_plan *plan, ambs_image depth, ambs_image out);
+AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(
+    const ambs_ambient_plan *plan, ambs_image depth, ambs_image out, int y0, int y1);
 
 /* Half resolution: half is ceil(W/2) x ceil(H/2), half(i, j) =
    depth(2i, 2j). ambs_upsample_u8 gives full-size pixel (x, y) the
    half-size ambient of the candidate, of its 2x2 nearest half-size
    pixels, whose depth is nearest its own (section 8). */
 #define AMBS_HALF_SIZE(n) (((n) + 1) / 2)
-AMBSHADOW_DEF ambs_result ambs_downsample_u8(const unsigned char *depth, int width, int height,
-    int depth_stride, unsigned char *half, int half_stride);
-AMBSHADOW_DEF ambs_result ambs_upsample_u8(const unsigned char *half_ambient, int half_stride,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride);
-AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(const unsigned char *half_ambient, int half_stride,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride, int y0, int y1);
+AMBSHADOW_DEF ambs_result ambs_downsample_u8(ambs_image depth, ambs_image half);
+AMBSHADOW_DEF ambs_result ambs_upsample_u8(ambs_image half_ambient, ambs_image depth, ambs_image out);
+AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(
+    ambs_image half_ambient, ambs_image depth, ambs_image out, int y0, int y1);
 
 /* The converged ambient: what the estimator gives with infinitely many
    sample points spread uniformly over the disc (section 8), in levels
@@ -761,24 +781,21 @@ AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(const unsigned char *half_ambien
    (the sample set, interleave and half_resolution are ignored: this is
    what they all approximate). For measuring error; slow, and the one CPU
    call that allocates (its table of disc shares; spread at most 256 px). */
-AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *params,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    float *out, int out_stride);
+AMBSHADOW_DEF ambs_result ambs_ambient_converged(
+    const ambs_ambient_params *params, ambs_image depth, ambs_image out);
 
-/* Raw ambient in [0, 1] from float depth (strides in bytes, multiples of 4).
+/* Raw ambient in [0, 1] from float depth (strides in bytes, multiples of 4;
+   pixels aligned to a float).
    The fast path: unclamped interior loops and the vector kernels. */
-AMBSHADOW_DEF ambs_result ambs_ambient_f32(const ambs_ambient_plan *plan,
-    const float *depth, int width, int height, int depth_stride,
-    float *out, int out_stride);
-AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
-    const float *depth, int width, int height, int depth_stride,
-    float *out, int out_stride, int y0, int y1);
+AMBSHADOW_DEF ambs_result ambs_ambient_f32(const ambs_ambient_plan *plan, ambs_image depth, ambs_image out);
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(
+    const ambs_ambient_plan *plan, ambs_image depth, ambs_image out, int y0, int y1);
 /* The scalar transcription of section 8's float expressions, pixel by
    pixel with clamped taps: what the fast path must give (the same floats
    where the compiler does not fuse multiply-adds). */
-AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(const ambs_ambient_plan *plan,
-    const float *depth, int width, int height, int depth_stride,
-    float *out, int out_stride, int y0, int y1);
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference(const ambs_ambient_plan *plan, ambs_image depth, ambs_image out);
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(
+    const ambs_ambient_plan *plan, ambs_image depth, ambs_image out, int y0, int y1);
 
 /* ---- blur -------------------------------------------------------------- */
 /* The blur's weights. */
@@ -815,34 +832,23 @@ AMBSHADOW_DEF ambs_result ambs_blur_plan_init(ambs_blur_plan *plan,
 /* Both passes. depth is read only for a depth-aware plan (else may be NULL);
    tmp holds the horizontal pass (W x H bytes); dst may not overlap src or
    tmp, tmp may not overlap src. */
-AMBSHADOW_DEF ambs_result ambs_blur_u8(const ambs_blur_plan *plan,
-    const unsigned char *src, int width, int height, int src_stride,
-    const unsigned char *depth, int depth_stride,
-    unsigned char *tmp, int tmp_stride,
-    unsigned char *dst, int dst_stride);
+AMBSHADOW_DEF ambs_result ambs_blur_u8(
+    const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image tmp, ambs_image dst);
 /* The scalar reference of ambs_blur_u8 (section 8 transcribed tap by tap,
    every tap clamped); ambs_blur_u8 must give its bytes. Slow; for tests. */
-AMBSHADOW_DEF ambs_result ambs_blur_u8_reference(const ambs_blur_plan *plan,
-    const unsigned char *src, int width, int height, int src_stride,
-    const unsigned char *depth, int depth_stride,
-    unsigned char *tmp, int tmp_stride,
-    unsigned char *dst, int dst_stride);
+AMBSHADOW_DEF ambs_result ambs_blur_u8_reference(
+    const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image tmp, ambs_image dst);
 /* One pass over rows y0..y1-1: _h reads rows y0..y1-1 of src, _v reads src
    rows y0-R..y1-1+R (clamped), so run _h over the whole image first. */
-AMBSHADOW_DEF ambs_result ambs_blur_u8_h_rows(const ambs_blur_plan *plan,
-    const unsigned char *src, int width, int height, int src_stride,
-    const unsigned char *depth, int depth_stride,
-    unsigned char *dst, int dst_stride, int y0, int y1);
-AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(const ambs_blur_plan *plan,
-    const unsigned char *src, int width, int height, int src_stride,
-    const unsigned char *depth, int depth_stride,
-    unsigned char *dst, int dst_stride, int y0, int y1);
+AMBSHADOW_DEF ambs_result ambs_blur_u8_h_rows(
+    const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image dst, int y0, int y1);
+AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(
+    const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image dst, int y0, int y1);
 /* Both passes without rounding (weights q_k / 65536, clamp to edge; a
    depth-aware plan blurs plainly here): the blur of a float reference,
    e.g. of ambs_ambient_converged's. Strides in bytes. */
-AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
-    const float *src, int width, int height, int src_stride,
-    float *tmp, int tmp_stride, float *dst, int dst_stride);
+AMBSHADOW_DEF ambs_result ambs_blur_f32(
+    const ambs_blur_plan *plan, ambs_image src, ambs_image tmp, ambs_image dst);
 
 /* ---- quality levels -------------------------------------------------- */
 /* Named settings, chosen from docs/bench.md's measured speed against
@@ -883,8 +889,7 @@ typedef struct ambs_error {
     double shaded_mean_abs; /* over the pixels below 255 in either map    */
     long   shaded_pixels;
 } ambs_error;
-AMBSHADOW_DEF ambs_result ambs_measure_error(const unsigned char *map, int map_stride,
-    const float *ref, int ref_stride, int width, int height, ambs_error *out);
+AMBSHADOW_DEF ambs_result ambs_measure_error(ambs_image map, ambs_image ref, ambs_error *out);
 
 /* ---- composite --------------------------------------------------------- */
 /* How the composite meets what is already in its output. */
@@ -910,14 +915,16 @@ typedef struct ambs_composite_params { /* defaults: ambs_composite_default() */
 AMBSHADOW_DEF ambs_composite_params ambs_composite_default(void);
 
 /* out = colour x ambient (RGBA8; out may be the colour buffer itself). */
-AMBSHADOW_DEF ambs_result ambs_composite(const ambs_composite_params *params,
-    const unsigned char *rgba, int width, int height, int rgba_stride,
-    const unsigned char *ambient, int ambient_stride,
-    unsigned char *out, int out_stride);
-AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *params,
-    const unsigned char *rgba, int width, int height, int rgba_stride,
-    const unsigned char *ambient, int ambient_stride,
-    unsigned char *out, int out_stride, int y0, int y1);
+AMBSHADOW_DEF ambs_result ambs_composite(
+    const ambs_composite_params *params, ambs_image rgba, ambs_image ambient, ambs_image out);
+AMBSHADOW_DEF ambs_result ambs_composite_rows(
+    const ambs_composite_params *params, ambs_image rgba, ambs_image ambient, ambs_image out, int y0, int y1);
+/* The same by section 8's scalar expressions alone, no kernel: what the
+   fast path must match byte for byte. */
+AMBSHADOW_DEF ambs_result ambs_composite_reference(
+    const ambs_composite_params *params, ambs_image rgba, ambs_image ambient, ambs_image out);
+AMBSHADOW_DEF ambs_result ambs_composite_reference_rows(
+    const ambs_composite_params *params, ambs_image rgba, ambs_image ambient, ambs_image out, int y0, int y1);
 
 /* ---- the whole pipeline in one call -------------------------------------- */
 /* Ambient, blur and composite in bands of rows with the halo each pass
@@ -1330,6 +1337,26 @@ static int ambs__clamp(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? h
 
 /* Exact for 0 <= x <= 255 * 255: x / 255 never lies on a half. */
 static int ambs__div255(int x) { return (x + 127) / 255; }
+
+AMBSHADOW_DEF ambs_image ambs_image_make(const void *pixels, int width, int height, int stride)
+{
+    ambs_image im;
+    memcpy(&im.pixels, &pixels, sizeof pixels); /* the const goes: the calls write only their outputs */
+    im.width = width;
+    im.height = height;
+    im.stride = stride;
+    return im;
+}
+
+/* Whether image a has image b's size (half: AMBS_HALF_SIZE of it). An
+   image without pixels fits: its pass's own checks decide (NULL where one
+   is needed, none where the call allows it). */
+static int ambs__image_fits(ambs_image a, ambs_image b, int half)
+{
+    if (!a.pixels || !b.pixels) return 1;
+    return half ? a.width == AMBS_HALF_SIZE(b.width) && a.height == AMBS_HALF_SIZE(b.height)
+                : a.width == b.width && a.height == b.height;
+}
 
 /* ==========================================================================
    [1] THE OP LAYER AND THE CPU DISPATCH
@@ -2108,7 +2135,7 @@ static void ambs__draw_sprite(unsigned char *colour, size_t cs, unsigned char *d
     }
 }
 
-AMBSHADOW_DEF ambs_result ambs_draw_sprites(
+static ambs_result ambs__draw_sprites(
     unsigned char *colour, int colour_stride,
     unsigned char *depth, int depth_stride,
     int width, int height, const ambs_sprite *sprites, int count)
@@ -2149,6 +2176,14 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
     return AMBS_OK;
 }
 
+AMBSHADOW_DEF ambs_result ambs_draw_sprites(
+    ambs_image colour, ambs_image depth, const ambs_sprite *sprites, int count)
+{
+    const ambs_image size = colour.pixels ? colour : depth; /* either may be skipped */
+    if (!ambs__image_fits(depth, colour, 0)) return AMBS_ERR_BAD_SIZE;
+    return ambs__draw_sprites((unsigned char *)colour.pixels, colour.stride, (unsigned char *)depth.pixels,
+        depth.stride, size.width, size.height, sprites, count);
+}
 
 /* ==========================================================================
    [3] AMBIENT, 8-BIT: the model of manual section 8
@@ -2240,7 +2275,7 @@ static ambs_result ambs__check_ambient_params(const ambs_ambient_params *p)
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_depth_layers(const unsigned char *depth, int width, int height, int stride,
+static ambs_result ambs__depth_layers(const unsigned char *depth, int width, int height, int stride,
                                             unsigned char levels[256], int *count, int *spacing)
 {
     unsigned char seen[256];
@@ -2261,6 +2296,13 @@ AMBSHADOW_DEF ambs_result ambs_depth_layers(const unsigned char *depth, int widt
     *count = n;
     if (spacing) *spacing = gap > 0 ? gap : 0;
     return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_depth_layers(
+    ambs_image depth, unsigned char levels[256], int *count, int *spacing)
+{
+    return ambs__depth_layers(
+        (const unsigned char *)depth.pixels, depth.width, depth.height, depth.stride, levels, count, spacing);
 }
 
 static int ambs__round_offset(float offset, float s, float spread)
@@ -2424,7 +2466,7 @@ static ambs_result ambs__check_ambient_u8(const ambs_ambient_plan *plan,
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan *plan,
+static ambs_result ambs__ambient_u8_reference_rows(const ambs_ambient_plan *plan,
     const unsigned char *depth, int width, int height, int depth_stride,
     unsigned char *out, int out_stride, int y0, int y1)
 {
@@ -2442,6 +2484,15 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(const ambs_ambient_plan
             out[(size_t)y * os + (size_t)x] =
                 (unsigned char)ambs__ambient_u8_pixel(plan, depth, ds, width, height, x, y);
     return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference_rows(
+    const ambs_ambient_plan *plan, ambs_image depth, ambs_image out, int y0, int y1)
+{
+    if (!ambs__image_fits(out, depth, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__ambient_u8_reference_rows(plan, (const unsigned char *)depth.pixels, depth.width, depth.height,
+        depth.stride, (unsigned char *)out.pixels, out.stride, y0, y1);
 }
 
 /* ---- the fast 8-bit ambient path ------------------------------------------
@@ -2964,7 +3015,7 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
     }
 }
 
-AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
+static ambs_result ambs__ambient_u8_rows(const ambs_ambient_plan *plan,
     const unsigned char *depth, int width, int height, int depth_stride,
     unsigned char *out, int out_stride, int y0, int y1)
 {
@@ -2980,12 +3031,23 @@ AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(const ambs_ambient_plan *plan,
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_ambient_u8(const ambs_ambient_plan *plan,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride)
+AMBSHADOW_DEF ambs_result ambs_ambient_u8_rows(
+    const ambs_ambient_plan *plan, ambs_image depth, ambs_image out, int y0, int y1)
 {
-    return ambs_ambient_u8_rows(plan, depth, width, height, depth_stride, out, out_stride,
-                                0, height);
+    if (!ambs__image_fits(out, depth, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__ambient_u8_rows(plan, (const unsigned char *)depth.pixels, depth.width, depth.height,
+        depth.stride, (unsigned char *)out.pixels, out.stride, y0, y1);
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_u8(const ambs_ambient_plan *plan, ambs_image depth, ambs_image out)
+{
+    return ambs_ambient_u8_rows(plan, depth, out, 0, depth.height);
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_u8_reference(const ambs_ambient_plan *plan, ambs_image depth, ambs_image out)
+{
+    return ambs_ambient_u8_reference_rows(plan, depth, out, 0, depth.height);
 }
 
 /* ==========================================================================
@@ -3051,7 +3113,7 @@ static ambs_result ambs__check_ambient_f32(const ambs_ambient_plan *plan, const 
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(const ambs_ambient_plan *plan,
+static ambs_result ambs__ambient_f32_reference_rows(const ambs_ambient_plan *plan,
     const float *depth, int width, int height, int depth_stride,
     float *out, int out_stride, int y0, int y1)
 {
@@ -3070,6 +3132,15 @@ AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(const ambs_ambient_pla
             row[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
     }
     return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference_rows(
+    const ambs_ambient_plan *plan, ambs_image depth, ambs_image out, int y0, int y1)
+{
+    if (!ambs__image_fits(out, depth, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__ambient_f32_reference_rows(plan, (const float *)depth.pixels, depth.width, depth.height,
+        depth.stride, (float *)out.pixels, out.stride, y0, y1);
 }
 
 /* ---- the fast float ambient path -----------------------------------------
@@ -3132,7 +3203,7 @@ static int ambs__ambient_f32_span(const ambs__f32_k *k, const float *row, int x,
 /* The fast path: each row's samples clamped once, the interior columns
    through the vector kernel, the columns within reach of an edge (and the
    rest of a row too short for a block) by the reference pixel. */
-AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
+static ambs_result ambs__ambient_f32_rows(const ambs_ambient_plan *plan,
     const float *depth, int width, int height, int depth_stride,
     float *out, int out_stride, int y0, int y1)
 {
@@ -3173,12 +3244,23 @@ AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(const ambs_ambient_plan *plan,
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_ambient_f32(const ambs_ambient_plan *plan,
-    const float *depth, int width, int height, int depth_stride,
-    float *out, int out_stride)
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_rows(
+    const ambs_ambient_plan *plan, ambs_image depth, ambs_image out, int y0, int y1)
 {
-    return ambs_ambient_f32_rows(plan, depth, width, height, depth_stride, out, out_stride,
-                                 0, height);
+    if (!ambs__image_fits(out, depth, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__ambient_f32_rows(plan, (const float *)depth.pixels, depth.width, depth.height, depth.stride,
+        (float *)out.pixels, out.stride, y0, y1);
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_f32(const ambs_ambient_plan *plan, ambs_image depth, ambs_image out)
+{
+    return ambs_ambient_f32_rows(plan, depth, out, 0, depth.height);
+}
+
+AMBSHADOW_DEF ambs_result ambs_ambient_f32_reference(const ambs_ambient_plan *plan, ambs_image depth, ambs_image out)
+{
+    return ambs_ambient_f32_reference_rows(plan, depth, out, 0, depth.height);
 }
 
 /* ==========================================================================
@@ -3729,7 +3811,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_blur_u8_h_rows(const ambs_blur_plan *plan,
+static ambs_result ambs__blur_u8_h_rows(const ambs_blur_plan *plan,
     const unsigned char *src, int width, int height, int src_stride,
     const unsigned char *depth, int depth_stride,
     unsigned char *dst, int dst_stride, int y0, int y1)
@@ -3738,13 +3820,31 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8_h_rows(const ambs_blur_plan *plan,
                            dst_stride, y0, y1, 0, 0);
 }
 
-AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(const ambs_blur_plan *plan,
+AMBSHADOW_DEF ambs_result ambs_blur_u8_h_rows(
+    const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image dst, int y0, int y1)
+{
+    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(dst, src, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__blur_u8_h_rows(plan, (const unsigned char *)src.pixels, src.width, src.height, src.stride,
+        (const unsigned char *)depth.pixels, depth.stride, (unsigned char *)dst.pixels, dst.stride, y0, y1);
+}
+
+static ambs_result ambs__blur_u8_v_rows(const ambs_blur_plan *plan,
     const unsigned char *src, int width, int height, int src_stride,
     const unsigned char *depth, int depth_stride,
     unsigned char *dst, int dst_stride, int y0, int y1)
 {
     return ambs__blur_pass(plan, src, width, height, src_stride, depth, depth_stride, dst,
                            dst_stride, y0, y1, 1, 0);
+}
+
+AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(
+    const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image dst, int y0, int y1)
+{
+    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(dst, src, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__blur_u8_v_rows(plan, (const unsigned char *)src.pixels, src.width, src.height, src.stride,
+        (const unsigned char *)depth.pixels, depth.stride, (unsigned char *)dst.pixels, dst.stride, y0, y1);
 }
 
 /* Both passes through tmp, fast or reference. */
@@ -3779,7 +3879,7 @@ static ambs_result ambs__blur_both(const ambs_blur_plan *plan,
                            dst_stride, 0, height, 1, reference);
 }
 
-AMBSHADOW_DEF ambs_result ambs_blur_u8(const ambs_blur_plan *plan,
+static ambs_result ambs__blur_u8(const ambs_blur_plan *plan,
     const unsigned char *src, int width, int height, int src_stride,
     const unsigned char *depth, int depth_stride,
     unsigned char *tmp, int tmp_stride,
@@ -3789,7 +3889,17 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8(const ambs_blur_plan *plan,
                            tmp_stride, dst, dst_stride, 0);
 }
 
-AMBSHADOW_DEF ambs_result ambs_blur_u8_reference(const ambs_blur_plan *plan,
+AMBSHADOW_DEF ambs_result ambs_blur_u8(
+    const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image tmp, ambs_image dst)
+{
+    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(tmp, src, 0) || !ambs__image_fits(dst, src, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__blur_u8(plan, (const unsigned char *)src.pixels, src.width, src.height, src.stride,
+        (const unsigned char *)depth.pixels, depth.stride, (unsigned char *)tmp.pixels, tmp.stride,
+        (unsigned char *)dst.pixels, dst.stride);
+}
+
+static ambs_result ambs__blur_u8_reference(const ambs_blur_plan *plan,
     const unsigned char *src, int width, int height, int src_stride,
     const unsigned char *depth, int depth_stride,
     unsigned char *tmp, int tmp_stride,
@@ -3799,7 +3909,17 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8_reference(const ambs_blur_plan *plan,
                            tmp_stride, dst, dst_stride, 1);
 }
 
-AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
+AMBSHADOW_DEF ambs_result ambs_blur_u8_reference(
+    const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image tmp, ambs_image dst)
+{
+    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(tmp, src, 0) || !ambs__image_fits(dst, src, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__blur_u8_reference(plan, (const unsigned char *)src.pixels, src.width, src.height, src.stride,
+        (const unsigned char *)depth.pixels, depth.stride, (unsigned char *)tmp.pixels, tmp.stride,
+        (unsigned char *)dst.pixels, dst.stride);
+}
+
+static ambs_result ambs__blur_f32(const ambs_blur_plan *plan,
     const float *src, int width, int height, int src_stride,
     float *tmp, int tmp_stride, float *dst, int dst_stride)
 {
@@ -3836,6 +3956,15 @@ AMBSHADOW_DEF ambs_result ambs_blur_f32(const ambs_blur_plan *plan,
             }
     }
     return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_blur_f32(
+    const ambs_blur_plan *plan, ambs_image src, ambs_image tmp, ambs_image dst)
+{
+    if (!ambs__image_fits(tmp, src, 0) || !ambs__image_fits(dst, src, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__blur_f32(plan, (const float *)src.pixels, src.width, src.height, src.stride,
+        (float *)tmp.pixels, tmp.stride, (float *)dst.pixels, dst.stride);
 }
 
 /* ==========================================================================
@@ -3945,10 +4074,11 @@ static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba
     return v ? v->composite_span(k, rgba, amb, x, x1, out) : x;
 }
 
-AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *params,
+/* reference: every pixel by the scalar expressions, no kernel */
+static ambs_result ambs__composite_rows(const ambs_composite_params *params,
     const unsigned char *rgba, int width, int height, int rgba_stride,
     const unsigned char *ambient, int ambient_stride,
-    unsigned char *out, int out_stride, int y0, int y1)
+    unsigned char *out, int out_stride, int y0, int y1, int reference)
 {
     ambs_composite_params own;
     size_t cs, as, os;
@@ -3985,8 +4115,9 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
         const unsigned char *src = rgba + (size_t)y * cs;
         const unsigned char *amb = ambient + (size_t)y * as;
         unsigned char *dst = out + (size_t)y * os;
+        const int x0 = reference ? 0 : ambs__composite_span(&ck, src, amb, 0, width, dst);
         if (ck.over)
-            for (x = ambs__composite_span(&ck, src, amb, 0, width, dst); x < width; ++x) {
+            for (x = x0; x < width; ++x) {
                 int a = src[4 * x + 3];
                 for (c = 0; c < 3; ++c) {
                     int v = ambs__div255(src[4 * x + c] * factor[c][amb[x]]) + ambs__div255(dst[4 * x + c] * (255 - a));
@@ -3995,7 +4126,7 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
                 dst[4 * x + 3] = (unsigned char)(a + ambs__div255(dst[4 * x + 3] * (255 - a)));
             }
         else
-            for (x = ambs__composite_span(&ck, src, amb, 0, width, dst); x < width; ++x) {
+            for (x = x0; x < width; ++x) {
                 for (c = 0; c < 3; ++c)
                     dst[4 * x + c] = (unsigned char)ambs__div255(src[4 * x + c] * factor[c][amb[x]]);
                 dst[4 * x + 3] = src[4 * x + 3];
@@ -4004,13 +4135,39 @@ AMBSHADOW_DEF ambs_result ambs_composite_rows(const ambs_composite_params *param
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_composite(const ambs_composite_params *params,
-    const unsigned char *rgba, int width, int height, int rgba_stride,
-    const unsigned char *ambient, int ambient_stride,
-    unsigned char *out, int out_stride)
+/* The composite's rows, by the kernel (reference 0) or by the scalar
+   expressions alone (1). */
+static ambs_result ambs__composite_images(const ambs_composite_params *params, ambs_image rgba,
+    ambs_image ambient, ambs_image out, int y0, int y1, int reference)
 {
-    return ambs_composite_rows(params, rgba, width, height, rgba_stride, ambient,
-                               ambient_stride, out, out_stride, 0, height);
+    if (!ambs__image_fits(ambient, rgba, 0) || !ambs__image_fits(out, rgba, 0)) return AMBS_ERR_BAD_SIZE;
+    return ambs__composite_rows(params, (const unsigned char *)rgba.pixels, rgba.width, rgba.height,
+        rgba.stride, (const unsigned char *)ambient.pixels, ambient.stride, (unsigned char *)out.pixels,
+        out.stride, y0, y1, reference);
+}
+
+AMBSHADOW_DEF ambs_result ambs_composite_rows(
+    const ambs_composite_params *params, ambs_image rgba, ambs_image ambient, ambs_image out, int y0, int y1)
+{
+    return ambs__composite_images(params, rgba, ambient, out, y0, y1, 0);
+}
+
+AMBSHADOW_DEF ambs_result ambs_composite_reference_rows(
+    const ambs_composite_params *params, ambs_image rgba, ambs_image ambient, ambs_image out, int y0, int y1)
+{
+    return ambs__composite_images(params, rgba, ambient, out, y0, y1, 1);
+}
+
+AMBSHADOW_DEF ambs_result ambs_composite(
+    const ambs_composite_params *params, ambs_image rgba, ambs_image ambient, ambs_image out)
+{
+    return ambs_composite_rows(params, rgba, ambient, out, 0, rgba.height);
+}
+
+AMBSHADOW_DEF ambs_result ambs_composite_reference(const ambs_composite_params *params, ambs_image rgba,
+    ambs_image ambient, ambs_image out)
+{
+    return ambs_composite_reference_rows(params, rgba, ambient, out, 0, rgba.height);
 }
 
 /* ==========================================================================
@@ -4130,9 +4287,9 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, i
         prev_s0 = s0;
         done = s1;
         if (r == AMBS_OK)
-            r = ambs_composite_rows(&cp, d->colour + (size_t)b0 * cs, w, b1 - b0, (int)cs,
+            r = ambs__composite_rows(&cp, d->colour + (size_t)b0 * cs, w, b1 - b0, (int)cs,
                                     shaded + (size_t)(b0 - s0) * (size_t)w, w, d->out + (size_t)b0 * os, (int)os,
-                                    0, b1 - b0);
+                                    0, b1 - b0, 0);
         AMBSHADOW_ASSERT(r == AMBS_OK); /* everything was checked above */
         (void)r;
     }
@@ -4151,7 +4308,7 @@ AMBSHADOW_DEF ambs_result ambs_shade(const ambs_shade_desc *desc)
    Tests: tests/cpu/levels.c; GL == CPU: tests/test_gl.c.
    ========================================================================== */
 
-AMBSHADOW_DEF ambs_result ambs_downsample_u8(const unsigned char *depth, int width, int height,
+static ambs_result ambs__downsample_u8(const unsigned char *depth, int width, int height,
     int depth_stride, unsigned char *half, int half_stride)
 {
     size_t ds, hs;
@@ -4167,7 +4324,15 @@ AMBSHADOW_DEF ambs_result ambs_downsample_u8(const unsigned char *depth, int wid
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(const unsigned char *half_ambient, int half_stride,
+AMBSHADOW_DEF ambs_result ambs_downsample_u8(ambs_image depth, ambs_image half)
+{
+    if (!ambs__image_fits(half, depth, 1))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__downsample_u8((const unsigned char *)depth.pixels, depth.width, depth.height, depth.stride,
+        (unsigned char *)half.pixels, half.stride);
+}
+
+static ambs_result ambs__upsample_u8_rows(const unsigned char *half_ambient, int half_stride,
     const unsigned char *depth, int width, int height, int depth_stride,
     unsigned char *out, int out_stride, int y0, int y1)
 {
@@ -4209,12 +4374,19 @@ AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(const unsigned char *half_ambien
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_upsample_u8(const unsigned char *half_ambient, int half_stride,
-    const unsigned char *depth, int width, int height, int depth_stride,
-    unsigned char *out, int out_stride)
+AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(
+    ambs_image half_ambient, ambs_image depth, ambs_image out, int y0, int y1)
 {
-    return ambs_upsample_u8_rows(half_ambient, half_stride, depth, width, height, depth_stride, out,
-                                 out_stride, 0, height);
+    if (!ambs__image_fits(half_ambient, depth, 1) || !ambs__image_fits(out, depth, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__upsample_u8_rows((const unsigned char *)half_ambient.pixels, half_ambient.stride,
+        (const unsigned char *)depth.pixels, depth.width, depth.height, depth.stride,
+        (unsigned char *)out.pixels, out.stride, y0, y1);
+}
+
+AMBSHADOW_DEF ambs_result ambs_upsample_u8(ambs_image half_ambient, ambs_image depth, ambs_image out)
+{
+    return ambs_upsample_u8_rows(half_ambient, depth, out, 0, depth.height);
 }
 
 /* ==========================================================================
@@ -4294,7 +4466,7 @@ static void ambs__disc_shares(double ox, double sx, double oy, double sy, int qx
     for (j = 0; j < nx * ny; ++j) share[j] /= total;
 }
 
-AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *params,
+static ambs_result ambs__ambient_converged(const ambs_ambient_params *params,
     const unsigned char *depth, int width, int height, int depth_stride,
     float *out, int out_stride)
 {
@@ -4349,7 +4521,16 @@ AMBSHADOW_DEF ambs_result ambs_ambient_converged(const ambs_ambient_params *para
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_measure_error(const unsigned char *map, int map_stride,
+AMBSHADOW_DEF ambs_result ambs_ambient_converged(
+    const ambs_ambient_params *params, ambs_image depth, ambs_image out)
+{
+    if (!ambs__image_fits(out, depth, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__ambient_converged(params, (const unsigned char *)depth.pixels, depth.width, depth.height,
+        depth.stride, (float *)out.pixels, out.stride);
+}
+
+static ambs_result ambs__measure_error(const unsigned char *map, int map_stride,
     const float *ref, int ref_stride, int width, int height, ambs_error *out)
 {
     const int fs = (int)sizeof(float);
@@ -4380,6 +4561,14 @@ AMBSHADOW_DEF ambs_result ambs_measure_error(const unsigned char *map, int map_s
     out->psnr_db = sq != sq ? sq : sq > 0.0 ? 10.0 * log10(255.0 * 255.0 * (double)width * height / sq) : 999.0;
     out->shaded_mean_abs = out->shaded_pixels ? shaded / (double)out->shaded_pixels : 0.0;
     return AMBS_OK;
+}
+
+AMBSHADOW_DEF ambs_result ambs_measure_error(ambs_image map, ambs_image ref, ambs_error *out)
+{
+    if (!ambs__image_fits(ref, map, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__measure_error((const unsigned char *)map.pixels, map.stride, (const float *)ref.pixels,
+        ref.stride, map.width, map.height, out);
 }
 
 /* ==========================================================================

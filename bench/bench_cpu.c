@@ -71,10 +71,15 @@ static void run_stripe(const job *j)
 {
     frame *f = j->f;
     switch (j->pass) {
-    case 0: ambs_ambient_u8_rows(&f->plan, f->depth, f->w, f->h, 0, f->raw, 0, j->y0, j->y1); break;
-    case 1: ambs_blur_u8_h_rows(&f->blur, f->raw, f->w, f->h, 0, f->depth, 0, f->tmp, 0, j->y0, j->y1); break;
-    case 2: ambs_blur_u8_v_rows(&f->blur, f->tmp, f->w, f->h, 0, f->depth, 0, f->blurred, 0, j->y0, j->y1); break;
-    case 3: ambs_composite_rows(&f->cp, f->colour, f->w, f->h, 0, f->blurred, 0, f->final_rgba, 0, j->y0, j->y1); break;
+    case 0: ambs_ambient_u8_rows(&f->plan, ambs_image_make(f->depth, f->w, f->h, 0),
+        ambs_image_make(f->raw, f->w, f->h, 0), j->y0, j->y1); break;
+    case 1: ambs_blur_u8_h_rows(&f->blur, ambs_image_make(f->raw, f->w, f->h, 0),
+        ambs_image_make(f->depth, f->w, f->h, 0), ambs_image_make(f->tmp, f->w, f->h, 0), j->y0, j->y1); break;
+    case 2: ambs_blur_u8_v_rows(&f->blur, ambs_image_make(f->tmp, f->w, f->h, 0),
+        ambs_image_make(f->depth, f->w, f->h, 0), ambs_image_make(f->blurred, f->w, f->h, 0), j->y0, j->y1); break;
+    case 3: ambs_composite_rows(&f->cp, ambs_image_make(f->colour, f->w, f->h, 0),
+        ambs_image_make(f->blurred, f->w, f->h, 0), ambs_image_make(f->final_rgba, f->w, f->h, 0), j->y0,
+        j->y1); break;
     default: { /* the fused call; each thread its own scratch */
         ambs_shade_desc d = bench_shade_desc(f->depth, f->colour, f->final_rgba, f->w, f->h, &f->plan, &f->blur,
                                              f->scratch[j->first], f->scratch_size);
@@ -174,8 +179,11 @@ static double time_reference(frame *f, int blur, int runs)
     int i;
     for (i = 0; i < runs; ++i) {
         double t0 = now_ms();
-        if (blur) ambs_blur_u8_reference(&f->blur, f->raw, f->w, f->h, 0, f->depth, 0, f->tmp, 0, f->blurred, 0);
-        else ambs_ambient_u8_reference_rows(&f->plan, f->depth, f->w, f->h, 0, f->raw, 0, 0, f->h);
+        if (blur) ambs_blur_u8_reference(&f->blur, ambs_image_make(f->raw, f->w, f->h, 0),
+            ambs_image_make(f->depth, f->w, f->h, 0), ambs_image_make(f->tmp, f->w, f->h, 0),
+            ambs_image_make(f->blurred, f->w, f->h, 0));
+        else ambs_ambient_u8_reference_rows(&f->plan, ambs_image_make(f->depth, f->w, f->h, 0),
+            ambs_image_make(f->raw, f->w, f->h, 0), 0, f->h);
         t[i] = now_ms() - t0;
     }
     return median_ms(t, runs);
@@ -220,7 +228,8 @@ static void game_loop_rows(int runs)
             double t0;
             scene_scroll(&sc, (double)r);
             scene_clear(&sc, colour, depth);
-            ambs_draw_sprites(colour, 0, depth, 0, w, h, sc.sprite, sc.count);
+            ambs_draw_sprites(ambs_image_make(colour, w, h, 0), ambs_image_make(depth, w, h, 0), sc.sprite,
+                sc.count);
             t0 = now_ms();
             ambs_shade(&d);
             cold[r] = now_ms() - t0;
@@ -316,7 +325,8 @@ int main(int argc, char **argv)
         return 1;
     scene_scroll(&s, 0.0);
     scene_clear(&s, f.colour, f.depth);
-    ambs_draw_sprites(f.colour, 0, f.depth, 0, f.w, f.h, s.sprite, s.count);
+    ambs_draw_sprites(ambs_image_make(f.colour, f.w, f.h, 0), ambs_image_make(f.depth, f.w, f.h, 0), s.sprite,
+        s.count);
 
     /* the baseline before and after the passes: this host's speed drifts,
        and the ratios use the mean of the two medians */
@@ -372,7 +382,9 @@ int main(int argc, char **argv)
             double t0;
             for (r = 0; r < runs; ++r) {
                 t0 = now_ms();
-                ambs_blur_u8(&f.blur, f.raw, f.w, f.h, 0, f.depth, 0, f.tmp, 0, f.blurred, 0);
+                ambs_blur_u8(&f.blur, ambs_image_make(f.raw, f.w, f.h, 0),
+                    ambs_image_make(f.depth, f.w, f.h, 0), ambs_image_make(f.tmp, f.w, f.h, 0),
+                    ambs_image_make(f.blurred, f.w, f.h, 0));
                 t[r] = now_ms() - t0;
             }
             t_id_blur = median_ms(t, runs);
@@ -396,13 +408,14 @@ int main(int argc, char **argv)
         for (i = 0; i < n; ++i) fd[i] = (float)f.depth[i] / 255.0f;
         for (r = 0; r < (runs < 5 ? runs : 5); ++r) {
             double t0 = now_ms();
-            ambs_ambient_f32_reference_rows(&f.plan, fd, f.w, f.h, 0, fr, 0, 0, f.h);
+            ambs_ambient_f32_reference_rows(&f.plan, ambs_image_make(fd, f.w, f.h, 0),
+                ambs_image_make(fr, f.w, f.h, 0), 0, f.h);
             t[r] = now_ms() - t0;
         }
         t_f32_ref = median_ms(t, r);
         for (r = 0; r < runs; ++r) {
             double t0 = now_ms();
-            ambs_ambient_f32(&f.plan, fd, f.w, f.h, 0, fa, 0);
+            ambs_ambient_f32(&f.plan, ambs_image_make(fd, f.w, f.h, 0), ambs_image_make(fa, f.w, f.h, 0));
             t[r] = now_ms() - t0;
         }
         t_f32 = median_ms(t, r);

@@ -48,17 +48,22 @@ static void *run_job(void *arg)
     if (j->pass == 0) {
         if (k->plan.half_resolution) {
             rows_of(k->hh, j->part, j->parts, &y0, &y1);
-            ambs_ambient_u8_rows(&k->plan, k->half, k->hw, k->hh, 0, k->half_ambient, 0, y0, y1);
+            ambs_ambient_u8_rows(&k->plan, ambs_image_make(k->half, k->hw, k->hh, 0),
+                ambs_image_make(k->half_ambient, k->hw, k->hh, 0), y0, y1);
         } else {
             rows_of(k->h, j->part, j->parts, &y0, &y1);
-            ambs_ambient_u8_rows(&k->plan, k->depth, k->w, k->h, 0, k->raw, 0, y0, y1);
+            ambs_ambient_u8_rows(&k->plan, ambs_image_make(k->depth, k->w, k->h, 0),
+                ambs_image_make(k->raw, k->w, k->h, 0), y0, y1);
         }
     } else {
         rows_of(k->h, j->part, j->parts, &y0, &y1);
         if (j->pass == 1 && k->plan.half_resolution)
-            ambs_upsample_u8_rows(k->half_ambient, 0, k->depth, k->w, k->h, 0, k->raw, 0, y0, y1);
-        if (k->use_blur && j->pass == 1) ambs_blur_u8_h_rows(&k->blur, k->raw, k->w, k->h, 0, k->depth, 0, k->tmp, 0, y0, y1);
-        if (k->use_blur && j->pass == 2) ambs_blur_u8_v_rows(&k->blur, k->tmp, k->w, k->h, 0, k->depth, 0, k->blurred, 0, y0, y1);
+            ambs_upsample_u8_rows(ambs_image_make(k->half_ambient, AMBS_HALF_SIZE(k->w), AMBS_HALF_SIZE(k->h), 0),
+                ambs_image_make(k->depth, k->w, k->h, 0), ambs_image_make(k->raw, k->w, k->h, 0), y0, y1);
+        if (k->use_blur && j->pass == 1) ambs_blur_u8_h_rows(&k->blur, ambs_image_make(k->raw, k->w, k->h, 0),
+            ambs_image_make(k->depth, k->w, k->h, 0), ambs_image_make(k->tmp, k->w, k->h, 0), y0, y1);
+        if (k->use_blur && j->pass == 2) ambs_blur_u8_v_rows(&k->blur, ambs_image_make(k->tmp, k->w, k->h, 0),
+            ambs_image_make(k->depth, k->w, k->h, 0), ambs_image_make(k->blurred, k->w, k->h, 0), y0, y1);
     }
     return NULL;
 }
@@ -76,7 +81,8 @@ static void run_frame(work *k, int threads)
         jobs[0].part = 0;
         jobs[1].part = 1;
         if (pass == 0 && k->plan.half_resolution) /* the half-size map, before the threads */
-            ambs_downsample_u8(k->depth, k->w, k->h, 0, k->half, 0);
+            ambs_downsample_u8(ambs_image_make(k->depth, k->w, k->h, 0),
+                ambs_image_make(k->half, AMBS_HALF_SIZE(k->w), AMBS_HALF_SIZE(k->h), 0));
         if (threads == 2) pthread_create(&t, NULL, run_job, &jobs[1]);
         run_job(&jobs[0]);
         if (threads == 2) pthread_join(t, NULL);
@@ -156,7 +162,7 @@ static int make_map(int kind, unsigned char *d, int w, int h)
         scene sc;
         if (!scene_build(&sc, w, h)) return 0;
         scene_scroll(&sc, 0.0);
-        ambs_draw_sprites(NULL, 0, d, 0, w, h, sc.sprite, sc.count);
+        ambs_draw_sprites(ambs_image_make(NULL, w, h, 0), ambs_image_make(d, w, h, 0), sc.sprite, sc.count);
         scene_free(&sc);
     } else if (kind == 1) {
         for (i = 0; i < 3000; ++i) {
@@ -474,8 +480,9 @@ int main(int argc, char **argv)
             t_naive = time_seed_shader(d, w, h, naive, 3);
             make_map(m, d, w, h);
             ambs_blur_plan_init(&gauss, &bp);
-            ambs_ambient_converged(&ap, d, w, h, 0, conv, 0);
-            ambs_blur_f32(&gauss, conv, w, h, 0, ft, 0, conv_b, 0);
+            ambs_ambient_converged(&ap, ambs_image_make(d, w, h, 0), ambs_image_make(conv, w, h, 0));
+            ambs_blur_f32(&gauss, ambs_image_make(conv, w, h, 0), ambs_image_make(ft, w, h, 0),
+                ambs_image_make(conv_b, w, h, 0));
             bp.depth_aware = 1;
             ambs_blur_plan_init(&gauss_aware, &bp);
             blur_f32_depth_aware(&gauss_aware, conv, d, w, h, ft, conv_ba);
@@ -490,11 +497,13 @@ int main(int argc, char **argv)
                 o->t2 = time_frame(&k, 2, runs);
                 o->speedup = t_naive / o->t1;
                 run_frame(&k, 1);
-                ambs_measure_error(k.raw, 0, conv, 0, w, h, &o->raw);
-                ambs_measure_error(k.blurred, 0, variants[v].aware ? conv_ba : conv_b, 0, w, h, &o->blurred);
+                ambs_measure_error(ambs_image_make(k.raw, w, h, 0), ambs_image_make(conv, w, h, 0), &o->raw);
+                ambs_measure_error(ambs_image_make(k.blurred, w, h, 0),
+                    ambs_image_make(variants[v].aware ? conv_ba : conv_b, w, h, 0), &o->blurred);
                 measure_halo(d, k.blurred, n, o);
                 if (v == 0) to_float(k.blurred, seed_bf, n); /* the seed's output: the second reference */
-                ambs_measure_error(k.blurred, 0, seed_bf, 0, w, h, &o->blurred_seed);
+                ambs_measure_error(ambs_image_make(k.blurred, w, h, 0), ambs_image_make(seed_bf, w, h, 0),
+                    &o->blurred_seed);
                 o->shimmer_x = shimmer(&k, moved, first, 0);
                 o->shimmer_y = shimmer(&k, moved, first, 1);
                 printf("| %s | %.2g | %.2f ms | %.2f ms | %.0fx | %.2f, %.3f, %.0f, %.1f dB | %.2f, %.0f, %.1f dB | %.2f, %.1f dB | %.3f, %.3f | %.1f%%, %d |\n",

@@ -36,16 +36,17 @@ int main(int argc, char **argv)
         return 1;
     scene_scroll(&sc, 0.0);
     scene_clear(&sc, colour, depth);
-    ambs_draw_sprites(colour, 0, depth, 0, W, H, sc.sprite, sc.count);
+    ambs_draw_sprites(ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0), sc.sprite, sc.count);
     d = bench_shade_desc(depth, colour, out, W, H, &plan, &blur, malloc(ambs_shade_scratch_size(W, &blur, 0)),
                          ambs_shade_scratch_size(W, &blur, 0));
     if (!d.scratch) return 1;
     t_naive = time_seed_shader(depth, W, H, naive, 3);
     for (r = 0; r < RUNS; ++r) {
         double t0 = now_ms(), t1, t2;
-        ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0);
+        ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0));
         t1 = now_ms();
-        ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0);
+        ambs_blur_u8(&blur, ambs_image_make(raw, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(blurred, W, H, 0));
         t2 = now_ms();
         ambs_shade(&d);
         t[0][r] = t1 - t0;

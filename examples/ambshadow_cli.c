@@ -366,7 +366,8 @@ static ambs_result ambient_via_float(const ambs_ambient_plan *plan, const img *d
     ambs_result r = AMBS_ERR_OUT_OF_MEMORY;
     if (fd && fa) {
         for (i = 0; i < n; ++i) fd[i] = (float)depth->pixels[i] / 255.0f;
-        r = ambs_ambient_f32(plan, fd, depth->width, depth->height, 0, fa, 0);
+        r = ambs_ambient_f32(plan, ambs_image_make(fd, depth->width, depth->height, 0),
+            ambs_image_make(fa, depth->width, depth->height, 0));
         if (r == AMBS_OK)
             for (i = 0; i < n; ++i) raw[i] = (unsigned char)floor((double)fa[i] * 255.0 + 0.5);
     }
@@ -382,9 +383,11 @@ static ambs_result ambient_half(const ambs_ambient_plan *plan, const img *depth,
     unsigned char *half = (unsigned char *)malloc((size_t)hw * (size_t)hh);
     unsigned char *half_ambient = (unsigned char *)malloc((size_t)hw * (size_t)hh);
     ambs_result r = AMBS_ERR_OUT_OF_MEMORY;
-    if (half && half_ambient && (r = ambs_downsample_u8(depth->pixels, w, h, 0, half, 0)) == AMBS_OK &&
-        (r = ambs_ambient_u8(plan, half, hw, hh, 0, half_ambient, 0)) == AMBS_OK)
-        r = ambs_upsample_u8(half_ambient, 0, depth->pixels, w, h, 0, raw, 0);
+    if (half && half_ambient && (r = ambs_downsample_u8(ambs_image_make(depth->pixels, w, h, 0),
+        ambs_image_make(half, AMBS_HALF_SIZE(w), AMBS_HALF_SIZE(h), 0))) == AMBS_OK &&
+        (r = ambs_ambient_u8(plan, ambs_image_make(half, hw, hh, 0), ambs_image_make(half_ambient, hw, hh, 0))) == AMBS_OK)
+        r = ambs_upsample_u8(ambs_image_make(half_ambient, AMBS_HALF_SIZE(w), AMBS_HALF_SIZE(h), 0),
+            ambs_image_make(depth->pixels, w, h, 0), ambs_image_make(raw, w, h, 0));
     free(half);
     free(half_ambient);
     return r;
@@ -407,11 +410,14 @@ static int measure_report(const options *o, const img *depth, const unsigned cha
     ambs_blur_plan gauss;
     ambs_result r = AMBS_ERR_OUT_OF_MEMORY;
     bp.sigma = sigma;
-    if (conv && tmp && conv_blurred && (r = ambs_ambient_converged(&o->ambient, depth->pixels, w, h, 0, conv, 0)) == AMBS_OK &&
+    if (conv && tmp && conv_blurred && (r = ambs_ambient_converged(&o->ambient,
+        ambs_image_make(depth->pixels, w, h, 0), ambs_image_make(conv, w, h, 0))) == AMBS_OK &&
         (r = ambs_blur_plan_init(&gauss, &bp)) == AMBS_OK &&
-        (r = ambs_blur_f32(&gauss, conv, w, h, 0, tmp, 0, conv_blurred, 0)) == AMBS_OK &&
-        (r = ambs_measure_error(raw, 0, conv, 0, w, h, &rd->e[0])) == AMBS_OK)
-        r = ambs_measure_error(blurred, 0, conv_blurred, 0, w, h, &rd->e[1]);
+        (r = ambs_blur_f32(&gauss, ambs_image_make(conv, w, h, 0), ambs_image_make(tmp, w, h, 0),
+            ambs_image_make(conv_blurred, w, h, 0))) == AMBS_OK &&
+        (r = ambs_measure_error(ambs_image_make(raw, w, h, 0), ambs_image_make(conv, w, h, 0), &rd->e[0])) == AMBS_OK)
+        r = ambs_measure_error(ambs_image_make(blurred, w, h, 0), ambs_image_make(conv_blurred, w, h, 0),
+            &rd->e[1]);
     free(conv);
     free(tmp);
     free(conv_blurred);
@@ -696,7 +702,8 @@ static int composite_params_ok(const options *o)
 {
     static const unsigned char px[4] = {0, 0, 0, 255}, one = 255;
     unsigned char out[4];
-    ambs_result r = ambs_composite(&o->composite, px, 1, 1, 0, &one, 0, out, 0);
+    ambs_result r = ambs_composite(&o->composite, ambs_image_make(px, 1, 1, 0),
+        ambs_image_make(&one, 1, 1, 0), ambs_image_make(out, 1, 1, 0));
     if (r != AMBS_OK) explain(r, o);
     return r == AMBS_OK;
 }
@@ -707,7 +714,8 @@ static void hint_layers(const img *depth)
 {
     unsigned char levels[256];
     int count, spacing, i;
-    if (ambs_depth_layers(depth->pixels, depth->width, depth->height, 0, levels, &count, &spacing) != AMBS_OK ||
+    if (ambs_depth_layers(ambs_image_make(depth->pixels, depth->width, depth->height, 0), levels, &count,
+        &spacing) != AMBS_OK ||
         count < 2)
         return;
     if (spacing && spacing != AMBS_SEED_LAYER_SPACING) {
@@ -826,10 +834,13 @@ static int run(const options *o_in)
     t0 = clock();
     r = o.use_float ? ambient_via_float(&plan, &depth, raw)
         : o.half    ? ambient_half(&plan, &depth, raw)
-                    : ambs_ambient_u8(&plan, depth.pixels, w, h, 0, raw, 0);
+                    : ambs_ambient_u8(&plan, ambs_image_make(depth.pixels, w, h, 0),
+                        ambs_image_make(raw, w, h, 0));
     t_ambient = ms_since(t0);
     t0 = clock();
-    if (r == AMBS_OK) r = ambs_blur_u8(&blur, raw, w, h, 0, depth.pixels, 0, tmp, 0, blurred, 0);
+    if (r == AMBS_OK) r = ambs_blur_u8(&blur, ambs_image_make(raw, w, h, 0),
+        ambs_image_make(depth.pixels, w, h, 0), ambs_image_make(tmp, w, h, 0),
+        ambs_image_make(blurred, w, h, 0));
     t_blur = ms_since(t0);
     if (r != AMBS_OK) {
         (void)fail("%s", ambs_result_string(r));
@@ -847,7 +858,8 @@ static int run(const options *o_in)
             rgba[4 * i + 3] = colour.channels == 4 ? colour.pixels[4 * i + 3] : 255;
         }
         t0 = clock();
-        if ((r = ambs_composite(&o.composite, rgba, w, h, 0, blurred, 0, final_rgba, 0)) != AMBS_OK) {
+        if ((r = ambs_composite(&o.composite, ambs_image_make(rgba, w, h, 0),
+            ambs_image_make(blurred, w, h, 0), ambs_image_make(final_rgba, w, h, 0))) != AMBS_OK) {
             explain(r, &o);
             goto done;
         }

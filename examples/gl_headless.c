@@ -27,10 +27,11 @@ static int cpu_frame(const scene *s, const ambs_ambient_plan *plan, const ambs_b
     int ok = colour && depth && raw && tmp && blurred;
     if (ok) {
         scene_clear(s, colour, depth);
-        ok = ambs_draw_sprites(colour, 0, depth, 0, W, H, s->sprite, s->count) == AMBS_OK &&
-             ambs_ambient_u8(plan, depth, W, H, 0, raw, 0) == AMBS_OK &&
-             ambs_blur_u8(blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0) == AMBS_OK &&
-             ambs_composite(cp, colour, W, H, 0, blurred, 0, final_rgba, 0) == AMBS_OK;
+        ambs_image c = ambs_image_make(colour, W, H, 0), d = ambs_image_make(depth, W, H, 0);
+        ambs_image a = ambs_image_make(raw, W, H, 0), t = ambs_image_make(tmp, W, H, 0);
+        ambs_image b = ambs_image_make(blurred, W, H, 0), f = ambs_image_make(final_rgba, W, H, 0);
+        ok = ambs_draw_sprites(c, d, s->sprite, s->count) == AMBS_OK && ambs_ambient_u8(plan, d, a) == AMBS_OK &&
+             ambs_blur_u8(blur, a, d, t, b) == AMBS_OK && ambs_composite(cp, c, b, f) == AMBS_OK;
     }
     free(colour);
     free(depth);

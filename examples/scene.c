@@ -65,10 +65,14 @@ int main(int argc, char **argv)
     if (ok) {
         scene_scroll(&s, 0.0);
         scene_clear(&s, colour, depth);
-        ok = check(ambs_draw_sprites(colour, 0, depth, 0, w, h, s.sprite, s.count), "sprites") &&
-             check(ambs_ambient_u8(&plan, depth, w, h, 0, raw, 0), "ambient") &&
-             check(ambs_blur_u8(&blur, raw, w, h, 0, depth, 0, tmp, 0, blurred, 0), "blur") &&
-             check(ambs_composite(&cp, colour, w, h, 0, blurred, 0, final_rgba, 0), "composite");
+        /* each buffer as an image: pixels, width, height, stride (0: packed) */
+        ambs_image c = ambs_image_make(colour, w, h, 0), d = ambs_image_make(depth, w, h, 0);
+        ambs_image a = ambs_image_make(raw, w, h, 0), t = ambs_image_make(tmp, w, h, 0);
+        ambs_image b = ambs_image_make(blurred, w, h, 0), f = ambs_image_make(final_rgba, w, h, 0);
+        ok = check(ambs_draw_sprites(c, d, s.sprite, s.count), "sprites") &&
+             check(ambs_ambient_u8(&plan, d, a), "ambient") &&
+             check(ambs_blur_u8(&blur, a, d, t, b), "blur") &&
+             check(ambs_composite(&cp, c, b, f), "composite");
     }
     ok = ok && write_stage(dir, "scene_colour.png", colour, w, h, 4) &&
          write_stage(dir, "scene_depth.png", depth, w, h, 1) &&

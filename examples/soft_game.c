@@ -174,7 +174,8 @@ static int draw(game *g)
             g->depth[y * W + x] = 0; /* the sky: behind every layer */
         }
     place(g);
-    if ((r = ambs_draw_sprites(g->colour, 0, g->depth, 0, W, H, g->sprites, LAYERS * (PER_LAYER + 1))) != AMBS_OK) {
+    if ((r = ambs_draw_sprites(ambs_image_make(g->colour, W, H, 0), ambs_image_make(g->depth, W, H, 0),
+        g->sprites, LAYERS * (PER_LAYER + 1))) != AMBS_OK) {
         fprintf(stderr, "soft_game: %s\n", ambs_result_string(r));
         return 0;
     }

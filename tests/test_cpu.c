@@ -86,6 +86,7 @@ int main(int argc, char **argv)
     TEST(test_bad_images);
     TEST(test_bad_blur);
     TEST(test_bad_composite_and_sprites);
+    TEST(test_image_sizes);
     TEST(test_structs_in_outputs);
     return test_summary(suite);
 }

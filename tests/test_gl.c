@@ -220,14 +220,20 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     CHECK_EQ_INT(ambs_blur_plan_init(&blur, &c->blur), AMBS_OK);
     if (plan.half_resolution) { /* the CPU's three calls; half holds the half-size ambient */
         int hw = AMBS_HALF_SIZE(c->w), hh = AMBS_HALF_SIZE(c->h);
-        CHECK_EQ_INT(ambs_downsample_u8(c->depth, c->w, c->h, 0, tmp, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, tmp, hw, hh, 0, half, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_upsample_u8(half, 0, c->depth, c->w, c->h, 0, raw, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_downsample_u8(ambs_image_make(c->depth, c->w, c->h, 0),
+            ambs_image_make(tmp, AMBS_HALF_SIZE(c->w), AMBS_HALF_SIZE(c->h), 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(tmp, hw, hh, 0), ambs_image_make(half, hw, hh, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_upsample_u8(ambs_image_make(half, AMBS_HALF_SIZE(c->w), AMBS_HALF_SIZE(c->h), 0),
+            ambs_image_make(c->depth, c->w, c->h, 0), ambs_image_make(raw, c->w, c->h, 0)), AMBS_OK);
     } else {
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, c->depth, c->w, c->h, 0, raw, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(c->depth, c->w, c->h, 0),
+            ambs_image_make(raw, c->w, c->h, 0)), AMBS_OK);
     }
-    CHECK_EQ_INT(ambs_blur_u8(&blur, raw, c->w, c->h, 0, c->depth, 0, tmp, 0, blurred, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_composite(&c->composite, c->colour, c->w, c->h, 0, blurred, 0, final_rgba, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(raw, c->w, c->h, 0),
+        ambs_image_make(c->depth, c->w, c->h, 0), ambs_image_make(tmp, c->w, c->h, 0),
+        ambs_image_make(blurred, c->w, c->h, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&c->composite, ambs_image_make(c->colour, c->w, c->h, 0),
+        ambs_image_make(blurred, c->w, c->h, 0), ambs_image_make(final_rgba, c->w, c->h, 0)), AMBS_OK);
 
     memset(&passes, 0, sizeof passes);
     passes.ambient = &plan;
@@ -455,8 +461,9 @@ static void test_quality_variants(ambs_gl *ctx, int thorough)
             CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &pc.ambient), AMBS_OK);
             bp.depth_aware = 1;
             CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_u8(&plan, d, w, h, 0, cpu, 0), AMBS_OK);
-            CHECK_EQ_INT(ambs_blur_u8(&blur, cpu, w, h, 0, d, 0, tmp, 0, cpu_b, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, w, h, 0), ambs_image_make(cpu, w, h, 0)), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(cpu, w, h, 0), ambs_image_make(d, w, h, 0),
+                ambs_image_make(tmp, w, h, 0), ambs_image_make(cpu_b, w, h, 0)), AMBS_OK);
             memset(&passes, 0, sizeof passes);
             passes.ambient = &plan;
             passes.blur = &blur;
@@ -506,7 +513,8 @@ static void test_scene(ambs_gl *ctx)
     if (!colour || !depth || !gpu) return;
     scene_scroll(&s, 37.0);
     scene_clear(&s, colour, depth);
-    CHECK_EQ_INT(ambs_draw_sprites(colour, 0, depth, 0, W, H, s.sprite, s.count), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0),
+        s.sprite, s.count), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
     for (k = 0; k < s.count; ++k) {
         /* the same sprite structs as the CPU pass, with their textures */
@@ -586,7 +594,7 @@ static void test_caller_frame(ambs_gl *ctx)
     cp.blend = AMBS_BLEND_OVER;
     memset(colour, 0, sizeof colour);
     memset(depth, 0, sizeof depth);
-    CHECK_EQ_INT(ambs_draw_sprites(colour, 0, depth, 0, W, H, sp, 2), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0), sp, 2), AMBS_OK);
     /* GL: the game's framebuffer with its background */
     t = target_make(FW, FH);
     gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
@@ -614,10 +622,12 @@ static void test_caller_frame(ambs_gl *ctx)
     /* CPU: the same frame from the GPU's colour pass (its blending is within
        1 level of the CPU's; the composite's own "over" is what is tested) */
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, colour, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(raw, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(blurred, W, H, 0)), AMBS_OK);
     for (i = 0; i < FW * FH; ++i) memcpy(frame + 4 * i, bg, 4);
-    CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, 0, blurred, 0, frame + (RY * FW + RX) * 4, FW * 4), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(colour, W, H, 0), ambs_image_make(blurred, W, H, 0),
+        ambs_image_make(frame + (RY * FW + RX) * 4, W, H, FW * 4)), AMBS_OK);
     for (y = 0; y < FH; ++y)
         for (x = 0; x < FW; ++x) {
             int inside = x >= RX && x < RX + W && y >= RY && y < RY + H, c;
@@ -645,7 +655,7 @@ static void test_caller_frame(ambs_gl *ctx)
     CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, 2, 1), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, got, 0), AMBS_OK);
     for (i = 0; i < W * H; ++i) memcpy(colour + 4 * i, bg, 4);
-    CHECK_EQ_INT(ambs_draw_sprites(colour, 0, NULL, 0, W, H, sp, 2), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(colour, W, H, 0), ambs_image_make(NULL, W, H, 0), sp, 2), AMBS_OK);
     {
         int md;
         count_diff(got, colour, (size_t)W * H * 4, &md);
@@ -677,7 +687,7 @@ static void test_float_path(ambs_gl *ctx)
     for (k = 0; k < 2; ++k) {
         p.layer_spacing = spacings[k];
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_f32(&plan, fd, W, H, 0, fa, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(fd, W, H, 0), ambs_image_make(fa, W, H, 0)), AMBS_OK);
         for (i = 0; i < W * H; ++i) want[i] = (unsigned char)floor((double)fa[i] * 255.0 + 0.5);
         CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
         CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fd, 0), AMBS_OK);
@@ -741,13 +751,20 @@ static void test_live_and_prepared(ambs_gl *ctx)
                 plan.pattern_y = 1 - frame;
                 if (plan.half_resolution) {
                     static unsigned char half_depth[W * H], half[W * H];
-                    CHECK_EQ_INT(ambs_downsample_u8(depth, W, H, 0, half_depth, 0), AMBS_OK);
-                    CHECK_EQ_INT(ambs_ambient_u8(&plan, half_depth, AMBS_HALF_SIZE(W), AMBS_HALF_SIZE(H), 0, half, 0), AMBS_OK);
-                    CHECK_EQ_INT(ambs_upsample_u8(half, 0, depth, W, H, 0, raw, 0), AMBS_OK);
+                    CHECK_EQ_INT(ambs_downsample_u8(ambs_image_make(depth, W, H, 0),
+                        ambs_image_make(half_depth, AMBS_HALF_SIZE(W), AMBS_HALF_SIZE(H), 0)), AMBS_OK);
+                    CHECK_EQ_INT(ambs_ambient_u8(&plan,
+                        ambs_image_make(half_depth, AMBS_HALF_SIZE(W), AMBS_HALF_SIZE(H), 0),
+                        ambs_image_make(half, AMBS_HALF_SIZE(W), AMBS_HALF_SIZE(H), 0)), AMBS_OK);
+                    CHECK_EQ_INT(ambs_upsample_u8(ambs_image_make(half, AMBS_HALF_SIZE(W), AMBS_HALF_SIZE(H), 0),
+                        ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
                 } else {
-                    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
+                    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0),
+                        ambs_image_make(raw, W, H, 0)), AMBS_OK);
                 }
-                CHECK_EQ_INT(ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(raw, W, H, 0),
+                    ambs_image_make(depth, W, H, 0), ambs_image_make(tmp, W, H, 0),
+                    ambs_image_make(blurred, W, H, 0)), AMBS_OK);
                 memset(&p, 0, sizeof p);
                 p.ambient = &plan;
                 p.blur = &blur;
@@ -843,7 +860,7 @@ static void test_sprite_sheets(ambs_gl *ctx, int es)
     }
     for (i = 0; i < W * H; ++i) memcpy(cpu_c + 4 * i, clear, 4);
     memset(cpu_d, 5, sizeof cpu_d);
-    CHECK_EQ_INT(ambs_draw_sprites(cpu_c, 0, cpu_d, 0, W, H, sp, N), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(cpu_c, W, H, 0), ambs_image_make(cpu_d, W, H, 0), sp, N), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_clear(ctx, clear, 5), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, N, 1), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, gl_c, 0), AMBS_OK);
@@ -962,7 +979,7 @@ static void test_layer_tables(ambs_gl *ctx)
             p.layer_count = tables[t].count;
             CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
             for (i = 0; i < W * H; ++i) fd[i] = (float)depth[i] / 255.0f;
-            CHECK_EQ_INT(ambs_ambient_f32(&plan, fd, W, H, 0, fa, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(fd, W, H, 0), ambs_image_make(fa, W, H, 0)), AMBS_OK);
             for (i = 0; i < W * H; ++i) want[i] = (unsigned char)floor((double)fa[i] * 255.0 + 0.5);
             CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
             CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fd, 0), AMBS_OK);
@@ -1001,7 +1018,8 @@ static void test_layer_tables(ambs_gl *ctx)
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
         for (i = 0; i < 16 * 16; ++i) tie[i] = 180.0f / 255.0f;
         tie[8 * 16 + 8] = 129.0f / 255.0f;
-        CHECK_EQ_INT(ambs_ambient_f32(&plan, tie, 16, 16, 0, tie_a, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(tie, 16, 16, 0),
+            ambs_image_make(tie_a, 16, 16, 0)), AMBS_OK);
         CHECK_EQ_INT(ambs_gl_resize(ctx, 16, 16), AMBS_OK);
         CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, tie, 0), AMBS_OK);
         memset(&fp, 0, sizeof fp);
@@ -1228,7 +1246,7 @@ static void test_state_restored(ambs_gl *ctx, int es)
     for (i = 0; i < W * H; ++i) fdepth[i] = depth[i] / 255.0f;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
     CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
     memset(&sprite, 0, sizeof sprite);
     memset(&passes, 0, sizeof passes);
     passes.ambient = &plan;

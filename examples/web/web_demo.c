@@ -165,7 +165,8 @@ static ambs_result check_composite(const ambs_composite_params *cp)
 {
     static const unsigned char px[4] = {0, 0, 0, 255}, one = 255;
     unsigned char out[4];
-    return ambs_composite(cp, px, 1, 1, 0, &one, 0, out, 0);
+    return ambs_composite(cp, ambs_image_make(px, 1, 1, 0), ambs_image_make(&one, 1, 1, 0),
+        ambs_image_make(out, 1, 1, 0));
 }
 
 /* Plans from the controls; returns the library's verdict and keeps the
@@ -304,7 +305,8 @@ static void cpu_frame(int stage)
 {
     size_t i, n = (size_t)W * H;
     scene_clear(&demo.s, demo.colour, demo.depth);
-    ambs_draw_sprites(demo.colour, 0, demo.depth, 0, W, H, demo.s.sprite, demo.s.count);
+    ambs_draw_sprites(ambs_image_make(demo.colour, W, H, 0), ambs_image_make(demo.depth, W, H, 0),
+        demo.s.sprite, demo.s.count);
     if (stage == 4) {
         ambs_shade_desc d;
         memset(&d, 0, sizeof d);
@@ -326,8 +328,10 @@ static void cpu_frame(int stage)
     } else if (stage == 1) {
         grey_to_rgba(demo.depth, demo.out);
     } else {
-        ambs_ambient_u8(&demo.plan, demo.depth, W, H, 0, demo.raw, 0);
-        if (stage == 3) ambs_blur_u8(&demo.blur, demo.raw, W, H, 0, demo.depth, 0, demo.tmp, 0, demo.blurred, 0);
+        ambs_ambient_u8(&demo.plan, ambs_image_make(demo.depth, W, H, 0), ambs_image_make(demo.raw, W, H, 0));
+        if (stage == 3) ambs_blur_u8(&demo.blur, ambs_image_make(demo.raw, W, H, 0),
+            ambs_image_make(demo.depth, W, H, 0), ambs_image_make(demo.tmp, W, H, 0),
+            ambs_image_make(demo.blurred, W, H, 0));
         grey_to_rgba(stage == 3 ? demo.blurred : demo.raw, demo.out);
     }
     EM_ASM({ /* into the 2D canvas, one copy (no bare commas: this is a macro argument) */
@@ -421,10 +425,13 @@ EMSCRIPTEN_KEEPALIVE int demo_check(void)
         ambs_gl_read(demo.gl, AMBS_GL_RAW_AMBIENT, graw, 0);
         ambs_gl_read(demo.gl, AMBS_GL_AMBIENT, gblur, 0);
         scene_clear(&demo.s, ccol, cdep);
-        if (ambs_draw_sprites(ccol, 0, cdep, 0, W, H, demo.s.sprite, demo.s.count) == AMBS_OK &&
-            ambs_ambient_u8(&demo.plan, gdep, W, H, 0, craw, 0) == AMBS_OK &&
-            ambs_blur_u8(&demo.blur, craw, W, H, 0, gdep, 0, ctmp, 0, cblur, 0) == AMBS_OK &&
-            ambs_composite(&demo.composite, gcol, W, H, 0, cblur, 0, cfin, 0) == AMBS_OK) {
+        if (ambs_draw_sprites(ambs_image_make(ccol, W, H, 0), ambs_image_make(cdep, W, H, 0), demo.s.sprite,
+            demo.s.count) == AMBS_OK &&
+            ambs_ambient_u8(&demo.plan, ambs_image_make(gdep, W, H, 0), ambs_image_make(craw, W, H, 0)) == AMBS_OK &&
+            ambs_blur_u8(&demo.blur, ambs_image_make(craw, W, H, 0), ambs_image_make(gdep, W, H, 0),
+                ambs_image_make(ctmp, W, H, 0), ambs_image_make(cblur, W, H, 0)) == AMBS_OK &&
+            ambs_composite(&demo.composite, ambs_image_make(gcol, W, H, 0), ambs_image_make(cblur, W, H, 0),
+                ambs_image_make(cfin, W, H, 0)) == AMBS_OK) {
             d[0] = count_diff(gdep, cdep, n);
             d[1] = count_diff(graw, craw, n);
             d[2] = count_diff(gblur, cblur, n);

@@ -98,9 +98,9 @@ static void test_ambient_u8_hand(void)
     unsigned char out[10];
     ambs_ambient_plan plan = one_offset_plan(1, 1.0f, 0.0f);
     int x;
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 10, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, 10, 1, 0), ambs_image_make(out, 10, 1, 0)), AMBS_OK);
     for (x = 0; x < 10; ++x) CHECK_EQ_INT(out[x], want[x]);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth2, 3, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth2, 3, 1, 0), ambs_image_make(out, 3, 1, 0)), AMBS_OK);
     CHECK_EQ_INT(out[0], 245);
     CHECK_EQ_INT(out[1], 255);
 }
@@ -112,13 +112,13 @@ static void test_ambient_u8_clamps_at_zero(void)
     ambs_ambient_plan plan;
     /* 16 maximal casters: 16 * 17.4 = 278.4 > 255 -> 0; 14: 255 - 243.6 -> 11 */
     plan = one_offset_plan(16, 1.0f, 0.0f);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 2, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, 2, 1, 0), ambs_image_make(out, 2, 1, 0)), AMBS_OK);
     CHECK_EQ_INT(out[0], 0);
     plan = one_offset_plan(14, 1.0f, 0.0f);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 2, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, 2, 1, 0), ambs_image_make(out, 2, 1, 0)), AMBS_OK);
     CHECK_EQ_INT(out[0], 11);
     plan = one_offset_plan(AMBS_MAX_SAMPLES, 1.0f, 0.0f);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 2, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, 2, 1, 0), ambs_image_make(out, 2, 1, 0)), AMBS_OK);
     CHECK_EQ_INT(out[0], 0);
 }
 
@@ -130,7 +130,7 @@ static void test_ambient_u8_edge_clamp(void)
     int i;
     memset(depth, 100, sizeof depth);
     depth[2 * 3 + 0] = 110;
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 3, 3, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, 3, 3, 0), ambs_image_make(out, 3, 3, 0)), AMBS_OK);
     for (i = 0; i < 9; ++i) CHECK_EQ_INT(out[i], i == 6 ? 255 : 245);
 }
 
@@ -144,7 +144,7 @@ static void test_ambient_u8_stride(void)
     memset(out, 7, sizeof out);
     for (y = 0; y < 3; ++y)
         for (x = 0; x < 3; ++x) depth[y * 7 + x] = (x == 0 && y == 2) ? 110 : 100;
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 3, 3, 7, out, 5), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, 3, 3, 7), ambs_image_make(out, 3, 3, 5)), AMBS_OK);
     for (y = 0; y < 3; ++y)
         for (x = 0; x < 5; ++x)
             CHECK_EQ_INT(out[y * 5 + x], x >= 3 ? 7 : (x == 0 && y == 2) ? 255 : 245);
@@ -157,12 +157,12 @@ static void test_ambient_f32_hand(void)
     float depth[4] = {100 / 255.0f, 110 / 255.0f, 110 / 255.0f, 110 / 255.0f}, out[4];
     ambs_ambient_plan plan = one_offset_plan(1, 1.0f, 0.0f);
     double want = 1.0 - (0.08 - (double)(110 / 255.0f - 100 / 255.0f));
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, depth, 4, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(depth, 4, 1, 0), ambs_image_make(out, 4, 1, 0)), AMBS_OK);
     CHECK(fabs(out[0] - want) < 1e-6);
     CHECK(out[1] == 1.0f && out[2] == 1.0f && out[3] == 1.0f);
     plan = one_offset_plan(16, 1.0f, 0.0f);
     depth[1] = depth[0] + 0.011f;
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, depth, 4, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(depth, 4, 1, 0), ambs_image_make(out, 4, 1, 0)), AMBS_OK);
     CHECK(out[0] == 0.0f); /* 16 * 0.069 > 1: clamped */
 }
 
@@ -177,7 +177,7 @@ static void test_ambient_f32_non_finite(void)
     depth[3] = -INFINITY;
     depth[4] = 1e-40f;    /* denormal */
     depth[5] = 2.0f;      /* outside [0, 1]: plain arithmetic */
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, depth, 6, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(depth, 6, 1, 0), ambs_image_make(out, 6, 1, 0)), AMBS_OK);
     for (i = 0; i < 6; ++i) CHECK(out[i] == out[i] && out[i] >= 0.0f && out[i] <= 1.0f);
     CHECK(out[0] == 1.0f && out[1] == 1.0f && out[2] == 1.0f && out[3] == 1.0f);
 }
@@ -233,8 +233,8 @@ static void test_seed_shader_preset(void)
         layered_depth(d8, w, h, (unsigned)k);
         for (i = 0; i < n; ++i) df[i] = (float)d8[i] / 255.0f;
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_f32(&plan, df, w, h, 0, af, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, d8, w, h, 0, a8, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(df, w, h, 0), ambs_image_make(af, w, h, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d8, w, h, 0), ambs_image_make(a8, w, h, 0)), AMBS_OK);
         for (y = 0; y < h; ++y)
             for (x = 0; x < w; ++x) {
                 size_t at = (size_t)y * (size_t)w + (size_t)x;
@@ -301,9 +301,12 @@ static void test_fast_matches_reference(void)
                                                                   : 100 + hash2((unsigned)i / 3, (unsigned)y / 2 + r) % 25);
             memset(fast, 1, sizeof fast);
             memset(ref, 1, sizeof ref);
-            CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, d, w, h, stride, fast, stride, 0, h / 3), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, d, w, h, stride, fast, stride, h / 3, h), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, w, h, stride, ref, stride, 0, h), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, ambs_image_make(d, w, h, stride),
+                ambs_image_make(fast, w, h, stride), 0, h / 3), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, ambs_image_make(d, w, h, stride),
+                ambs_image_make(fast, w, h, stride), h / 3, h), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, ambs_image_make(d, w, h, stride),
+                ambs_image_make(ref, w, h, stride), 0, h), AMBS_OK);
             bad += memcmp(fast, ref, (size_t)(stride * h)) != 0;
         }
     CHECK_EQ_INT(bad, 0);
@@ -352,11 +355,14 @@ static void test_ambient_f32_fast_matches_reference(void)
                                       : trial % 2 ? (float)(q % 1000) / 999.0f
                                                   : 0.4f + (float)((x / 3 + y / 2) % 4) * 0.0101f; /* steps near threshold */
                 }
-            CHECK_EQ_INT(ambs_ambient_f32_reference_rows(&plan, d, w, h, stride * 4, ref, stride * 4, 0, h), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_f32_reference_rows(&plan, ambs_image_make(d, w, h, stride * 4),
+                ambs_image_make(ref, w, h, stride * 4), 0, h), AMBS_OK);
             for (split = 0; split <= h; split += h > 4 ? h / 2 : 1) {
                 memset(fast, 0, sizeof fast);
-                CHECK_EQ_INT(ambs_ambient_f32_rows(&plan, d, w, h, stride * 4, fast, stride * 4, 0, split), AMBS_OK);
-                CHECK_EQ_INT(ambs_ambient_f32_rows(&plan, d, w, h, stride * 4, fast, stride * 4, split, h), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_f32_rows(&plan, ambs_image_make(d, w, h, stride * 4),
+                    ambs_image_make(fast, w, h, stride * 4), 0, split), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_f32_rows(&plan, ambs_image_make(d, w, h, stride * 4),
+                    ambs_image_make(fast, w, h, stride * 4), split, h), AMBS_OK);
                 for (y = 0; y < h; ++y) bad += memcmp(fast + y * stride, ref + y * stride, (size_t)w * sizeof(float)) != 0;
             }
         }
@@ -381,8 +387,8 @@ static void test_scroll_shifts_ambient(void)
             b[y * W + x] = a[sy * W + sx];
         }
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, a, W, H, 0, ra, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, b, W, H, 0, rb, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(a, W, H, 0), ambs_image_make(ra, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(b, W, H, 0), ambs_image_make(rb, W, H, 0)), AMBS_OK);
     for (y = margin; y < H - margin; ++y)
         for (x = margin; x < W - margin; ++x) bad += rb[y * W + x] != ra[(y - SY) * W + (x - SX)];
     CHECK_EQ_INT(bad, 0);
@@ -403,21 +409,23 @@ static void test_row_splits_match_whole(void)
     int k, aware;
     layered_depth(depth, W, H, 5);
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, whole, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(whole, W, H, 0)), AMBS_OK);
     for (k = 0; k + 1 < (int)(sizeof cuts / sizeof cuts[0]); ++k)
-        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, depth, W, H, 0, split, 0, cuts[k], cuts[k + 1]),
+        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, ambs_image_make(depth, W, H, 0),
+            ambs_image_make(split, W, H, 0), cuts[k], cuts[k + 1]),
                      AMBS_OK);
     CHECK(memcmp(whole, split, sizeof whole) == 0);
     for (aware = 0; aware < 2; ++aware) {
         bp.depth_aware = aware;
         CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&blur, whole, W, H, 0, depth, 0, t1, 0, bw, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(whole, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(t1, W, H, 0), ambs_image_make(bw, W, H, 0)), AMBS_OK);
         for (k = 0; k + 1 < (int)(sizeof cuts / sizeof cuts[0]); ++k)
-            CHECK_EQ_INT(ambs_blur_u8_h_rows(&blur, whole, W, H, 0, depth, 0, t2, 0, cuts[k],
-                                             cuts[k + 1]), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8_h_rows(&blur, ambs_image_make(whole, W, H, 0),
+                ambs_image_make(depth, W, H, 0), ambs_image_make(t2, W, H, 0), cuts[k], cuts[k + 1]), AMBS_OK);
         for (k = (int)(sizeof cuts / sizeof cuts[0]) - 2; k >= 0; --k)
-            CHECK_EQ_INT(ambs_blur_u8_v_rows(&blur, t2, W, H, 0, depth, 0, bs, 0, cuts[k],
-                                             cuts[k + 1]), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8_v_rows(&blur, ambs_image_make(t2, W, H, 0),
+                ambs_image_make(depth, W, H, 0), ambs_image_make(bs, W, H, 0), cuts[k], cuts[k + 1]), AMBS_OK);
         CHECK(memcmp(bw, bs, sizeof bw) == 0);
     }
 }

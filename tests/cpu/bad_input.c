@@ -55,69 +55,78 @@ static void test_bad_images(void)
         CHECK_EQ_INT(call, want);                                                  \
         CHECK(untouched(out, sizeof out));                                         \
     } while (0)
-    EXPECT_U8(ambs_ambient_u8(NULL, depth, W, H, 0, out, 0), AMBS_ERR_NULL_POINTER);
-    EXPECT_U8(ambs_ambient_u8(&plan, NULL, W, H, 0, out, 0), AMBS_ERR_NULL_POINTER);
-    EXPECT_U8(ambs_ambient_u8(&plan, depth, W, H, 0, NULL, 0), AMBS_ERR_NULL_POINTER);
-    EXPECT_U8(ambs_ambient_u8(&plan, depth, 0, H, 0, out, 0), AMBS_ERR_BAD_SIZE);
-    EXPECT_U8(ambs_ambient_u8(&plan, depth, W, -1, 0, out, 0), AMBS_ERR_BAD_SIZE);
-    EXPECT_U8(ambs_ambient_u8(&plan, depth, AMBSHADOW_MAX_DIMENSION + 1, 1, 0, out, 0), AMBS_ERR_BAD_SIZE);
-    EXPECT_U8(ambs_ambient_u8(&plan, depth, INT_MAX, INT_MAX, 0, out, 0), AMBS_ERR_BAD_SIZE);
-    EXPECT_U8(ambs_ambient_u8(&plan, depth, W, H, W - 1, out, 0), AMBS_ERR_BAD_STRIDE);
-    EXPECT_U8(ambs_ambient_u8(&plan, depth, W, H, -W, out, 0), AMBS_ERR_BAD_STRIDE);
-    EXPECT_U8(ambs_ambient_u8(&plan, depth, W, H, 0, out, -1), AMBS_ERR_BAD_STRIDE);
-    EXPECT_U8(ambs_ambient_u8(&plan, top, 100, 1, 0, out, 0), AMBS_ERR_TOO_LARGE);
-    EXPECT_U8(ambs_ambient_u8_rows(&plan, depth, W, H, 0, out, 0, 2, 1), AMBS_ERR_BAD_ROWS);
-    EXPECT_U8(ambs_ambient_u8_rows(&plan, depth, W, H, 0, out, 0, -1, 1), AMBS_ERR_BAD_ROWS);
-    EXPECT_U8(ambs_ambient_u8_rows(&plan, depth, W, H, 0, out, 0, 0, H + 1), AMBS_ERR_BAD_ROWS);
-    EXPECT_U8(ambs_ambient_u8(&plan, out, W, H, 0, out + W, 0), AMBS_ERR_OVERLAP);
+    EXPECT_U8(ambs_ambient_u8(NULL, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(NULL, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(NULL, W, H, 0)), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(depth, 0, H, 0), ambs_image_make(out, 0, H, 0)), AMBS_ERR_BAD_SIZE);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(depth, W, -1, 0), ambs_image_make(out, W, -1, 0)), AMBS_ERR_BAD_SIZE);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(depth, AMBSHADOW_MAX_DIMENSION + 1, 1, 0),
+        ambs_image_make(out, AMBSHADOW_MAX_DIMENSION + 1, 1, 0)), AMBS_ERR_BAD_SIZE);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(depth, INT_MAX, INT_MAX, 0),
+        ambs_image_make(out, INT_MAX, INT_MAX, 0)), AMBS_ERR_BAD_SIZE);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, W - 1), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_STRIDE);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, -W), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_STRIDE);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, -1)), AMBS_ERR_BAD_STRIDE);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(top, 100, 1, 0), ambs_image_make(out, 100, 1, 0)), AMBS_ERR_TOO_LARGE);
+    EXPECT_U8(ambs_ambient_u8_rows(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0), 2,
+        1), AMBS_ERR_BAD_ROWS);
+    EXPECT_U8(ambs_ambient_u8_rows(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0), -1,
+        1), AMBS_ERR_BAD_ROWS);
+    EXPECT_U8(ambs_ambient_u8_rows(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0), 0,
+        H + 1), AMBS_ERR_BAD_ROWS);
+    EXPECT_U8(ambs_ambient_u8(&plan, ambs_image_make(out, W, H, 0), ambs_image_make(out + W, W, H, 0)), AMBS_ERR_OVERLAP);
     {
         /* plans are caller-owned structs: a corrupted one is refused */
         ambs_ambient_plan broken = plan;
         broken.count = 0;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_SAMPLE_COUNT);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_SAMPLE_COUNT);
         broken = plan;
         broken.dx[3] = INT_MAX;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_OFFSET);
-        EXPECT_U8(ambs_ambient_u8_reference_rows(&broken, depth, W, H, 0, out, 0, 0, H), AMBS_ERR_BAD_OFFSET);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_OFFSET);
+        EXPECT_U8(ambs_ambient_u8_reference_rows(&broken, ambs_image_make(depth, W, H, 0),
+            ambs_image_make(out, W, H, 0), 0, H), AMBS_ERR_BAD_OFFSET);
         broken = plan;
         broken.level_min = 0;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.level_max = 256;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.layer_spacing = 0;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_LAYER_SPACING);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_LAYER_SPACING);
         broken.layer_spacing = 256;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_LAYER_SPACING);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_LAYER_SPACING);
         broken = plan;
         broken.cutoff_q = -1;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
         /* the hostile trial's case: cutoff_q below what level_max implies
            (the vector path said 255, the reference a wrapped 239) */
         broken = plan;
         broken.cutoff_q = 100;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
-        EXPECT_U8(ambs_ambient_u8_reference_rows(&broken, depth, W, H, 0, out, 0, 0, H), AMBS_ERR_BAD_PLAN);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
+        EXPECT_U8(ambs_ambient_u8_reference_rows(&broken, ambs_image_make(depth, W, H, 0),
+            ambs_image_make(out, W, H, 0), 0, H), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.depth_scale = 2.0f;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.tap_weight = 0.5f;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.threshold = NAN;
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_NOT_FINITE);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_NOT_FINITE);
         broken = plan;
         broken.cutoff = 0.5f; /* a new cutoff without its derived fields */
-        EXPECT_U8(ambs_ambient_u8(&broken, depth, W, H, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_U8(ambs_ambient_u8(&broken, ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
     }
     /* float: alignment of the pointer and of the stride */
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, (const float *)(const void *)((const char *)fbuf + 1), W, H,
-                                  0, fout, 0), AMBS_ERR_MISALIGNED);
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, fbuf, W, H, W * 4 + 2, fout, 0), AMBS_ERR_BAD_STRIDE);
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, fbuf, W, H, 0, fbuf + 1, 0), AMBS_ERR_OVERLAP);
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, fbuf, W, H, 0, fout, W * 4), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan,
+        ambs_image_make((const float *)(const void *)((const char *)fbuf + 1), W, H, 0),
+        ambs_image_make(fout, W, H, 0)), AMBS_ERR_MISALIGNED);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(fbuf, W, H, W * 4 + 2),
+        ambs_image_make(fout, W, H, 0)), AMBS_ERR_BAD_STRIDE);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(fbuf, W, H, 0), ambs_image_make(fbuf + 1, W, H, 0)), AMBS_ERR_OVERLAP);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(fbuf, W, H, 0), ambs_image_make(fout, W, H, W * 4)), AMBS_OK);
 }
 
 static void test_bad_blur(void)
@@ -148,31 +157,44 @@ static void test_bad_blur(void)
         CHECK_EQ_INT(call, want);                                                  \
         CHECK(untouched(out, sizeof out) && untouched(tmp, sizeof tmp));           \
     } while (0)
-    EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, NULL, 0, tmp, 0, out, 0), AMBS_ERR_NULL_POINTER);
-    EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, depth, 0, NULL, 0, out, 0), AMBS_ERR_NULL_POINTER);
-    EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, depth, 0, tmp, 0, tmp, 0), AMBS_ERR_OVERLAP);
-    EXPECT_BLUR(ambs_blur_u8(&plan, tmp, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_OVERLAP);
-    EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, out, 0, tmp, 0, out, 0), AMBS_ERR_OVERLAP);
-    EXPECT_BLUR(ambs_blur_u8(&plan, src, W, H, 0, depth, 3, tmp, 0, out, 0), AMBS_ERR_BAD_STRIDE);
-    EXPECT_BLUR(ambs_blur_u8_h_rows(&plan, src, W, H, 0, depth, 0, out, 0, 3, 2), AMBS_ERR_BAD_ROWS);
-    EXPECT_BLUR(ambs_blur_u8_v_rows(NULL, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_NULL_POINTER);
+    EXPECT_BLUR(ambs_blur_u8(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(NULL, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_NULL_POINTER);
+    EXPECT_BLUR(ambs_blur_u8(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(NULL, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_NULL_POINTER);
+    EXPECT_BLUR(ambs_blur_u8(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(tmp, W, H, 0)), AMBS_ERR_OVERLAP);
+    EXPECT_BLUR(ambs_blur_u8(&plan, ambs_image_make(tmp, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_OVERLAP);
+    EXPECT_BLUR(ambs_blur_u8(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(out, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_OVERLAP);
+    EXPECT_BLUR(ambs_blur_u8(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 3),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_STRIDE);
+    EXPECT_BLUR(ambs_blur_u8_h_rows(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(out, W, H, 0), 3, 2), AMBS_ERR_BAD_ROWS);
+    EXPECT_BLUR(ambs_blur_u8_v_rows(NULL, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(out, W, H, 0), 0, H), AMBS_ERR_NULL_POINTER);
     {
         ambs_blur_plan broken = plan;
         broken.weight[0] += 1; /* no longer sums to 65536 */
-        EXPECT_BLUR(ambs_blur_u8(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_BLUR(ambs_blur_u8(&broken, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.weight[0] = -broken.weight[0];
         broken.weight[1] += 2 * plan.weight[0];
-        EXPECT_BLUR(ambs_blur_u8_reference(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_BLUR(ambs_blur_u8_reference(&broken, ambs_image_make(src, W, H, 0),
+            ambs_image_make(depth, W, H, 0), ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.radius = AMBS_MAX_BLUR_RADIUS + 1;
-        EXPECT_BLUR(ambs_blur_u8_h_rows(&broken, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_BAD_PLAN);
+        EXPECT_BLUR(ambs_blur_u8_h_rows(&broken, ambs_image_make(src, W, H, 0),
+            ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0), 0, H), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.tolerance_levels = -1;
-        EXPECT_BLUR(ambs_blur_u8_v_rows(&broken, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_BAD_PLAN);
+        EXPECT_BLUR(ambs_blur_u8_v_rows(&broken, ambs_image_make(src, W, H, 0),
+            ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0), 0, H), AMBS_ERR_BAD_PLAN);
         broken = plan;
         broken.depth_aware = 2;
-        EXPECT_BLUR(ambs_blur_u8(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_PLAN);
+        EXPECT_BLUR(ambs_blur_u8(&broken, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
         /* the hostile trial's SIGFPE: a depth-aware plan whose centre
            weighs 0, on a pixel whose every other tap crosses a depth edge */
         memset(&broken, 0, sizeof broken);
@@ -181,11 +203,15 @@ static void test_bad_blur(void)
         broken.depth_aware = 1;
         memset(depth, 0, sizeof depth);
         depth[1] = 200;
-        EXPECT_BLUR(ambs_blur_u8(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_PLAN);
-        EXPECT_BLUR(ambs_blur_u8_reference(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_ERR_BAD_PLAN);
-        EXPECT_BLUR(ambs_blur_u8_h_rows(&broken, src, W, H, 0, depth, 0, out, 0, 0, H), AMBS_ERR_BAD_PLAN);
+        EXPECT_BLUR(ambs_blur_u8(&broken, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
+        EXPECT_BLUR(ambs_blur_u8_reference(&broken, ambs_image_make(src, W, H, 0),
+            ambs_image_make(depth, W, H, 0), ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_PLAN);
+        EXPECT_BLUR(ambs_blur_u8_h_rows(&broken, ambs_image_make(src, W, H, 0),
+            ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0), 0, H), AMBS_ERR_BAD_PLAN);
         broken.depth_aware = 0; /* the plain blur has no division: allowed */
-        CHECK_EQ_INT(ambs_blur_u8(&broken, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&broken, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
     }
 }
 
@@ -214,23 +240,29 @@ static void test_structs_in_outputs(void)
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
     CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
     /* the ambient plan inside the ambient's output */
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, want.b, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(want.b, W, H, 0)), AMBS_OK);
     memcpy(out.b, &plan, sizeof plan);
-    CHECK_EQ_INT(ambs_ambient_u8((const ambs_ambient_plan *)(const void *)out.b, depth, W, H, 0, out.b, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8((const ambs_ambient_plan *)(const void *)out.b,
+        ambs_image_make(depth, W, H, 0), ambs_image_make(out.b, W, H, 0)), AMBS_OK);
     CHECK(memcmp(out.b, want.b, W * H) == 0);
     memcpy(out.b, &plan, sizeof plan);
-    CHECK_EQ_INT(ambs_ambient_u8_reference_rows((const ambs_ambient_plan *)(const void *)out.b, depth, W, H, 0, out.b, 0, 0, H),
+    CHECK_EQ_INT(ambs_ambient_u8_reference_rows((const ambs_ambient_plan *)(const void *)out.b,
+        ambs_image_make(depth, W, H, 0), ambs_image_make(out.b, W, H, 0), 0, H),
                  AMBS_OK);
     CHECK(memcmp(out.b, want.b, W * H) == 0);
     /* the blur plan inside the blur's output, and inside its tmp */
-    CHECK_EQ_INT(ambs_blur_u8(&blur, depth, W, H, 0, NULL, 0, tmp, 0, want.b, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(depth, W, H, 0), ambs_image_make(NULL, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(want.b, W, H, 0)), AMBS_OK);
     memcpy(out.b, &blur, sizeof blur);
-    CHECK_EQ_INT(ambs_blur_u8((const ambs_blur_plan *)(const void *)out.b, depth, W, H, 0, NULL, 0, tmp, 0, out.b, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8((const ambs_blur_plan *)(const void *)out.b, ambs_image_make(depth, W, H, 0),
+        ambs_image_make(NULL, W, H, 0), ambs_image_make(tmp, W, H, 0), ambs_image_make(out.b, W, H, 0)), AMBS_OK);
     CHECK(memcmp(out.b, want.b, W * H) == 0);
     /* the composite's params and the fused call's desc inside its output */
-    CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, 0, depth, 0, want.b, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(want.b, W, H, 0)), AMBS_OK);
     memcpy(out.b, &cp, sizeof cp);
-    CHECK_EQ_INT(ambs_composite((const ambs_composite_params *)(const void *)out.b, colour, W, H, 0, depth, 0, out.b, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite((const ambs_composite_params *)(const void *)out.b,
+        ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0), ambs_image_make(out.b, W, H, 0)), AMBS_OK);
     CHECK(memcmp(out.b, want.b, W * H * 4) == 0);
     d = shade_desc(depth, colour, want.b, W, H, &plan, &blur, scratch, sizeof scratch);
     CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
@@ -246,7 +278,7 @@ static void test_structs_in_outputs(void)
         s[0].rgba = s[1].rgba = colour;
         s[0].width = s[1].width = 8;
         s[0].height = s[1].height = 8;
-        CHECK_EQ_INT(ambs_draw_sprites(out.b, 0, NULL, 0, W, H, s, 2), AMBS_ERR_OVERLAP);
+        CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(out.b, W, H, 0), ambs_image_make(NULL, W, H, 0), s, 2), AMBS_ERR_OVERLAP);
     }
     free(out.b);
     free(want.b);
@@ -271,42 +303,127 @@ static void test_bad_composite_and_sprites(void)
         CHECK(untouched(out, sizeof out) && untouched(depth, sizeof depth));       \
     } while (0)
     cp.strength = 1.5f;
-    EXPECT_U8(ambs_composite(&cp, rgba, W, H, 0, amb, 0, out, 0), AMBS_ERR_BAD_STRENGTH);
+    EXPECT_U8(ambs_composite(&cp, ambs_image_make(rgba, W, H, 0), ambs_image_make(amb, W, H, 0),
+        ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_STRENGTH);
     cp.strength = NAN;
-    EXPECT_U8(ambs_composite(&cp, rgba, W, H, 0, amb, 0, out, 0), AMBS_ERR_NOT_FINITE);
+    EXPECT_U8(ambs_composite(&cp, ambs_image_make(rgba, W, H, 0), ambs_image_make(amb, W, H, 0),
+        ambs_image_make(out, W, H, 0)), AMBS_ERR_NOT_FINITE);
     cp.strength = 1.0f;
-    EXPECT_U8(ambs_composite(NULL, rgba, W, H, 0, amb, 0, out, 0), AMBS_ERR_NULL_POINTER);
-    EXPECT_U8(ambs_composite(&cp, rgba, W, H, W * 4 - 1, amb, 0, out, 0), AMBS_ERR_BAD_STRIDE);
-    EXPECT_U8(ambs_composite(&cp, rgba, W, H, 0, out + 3, 0, out, 0), AMBS_ERR_OVERLAP);
-    EXPECT_U8(ambs_composite(&cp, out, W, H, 0, amb, 0, out + 4, 0), AMBS_ERR_OVERLAP);
-    EXPECT_U8(ambs_draw_sprites(NULL, 0, NULL, 0, W, H, &s, 1), AMBS_ERR_NULL_POINTER);
-    EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, NULL, 1), AMBS_ERR_NULL_POINTER);
-    EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, &s, -1), AMBS_ERR_BAD_SPRITE);
-    EXPECT_U8(ambs_draw_sprites(out, 0, out + 2, 0, W, H, &s, 1), AMBS_ERR_OVERLAP);
-    EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, 0, H, &s, 1), AMBS_ERR_BAD_SIZE);
+    EXPECT_U8(ambs_composite(NULL, ambs_image_make(rgba, W, H, 0), ambs_image_make(amb, W, H, 0),
+        ambs_image_make(out, W, H, 0)), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_composite(&cp, ambs_image_make(rgba, W, H, W * 4 - 1), ambs_image_make(amb, W, H, 0),
+        ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_STRIDE);
+    EXPECT_U8(ambs_composite(&cp, ambs_image_make(rgba, W, H, 0), ambs_image_make(out + 3, W, H, 0),
+        ambs_image_make(out, W, H, 0)), AMBS_ERR_OVERLAP);
+    EXPECT_U8(ambs_composite(&cp, ambs_image_make(out, W, H, 0), ambs_image_make(amb, W, H, 0),
+        ambs_image_make(out + 4, W, H, 0)), AMBS_ERR_OVERLAP);
+    EXPECT_U8(ambs_draw_sprites(ambs_image_make(NULL, W, H, 0), ambs_image_make(NULL, W, H, 0), &s, 1), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), NULL, 1), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), &s, -1), AMBS_ERR_BAD_SPRITE);
+    EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(out + 2, W, H, 0), &s, 1), AMBS_ERR_OVERLAP);
+    EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, 0, H, 0), ambs_image_make(depth, 0, H, 0), &s, 1), AMBS_ERR_BAD_SIZE);
     {   /* a sprite whose pixels lie in a target it is drawn into */
         ambs_sprite inside = s;
         inside.rgba = out + 4 * W; /* the colour target's second row */
-        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, &inside, 1), AMBS_ERR_OVERLAP);
+        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), &inside,
+            1), AMBS_ERR_OVERLAP);
         inside.rgba = out + 4 * W * H - 1; /* its last byte only */
         inside.width = inside.height = 1;
-        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, &inside, 1), AMBS_ERR_OVERLAP);
+        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), &inside,
+            1), AMBS_ERR_OVERLAP);
         inside.rgba = depth; /* the depth target */
-        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, &inside, 1), AMBS_ERR_OVERLAP);
+        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), &inside,
+            1), AMBS_ERR_OVERLAP);
         inside.rgba = out + 4 * W * (H - 1); /* just past a target of H - 1 rows: fine */
-        CHECK_EQ_INT(ambs_draw_sprites(out, 0, NULL, 0, W, H - 1, &inside, 1), AMBS_OK);
+        CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(out, W, H - 1, 0), ambs_image_make(NULL, W, H - 1, 0),
+            &inside, 1), AMBS_OK);
     }
     {
         ambs_sprite two[2];
         two[0] = s;
         two[1] = s;
         two[1].width = 0; /* a bad sprite after a good one: still nothing drawn */
-        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, two, 2), AMBS_ERR_BAD_SPRITE);
+        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), two, 2), AMBS_ERR_BAD_SPRITE);
         two[1] = s;
         two[1].rgba = NULL;
-        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, two, 2), AMBS_ERR_BAD_SPRITE);
+        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), two, 2), AMBS_ERR_BAD_SPRITE);
         two[1] = s;
         two[1].stride = 7;
-        EXPECT_U8(ambs_draw_sprites(out, 0, depth, 0, W, H, two, 2), AMBS_ERR_BAD_SPRITE);
+        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), two, 2), AMBS_ERR_BAD_SPRITE);
     }
+}
+
+/* Every call's images have one size (a half image AMBS_HALF_SIZE of it):
+   an image one pixel wider or taller than the first is refused with
+   AMBS_ERR_BAD_SIZE and nothing is written; an image without pixels is
+   the pass's own business (draw_sprites skips it, its size from the
+   other). */
+static void test_image_sizes(void)
+{
+    enum { W = 9, H = 5, N = 16 * 8 * 4 };
+    static unsigned char depth[N], rgba[N], amb[N], tmp[N], out[N], sprite[2 * 2 * 4];
+    static float fdepth[N], ftmp[N], fout[N];
+    ambs_ambient_params ap = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan blur;
+    ambs_composite_params cp = ambs_composite_default();
+    ambs_error err;
+    ambs_sprite s;
+    const ambs_image d = ambs_image_make(depth, W, H, 16), c = ambs_image_make(rgba, W, H, 64);
+    const ambs_image none = {NULL, 0, 0, 0};
+    int k, bad = 0;
+    memset(depth, 7, sizeof depth);
+    memset(rgba, 200, sizeof rgba);
+    memset(amb, 128, sizeof amb);
+    memset(sprite, 255, sizeof sprite);
+    memset(&s, 0, sizeof s);
+    s.rgba = sprite;
+    s.width = 2;
+    s.height = 2;
+    s.depth = 99;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+    for (k = 0; k < 2; ++k) { /* one pixel wider, then taller, than the first image */
+        const int w = W + (k == 0), h = H + (k == 1);
+        const ambs_image o8 = ambs_image_make(out, w, h, 16), o32 = ambs_image_make(out, w, h, 64);
+        const ambs_image of = ambs_image_make(fout, w, h, 64), t8 = ambs_image_make(tmp, w, h, 16);
+        const ambs_image hf = ambs_image_make(out, AMBS_HALF_SIZE(W) + (k == 0), AMBS_HALF_SIZE(H) + (k == 1), 16);
+        const ambs_image fd = ambs_image_make(fdepth, W, H, 64), ft = ambs_image_make(ftmp, w, h, 64);
+        ambs_result got[17];
+        int i;
+        memset(out, 0xAB, sizeof out);
+        got[0] = ambs_ambient_u8(&plan, d, o8);
+        got[1] = ambs_ambient_u8_reference(&plan, d, o8);
+        got[2] = ambs_ambient_f32(&plan, fd, of);
+        got[3] = ambs_ambient_f32_reference(&plan, fd, of);
+        got[4] = ambs_blur_u8(&blur, d, none, ambs_image_make(tmp, W, H, 16), o8);
+        got[5] = ambs_blur_u8(&blur, d, none, t8, ambs_image_make(out, W, H, 16));
+        got[6] = ambs_blur_u8_reference(&blur, d, ambs_image_make(amb, w, h, 16), ambs_image_make(tmp, W, H, 16),
+                                        ambs_image_make(out, W, H, 16));
+        got[7] = ambs_blur_u8_h_rows(&blur, d, none, o8, 0, H);
+        got[8] = ambs_blur_f32(&blur, fd, ft, of);
+        got[9] = ambs_composite(&cp, c, ambs_image_make(amb, W, H, 16), o32);
+        got[10] = ambs_composite_reference(&cp, c, ambs_image_make(amb, w, h, 16), ambs_image_make(out, W, H, 64));
+        got[11] = ambs_draw_sprites(o32, d, &s, 1);
+        got[12] = ambs_downsample_u8(d, hf);
+        got[13] = ambs_upsample_u8(hf, d, ambs_image_make(tmp, W, H, 16));
+        got[14] = ambs_upsample_u8(ambs_image_make(amb, AMBS_HALF_SIZE(W), AMBS_HALF_SIZE(H), 16), d, o8);
+        got[15] = ambs_measure_error(o8, fd, &err);
+        got[16] = ambs_ambient_converged(&ap, d, of);
+        for (i = 0; i < 17; ++i)
+            if (got[i] != AMBS_ERR_BAD_SIZE) {
+                printf("  call %d (k %d): %s\n", i, k, ambs_result_string(got[i]));
+                ++bad;
+            }
+        CHECK(untouched(out, sizeof out));
+    }
+    CHECK_EQ_INT(bad, 0);
+    /* the same sizes are fine; draw_sprites with no colour takes the depth's size */
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, d, ambs_image_make(out, W, H, 16)), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(none, d, &s, 1), AMBS_OK);
+    CHECK_EQ_INT(depth[16 + 1], 99);
+    CHECK_EQ_INT(depth[16 * (H - 1)], 7);
+    CHECK_EQ_INT(ambs_draw_sprites(c, none, &s, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(none, none, &s, 1), AMBS_ERR_NULL_POINTER);
 }

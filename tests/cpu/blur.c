@@ -45,12 +45,15 @@ static void test_blur_hand(void)
     CHECK_EQ_INT(plan.radius, 1);
     CHECK_EQ_INT(plan.weight[0], 251);
     CHECK_EQ_INT(plan.weight[1], 65034);
-    CHECK_EQ_INT(ambs_blur_u8(&plan, impulse, 5, 1, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(impulse, 5, 1, 0), ambs_image_make(NULL, 5, 1, 0),
+        ambs_image_make(tmp, 5, 1, 0), ambs_image_make(out, 5, 1, 0)), AMBS_OK);
     CHECK(out[0] == 0 && out[1] == 1 && out[2] == 253 && out[3] == 1 && out[4] == 0);
-    CHECK_EQ_INT(ambs_blur_u8(&plan, edge, 3, 1, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(edge, 3, 1, 0), ambs_image_make(NULL, 3, 1, 0),
+        ambs_image_make(tmp, 3, 1, 0), ambs_image_make(out, 3, 1, 0)), AMBS_OK);
     CHECK_EQ_INT(out[0], 254);
     /* The vertical pass does the same down a column. */
-    CHECK_EQ_INT(ambs_blur_u8(&plan, impulse, 1, 5, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(impulse, 1, 5, 0), ambs_image_make(NULL, 1, 5, 0),
+        ambs_image_make(tmp, 1, 5, 0), ambs_image_make(out, 1, 5, 0)), AMBS_OK);
     CHECK(out[0] == 0 && out[1] == 1 && out[2] == 253 && out[3] == 1 && out[4] == 0);
 }
 
@@ -65,7 +68,8 @@ static void test_blur_constant_and_identity(void)
         memset(src, v, sizeof src);
         bp.sigma = v == 255 ? 21.3f : 5.0f; /* the largest radius: 255 * 65536 sums */
         CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, 0, NULL, 0, tmp, 0, out, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(NULL, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
         for (i = 0; i < W * H; ++i) CHECK_EQ_INT(out[i], v);
     }
     for (i = 0; i < W * H; ++i) src[i] = (unsigned char)hash2((unsigned)i, 3);
@@ -80,13 +84,16 @@ static void test_blur_constant_and_identity(void)
         CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
         CHECK_EQ_INT(plan.weight[plan.radius], 65536);
         memset(tmp, 0xAB, sizeof tmp);
-        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
         CHECK(memcmp(src, out, sizeof src) == 0 && untouched(tmp, sizeof tmp));
         memset(out, 0, sizeof out);
-        CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, W, H, 0, depth, 0, out, 0, 2, 7), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, ambs_image_make(src, W, H, 0),
+            ambs_image_make(depth, W, H, 0), ambs_image_make(out, W, H, 0), 2, 7), AMBS_OK);
         CHECK(memcmp(src + 2 * W, out + 2 * W, 5 * W) == 0 && out[0] == 0 && out[7 * W] == 0);
         memset(wide, 0xAB, sizeof wide);
-        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, src, W, H, 0, depth, 0, wide, 2 * W, 0, H), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, ambs_image_make(src, W, H, 0),
+            ambs_image_make(depth, W, H, 0), ambs_image_make(wide, W, H, 2 * W), 0, H), AMBS_OK);
         for (i = 0; i < H; ++i)
             CHECK(memcmp(wide + 2 * W * i, src + W * i, W) == 0 && untouched(wide + 2 * W * i + W, W));
     }
@@ -106,18 +113,22 @@ static void test_blur_depth_aware(void)
         }
     bp.sigma = 1.0f;
     CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
-    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, plain, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(amb, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(plain, W, H, 0)), AMBS_OK);
     CHECK(plain[5] > 100 && plain[6] < 200); /* the plain blur bleeds across */
     bp.depth_aware = 1;
     CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
     CHECK_EQ_INT(plan.tolerance_levels, 2);
-    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, aware, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(amb, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(aware, W, H, 0)), AMBS_OK);
     CHECK(memcmp(aware, amb, sizeof amb) == 0); /* each side keeps its value */
     /* Within tolerance (2 levels) every tap counts: the plain blur's bytes. */
     for (x = 0; x < W * H; ++x) depth[x] = (unsigned char)(10 + (x % W >= 6) * 2);
-    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, aware, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(amb, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(aware, W, H, 0)), AMBS_OK);
     CHECK(memcmp(aware, plain, sizeof amb) == 0);
-    CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, NULL, 0, tmp, 0, aware, 0),
+    CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(amb, W, H, 0), ambs_image_make(NULL, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(aware, W, H, 0)),
                  AMBS_ERR_NULL_POINTER);
 }
 
@@ -139,8 +150,10 @@ static void test_blur_strides(void)
         bp.sigma = 1.7f;
         bp.depth_aware = aware;
         CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&plan, amb, W, H, 0, depth, 0, tmp, 0, want, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&plan, amb_s, W, H, 17, depth_s, 29, tmp_s, 19, out_s, 23), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(amb, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(want, W, H, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(amb_s, W, H, 17), ambs_image_make(depth_s, W, H, 29),
+            ambs_image_make(tmp_s, W, H, 19), ambs_image_make(out_s, W, H, 23)), AMBS_OK);
         for (y = 0; y < H; ++y)
             for (x = 0; x < W; ++x) CHECK_EQ_INT(out_s[y * 23 + x], want[y * W + x]);
     }
@@ -163,11 +176,14 @@ static void test_blur_ties_round_up(void)
     plan.weight[2] = 16384;
     for (i = 0; i < N; ++i) line[i] = (unsigned char)(i % 2 == 0);
     /* as a row (horizontal pass), then as a column (vertical pass) */
-    CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, line, N, 1, 0, NULL, 0, out, 0, 0, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, ambs_image_make(line, N, 1, 0), ambs_image_make(NULL, N, 1, 0),
+        ambs_image_make(out, N, 1, 0), 0, 1), AMBS_OK);
     for (i = 1; i < N - 1; ++i) CHECK_EQ_INT(out[i], 1);
-    CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, line, 1, N, 0, NULL, 0, out, 0, 0, N), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, ambs_image_make(line, 1, N, 0), ambs_image_make(NULL, 1, N, 0),
+        ambs_image_make(out, 1, N, 0), 0, N), AMBS_OK);
     for (i = 1; i < N - 1; ++i) CHECK_EQ_INT(out[i], 1);
-    CHECK_EQ_INT(ambs_blur_u8_reference(&plan, line, N, 1, 0, NULL, 0, tmp, 0, ref, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8_reference(&plan, ambs_image_make(line, N, 1, 0), ambs_image_make(NULL, N, 1, 0),
+        ambs_image_make(tmp, N, 1, 0), ambs_image_make(ref, N, 1, 0)), AMBS_OK);
     for (i = 1; i < N - 1; ++i) CHECK_EQ_INT(ref[i], 1);
 }
 
@@ -197,12 +213,19 @@ static void test_blur_fast_matches_reference(void)
                 }
                 memset(fast, 7, sizeof fast);
                 memset(ref, 7, sizeof ref);
-                CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, w, h, stride, depth, stride, tmp, stride, ref, stride), AMBS_OK);
-                CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, w, h, stride, depth, stride, tmp, stride, half, h), AMBS_OK);
-                CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, w, h, stride, depth, stride, tmp, stride, 0, half), AMBS_OK);
-                CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, w, h, stride, depth, stride, fast, stride, 0, h), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_reference(&plan, ambs_image_make(src, w, h, stride),
+                    ambs_image_make(depth, w, h, stride), ambs_image_make(tmp, w, h, stride),
+                    ambs_image_make(ref, w, h, stride)), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, ambs_image_make(src, w, h, stride),
+                    ambs_image_make(depth, w, h, stride), ambs_image_make(tmp, w, h, stride), half, h), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, ambs_image_make(src, w, h, stride),
+                    ambs_image_make(depth, w, h, stride), ambs_image_make(tmp, w, h, stride), 0, half), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, ambs_image_make(tmp, w, h, stride),
+                    ambs_image_make(depth, w, h, stride), ambs_image_make(fast, w, h, stride), 0, h), AMBS_OK);
                 bad += memcmp(fast, ref, (size_t)(stride * h)) != 0;
-                CHECK_EQ_INT(ambs_blur_u8(&plan, src, w, h, stride, depth, stride, tmp, stride, fast, stride), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(src, w, h, stride),
+                    ambs_image_make(depth, w, h, stride), ambs_image_make(tmp, w, h, stride),
+                    ambs_image_make(fast, w, h, stride)), AMBS_OK);
                 bad += memcmp(fast, ref, (size_t)(stride * h)) != 0;
             }
     CHECK_EQ_INT(bad, 0);
@@ -257,21 +280,29 @@ static void test_blur_depth_aware_hard(void)
         }
         memset(fast, 7, sizeof fast);
         memset(ref, 9, sizeof ref);
-        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, H, S, depth, S, tmp, S, ref, S), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, S, depth, S, tmp, S, fast, S), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, ambs_image_make(src, W, H, S),
+            ambs_image_make(depth, W, H, S), ambs_image_make(tmp, W, H, S), ambs_image_make(ref, W, H, S)), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(src, W, H, S), ambs_image_make(depth, W, H, S),
+            ambs_image_make(tmp, W, H, S), ambs_image_make(fast, W, H, S)), AMBS_OK);
         for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
         { /* the same plan, plain: the flat exits and the symmetric or caller's weights */
             ambs_blur_plan plain = plan;
             plain.depth_aware = 0;
-            CHECK_EQ_INT(ambs_blur_u8_reference(&plain, src, W, H, S, NULL, 0, tmp, S, ref, S), AMBS_OK);
-            CHECK_EQ_INT(ambs_blur_u8(&plain, src, W, H, S, NULL, 0, tmp, S, fast, S), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8_reference(&plain, ambs_image_make(src, W, H, S),
+                ambs_image_make(NULL, W, H, 0), ambs_image_make(tmp, W, H, S), ambs_image_make(ref, W, H, S)), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8(&plain, ambs_image_make(src, W, H, S), ambs_image_make(NULL, W, H, 0),
+                ambs_image_make(tmp, W, H, S), ambs_image_make(fast, W, H, S)), AMBS_OK);
             for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
-            CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, H, S, depth, S, tmp, S, ref, S), AMBS_OK);
-            CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, W, H, S, depth, S, tmp, S, 0, H), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8_reference(&plan, ambs_image_make(src, W, H, S),
+                ambs_image_make(depth, W, H, S), ambs_image_make(tmp, W, H, S), ambs_image_make(ref, W, H, S)), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, ambs_image_make(src, W, H, S),
+                ambs_image_make(depth, W, H, S), ambs_image_make(tmp, W, H, S), 0, H), AMBS_OK);
         }
         memset(fast, 7, sizeof fast); /* the vertical pass in bands: each starts its runs afresh */
-        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, W, H, S, depth, S, fast, S, 0, 19), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, tmp, W, H, S, depth, S, fast, S, 19, H), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, ambs_image_make(tmp, W, H, S),
+            ambs_image_make(depth, W, H, S), ambs_image_make(fast, W, H, S), 0, 19), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, ambs_image_make(tmp, W, H, S),
+            ambs_image_make(depth, W, H, S), ambs_image_make(fast, W, H, S), 19, H), AMBS_OK);
         for (i = 0; i < S * H; ++i) bad += i % S < W && fast[i] != ref[i];
     }
     CHECK_EQ_INT(bad, 0);
@@ -302,10 +333,13 @@ static void test_blur_kept_division(void)
         plan.weight[1] = 65536 - w0 - w2;
         plan.tolerance_levels = 2;
         for (i = 0; i < W * 2; ++i) src[i] = (unsigned char)(hash2((unsigned)i, (unsigned)trial + 5u) >> 4);
-        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, 2, 0, depth, 0, fast, 0, ref, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, src, W, 2, 0, depth, 0, fast, 0, 0, 2), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, ambs_image_make(src, W, 2, 0),
+            ambs_image_make(depth, W, 2, 0), ambs_image_make(fast, W, 2, 0), ambs_image_make(ref, W, 2, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, ambs_image_make(src, W, 2, 0),
+            ambs_image_make(depth, W, 2, 0), ambs_image_make(fast, W, 2, 0), 0, 2), AMBS_OK);
         /* the reference's horizontal pass alone: its vertical one, the identity here, is not */
-        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, 1, 0, depth, 0, ref + W, 0, ref, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, ambs_image_make(src, W, 1, 0),
+            ambs_image_make(depth, W, 1, 0), ambs_image_make(ref + W, W, 1, 0), ambs_image_make(ref, W, 1, 0)), AMBS_OK);
         for (i = 0; i < W; ++i) bad += fast[i] != ref[i];
     }
     CHECK_EQ_INT(bad, 0);
@@ -333,8 +367,10 @@ static void test_blur_past_the_runs(void)
     for (aware = 0; aware < 2; ++aware) {
         bp.depth_aware = aware;
         CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, src, W, H, 0, depth, 0, tmp, 0, ref, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&plan, src, W, H, 0, depth, 0, tmp, 0, fast, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, ambs_image_make(src, W, H, 0),
+            ambs_image_make(depth, W, H, 0), ambs_image_make(tmp, W, H, 0), ambs_image_make(ref, W, H, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(fast, W, H, 0)), AMBS_OK);
         bad += memcmp(fast, ref, (size_t)W * H) != 0;
     }
     CHECK_EQ_INT(bad, 0);

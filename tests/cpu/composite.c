@@ -18,7 +18,8 @@ static void test_composite_rounding_exhaustive(void)
             p[3] = (unsigned char)(a ^ c);
             amb[a * 256 + c] = (unsigned char)a;
         }
-    CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(rgba, 256, 256, 0), ambs_image_make(amb, 256, 256, 0),
+        ambs_image_make(out, 256, 256, 0)), AMBS_OK);
     for (a = 0; a < 256; ++a)
         for (c = 0; c < 256 * 4; ++c) {
             int i = a * 256 * 4 + c;
@@ -29,14 +30,18 @@ static void test_composite_rounding_exhaustive(void)
     /* strength 0 (a zeroed struct) is refused, not a silent "no shadow";
        a strength that rounds to s = 0 leaves the colour unchanged. */
     cp.strength = 0.0f;
-    CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, out, 0), AMBS_ERR_BAD_STRENGTH);
+    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(rgba, 256, 256, 0), ambs_image_make(amb, 256, 256, 0),
+        ambs_image_make(out, 256, 256, 0)), AMBS_ERR_BAD_STRENGTH);
     cp.strength = 0.001f;
-    CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(rgba, 256, 256, 0), ambs_image_make(amb, 256, 256, 0),
+        ambs_image_make(out, 256, 256, 0)), AMBS_OK);
     CHECK(memcmp(out, rgba, sizeof rgba) == 0);
     /* in place gives the same bytes */
     cp.strength = 1.0f;
-    CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, out, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_composite(&cp, rgba, 256, 256, 0, amb, 0, rgba, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(rgba, 256, 256, 0), ambs_image_make(amb, 256, 256, 0),
+        ambs_image_make(out, 256, 256, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(rgba, 256, 256, 0), ambs_image_make(amb, 256, 256, 0),
+        ambs_image_make(rgba, 256, 256, 0)), AMBS_OK);
     CHECK(memcmp(out, rgba, sizeof rgba) == 0);
 }
 
@@ -51,17 +56,20 @@ static void test_composite_strength_tint(void)
     cp.tint[0] = 255;
     cp.tint[1] = 128;
     cp.tint[2] = 0;
-    CHECK_EQ_INT(ambs_composite(&cp, rgba, 1, 1, 0, amb, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(rgba, 1, 1, 0), ambs_image_make(amb, 1, 1, 0),
+        ambs_image_make(out, 1, 1, 0)), AMBS_OK);
     CHECK(out[0] == 200 && out[1] == 150 && out[2] == 100 && out[3] == 77);
     amb[0] = 255; /* no shadow: colour unchanged whatever the tint */
-    CHECK_EQ_INT(ambs_composite(&cp, rgba, 1, 1, 0, amb, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(rgba, 1, 1, 0), ambs_image_make(amb, 1, 1, 0),
+        ambs_image_make(out, 1, 1, 0)), AMBS_OK);
     CHECK(memcmp(out, rgba, 4) == 0);
 }
 
 /* The composite against the header's per-pixel formula written out here
    for every ambient byte, several colours, strengths and tints, both blend
    modes ("over": what out held, behind, by the colour's alpha), at a width
-   of whole vector blocks and one with a scalar tail. */
+   of whole vector blocks and one with a scalar tail; the fast path and the
+   reference (ambs_composite_reference, no kernel) alike. */
 static void test_composite_formula(void)
 {
     static const float strengths[] = {0.001f, 0.2f, 0.5f, 0.77f, 1.0f};
@@ -69,7 +77,7 @@ static void test_composite_formula(void)
     static const int widths[] = {256, 253};
     unsigned char rgba[256 * 4], amb[256], out[256 * 4], behind[256 * 4];
     size_t s, t, wi;
-    int a, c, over, bad = 0;
+    int a, c, over, ref, bad = 0;
     for (a = 0; a < 256; ++a) {
         amb[a] = (unsigned char)a;
         for (c = 0; c < 4; ++c) {
@@ -79,6 +87,7 @@ static void test_composite_formula(void)
     }
     rgba[4 * 7 + 3] = 0; /* the alpha extremes */
     rgba[4 * 8 + 3] = 255;
+    for (ref = 0; ref < 2; ++ref)
     for (over = 0; over < 2; ++over)
         for (wi = 0; wi < sizeof widths / sizeof widths[0]; ++wi)
             for (s = 0; s < sizeof strengths / sizeof strengths[0]; ++s)
@@ -89,7 +98,10 @@ static void test_composite_formula(void)
                     cp.blend = over ? AMBS_BLEND_OVER : AMBS_BLEND_REPLACE;
                     memcpy(cp.tint, tints[t], 3);
                     memcpy(out, behind, sizeof out);
-                    CHECK_EQ_INT(ambs_composite(&cp, rgba, w, 1, 0, amb, 0, out, 0), AMBS_OK);
+                    ambs_image c_img = ambs_image_make(rgba, w, 1, 0), a_img = ambs_image_make(amb, w, 1, 0);
+                    ambs_image o_img = ambs_image_make(out, w, 1, 0);
+                    CHECK_EQ_INT(ref ? ambs_composite_reference(&cp, c_img, a_img, o_img)
+                                     : ambs_composite(&cp, c_img, a_img, o_img), AMBS_OK);
                     for (a = 0; a < w; ++a) {
                         int ae = 255 - ((255 - a) * sq + 127) / 255, alpha = rgba[4 * a + 3];
                         for (c = 0; c < 3; ++c) {

@@ -19,23 +19,23 @@ static void test_threshold_on_a_level(void)
     one_right_params(&p);
     p.threshold = 0.0f;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, flat0, 2, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(flat0, 2, 1, 0), ambs_image_make(out, 2, 1, 0)), AMBS_OK);
     CHECK_EQ_INT(out[0], 255);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, one, 2, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(one, 2, 1, 0), ambs_image_make(out, 2, 1, 0)), AMBS_OK);
     CHECK_EQ_INT(out[0], 236); /* 255 - (20.4 - 1) = 235.6 -> 236 */
     p.threshold = 0.2f;
     p.cutoff = 0.3f; /* 76.5 levels */
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, l51, 2, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(l51, 2, 1, 0), ambs_image_make(out, 2, 1, 0)), AMBS_OK);
     CHECK_EQ_INT(out[0], 255);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, l52, 2, 1, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(l52, 2, 1, 0), ambs_image_make(out, 2, 1, 0)), AMBS_OK);
     CHECK_EQ_INT(out[0], 231); /* 255 - (76.5 - 52) = 230.5 -> 231 (cutoff_q 19584 - 13312) */
     fd[0] = 0.0f;
     fd[1] = 51.0f / 255.0f;
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, fd, 2, 1, 0, fo, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(fd, 2, 1, 0), ambs_image_make(fo, 2, 1, 0)), AMBS_OK);
     CHECK(fo[0] == 1.0f);
     fd[1] = 52.0f / 255.0f;
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, fd, 2, 1, 0, fo, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(fd, 2, 1, 0), ambs_image_make(fo, 2, 1, 0)), AMBS_OK);
     CHECK(fo[0] < 1.0f);
 }
 
@@ -56,13 +56,14 @@ static void test_flat_and_thin_images(void)
         unsigned char d[63 * 41], out[63 * 41], tmp[63 * 41], b[63 * 41];
         /* flat depth casts nothing, at any level */
         memset(d, 137, sizeof d);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, d, w, h, 0, out, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, w, h, 0), ambs_image_make(out, w, h, 0)), AMBS_OK);
         for (i = 0; i < w * h; ++i) CHECK_EQ_INT(out[i], 255);
         /* a thin image with layers: the blur stays within the input's range
            and the 1-pixel cases clamp every tap to the one pixel */
         layered_depth(d, w, h, (unsigned)k);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, d, w, h, 0, out, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&blur, out, w, h, 0, d, 0, tmp, 0, b, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, w, h, 0), ambs_image_make(out, w, h, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(out, w, h, 0), ambs_image_make(d, w, h, 0),
+            ambs_image_make(tmp, w, h, 0), ambs_image_make(b, w, h, 0)), AMBS_OK);
         if (w * h == 1) {
             CHECK_EQ_INT(out[0], 255);
             CHECK_EQ_INT(b[0], 255);
@@ -85,7 +86,7 @@ static void test_huge_and_tiny_params(void)
     p.offset_x = AMBS_MAX_SHIFT;
     p.offset_y = AMBS_MAX_SHIFT;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, d, 4, 3, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, 4, 3, 0), ambs_image_make(out, 4, 3, 0)), AMBS_OK);
     /* one tap of 1 weighs 16 seed samples: 65280 - 16 (5222 - 2560) = 22688 -> 89 */
     for (i = 0; i < 12; ++i) CHECK_EQ_INT(out[i], i == 11 ? 255 : 89);
     p.offset_x = -AMBS_MAX_SHIFT;
@@ -97,14 +98,14 @@ static void test_huge_and_tiny_params(void)
     p.cutoff = 1e-30f;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
     CHECK(plan.level_max < plan.level_min);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, d, 4, 3, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, 4, 3, 0), ambs_image_make(out, 4, 3, 0)), AMBS_OK);
     for (i = 0; i < 12; ++i) CHECK_EQ_INT(out[i], 255);
     /* ... and denormal depths and thresholds stay defined in float */
     p.threshold = 1e-40f;
     p.cutoff = 1.0f;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
     for (i = 0; i < 12; ++i) fd[i] = (float)i * 1e-39f;
-    CHECK_EQ_INT(ambs_ambient_f32(&plan, fd, 4, 3, 0, fo, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(fd, 4, 3, 0), ambs_image_make(fo, 4, 3, 0)), AMBS_OK);
     for (i = 0; i < 12; ++i) CHECK(fo[i] == fo[i] && fo[i] >= 0.0f && fo[i] <= 1.0f);
     /* the largest cutoff: every nearer level casts */
     p.threshold = 0.0f;
@@ -127,9 +128,11 @@ static void test_determinism(void)
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan2, &p), AMBS_OK);
     CHECK(memcmp(&plan1, &plan2, sizeof plan1) == 0);
     CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan1, d, W, H, 0, a1, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_blur_u8(&blur, a1, W, H, 0, d, 0, t, 0, b1, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan2, d, W, H, 0, a2, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_blur_u8(&blur, a2, W, H, 0, d, 0, t, 0, b2, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan1, ambs_image_make(d, W, H, 0), ambs_image_make(a1, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(a1, W, H, 0), ambs_image_make(d, W, H, 0),
+        ambs_image_make(t, W, H, 0), ambs_image_make(b1, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan2, ambs_image_make(d, W, H, 0), ambs_image_make(a2, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(a2, W, H, 0), ambs_image_make(d, W, H, 0),
+        ambs_image_make(t, W, H, 0), ambs_image_make(b2, W, H, 0)), AMBS_OK);
     CHECK(memcmp(a1, a2, sizeof a1) == 0 && memcmp(b1, b2, sizeof b1) == 0);
 }

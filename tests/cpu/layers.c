@@ -42,8 +42,9 @@ static void test_levels_halo_free(void)
         ap.spread_x = ap.spread_y = 4.0f;
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
         CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, out, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(raw, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
         for (i = 0; i < W * H; ++i) {
             halo += depth[i] == 48 && out[i] < 255;
             shaded += depth[i] < 48 && out[i] < 255;
@@ -93,17 +94,21 @@ static void test_layer_table_is_the_seed_look(void)
             lplan.pattern_x = splan.pattern_x = 3;
             lplan.pattern_y = splan.pattern_y = 6;
             layer_table_maps(map, numbers, W, H, tables[t].layers, tables[t].count, (unsigned)(t * 4 + v));
-            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&splan, numbers, W, H, 0, want, 0, 0, H), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&lplan, map, W, H, 0, got, 0, 0, H), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&splan, ambs_image_make(numbers, W, H, 0),
+                ambs_image_make(want, W, H, 0), 0, H), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&lplan, ambs_image_make(map, W, H, 0),
+                ambs_image_make(got, W, H, 0), 0, H), AMBS_OK);
             CHECK(memcmp(got, want, sizeof want) == 0);
             memset(got, 0, sizeof got);
-            CHECK_EQ_INT(ambs_ambient_u8(&lplan, map, W, H, 0, got, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&lplan, ambs_image_make(map, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
             CHECK(memcmp(got, want, sizeof want) == 0);
             for (y = 0; y < H; ++y) /* strided, rows split */
                 for (x = 0; x < W; ++x) map[(size_t)y * S + (size_t)x] = tables[t].layers[numbers[y * W + x] / 4];
             memset(got, 0xAB, sizeof got);
-            CHECK_EQ_INT(ambs_ambient_u8_rows(&lplan, map, W, H, S, got, S, 0, 13), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_u8_rows(&lplan, map, W, H, S, got, S, 13, H), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_rows(&lplan, ambs_image_make(map, W, H, S),
+                ambs_image_make(got, W, H, S), 0, 13), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_rows(&lplan, ambs_image_make(map, W, H, S),
+                ambs_image_make(got, W, H, S), 13, H), AMBS_OK);
             for (y = 0; y < H; ++y) CHECK(memcmp(got + (size_t)y * S, want + (size_t)y * W, W) == 0);
             layer_table_maps(map, numbers, W, H, tables[t].layers, tables[t].count, (unsigned)(t * 4 + v));
             /* the fused call: the layered frame is the seed frame of the numbers */
@@ -111,9 +116,13 @@ static void test_layer_table_is_the_seed_look(void)
             {
                 ambs_shade_desc d = shade_desc(map, colour, a, W, H, &lplan, &blur, scratch, sizeof scratch);
                 CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
-                CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&splan, numbers, W, H, 0, raw, 0, 0, H), AMBS_OK);
-                CHECK_EQ_INT(ambs_blur_u8_reference(&blur, raw, W, H, 0, numbers, 0, tmp, 0, blurred, 0), AMBS_OK);
-                CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, 0, blurred, 0, b, 0), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&splan, ambs_image_make(numbers, W, H, 0),
+                    ambs_image_make(raw, W, H, 0), 0, H), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_reference(&blur, ambs_image_make(raw, W, H, 0),
+                    ambs_image_make(numbers, W, H, 0), ambs_image_make(tmp, W, H, 0),
+                    ambs_image_make(blurred, W, H, 0)), AMBS_OK);
+                CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(colour, W, H, 0),
+                    ambs_image_make(blurred, W, H, 0), ambs_image_make(b, W, H, 0)), AMBS_OK);
                 CHECK(memcmp(a, b, sizeof a) == 0);
             }
             /* float: the same depths as floats give the same floats */
@@ -121,12 +130,16 @@ static void test_layer_table_is_the_seed_look(void)
                 fmap[i] = (float)map[i] / 255.0f;
                 fnum[i] = (float)numbers[i] / 255.0f;
             }
-            CHECK_EQ_INT(ambs_ambient_f32_reference_rows(&splan, fnum, W, H, 0, fwant, 0, 0, H), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_f32(&lplan, fmap, W, H, 0, fgot, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_f32_reference_rows(&splan, ambs_image_make(fnum, W, H, 0),
+                ambs_image_make(fwant, W, H, 0), 0, H), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_f32(&lplan, ambs_image_make(fmap, W, H, 0),
+                ambs_image_make(fgot, W, H, 0)), AMBS_OK);
             CHECK(memcmp(fgot, fwant, sizeof fwant) == 0);
             if (v < 3) { /* the converged reference too */
-                CHECK_EQ_INT(ambs_ambient_converged(&sp, numbers, W, H, 0, cwant, 0), AMBS_OK);
-                CHECK_EQ_INT(ambs_ambient_converged(&lp, map, W, H, 0, cgot, 0), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_converged(&sp, ambs_image_make(numbers, W, H, 0),
+                    ambs_image_make(cwant, W, H, 0)), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_converged(&lp, ambs_image_make(map, W, H, 0),
+                    ambs_image_make(cgot, W, H, 0)), AMBS_OK);
                 CHECK(memcmp(cgot, cwant, sizeof cwant) == 0);
             }
         }
@@ -152,8 +165,9 @@ static void test_layer_table_tiles(void)
         p.layer_count = 4;
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
         plan.pattern_x = spread;
-        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, map, W, H, 0, want, 0, 0, H), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, map, W, H, 0, got, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, ambs_image_make(map, W, H, 0),
+            ambs_image_make(want, W, H, 0), 0, H), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(map, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
         CHECK(memcmp(got, want, sizeof want) == 0);
     }
 }
@@ -205,14 +219,14 @@ static void test_depth_layers(void)
     static const unsigned char map[2 * 6] = {110, 10, 60, 10, 60, 110, 9, 9, 9, 9, 9, 9};
     unsigned char levels[256];
     int count = -1, spacing = -1;
-    CHECK_EQ_INT(ambs_depth_layers(map, 3, 1, 0, levels, &count, &spacing), AMBS_OK);
+    CHECK_EQ_INT(ambs_depth_layers(ambs_image_make(map, 3, 1, 0), levels, &count, &spacing), AMBS_OK);
     CHECK(count == 3 && levels[0] == 10 && levels[1] == 60 && levels[2] == 110 && spacing == 50);
-    CHECK_EQ_INT(ambs_depth_layers(map + 3, 3, 2, 6, levels, &count, &spacing), AMBS_OK); /* 10 60 110 / 9 9 9 */
+    CHECK_EQ_INT(ambs_depth_layers(ambs_image_make(map + 3, 3, 2, 6), levels, &count, &spacing), AMBS_OK); /* 10 60 110 / 9 9 9 */
     CHECK(count == 4 && levels[0] == 9 && levels[1] == 10 && spacing == 0); /* 9, 10, 60, 110: uneven */
-    CHECK_EQ_INT(ambs_depth_layers(map + 6, 6, 1, 0, levels, &count, NULL), AMBS_OK);
+    CHECK_EQ_INT(ambs_depth_layers(ambs_image_make(map + 6, 6, 1, 0), levels, &count, NULL), AMBS_OK);
     CHECK(count == 1 && levels[0] == 9);
-    CHECK_EQ_INT(ambs_depth_layers(map, 6, 2, 0, levels, NULL, &spacing), AMBS_ERR_NULL_POINTER);
-    CHECK_EQ_INT(ambs_depth_layers(map, 6, 2, 5, levels, &count, &spacing), AMBS_ERR_BAD_STRIDE);
+    CHECK_EQ_INT(ambs_depth_layers(ambs_image_make(map, 6, 2, 0), levels, NULL, &spacing), AMBS_ERR_NULL_POINTER);
+    CHECK_EQ_INT(ambs_depth_layers(ambs_image_make(map, 6, 2, 5), levels, &count, &spacing), AMBS_ERR_BAD_STRIDE);
 }
 
 static void test_bad_layer_tables(void)
@@ -241,14 +255,15 @@ static void test_bad_layer_tables(void)
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
     broken = plan;
     broken.level_of[60] = 9; /* a table edited by hand */
-    CHECK_EQ_INT(ambs_ambient_u8(&broken, depth, 8, 4, 0, out, 0), AMBS_ERR_BAD_PLAN);
+    CHECK_EQ_INT(ambs_ambient_u8(&broken, ambs_image_make(depth, 8, 4, 0), ambs_image_make(out, 8, 4, 0)), AMBS_ERR_BAD_PLAN);
     broken = plan;
     broken.layers[1] = 0;
-    CHECK_EQ_INT(ambs_ambient_u8(&broken, depth, 8, 4, 0, out, 0), AMBS_ERR_BAD_LAYERS);
+    CHECK_EQ_INT(ambs_ambient_u8(&broken, ambs_image_make(depth, 8, 4, 0), ambs_image_make(out, 8, 4, 0)), AMBS_ERR_BAD_LAYERS);
     broken = plan;
     broken.layer_spacing = 8;
-    CHECK_EQ_INT(ambs_ambient_f32_reference_rows(&broken, (const float *)(const void *)depth, 2, 4, 0,
-                                                 (float *)(void *)out, 0, 0, 4), AMBS_ERR_BAD_LAYERS);
+    CHECK_EQ_INT(ambs_ambient_f32_reference_rows(&broken,
+        ambs_image_make((const float *)(const void *)depth, 2, 4, 0),
+        ambs_image_make((float *)(void *)out, 2, 4, 0), 0, 4), AMBS_ERR_BAD_LAYERS);
 }
 
 /* ---- layer spacing ------------------------------------------------------------- */
@@ -288,9 +303,11 @@ static void test_layer_spacing_matches_seed_scale(void)
             CHECK_EQ_INT(ambs_ambient_plan_init(&seed_plan, &p), AMBS_OK);
             p.layer_spacing = s;
             CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_u8(&seed_plan, seed_d, W, H, 0, want, 0), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, got, 0), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, W, H, 0, ref, 0, 0, H), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&seed_plan, ambs_image_make(seed_d, W, H, 0),
+                ambs_image_make(want, W, H, 0)), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, ambs_image_make(d, W, H, 0),
+                ambs_image_make(ref, W, H, 0), 0, H), AMBS_OK);
             CHECK(memcmp(want, got, sizeof got) == 0);
             CHECK(memcmp(want, ref, sizeof ref) == 0);
             /* float depth: the same within float rounding (no gap sits near
@@ -299,8 +316,10 @@ static void test_layer_spacing_matches_seed_scale(void)
                 seed_f[i] = seed_d[i] / 255.0f;
                 df[i] = d[i] / 255.0f;
             }
-            CHECK_EQ_INT(ambs_ambient_f32(&seed_plan, seed_f, W, H, 0, want_f, 0), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_f32(&plan, df, W, H, 0, got_f, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_f32(&seed_plan, ambs_image_make(seed_f, W, H, 0),
+                ambs_image_make(want_f, W, H, 0)), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(df, W, H, 0),
+                ambs_image_make(got_f, W, H, 0)), AMBS_OK);
             for (i = 0; i < W * H; ++i)
                 if (fabsf(want_f[i] - got_f[i]) > max_f) max_f = fabsf(want_f[i] - got_f[i]);
             CHECK(max_f < 1e-4f);
@@ -328,7 +347,8 @@ static void test_layer_spacing_hand(void)
     CHECK_EQ_INT(plan.level_max, 255); /* 0.08 * 255 * 16 = 326.4, clamped */
     /* each pixel alone: a 2x1 image so the sample is the right neighbour */
     for (x = 0; x < 8; x += 2) {
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, depth + x, 2, 1, 0, out + x, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth + x, 2, 1, 0),
+            ambs_image_make(out + x, 2, 1, 0)), AMBS_OK);
         CHECK_EQ_INT(out[x], want[x]);
     }
     /* layer_spacing 0 is the seed's 4 */
@@ -358,7 +378,8 @@ static void test_layer_spacing_double(void)
         p.spread_x = p.spread_y = 3.0f + (float)(trial % 5);
         for (i = 0; i < W * H; ++i) d[i] = (unsigned char)(hash2((unsigned)i / 3, r) % 256);
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, W, H, 0, out, 0, 0, H), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, ambs_image_make(d, W, H, 0),
+            ambs_image_make(out, W, H, 0), 0, H), AMBS_OK);
         for (y = 0; y < H; ++y)
             for (x = 0; x < W; ++x) {
                 double n = 0, lsum = 0, t = (double)p.threshold * 255.0, c = (double)p.cutoff * 255.0, a;
@@ -388,11 +409,11 @@ static void test_layer_spacing_natural_depths(void)
         for (x = 0; x < W; ++x)
             d[y * W + x] = (unsigned char)(x > 80 && y > 20 ? 255 : x > 50 && y > 40 ? 128 : x > 20 && y > 10 ? 64 : 0);
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
     for (x = 0; x < W * H; ++x) shaded_seed += out[x] < 255;
     p.layer_spacing = 64;
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-    CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
     for (x = 0; x < W * H; ++x) shaded += out[x] < 255;
     CHECK_EQ_INT(shaded_seed, 0);
     CHECK(shaded > 100);
@@ -446,11 +467,14 @@ static void test_fast_path_adversarial(void)
                                   : (int)(r % 256);
                             d[y * stride + x] = (unsigned char)(v < 0 ? 0 : v > 255 ? 255 : v);
                         }
-                    CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, w, h, stride, ref, stride, 0, h), AMBS_OK);
+                    CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, ambs_image_make(d, w, h, stride),
+                        ambs_image_make(ref, w, h, stride), 0, h), AMBS_OK);
                     for (split = 0; split <= h; split += h > 8 ? h / 4 : 1) {
                         memset(fast, 9, sizeof fast);
-                        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, d, w, h, stride, fast, stride, 0, split), AMBS_OK);
-                        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, d, w, h, stride, fast, stride, split, h), AMBS_OK);
+                        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, ambs_image_make(d, w, h, stride),
+                            ambs_image_make(fast, w, h, stride), 0, split), AMBS_OK);
+                        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, ambs_image_make(d, w, h, stride),
+                            ambs_image_make(fast, w, h, stride), split, h), AMBS_OK);
                         for (y = 0; y < h; ++y) bad += memcmp(fast + y * stride, ref + y * stride, (size_t)w) != 0;
                     }
                     { /* the blur of these maps: mostly 255 with shaded spots, flat blocks and not */
@@ -459,8 +483,12 @@ static void test_fast_path_adversarial(void)
                         ambs_blur_plan blur;
                         bp.sigma = set == 2 ? 5.0f : 2.0f;
                         CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
-                        CHECK_EQ_INT(ambs_blur_u8(&blur, ref, w, h, stride, NULL, 0, t1, 0, b1, 0), AMBS_OK);
-                        CHECK_EQ_INT(ambs_blur_u8_reference(&blur, ref, w, h, stride, NULL, 0, t2, 0, b2, 0), AMBS_OK);
+                        CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(ref, w, h, stride),
+                            ambs_image_make(NULL, w, h, 0), ambs_image_make(t1, w, h, 0),
+                            ambs_image_make(b1, w, h, 0)), AMBS_OK);
+                        CHECK_EQ_INT(ambs_blur_u8_reference(&blur, ambs_image_make(ref, w, h, stride),
+                            ambs_image_make(NULL, w, h, 0), ambs_image_make(t2, w, h, 0),
+                            ambs_image_make(b2, w, h, 0)), AMBS_OK);
                         bad += memcmp(b1, b2, (size_t)w * (size_t)h) != 0;
                     }
                 }

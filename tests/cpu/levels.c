@@ -36,7 +36,8 @@ static void test_sample_sets(void)
            samples is 16 (5222 - 2560) > 65280 - ... -> 89 (as the seed's 16) */
         plan = one_offset_plan(n, 1.0f, 0.0f);
         if (n >= 16) {
-            CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, 2, 1, 0, out, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, 2, 1, 0),
+                ambs_image_make(out, 2, 1, 0)), AMBS_OK);
             CHECK_EQ_INT(out[0], 89);
         }
     }
@@ -66,8 +67,10 @@ static void test_tap_count_finishes(void)
                 p.layer_spacing = spacings[s];
                 p.cutoff = kind ? 0.5f : 0.08f;
                 CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-                CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, fast, 0), AMBS_OK);
-                CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, W, H, 0, ref, 0, 0, H), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, W, H, 0),
+                    ambs_image_make(fast, W, H, 0)), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, ambs_image_make(d, W, H, 0),
+                    ambs_image_make(ref, W, H, 0), 0, H), AMBS_OK);
                 bad += memcmp(fast, ref, sizeof fast) != 0;
             }
     CHECK_EQ_INT(bad, 0);
@@ -94,8 +97,9 @@ static void test_interleave_is_subsets(void)
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
         plan.pattern_x = origins[o][0];
         plan.pattern_y = origins[o][1];
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, all, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, d, W, H, 0, ref, 0, 0, H), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, W, H, 0), ambs_image_make(all, W, H, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, ambs_image_make(d, W, H, 0),
+            ambs_image_make(ref, W, H, 0), 0, H), AMBS_OK);
         CHECK(memcmp(all, ref, sizeof all) == 0);
         for (k = 0; k < 4; ++k) {
             ambs_ambient_params q = p;
@@ -106,7 +110,7 @@ static void test_interleave_is_subsets(void)
             q.samples = sub;
             q.interleave = 0;
             CHECK_EQ_INT(ambs_ambient_plan_init(&sp, &q), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_u8(&sp, d, W, H, 0, one, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&sp, ambs_image_make(d, W, H, 0), ambs_image_make(one, W, H, 0)), AMBS_OK);
             for (y = 0; y < H; ++y)
                 for (x = 0; x < W; ++x)
                     if ((((x + origins[o][0]) & 1) + 2 * ((y + origins[o][1]) & 1)) == k)
@@ -136,12 +140,12 @@ static void test_shimmer_is_zero(void)
                 p.interleave = variant == 2;
             }
             CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-            CHECK_EQ_INT(ambs_ambient_u8(&plan, d, W, H, 0, a, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(d, W, H, 0), ambs_image_make(a, W, H, 0)), AMBS_OK);
             for (y = 0; y < H; ++y) /* the world moved by (-ox, -oy) on screen */
                 for (x = 0; x < W; ++x) moved[y * W + x] = d[(y + oy) % H * W + (x + ox) % W];
             plan.pattern_x += ox; /* the camera's scroll */
             plan.pattern_y += oy;
-            CHECK_EQ_INT(ambs_ambient_u8(&plan, moved, W, H, 0, b, 0), AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(moved, W, H, 0), ambs_image_make(b, W, H, 0)), AMBS_OK);
             for (y = M; y < H - M; ++y)
                 for (x = M; x < W - M; ++x) bad += b[y * W + x] != a[(y + oy) * W + x + ox];
         }
@@ -164,15 +168,19 @@ static void test_half_resolution(void)
         ambs_ambient_plan plan;
         if (!d || !half || !ha || !up || !up2) return;
         layered_depth(d, w, h, (unsigned)k);
-        CHECK_EQ_INT(ambs_downsample_u8(d, w, h, 0, half, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_downsample_u8(ambs_image_make(d, w, h, 0),
+            ambs_image_make(half, AMBS_HALF_SIZE(w), AMBS_HALF_SIZE(h), 0)), AMBS_OK);
         for (y = 0; y < hh; ++y)
             for (x = 0; x < hw; ++x) bad += half[y * hw + x] != d[2 * y * w + 2 * x];
         p.half_resolution = 1;
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, half, hw, hh, 0, ha, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_upsample_u8(ha, 0, d, w, h, 0, up, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_upsample_u8_rows(ha, 0, d, w, h, 0, up2, 0, 0, h / 2), AMBS_OK);
-        CHECK_EQ_INT(ambs_upsample_u8_rows(ha, 0, d, w, h, 0, up2, 0, h / 2, h), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(half, hw, hh, 0), ambs_image_make(ha, hw, hh, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_upsample_u8(ambs_image_make(ha, AMBS_HALF_SIZE(w), AMBS_HALF_SIZE(h), 0),
+            ambs_image_make(d, w, h, 0), ambs_image_make(up, w, h, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_upsample_u8_rows(ambs_image_make(ha, AMBS_HALF_SIZE(w), AMBS_HALF_SIZE(h), 0),
+            ambs_image_make(d, w, h, 0), ambs_image_make(up2, w, h, 0), 0, h / 2), AMBS_OK);
+        CHECK_EQ_INT(ambs_upsample_u8_rows(ambs_image_make(ha, AMBS_HALF_SIZE(w), AMBS_HALF_SIZE(h), 0),
+            ambs_image_make(d, w, h, 0), ambs_image_make(up2, w, h, 0), h / 2, h), AMBS_OK);
         CHECK(memcmp(up, up2, n) == 0);
         for (y = 0; y < h; ++y)
             for (x = 0; x < w; ++x) {
@@ -192,7 +200,8 @@ static void test_half_resolution(void)
         CHECK_EQ_INT(bad, 0);
         /* the plan's offsets are the full plan's geometry halved */
         CHECK_EQ_INT(plan.dx[0], (int)floor(0.4 + 0.5 * 5.6 * ambs_seed_samples()[0] + 0.5));
-        CHECK_EQ_INT(ambs_upsample_u8(ha, 0, d, w, h, 0, (unsigned char *)d, 0), AMBS_ERR_OVERLAP);
+        CHECK_EQ_INT(ambs_upsample_u8(ambs_image_make(ha, AMBS_HALF_SIZE(w), AMBS_HALF_SIZE(h), 0),
+            ambs_image_make(d, w, h, 0), ambs_image_make((unsigned char *)d, w, h, 0)), AMBS_ERR_OVERLAP);
         free(d);
         free(half);
         free(ha);
@@ -217,11 +226,11 @@ static void test_converged_reference(void)
     p.spread_y = 3.0f;
     p.offset_x = p.offset_y = 0.0f;
     memset(d, 77, sizeof d);
-    CHECK_EQ_INT(ambs_ambient_converged(&p, d, W, H, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_converged(&p, ambs_image_make(d, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
     for (x = 0; x < W * H; ++x) CHECK(out[x] == 255.0f);
     for (y = 0; y < H; ++y)
         for (x = 0; x < W; ++x) d[y * W + x] = (unsigned char)(x >= EDGE ? 110 : 100);
-    CHECK_EQ_INT(ambs_ambient_converged(&p, d, W, H, 0, out, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_converged(&p, ambs_image_make(d, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
     for (y = 0; y < H; ++y)
         for (x = 0; x < W; ++x) {
             int m = EDGE - x;
@@ -238,11 +247,11 @@ static void test_converged_reference(void)
         ambs_ambient_params q = p;
         ambs_quality_apply(AMBS_QUALITY_ULTRA, &q, NULL);
         q.half_resolution = 1;
-        CHECK_EQ_INT(ambs_ambient_converged(&q, d, W, H, 0, again, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_converged(&q, ambs_image_make(d, W, H, 0), ambs_image_make(again, W, H, 0)), AMBS_OK);
         CHECK(memcmp(again, out, sizeof again) == 0);
     }
     p.spread_x = 300.0f;
-    CHECK_EQ_INT(ambs_ambient_converged(&p, d, W, H, 0, out, 0), AMBS_ERR_BAD_SPREAD);
+    CHECK_EQ_INT(ambs_ambient_converged(&p, ambs_image_make(d, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_ERR_BAD_SPREAD);
 }
 
 /* The error measure by hand, the float blur against the 8-bit one, the
@@ -260,30 +269,33 @@ static void test_error_blur_levels(void)
     ambs_ambient_params ap = ambs_ambient_default(), seed = ambs_ambient_default();
     ambs_ambient_plan p1, p2;
     int i, q;
-    CHECK_EQ_INT(ambs_measure_error(map, 0, ref, 0, 4, 1, &e), AMBS_OK);
+    CHECK_EQ_INT(ambs_measure_error(ambs_image_make(map, 4, 1, 0), ambs_image_make(ref, 4, 1, 0), &e), AMBS_OK);
     CHECK(e.max_abs == 2.5 && e.mean_abs == 3.5 / 4 && e.shaded_pixels == 3 && fabs(e.shaded_mean_abs - 3.5 / 3) < 1e-12);
     CHECK(fabs(e.psnr_db - 10.0 * log10(255.0 * 255.0 * 4 / (2.5 * 2.5 + 1.0))) < 1e-9);
-    CHECK_EQ_INT(ambs_measure_error(map, 0, ref, 0, 1, 1, &e), AMBS_OK);
+    CHECK_EQ_INT(ambs_measure_error(ambs_image_make(map, 1, 1, 0), ambs_image_make(ref, 1, 1, 0), &e), AMBS_OK);
     CHECK(e.psnr_db == 999.0 && e.shaded_pixels == 0);
     {   /* a NaN reference pixel, first or later, is never lost */
         float nan_ref[4];
         for (i = 0; i < 4; ++i) {
             memcpy(nan_ref, ref, sizeof nan_ref);
             nan_ref[i] = NAN;
-            CHECK_EQ_INT(ambs_measure_error(map, 0, nan_ref, 0, 4, 1, &e), AMBS_OK);
+            CHECK_EQ_INT(ambs_measure_error(ambs_image_make(map, 4, 1, 0), ambs_image_make(nan_ref, 4, 1, 0),
+                &e), AMBS_OK);
             CHECK(e.max_abs != e.max_abs && e.mean_abs != e.mean_abs && e.psnr_db != e.psnr_db &&
                   e.shaded_mean_abs != e.shaded_mean_abs);
         }
         nan_ref[0] = NAN;
-        CHECK_EQ_INT(ambs_measure_error(map, 0, nan_ref, 0, 1, 1, &e), AMBS_OK); /* the one pixel */
+        CHECK_EQ_INT(ambs_measure_error(ambs_image_make(map, 1, 1, 0), ambs_image_make(nan_ref, 1, 1, 0), &e), AMBS_OK); /* the one pixel */
         CHECK(e.max_abs != e.max_abs && e.psnr_db != e.psnr_db && e.shaded_pixels == 1);
     }
     for (i = 0; i < W * H; ++i) fs[i] = src[i] = (unsigned char)hash2((unsigned)i, 3u);
     for (q = 0; q < 2; ++q) {
         bp.shape = q ? AMBS_BLUR_BOX : AMBS_BLUR_GAUSSIAN;
         CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&blur, src, W, H, 0, NULL, 0, tmp, 0, dst, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_f32(&blur, fs, W, H, 0, ft, 0, fd, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(src, W, H, 0), ambs_image_make(NULL, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(dst, W, H, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_f32(&blur, ambs_image_make(fs, W, H, 0), ambs_image_make(ft, W, H, 0),
+            ambs_image_make(fd, W, H, 0)), AMBS_OK);
         for (i = 0; i < W * H; ++i) CHECK(fabs(fd[i] - dst[i]) <= 1.0); /* two roundings */
     }
     CHECK_EQ_INT(blur.radius, 3); /* r (r + 1) / 3 = 4 */

@@ -31,10 +31,12 @@ static void test_shade_matches_passes(void)
         ap.layer_spacing = mode == 3 ? 37 : 4;
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
         CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8_reference(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8_reference(&blur, ambs_image_make(raw, W, H, 0),
+            ambs_image_make(depth, W, H, 0), ambs_image_make(tmp, W, H, 0), ambs_image_make(blurred, W, H, 0)), AMBS_OK);
         for (i = 0; i < cs * H; ++i) want[i] = (unsigned char)(i * 7); /* what out held before */
-        CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, cs, blurred, 0, want, cs), AMBS_OK);
+        CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(colour, W, H, cs), ambs_image_make(blurred, W, H, 0),
+            ambs_image_make(want, W, H, cs)), AMBS_OK);
         for (b = 0; b < sizeof bands / sizeof bands[0]; ++b) {
             int split;
             d = shade_desc(depth, colour, got, W, H, &plan, &blur, scratch, ambs_shade_scratch_size(W, &blur, bands[b]));
@@ -59,10 +61,12 @@ static void test_shade_matches_passes(void)
         memcpy(inplace, colour, sizeof inplace);
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &dap), AMBS_OK);
         CHECK_EQ_INT(ambs_blur_plan_init(&blur, &dbp), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, depth, W, H, 0, raw, 0), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&blur, raw, W, H, 0, depth, 0, tmp, 0, blurred, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(raw, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(blurred, W, H, 0)), AMBS_OK);
         cp = ambs_composite_default();
-        CHECK_EQ_INT(ambs_composite(&cp, colour, W, H, cs, blurred, 0, want, 0), AMBS_OK);
+        CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(colour, W, H, cs), ambs_image_make(blurred, W, H, 0),
+            ambs_image_make(want, W, H, 0)), AMBS_OK);
         d = shade_desc(depth, inplace, inplace, W, H, NULL, NULL, scratch, sizeof scratch);
         for (i = 0; i < H; ++i) memcpy(inplace + i * W * 4, colour + i * cs, (size_t)W * 4);
         CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);

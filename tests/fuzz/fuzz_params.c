@@ -86,7 +86,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     if (plan.level_min < 1) abort(); /* threshold >= 0: a pixel never shadows itself */
     memset(out, 0xCD, sizeof out);
-    if (ambs_ambient_u8(&plan, depth, w, h, stride, out, stride) != AMBS_OK) {
+    if (ambs_ambient_u8(&plan, ambs_image_make(depth, w, h, stride), ambs_image_make(out, w, h, stride)) != AMBS_OK) {
         for (k = 0; k < sizeof out; ++k)
             if (out[k] != 0xCD) abort();
         return 0;
@@ -96,7 +96,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     {
         static unsigned char ref[MAXSTRIDE * MAXH + 64];
         memcpy(ref, out, sizeof ref);
-        if (ambs_ambient_u8_reference_rows(&plan, depth, w, h, stride, ref, stride, 0, h) != AMBS_OK ||
+        if (ambs_ambient_u8_reference_rows(&plan, ambs_image_make(depth, w, h, stride),
+            ambs_image_make(ref, w, h, stride), 0, h) != AMBS_OK ||
             memcmp(ref, out, sizeof ref) != 0)
             abort();
     }
@@ -106,8 +107,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         static float fd[MAXW * MAXH], fa[MAXW * MAXH], fr[MAXW * MAXH];
         for (k = 0; k < (size_t)(w * h); ++k)
             fd[k] = depth[k] == 0 ? NAN : depth[k] == 255 ? INFINITY : (float)depth[k] / 254.0f;
-        if (ambs_ambient_f32(&plan, fd, w, h, 0, fa, 0) != AMBS_OK ||
-            ambs_ambient_f32_reference_rows(&plan, fd, w, h, 0, fr, 0, 0, h) != AMBS_OK ||
+        if (ambs_ambient_f32(&plan, ambs_image_make(fd, w, h, 0), ambs_image_make(fa, w, h, 0)) != AMBS_OK ||
+            ambs_ambient_f32_reference_rows(&plan, ambs_image_make(fd, w, h, 0), ambs_image_make(fr, w, h, 0),
+                0, h) != AMBS_OK ||
             memcmp(fa, fr, (size_t)(w * h) * sizeof(float)) != 0)
             abort();
     }
@@ -115,26 +117,29 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     {
         static unsigned char flat[MAXSTRIDE * MAXH];
         memset(flat, depth[0], sizeof flat);
-        if (ambs_ambient_u8(&plan, flat, w, h, stride, out, stride) != AMBS_OK) abort();
+        if (ambs_ambient_u8(&plan, ambs_image_make(flat, w, h, stride), ambs_image_make(out, w, h, stride)) != AMBS_OK) abort();
         for (i = 0; i < h; ++i)
             for (k = 0; k < (size_t)w; ++k)
                 if (out[(size_t)i * (size_t)(stride ? stride : w) + k] != 255) abort();
     }
     if (ambs_blur_plan_init(&blur, &bp) == AMBS_OK && w <= MAXW && h * w <= MAXW * MAXH) {
         unsigned char lo = 255, hi = 0;
-        if (ambs_ambient_u8(&plan, depth, w, h, 0, tmp, 0) != AMBS_OK) abort();
+        if (ambs_ambient_u8(&plan, ambs_image_make(depth, w, h, 0), ambs_image_make(tmp, w, h, 0)) != AMBS_OK) abort();
         for (k = 0; k < (size_t)(w * h); ++k) {
             if (tmp[k] < lo) lo = tmp[k];
             if (tmp[k] > hi) hi = tmp[k];
         }
-        if (ambs_blur_u8(&blur, tmp, w, h, 0, depth, 0, out + 64, 0, out, 0) == AMBS_OK) {
+        if (ambs_blur_u8(&blur, ambs_image_make(tmp, w, h, 0), ambs_image_make(depth, w, h, 0),
+            ambs_image_make(out + 64, w, h, 0), ambs_image_make(out, w, h, 0)) == AMBS_OK) {
             static unsigned char bref[MAXW * MAXH], btmp[MAXW * MAXH];
             for (k = 0; k < (size_t)(w * h); ++k)
                 if (out[k] < lo || out[k] > hi) abort(); /* weights >= 0, sum 1 */
-            if (ambs_blur_u8_reference(&blur, tmp, w, h, 0, depth, 0, btmp, 0, bref, 0) != AMBS_OK ||
+            if (ambs_blur_u8_reference(&blur, ambs_image_make(tmp, w, h, 0), ambs_image_make(depth, w, h, 0),
+                ambs_image_make(btmp, w, h, 0), ambs_image_make(bref, w, h, 0)) != AMBS_OK ||
                 memcmp(bref, out, (size_t)(w * h)) != 0)
                 abort(); /* the fast blur gives the reference's bytes */
-            if (ambs_composite(&cp, rgba, w, h, 0, bref, 0, final_rgba, 0) == AMBS_OK) {
+            if (ambs_composite(&cp, ambs_image_make(rgba, w, h, 0), ambs_image_make(bref, w, h, 0),
+                ambs_image_make(final_rgba, w, h, 0)) == AMBS_OK) {
                 static unsigned char shaded[MAXW * MAXH * 4], scratch[3 * (64 + 2 * AMBS_MAX_BLUR_RADIUS) * MAXW];
                 ambs_shade_desc d;
                 memset(&d, 0, sizeof d);
@@ -153,7 +158,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     abort(); /* the fused call: the passes' bytes */
             }
         }
-        if (ambs_composite(&cp, rgba, w, h, 0, tmp, 0, final_rgba, 0) == AMBS_OK)
+        if (ambs_composite(&cp, ambs_image_make(rgba, w, h, 0), ambs_image_make(tmp, w, h, 0),
+            ambs_image_make(final_rgba, w, h, 0)) == AMBS_OK)
             for (k = 0; k < (size_t)(w * h * 4); ++k)
                 if (final_rgba[k] > rgba[k]) abort(); /* shade only darkens (tint <= 255) */
     }

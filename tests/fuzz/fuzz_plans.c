@@ -141,38 +141,45 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     take(&r, rgba, 4 * n);
 
     memset(raw, 0xCD, sizeof raw);
-    amb_ok = ambs_ambient_u8(&plan, depth, w, h, 0, raw, 0) == AMBS_OK;
+    amb_ok = ambs_ambient_u8(&plan, ambs_image_make(depth, w, h, 0), ambs_image_make(raw, w, h, 0)) == AMBS_OK;
     if (!amb_ok) {
         if (!untouched(raw, sizeof raw, 0xCD)) abort(); /* wrote on failure */
-        if (ambs_ambient_u8_reference_rows(&plan, depth, w, h, 0, ref, 0, 0, h) == AMBS_OK) abort();
+        if (ambs_ambient_u8_reference_rows(&plan, ambs_image_make(depth, w, h, 0),
+            ambs_image_make(ref, w, h, 0), 0, h) == AMBS_OK) abort();
         for (k = 0; k < n; ++k) fd[k] = (float)depth[k] / 255.0f;
-        if (ambs_ambient_f32(&plan, fd, w, h, 0, fa, 0) == AMBS_OK) abort(); /* one rule for every path */
+        if (ambs_ambient_f32(&plan, ambs_image_make(fd, w, h, 0), ambs_image_make(fa, w, h, 0)) == AMBS_OK) abort(); /* one rule for every path */
     } else {
-        if (ambs_ambient_u8_reference_rows(&plan, depth, w, h, 0, ref, 0, 0, h) != AMBS_OK ||
+        if (ambs_ambient_u8_reference_rows(&plan, ambs_image_make(depth, w, h, 0),
+            ambs_image_make(ref, w, h, 0), 0, h) != AMBS_OK ||
             memcmp(ref, raw, n) != 0)
             abort(); /* the fast path gives the reference's bytes */
         for (k = 0; k < n; ++k) fd[k] = (float)depth[k] / 255.0f;
-        if (ambs_ambient_f32(&plan, fd, w, h, 0, fa, 0) != AMBS_OK ||
-            ambs_ambient_f32_reference_rows(&plan, fd, w, h, 0, fr, 0, 0, h) != AMBS_OK ||
+        if (ambs_ambient_f32(&plan, ambs_image_make(fd, w, h, 0), ambs_image_make(fa, w, h, 0)) != AMBS_OK ||
+            ambs_ambient_f32_reference_rows(&plan, ambs_image_make(fd, w, h, 0), ambs_image_make(fr, w, h, 0),
+                0, h) != AMBS_OK ||
             memcmp(fa, fr, n * sizeof(float)) != 0)
             abort();
     }
     if (!amb_ok) memcpy(raw, depth, n); /* something to blur all the same */
 
     memset(out, 0xCD, sizeof out);
-    blur_ok = ambs_blur_u8(&blur, raw, w, h, 0, depth, 0, tmp, 0, out, 0) == AMBS_OK;
+    blur_ok = ambs_blur_u8(&blur, ambs_image_make(raw, w, h, 0), ambs_image_make(depth, w, h, 0),
+        ambs_image_make(tmp, w, h, 0), ambs_image_make(out, w, h, 0)) == AMBS_OK;
     if (!blur_ok) {
         if (!untouched(out, sizeof out, 0xCD)) abort();
-        if (ambs_blur_u8_reference(&blur, raw, w, h, 0, depth, 0, tmp, 0, bref, 0) == AMBS_OK) abort();
+        if (ambs_blur_u8_reference(&blur, ambs_image_make(raw, w, h, 0), ambs_image_make(depth, w, h, 0),
+            ambs_image_make(tmp, w, h, 0), ambs_image_make(bref, w, h, 0)) == AMBS_OK) abort();
         return 0;
     }
-    if (ambs_blur_u8_reference(&blur, raw, w, h, 0, depth, 0, tmp, 0, bref, 0) != AMBS_OK ||
+    if (ambs_blur_u8_reference(&blur, ambs_image_make(raw, w, h, 0), ambs_image_make(depth, w, h, 0),
+        ambs_image_make(tmp, w, h, 0), ambs_image_make(bref, w, h, 0)) != AMBS_OK ||
         memcmp(bref, out, n) != 0)
         abort(); /* the fast blur gives the reference's bytes */
     if (!amb_ok) return 0;
 
     /* the fused call: the reference passes' bytes, or the half-resolution refusal */
-    if (ambs_composite(&cp, rgba, w, h, 0, bref, 0, want, 0) != AMBS_OK) abort();
+    if (ambs_composite(&cp, ambs_image_make(rgba, w, h, 0), ambs_image_make(bref, w, h, 0),
+        ambs_image_make(want, w, h, 0)) != AMBS_OK) abort();
     {
         ambs_shade_desc d;
         ambs_result res;

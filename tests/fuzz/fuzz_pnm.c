@@ -45,13 +45,16 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (!raw || !split || !tmp || !out || ambs_ambient_plan_init(&plan, &ap) != AMBS_OK ||
         ambs_blur_plan_init(&blur, &bp) != AMBS_OK)
         abort();
-    if (ambs_ambient_u8(&plan, im.pixels, w, h, 0, raw, 0) != AMBS_OK) abort();
+    if (ambs_ambient_u8(&plan, ambs_image_make(im.pixels, w, h, 0), ambs_image_make(raw, w, h, 0)) != AMBS_OK) abort();
     mid = h / 2;
-    if (ambs_ambient_u8_rows(&plan, im.pixels, w, h, 0, split, 0, mid, h) != AMBS_OK ||
-        ambs_ambient_u8_rows(&plan, im.pixels, w, h, 0, split, 0, 0, mid) != AMBS_OK ||
+    if (ambs_ambient_u8_rows(&plan, ambs_image_make(im.pixels, w, h, 0), ambs_image_make(split, w, h, 0), mid,
+        h) != AMBS_OK ||
+        ambs_ambient_u8_rows(&plan, ambs_image_make(im.pixels, w, h, 0), ambs_image_make(split, w, h, 0), 0,
+            mid) != AMBS_OK ||
         memcmp(raw, split, n) != 0)
         abort();
-    if (ambs_blur_u8(&blur, raw, w, h, 0, im.pixels, 0, tmp, 0, out, 0) != AMBS_OK) abort();
+    if (ambs_blur_u8(&blur, ambs_image_make(raw, w, h, 0), ambs_image_make(im.pixels, w, h, 0),
+        ambs_image_make(tmp, w, h, 0), ambs_image_make(out, w, h, 0)) != AMBS_OK) abort();
     free(raw);
     free(split);
     free(tmp);
