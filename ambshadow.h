@@ -620,7 +620,15 @@ typedef struct ambs_image {
 } ambs_image;
 
 /* {pixels, width, height, stride}: an image of your pixels, read-only ones
-   too (a call writes only its output images). */
+   too (a call writes only its output images). It reads none of them: GCC
+   is told so, or it would take an output buffer not yet written for one
+   read uninitialised. */
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11
+#define AMBS__READS_NONE(n) __attribute__((access(none, n)))
+#else
+#define AMBS__READS_NONE(n)
+#endif
+AMBS__READS_NONE(1)
 AMBSHADOW_DEF ambs_image ambs_image_make(const void *pixels, int width, int height, int stride);
 
 /* Which vector kernels the CPU calls take in this build on this CPU:
