@@ -380,121 +380,12 @@
    harmless, a second call on one context is not.
 
    ======================================================================
-   8. EXACTNESS (appendix: the formulas every path computes)
+   8. EXACTNESS
    ======================================================================
-   8-bit ambient (ambs_ambient_u8). With b the pixel's depth level, d_i the
-   level at sample i, L = d_i - b (an integer in -255..255) and S the layer
-   spacing (1..255, default 4), a gap of L levels is L * 4 / S of the
-   seed's levels:
-       L contributes  iff  threshold*255 < L*4/S < cutoff*255
-   decided exactly once per plan (level_min = floor(threshold*255*S/4) + 1,
-   level_max = min(255, ceil(cutoff*255*S/4) - 1), exact in double), and it
-   darkens by (cutoff*255 - L*4/S) seed levels, in 1/256-level fixed point:
-       cutoff_q = floor(cutoff * 255 * 256 + 0.5)
-       n, SL    = the number of contributing samples, and their SUM of L
-       sum      = n * cutoff_q - floor((1024 * SL + floor(S/2)) / S)
-       ambient  = (max(0, 255*256 - sum) + 128) >> 8        (0..255)
-   The one rounding, 1024 * SL / S to the nearest integer, never meets a
-   tie; with S = 4 it is 256 * SL and sum is SUM (cutoff_q - 256 L), the
-   seed's per-sample terms. Layers S levels apart with spacing S give
-   exactly the bytes of layers 4 levels apart with spacing 4: the seed's
-   look at any spacing. All sums are exact 32-bit integers (at most 64
-   samples).
-
-   ambs_ambient_u8 is the fast path (the vector kernels of the SIMD layer,
-   or unclamped scalar loops), ambs_ambient_u8_reference_rows the scalar
-   transcription above; the tests (every target: SSE2, AVX2, AVX-512BW,
-   NEON under qemu, WASM in node) and the fuzzer hold them to the same bytes. Speed:
-   docs/bench.md, written by make bench.
-
-   Float ambient (ambs_ambient_f32) runs the seed's expressions in single
-   precision, in sample order:  a = 1; diff = (d_i - b) * (4 / S);
-   if (diff < cutoff && diff > threshold) a -= cutoff - diff;  then clamp
-   to [0, 1]. Any comparison with NaN is false, so a NaN or infinite depth
-   casts and receives nothing; the output is never NaN. ambs_ambient_f32
-   is the fast path (the same operations in vector lanes, no clamp a tap in
-   the interior; scalar on ARMv7, whose NEON flushes denormals),
-   ambs_ambient_f32_reference_rows the transcription; they give the same
-   floats (tested, NaN, infinities and denormals among the depths) where
-   the compiler keeps each operation separate: GCC in ISO C modes, clang
-   always (the implementation turns its contraction off); a GCC GNU-mode
-   build for an FMA target (-std=gnu99 -march=native) fuses a * b - c and
-   wants -ffp-contract=off for the same floats.
-
-   Blur (ambs_blur_u8). Weights w_k = exp(-k^2 / (2 sigma^2)), k = -R..R,
-   R = ceil(3 sigma), quantised to q_k = floor(w_k / SUM w * 65536 + 0.5);
-   the centre weight takes the rounding remainder so the q_k sum to exactly
-   65536. Horizontal pass then vertical pass, each with clamp to edge and
-   an 8-bit result (the same bytes a GPU ping-pong through R8 gives):
-       out = (SUM q_k * v_k + 32768) >> 16
-   Depth-aware: a tap counts only if |depth_tap - depth_centre| <= tol,
-   tol = floor(depth_tolerance * 255); with Q = SUM of the counted q_k:
-       out = (2 * SUM q_k * v_k + Q) / (2 * Q)     (round half up)
-   With every tap counted that equals the plain blur.
-   ambs_blur_u8 and its _rows passes are the fast path (unclamped interior
-   taps; the SIMD layer's kernel for the plain blur, the two taps of equal
-   weight added first; for the depth-aware blur the same kernel, and where
-   a block's taps may cross a depth edge (a depth more than tolerance / 2
-   from the first tap's along a row, or from the run's first row in the
-   vertical pass) the same kernel over the kept taps and their weights,
-   with the division above per lane, in floats made exact by one integer
-   step),
-   ambs_blur_u8_reference the transcription above, held to the same bytes
-   by the tests.
-
-   Composite (ambs_composite), per pixel with a = blurred ambient:
-       div255(x) = (x + 127) / 255      (exact round-to-nearest, x <= 65025)
-       s  = floor(strength * 255 + 0.5)
-       ae = 255 - div255((255 - a) * s)          shade scaled by strength
-       f  = ae + div255((255 - ae) * tint_c)     shadow colour tint_c
-       out_c = div255(c * f),  out_alpha = alpha          (AMBS_BLEND_REPLACE)
-   With strength 1 and tint black: out_c = round(c * a / 255).
-   AMBS_BLEND_OVER puts that over what out already holds, with A = alpha:
-       out_c = min(255, div255(c * f) + div255(out_c * (255 - A)))
-       out_alpha = A + div255(out_alpha * (255 - A))
-   i.e. the colour image counts as premultiplied, which is exactly what
-   the colour pass's "over" into a transparent (0, 0, 0, 0) image makes;
-   where A = 0 the caller's pixel is kept, where A = 255 replaced. The GL
-   path does it with blending (ONE, ONE_MINUS_SRC_ALPHA): within 1 level.
-
-   Colour pass: out_c = div255(src_c * A + dst_c * (255 - A)),
-   out_alpha = A + div255(dst_alpha * (255 - A)), A = sprite alpha; the depth
-   byte is written where A >= 128 (alpha rounded to 0 or 1).
-
-   Row ranges: every per-frame call has a _rows form computing rows y0..y1-1
-   only; the bytes do not depend on how a frame is split. The blur is two
-   phases: run ambs_blur_u8_h_rows over all rows (split as you like), then
-   ambs_blur_u8_v_rows.
-
-   On 32-bit x86 with x87 maths (FLT_EVAL_METHOD 2) the float path may
-   round differently; the 8-bit paths are exact everywhere.
-
-   N taps (ambs_ambient_params.sample_count; 16 for the seed) weigh 16 / N
-   each, so every set darkens like the seed's 16. With sum as above:
-       ambient  = floor((max(0, 65280 N - 16 sum) + 128 N) / (256 N))
-   which for N = 16 is exactly the formula above (its bytes). Interleaved,
-   pixel (x, y) takes subset k = ((x + pattern_x) & 1) + 2 ((y +
-   pattern_y) & 1), points 4i + k of the given 4N. Half resolution: the
-   plan's offsets are floor(offset / 2 + s spread / 2 + 0.5); half(i, j) =
-   depth(2i, 2j); full pixel (x, y) takes the half ambient of the first of
-   the candidates (x>>1, y>>1), (c1, y>>1), (x>>1, r1), (c1, r1), with c1 =
-   x>>1 + 1 for odd x, x>>1 - 1 for even x (clamped; r1 likewise), whose
-   depth(2c, 2r) is nearest depth(x, y). Float path: each casting tap
-   subtracts (cutoff - diff) * 16 / N.
-
-   The converged reference (ambs_ambient_converged): the expectation of
-   that estimator for points uniform over the (elliptical) disc. Offset q
-   gets the share w_q of the unit disc whose point s lands on q =
-   floor(offset + s * spread + 0.5), computed in double (1024 strips of s_x
-   per cell column, each strip's chord split exactly between cells); then
-       ambient = max(0, 255 - 16 SUM_q w_q (cutoff_q - 1024 L_q / S) / 256)
-   over the q whose L_q casts, as a float in levels. The error measure
-   (ambs_measure_error) compares an 8-bit map with it: max and mean of
-   |map - ref|, PSNR, and the mean over the pixels below 255 in either.
-
-   Box blur: weights floor(65536 / (2r + 1) + 0.5), the centre taking the
-   remainder, r = floor((sqrt(1 + 12 sigma^2) - 1) / 2 + 0.5); then the
-   Gaussian's formulas and kernels, so its bytes hold on every path too.
+   The formulas every path computes, operation for operation (8-bit and
+   float ambient, blur, composite, half resolution), are the appendix at
+   the end of this file, after the implementation: "APPENDIX: SECTION 8".
+   docs/exactness.md says what the tests prove of them.
 
    ======================================================================
    9. THE IMPLEMENTATION, BLOCK BY BLOCK
@@ -6286,6 +6177,125 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
 #endif
 #endif /* !AMBS__T */
 #endif /* AMBSHADOW_IMPLEMENTATION */
+
+/*
+   ======================================================================
+   APPENDIX: SECTION 8, EXACTNESS (the formulas every path computes)
+   ======================================================================
+   8-bit ambient (ambs_ambient_u8). With b the pixel's depth level, d_i the
+   level at sample i, L = d_i - b (an integer in -255..255) and S the layer
+   spacing (1..255, default 4), a gap of L levels is L * 4 / S of the
+   seed's levels:
+       L contributes  iff  threshold*255 < L*4/S < cutoff*255
+   decided exactly once per plan (level_min = floor(threshold*255*S/4) + 1,
+   level_max = min(255, ceil(cutoff*255*S/4) - 1), exact in double), and it
+   darkens by (cutoff*255 - L*4/S) seed levels, in 1/256-level fixed point:
+       cutoff_q = floor(cutoff * 255 * 256 + 0.5)
+       n, SL    = the number of contributing samples, and their SUM of L
+       sum      = n * cutoff_q - floor((1024 * SL + floor(S/2)) / S)
+       ambient  = (max(0, 255*256 - sum) + 128) >> 8        (0..255)
+   The one rounding, 1024 * SL / S to the nearest integer, never meets a
+   tie; with S = 4 it is 256 * SL and sum is SUM (cutoff_q - 256 L), the
+   seed's per-sample terms. Layers S levels apart with spacing S give
+   exactly the bytes of layers 4 levels apart with spacing 4: the seed's
+   look at any spacing. All sums are exact 32-bit integers (at most 64
+   samples).
+
+   ambs_ambient_u8 is the fast path (the vector kernels of the SIMD layer,
+   or unclamped scalar loops), ambs_ambient_u8_reference_rows the scalar
+   transcription above; the tests (every target: SSE2, AVX2, AVX-512BW,
+   NEON under qemu, WASM in node) and the fuzzer hold them to the same bytes. Speed:
+   docs/bench.md, written by make bench.
+
+   Float ambient (ambs_ambient_f32) runs the seed's expressions in single
+   precision, in sample order:  a = 1; diff = (d_i - b) * (4 / S);
+   if (diff < cutoff && diff > threshold) a -= cutoff - diff;  then clamp
+   to [0, 1]. Any comparison with NaN is false, so a NaN or infinite depth
+   casts and receives nothing; the output is never NaN. ambs_ambient_f32
+   is the fast path (the same operations in vector lanes, no clamp a tap in
+   the interior; scalar on ARMv7, whose NEON flushes denormals),
+   ambs_ambient_f32_reference_rows the transcription; they give the same
+   floats (tested, NaN, infinities and denormals among the depths) where
+   the compiler keeps each operation separate: GCC in ISO C modes, clang
+   always (the implementation turns its contraction off); a GCC GNU-mode
+   build for an FMA target (-std=gnu99 -march=native) fuses a * b - c and
+   wants -ffp-contract=off for the same floats.
+
+   Blur (ambs_blur_u8). Weights w_k = exp(-k^2 / (2 sigma^2)), k = -R..R,
+   R = ceil(3 sigma), quantised to q_k = floor(w_k / SUM w * 65536 + 0.5);
+   the centre weight takes the rounding remainder so the q_k sum to exactly
+   65536. Horizontal pass then vertical pass, each with clamp to edge and
+   an 8-bit result (the same bytes a GPU ping-pong through R8 gives):
+       out = (SUM q_k * v_k + 32768) >> 16
+   Depth-aware: a tap counts only if |depth_tap - depth_centre| <= tol,
+   tol = floor(depth_tolerance * 255); with Q = SUM of the counted q_k:
+       out = (2 * SUM q_k * v_k + Q) / (2 * Q)     (round half up)
+   With every tap counted that equals the plain blur.
+   ambs_blur_u8 and its _rows passes are the fast path (unclamped interior
+   taps; the SIMD layer's kernel for the plain blur, the two taps of equal
+   weight added first; for the depth-aware blur the same kernel, and where
+   a block's taps may cross a depth edge (a depth more than tolerance / 2
+   from the first tap's along a row, or from the run's first row in the
+   vertical pass) the same kernel over the kept taps and their weights,
+   with the division above per lane, in floats made exact by one integer
+   step),
+   ambs_blur_u8_reference the transcription above, held to the same bytes
+   by the tests.
+
+   Composite (ambs_composite), per pixel with a = blurred ambient:
+       div255(x) = (x + 127) / 255      (exact round-to-nearest, x <= 65025)
+       s  = floor(strength * 255 + 0.5)
+       ae = 255 - div255((255 - a) * s)          shade scaled by strength
+       f  = ae + div255((255 - ae) * tint_c)     shadow colour tint_c
+       out_c = div255(c * f),  out_alpha = alpha          (AMBS_BLEND_REPLACE)
+   With strength 1 and tint black: out_c = round(c * a / 255).
+   AMBS_BLEND_OVER puts that over what out already holds, with A = alpha:
+       out_c = min(255, div255(c * f) + div255(out_c * (255 - A)))
+       out_alpha = A + div255(out_alpha * (255 - A))
+   i.e. the colour image counts as premultiplied, which is exactly what
+   the colour pass's "over" into a transparent (0, 0, 0, 0) image makes;
+   where A = 0 the caller's pixel is kept, where A = 255 replaced. The GL
+   path does it with blending (ONE, ONE_MINUS_SRC_ALPHA): within 1 level.
+
+   Colour pass: out_c = div255(src_c * A + dst_c * (255 - A)),
+   out_alpha = A + div255(dst_alpha * (255 - A)), A = sprite alpha; the depth
+   byte is written where A >= 128 (alpha rounded to 0 or 1).
+
+   Row ranges: every per-frame call has a _rows form computing rows y0..y1-1
+   only; the bytes do not depend on how a frame is split. The blur is two
+   phases: run ambs_blur_u8_h_rows over all rows (split as you like), then
+   ambs_blur_u8_v_rows.
+
+   On 32-bit x86 with x87 maths (FLT_EVAL_METHOD 2) the float path may
+   round differently; the 8-bit paths are exact everywhere.
+
+   N taps (ambs_ambient_params.sample_count; 16 for the seed) weigh 16 / N
+   each, so every set darkens like the seed's 16. With sum as above:
+       ambient  = floor((max(0, 65280 N - 16 sum) + 128 N) / (256 N))
+   which for N = 16 is exactly the formula above (its bytes). Interleaved,
+   pixel (x, y) takes subset k = ((x + pattern_x) & 1) + 2 ((y +
+   pattern_y) & 1), points 4i + k of the given 4N. Half resolution: the
+   plan's offsets are floor(offset / 2 + s spread / 2 + 0.5); half(i, j) =
+   depth(2i, 2j); full pixel (x, y) takes the half ambient of the first of
+   the candidates (x>>1, y>>1), (c1, y>>1), (x>>1, r1), (c1, r1), with c1 =
+   x>>1 + 1 for odd x, x>>1 - 1 for even x (clamped; r1 likewise), whose
+   depth(2c, 2r) is nearest depth(x, y). Float path: each casting tap
+   subtracts (cutoff - diff) * 16 / N.
+
+   The converged reference (ambs_ambient_converged): the expectation of
+   that estimator for points uniform over the (elliptical) disc. Offset q
+   gets the share w_q of the unit disc whose point s lands on q =
+   floor(offset + s * spread + 0.5), computed in double (1024 strips of s_x
+   per cell column, each strip's chord split exactly between cells); then
+       ambient = max(0, 255 - 16 SUM_q w_q (cutoff_q - 1024 L_q / S) / 256)
+   over the q whose L_q casts, as a float in levels. The error measure
+   (ambs_measure_error) compares an 8-bit map with it: max and mean of
+   |map - ref|, PSNR, and the mean over the pixels below 255 in either.
+
+   Box blur: weights floor(65536 / (2r + 1) + 0.5), the centre taking the
+   remainder, r = floor((sqrt(1 + 12 sigma^2) - 1) / 2 + 0.5); then the
+   Gaussian's formulas and kernels, so its bytes hold on every path too.
+*/
 
 /*
 ------------------------------------------------------------------------------
