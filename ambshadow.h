@@ -32,7 +32,7 @@
        ambs_shade_desc d = {0};
        d.depth = depth;  d.colour = colour;  d.out = final_rgba;  // W*H, W*H*4
        d.width = W;  d.height = H;
-       d.scratch_size = ambs_shade_scratch_size(W, NULL, 0);
+       d.scratch_size = ambs_shade_scratch_size(NULL, W, 0);
        d.scratch = malloc(d.scratch_size);          // once; yours to keep
        if ((r = ambs_shade(&d)) != AMBS_OK) ... ambs_result_string(r)
 
@@ -64,7 +64,7 @@
        // every frame:
        memset(depth, 0, W * H);                         // background = 0
        memset(colour, 0, W * H * 4);                    // or your background
-       ambs_draw_sprites(c, d, sprites, nsprites);
+       ambs_draw_sprites(sprites, nsprites, c, d);
        ambs_ambient_u8(&plan, d, a);
        ambs_blur_u8(&blur, a, d, t, b);                 // d: depth-aware levels
        ambs_composite(&cp, c, b, f);
@@ -72,8 +72,9 @@
    Each call returns AMBS_OK or an error code (section 7). Every pass takes
    its pictures as ambs_image (pixels, width, height, stride in bytes, 0
    meaning packed; ambs_image_make for read-only pixels), inputs first,
-   then outputs, then rows y0, y1 where a _rows call takes them. Nothing
-   allocates; plans are plain structs.
+   then outputs, then rows y0, y1 where a _rows call takes them. No CPU
+   call allocates (ambs_ambient_converged, a measuring call, aside); plans
+   are plain structs.
 
    Every function, by task:
      set up        ambs_ambient_default, ambs_ambient_seed_shader,
@@ -160,7 +161,9 @@
    raw error).
    Interleaved: the 4 pixels of each 2x2 tile take 4 different subsets, and
    the blur averages them; set plan.pattern_x/y to your camera's scroll in
-   pixels each frame so the pattern stays on the world (no crawl). Half
+   pixels each frame so the pattern stays on the world (no crawl), and with
+   a layer table plan.layer_pattern_x/y[i] to layer i's own scroll less the
+   camera's, so that it stays on every layer of a parallax. Half
    resolution (ambs_downsample_u8, the ambient of the half-size map,
    ambs_upsample_u8; on GL one ambs_gl_ambient) measured slower and worse
    than interleaving at the same taps, so no level uses it.
@@ -266,8 +269,9 @@
      AMBSHADOW_DEF             storage class of the API (default extern)
      AMBSHADOW_ASSERT(x)       internal invariant checks (default assert.h)
      AMBSHADOW_MALLOC(sz) / AMBSHADOW_FREE(p)
-                               define both or neither (only the GL context
-                               allocates; the CPU calls never do)
+                               define both or neither (the GL context and
+                               ambs_ambient_converged allocate; no other
+                               call does)
      AMBSHADOW_MAX_DIMENSION   largest accepted width or height (1 << 15)
      AMBSHADOW_NO_GL           leave out the GL helpers and shaders
      AMBSHADOW_NO_SIMD         no vector kernels: the scalar fast path
@@ -286,7 +290,9 @@
                                includes itself, once per vector target,
                                to compile its kernels (default
                                "ambshadow.h"; define it, quoted, if you
-                               rename the file)
+                               rename the file: the name as found from
+                               this file's own folder, not the path you
+                               include it by)
      AMBSHADOW_GL_DIRECT       call the gl* functions the caller declares
                                instead of loading them (section 4)
 
@@ -295,7 +301,9 @@
    ======================================================================
    - Images (ambs_image) are W x H with a row stride in BYTES (0: packed);
      memory row 0 is the TOP of the screen. One argument order everywhere:
-     the plan or params, the input images, the output images, then y0, y1.
+     the context, plan or params, the inputs (images, sprites), the output
+     images, then y0, y1 (ambs_gl_create, which makes the context, takes
+     where to put it first, as constructors do).
      Depth and ambient maps are 1 byte per pixel (or 1 float for float
      depth), colour is RGBA8, straight (not premultiplied) alpha.
    - Every geometric parameter is in pixels of the depth map, +x right,
@@ -325,8 +333,9 @@
    ======================================================================
    Every call validates all of its input first and returns an ambs_result;
    on any error it writes nothing, and no input makes it crash.
-   ambs_result_string(r) gives a readable sentence. Rejected: NULL pointers, width/height <= 0 or above
-   AMBSHADOW_MAX_DIMENSION, stride < 0 or smaller than a row, a float
+   ambs_result_string(r) gives a readable sentence. Rejected: NULL pointers,
+   width/height <= 0 or above AMBSHADOW_MAX_DIMENSION, the images of one
+   call of different sizes, stride < 0 or smaller than a row, a float
    stride or pointer not aligned to float, extents that overflow size_t,
    bad row ranges, an output overlapping an input it must not, NaN or
    infinite parameters, 0 <= threshold < cutoff <= 1 violated,
@@ -391,7 +400,7 @@
    9. THE IMPLEMENTATION, BLOCK BY BLOCK
    ======================================================================
    After the declarations the implementation runs in pipeline order, one
-   block per pass, each opened by a banner "[N] NAME" (search for "[5]")
+   block per pass, each opened by a banner "[N] NAME" (search for "[5] BLUR")
    that lists what is inside and where its GLSL and its tests are. Within
    a pass: its checks, its scalar reference (the truth), its kernel
    (written once, compiled per vector target) and its driver.
@@ -413,7 +422,8 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
-     0.11 2026-12-15  ambs_image (calls of <= 7 args); kernels as code; a block a pass
+     0.11 2026-12-15  ambs_image (calls of <= 7 args); kernels as code; a block a pass;
+                      an interleave origin per layer (layer_pattern_x/y)
      0.10 2026-12-15  LOW..ULTRA halo-free (their bytes change); vector depth-aware blur
      0.9  2026-12-15  layer tables; plans checked whole; sigma 0 a copy; GL hardening
      0.8  2026-12-13  AVX-512BW kernels; strips for the edge columns; vector float ambient
@@ -560,10 +570,11 @@ typedef struct ambs_sprite {
 #define AMBS_FLIP_X 1 /* left-right */
 #define AMBS_FLIP_Y 2 /* upside down */
 
-/* Draws sprites[0..count-1] in order (back to front). colour (RGBA8) or
-   depth (8-bit) may be NULL to skip that target; the caller clears them. */
+/* Draws sprites[0..count-1] in order (back to front) into colour (RGBA8)
+   and depth (8-bit); either image may be without pixels ({0}) to skip that
+   target; the caller clears them. Scalar only: it is its own reference. */
 AMBSHADOW_DEF ambs_result ambs_draw_sprites(
-    ambs_image colour, ambs_image depth, const ambs_sprite *sprites, int count);
+    const ambs_sprite *sprites, int count, ambs_image colour, ambs_image depth);
 
 /* ---- ambient pass ---------------------------------------------------- */
 typedef struct ambs_ambient_params {   /* defaults: ambs_ambient_default() */
@@ -633,6 +644,16 @@ typedef struct ambs_ambient_plan {
                                    & 1). YOURS to set each frame (0 after
                                    init): your camera's scroll in pixels,
                                    so the pattern stays on the world      */
+    int   layer_pattern_x[AMBS_MAX_LAYERS], layer_pattern_y[AMBS_MAX_LAYERS];
+                                /* with a layer table: a pixel of layer i
+                                   (the listed depth nearest its own; a
+                                   tie, the nearer the viewer) adds these
+                                   to pattern_x, pattern_y. YOURS to set
+                                   each frame (0 after init): layer i's
+                                   own scroll less the camera's, so the
+                                   pattern stays on every layer of a
+                                   parallax (no crawl). Nonzero without a
+                                   table: AMBS_ERR_BAD_PLAN               */
     int   half_resolution;      /* 0 or 1                                 */
     int   level_min, level_max; /* 8-bit: L contributes iff in this range */
     int   cutoff_q;             /* cutoff * 255 in 1/256 levels           */
@@ -842,14 +863,14 @@ typedef struct ambs_shade_desc {
     const ambs_composite_params *composite; /* NULL = ambs_composite_default() */
     void  *scratch;               /* caller-owned, scratch_size bytes, not
                                      overlapping the images: at least
-                                     ambs_shade_scratch_size(width, blur,
+                                     ambs_shade_scratch_size(blur, width,
                                      band_rows)                              */
     size_t scratch_size;
     int    band_rows;             /* rows a band, 0 = 64                     */
 } ambs_shade_desc;
 
 /* Bytes of scratch ambs_shade needs (blur NULL: the default blur). */
-AMBSHADOW_DEF size_t ambs_shade_scratch_size(int width, const ambs_blur_plan *blur, int band_rows);
+AMBSHADOW_DEF size_t ambs_shade_scratch_size(const ambs_blur_plan *blur, int width, int band_rows);
 AMBSHADOW_DEF ambs_result ambs_shade(const ambs_shade_desc *desc);
 /* Rows y0..y1-1 only (a job system's split; each job its own scratch). */
 AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, int y1);
@@ -965,8 +986,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *gl, ambs_gl_texture_id id,
                                        void *pixels, int stride);
 /* An RGBA8 sprite texture from CPU pixels (row 0 = top); delete it with
    glDeleteTextures or ambs_gl_delete_texture. */
-AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *gl, const unsigned char *rgba,
-    int width, int height, int stride, unsigned int *texture);
+AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *gl, ambs_image rgba, unsigned int *texture);
 AMBSHADOW_DEF void ambs_gl_delete_texture(ambs_gl *gl, unsigned int texture);
 
 /* The framebuffer that renders into one of the context's textures (0 for
@@ -1144,7 +1164,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     switch (r) {
     case AMBS_OK:                   return "success";
     case AMBS_ERR_NULL_POINTER:     return "a required pointer is NULL";
-    case AMBS_ERR_BAD_SIZE:         return "width or height is not in 1..AMBSHADOW_MAX_DIMENSION (nor above GL_MAX_TEXTURE_SIZE on the GL path)";
+    case AMBS_ERR_BAD_SIZE:         return "width or height is not in 1..AMBSHADOW_MAX_DIMENSION (nor above GL_MAX_TEXTURE_SIZE on the GL path), or the images of one call differ in size";
     case AMBS_ERR_BAD_STRIDE:       return "a stride is negative, shorter than a row, or not a multiple of the pixel size";
     case AMBS_ERR_TOO_LARGE:        return "the image extent overflows the address space";
     case AMBS_ERR_MISALIGNED:       return "a float buffer is not aligned to float";
@@ -1940,6 +1960,8 @@ typedef struct ambs__kernels {
                         unsigned char *dst);
     int (*ambient_span_il)(const struct ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x, int x1,
                            unsigned char *dst);
+    int (*ambient_span_flip)(const struct ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
+                             int x1, unsigned char *dst);
     int (*ambient_f32_span)(const struct ambs__f32_k *k, const float *row, int x, int x1, float *dst); /* or NULL */
     int (*blur_span)(const struct ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x, int x1,
                      unsigned char *out, const unsigned char *dfirst);
@@ -2076,7 +2098,7 @@ static ambs_result ambs__draw_sprites(
 }
 
 AMBSHADOW_DEF ambs_result ambs_draw_sprites(
-    ambs_image colour, ambs_image depth, const ambs_sprite *sprites, int count)
+    const ambs_sprite *sprites, int count, ambs_image colour, ambs_image depth)
 {
     const ambs_image size = colour.pixels ? colour : depth; /* either may be skipped */
     if (!ambs__image_fits(depth, colour, 0)) return AMBS_ERR_BAD_SIZE;
@@ -2307,6 +2329,8 @@ static ambs_result ambs__check_plan(const ambs_ambient_plan *plan)
     if (plan->layer_count && (!ambs__layers_ok(plan->layers, plan->layer_count) ||
                               plan->layer_spacing != AMBS_SEED_LAYER_SPACING))
         return AMBS_ERR_BAD_LAYERS;
+    for (i = plan->layer_count; i < AMBS_MAX_LAYERS; ++i) /* origins of layers the plan does not have */
+        if (plan->layer_pattern_x[i] || plan->layer_pattern_y[i]) return AMBS_ERR_BAD_PLAN;
     ambs__plan_derive(plan, &derived);
     if (plan->level_min != derived.level_min || plan->level_max != derived.level_max ||
         plan->cutoff_q != derived.cutoff_q || !(plan->depth_scale == derived.depth_scale) ||
@@ -2327,19 +2351,32 @@ static int ambs__ambient_from_sums(const ambs_ambient_plan *plan, int n, int lsu
     return (a + 128 * plan->count) / (256 * plan->count);
 }
 
-/* The first of pixel (x, y)'s taps in the plan's offsets. */
-static int ambs__subset(const ambs_ambient_plan *plan, int x, int y)
+/* The listed layer a depth of twice_level / 2 levels belongs to: the
+   nearest (a tie: the nearer the viewer); 0 without a table. In floats
+   for the float path (exact: the sums are small integers and halves). */
+static int ambs__layer_of(const ambs_ambient_plan *plan, float twice_level)
+{
+    int i, layer = 0;
+    for (i = 1; i < plan->layer_count; ++i)
+        layer += twice_level >= (float)plan->layers[i - 1] + (float)plan->layers[i];
+    return layer;
+}
+
+/* The first of pixel (x, y)'s taps in the plan's offsets, the pixel being
+   of layer `layer` (its pattern origin; 0 without a table). */
+static int ambs__subset(const ambs_ambient_plan *plan, int x, int y, int layer)
 {
     if (!plan->interleave) return 0;
-    return plan->count * (int)((((unsigned)x + (unsigned)plan->pattern_x) & 1u) +
-                               2u * (((unsigned)y + (unsigned)plan->pattern_y) & 1u));
+    return plan->count *
+           (int)((((unsigned)x + (unsigned)plan->pattern_x + (unsigned)plan->layer_pattern_x[layer]) & 1u) +
+                 2u * (((unsigned)y + (unsigned)plan->pattern_y + (unsigned)plan->layer_pattern_y[layer]) & 1u));
 }
 
 static int ambs__ambient_u8_pixel(const ambs_ambient_plan *plan, const unsigned char *depth,
                                   size_t stride, int width, int height, int x, int y)
 {
-    int base = plan->level_of[depth[(size_t)y * stride + (size_t)x]];
-    int n = 0, lsum = 0, i, first = ambs__subset(plan, x, y);
+    const int d = depth[(size_t)y * stride + (size_t)x], base = plan->level_of[d];
+    int n = 0, lsum = 0, i, first = ambs__subset(plan, x, y, ambs__layer_of(plan, 2.0f * (float)d));
     for (i = first; i < first + plan->count; ++i) {
         int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
         int sy = ambs__clamp(y + plan->dy[i], 0, height - 1);
@@ -2445,6 +2482,16 @@ typedef struct ambs__amb_k {
     int odd;                                         /* (x + pattern_x) & 1 at x = 0 */
     unsigned char alt[2][64];                        /* lanes taking off2, by
                                                         a block's parity   */
+    /* Interleaved with per-layer origins (a layer table's tiles): own, the
+       row's own depths (NULL: no origin flips any pixel); flips, by depth,
+       whether its layer's origin flips the column parity (bit 0) or the
+       row's (bit 1); the same as ranges of depths (flip_lo[a] ..
+       flip_lo[a] + flip_span[a], axis a: 0 columns, 1 rows) for the
+       kernel; offy, offy2: off, off2 of the other row parity. */
+    const unsigned char *own, *flips;
+    int flip_ranges[2];
+    unsigned char flip_lo[2][AMBS_MAX_LAYERS], flip_span[2][AMBS_MAX_LAYERS];
+    ptrdiff_t offy[AMBS_MAX_SAMPLES], offy2[AMBS_MAX_SAMPLES];
 } ambs__amb_k;
 
 static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
@@ -2483,6 +2530,8 @@ static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
         k->alt[0][kk] = (unsigned char)(kk & 1 ? 255 : 0);
         k->alt[1][kk] = (unsigned char)(kk & 1 ? 0 : 255);
     }
+    k->own = k->flips = NULL;
+    k->flip_ranges[0] = k->flip_ranges[1] = 0;
 }
 
 /* floor((1024 SL + floor(S/2)) / S) by multiplication: the numerator is
@@ -2508,7 +2557,10 @@ static int ambs__ambient_interior_pixel(const ambs__amb_k *k, const unsigned cha
 {
     int base = depth[at], n = 0, lsum = 0, i;
     unsigned range = (unsigned)(k->level_max - k->level_min);
-    const ptrdiff_t *off = (x + k->odd) & 1 ? k->off2 : k->off;
+    const int flip = k->own ? k->flips[k->own[x]] : 0;
+    const int odd_column = ((x + k->odd) & 1) ^ (flip & 1);
+    const int other_row = flip >> 1;
+    const ptrdiff_t *off = other_row ? (odd_column ? k->offy2 : k->offy) : (odd_column ? k->off2 : k->off);
     for (i = 0; i < k->count; ++i) { /* branch-free: random depth mispredicts */
         int level = depth[at + off[i]] - base;
         int casts = (unsigned)(level - k->level_min) <= range;
@@ -2546,13 +2598,21 @@ static AMBS__ATTR ambs__v_V16 ambs__v_ambient_finish_wide(const ambs__amb_k *k, 
 }
 
 #define ambs__v_ambient_tap AMBS__V(ambient_tap)
-/* Sample i's depths for the block at p: interleaved (il, a constant once
-   inlined), the odd columns' lanes (alt) from their own subset. */
+/* Sample i's depths for the block at p: interleaved (il 1, a constant
+   once inlined), the odd columns' lanes (alt) from their own subset; with
+   per-layer origins (il 2) the lanes of the other row parity (other_row)
+   from that row's two. */
 static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_ambient_tap(const ambs__amb_k *k, const unsigned char *p,
-                                                              ambs__v_V8 alt, int i, const int il)
+                                                              ambs__v_V8 alt, ambs__v_V8 other_row, int i,
+                                                              const int il)
 {
     const ambs__v_V8 v = ambs__v_load(p + k->off[i]);
-    return il ? ambs__v_sel(alt, v, ambs__v_load(p + k->off2[i])) : v;
+    ambs__v_V8 w;
+    if (!il) return v;
+    w = ambs__v_sel(alt, v, ambs__v_load(p + k->off2[i]));
+    if (il == 1 || !k->flip_ranges[1]) return w; /* no origin flips a row parity */
+    /* per-layer origins: the lanes of the other row parity take offy, offy2 */
+    return ambs__v_sel(other_row, w, ambs__v_sel(alt, ambs__v_load(p + k->offy[i]), ambs__v_load(p + k->offy2[i])));
 }
 
 #define ambs__v_ambient_sample AMBS__V(ambient_sample)
@@ -2560,21 +2620,44 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_ambient_tap(const ambs__amb_k 
    of the lanes it casts in (u <= range), their count n and the byte sum
    acc of u. */
 static AMBS__INLINE AMBS__ATTR void ambs__v_ambient_sample(const ambs__amb_k *k, const unsigned char *p,
-                                                           ambs__v_V8 alt, int i, const int il, ambs__v_V8 b,
+                                                           ambs__v_V8 alt, ambs__v_V8 other_row, int i,
+                                                           const int il, ambs__v_V8 b,
                                                            ambs__v_V8 lmin, ambs__v_V8 range, ambs__v_V8 *n,
                                                            ambs__v_V8 *acc)
 {
-    const ambs__v_V8 u = ambs__v_sub8(ambs__v_subs_u8(ambs__v_ambient_tap(k, p, alt, i, il), b), lmin);
+    const ambs__v_V8 u =
+        ambs__v_sub8(ambs__v_subs_u8(ambs__v_ambient_tap(k, p, alt, other_row, i, il), b), lmin);
     const ambs__v_M m = ambs__v_le8(u, range);
     *n = ambs__v_dec_where(*n, m);
     *acc = ambs__v_add_where(*acc, m, u);
+}
+
+#define ambs__v_ambient_flips AMBS__V(ambient_flips)
+/* The lanes of the block at column x whose layer's origin flips the
+   column parity (alt becomes the other column's) and the row parity
+   (other_row: 255 there), from the ranges of depths those layers hold. */
+static AMBS__INLINE AMBS__ATTR void ambs__v_ambient_flips(const ambs__amb_k *k, int x, ambs__v_V8 *alt,
+                                                          ambs__v_V8 *other_row)
+{
+    const ambs__v_V8 own = ambs__v_load(k->own + x), full = ambs__v_splat8(255);
+    ambs__v_V8 f[2];
+    int a, j;
+    for (a = 0; a < 2; ++a) {
+        f[a] = ambs__v_zero();
+        for (j = 0; j < k->flip_ranges[a]; ++j) /* the ranges are disjoint: 255 at most once */
+            f[a] = ambs__v_add_where(f[a], ambs__v_le8(ambs__v_sub8(own, ambs__v_splat8(k->flip_lo[a][j])),
+                                                       ambs__v_splat8(k->flip_span[a][j])), full);
+    }
+    *alt = ambs__v_sel(f[0], *alt, ambs__v_load(k->alt[(x + k->odd + 1) & 1]));
+    *other_row = f[1];
 }
 
 #define ambs__v_ambient_span_of AMBS__V(ambient_span_of)
 /* Pixels [x, x1) of the row starting at depth + row, in blocks of the
    target's lanes (the last block overlaps the one before, the same bytes
    recomputed, instead of leaving a scalar tail); returns where it
-   stopped. Made twice below: plain, and interleaved (il 1). */
+   stopped. Made three times below: plain, interleaved (il 1), and
+   interleaved with per-layer origins (il 2). */
 static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_span_of(const ambs__amb_k *k, const unsigned char *depth,
                                                            ptrdiff_t row, int x, int x1, unsigned char *dst,
                                                            const int il)
@@ -2593,11 +2676,14 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_span_of(const ambs__amb_k *k,
         }
         const unsigned char *p = depth + row + x;
         const ambs__v_V8 b = ambs__v_load(p);
-        const ambs__v_V8 alt = ambs__v_load(k->alt[(x + k->odd) & 1]);
+        ambs__v_V8 alt = ambs__v_load(k->alt[(x + k->odd) & 1]), other_row = alt;
         ambs__v_V8 n = ambs__v_zero();
+        if (il == 2) /* per-layer origins: the lanes whose layer flips a parity, by their own depths */
+            ambs__v_ambient_flips(k, x, &alt, &other_row);
         if (flat || block % 8 == 0) { /* the block's nearest sample: within threshold? */
             ambs__v_V8 hi = b;
-            for (i = 0; i < k->count; ++i) hi = ambs__v_max_u8(hi, ambs__v_ambient_tap(k, p, alt, i, il));
+            for (i = 0; i < k->count; ++i)
+                hi = ambs__v_max_u8(hi, ambs__v_ambient_tap(k, p, alt, other_row, i, il));
             flat = ambs__v_allzero(ambs__v_subs_u8(ambs__v_subs_u8(hi, b), below));
             if (flat) {
                 ambs__v_store(dst + x, ambs__v_splat8(255));
@@ -2609,9 +2695,9 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_span_of(const ambs__amb_k *k,
             ambs__v_V8 acc = ambs__v_zero();
             int end = i + k->chunk < k->count ? i + k->chunk : k->count;
             for (; i < end; ++i) {
-                ambs__v_ambient_sample(k, p, alt, i, il, b, lmin, range, &n, &acc);
+                ambs__v_ambient_sample(k, p, alt, other_row, i, il, b, lmin, range, &n, &acc);
                 if (++i == end) break; /* two a turn: less loop for the same work */
-                ambs__v_ambient_sample(k, p, alt, i, il, b, lmin, range, &n, &acc);
+                ambs__v_ambient_sample(k, p, alt, other_row, i, il, b, lmin, range, &n, &acc);
             }
             s_lo = ambs__v_add16(s_lo, ambs__v_lo16(acc));
             s_hi = ambs__v_add16(s_hi, ambs__v_hi16(acc));
@@ -2654,6 +2740,13 @@ static AMBS__ATTR int ambs__v_ambient_span_il(const ambs__amb_k *k, const unsign
 {
     return ambs__v_ambient_span_of(k, depth, row, x, x1, dst, 1);
 }
+
+#define ambs__v_ambient_span_flip AMBS__V(ambient_span_flip)
+static AMBS__ATTR int ambs__v_ambient_span_flip(const ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row,
+                                                int x, int x1, unsigned char *dst)
+{
+    return ambs__v_ambient_span_of(k, depth, row, x, x1, dst, 2);
+}
 #endif /* AMBS__T */
 #ifndef AMBS__T
 
@@ -2664,7 +2757,8 @@ static int ambs__ambient_span(const ambs__amb_k *k, const unsigned char *depth, 
 {
     const ambs__kernels *v = ambs__best_kernels();
     if (!v) return x;
-    return (k->plan->interleave ? v->ambient_span_il : v->ambient_span)(k, depth, row, x, x1, dst);
+    return (k->own ? v->ambient_span_flip : k->plan->interleave ? v->ambient_span_il : v->ambient_span)(
+        k, depth, row, x, x1, dst);
 }
 
 /* ---- the driver --------------------------------------------------------- */
@@ -2832,9 +2926,25 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
                                        int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
 {
     unsigned char tile[AMBS__TILE_BYTES];
+    unsigned char flips[256]; /* by depth: bit 0 its layer's origin flips the column parity, bit 1 the row's */
     ambs__amb_k k, kt;
-    int reach[4], pad_l, pad_r, pad_t, pad_b, rows = AMBS__TILE_ROWS, tw, ty, tx, x, y, r, i;
+    int reach[4], pad_l, pad_r, pad_t, pad_b, rows = AMBS__TILE_ROWS, tw, ty, tx, x, y, r, i, any_flip = 0;
     ambs__amb_k_init(&k, plan);
+    for (i = 0; i < 256; ++i) { /* relative to layer 0's origin, which the rows' offsets take */
+        const int layer = ambs__layer_of(plan, 2.0f * (float)i);
+        flips[i] = (unsigned char)(((plan->layer_pattern_x[layer] ^ plan->layer_pattern_x[0]) & 1) |
+                                   ((plan->layer_pattern_y[layer] ^ plan->layer_pattern_y[0]) & 1) << 1);
+        any_flip |= plan->interleave && flips[i];
+    }
+    for (i = 0; i < 256; ++i) /* the same as ranges of depths, one axis after the other */
+        for (r = 0; r < 2; ++r)
+            if ((flips[i] >> r & 1) && (i == 0 || !(flips[i - 1] >> r & 1))) {
+                int end = i;
+                while (end < 255 && (flips[end + 1] >> r & 1)) ++end;
+                k.flip_lo[r][k.flip_ranges[r]] = (unsigned char)i;
+                k.flip_span[r][k.flip_ranges[r]++] = (unsigned char)(end - i);
+            }
+    if (any_flip) k.flips = flips;
     ambs__plan_reach(plan, reach);
     pad_l = -reach[0], pad_r = reach[1], pad_t = -reach[2], pad_b = reach[3];
     while (rows > 1 && (rows + pad_t + pad_b) * (1 + pad_l + pad_r) * 2 > AMBS__TILE_BYTES) rows /= 2;
@@ -2861,11 +2971,15 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
             for (y = ty; y < ty + th; ++y) {
                 ptrdiff_t row = (ptrdiff_t)(y - ty + pad_t) * bs + pad_l;
                 unsigned char *dst = first_out + (size_t)(y - y0) * os + (size_t)tx;
-                int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
+                int even = ambs__subset(plan, -k.odd, y, 0), odd = ambs__subset(plan, 1 - k.odd, y, 0);
+                int even_y = ambs__subset(plan, -k.odd, y + 1, 0), odd_y = ambs__subset(plan, 1 - k.odd, y + 1, 0);
                 for (i = 0; i < plan->count; ++i) { /* within the tile no tap needs a clamp */
                     kt.off[i] = (ptrdiff_t)plan->dy[even + i] * bs + plan->dx[even + i];
                     kt.off2[i] = (ptrdiff_t)plan->dy[odd + i] * bs + plan->dx[odd + i];
+                    kt.offy[i] = (ptrdiff_t)plan->dy[even_y + i] * bs + plan->dx[even_y + i];
+                    kt.offy2[i] = (ptrdiff_t)plan->dy[odd_y + i] * bs + plan->dx[odd_y + i];
                 }
+                if (any_flip) kt.own = depth + (size_t)y * ds + (size_t)tx; /* each pixel's layer, by its own depth */
                 x = ambs__ambient_span(&kt, tile, row, 0, n, dst);
                 for (; x < n; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&kt, tile, row + x, x);
             }
@@ -2899,7 +3013,7 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
         unsigned char *dst = first_out + (size_t)(y - y0) * os;
-        int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
+        int even = ambs__subset(plan, -k.odd, y, 0), odd = ambs__subset(plan, 1 - k.odd, y, 0);
         int sy[2][AMBS_MAX_SAMPLES];
         const int *const dx[2] = {plan->dx + even, plan->dx + odd};
         ambs__row_samples(plan, y, height, (ptrdiff_t)ds, even, odd, sy, k.off, k.off2);
@@ -2986,7 +3100,7 @@ static float ambs__ambient_f32_pixel(const ambs_ambient_plan *plan, const float 
     const int layered = plan->layer_count != 0; /* most plans: no call a tap */
     float base = *ambs__f32_at(depth, stride, x, y);
     float ambient = 1.0f;
-    int i, first = ambs__subset(plan, x, y);
+    int i, first = ambs__subset(plan, x, y, layered ? ambs__layer_of(plan, 2.0f * (base * 255.0f)) : 0);
     if (layered) base = ambs__layer_depth(plan, base);
     for (i = first; i < first + plan->count; ++i) {
         int sx = ambs__clamp(x + plan->dx[i], 0, width - 1);
@@ -3133,7 +3247,7 @@ static ambs_result ambs__ambient_f32_rows(const ambs_ambient_plan *plan,
     for (y = y0; y < y1; ++y) {
         const float *row = depth + (size_t)y * fstride;
         float *dst = (float *)(void *)((unsigned char *)out + (size_t)y * os);
-        int even = ambs__subset(plan, -k.odd, y), odd = ambs__subset(plan, 1 - k.odd, y);
+        int even = ambs__subset(plan, -k.odd, y, 0), odd = ambs__subset(plan, 1 - k.odd, y, 0);
         int sy[2][AMBS_MAX_SAMPLES];
         ambs__row_samples(plan, y, height, (ptrdiff_t)fstride, even, odd, sy, k.off, k.off2);
         for (x = 0; x < x_first; ++x) dst[x] = ambs__ambient_f32_pixel(plan, depth, ds, width, height, x, y);
@@ -3869,8 +3983,9 @@ AMBSHADOW_DEF ambs_result ambs_blur_f32(
 /* ==========================================================================
    [6] COMPOSITE: the ambient over the colour
    Inside: the parameters and their checks, the kernel
-   (ambs__v_composite_span, once per target), the driver with its scalar
-   pixel, the reference (ambs_composite_rows, ambs_composite).
+   (ambs__v_composite_span, once per target), the driver
+   (ambs__composite_rows: ambs_composite, ambs_composite_rows) whose scalar
+   pixel alone is the reference (ambs_composite_reference, _reference_rows).
    GLSL: AMBS_GL_FS_COMPOSITE; GL driver: ambs__gl_composite_pass (block [10]).
    Tests: tests/cpu/composite.c; GL == CPU: tests/test_gl.c (test_caller_frame).
    ========================================================================== */
@@ -3973,7 +4088,9 @@ static int ambs__composite_span(const ambs__comp_k *k, const unsigned char *rgba
     return v ? v->composite_span(k, rgba, amb, x, x1, out) : x;
 }
 
-/* reference: every pixel by the scalar expressions, no kernel */
+/* The composite's driver: the kernel over each row, then the scalar
+   pixel for the rest; reference 1: the scalar pixel alone, every pixel
+   (ambs_composite_reference). */
 static ambs_result ambs__composite_rows(const ambs_composite_params *params,
     const unsigned char *rgba, int width, int height, int rgba_stride,
     const unsigned char *ambient, int ambient_stride,
@@ -4107,7 +4224,7 @@ static size_t ambs__shade_scratch(int width, int radius, int band_rows)
     return 3 * rows * (size_t)width;
 }
 
-AMBSHADOW_DEF size_t ambs_shade_scratch_size(int width, const ambs_blur_plan *blur, int band_rows)
+AMBSHADOW_DEF size_t ambs_shade_scratch_size(const ambs_blur_plan *blur, int width, int band_rows)
 {
     ambs_blur_plan def;
     blur = ambs__blur_or_default(blur, &def);
@@ -4683,6 +4800,9 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform sampler2D u_depth;\n"
     "uniform sampler2D u_levels;\n" /* a layer table's level_of, 256 x 1 */
     "uniform ivec2 u_pattern;\n"
+    "uniform int u_layer_count;\n" /* the table's depths, and each layer's origin (interleaved) */
+    "uniform int u_layer_depth[" AMBS__STR(AMBS_MAX_LAYERS) "];\n"
+    "uniform ivec2 u_layer_pattern[" AMBS__STR(AMBS_MAX_LAYERS) "];\n"
     "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n" /* in texels, GL rows (half size) */
     "uniform vec2 u_offset_uv[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n" /* the same / the map's size (full size) */
     "#ifndef AMBS_LMIN\n" /* the values, unless a prepared plan compiles them in */
@@ -4719,12 +4839,24 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    ivec2 t = AMBS_HALF ? ivec2(2 * q.x, full.y - 1 - 2 * (size.y - 1 - q.y)) : q;\n"
     "    return floor(ambs_mapped(texelFetch(u_depth, t, 0).r) * 255.0 + 0.5);\n"
     "}\n"
+    /* the listed layer nearest depth level d (a tie: the nearer the viewer) */
+    "int ambs_layer_of(int d) {\n"
+    "    int layer = 0;\n"
+    "    for (int i = 1; i < u_layer_count; ++i) layer += int(2 * d >= u_layer_depth[i - 1] + u_layer_depth[i]);\n"
+    "    return layer;\n"
+    "}\n"
     "void main() {\n"
     "    ivec2 full = textureSize(u_depth, 0);\n"
     "    ivec2 size = AMBS_HALF ? (full + 1) / 2 : full;\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
-    /* interleaved: the subset of the pixel's CPU coordinates (row 0 = top) */
-    "    int first = AMBS_IL ? AMBS_N * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;\n"
+    /* interleaved: the subset of the pixel's CPU coordinates (row 0 = top),
+       from the origin of the layer of its own depth */
+    "    int first = 0;\n"
+    "    if (AMBS_IL) {\n"
+    "        ivec2 own = AMBS_HALF ? ivec2(2 * p.x, full.y - 1 - 2 * (size.y - 1 - p.y)) : p;\n"
+    "        ivec2 o = u_pattern + u_layer_pattern[ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r))];\n"
+    "        first = AMBS_N * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1));\n"
+    "    }\n"
     /* levels as floats: integers below 2^24, so every sum and compare is
        exact, and no int conversion or branch per tap */
     "    float nf = 0.0;\n"
@@ -4776,7 +4908,14 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform float u_tap_weight;\n"
     "uniform int u_interleave;\n"
     "uniform ivec2 u_pattern;\n"
+    "uniform ivec2 u_layer_pattern[" AMBS__STR(AMBS_MAX_LAYERS) "];\n" /* each layer's origin */
     "out vec4 o_ambient;\n"
+    /* the listed layer nearest depth d (a tie: the nearer the viewer), as ambs__layer_of */
+    "int ambs_layer_of(float d) {\n"
+    "    int layer = 0;\n"
+    "    for (int i = 1; i < u_layer_count; ++i) layer += int(2.0 * (d * 255.0) >= u_layers[i - 1] + u_layers[i]);\n"
+    "    return layer;\n"
+    "}\n"
     "float ambs_layer_depth(float d) {\n"
     "    if (u_layer_count == 0) return d;\n"
     "    float level = d * 255.0;\n"
@@ -4790,7 +4929,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "void main() {\n"
     "    ivec2 size = textureSize(u_depth, 0);\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
-    "    int first = u_interleave != 0 ? u_count * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;\n"
+    "    ivec2 o = u_pattern + u_layer_pattern[ambs_layer_of(texelFetch(u_depth, p, 0).r)];\n"
+    "    int first = u_interleave != 0 ? u_count * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1)) : 0;\n"
     "    float base = ambs_layer_depth(texelFetch(u_depth, p, 0).r);\n"
     "    float ambient = 1.0;\n"
     "    for (int i = 0; i < u_count; ++i) {\n"
@@ -4993,7 +5133,8 @@ static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
     X(INTERLEAVE, interleave) X(PATTERN, pattern) X(SRC, src) X(DIR, dir) X(RADIUS, radius) \
     X(WEIGHT, weight) X(AWARE, aware) X(TOLERANCE, tolerance) X(COLOUR, colour) X(AMBIENT, ambient) X(VIEW, view) \
     X(STRENGTH, strength) X(TINT, tint) X(GREY, grey) X(HALF, half) X(LEVELS, levels) X(LAYERED, layered) \
-    X(LAYER_COUNT, layer_count) X(LAYERS, layers) X(CELL, cell) X(FLIP, flip) X(OFFSET_UV, offset_uv)
+    X(LAYER_COUNT, layer_count) X(LAYERS, layers) X(CELL, cell) X(FLIP, flip) X(OFFSET_UV, offset_uv) \
+    X(LAYER_PATTERN, layer_pattern) X(LAYER_DEPTH, layer_depth)
 #define AMBS__U_ENUM(NAME, name) AMBS__U_##NAME,
 enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
 #undef AMBS__U_ENUM
@@ -5662,15 +5803,16 @@ AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *gl, ambs_gl_texture_id id, void 
     return AMBS_OK;
 }
 
-AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *gl, const unsigned char *rgba,
-    int width, int height, int stride, unsigned int *texture)
+AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *gl, ambs_image rgba, unsigned int *texture)
 {
+    const unsigned char *px = (const unsigned char *)rgba.pixels;
+    const int width = rgba.width, height = rgba.height;
     ambs__gl_state s;
     size_t st;
     ambs_result r;
     int y;
     if (!gl || !texture) return AMBS_ERR_NULL_POINTER;
-    if ((r = ambs__check_image(rgba, width, height, stride, 4, 1, &st)) != AMBS_OK) return r;
+    if ((r = ambs__check_image(px, width, height, rgba.stride, 4, 1, &st)) != AMBS_OK) return r;
     if (width > gl->max_size || height > gl->max_size) return AMBS_ERR_BAD_SIZE; /* before any GL call */
     ambs__gl_begin(gl, &s);
     gl->gl.ActiveTexture(AMBS__GL_TEXTURE0);
@@ -5684,11 +5826,11 @@ AMBSHADOW_DEF ambs_result ambs_gl_texture_from_rgba(ambs_gl *gl, const unsigned 
     gl->gl.PixelStorei(AMBS__GL_UNPACK_ROW_LENGTH, (int)(st / 4));
     if (st % 4 == 0)
         gl->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, width, height, AMBS__GL_RGBA,
-                            AMBS__GL_UNSIGNED_BYTE, rgba);
+                            AMBS__GL_UNSIGNED_BYTE, px);
     else
         for (y = 0; y < height; ++y)
             gl->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, y, width, 1, AMBS__GL_RGBA,
-                                AMBS__GL_UNSIGNED_BYTE, rgba + (size_t)y * st);
+                                AMBS__GL_UNSIGNED_BYTE, px + (size_t)y * st);
     ambs__gl_end(gl, &s);
     return AMBS_OK;
 }
@@ -5910,7 +6052,7 @@ static void ambs__gl_bind_levels(ambs_gl *g, const ambs_ambient_plan *plan, int 
 static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
 {
     const ambs_ambient_plan *plan = c->ambient;
-    int offsets[2 * AMBS_MAX_SAMPLES], i;
+    int offsets[2 * AMBS_MAX_SAMPLES], layer_pattern[2 * AMBS_MAX_LAYERS], layer_depth[AMBS_MAX_LAYERS], i;
     float uv[2 * AMBS_MAX_SAMPLES];
     int prog = c->depth_is_float ? AMBS__PROG_AMBIENT_F32 : AMBS__PROG_AMBIENT_U8;
     ambs_gl_texture_id to = plan->half_resolution ? AMBS_GL_HALF_AMBIENT : AMBS_GL_RAW_AMBIENT;
@@ -5935,6 +6077,12 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
     g->gl.Uniform2fv(u[AMBS__U_OFFSET_UV], plan->count * (plan->interleave ? 4 : 1), uv);
     g->gl.Uniform1i(u[AMBS__U_INTERLEAVE], plan->interleave);
     g->gl.Uniform2i(u[AMBS__U_PATTERN], plan->pattern_x, plan->pattern_y);
+    for (i = 0; i < AMBS_MAX_LAYERS; ++i) { /* each layer's origin; the table's depths */
+        layer_pattern[2 * i] = plan->layer_pattern_x[i];
+        layer_pattern[2 * i + 1] = plan->layer_pattern_y[i];
+        layer_depth[i] = plan->layers[i];
+    }
+    g->gl.Uniform2iv(u[AMBS__U_LAYER_PATTERN], AMBS_MAX_LAYERS, layer_pattern);
     if (c->depth_is_float) {
         float layers[AMBS_MAX_LAYERS];
         for (i = 0; i < plan->layer_count; ++i) layers[i] = (float)plan->layers[i];
@@ -5951,6 +6099,8 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
         g->gl.Uniform1i(u[AMBS__U_SPACING], plan->layer_spacing);
         g->gl.Uniform1i(u[AMBS__U_HALF], plan->half_resolution);
         g->gl.Uniform1i(u[AMBS__U_LAYERED], plan->layer_count != 0);
+        g->gl.Uniform1i(u[AMBS__U_LAYER_COUNT], plan->layer_count);
+        g->gl.Uniform1iv(u[AMBS__U_LAYER_DEPTH], AMBS_MAX_LAYERS, layer_depth);
         if (plan->layer_count) {
             ambs__gl_bind_levels(g, plan, 1);
             g->gl.Uniform1i(u[AMBS__U_LEVELS], 1);
@@ -6096,7 +6246,7 @@ static const ambs__kernels AMBS__V(kernels) = {
 #else
     AMBS__VC(NAME),
 #endif
-    ambs__v_runs, ambs__v_ambient_span, ambs__v_ambient_span_il,
+    ambs__v_runs, ambs__v_ambient_span, ambs__v_ambient_span_il, ambs__v_ambient_span_flip,
 #if AMBS__F32
     ambs__v_ambient_f32_span,
 #else
@@ -6261,10 +6411,14 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    out_alpha = A + div255(dst_alpha * (255 - A)), A = sprite alpha; the depth
    byte is written where A >= 128 (alpha rounded to 0 or 1).
 
-   Row ranges: every per-frame call has a _rows form computing rows y0..y1-1
-   only; the bytes do not depend on how a frame is split. The blur is two
-   phases: run ambs_blur_u8_h_rows over all rows (split as you like), then
-   ambs_blur_u8_v_rows.
+   Row ranges: the ambient (8-bit and float, fast and reference), the
+   upsample, the composite (fast and reference) and ambs_shade have a _rows
+   form computing rows y0..y1-1 only; the bytes do not depend on how a
+   frame is split. The blur is two phases: run ambs_blur_u8_h_rows over all
+   rows (split as you like), then ambs_blur_u8_v_rows. The sprites, the
+   downsample and the float blur run whole (each scalar: its own
+   reference), as does ambs_blur_u8_reference (its two passes need the
+   whole image between them).
 
    On 32-bit x86 with x87 maths (FLT_EVAL_METHOD 2) the float path may
    round differently; the 8-bit paths are exact everywhere.

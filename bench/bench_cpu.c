@@ -215,7 +215,7 @@ static void game_loop_rows(int runs)
         unsigned char *out = (unsigned char *)malloc(4 * n), *naive = (unsigned char *)malloc(n);
         ambs_ambient_params ap = ambs_ambient_seed_shader(w, h);
         ambs_ambient_plan plan;
-        size_t scratch_size = ambs_shade_scratch_size(w, NULL, 0);
+        size_t scratch_size = ambs_shade_scratch_size(NULL, w, 0);
         ambs_shade_desc d = bench_shade_desc(depth, colour, out, w, h, &plan, NULL, malloc(scratch_size), scratch_size);
         double cold[MAX_RUNS], warm[MAX_RUNS], t_naive;
         scene sc;
@@ -228,8 +228,8 @@ static void game_loop_rows(int runs)
             double t0;
             scene_scroll(&sc, (double)r);
             scene_clear(&sc, colour, depth);
-            ambs_draw_sprites(ambs_image_make(colour, w, h, 0), ambs_image_make(depth, w, h, 0), sc.sprite,
-                sc.count);
+            ambs_draw_sprites(sc.sprite, sc.count, ambs_image_make(colour, w, h, 0),
+                ambs_image_make(depth, w, h, 0));
             t0 = now_ms();
             ambs_shade(&d);
             cold[r] = now_ms() - t0;
@@ -316,7 +316,7 @@ int main(int argc, char **argv)
     ap = ambs_ambient_seed_shader(f.w, f.h);
     f.cp = ambs_composite_default();
     if (ambs_blur_plan_init(&f.blur, &bp) != AMBS_OK) return 1;
-    f.scratch_size = ambs_shade_scratch_size(f.w, &f.blur, 0);
+    f.scratch_size = ambs_shade_scratch_size(&f.blur, f.w, 0);
     f.scratch[0] = (unsigned char *)malloc(f.scratch_size);
     f.scratch[1] = (unsigned char *)malloc(f.scratch_size);
     if (!f.scratch[0] || !f.scratch[1] || !f.colour || !f.final_rgba || !f.depth || !f.raw || !f.tmp || !f.blurred || !naive || !ref || !frame_ref ||
@@ -325,8 +325,8 @@ int main(int argc, char **argv)
         return 1;
     scene_scroll(&s, 0.0);
     scene_clear(&s, f.colour, f.depth);
-    ambs_draw_sprites(ambs_image_make(f.colour, f.w, f.h, 0), ambs_image_make(f.depth, f.w, f.h, 0), s.sprite,
-        s.count);
+    ambs_draw_sprites(s.sprite, s.count, ambs_image_make(f.colour, f.w, f.h, 0),
+        ambs_image_make(f.depth, f.w, f.h, 0));
 
     /* the baseline before and after the passes: this host's speed drifts,
        and the ratios use the mean of the two medians */

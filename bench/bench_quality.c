@@ -90,12 +90,16 @@ static void run_frame(work *k, int threads)
     if (!k->use_blur) memcpy(k->blurred, k->raw, (size_t)k->w * (size_t)k->h);
 }
 
-static int work_init(work *k, const variant *v, const unsigned char *depth, int w, int h)
+/* layers: a layer table for the plan (NULL: none) */
+static int work_init_layers(work *k, const variant *v, const unsigned char *depth, int w, int h,
+                            const unsigned char *layers, int layer_count)
 {
     ambs_ambient_params ap;
     ambs_blur_params bp;
     size_t n = (size_t)w * (size_t)h;
     variant_params(v, w, h, &ap, &bp);
+    ap.layers = layers;
+    ap.layer_count = layer_count;
     memset(k, 0, sizeof *k);
     k->w = w;
     k->h = h;
@@ -110,6 +114,11 @@ static int work_init(work *k, const variant *v, const unsigned char *depth, int 
     k->blurred = (unsigned char *)malloc(n);
     return k->half && k->half_ambient && k->raw && k->tmp && k->blurred &&
            ambs_ambient_plan_init(&k->plan, &ap) == AMBS_OK && ambs_blur_plan_init(&k->blur, &bp) == AMBS_OK;
+}
+
+static int work_init(work *k, const variant *v, const unsigned char *depth, int w, int h)
+{
+    return work_init_layers(k, v, depth, w, h, NULL, 0);
 }
 
 static void work_free(work *k)
@@ -162,7 +171,7 @@ static int make_map(int kind, unsigned char *d, int w, int h)
         scene sc;
         if (!scene_build(&sc, w, h)) return 0;
         scene_scroll(&sc, 0.0);
-        ambs_draw_sprites(ambs_image_make(NULL, w, h, 0), ambs_image_make(d, w, h, 0), sc.sprite, sc.count);
+        ambs_draw_sprites(sc.sprite, sc.count, ambs_image_make(NULL, w, h, 0), ambs_image_make(d, w, h, 0));
         scene_free(&sc);
     } else if (kind == 1) {
         for (i = 0; i < 3000; ++i) {
@@ -276,12 +285,15 @@ static void to_float(const unsigned char *a, float *f, size_t n)
 /* ---- parallax ------------------------------------------------------------------ */
 
 /* Four layers scrolling left at their own whole-pixel speeds, wrapping
-   (issue 17's parallax): the far one (depth 40, flat) 1 px a frame,
-   rectangles at 44 and at 48 together 2 px (so 48's shadows stand still
-   on 44), rectangles at 100 (too near to cast on the others) 3 px; the
-   camera (pattern_x) follows the front layer. */
+   (issue 17's parallax), the game's layer table {40, 44, 48, 100}: the far
+   one (depth 40, flat) 1 px a frame, rectangles at 44 and at 48 together
+   2 px (so 48's shadows stand still on 44), rectangles at 100 3 px. The
+   pattern's origin: one, the camera's, following the front layer
+   (pattern_x), or one a layer, each layer's own scroll
+   (layer_pattern_x). */
 enum { PAR_W = 1280, PAR_H = 720, PAR_FRAMES = 6, PAR_MARGIN = 40, PAR_LAYERS = 4 };
 static const int par_depth[PAR_LAYERS] = {40, 44, 48, 100}, par_speed[PAR_LAYERS] = {1, 2, 2, 3};
+static const unsigned char par_table[PAR_LAYERS] = {40, 44, 48, 100};
 static void parallax_map(unsigned char *d, int frame)
 {
     unsigned s = 777u;
@@ -301,16 +313,20 @@ static void parallax_map(unsigned char *d, int frame)
    own frame (pixel x of frame f + 1 against x + speed of frame f, where
    both are that layer's), away from the borders, over PAR_FRAMES frames:
    the mean, the largest, and the share of pixels that change. */
-typedef struct par_change { double mean, share; int max; } par_change;
-static int parallax_change(const variant *v, par_change change[2])
+typedef struct par_change { double mean, share, ms; int max; } par_change;
+static int parallax_change(const variant *v, int per_layer, par_change change[2])
 {
     static unsigned char maps[PAR_FRAMES + 1][PAR_W * PAR_H], out[PAR_FRAMES + 1][PAR_W * PAR_H];
     work k;
     int f, layer, x, y;
     for (f = 0; f <= PAR_FRAMES; ++f) {
         parallax_map(maps[f], f);
-        if (!work_init(&k, v, maps[f], PAR_W, PAR_H)) return 0;
-        k.plan.pattern_x = par_speed[PAR_LAYERS - 1] * f;
+        if (!work_init_layers(&k, v, maps[f], PAR_W, PAR_H, par_table, PAR_LAYERS)) return 0;
+        if (per_layer)
+            for (layer = 0; layer < PAR_LAYERS; ++layer) k.plan.layer_pattern_x[layer] = par_speed[layer] * f;
+        else
+            k.plan.pattern_x = par_speed[PAR_LAYERS - 1] * f;
+        if (f == 1) change[0].ms = change[1].ms = time_frame(&k, 1, 7); /* ambient + blur, one thread (frame 1: odd origins, flips) */
         run_frame(&k, 1);
         memcpy(out[f], k.blurred, sizeof out[f]);
         work_free(&k);
@@ -341,29 +357,35 @@ static void parallax_bench(void)
 {
     int v, layer;
     printf("\n## Parallax: the interleave pattern on layers the camera does not follow (issue 17)\n\n"
-           "%dx%d, %d frames, four layers scrolling left: depth 40 (flat) at 1 px a frame, rectangles at 44 "
-           "and 48 together at 2 px (48's shadows stand still on 44), rectangles at 100 (too near to cast) at "
-           "3 px, the pattern's origin (pattern_x) following that front layer. Change: the |difference| of the "
-           "blurred ambient between a frame and the next in each receiving layer's own frame (a pixel against "
-           "the one it was, on that layer in both), away from the borders: mean, largest, share of pixels that "
-           "change. Twin: the same points not interleaved (4 times the taps), the same blur; what changes in "
-           "it is the shadows' own motion (none on 44). Target: each interleaved level's mean within 1.2x of "
-           "its twin's.\n\n"
-           "| level | receiving layer | change: mean, max, share | twin's | target |\n|---|---|---|---|---|\n",
+           "%dx%d, %d frames, the layer table {40, 44, 48, 100}, four layers scrolling left: depth 40 (flat) at "
+           "1 px a frame, rectangles at 44 and 48 together at 2 px (48's shadows stand still on 44), rectangles "
+           "at 100 at 3 px. The pattern's origin: one, the camera's (pattern_x following the front layer), or "
+           "one a layer (layer_pattern_x: each layer's own scroll). Change: the |difference| of the blurred "
+           "ambient between a frame and the next in each receiving layer's own frame (a pixel against the one "
+           "it was, on that layer in both), away from the borders: mean, largest, share of pixels that change. "
+           "Twin: the same points not interleaved (4 times the taps), the same blur; what changes in it is the "
+           "shadows' own motion (none on 44). Target: with an origin a layer, each interleaved level's mean "
+           "within 1.2x of its twin's. Time: ambient + blur of frame 1 (origins of both parities), one thread, median of 7 runs.\n\n"
+           "| level | receiving layer | one origin: mean, max, share; time | an origin a layer | twin's | target |\n"
+           "|---|---|---|---|---|---|\n",
            PAR_W, PAR_H, PAR_FRAMES);
     for (v = 0; v < NV; ++v) {
         variant twin = variants[v];
-        par_change a[2], b[2];
+        par_change one[2], each[2], b[2];
         if (!variants[v].interleave || variants[v].half || !strchr(variants[v].label, '(')) continue; /* the named levels */
         twin.taps *= 4;
         twin.interleave = 0;
-        if (!parallax_change(&variants[v], a) || !parallax_change(&twin, b)) return;
+        if (!parallax_change(&variants[v], 0, one) || !parallax_change(&variants[v], 1, each) ||
+            !parallax_change(&twin, 0, b))
+            return;
         for (layer = 0; layer < 2; ++layer) {
-            int met = a[layer].mean <= 1.2 * b[layer].mean;
-            printf("| %s | %d (%d px a frame) | %.3f, %d, %.1f%% | %.3f, %d, %.1f%% | %s |\n", variants[v].label,
-                   par_depth[layer], par_speed[layer], a[layer].mean, a[layer].max, 100.0 * a[layer].share,
-                   b[layer].mean, b[layer].max, 100.0 * b[layer].share,
-                   met ? "met" : b[layer].mean > 0.0 ? "missed" : "missed (the twin does not change)");
+            int met = each[layer].mean <= 1.2 * b[layer].mean;
+            printf("| %s | %d (%d px a frame) | %.3f, %d, %.1f%%; %.2f ms | %.3f, %d, %.1f%%; %.2f ms | "
+                   "%.3f, %d, %.1f%%; %.2f ms | %s |\n",
+                   variants[v].label, par_depth[layer], par_speed[layer], one[layer].mean, one[layer].max,
+                   100.0 * one[layer].share, one[layer].ms, each[layer].mean, each[layer].max,
+                   100.0 * each[layer].share, each[layer].ms, b[layer].mean, b[layer].max, 100.0 * b[layer].share,
+                   b[layer].ms, met ? "met" : "missed");
         }
     }
 }

@@ -36,9 +36,9 @@ int main(int argc, char **argv)
         return 1;
     scene_scroll(&sc, 0.0);
     scene_clear(&sc, colour, depth);
-    ambs_draw_sprites(ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0), sc.sprite, sc.count);
-    d = bench_shade_desc(depth, colour, out, W, H, &plan, &blur, malloc(ambs_shade_scratch_size(W, &blur, 0)),
-                         ambs_shade_scratch_size(W, &blur, 0));
+    ambs_draw_sprites(sc.sprite, sc.count, ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0));
+    d = bench_shade_desc(depth, colour, out, W, H, &plan, &blur, malloc(ambs_shade_scratch_size(&blur, W, 0)),
+                         ambs_shade_scratch_size(&blur, W, 0));
     if (!d.scratch) return 1;
     t_naive = time_seed_shader(depth, W, H, naive, 3);
     for (r = 0; r < RUNS; ++r) {

@@ -211,7 +211,8 @@ int main(int argc, char **argv)
         sprites[i].width = arts[i].w;
         sprites[i].height = arts[i].h;
         sprites[i].depth = (unsigned char)arts[i].layer;
-        if ((r = ambs_gl_texture_from_rgba(gl, pixels[i], arts[i].w, arts[i].h, 0, &sprites[i].texture)) != AMBS_OK) {
+        if ((r = ambs_gl_texture_from_rgba(gl, ambs_image_make(pixels[i], arts[i].w, arts[i].h, 0),
+            &sprites[i].texture)) != AMBS_OK) {
             fprintf(stderr, "game: %s\n", ambs_result_string(r));
             goto done;
         }

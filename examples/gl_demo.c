@@ -118,8 +118,8 @@ int main(void)
     }
     for (i = 0; i < s.count; ++i) { /* the CPU's sprites, each with a texture */
         sprites[i] = s.sprite[i];
-        ambs_gl_texture_from_rgba(gl, sprites[i].rgba, sprites[i].width, sprites[i].height, 0,
-                                  &sprites[i].texture);
+        ambs_gl_texture_from_rgba(gl,
+            ambs_image_make(sprites[i].rgba, sprites[i].width, sprites[i].height, 0), &sprites[i].texture);
     }
     memset(&passes, 0, sizeof passes);
     passes.ambient = &plan;

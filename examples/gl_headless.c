@@ -30,7 +30,7 @@ static int cpu_frame(const scene *s, const ambs_ambient_plan *plan, const ambs_b
         ambs_image c = ambs_image_make(colour, W, H, 0), d = ambs_image_make(depth, W, H, 0);
         ambs_image a = ambs_image_make(raw, W, H, 0), t = ambs_image_make(tmp, W, H, 0);
         ambs_image b = ambs_image_make(blurred, W, H, 0), f = ambs_image_make(final_rgba, W, H, 0);
-        ok = ambs_draw_sprites(c, d, s->sprite, s->count) == AMBS_OK && ambs_ambient_u8(plan, d, a) == AMBS_OK &&
+        ok = ambs_draw_sprites(s->sprite, s->count, c, d) == AMBS_OK && ambs_ambient_u8(plan, d, a) == AMBS_OK &&
              ambs_blur_u8(blur, a, d, t, b) == AMBS_OK && ambs_composite(cp, c, b, f) == AMBS_OK;
     }
     free(colour);
@@ -91,8 +91,9 @@ int main(int argc, char **argv)
     }
     for (i = 0; i < s.count; ++i) { /* the CPU's sprites, each with a texture */
         sprites[i] = s.sprite[i];
-        if ((r = ambs_gl_texture_from_rgba(gl, sprites[i].rgba, sprites[i].width, sprites[i].height,
-                                           sprites[i].stride, &sprites[i].texture)) != AMBS_OK) {
+        if ((r = ambs_gl_texture_from_rgba(gl,
+            ambs_image_make(sprites[i].rgba, sprites[i].width, sprites[i].height, sprites[i].stride),
+            &sprites[i].texture)) != AMBS_OK) {
             fprintf(stderr, "gl_headless: %s\n", ambs_result_string(r));
             goto done;
         }

@@ -69,7 +69,7 @@ int main(int argc, char **argv)
         ambs_image c = ambs_image_make(colour, w, h, 0), d = ambs_image_make(depth, w, h, 0);
         ambs_image a = ambs_image_make(raw, w, h, 0), t = ambs_image_make(tmp, w, h, 0);
         ambs_image b = ambs_image_make(blurred, w, h, 0), f = ambs_image_make(final_rgba, w, h, 0);
-        ok = check(ambs_draw_sprites(c, d, s.sprite, s.count), "sprites") &&
+        ok = check(ambs_draw_sprites(s.sprite, s.count, c, d), "sprites") &&
              check(ambs_ambient_u8(&plan, d, a), "ambient") &&
              check(ambs_blur_u8(&blur, a, d, t, b), "blur") &&
              check(ambs_composite(&cp, c, b, f), "composite");

@@ -174,8 +174,8 @@ static int draw(game *g)
             g->depth[y * W + x] = 0; /* the sky: behind every layer */
         }
     place(g);
-    if ((r = ambs_draw_sprites(ambs_image_make(g->colour, W, H, 0), ambs_image_make(g->depth, W, H, 0),
-        g->sprites, LAYERS * (PER_LAYER + 1))) != AMBS_OK) {
+    if ((r = ambs_draw_sprites(g->sprites, LAYERS * (PER_LAYER + 1), ambs_image_make(g->colour, W, H, 0),
+        ambs_image_make(g->depth, W, H, 0))) != AMBS_OK) {
         fprintf(stderr, "soft_game: %s\n", ambs_result_string(r));
         return 0;
     }
@@ -239,7 +239,7 @@ int main(int argc, char **argv)
         ambs_blur_params bp = ambs_blur_default();
         ambs_blur_plan widest;
         ambs_blur_plan_init(&widest, &bp);
-        g.scratch_size = ambs_shade_scratch_size(W, &widest, 0);
+        g.scratch_size = ambs_shade_scratch_size(&widest, W, 0);
         g.scratch[0] = (unsigned char *)malloc(g.scratch_size);
         g.scratch[1] = (unsigned char *)malloc(g.scratch_size);
         if (!g.scratch[0] || !g.scratch[1]) return 1;

@@ -7,6 +7,7 @@
 #define TEST_H
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int test__failed_checks, test__passed, test__failed;
@@ -49,8 +50,14 @@ static const char *test_args(int argc, char **argv, const char *default_name)
     const char *suite = default_name;
     int i;
     for (i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--only") && i + 1 < argc) test__only = argv[++i];
-        else suite = argv[i];
+        if (!strcmp(argv[i], "--only")) {
+            if (i + 1 == argc) { /* not a suite called "--only" */
+                fprintf(stderr, "%s: --only needs a test's name (or part of one)\n", default_name);
+                exit(2);
+            }
+            test__only = argv[++i];
+        } else
+            suite = argv[i];
     }
     return suite;
 }

@@ -55,6 +55,7 @@ int main(int argc, char **argv)
     TEST(test_layer_spacing_float_division);
     TEST(test_layer_table_is_the_seed_look);
     TEST(test_layer_table_tiles);
+    TEST(test_layer_patterns);
     TEST(test_layer_table_between_layers);
     TEST(test_bad_layer_tables);
     TEST(test_depth_layers);

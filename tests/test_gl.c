@@ -195,7 +195,11 @@ typedef struct pipeline_case {
     ambs_blur_params blur;
     ambs_composite_params composite;
     int pattern_x, pattern_y; /* interleaved plans: the scroll origin */
+    int layer_patterns;       /* nonzero: each layer of the table its own origin too */
 } pipeline_case;
+
+/* Layer i's pattern origin in the test cases: small, of both parities. */
+static int layer_origin(int i, int axis) { return (int)(hash2((unsigned)i, 40u + (unsigned)axis) % 7u) - 3; }
 
 /* Uploads depth and colour, runs each GL pass and compares each with the
    CPU reference byte for byte. */
@@ -217,6 +221,10 @@ static void check_pipeline(ambs_gl *ctx, const pipeline_case *c)
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &c->ambient), AMBS_OK);
     plan.pattern_x = c->pattern_x;
     plan.pattern_y = c->pattern_y;
+    for (i = 0; c->layer_patterns && i < (size_t)plan.layer_count; ++i) {
+        plan.layer_pattern_x[i] = layer_origin((int)i, 0);
+        plan.layer_pattern_y[i] = layer_origin((int)i, 1);
+    }
     CHECK_EQ_INT(ambs_blur_plan_init(&blur, &c->blur), AMBS_OK);
     if (plan.half_resolution) { /* the CPU's three calls; half holds the half-size ambient */
         int hw = AMBS_HALF_SIZE(c->w), hh = AMBS_HALF_SIZE(c->h);
@@ -513,14 +521,15 @@ static void test_scene(ambs_gl *ctx)
     if (!colour || !depth || !gpu) return;
     scene_scroll(&s, 37.0);
     scene_clear(&s, colour, depth);
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0),
-        s.sprite, s.count), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(s.sprite, s.count, ambs_image_make(colour, W, H, 0),
+        ambs_image_make(depth, W, H, 0)), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
     for (k = 0; k < s.count; ++k) {
         /* the same sprite structs as the CPU pass, with their textures */
         sprites[k] = s.sprite[k];
-        CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, sprites[k].rgba, sprites[k].width, sprites[k].height,
-                                               sprites[k].stride, &sprites[k].texture), AMBS_OK);
+        CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx,
+            ambs_image_make(sprites[k].rgba, sprites[k].width, sprites[k].height, sprites[k].stride),
+            &sprites[k].texture), AMBS_OK);
     }
     /* Colour and depth in one draw a sprite. */
     CHECK_EQ_INT(ambs_gl_clear(ctx, black, 0), AMBS_OK);
@@ -594,7 +603,7 @@ static void test_caller_frame(ambs_gl *ctx)
     cp.blend = AMBS_BLEND_OVER;
     memset(colour, 0, sizeof colour);
     memset(depth, 0, sizeof depth);
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0), sp, 2), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(sp, 2, ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0)), AMBS_OK);
     /* GL: the game's framebuffer with its background */
     t = target_make(FW, FH);
     gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
@@ -603,7 +612,8 @@ static void test_caller_frame(ambs_gl *ctx)
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
     for (i = 0; i < 2; ++i)
-        CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, sp[i].rgba, sp[i].width, sp[i].height, 0, &sp[i].texture), AMBS_OK);
+        CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, ambs_image_make(sp[i].rgba, sp[i].width, sp[i].height, 0),
+            &sp[i].texture), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_clear(ctx, clear, 0), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, 2, 1), AMBS_OK);
     memset(&passes, 0, sizeof passes);
@@ -655,7 +665,7 @@ static void test_caller_frame(ambs_gl *ctx)
     CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, 2, 1), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, got, 0), AMBS_OK);
     for (i = 0; i < W * H; ++i) memcpy(colour + 4 * i, bg, 4);
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(colour, W, H, 0), ambs_image_make(NULL, W, H, 0), sp, 2), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(sp, 2, ambs_image_make(colour, W, H, 0), ambs_image_make(NULL, W, H, 0)), AMBS_OK);
     {
         int md;
         count_diff(got, colour, (size_t)W * H * 4, &md);
@@ -842,7 +852,7 @@ static void test_sprite_sheets(ambs_gl *ctx, int es)
     for (i = 0; i < SW * SH * 4; ++i) sheet[i] = (unsigned char)hash2((unsigned)i, 21u);
     for (i = 0; i < SW * SH; ++i) sheet[4 * i + 3] = (unsigned char)(i % 5 == 0 ? 0 : i % 7 == 0 ? 90 : 255);
     CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, sheet, SW, SH, 0, &tex), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, ambs_image_make(sheet, SW, SH, 0), &tex), AMBS_OK);
     for (i = 0; i < N; ++i) {
         memset(&sp[i], 0, sizeof sp[i]);
         sp[i].rgba = sheet;
@@ -860,7 +870,7 @@ static void test_sprite_sheets(ambs_gl *ctx, int es)
     }
     for (i = 0; i < W * H; ++i) memcpy(cpu_c + 4 * i, clear, 4);
     memset(cpu_d, 5, sizeof cpu_d);
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(cpu_c, W, H, 0), ambs_image_make(cpu_d, W, H, 0), sp, N), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(sp, N, ambs_image_make(cpu_c, W, H, 0), ambs_image_make(cpu_d, W, H, 0)), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_clear(ctx, clear, 5), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, N, 1), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, gl_c, 0), AMBS_OK);
@@ -949,10 +959,13 @@ static void test_layer_tables(ambs_gl *ctx)
         for (i = 0; i < W * H; ++i) /* blocks of layers, with depths between them on some */
             depth[i] = tables[t].layers[hash2((unsigned)(i % W / 4), (unsigned)(i / W / 3) + (unsigned)t) % (unsigned)tables[t].count] +
                        (unsigned char)(i % 17 == 0 && tables[t].layers[0] < 200 ? 1 : 0);
-        for (v = 0; v < 4; ++v) {
+        for (v = 0; v < 6; ++v) {
+            static const char *const names[6] = {"layer table", "layer table, interleaved", "layer table, half resolution",
+                                                 "layer table, depth-aware blur", "layer table, interleaved, an origin a layer",
+                                                 "layer table, interleaved at half resolution, an origin a layer"};
             pipeline_case pc;
             memset(&pc, 0, sizeof pc);
-            pc.name = v == 0 ? "layer table" : v == 1 ? "layer table, interleaved" : v == 2 ? "layer table, half resolution" : "layer table, depth-aware blur";
+            pc.name = names[v];
             pc.w = W;
             pc.h = H;
             pc.depth = depth;
@@ -960,8 +973,9 @@ static void test_layer_tables(ambs_gl *ctx)
             pc.ambient = ambs_ambient_default();
             pc.blur = ambs_blur_default();
             pc.composite = ambs_composite_default();
-            if (v == 1) CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_MEDIUM, &pc.ambient, &pc.blur), AMBS_OK);
-            pc.ambient.half_resolution = v == 2;
+            if (v == 1 || v >= 4) CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_MEDIUM, &pc.ambient, &pc.blur), AMBS_OK);
+            pc.ambient.half_resolution = v == 2 || v == 5;
+            pc.layer_patterns = v >= 4;
             pc.blur.depth_aware = v == 3;
             pc.ambient.cutoff = 0.25f;
             pc.ambient.layers = tables[t].layers;
@@ -970,14 +984,19 @@ static void test_layer_tables(ambs_gl *ctx)
             pc.pattern_y = v;
             check_pipeline(ctx, &pc);
         }
-        { /* the float path on the same depths as floats */
+        for (v = 0; v < 2; ++v) { /* the float path on the same depths as floats; interleaved, an origin a layer */
             ambs_ambient_params p = ambs_ambient_default();
             ambs_ambient_plan plan;
             ambs_gl_passes fp;
+            if (v) CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_MEDIUM, &p, NULL), AMBS_OK);
             p.cutoff = 0.25f;
             p.layers = tables[t].layers;
             p.layer_count = tables[t].count;
             CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+            for (i = 0; v && i < plan.layer_count; ++i) {
+                plan.layer_pattern_x[i] = layer_origin(i, 0);
+                plan.layer_pattern_y[i] = layer_origin(i, 1);
+            }
             for (i = 0; i < W * H; ++i) fd[i] = (float)depth[i] / 255.0f;
             CHECK_EQ_INT(ambs_ambient_f32(&plan, ambs_image_make(fd, W, H, 0), ambs_image_make(fa, W, H, 0)), AMBS_OK);
             for (i = 0; i < W * H; ++i) want[i] = (unsigned char)floor((double)fa[i] * 255.0 + 0.5);
@@ -998,8 +1017,9 @@ static void test_layer_tables(ambs_gl *ctx)
                     double x = (double)fa[i] * 255.0, frac = x - floor(x);
                     off_half += gpu[i] != want[i] && fabs(frac - 0.5) > 1e-4;
                 }
-                printf("  float path, layer table %d: %zu of %d pixels differ from the CPU float path rounded to 8 bits, "
-                       "max %d; %zu not on a half level\n", t, diff, W * H, max_diff, off_half);
+                printf("  float path, layer table %d%s: %zu of %d pixels differ from the CPU float path rounded to 8 bits, "
+                       "max %d; %zu not on a half level\n", t, v ? ", interleaved, an origin a layer" : "", diff, W * H,
+                       max_diff, off_half);
                 CHECK(max_diff <= 1); /* the float path's bound (test_float_path) */
                 CHECK(off_half * 100 <= (size_t)W * H);
             }
@@ -1268,7 +1288,7 @@ static void test_state_restored(ambs_gl *ctx, int es)
         check_state_kept(#call, &before);        \
     } while (0)
     KEPT(ambs_gl_resize(ctx, W, H));
-    KEPT(ambs_gl_texture_from_rgba(ctx, sprite_px, 2, 2, 0, &sprite.texture));
+    KEPT(ambs_gl_texture_from_rgba(ctx, ambs_image_make(sprite_px, 2, 2, 0), &sprite.texture));
     sprite.width = sprite.height = 2;
     sprite.x = 3;
     sprite.y = 4;
@@ -1374,8 +1394,8 @@ static void test_errors(int es)
             unsigned int tex = 12345u;
             CHECK_EQ_INT(ambs_gl_resize(ctx, max + 1, 4), AMBS_ERR_BAD_SIZE);
             CHECK(wide != NULL);
-            CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, wide, max + 1, 1, 0, &tex), AMBS_ERR_BAD_SIZE);
-            CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, wide, 1, max + 1, 4, &tex), AMBS_ERR_BAD_SIZE);
+            CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, ambs_image_make(wide, max + 1, 1, 0), &tex), AMBS_ERR_BAD_SIZE);
+            CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, ambs_image_make(wide, 1, max + 1, 4), &tex), AMBS_ERR_BAD_SIZE);
             CHECK_EQ_INT(tex, 12345u);
             CHECK_NO_GL_ERROR();
             free(wide);

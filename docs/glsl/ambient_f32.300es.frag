@@ -15,7 +15,13 @@ uniform float u_depth_scale;
 uniform float u_tap_weight;
 uniform int u_interleave;
 uniform ivec2 u_pattern;
+uniform ivec2 u_layer_pattern[64];
 out vec4 o_ambient;
+int ambs_layer_of(float d) {
+    int layer = 0;
+    for (int i = 1; i < u_layer_count; ++i) layer += int(2.0 * (d * 255.0) >= u_layers[i - 1] + u_layers[i]);
+    return layer;
+}
 float ambs_layer_depth(float d) {
     if (u_layer_count == 0) return d;
     float level = d * 255.0;
@@ -28,7 +34,8 @@ float ambs_layer_depth(float d) {
 void main() {
     ivec2 size = textureSize(u_depth, 0);
     ivec2 p = ivec2(gl_FragCoord.xy);
-    int first = u_interleave != 0 ? u_count * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;
+    ivec2 o = u_pattern + u_layer_pattern[ambs_layer_of(texelFetch(u_depth, p, 0).r)];
+    int first = u_interleave != 0 ? u_count * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1)) : 0;
     float base = ambs_layer_depth(texelFetch(u_depth, p, 0).r);
     float ambient = 1.0;
     for (int i = 0; i < u_count; ++i) {

@@ -7,6 +7,9 @@ int ambs_div255(int x) { return (x + 127) / 255; }
 uniform sampler2D u_depth;
 uniform sampler2D u_levels;
 uniform ivec2 u_pattern;
+uniform int u_layer_count;
+uniform int u_layer_depth[64];
+uniform ivec2 u_layer_pattern[64];
 uniform ivec2 u_offset[64];
 uniform vec2 u_offset_uv[64];
 #ifndef AMBS_LMIN
@@ -39,11 +42,21 @@ float ambs_depth(ivec2 q, ivec2 full, ivec2 size) {
     ivec2 t = AMBS_HALF ? ivec2(2 * q.x, full.y - 1 - 2 * (size.y - 1 - q.y)) : q;
     return floor(ambs_mapped(texelFetch(u_depth, t, 0).r) * 255.0 + 0.5);
 }
+int ambs_layer_of(int d) {
+    int layer = 0;
+    for (int i = 1; i < u_layer_count; ++i) layer += int(2 * d >= u_layer_depth[i - 1] + u_layer_depth[i]);
+    return layer;
+}
 void main() {
     ivec2 full = textureSize(u_depth, 0);
     ivec2 size = AMBS_HALF ? (full + 1) / 2 : full;
     ivec2 p = ivec2(gl_FragCoord.xy);
-    int first = AMBS_IL ? AMBS_N * (((p.x + u_pattern.x) & 1) + 2 * ((size.y - 1 - p.y + u_pattern.y) & 1)) : 0;
+    int first = 0;
+    if (AMBS_IL) {
+        ivec2 own = AMBS_HALF ? ivec2(2 * p.x, full.y - 1 - 2 * (size.y - 1 - p.y)) : p;
+        ivec2 o = u_pattern + u_layer_pattern[ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r))];
+        first = AMBS_N * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1));
+    }
     float nf = 0.0;
     float lf = 0.0;
     if (AMBS_HALF) {

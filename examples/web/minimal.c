@@ -36,7 +36,7 @@ static unsigned int solid(int w, int h, unsigned char r, unsigned char g, unsign
         px[4 * i + 2] = b;
         px[4 * i + 3] = 255;
     }
-    ambs_gl_texture_from_rgba(gl, px, w, h, 0, &texture);
+    ambs_gl_texture_from_rgba(gl, ambs_image_make(px, w, h, 0), &texture);
     return texture;
 }
 

@@ -305,8 +305,8 @@ static void cpu_frame(int stage)
 {
     size_t i, n = (size_t)W * H;
     scene_clear(&demo.s, demo.colour, demo.depth);
-    ambs_draw_sprites(ambs_image_make(demo.colour, W, H, 0), ambs_image_make(demo.depth, W, H, 0),
-        demo.s.sprite, demo.s.count);
+    ambs_draw_sprites(demo.s.sprite, demo.s.count, ambs_image_make(demo.colour, W, H, 0),
+        ambs_image_make(demo.depth, W, H, 0));
     if (stage == 4) {
         ambs_shade_desc d;
         memset(&d, 0, sizeof d);
@@ -425,8 +425,8 @@ EMSCRIPTEN_KEEPALIVE int demo_check(void)
         ambs_gl_read(demo.gl, AMBS_GL_RAW_AMBIENT, graw, 0);
         ambs_gl_read(demo.gl, AMBS_GL_AMBIENT, gblur, 0);
         scene_clear(&demo.s, ccol, cdep);
-        if (ambs_draw_sprites(ambs_image_make(ccol, W, H, 0), ambs_image_make(cdep, W, H, 0), demo.s.sprite,
-            demo.s.count) == AMBS_OK &&
+        if (ambs_draw_sprites(demo.s.sprite, demo.s.count, ambs_image_make(ccol, W, H, 0),
+            ambs_image_make(cdep, W, H, 0)) == AMBS_OK &&
             ambs_ambient_u8(&demo.plan, ambs_image_make(gdep, W, H, 0), ambs_image_make(craw, W, H, 0)) == AMBS_OK &&
             ambs_blur_u8(&demo.blur, ambs_image_make(craw, W, H, 0), ambs_image_make(gdep, W, H, 0),
                 ambs_image_make(ctmp, W, H, 0), ambs_image_make(cblur, W, H, 0)) == AMBS_OK &&
@@ -493,8 +493,9 @@ static int open_gl(void)
     }
     for (i = 0; i < demo.s.count; ++i) { /* the CPU's sprites, each with a texture */
         demo.sprites[i] = demo.s.sprite[i];
-        if (ambs_gl_texture_from_rgba(demo.gl, demo.sprites[i].rgba, demo.sprites[i].width,
-                                      demo.sprites[i].height, 0, &demo.sprites[i].texture) != AMBS_OK) {
+        if (ambs_gl_texture_from_rgba(demo.gl,
+            ambs_image_make(demo.sprites[i].rgba, demo.sprites[i].width, demo.sprites[i].height, 0),
+            &demo.sprites[i].texture) != AMBS_OK) {
             snprintf(demo.why_cpu, sizeof demo.why_cpu, "WebGL2 could not hold the sprites");
             return 0;
         }
@@ -521,7 +522,7 @@ int main(void)
         ambs_blur_plan plan;
         widest.sigma = controls[DEMO_SIGMA].hi;
         if (ambs_blur_plan_init(&plan, &widest) != AMBS_OK) return 1;
-        demo.scratch_size = ambs_shade_scratch_size(W, &plan, 0);
+        demo.scratch_size = ambs_shade_scratch_size(&plan, W, 0);
         demo.scratch = (unsigned char *)malloc(demo.scratch_size);
     }
     demo.cpu_ok = demo.colour && demo.out && demo.depth && demo.raw && demo.tmp && demo.blurred && demo.scratch;

@@ -278,7 +278,7 @@ static void test_structs_in_outputs(void)
         s[0].rgba = s[1].rgba = colour;
         s[0].width = s[1].width = 8;
         s[0].height = s[1].height = 8;
-        CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(out.b, W, H, 0), ambs_image_make(NULL, W, H, 0), s, 2), AMBS_ERR_OVERLAP);
+        CHECK_EQ_INT(ambs_draw_sprites(s, 2, ambs_image_make(out.b, W, H, 0), ambs_image_make(NULL, W, H, 0)), AMBS_ERR_OVERLAP);
     }
     free(out.b);
     free(want.b);
@@ -317,39 +317,39 @@ static void test_bad_composite_and_sprites(void)
         ambs_image_make(out, W, H, 0)), AMBS_ERR_OVERLAP);
     EXPECT_U8(ambs_composite(&cp, ambs_image_make(out, W, H, 0), ambs_image_make(amb, W, H, 0),
         ambs_image_make(out + 4, W, H, 0)), AMBS_ERR_OVERLAP);
-    EXPECT_U8(ambs_draw_sprites(ambs_image_make(NULL, W, H, 0), ambs_image_make(NULL, W, H, 0), &s, 1), AMBS_ERR_NULL_POINTER);
-    EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), NULL, 1), AMBS_ERR_NULL_POINTER);
-    EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), &s, -1), AMBS_ERR_BAD_SPRITE);
-    EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(out + 2, W, H, 0), &s, 1), AMBS_ERR_OVERLAP);
-    EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, 0, H, 0), ambs_image_make(depth, 0, H, 0), &s, 1), AMBS_ERR_BAD_SIZE);
+    EXPECT_U8(ambs_draw_sprites(&s, 1, ambs_image_make(NULL, W, H, 0), ambs_image_make(NULL, W, H, 0)), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_draw_sprites(NULL, 1, ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0)), AMBS_ERR_NULL_POINTER);
+    EXPECT_U8(ambs_draw_sprites(&s, -1, ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0)), AMBS_ERR_BAD_SPRITE);
+    EXPECT_U8(ambs_draw_sprites(&s, 1, ambs_image_make(out, W, H, 0), ambs_image_make(out + 2, W, H, 0)), AMBS_ERR_OVERLAP);
+    EXPECT_U8(ambs_draw_sprites(&s, 1, ambs_image_make(out, 0, H, 0), ambs_image_make(depth, 0, H, 0)), AMBS_ERR_BAD_SIZE);
     {   /* a sprite whose pixels lie in a target it is drawn into */
         ambs_sprite inside = s;
         inside.rgba = out + 4 * W; /* the colour target's second row */
-        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), &inside,
-            1), AMBS_ERR_OVERLAP);
+        EXPECT_U8(ambs_draw_sprites(&inside, 1, ambs_image_make(out, W, H, 0),
+            ambs_image_make(depth, W, H, 0)), AMBS_ERR_OVERLAP);
         inside.rgba = out + 4 * W * H - 1; /* its last byte only */
         inside.width = inside.height = 1;
-        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), &inside,
-            1), AMBS_ERR_OVERLAP);
+        EXPECT_U8(ambs_draw_sprites(&inside, 1, ambs_image_make(out, W, H, 0),
+            ambs_image_make(depth, W, H, 0)), AMBS_ERR_OVERLAP);
         inside.rgba = depth; /* the depth target */
-        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), &inside,
-            1), AMBS_ERR_OVERLAP);
+        EXPECT_U8(ambs_draw_sprites(&inside, 1, ambs_image_make(out, W, H, 0),
+            ambs_image_make(depth, W, H, 0)), AMBS_ERR_OVERLAP);
         inside.rgba = out + 4 * W * (H - 1); /* just past a target of H - 1 rows: fine */
-        CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(out, W, H - 1, 0), ambs_image_make(NULL, W, H - 1, 0),
-            &inside, 1), AMBS_OK);
+        CHECK_EQ_INT(ambs_draw_sprites(&inside, 1, ambs_image_make(out, W, H - 1, 0),
+            ambs_image_make(NULL, W, H - 1, 0)), AMBS_OK);
     }
     {
         ambs_sprite two[2];
         two[0] = s;
         two[1] = s;
         two[1].width = 0; /* a bad sprite after a good one: still nothing drawn */
-        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), two, 2), AMBS_ERR_BAD_SPRITE);
+        EXPECT_U8(ambs_draw_sprites(two, 2, ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0)), AMBS_ERR_BAD_SPRITE);
         two[1] = s;
         two[1].rgba = NULL;
-        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), two, 2), AMBS_ERR_BAD_SPRITE);
+        EXPECT_U8(ambs_draw_sprites(two, 2, ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0)), AMBS_ERR_BAD_SPRITE);
         two[1] = s;
         two[1].stride = 7;
-        EXPECT_U8(ambs_draw_sprites(ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0), two, 2), AMBS_ERR_BAD_SPRITE);
+        EXPECT_U8(ambs_draw_sprites(two, 2, ambs_image_make(out, W, H, 0), ambs_image_make(depth, W, H, 0)), AMBS_ERR_BAD_SPRITE);
     }
 }
 
@@ -405,7 +405,7 @@ static void test_image_sizes(void)
         got[8] = ambs_blur_f32(&blur, fd, ft, of);
         got[9] = ambs_composite(&cp, c, ambs_image_make(amb, W, H, 16), o32);
         got[10] = ambs_composite_reference(&cp, c, ambs_image_make(amb, w, h, 16), ambs_image_make(out, W, H, 64));
-        got[11] = ambs_draw_sprites(o32, d, &s, 1);
+        got[11] = ambs_draw_sprites(&s, 1, o32, d);
         got[12] = ambs_downsample_u8(d, hf);
         got[13] = ambs_upsample_u8(hf, d, ambs_image_make(tmp, W, H, 16));
         got[14] = ambs_upsample_u8(ambs_image_make(amb, AMBS_HALF_SIZE(W), AMBS_HALF_SIZE(H), 16), d, o8);
@@ -421,9 +421,9 @@ static void test_image_sizes(void)
     CHECK_EQ_INT(bad, 0);
     /* the same sizes are fine; draw_sprites with no colour takes the depth's size */
     CHECK_EQ_INT(ambs_ambient_u8(&plan, d, ambs_image_make(out, W, H, 16)), AMBS_OK);
-    CHECK_EQ_INT(ambs_draw_sprites(none, d, &s, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(&s, 1, none, d), AMBS_OK);
     CHECK_EQ_INT(depth[16 + 1], 99);
     CHECK_EQ_INT(depth[16 * (H - 1)], 7);
-    CHECK_EQ_INT(ambs_draw_sprites(c, none, &s, 1), AMBS_OK);
-    CHECK_EQ_INT(ambs_draw_sprites(none, none, &s, 1), AMBS_ERR_NULL_POINTER);
+    CHECK_EQ_INT(ambs_draw_sprites(&s, 1, c, none), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(&s, 1, none, none), AMBS_ERR_NULL_POINTER);
 }

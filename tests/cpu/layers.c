@@ -172,6 +172,94 @@ static void test_layer_table_tiles(void)
     }
 }
 
+/* Per-layer pattern origins (plan.layer_pattern_x/y): each pixel takes
+   the subset its own layer's origin gives it, so on the pixels of layer i
+   the result is that of a plan whose global origin is pattern + layer i's
+   (the invariant the reference is held to, independently of how it
+   computes), and the fast path gives the reference's bytes: wide rows of
+   tiles, maps of listed depths and of depths between them, every
+   interleaved level, random origins. A depth takes the nearest listed
+   layer's origin (a tie: the nearer the viewer). */
+static void test_layer_patterns(void)
+{
+    enum { W = 700, H = 11 };
+    static const unsigned char layers[4] = {10, 20, 40, 41};
+    static unsigned char map[W * H], numbers[W * H], got[W * H], want[W * H], one[W * H];
+    static float fmap[W * H], fwant[W * H], fone[W * H];
+    unsigned seed = 5u;
+    int q, round, i, x, bad = 0, fbad = 0, checked = 0;
+    ambs_ambient_plan plan;
+    ambs_ambient_params p;
+    layer_table_maps(map, numbers, W, H, layers, 4, 7u);
+    for (x = 0; x < W * H; x += 5) map[x] = (unsigned char)(x % 60); /* depths between the layers too */
+    for (x = 0; x < W * H; ++x) fmap[x] = (float)map[x] / 255.0f;
+    for (q = 0; q < AMBS_QUALITY_COUNT; ++q)
+        for (round = 0; round < 3; ++round) {
+            p = ambs_ambient_default();
+            CHECK_EQ_INT(ambs_quality_apply((ambs_quality)q, &p, NULL), AMBS_OK);
+            if (!p.interleave) break;
+            p.layers = layers;
+            p.layer_count = 4;
+            p.cutoff = 0.3f;
+            CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+            plan.pattern_x = (int)(hash2(seed, 1u) % 9u) - 4;
+            plan.pattern_y = (int)(hash2(seed, 2u) % 9u) - 4;
+            for (i = 0; i < 4; ++i) {
+                plan.layer_pattern_x[i] = (int)(hash2(seed, 10u + (unsigned)i) % 7u) - 3;
+                plan.layer_pattern_y[i] = (int)(hash2(seed, 20u + (unsigned)i) % 7u) - 3;
+            }
+            ++seed;
+            CHECK_EQ_INT(ambs_ambient_u8_reference(&plan, ambs_image_make(map, W, H, 0), ambs_image_make(want, W, H, 0)),
+                         AMBS_OK);
+            CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(map, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
+            CHECK(memcmp(got, want, sizeof want) == 0);
+            CHECK_EQ_INT(ambs_ambient_f32_reference(&plan, ambs_image_make(fmap, W, H, 0),
+                                                    ambs_image_make(fwant, W, H, 0)), AMBS_OK);
+            for (i = 0; i < 4; ++i) { /* layer i's pixels: the plan of its origin, globally */
+                ambs_ambient_plan g = plan;
+                int j;
+                g.pattern_x += plan.layer_pattern_x[i];
+                g.pattern_y += plan.layer_pattern_y[i];
+                for (j = 0; j < 4; ++j) g.layer_pattern_x[j] = g.layer_pattern_y[j] = 0;
+                CHECK_EQ_INT(ambs_ambient_u8_reference(&g, ambs_image_make(map, W, H, 0), ambs_image_make(one, W, H, 0)),
+                             AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_f32_reference(&g, ambs_image_make(fmap, W, H, 0),
+                                                        ambs_image_make(fone, W, H, 0)), AMBS_OK);
+                for (x = 0; x < W * H; ++x) {
+                    int d = map[x], nearest = 0, k;
+                    for (k = 1; k < 4; ++k) /* the nearest listed depth, a tie upward */
+                        if (abs(d - layers[k]) <= abs(d - layers[nearest])) nearest = k;
+                    if (nearest != i) continue;
+                    ++checked;
+                    bad += want[x] != one[x];
+                    fbad += !(fwant[x] == fone[x]);
+                }
+            }
+        }
+    CHECK(checked > 4 * W * H);
+    CHECK_EQ_INT(bad, 0);
+    CHECK_EQ_INT(fbad, 0);
+    /* the ties, by hand: 15 is as near 10 as 20 and takes 20's; 30 likewise 40's */
+    p = ambs_ambient_default();
+    p.layers = layers;
+    p.layer_count = 4;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    CHECK_EQ_INT(ambs__layer_of(&plan, 2.0f * 14.0f), 0);
+    CHECK_EQ_INT(ambs__layer_of(&plan, 2.0f * 15.0f), 1);
+    CHECK_EQ_INT(ambs__layer_of(&plan, 2.0f * 29.0f), 1);
+    CHECK_EQ_INT(ambs__layer_of(&plan, 2.0f * 30.0f), 2);
+    CHECK_EQ_INT(ambs__layer_of(&plan, 2.0f * 255.0f), 3);
+    /* an origin for a layer the plan does not have is refused, as with no table at all */
+    plan.layer_pattern_x[4] = 1;
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(map, W, H, 0), ambs_image_make(got, W, H, 0)),
+                 AMBS_ERR_BAD_PLAN);
+    p = ambs_ambient_default();
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    plan.layer_pattern_y[0] = 2;
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(map, W, H, 0), ambs_image_make(got, W, H, 0)),
+                 AMBS_ERR_BAD_PLAN);
+}
+
 /* Between two listed layers a depth rounds linearly (half up), below the
    first it is the first, above the last the last: level_of by hand. */
 static void test_layer_table_between_layers(void)

@@ -39,7 +39,8 @@ static void test_shade_matches_passes(void)
             ambs_image_make(want, W, H, cs)), AMBS_OK);
         for (b = 0; b < sizeof bands / sizeof bands[0]; ++b) {
             int split;
-            d = shade_desc(depth, colour, got, W, H, &plan, &blur, scratch, ambs_shade_scratch_size(W, &blur, bands[b]));
+            d = shade_desc(depth, colour, got, W, H, &plan, &blur, scratch, ambs_shade_scratch_size(&blur, W,
+                bands[b]));
             d.colour_stride = d.out_stride = cs;
             d.composite = &cp;
             d.band_rows = bands[b];
@@ -86,7 +87,7 @@ static void test_shade_errors(void)
     d = shade_desc(depth, colour, out, W, H, NULL, NULL, scratch, 10);
     CHECK_EQ_INT(ambs_shade(NULL), AMBS_ERR_NULL_POINTER);
     CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_SCRATCH_TOO_SMALL);
-    d.scratch_size = ambs_shade_scratch_size(W, NULL, 0);
+    d.scratch_size = ambs_shade_scratch_size(NULL, W, 0);
     CHECK(d.scratch_size > 0 && d.scratch_size <= sizeof scratch);
     d.height = 0;
     CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_BAD_SIZE);
@@ -116,5 +117,5 @@ static void test_shade_errors(void)
     CHECK_EQ_INT(ambs_shade_rows(&d, 3, 2), AMBS_ERR_BAD_ROWS);
     CHECK(untouched(out, sizeof out));
     CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
-    CHECK_EQ_INT(ambs_shade_scratch_size(0, NULL, 0), 0);
+    CHECK_EQ_INT(ambs_shade_scratch_size(NULL, 0, 0), 0);
 }

@@ -23,7 +23,7 @@ static void test_draw_sprites(void)
         colour[4 * x + 3] = 255;
     }
     memset(depth, 0, 4);
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(colour, 4, 1, 0), ambs_image_make(depth, 4, 1, 0), &s, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(&s, 1, ambs_image_make(colour, 4, 1, 0), ambs_image_make(depth, 4, 1, 0)), AMBS_OK);
     CHECK(depth[0] == 0 && depth[1] == 0 && depth[2] == 77 && depth[3] == 77); /* alpha test */
     for (x = 0; x < 4; ++x) {
         int a = px[4 * x + 3];
@@ -35,14 +35,14 @@ static void test_draw_sprites(void)
     /* Clipping: half off the left edge, far off screen, a huge negative y. */
     memset(depth, 0, 4);
     s.x = -2;
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(NULL, 4, 1, 0), ambs_image_make(depth, 4, 1, 0), &s, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(&s, 1, ambs_image_make(NULL, 4, 1, 0), ambs_image_make(depth, 4, 1, 0)), AMBS_OK);
     CHECK(depth[0] == 77 && depth[1] == 77 && depth[2] == 0 && depth[3] == 0);
     memset(depth, 0, 4);
     s.x = INT_MAX - 1;
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(NULL, 4, 1, 0), ambs_image_make(depth, 4, 1, 0), &s, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(&s, 1, ambs_image_make(NULL, 4, 1, 0), ambs_image_make(depth, 4, 1, 0)), AMBS_OK);
     s.x = 0;
     s.y = INT_MIN;
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(NULL, 4, 1, 0), ambs_image_make(depth, 4, 1, 0), &s, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(&s, 1, ambs_image_make(NULL, 4, 1, 0), ambs_image_make(depth, 4, 1, 0)), AMBS_OK);
     CHECK(depth[0] == 0 && depth[1] == 0 && depth[2] == 0 && depth[3] == 0);
 }
 
@@ -84,24 +84,24 @@ static void test_sprite_cells_and_flips(void)
             for (i = 0; i < W * H * 4; ++i) c1[i] = c2[i] = (unsigned char)(i * 3);
             memset(d1, 7, sizeof d1);
             memset(d2, 7, sizeof d2);
-            CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0), &cell,
-                1), AMBS_OK);
-            CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(c2, W, H, 0), ambs_image_make(d2, W, H, 0), &whole,
-                1), AMBS_OK);
+            CHECK_EQ_INT(ambs_draw_sprites(&cell, 1, ambs_image_make(c1, W, H, 0),
+                ambs_image_make(d1, W, H, 0)), AMBS_OK);
+            CHECK_EQ_INT(ambs_draw_sprites(&whole, 1, ambs_image_make(c2, W, H, 0),
+                ambs_image_make(d2, W, H, 0)), AMBS_OK);
             CHECK(memcmp(c1, c2, sizeof c1) == 0 && memcmp(d1, d2, sizeof d1) == 0);
         }
     cell.flip = 4;
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0), &cell, 1), AMBS_ERR_BAD_SPRITE);
+    CHECK_EQ_INT(ambs_draw_sprites(&cell, 1, ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0)), AMBS_ERR_BAD_SPRITE);
     cell.flip = 0;
     cell.src_x = 5; /* 5 + 3 > 7 */
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0), &cell, 1), AMBS_ERR_BAD_SPRITE);
+    CHECK_EQ_INT(ambs_draw_sprites(&cell, 1, ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0)), AMBS_ERR_BAD_SPRITE);
     cell.src_x = -1;
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0), &cell, 1), AMBS_ERR_BAD_SPRITE);
+    CHECK_EQ_INT(ambs_draw_sprites(&cell, 1, ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0)), AMBS_ERR_BAD_SPRITE);
     cell.src_x = 0;
     cell.src_height = -2;
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0), &cell, 1), AMBS_ERR_BAD_SPRITE);
+    CHECK_EQ_INT(ambs_draw_sprites(&cell, 1, ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0)), AMBS_ERR_BAD_SPRITE);
     cell.src_height = 0; /* 0: the whole height from src_y = 1: 1 + 5 > 5 */
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0), &cell, 1), AMBS_ERR_BAD_SPRITE);
+    CHECK_EQ_INT(ambs_draw_sprites(&cell, 1, ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0)), AMBS_ERR_BAD_SPRITE);
     cell.src_y = 0;
-    CHECK_EQ_INT(ambs_draw_sprites(ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0), &cell, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_draw_sprites(&cell, 1, ambs_image_make(c1, W, H, 0), ambs_image_make(d1, W, H, 0)), AMBS_OK);
 }
