@@ -341,6 +341,7 @@ static void test_hard_cases(ambs_gl *ctx)
             pipeline_case pc;
             static const float dense[2 * AMBS_MAX_SAMPLES] = {0};
             if (!d || !c) return;
+            memset(&pc, 0, sizeof pc);
             hard_depth(d, w, h, kind);
             for (i = 0; i < 4 * n; ++i) c[i] = (unsigned char)hash2((unsigned)i, 5u);
             pc.name = kind == 0 ? "threshold/cutoff steps" : kind == 1 ? "dense casters"
@@ -519,6 +520,7 @@ static void test_scene(ambs_gl *ctx)
     static const unsigned char black[4] = {0, 0, 0, 0};
     CHECK(colour && depth && gpu && scene_build(&s, W, H));
     if (!colour || !depth || !gpu) return;
+    memset(&pc, 0, sizeof pc);
     scene_scroll(&s, 37.0);
     scene_clear(&s, colour, depth);
     CHECK_EQ_INT(ambs_draw_sprites(s.sprite, s.count, ambs_image_make(colour, W, H, 0),
