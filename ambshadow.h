@@ -43,11 +43,12 @@
    frame). The passes one by one, with your own parameters:
 
        ambs_ambient_params ap = ambs_ambient_default();  // seed values
+       ambs_blur_params    bp = ambs_blur_default();     // sigma 2 px
        ap.layer_spacing = 64;       // YOUR layers' spacing (section 3), or
        // static const unsigned char mine[] = {0, 30, 100, 180, 250};
-       // ap.layers = mine; ap.layer_count = 5;   // YOUR layers' depths
+       // ap.layers = bp.layers = mine;            // YOUR layers' depths,
+       // ap.layer_count = bp.layer_count = 5;    // for both passes
        ambs_ambient_plan   plan;
-       ambs_blur_params    bp = ambs_blur_default();     // sigma 2 px
        ambs_blur_plan      blur;
        ambs_composite_params cp = ambs_composite_default();
        ambs_result r;
@@ -133,11 +134,12 @@
    bytes as the same layers 4 apart, on every path of the ambient pass.
    Two passes still read your map's raw levels, not layers: a half-
    resolution plan's upsample picks the candidate of nearest raw depth,
-   and the depth-aware blur's tolerance is in raw levels (0.01 is 2
-   levels: with a layer table whose layers lie that close, set
-   depth_tolerance below the smallest gap, 0 for a map of listed depths
-   only, or two layers blur as one). ambs_depth_layers reads a map's own
-   layer set. Raise cutoff to let farther layers cast; raise threshold so
+   and the depth-aware blur compares raw levels within its tolerance
+   (0.01 is 2 levels): give it the same table (ambs_blur_params.layers,
+   layer_count) and its tolerance stays below the table's smallest gap,
+   so that every listed layer is a surface of its own (the bytes of the
+   same layers 4 apart again), else two layers that close blur as one.
+   ambs_depth_layers reads a map's own layer set. Raise cutoff to let farther layers cast; raise threshold so
    that near-equal depths do not shade.
 
    Quality. The seed's 16 fixed points are one estimate of an average over
@@ -423,7 +425,7 @@
    ======================================================================
    (one line each; the commits say the rest)
      0.11 2026-12-15  ambs_image (calls of <= 7 args); kernels as code; a block a pass;
-                      an interleave origin per layer (layer_pattern_x/y)
+                      an interleave origin per layer; the blur told the layer table
      0.10 2026-12-15  LOW..ULTRA halo-free (their bytes change); vector depth-aware blur
      0.9  2026-12-15  layer tables; plans checked whole; sigma 0 a copy; GL hardening
      0.8  2026-12-13  AVX-512BW kernels; strips for the edge columns; vector float ambient
@@ -733,6 +735,12 @@ typedef struct ambs_blur_params { /* defaults: ambs_blur_default() */
     int   depth_aware;     /* 0: nonzero drops taps across a depth edge   */
     float depth_tolerance; /* 0.01: depth units, [0, 1]: same surface iff
                               |diff| <= this                               */
+    const unsigned char *layers; /* NULL; else the ambient's layer table
+                              (layer_count depths, as there): the tolerance
+                              then stays below its smallest gap, so that
+                              every listed layer is a surface of its own,
+                              as layers 4 apart are at the default        */
+    int   layer_count;     /* 0; with layers 1..AMBS_MAX_LAYERS            */
 } ambs_blur_params;
 
 /* sigma 2 px, plain blur, depth_tolerance 0.01 (the default threshold:
@@ -3294,6 +3302,8 @@ AMBSHADOW_DEF ambs_blur_params ambs_blur_default(void)
     p.shape = AMBS_BLUR_GAUSSIAN;
     p.depth_aware = 0;
     p.depth_tolerance = 0.01f;
+    p.layers = NULL;
+    p.layer_count = 0;
     return p;
 }
 
@@ -3310,6 +3320,9 @@ AMBSHADOW_DEF ambs_result ambs_blur_plan_init(ambs_blur_plan *plan,
     if (params->depth_tolerance < 0.0f || params->depth_tolerance > 1.0f)
         return AMBS_ERR_BAD_TOLERANCE;
     if (params->shape != AMBS_BLUR_GAUSSIAN && params->shape != AMBS_BLUR_BOX) return AMBS_ERR_BAD_ARGUMENT;
+    if ((params->layers != NULL) != (params->layer_count != 0) ||
+        (params->layers && !ambs__layers_ok(params->layers, params->layer_count)))
+        return AMBS_ERR_BAD_LAYERS;
     radius = (int)ceil((double)params->sigma * 3.0);
     if (params->shape == AMBS_BLUR_BOX) /* variance r (r + 1) / 3 = sigma^2 */
         radius = (int)floor((sqrt(1.0 + 12.0 * (double)params->sigma * (double)params->sigma) - 1.0) / 2.0 + 0.5);
@@ -3317,6 +3330,9 @@ AMBSHADOW_DEF ambs_result ambs_blur_plan_init(ambs_blur_plan *plan,
     plan->radius = radius;
     plan->depth_aware = params->depth_aware != 0;
     plan->tolerance_levels = (int)floor((double)params->depth_tolerance * 255.0);
+    for (k = 1; k < params->layer_count; ++k) /* below every gap of the table */
+        if (plan->tolerance_levels > params->layers[k] - params->layers[k - 1] - 1)
+            plan->tolerance_levels = params->layers[k] - params->layers[k - 1] - 1;
     if (radius == 0) {
         plan->weight[0] = 65536;
         return AMBS_OK;

@@ -254,8 +254,8 @@ static int parse_args(int argc, char **argv, options *o)
                 if (!next) break;
                 p = next + 1;
             }
-            o->ambient.layers = o->layers;
-            o->ambient.layer_count = n;
+            o->ambient.layers = o->blur.layers = o->layers; /* the blur's tolerance below its gaps */
+            o->ambient.layer_count = o->blur.layer_count = n;
             o->have_spacing = 1;
         } else if (!strcmp(a, "--blur")) {
             if (!parse_float(v, &o->blur.sigma)) return fail("--blur %s: needs a number 0..21.3 (pixels)", v);

@@ -86,8 +86,8 @@ static int set_quality(game *g, int q, float strength)
     ambs_ambient_params ap = ambs_ambient_seed_shader(W, H); /* the seed's look at this size */
     ambs_blur_params bp = ambs_blur_default();
     ambs_result r;
-    ap.layers = layer_table;
-    ap.layer_count = LAYERS + 1;
+    ap.layers = bp.layers = layer_table; /* the blur too: each layer its own surface */
+    ap.layer_count = bp.layer_count = LAYERS + 1;
     ap.cutoff = 0.12f; /* up to 7 layers in front cast (0.08: 5) */
     g->quality = q % AMBS_QUALITY_COUNT;
     g->composite = ambs_composite_default();
@@ -133,9 +133,10 @@ static void place(game *g)
             s->depth = layer_depth[l];
         }
     }
-    /* an interleaved level's pattern goes with the camera (the fastest
-       layer): whole pixels, so it does not crawl on that layer */
-    g->plan.pattern_x = g->frame * layer_speed[LAYERS - 1];
+    /* an interleaved level's pattern goes with each layer (its own
+       scroll, whole pixels; the sky, table entry 0, stands still), so it
+       crawls on none */
+    for (l = 0; l < LAYERS; ++l) g->plan.layer_pattern_x[l + 1] = g->frame * layer_speed[l];
 }
 
 typedef struct job { game *g; int y0, y1, k; ambs_result r; } job;

@@ -56,6 +56,7 @@ int main(int argc, char **argv)
     TEST(test_layer_table_is_the_seed_look);
     TEST(test_layer_table_tiles);
     TEST(test_layer_patterns);
+    TEST(test_blur_layer_table);
     TEST(test_layer_table_between_layers);
     TEST(test_bad_layer_tables);
     TEST(test_depth_layers);

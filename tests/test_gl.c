@@ -979,6 +979,8 @@ static void test_layer_tables(ambs_gl *ctx)
             pc.ambient.half_resolution = v == 2 || v == 5;
             pc.layer_patterns = v >= 4;
             pc.blur.depth_aware = v == 3;
+            pc.blur.layers = tables[t].layers; /* the blur's tolerance below the table's gaps */
+            pc.blur.layer_count = tables[t].count;
             pc.ambient.cutoff = 0.25f;
             pc.ambient.layers = tables[t].layers;
             pc.ambient.layer_count = tables[t].count;

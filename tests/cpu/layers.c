@@ -81,14 +81,11 @@ static void test_layer_table_is_the_seed_look(void)
             ambs_blur_plan blur;
             ambs_composite_params cp = ambs_composite_default();
             if (v == 1) CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_HIGH, &lp, &bp), AMBS_OK);
-            if (v == 1 && t == 2) /* the depth-aware blur reads raw depths: its tolerance below the
-                                     smallest gap (the manual's rule), here layers 1 apart */
-                bp.depth_tolerance = 0.0f;
             if (v >= 2) lp.spread_x = lp.spread_y = v == 2 ? 30.0f : 3000.0f;
             lp.cutoff = 0.3f; /* farther layers cast too */
             sp = lp;
-            lp.layers = tables[t].layers;
-            lp.layer_count = tables[t].count;
+            lp.layers = bp.layers = tables[t].layers; /* the blur's tolerance below the table's gaps */
+            lp.layer_count = bp.layer_count = tables[t].count;
             CHECK_EQ_INT(ambs_ambient_plan_init(&lplan, &lp), AMBS_OK);
             CHECK_EQ_INT(ambs_ambient_plan_init(&splan, &sp), AMBS_OK);
             lplan.pattern_x = splan.pattern_x = 3;
@@ -258,6 +255,37 @@ static void test_layer_patterns(void)
     plan.layer_pattern_y[0] = 2;
     CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(map, W, H, 0), ambs_image_make(got, W, H, 0)),
                  AMBS_ERR_BAD_PLAN);
+}
+
+/* The blur given the ambient's table keeps its tolerance below the
+   table's smallest gap (every listed layer its own surface); a bad table
+   is refused as the ambient refuses it. By hand. */
+static void test_blur_layer_table(void)
+{
+    static const unsigned char wide[3] = {10, 13, 20}, close[2] = {40, 41}, apart[2] = {0, 200}, bad[2] = {9, 9};
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(plan.tolerance_levels, 2); /* floor(0.01 * 255) */
+    bp.layers = wide;
+    bp.layer_count = 3;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(plan.tolerance_levels, 2); /* gaps 3 and 7: below both already */
+    bp.layers = close;
+    bp.layer_count = 2;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(plan.tolerance_levels, 0);
+    bp.layers = apart;
+    bp.depth_tolerance = 1.0f;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(plan.tolerance_levels, 199);
+    bp.layers = bad;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_ERR_BAD_LAYERS);
+    bp.layers = NULL;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_ERR_BAD_LAYERS);
+    bp.layers = wide;
+    bp.layer_count = AMBS_MAX_LAYERS + 1;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_ERR_BAD_LAYERS);
 }
 
 /* Between two listed layers a depth rounds linearly (half up), below the
