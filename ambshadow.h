@@ -4690,6 +4690,7 @@ AMBSHADOW_DEF ambs_result ambs_measure_error(ambs_image map, ambs_image ref, amb
     X(void, Uniform1iv, (int loc, int n, const int *v))                                    \
     X(void, Uniform2i, (int loc, int a, int b))                                            \
     X(void, Uniform2iv, (int loc, int n, const int *v))                                    \
+    X(void, Uniform4iv, (int loc, int n, const int *v))                                    \
     X(void, Uniform2fv, (int loc, int n, const float *v))                                  \
     X(void, Uniform3i, (int loc, int a, int b, int c))                                     \
     X(void, Uniform4i, (int loc, int a, int b, int c, int d))                              \
@@ -4816,9 +4817,13 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform sampler2D u_depth;\n"
     "uniform sampler2D u_levels;\n" /* a layer table's level_of, 256 x 1 */
     "uniform ivec2 u_pattern;\n"
-    "uniform int u_layer_count;\n" /* the table's depths, and each layer's origin (interleaved) */
-    "uniform int u_layer_depth[" AMBS__STR(AMBS_MAX_LAYERS) "];\n"
-    "uniform ivec2 u_layer_pattern[" AMBS__STR(AMBS_MAX_LAYERS) "];\n"
+    /* the table's depths, and each layer's origin (interleaved), four ints a
+       vector: WebGL2 promises only 224 of them to a fragment shader */
+    "uniform int u_layer_count;\n"
+    "uniform ivec4 u_layer_depth[" AMBS__STR(AMBS_MAX_LAYERS) " / 4];\n"
+    "uniform ivec4 u_layer_pattern[" AMBS__STR(AMBS_MAX_LAYERS) " / 2];\n"
+    "int ambs_layer_depth(int i) { return u_layer_depth[i / 4][i % 4]; }\n"
+    "ivec2 ambs_layer_pattern(int i) { ivec4 v = u_layer_pattern[i / 2]; return i % 2 == 0 ? v.xy : v.zw; }\n"
     "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n" /* in texels, GL rows (half size) */
     "uniform vec2 u_offset_uv[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n" /* the same / the map's size (full size) */
     "#ifndef AMBS_LMIN\n" /* the values, unless a prepared plan compiles them in */
@@ -4858,7 +4863,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     /* the listed layer nearest depth level d (a tie: the nearer the viewer) */
     "int ambs_layer_of(int d) {\n"
     "    int layer = 0;\n"
-    "    for (int i = 1; i < u_layer_count; ++i) layer += int(2 * d >= u_layer_depth[i - 1] + u_layer_depth[i]);\n"
+    "    for (int i = 1; i < u_layer_count; ++i) layer += int(2 * d >= ambs_layer_depth(i - 1) + ambs_layer_depth(i));\n"
     "    return layer;\n"
     "}\n"
     "void main() {\n"
@@ -4870,7 +4875,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    int first = 0;\n"
     "    if (AMBS_IL) {\n"
     "        ivec2 own = AMBS_HALF ? ivec2(2 * p.x, full.y - 1 - 2 * (size.y - 1 - p.y)) : p;\n"
-    "        ivec2 o = u_pattern + u_layer_pattern[ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r))];\n"
+    "        ivec2 o = u_pattern + ambs_layer_pattern(ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r)));\n"
     "        first = AMBS_N * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1));\n"
     "    }\n"
     /* levels as floats: integers below 2^24, so every sum and compare is
@@ -4924,7 +4929,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform float u_tap_weight;\n"
     "uniform int u_interleave;\n"
     "uniform ivec2 u_pattern;\n"
-    "uniform ivec2 u_layer_pattern[" AMBS__STR(AMBS_MAX_LAYERS) "];\n" /* each layer's origin */
+    "uniform ivec4 u_layer_pattern[" AMBS__STR(AMBS_MAX_LAYERS) " / 2];\n" /* each layer's origin, two a vector */
+    "ivec2 ambs_layer_pattern(int i) { ivec4 v = u_layer_pattern[i / 2]; return i % 2 == 0 ? v.xy : v.zw; }\n"
     "out vec4 o_ambient;\n"
     /* the listed layer nearest depth d (a tie: the nearer the viewer), as ambs__layer_of */
     "int ambs_layer_of(float d) {\n"
@@ -4945,7 +4951,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "void main() {\n"
     "    ivec2 size = textureSize(u_depth, 0);\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
-    "    ivec2 o = u_pattern + u_layer_pattern[ambs_layer_of(texelFetch(u_depth, p, 0).r)];\n"
+    "    ivec2 o = u_pattern + ambs_layer_pattern(ambs_layer_of(texelFetch(u_depth, p, 0).r));\n"
     "    int first = u_interleave != 0 ? u_count * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1)) : 0;\n"
     "    float base = ambs_layer_depth(texelFetch(u_depth, p, 0).r);\n"
     "    float ambient = 1.0;\n"
@@ -6098,7 +6104,7 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
         layer_pattern[2 * i + 1] = plan->layer_pattern_y[i];
         layer_depth[i] = plan->layers[i];
     }
-    g->gl.Uniform2iv(u[AMBS__U_LAYER_PATTERN], AMBS_MAX_LAYERS, layer_pattern);
+    g->gl.Uniform4iv(u[AMBS__U_LAYER_PATTERN], AMBS_MAX_LAYERS / 2, layer_pattern);
     if (c->depth_is_float) {
         float layers[AMBS_MAX_LAYERS];
         for (i = 0; i < plan->layer_count; ++i) layers[i] = (float)plan->layers[i];
@@ -6116,7 +6122,7 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
         g->gl.Uniform1i(u[AMBS__U_HALF], plan->half_resolution);
         g->gl.Uniform1i(u[AMBS__U_LAYERED], plan->layer_count != 0);
         g->gl.Uniform1i(u[AMBS__U_LAYER_COUNT], plan->layer_count);
-        g->gl.Uniform1iv(u[AMBS__U_LAYER_DEPTH], AMBS_MAX_LAYERS, layer_depth);
+        g->gl.Uniform4iv(u[AMBS__U_LAYER_DEPTH], AMBS_MAX_LAYERS / 4, layer_depth);
         if (plan->layer_count) {
             ambs__gl_bind_levels(g, plan, 1);
             g->gl.Uniform1i(u[AMBS__U_LEVELS], 1);

@@ -5,8 +5,10 @@ uniform sampler2D u_depth;
 uniform sampler2D u_levels;
 uniform ivec2 u_pattern;
 uniform int u_layer_count;
-uniform int u_layer_depth[64];
-uniform ivec2 u_layer_pattern[64];
+uniform ivec4 u_layer_depth[64 / 4];
+uniform ivec4 u_layer_pattern[64 / 2];
+int ambs_layer_depth(int i) { return u_layer_depth[i / 4][i % 4]; }
+ivec2 ambs_layer_pattern(int i) { ivec4 v = u_layer_pattern[i / 2]; return i % 2 == 0 ? v.xy : v.zw; }
 uniform ivec2 u_offset[64];
 uniform vec2 u_offset_uv[64];
 #ifndef AMBS_LMIN
@@ -41,7 +43,7 @@ float ambs_depth(ivec2 q, ivec2 full, ivec2 size) {
 }
 int ambs_layer_of(int d) {
     int layer = 0;
-    for (int i = 1; i < u_layer_count; ++i) layer += int(2 * d >= u_layer_depth[i - 1] + u_layer_depth[i]);
+    for (int i = 1; i < u_layer_count; ++i) layer += int(2 * d >= ambs_layer_depth(i - 1) + ambs_layer_depth(i));
     return layer;
 }
 void main() {
@@ -51,7 +53,7 @@ void main() {
     int first = 0;
     if (AMBS_IL) {
         ivec2 own = AMBS_HALF ? ivec2(2 * p.x, full.y - 1 - 2 * (size.y - 1 - p.y)) : p;
-        ivec2 o = u_pattern + u_layer_pattern[ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r))];
+        ivec2 o = u_pattern + ambs_layer_pattern(ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r)));
         first = AMBS_N * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1));
     }
     float nf = 0.0;
