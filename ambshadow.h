@@ -3840,40 +3840,26 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     return AMBS_OK;
 }
 
-static ambs_result ambs__blur_u8_h_rows(const ambs_blur_plan *plan,
-    const unsigned char *src, int width, int height, int src_stride,
-    const unsigned char *depth, int depth_stride,
-    unsigned char *dst, int dst_stride, int y0, int y1)
+/* One pass of the images' rows (vertical 0: along the rows, 1: down the columns). */
+static ambs_result ambs__blur_pass_images(const ambs_blur_plan *plan, ambs_image src, ambs_image depth,
+    ambs_image dst, int y0, int y1, int vertical)
 {
-    return ambs__blur_pass(plan, src, width, height, src_stride, depth, depth_stride, dst,
-                           dst_stride, y0, y1, 0, 0);
+    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(dst, src, 0)) return AMBS_ERR_BAD_SIZE;
+    return ambs__blur_pass(plan, (const unsigned char *)src.pixels, src.width, src.height, src.stride,
+        (const unsigned char *)depth.pixels, depth.stride, (unsigned char *)dst.pixels, dst.stride, y0, y1,
+        vertical, 0);
 }
 
 AMBSHADOW_DEF ambs_result ambs_blur_u8_h_rows(
     const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image dst, int y0, int y1)
 {
-    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(dst, src, 0))
-        return AMBS_ERR_BAD_SIZE;
-    return ambs__blur_u8_h_rows(plan, (const unsigned char *)src.pixels, src.width, src.height, src.stride,
-        (const unsigned char *)depth.pixels, depth.stride, (unsigned char *)dst.pixels, dst.stride, y0, y1);
-}
-
-static ambs_result ambs__blur_u8_v_rows(const ambs_blur_plan *plan,
-    const unsigned char *src, int width, int height, int src_stride,
-    const unsigned char *depth, int depth_stride,
-    unsigned char *dst, int dst_stride, int y0, int y1)
-{
-    return ambs__blur_pass(plan, src, width, height, src_stride, depth, depth_stride, dst,
-                           dst_stride, y0, y1, 1, 0);
+    return ambs__blur_pass_images(plan, src, depth, dst, y0, y1, 0);
 }
 
 AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(
     const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image dst, int y0, int y1)
 {
-    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(dst, src, 0))
-        return AMBS_ERR_BAD_SIZE;
-    return ambs__blur_u8_v_rows(plan, (const unsigned char *)src.pixels, src.width, src.height, src.stride,
-        (const unsigned char *)depth.pixels, depth.stride, (unsigned char *)dst.pixels, dst.stride, y0, y1);
+    return ambs__blur_pass_images(plan, src, depth, dst, y0, y1, 1);
 }
 
 /* Both passes through tmp, fast or reference. */
@@ -3908,44 +3894,27 @@ static ambs_result ambs__blur_both(const ambs_blur_plan *plan,
                            dst_stride, 0, height, 1, reference);
 }
 
-static ambs_result ambs__blur_u8(const ambs_blur_plan *plan,
-    const unsigned char *src, int width, int height, int src_stride,
-    const unsigned char *depth, int depth_stride,
-    unsigned char *tmp, int tmp_stride,
-    unsigned char *dst, int dst_stride)
+/* Both passes of the images, fast (reference 0) or the reference (1). */
+static ambs_result ambs__blur_images(const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image tmp,
+    ambs_image dst, int reference)
 {
-    return ambs__blur_both(plan, src, width, height, src_stride, depth, depth_stride, tmp,
-                           tmp_stride, dst, dst_stride, 0);
+    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(tmp, src, 0) || !ambs__image_fits(dst, src, 0))
+        return AMBS_ERR_BAD_SIZE;
+    return ambs__blur_both(plan, (const unsigned char *)src.pixels, src.width, src.height, src.stride,
+        (const unsigned char *)depth.pixels, depth.stride, (unsigned char *)tmp.pixels, tmp.stride,
+        (unsigned char *)dst.pixels, dst.stride, reference);
 }
 
 AMBSHADOW_DEF ambs_result ambs_blur_u8(
     const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image tmp, ambs_image dst)
 {
-    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(tmp, src, 0) || !ambs__image_fits(dst, src, 0))
-        return AMBS_ERR_BAD_SIZE;
-    return ambs__blur_u8(plan, (const unsigned char *)src.pixels, src.width, src.height, src.stride,
-        (const unsigned char *)depth.pixels, depth.stride, (unsigned char *)tmp.pixels, tmp.stride,
-        (unsigned char *)dst.pixels, dst.stride);
-}
-
-static ambs_result ambs__blur_u8_reference(const ambs_blur_plan *plan,
-    const unsigned char *src, int width, int height, int src_stride,
-    const unsigned char *depth, int depth_stride,
-    unsigned char *tmp, int tmp_stride,
-    unsigned char *dst, int dst_stride)
-{
-    return ambs__blur_both(plan, src, width, height, src_stride, depth, depth_stride, tmp,
-                           tmp_stride, dst, dst_stride, 1);
+    return ambs__blur_images(plan, src, depth, tmp, dst, 0);
 }
 
 AMBSHADOW_DEF ambs_result ambs_blur_u8_reference(
     const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image tmp, ambs_image dst)
 {
-    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(tmp, src, 0) || !ambs__image_fits(dst, src, 0))
-        return AMBS_ERR_BAD_SIZE;
-    return ambs__blur_u8_reference(plan, (const unsigned char *)src.pixels, src.width, src.height, src.stride,
-        (const unsigned char *)depth.pixels, depth.stride, (unsigned char *)tmp.pixels, tmp.stride,
-        (unsigned char *)dst.pixels, dst.stride);
+    return ambs__blur_images(plan, src, depth, tmp, dst, 1);
 }
 
 static ambs_result ambs__blur_f32(const ambs_blur_plan *plan,
