@@ -362,9 +362,10 @@
        or 1..AMBS_MAX_LAYERS with layers[0..count-1] strictly increasing
        and layer_spacing 4 (else AMBS_ERR_BAD_LAYERS); and level_min,
        level_max, cutoff_q, depth_scale, tap_weight and level_of exactly
-       what ambs_ambient_plan_init derives from those. dx, dy and
-       pattern_x, pattern_y are yours to edit; change the rest through
-       ambs_ambient_plan_init.
+       what ambs_ambient_plan_init derives from those; layer_pattern_x/y
+       0 past layer_count (all of them without a table). dx, dy,
+       pattern_x, pattern_y and layer_pattern_x/y are yours to edit;
+       change the rest through ambs_ambient_plan_init.
      ambs_blur_plan: radius 0..AMBS_MAX_BLUR_RADIUS; weight[0..2 radius]
        each 0..65536, summing to 65536; depth_aware 0 or 1;
        tolerance_levels 0..255; a depth-aware plan's centre weight
@@ -1199,7 +1200,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_GL_NOT_SIZED:     return "ambs_gl_resize has not been called";
     case AMBS_ERR_SCRATCH_TOO_SMALL: return "scratch is NULL or smaller than ambs_shade_scratch_size()";
     case AMBS_ERR_GL_BAD_NAME:      return "a texture or framebuffer name is not one this GL context knows (never created, or deleted)";
-    case AMBS_ERR_BAD_PLAN:         return "a plan breaks the rules beside its struct: an ambient plan's level_min, level_max, cutoff_q, depth_scale or tap_weight differs from what ambs_ambient_plan_init derives from its threshold, cutoff, layer_spacing, count and layer table (level_of included); a blur plan's radius is not 0..AMBS_MAX_BLUR_RADIUS, its weights are not 0..65536 summing to 65536, depth_aware is not 0 or 1, tolerance_levels is not 0..255, or a depth-aware plan's centre weight is 0";
+    case AMBS_ERR_BAD_PLAN:         return "a plan breaks the rules beside its struct: an ambient plan's level_min, level_max, cutoff_q, depth_scale or tap_weight differs from what ambs_ambient_plan_init derives from its threshold, cutoff, layer_spacing, count and layer table (level_of included), or it gives a pattern origin (layer_pattern_x/y) to a layer past its table's; a blur plan's radius is not 0..AMBS_MAX_BLUR_RADIUS, its weights are not 0..65536 summing to 65536, depth_aware is not 0 or 1, tolerance_levels is not 0..255, or a depth-aware plan's centre weight is 0";
     case AMBS_ERR_HALF_RESOLUTION:  return "a half-resolution ambient plan where a full-size one is needed (ambs_shade: run ambs_downsample_u8, ambs_ambient_u8 and ambs_upsample_u8, then the blur and composite)";
     case AMBS_ERR_BAD_LAYERS:       return "a layer table is not 1..AMBS_MAX_LAYERS strictly increasing depth levels, or comes with a layer_spacing other than 0 or 4 (the table replaces the spacing), or a plan's table was edited without ambs_ambient_plan_init";
     case AMBS_RESULT_COUNT:         break;
