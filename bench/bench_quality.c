@@ -364,8 +364,9 @@ static void parallax_bench(void)
            "ambient between a frame and the next in each receiving layer's own frame (a pixel against the one "
            "it was, on that layer in both), away from the borders: mean, largest, share of pixels that change. "
            "Twin: the same points not interleaved (4 times the taps), the same blur; what changes in it is the "
-           "shadows' own motion (none on 44). Target: with an origin a layer, each interleaved level's mean "
-           "within 1.2x of its twin's. Time: ambient + blur of frame 1 (origins of both parities), one thread, median of 7 runs.\n\n"
+           "shadows' own motion (on 44, that of the rectangles at 100, a layer nearer in the table). Target: "
+           "with an origin a layer, each interleaved level's mean within 1.2x of its twin's. Time: ambient + "
+           "blur of frame 1 (origins of both parities), one thread, median of 7 runs.\n\n"
            "| level | receiving layer | one origin: mean, max, share; time | an origin a layer | twin's | target |\n"
            "|---|---|---|---|---|---|\n",
            PAR_W, PAR_H, PAR_FRAMES);
