@@ -2939,13 +2939,15 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
     ambs__amb_k k, kt;
     int reach[4], pad_l, pad_r, pad_t, pad_b, rows = AMBS__TILE_ROWS, tw, ty, tx, x, y, r, i, any_flip = 0;
     ambs__amb_k_init(&k, plan);
-    for (i = 0; i < 256; ++i) { /* relative to layer 0's origin, which the rows' offsets take */
+    for (i = 1; plan->interleave && i < plan->layer_count; ++i) /* an origin of the other parity than layer 0's */
+        any_flip |= ((plan->layer_pattern_x[i] ^ plan->layer_pattern_x[0]) |
+                     (plan->layer_pattern_y[i] ^ plan->layer_pattern_y[0])) & 1;
+    for (i = 0; any_flip && i < 256; ++i) { /* relative to layer 0's origin, which the rows' offsets take */
         const int layer = ambs__layer_of(plan, 2.0f * (float)i);
         flips[i] = (unsigned char)(((plan->layer_pattern_x[layer] ^ plan->layer_pattern_x[0]) & 1) |
                                    ((plan->layer_pattern_y[layer] ^ plan->layer_pattern_y[0]) & 1) << 1);
-        any_flip |= plan->interleave && flips[i];
     }
-    for (i = 0; i < 256; ++i) /* the same as ranges of depths, one axis after the other */
+    for (i = 0; any_flip && i < 256; ++i) /* the same as ranges of depths, one axis after the other */
         for (r = 0; r < 2; ++r)
             if ((flips[i] >> r & 1) && (i == 0 || !(flips[i - 1] >> r & 1))) {
                 int end = i;
@@ -4790,6 +4792,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     /* the table's depths, and each layer's origin (interleaved), four ints a
        vector: WebGL2 promises only 224 of them to a fragment shader */
     "uniform int u_layer_count;\n"
+    "uniform int u_layer_origins;\n" /* 0: no layer's origin is odd (each pixel takes u_pattern's) */
     "uniform ivec4 u_layer_depth[" AMBS__STR(AMBS_MAX_LAYERS) " / 4];\n"
     "uniform ivec4 u_layer_pattern[" AMBS__STR(AMBS_MAX_LAYERS) " / 2];\n"
     "int ambs_layer_depth(int i) { return u_layer_depth[i / 4][i % 4]; }\n"
@@ -4845,7 +4848,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    int first = 0;\n"
     "    if (AMBS_IL) {\n"
     "        ivec2 own = AMBS_HALF ? ivec2(2 * p.x, full.y - 1 - 2 * (size.y - 1 - p.y)) : p;\n"
-    "        ivec2 o = u_pattern + ambs_layer_pattern(ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r)));\n"
+    "        ivec2 o = u_layer_origins == 0 ? u_pattern\n"
+    "                  : u_pattern + ambs_layer_pattern(ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r)));\n"
     "        first = AMBS_N * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1));\n"
     "    }\n"
     /* levels as floats: integers below 2^24, so every sum and compare is
@@ -4900,6 +4904,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform int u_interleave;\n"
     "uniform ivec2 u_pattern;\n"
     "uniform ivec4 u_layer_pattern[" AMBS__STR(AMBS_MAX_LAYERS) " / 2];\n" /* each layer's origin, two a vector */
+    "uniform int u_layer_origins;\n" /* 0: no layer's origin is odd */
     "ivec2 ambs_layer_pattern(int i) { ivec4 v = u_layer_pattern[i / 2]; return i % 2 == 0 ? v.xy : v.zw; }\n"
     "out vec4 o_ambient;\n"
     /* the listed layer nearest depth d (a tie: the nearer the viewer), as ambs__layer_of */
@@ -4921,7 +4926,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "void main() {\n"
     "    ivec2 size = textureSize(u_depth, 0);\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
-    "    ivec2 o = u_pattern + ambs_layer_pattern(ambs_layer_of(texelFetch(u_depth, p, 0).r));\n"
+    "    ivec2 o = u_layer_origins == 0 ? u_pattern\n"
+    "              : u_pattern + ambs_layer_pattern(ambs_layer_of(texelFetch(u_depth, p, 0).r));\n"
     "    int first = u_interleave != 0 ? u_count * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1)) : 0;\n"
     "    float base = ambs_layer_depth(texelFetch(u_depth, p, 0).r);\n"
     "    float ambient = 1.0;\n"
@@ -5126,7 +5132,7 @@ static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
     X(WEIGHT, weight) X(AWARE, aware) X(TOLERANCE, tolerance) X(COLOUR, colour) X(AMBIENT, ambient) X(VIEW, view) \
     X(STRENGTH, strength) X(TINT, tint) X(GREY, grey) X(HALF, half) X(LEVELS, levels) X(LAYERED, layered) \
     X(LAYER_COUNT, layer_count) X(LAYERS, layers) X(CELL, cell) X(FLIP, flip) X(OFFSET_UV, offset_uv) \
-    X(LAYER_PATTERN, layer_pattern) X(LAYER_DEPTH, layer_depth)
+    X(LAYER_PATTERN, layer_pattern) X(LAYER_DEPTH, layer_depth) X(LAYER_ORIGINS, layer_origins)
 #define AMBS__U_ENUM(NAME, name) AMBS__U_##NAME,
 enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
 #undef AMBS__U_ENUM
@@ -6045,6 +6051,7 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
 {
     const ambs_ambient_plan *plan = c->ambient;
     int offsets[2 * AMBS_MAX_SAMPLES], layer_pattern[2 * AMBS_MAX_LAYERS], layer_depth[AMBS_MAX_LAYERS], i;
+    int odd_origins = 0;
     float uv[2 * AMBS_MAX_SAMPLES];
     int prog = c->depth_is_float ? AMBS__PROG_AMBIENT_F32 : AMBS__PROG_AMBIENT_U8;
     ambs_gl_texture_id to = plan->half_resolution ? AMBS_GL_HALF_AMBIENT : AMBS_GL_RAW_AMBIENT;
@@ -6073,8 +6080,10 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
         layer_pattern[2 * i] = plan->layer_pattern_x[i];
         layer_pattern[2 * i + 1] = plan->layer_pattern_y[i];
         layer_depth[i] = plan->layers[i];
+        odd_origins |= (plan->layer_pattern_x[i] | plan->layer_pattern_y[i]) & 1;
     }
     g->gl.Uniform4iv(u[AMBS__U_LAYER_PATTERN], AMBS_MAX_LAYERS / 2, layer_pattern);
+    g->gl.Uniform1i(u[AMBS__U_LAYER_ORIGINS], odd_origins);
     if (c->depth_is_float) {
         float layers[AMBS_MAX_LAYERS];
         for (i = 0; i < plan->layer_count; ++i) layers[i] = (float)plan->layers[i];

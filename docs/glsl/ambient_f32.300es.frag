@@ -16,6 +16,7 @@ uniform float u_tap_weight;
 uniform int u_interleave;
 uniform ivec2 u_pattern;
 uniform ivec4 u_layer_pattern[64 / 2];
+uniform int u_layer_origins;
 ivec2 ambs_layer_pattern(int i) { ivec4 v = u_layer_pattern[i / 2]; return i % 2 == 0 ? v.xy : v.zw; }
 out vec4 o_ambient;
 int ambs_layer_of(float d) {
@@ -35,7 +36,8 @@ float ambs_layer_depth(float d) {
 void main() {
     ivec2 size = textureSize(u_depth, 0);
     ivec2 p = ivec2(gl_FragCoord.xy);
-    ivec2 o = u_pattern + ambs_layer_pattern(ambs_layer_of(texelFetch(u_depth, p, 0).r));
+    ivec2 o = u_layer_origins == 0 ? u_pattern
+              : u_pattern + ambs_layer_pattern(ambs_layer_of(texelFetch(u_depth, p, 0).r));
     int first = u_interleave != 0 ? u_count * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1)) : 0;
     float base = ambs_layer_depth(texelFetch(u_depth, p, 0).r);
     float ambient = 1.0;

@@ -5,6 +5,7 @@ uniform sampler2D u_depth;
 uniform sampler2D u_levels;
 uniform ivec2 u_pattern;
 uniform int u_layer_count;
+uniform int u_layer_origins;
 uniform ivec4 u_layer_depth[64 / 4];
 uniform ivec4 u_layer_pattern[64 / 2];
 int ambs_layer_depth(int i) { return u_layer_depth[i / 4][i % 4]; }
@@ -53,7 +54,8 @@ void main() {
     int first = 0;
     if (AMBS_IL) {
         ivec2 own = AMBS_HALF ? ivec2(2 * p.x, full.y - 1 - 2 * (size.y - 1 - p.y)) : p;
-        ivec2 o = u_pattern + ambs_layer_pattern(ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r)));
+        ivec2 o = u_layer_origins == 0 ? u_pattern
+                  : u_pattern + ambs_layer_pattern(ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r)));
         first = AMBS_N * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1));
     }
     float nf = 0.0;
