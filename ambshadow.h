@@ -139,8 +139,9 @@
    layer_count) and its tolerance stays below the table's smallest gap,
    so that every listed layer is a surface of its own (the bytes of the
    same layers 4 apart again), else two layers that close blur as one.
-   ambs_depth_layers reads a map's own layer set. Raise cutoff to let farther layers cast; raise threshold so
-   that near-equal depths do not shade.
+   ambs_depth_layers reads a map's own layer set. Raise cutoff to let
+   farther layers cast; raise threshold so that near-equal depths do not
+   shade.
 
    Quality. The seed's 16 fixed points are one estimate of an average over
    the sample disc; ambs_ambient_converged computes that average itself
