@@ -4828,11 +4828,14 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "float ambs_mapped(float v) {\n"
     "    return AMBS_LAYERED ? texelFetch(u_levels, ivec2(ambs_level(v), 0), 0).r : v;\n"
     "}\n"
-    /* the level at q of the map the plan runs on: half size reads the full
-       depth at (2i, 2j) of the CPU's rows (row 0 = top) */
+    /* the depth texel of pixel q of the map the plan runs on: half size
+       reads the full depth at (2i, 2j) of the CPU's rows (row 0 = top) */
+    "ivec2 ambs_depth_texel(ivec2 q, ivec2 full, ivec2 size) {\n"
+    "    return AMBS_HALF ? ivec2(2 * q.x, full.y - 1 - 2 * (size.y - 1 - q.y)) : q;\n"
+    "}\n"
+    /* the level at q, as the plan compares it */
     "float ambs_depth(ivec2 q, ivec2 full, ivec2 size) {\n"
-    "    ivec2 t = AMBS_HALF ? ivec2(2 * q.x, full.y - 1 - 2 * (size.y - 1 - q.y)) : q;\n"
-    "    return floor(ambs_mapped(texelFetch(u_depth, t, 0).r) * 255.0 + 0.5);\n"
+    "    return floor(ambs_mapped(texelFetch(u_depth, ambs_depth_texel(q, full, size), 0).r) * 255.0 + 0.5);\n"
     "}\n"
     /* the listed layer nearest depth level d (a tie: the nearer the viewer) */
     "int ambs_layer_of(int d) {\n"
@@ -4848,7 +4851,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
        from the origin of the layer of its own depth */
     "    int first = 0;\n"
     "    if (AMBS_IL) {\n"
-    "        ivec2 own = AMBS_HALF ? ivec2(2 * p.x, full.y - 1 - 2 * (size.y - 1 - p.y)) : p;\n"
+    "        ivec2 own = ambs_depth_texel(p, full, size);\n"
     "        ivec2 o = u_layer_origins == 0 ? u_pattern\n"
     "                  : u_pattern + ambs_layer_pattern(ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r)));\n"
     "        first = AMBS_N * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1));\n"

@@ -38,9 +38,11 @@ out vec4 o_ambient;
 float ambs_mapped(float v) {
     return AMBS_LAYERED ? texelFetch(u_levels, ivec2(ambs_level(v), 0), 0).r : v;
 }
+ivec2 ambs_depth_texel(ivec2 q, ivec2 full, ivec2 size) {
+    return AMBS_HALF ? ivec2(2 * q.x, full.y - 1 - 2 * (size.y - 1 - q.y)) : q;
+}
 float ambs_depth(ivec2 q, ivec2 full, ivec2 size) {
-    ivec2 t = AMBS_HALF ? ivec2(2 * q.x, full.y - 1 - 2 * (size.y - 1 - q.y)) : q;
-    return floor(ambs_mapped(texelFetch(u_depth, t, 0).r) * 255.0 + 0.5);
+    return floor(ambs_mapped(texelFetch(u_depth, ambs_depth_texel(q, full, size), 0).r) * 255.0 + 0.5);
 }
 int ambs_layer_of(int d) {
     int layer = 0;
@@ -53,7 +55,7 @@ void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     int first = 0;
     if (AMBS_IL) {
-        ivec2 own = AMBS_HALF ? ivec2(2 * p.x, full.y - 1 - 2 * (size.y - 1 - p.y)) : p;
+        ivec2 own = ambs_depth_texel(p, full, size);
         ivec2 o = u_layer_origins == 0 ? u_pattern
                   : u_pattern + ambs_layer_pattern(ambs_layer_of(ambs_level(texelFetch(u_depth, own, 0).r)));
         first = AMBS_N * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1));
