@@ -3438,8 +3438,12 @@ typedef struct ambs__blur_k {
     ptrdiff_t tap[2 * AMBS_MAX_BLUR_RADIUS + 2], twin[2 * AMBS_MAX_BLUR_RADIUS + 2]; /* -1: none */
     /* depth-aware: where each term's depth taps are */
     ptrdiff_t dtap[2 * AMBS_MAX_BLUR_RADIUS + 2], dtwin[2 * AMBS_MAX_BLUR_RADIUS + 2];
+    /* tap i (0..2R) of the block at p: p + at[i], its depth dp + dat[i];
+       at[0] = dat[0] = 0. Along a row: i; down the columns: i rows, or,
+       where the taps reach past the top or bottom row, the clamped rows */
+    ptrdiff_t at[2 * AMBS_MAX_BLUR_RADIUS + 1], dat[2 * AMBS_MAX_BLUR_RADIUS + 1];
     ptrdiff_t step, dstep;
-    int radius, tolerance;
+    int radius, tolerance, symmetric;
     struct ambs__blur_runs *runs; /* the vertical pass's, else NULL */
 } ambs__blur_k;
 
@@ -3457,6 +3461,21 @@ typedef struct ambs__blur_runs {
     int flat_first[AMBS__RUNS], flat_last[AMBS__RUNS]; /* the rows all 255 (unshaded) */
 } ambs__blur_runs;
 
+/* The terms' offsets from the taps' (k->at, k->dat). */
+static void ambs__blur_k_terms(ambs__blur_k *k)
+{
+    int r = k->radius, t;
+    for (t = 0; t < k->terms; ++t) {
+        k->tap[t] = k->at[t];
+        k->twin[t] = k->symmetric && t < r ? k->at[2 * r - t] : -1;
+        k->dtap[t] = k->dat[t];
+        k->dtwin[t] = k->symmetric && t < r ? k->dat[2 * r - t] : -1;
+    }
+    k->tap[k->terms] = 0; /* tap 0, weight 0 */
+    k->dtap[k->terms] = 0;
+    k->twin[k->terms] = -1;
+}
+
 static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int symmetric, ptrdiff_t step,
                               ptrdiff_t dstep)
 {
@@ -3465,21 +3484,20 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
     k->runs = NULL;
     k->step = step;
     k->dstep = dstep;
+    k->symmetric = symmetric;
     k->tolerance = plan->tolerance_levels;
     k->terms = symmetric ? r + 1 : 2 * r + 1;
     k->madd = 1;
     for (t = 0; t < k->terms; ++t) {
         k->weight[t] = plan->weight[t];
-        k->tap[t] = t * step;
-        k->twin[t] = symmetric && t < r ? (2 * r - t) * step : -1;
-        k->dtap[t] = t * dstep;
-        k->dtwin[t] = symmetric && t < r ? (2 * r - t) * dstep : -1;
         k->madd &= plan->weight[t] < 32768;
     }
+    for (t = 0; t <= 2 * r; ++t) {
+        k->at[t] = t * step;
+        k->dat[t] = t * dstep;
+    }
+    ambs__blur_k_terms(k);
     k->weight[k->terms] = 0; /* an odd count pairs the last term with nothing */
-    k->tap[k->terms] = 0; /* tap 0, weight 0 */
-    k->dtap[k->terms] = 0;
-    k->twin[k->terms] = -1;
     for (t = 0; t < k->terms; t += 2)
         k->pair[t / 2] = (int)((unsigned)k->weight[t] | ((unsigned)k->weight[t + 1] << 16));
 }
@@ -3647,7 +3665,7 @@ static AMBS__ATTR int ambs__v_blur_aware_block(const ambs__blur_k *k, const unsi
         spread = rs->first[block] <= y - k->radius ? ambs__v_zero() : ambs__v_splat8(255);
     } else { /* one row a tap: each lane's depths within tol of each other */
         for (t = 1; t <= 2 * k->radius; ++t) {
-            ambs__v_V8 d = ambs__v_load(dfirst + x + t * k->dstep);
+            ambs__v_V8 d = ambs__v_load(dfirst + x + k->dat[t]);
             dmin = ambs__v_min_u8(dmin, d);
             dmax = ambs__v_max_u8(dmax, d);
         }
@@ -3694,7 +3712,7 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
                 for (o = AMBS__LANES; o < span; o += AMBS__LANES) m = ambs__v_min_u8(m, ambs__v_load(p + o));
                 m = ambs__v_min_u8(m, ambs__v_load(p + span));
             } else
-                for (o = k->step; o <= span; o += k->step) m = ambs__v_min_u8(m, ambs__v_load(p + o));
+                for (t = 1; t <= 2 * k->radius; ++t) m = ambs__v_min_u8(m, ambs__v_load(p + k->at[t]));
             flat = ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), m));
             if (flat) {
                 ambs__v_store(out + x, m);
@@ -3732,6 +3750,73 @@ static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, pt
 {
     const ambs__kernels *v = ambs__best_kernels();
     return v ? v->blur_span(k, first, span, x, x1, out, dfirst) : x;
+}
+
+/* n values of a row from position from on, the row's first and last
+   repeated where from..from + n - 1 reaches past its ends (what the
+   reference's clamped taps read); the range overlaps the row */
+static void ambs__clamped_copy(unsigned char *to, const unsigned char *row, int width, int from, int n)
+{
+    int before = from < 0 ? -from : 0, after = from + n > width ? from + n - width : 0;
+    memset(to, row[0], (size_t)before);
+    memcpy(to + before, row + from + before, (size_t)(n - before - after));
+    memset(to + n - after, row[width - 1], (size_t)after);
+}
+
+/* A row of the horizontal pass through the kernel: its first and last
+   AMBS__EDGE pixels from clamped copies of their taps (a stack buffer),
+   the rest in place. Returns width, or 0 where the kernel took none (a
+   row narrower than its block: the caller's scalar pixels). */
+enum { AMBS__EDGE = 64, AMBS__EDGE_BUF = 3 * AMBS__EDGE + 2 * AMBS_MAX_BLUR_RADIUS };
+static int ambs__blur_row_h(const ambs__blur_k *k, const unsigned char *row, const unsigned char *drow, int width,
+                            unsigned char *out)
+{
+    unsigned char v[AMBS__EDGE_BUF], d[AMBS__EDGE_BUF];
+    const int r = k->radius, e = AMBS__EDGE, n = e + 2 * r;
+    const ptrdiff_t span = 2 * (ptrdiff_t)r;
+    if (width + 2 * r <= AMBS__EDGE_BUF) { /* narrow: the whole row from its copy */
+        ambs__clamped_copy(v, row, width, -r, width + 2 * r);
+        if (drow) ambs__clamped_copy(d, drow, width, -r, width + 2 * r);
+        return ambs__blur_span(k, v, span, 0, width, out, drow ? d : NULL) >= width ? width : 0;
+    }
+    /* width > 320 - 2 r >= e + r: the edges' copies reach one end each, and
+       the middle holds at least a block */
+    ambs__clamped_copy(v, row, width, -r, n);
+    if (drow) ambs__clamped_copy(d, drow, width, -r, n);
+    if (ambs__blur_span(k, v, span, 0, e, out, drow ? d : NULL) < e) return 0; /* no kernel */
+    ambs__blur_span(k, row + e - r, span, 0, width - 2 * e, out + e, drow ? drow + e - r : NULL);
+    ambs__clamped_copy(v, row, width, width - e - r, n);
+    if (drow) ambs__clamped_copy(d, drow, width, width - e - r, n);
+    ambs__blur_span(k, v, span, 0, e, out + width - e, drow ? d : NULL);
+    return width;
+}
+
+/* Row y of the vertical pass through the kernel: taps 0..2R are rows y -
+   R .. y + R, clamped to the image where they reach past it (the kernel
+   given those rows' offsets; the runs of rows are for the rows between).
+   Returns width, or 0 (as above). */
+static int ambs__blur_row_v(const ambs__blur_k *k, const unsigned char *src, size_t ss, const unsigned char *depth,
+                            size_t ds, int width, int height, int y, unsigned char *out)
+{
+    const int r = k->radius;
+    ambs__blur_k edge;
+    int t, top;
+    if (y >= r && y < height - r)
+        return ambs__blur_span(k, src + (size_t)(y - r) * ss, 2 * (ptrdiff_t)r * (ptrdiff_t)ss, 0, width, out,
+                               depth ? depth + (size_t)(y - r) * ds : NULL) >= width ? width : 0;
+    edge = *k;
+    edge.runs = NULL;
+    top = ambs__clamp(y - r, 0, height - 1);
+    for (t = 0; t <= 2 * r; ++t) {
+        int row = ambs__clamp(y - r + t, 0, height - 1) - top;
+        edge.at[t] = (ptrdiff_t)row * (ptrdiff_t)ss;
+        edge.dat[t] = (ptrdiff_t)row * (ptrdiff_t)ds;
+    }
+    ambs__blur_k_terms(&edge);
+    return ambs__blur_span(&edge, src + (size_t)top * ss, 0, 0, width, out, depth ? depth + (size_t)top * ds : NULL) >=
+                   width
+               ? width
+               : 0;
 }
 
 /* ---- the fast blur ----------------------------------------------------------
@@ -3806,7 +3891,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         simd &= plan->weight[x] < 65536;
         symmetric &= plan->weight[x] == plan->weight[2 * r - x];
     }
-    simd &= r > 0; /* radius 0 is the identity: weight 65536 */
+    simd &= r > 0 && ambs__best_kernels() != NULL; /* radius 0 is the identity: weight 65536 */
     ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1, vertical ? (ptrdiff_t)ds : 1);
     if (simd && vertical) {
         for (x = 0; x < AMBS__RUNS; ++x) runs.last[x] = runs.flat_last[x] = -2; /* nothing read yet (rows are >= 0) */
@@ -3821,14 +3906,11 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         int lo = vertical ? (y >= r && y < height - r ? 0 : width) : (r < width ? r : width);
         int hi = vertical ? width : (width - r > lo ? width - r : lo);
         if (reference) lo = hi = width;
-        for (x = 0; x < width;) {
+        x = !simd ? 0
+            : vertical ? ambs__blur_row_v(&bk, src, ss, plan->depth_aware ? depth : NULL, ds, width, height, y, out)
+                       : ambs__blur_row_h(&bk, row, drow, width, out);
+        for (; x < width;) {
             int value;
-            if (x == lo && simd) { /* taps of pixel j: first[k * step + j] */
-                x = ambs__blur_span(&bk, vertical ? row - (ptrdiff_t)r * (ptrdiff_t)ss : row - r,
-                                    2 * (ptrdiff_t)r * (vertical ? (ptrdiff_t)ss : 1), lo, hi, out,
-                                    !drow ? NULL : vertical ? drow - (ptrdiff_t)r * (ptrdiff_t)ds : drow - r);
-                if (x >= width) break;
-            }
             if (x >= lo && x < hi) {
                 value = ambs__blur_tap_interior(plan, row + x, vertical ? (ptrdiff_t)ss : 1,
                                                 drow ? drow + x : NULL, vertical ? (ptrdiff_t)ds : 1);
@@ -4052,6 +4134,10 @@ static AMBS__ATTR int ambs__v_composite_span(const ambs__comp_k *k, const unsign
 {
     for (; x + AMBS__LANES / 4 <= x1; x += AMBS__LANES / 4) {
         ambs__v_V8 c = ambs__v_load(rgba + 4 * x), a = ambs__v_spread(amb + x);
+        if (!k->over && ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), a))) {
+            ambs__v_store(out + 4 * x, c); /* unshaded (every a 255): f = 255, out = c exactly */
+            continue;
+        }
         ambs__v_V16 lo = ambs__v_shade(k, ambs__v_lo16(c), ambs__v_lo16(a));
         ambs__v_V16 hi = ambs__v_shade(k, ambs__v_hi16(c), ambs__v_hi16(a));
         if (k->over) { /* what out holds, behind; pack16 saturates the sum at 255 */

@@ -193,8 +193,12 @@ static void test_blur_ties_round_up(void)
 static void test_blur_fast_matches_reference(void)
 {
     static const float sigmas[] = {0.0f, 0.01f, 0.3f, 1.0f, 2.0f, 5.0f, 21.3f};
-    static const int sizes[][2] = {{1, 1}, {7, 3}, {16, 16}, {17, 40}, {90, 33}, {300, 5}};
-    static unsigned char src[310 * 50], depth[310 * 50], tmp[310 * 50], fast[310 * 50], ref[310 * 50];
+    /* narrow rows (the fast path's whole row from a clamped copy when width
+       + 2 radius <= 320), wide ones (only the edges copied) on both sides of
+       that for the radii above, rows fewer than the taps, taller than them */
+    static const int sizes[][2] = {{1, 1}, {7, 3}, {16, 16}, {17, 40}, {90, 33}, {300, 5},
+                                   {193, 3}, {308, 8}, {309, 20}, {290, 70}, {400, 9}};
+    static unsigned char src[410 * 70], depth[410 * 70], tmp[410 * 70], fast[410 * 70], ref[410 * 70];
     size_t a, k;
     int aware, bad = 0, i;
     for (a = 0; a < sizeof sigmas / sizeof sigmas[0]; ++a)
@@ -216,6 +220,7 @@ static void test_blur_fast_matches_reference(void)
                 CHECK_EQ_INT(ambs_blur_u8_reference(&plan, ambs_image_make(src, w, h, stride),
                     ambs_image_make(depth, w, h, stride), ambs_image_make(tmp, w, h, stride),
                     ambs_image_make(ref, w, h, stride)), AMBS_OK);
+                memset(tmp, 7, sizeof tmp); /* not the reference's first pass */
                 CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, ambs_image_make(src, w, h, stride),
                     ambs_image_make(depth, w, h, stride), ambs_image_make(tmp, w, h, stride), half, h), AMBS_OK);
                 CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, ambs_image_make(src, w, h, stride),
