@@ -1414,6 +1414,7 @@ typedef __m128i ambs__s2_V32;
 #define ambs__s2_splat32(x) _mm_set1_epi32(x)
 #define ambs__s2_add32(a, b) _mm_add_epi32(a, b)
 #define ambs__s2_shr32_16(a) _mm_srli_epi32(a, 16)
+#define ambs__s2_merge_hi16(e, o) _mm_or_si128(_mm_srli_epi32(e, 16), _mm_and_si128(o, _mm_set1_epi32((int)0xffff0000u)))
 #define ambs__s2_sub32(a, b) _mm_sub_epi32(a, b)
 #define ambs__s2_shr32(v, n) _mm_srl_epi32(v, _mm_cvtsi32_si128(n))
 #define ambs__s2_mulhi16(a, b) _mm_mulhi_epu16(a, b)
@@ -1506,6 +1507,7 @@ typedef __m256i ambs__a2_V32;
 #define ambs__a2_splat32(x) _mm256_set1_epi32(x)
 #define ambs__a2_add32(a, b) _mm256_add_epi32(a, b)
 #define ambs__a2_shr32_16(a) _mm256_srli_epi32(a, 16)
+#define ambs__a2_merge_hi16(e, o) _mm256_or_si256(_mm256_srli_epi32(e, 16), _mm256_and_si256(o, _mm256_set1_epi32((int)0xffff0000u)))
 #define ambs__a2_sub32(a, b) _mm256_sub_epi32(a, b)
 #define ambs__a2_shr32(v, n) _mm256_srl_epi32(v, _mm_cvtsi32_si128(n))
 #define ambs__a2_mulhi16(a, b) _mm256_mulhi_epu16(a, b)
@@ -1599,6 +1601,8 @@ typedef __m512i ambs__a5_V32;
 #define ambs__a5_splat32(x) _mm512_set1_epi32(x)
 #define ambs__a5_add32(a, b) _mm512_add_epi32(a, b)
 #define ambs__a5_shr32_16(a) _mm512_maskz_srli_epi32((__mmask16)-1, a, 16)
+/* 0xf8: a | (b & c) */
+#define ambs__a5_merge_hi16(e, o) _mm512_ternarylogic_epi32(ambs__a5_shr32_16(e), o, _mm512_set1_epi32((int)0xffff0000u), 0xf8)
 #define ambs__a5_sub32(a, b) _mm512_sub_epi32(a, b)
 #define ambs__a5_shr32(v, n) _mm512_maskz_srl_epi32((__mmask16)-1, v, _mm_cvtsi32_si128(n))
 #define ambs__a5_mulhi16(a, b) _mm512_mulhi_epu16(a, b)
@@ -1682,6 +1686,7 @@ typedef uint32x4_t ambs__ne_V32;
 #define ambs__ne_splat32(x) vdupq_n_u32((uint32_t)(x))
 #define ambs__ne_add32(a, b) vaddq_u32(a, b)
 #define ambs__ne_shr32_16(a) vshrq_n_u32(a, 16)
+#define ambs__ne_merge_hi16(e, o) vreinterpretq_u16_u32(vsriq_n_u32(o, e, 16))
 #define ambs__ne_sub32(a, b) vsubq_u32(a, b)
 #define ambs__ne_shr32(v, n) vshlq_u32(v, vdupq_n_s32(-(n)))
 #define ambs__ne_mulhi16(a, b) vcombine_u16(vshrn_n_u32(vmull_u16(vget_low_u16(a), vget_low_u16(b)), 16), \
@@ -1790,6 +1795,7 @@ typedef v128_t ambs__wa_V32;
 #define ambs__wa_splat32(x) wasm_i32x4_splat(x)
 #define ambs__wa_add32(a, b) wasm_i32x4_add(a, b)
 #define ambs__wa_shr32_16(a) wasm_u32x4_shr(a, 16)
+#define ambs__wa_merge_hi16(e, o) wasm_v128_or(wasm_u32x4_shr(e, 16), wasm_v128_and(o, wasm_i32x4_splat((int)0xffff0000u)))
 #define ambs__wa_sub32(a, b) wasm_i32x4_sub(a, b)
 #define ambs__wa_shr32(v, n) wasm_u32x4_shr(v, (uint32_t)(n))
 #define ambs__wa_mulhi16(a, b) wasm_u16x8_narrow_i32x4(wasm_u32x4_shr(wasm_u32x4_extmul_low_u16x8(a, b), 16), \
@@ -1929,6 +1935,7 @@ static int ambs__cpu_has_avx512(void)
 #define ambs__v_sub32 AMBS__V(sub32)
 #define ambs__v_shr32 AMBS__V(shr32)
 #define ambs__v_shr32_16 AMBS__V(shr32_16)
+#define ambs__v_merge_hi16 AMBS__V(merge_hi16) /* 16-bit lanes: e >> 16 in the even ones, o >> 16 in the odd */
 #define ambs__v_pack32 AMBS__V(pack32)
 #define ambs__v_loadf AMBS__V(loadf)
 #define ambs__v_storef AMBS__V(storef)
@@ -3435,6 +3442,8 @@ static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
 typedef struct ambs__blur_k {
     int terms, madd, weight[2 * AMBS_MAX_BLUR_RADIUS + 2];
     int pair[AMBS_MAX_BLUR_RADIUS + 1];
+    /* along a row (madd): taps 2m, 2m + 1 and 2m - 1, 2m as 32-bit pairs */
+    int even[AMBS_MAX_BLUR_RADIUS + 1], odd[AMBS_MAX_BLUR_RADIUS + 1];
     ptrdiff_t tap[2 * AMBS_MAX_BLUR_RADIUS + 2], twin[2 * AMBS_MAX_BLUR_RADIUS + 2]; /* -1: none */
     /* depth-aware: where each term's depth taps are */
     ptrdiff_t dtap[2 * AMBS_MAX_BLUR_RADIUS + 2], dtwin[2 * AMBS_MAX_BLUR_RADIUS + 2];
@@ -3500,6 +3509,12 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
     k->weight[k->terms] = 0; /* an odd count pairs the last term with nothing */
     for (t = 0; t < k->terms; t += 2)
         k->pair[t / 2] = (int)((unsigned)k->weight[t] | ((unsigned)k->weight[t + 1] << 16));
+    for (t = 0; t <= r; ++t) { /* the taps' own weights, q_{-1} = q_{2R+1} = 0 */
+        unsigned before = t > 0 ? (unsigned)plan->weight[2 * t - 1] : 0u;
+        unsigned after = 2 * t + 1 <= 2 * r ? (unsigned)plan->weight[2 * t + 1] : 0u;
+        k->even[t] = (int)((unsigned)plan->weight[2 * t] | (after << 16));
+        k->odd[t] = (int)(before | ((unsigned)plan->weight[2 * t] << 16));
+    }
 }
 
 #endif /* !AMBS__T */
@@ -3678,6 +3693,28 @@ static AMBS__ATTR int ambs__v_blur_aware_block(const ambs__blur_k *k, const unsi
     return 0;
 }
 
+#define ambs__v_blur_along AMBS__V(blur_along)
+/* A block of the horizontal pass (madd): its taps lie side by side, so
+   the 16-bit pair of bytes 2i, 2i + 1 of the load at p + 2m holds taps
+   2m, 2m + 1 of pixel 2i and taps 2m - 1, 2m of pixel 2i + 1, each a
+   madd16 of that one load: R + 1 loads and no terms to interleave (the
+   vertical pass pairs rows with zips) */
+static AMBS__ATTR ambs__v_V8 ambs__v_blur_along(const ambs__blur_k *k, const unsigned char *p)
+{
+    ambs__v_V32 even_lo = ambs__v_splat32(32768), even_hi = even_lo, odd_lo = even_lo, odd_hi = even_lo;
+    int m;
+    for (m = 0; m <= k->radius; ++m) {
+        const ambs__v_V8 v = ambs__v_load(p + 2 * m);
+        const ambs__v_V16 lo = ambs__v_lo16(v), hi = ambs__v_hi16(v);
+        const ambs__v_V32 we = ambs__v_splat32(k->even[m]), wo = ambs__v_splat32(k->odd[m]);
+        even_lo = ambs__v_add32(even_lo, ambs__v_madd16(lo, we));
+        odd_lo = ambs__v_add32(odd_lo, ambs__v_madd16(lo, wo));
+        even_hi = ambs__v_add32(even_hi, ambs__v_madd16(hi, we));
+        odd_hi = ambs__v_add32(odd_hi, ambs__v_madd16(hi, wo));
+    }
+    return ambs__v_pack16(ambs__v_merge_hi16(even_lo, odd_lo), ambs__v_merge_hi16(even_hi, odd_hi));
+}
+
 #define ambs__v_blur_span AMBS__V(blur_span)
 static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x,
                                         int x1, unsigned char *out, const unsigned char *dfirst)
@@ -3720,6 +3757,10 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
             }
         }
         if (dfirst && ambs__v_blur_aware_block(k, p, dfirst, x, block, out + x)) continue;
+        if (k->step == 1 && k->madd) {
+            ambs__v_store(out + x, ambs__v_blur_along(k, p));
+            continue;
+        }
         a[0] = a[1] = a[2] = a[3] = ambs__v_splat32(32768); /* the rounding half */
         if (k->madd)
             for (t = 0; t < k->terms; t += 2) {
