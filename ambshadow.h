@@ -3430,10 +3430,9 @@ static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
    Every weight is below 65536 (the identity plan is not sent here).
    Flat blocks: where every tap is 255 (no shade anywhere near), the sum is
    255 * 65536 and the result exactly 255. Along a row the taps lie side by
-   side and a few loads hold them all (after a block that was not flat the
-   test is tried only every 8th block, so a frame with no flat region pays
-   little for it); the vertical pass keeps a run of rows all 255 per block
-   (ambs__blur_runs), one new row a block. */
+   side and a few loads hold them all (tried on every block: a few
+   operations against the kernel's hundred); the vertical pass keeps a run
+   of rows all 255 per block (ambs__blur_runs), one new row a block. */
 /* The taps a kernel sums, as terms: a symmetric kernel's pairs of equal
    weight added first (t < R: taps t and 2R - t; t = R: the centre), else
    each tap; the weights of two terms side by side as one 32-bit pattern
@@ -3719,7 +3718,7 @@ static AMBS__ATTR ambs__v_V8 ambs__v_blur_along(const ambs__blur_k *k, const uns
 static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x,
                                         int x1, unsigned char *out, const unsigned char *dfirst)
 {
-    int flat = 1, block = 0, t;
+    int block = 0, t;
     const int start = x;
     for (; x < x1; x += AMBS__LANES, ++block) {
         if (x + AMBS__LANES > x1) { /* the last block overlaps the one before */
@@ -3742,7 +3741,7 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
                 ambs__v_store(out + x, ambs__v_splat8(255));
                 continue;
             }
-        } else if (flat || block % 8 == 0) { /* every tap 255 (unshaded): the result is 255 */
+        } else { /* every tap 255 (unshaded): the result is 255 */
             ambs__v_V8 m = ambs__v_load(p);
             ptrdiff_t o;
             if (k->step == 1) { /* taps side by side: a few loads hold them all */
@@ -3750,8 +3749,7 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
                 m = ambs__v_min_u8(m, ambs__v_load(p + span));
             } else
                 for (t = 1; t <= 2 * k->radius; ++t) m = ambs__v_min_u8(m, ambs__v_load(p + k->at[t]));
-            flat = ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), m));
-            if (flat) {
+            if (ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), m))) {
                 ambs__v_store(out + x, m);
                 continue;
             }
