@@ -4174,7 +4174,8 @@ static AMBS__ATTR int ambs__v_composite_span(const ambs__comp_k *k, const unsign
     for (; x + AMBS__LANES / 4 <= x1; x += AMBS__LANES / 4) {
         ambs__v_V8 c = ambs__v_load(rgba + 4 * x), a = ambs__v_spread(amb + x);
         if (!k->over && ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), a))) {
-            ambs__v_store(out + 4 * x, c); /* unshaded (every a 255): f = 255, out = c exactly */
+            /* unshaded (every a 255): f = 255, out = c exactly; in place, nothing to write */
+            if (out != rgba) ambs__v_store(out + 4 * x, c);
             continue;
         }
         ambs__v_V16 lo = ambs__v_shade(k, ambs__v_lo16(c), ambs__v_lo16(a));
