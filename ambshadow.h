@@ -4854,7 +4854,10 @@ enum {
 
 static const char ambs__glsl_common[] =
     "int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }\n"
-    "int ambs_div255(int x) { return (x + 127) / 255; }\n";
+    /* (x + 127) / 255 for 0 <= x <= 65025 (the CPU's identity, checked for
+       every x there): shifts, where a division is many instructions on a
+       software rasteriser */
+    "int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }\n";
 
 static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     /* AMBS_GL_VS_FULLSCREEN: one triangle over the viewport, no buffers. */
@@ -5119,7 +5122,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "out vec4 o_colour;\n"
     "void main() {\n"
     "    ivec2 size = textureSize(u_ambient, 0);\n"
-    "    ivec2 p = clamp((ivec2(gl_FragCoord.xy) - u_view.xy) * size / u_view.zw, ivec2(0), size - 1);\n"
+    "    ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;\n"
+    "    ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);\n"
     "    vec4 cf = texelFetch(u_colour, p, 0);\n"
     "    ivec4 c = ivec4(floor(cf * 255.0 + 0.5));\n"
     "    int a = ambs_level(texelFetch(u_ambient, p, 0).r);\n"
@@ -5137,7 +5141,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "out vec4 o_colour;\n"
     "void main() {\n"
     "    ivec2 size = textureSize(u_src, 0);\n"
-    "    ivec2 p = clamp((ivec2(gl_FragCoord.xy) - u_view.xy) * size / u_view.zw, ivec2(0), size - 1);\n"
+    "    ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;\n"
+    "    ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);\n"
     "    vec4 c = texelFetch(u_src, p, 0);\n"
     "    o_colour = u_grey != 0 ? vec4(c.rrr, 1.0) : c;\n"
     "}\n",

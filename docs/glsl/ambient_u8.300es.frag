@@ -3,7 +3,7 @@ precision highp float;
 precision highp int;
 precision highp sampler2D;
 int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
-int ambs_div255(int x) { return (x + 127) / 255; }
+int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }
 uniform sampler2D u_depth;
 uniform sampler2D u_levels;
 uniform ivec2 u_pattern;

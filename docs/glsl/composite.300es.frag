@@ -3,7 +3,7 @@ precision highp float;
 precision highp int;
 precision highp sampler2D;
 int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
-int ambs_div255(int x) { return (x + 127) / 255; }
+int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }
 uniform sampler2D u_colour;
 uniform sampler2D u_ambient;
 uniform ivec4 u_view;
@@ -12,7 +12,8 @@ uniform ivec3 u_tint;
 out vec4 o_colour;
 void main() {
     ivec2 size = textureSize(u_ambient, 0);
-    ivec2 p = clamp((ivec2(gl_FragCoord.xy) - u_view.xy) * size / u_view.zw, ivec2(0), size - 1);
+    ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;
+    ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);
     vec4 cf = texelFetch(u_colour, p, 0);
     ivec4 c = ivec4(floor(cf * 255.0 + 0.5));
     int a = ambs_level(texelFetch(u_ambient, p, 0).r);

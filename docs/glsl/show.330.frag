@@ -1,13 +1,14 @@
 #version 330 core
 int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
-int ambs_div255(int x) { return (x + 127) / 255; }
+int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }
 uniform sampler2D u_src;
 uniform ivec4 u_view;
 uniform int u_grey;
 out vec4 o_colour;
 void main() {
     ivec2 size = textureSize(u_src, 0);
-    ivec2 p = clamp((ivec2(gl_FragCoord.xy) - u_view.xy) * size / u_view.zw, ivec2(0), size - 1);
+    ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;
+    ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);
     vec4 c = texelFetch(u_src, p, 0);
     o_colour = u_grey != 0 ? vec4(c.rrr, 1.0) : c;
 }

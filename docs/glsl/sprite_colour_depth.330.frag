@@ -1,6 +1,6 @@
 #version 330 core
 int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
-int ambs_div255(int x) { return (x + 127) / 255; }
+int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }
 uniform sampler2D u_sprite;
 uniform ivec2 u_origin;
 uniform ivec2 u_target;
