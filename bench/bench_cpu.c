@@ -54,7 +54,7 @@ static void run_rows(const job *j)
 {
     job s = *j;
     int k;
-    if (j->pass == 4) { /* the fused call: a thread's rows in one piece, or every band would shade its halo again */
+    if (j->pass >= 4) { /* the fused call: a thread's rows in one piece, or every band would shade its halo again */
         s.y0 = j->f->h * j->first / j->every;
         s.y1 = j->f->h * (j->first + 1) / j->every;
         run_stripe(&s);
@@ -80,9 +80,9 @@ static void run_stripe(const job *j)
     case 3: ambs_composite_rows(&f->cp, ambs_image_make(f->colour, f->w, f->h, 0),
         ambs_image_make(f->blurred, f->w, f->h, 0), ambs_image_make(f->final_rgba, f->w, f->h, 0), j->y0,
         j->y1); break;
-    default: { /* the fused call; each thread its own scratch */
-        ambs_shade_desc d = bench_shade_desc(f->depth, f->colour, f->final_rgba, f->w, f->h, &f->plan, &f->blur,
-                                             f->scratch[j->first], f->scratch_size);
+    default: { /* the fused call (5: in place, final_rgba its colour and out); each thread its own scratch */
+        ambs_shade_desc d = bench_shade_desc(f->depth, j->pass == 5 ? f->final_rgba : f->colour, f->final_rgba, f->w,
+                                             f->h, &f->plan, &f->blur, f->scratch[j->first], f->scratch_size);
         d.composite = &f->cp;
         ambs_shade_rows(&d, j->y0, j->y1);
     } break;
@@ -95,7 +95,7 @@ static void *thread_main(void *arg)
     return NULL;
 }
 
-/* Passes first..last (0 ambient, 1-2 blur, 3 composite, 4 fused) over the frame,
+/* Passes first..last (0 ambient, 1-2 blur, 3 composite, 4 fused, 5 fused in place) over the frame,
    split between `threads` threads (1 or 2) by rows. */
 static void run_passes(frame *f, int first, int last, int threads)
 {
@@ -202,7 +202,7 @@ static size_t count_diff(const unsigned char *a, const unsigned char *b, size_t 
    as cold in the caches as a game leaves them; the time is ambs_shade's
    alone, against the same call repeated on one frame (warm), and the
    naive seed shader at that size timed in the same run. */
-static void game_loop_rows(int runs)
+static void game_loop_rows(int runs, double *warm_4k, double *naive_4k)
 {
     static const int sizes[3][2] = {{1280, 720}, {1920, 1080}, {3840, 2160}};
     int si;
@@ -243,6 +243,7 @@ static void game_loop_rows(int runs)
         t_naive = time_seed_shader(depth, w, h, naive, si == 2 ? 3 : 5);
         printf("| %dx%d | %.2f ms | %.2f ms | %.0fx |\n", w, h, median_ms(cold, runs), median_ms(warm, runs),
                t_naive / median_ms(cold, runs));
+        if (si == 2) *warm_4k = median_ms(warm, runs), *naive_4k = t_naive;
         scene_free(&sc);
         free(colour); free(depth); free(out); free(naive); free(d.scratch);
     }
@@ -287,6 +288,8 @@ int main(int argc, char **argv)
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
     size_t d_aware, d_f32;
     double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy;
+    double t_inplace, t_aware_level, t_blank_blur, t_warm_4k = 0.0, t_naive_4k = 0.0;
+    size_t d_inplace;
     enum { COUNTED = 4 };
     static const struct { const char *what; int first, last; } counted[COUNTED] = {
         {"ambient", 0, 0}, {"blur, both passes", 1, 2}, {"composite", 3, 3}, {"fused pipeline", 4, 4}};
@@ -353,6 +356,10 @@ int main(int argc, char **argv)
     t_fused1 = time_passes(&f, 4, 4, 1, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
     d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
+    memcpy(f.final_rgba, f.colour, 4 * n); /* in place: the frame shaded where it lies, once against the passes */
+    run_passes(&f, 5, 5, 1);
+    d_inplace = count_diff(frame_ref, f.final_rgba, 4 * n);
+    t_inplace = time_passes(&f, 5, 5, 1, runs); /* (each run shades the last one's frame again: the same work) */
     if ((counter = counter_open(why, sizeof why)) >= 0) /* on the scene, while it is in f */
         for (a = 0; a < COUNTED; ++a) ipp[a] = instructions_per_pixel(&f, counter, counted[a].first, counted[a].last);
     t_naive_after = time_seed_shader(f.depth, f.w, f.h, naive, runs < 5 ? runs : 5);
@@ -368,7 +375,24 @@ int main(int argc, char **argv)
         t_aware1 = time_passes(&f, 1, 2, 1, runs);
         t_aware2 = time_passes(&f, 1, 2, 2, runs);
         d_aware = count_diff(ref, f.blurred, n);
+        { /* what the depth-aware blur costs where no tap crosses an edge: the same ambient, one depth level */
+            unsigned char *depth = f.depth, *level = (unsigned char *)calloc(n, 1);
+            if (!level) return 1;
+            f.depth = level;
+            t_aware_level = time_passes(&f, 1, 2, 1, runs);
+            f.depth = depth;
+            free(level);
+        }
         f.blur = plain;
+        { /* the plain blur where every tap is 255 (nothing shaded): its flat tests and stores alone */
+            unsigned char *raw = f.raw, *blank = (unsigned char *)malloc(n);
+            if (!blank) return 1;
+            memset(blank, 255, n);
+            f.raw = blank;
+            t_blank_blur = time_passes(&f, 1, 2, 1, runs);
+            f.raw = raw;
+            free(blank);
+        }
     }
     { /* sigma 0, the blur turned off: the identity costs a copy (the blur's
          both passes, src to dst) and the fused call composites the raw rows */
@@ -459,6 +483,8 @@ int main(int argc, char **argv)
     printf("| whole pipeline, random depth | %.2f ms | %.0fx | | | |\n", t_worst_all, t_naive / t_worst_all);
     printf("| whole pipeline fused (ambs_shade, bands of 64 rows) | %.2f ms | %.0fx | %.2f ms | %.2fx | %zu from pass by pass |\n",
            t_fused1, t_naive / t_fused1, t_fused2, t_fused1 / t_fused2, d_fused);
+    printf("| whole pipeline fused, in place (out = colour: the unshaded pixels left as they are) | %.2f ms | %.0fx | | | %zu from pass by pass |\n",
+           t_inplace, t_naive / t_inplace, d_inplace);
     printf("| blur sigma 0 (off: the identity), ambs_blur_u8 / a memcpy of the map | %.3f ms / %.3f ms | | | | |\n",
            t_id_blur, t_copy);
     printf("| whole pipeline fused, sigma 0 | %.2f ms | %.0fx | | | |\n", t_id_fused, t_naive / t_id_fused);
@@ -470,24 +496,32 @@ int main(int argc, char **argv)
     } else {
         printf("\nInstructions a pixel: not measured, this machine gives no counter (%s).\n", why);
     }
-    if (header) game_loop_rows(runs < 9 ? runs : 9);
+    if (header) game_loop_rows(runs < 9 ? runs : 9, &t_warm_4k, &t_naive_4k);
     if (header) { /* the default build: issue 9's targets against what was just measured */
-        struct { const char *what, *wanted; double got, want; int at_least; const char *unit; } t[6] = {
+        enum { TARGETS = 9 };
+        struct { const char *what, *wanted; double got, want; int at_least; const char *unit; } t[TARGETS] = {
             {"ambient, 16 samples, vs the naive seed shader", ">= 300x", 0, 300, 1, "x"},
-            {"whole pipeline fused, vs the naive seed shader", ">= 120x", 0, 120, 1, "x"},
+            {"whole pipeline fused at 1920x1080, vs the naive seed shader", ">= 120x", 0, 120, 1, "x"},
+            {"whole pipeline fused at 3840x2160 (the game loop's repeated frame), vs the naive seed shader at that size",
+             ">= 110x", 0, 110, 1, "x"},
+            {"whole pipeline fused against pass by pass (the bands' maps stay in cache)", "<= 0.95x", 0, 0.95, 0, "x"},
             {"whole pipeline, random depth, vs the naive seed shader", ">= 60x", 0, 60, 1, "x"},
             {"exact Gaussian sigma 2, both passes", "<= 1 ms", 0, 1, 0, " ms"},
-            {"whole pipeline, 2 threads against 1", ">= 1.8x", 0, 1.8, 1, "x"},
+            {"exact Gaussian sigma 2, both passes, vs the naive seed shader", ">= 300x", 0, 300, 1, "x"},
+            {"ambs_shade_rows on 2 threads against 1", ">= 1.8x", 0, 1.8, 1, "x"},
             {"depth-aware blur against the plain one (what LOW..ULTRA cost for no halo)", "<= 1.5x", 0, 1.5, 0, "x"}};
         int i;
         t[0].got = t_naive / t_amb1;
         t[1].got = t_naive / t_fused1;
-        t[2].got = t_naive / t_worst_all;
-        t[3].got = t_blur1;
-        t[4].got = t_all1 / t_all2;
-        t[5].got = t_aware1 / t_blur1;
+        t[2].got = t_warm_4k > 0.0 ? t_naive_4k / t_warm_4k : 0.0;
+        t[3].got = t_fused1 / t_all1;
+        t[4].got = t_naive / t_worst_all;
+        t[5].got = t_blur1;
+        t[6].got = t_naive / t_blur1;
+        t[7].got = t_fused1 / t_fused2;
+        t[8].got = t_aware1 / t_blur1;
         printf("\n| target (issues 9, 17 and 19, this build) | wanted | measured | |\n|---|---|---|---|\n");
-        for (i = 0; i < 6; ++i) {
+        for (i = 0; i < TARGETS; ++i) {
             double factor = t[i].at_least ? t[i].want / t[i].got : t[i].got / t[i].want;
             if (factor <= 1.0) printf("| %s | %s | %.2f%s | met |\n", t[i].what, t[i].wanted, t[i].got, t[i].unit);
             else printf("| %s | %s | %.2f%s | missed by %.2fx |\n", t[i].what, t[i].wanted, t[i].got, t[i].unit, factor);
@@ -496,14 +530,22 @@ int main(int argc, char **argv)
                "the map (%s); ambs_shade at sigma 0 %.2fx its time at sigma 2 (%s).\n",
                t_id_blur / t_copy, t_id_blur <= 1.25 * t_copy ? "met, within 1.25x" : "missed, above 1.25x",
                t_id_fused / t_fused1, t_id_fused <= t_fused1 ? "met" : "missed");
-        printf("\nWhere a target is missed: each of the ambient's 16 taps is 5 vector instructions per 64 "
-               "pixels on AVX-512 (7 per 32 on AVX2), plus the flat test, the 16-bit finish and the edge "
-               "columns; the exact Gaussian is 13 taps twice with 32-bit sums (16-bit products, pairs of "
-               "equal weights added first), about 100 instructions per 64 pixels a pass, and it is most of "
-               "the fused call's time; the depth-aware blur adds an edge test to every block that is not flat (a few "
-               "loads along a row, two rows a block in the vertical pass) and, on a block whose taps may cross an edge, "
-               "the kept taps' weights summed beside the values and a division a pixel; two threads share this host's 2 cores with whatever else runs on "
-               "it, and the ratios move with the host's load (the baseline is timed before and after).\n");
+        printf("\nWhat this run measured about them: the naive baseline took %.0f ms before the passes and "
+               "%.0f ms after (the host's load moves every ratio with it; a quiet host keeps the two within a few "
+               "percent). The ambient: %.2f ms on random depth (every block shaded) and %.2f ms on the scene, "
+               "where the blocks that cast nothing are skipped; each of its 16 taps is a load, a saturating "
+               "subtract, a subtract, a compare and two masked adds per 64 pixels on AVX-512, and the fused call "
+               "is the passes' sum less the maps that stay in cache (%.2f ms fused, %.2f ms pass by pass). The "
+               "plain blur: %.2f ms, of which %.2f ms are what it costs where nothing is shaded (its flat tests "
+               "and stores); along a row a block of 64 pixels is 7 loads and 28 madds (two taps of one pixel a "
+               "16-bit pair), down the columns 13 loads, 16 zips and 16 madds. The depth-aware blur: %.2f ms; the "
+               "same ambient over one depth level (no tap crosses an edge) %.2f ms, so %.2f ms go to its edge "
+               "tests and %.2f ms to the blocks whose taps cross an edge, which sum the kept taps' weights beside "
+               "the values (twice the plain kernel's products there) and divide a pixel. The composite in place "
+               "(%.2f ms for the whole frame) writes only the shaded pixels; into its own out it streams the "
+               "colour in and out (%.2f ms pass by pass).\n",
+               t_naive_before, t_naive_after, t_worst_amb, t_amb1, t_fused1, t_all1, t_blur1, t_blank_blur, t_aware1,
+               t_aware_level, t_aware_level - t_blur1, t_aware1 - t_aware_level, t_inplace, t_comp1);
     }
     scene_free(&s);
     free(f.colour); free(f.final_rgba); free(f.depth); free(f.raw); free(f.tmp); free(f.blurred);
