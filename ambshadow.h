@@ -912,8 +912,12 @@ typedef enum ambs_gl_texture_id {
     AMBS_GL_DEPTH,       /* R8: the depth pass                          */
     AMBS_GL_DEPTH_F32,   /* R32F: float depth, filled by ambs_gl_upload */
     AMBS_GL_RAW_AMBIENT, /* R8: the ambient pass                        */
-    AMBS_GL_BLUR_TMP,    /* R8: the horizontal blur pass                */
-    AMBS_GL_AMBIENT,     /* R8: the blurred ambient                     */
+    AMBS_GL_BLUR_TMP,    /* the horizontal blur pass, and               */
+    AMBS_GL_AMBIENT,     /* the blurred ambient: one byte a pixel held 4
+                            pixels a texel (RGBA8, (W + 3) / 4 texels a
+                            row: pixels 4i..4i+3 in texel i's R, G, B, A),
+                            so that a fetch brings 4; ambs_gl_upload and
+                            ambs_gl_read take and give one byte a pixel */
     AMBS_GL_HALF_AMBIENT,/* R8, AMBS_HALF_SIZE(W) x AMBS_HALF_SIZE(H): a
                             half-resolution plan's ambient, before the
                             upsample into RAW_AMBIENT                   */
@@ -5072,11 +5076,17 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    o_ambient = vec4(clamp(ambient, 0.0, 1.0));\n"
     "}\n",
     /* AMBS_GL_FS_BLUR: one separable pass along u_dir, plain or depth-aware;
-       a plan as uniforms or compiled in, as for the ambient. Sums as floats:
-       every product and sum is an integer below 2^24, so exact. */
+       a plan as uniforms or compiled in, as for the ambient. Both passes
+       write 4 pixels a texel (BLUR_TMP, AMBIENT: RGBA8, pixels 4X..4X+3 of
+       row y in texel X), so that a fetch brings 4 of them: along a row the
+       4 pixels' 2R + 4 source texels are fetched once each and weighed for
+       all 4 at once (tap t - c of pixel c), down the columns each row is one
+       fetch of 4 pixels. Sums as floats: every product and sum is an
+       integer below 2^24, so exact. */
     "uniform sampler2D u_src;\n"
     "uniform sampler2D u_depth;\n"
     "uniform ivec2 u_dir;\n"
+    "uniform ivec2 u_size;\n" /* the map's, in pixels */
     "#ifndef AMBS_TOL\n" /* the values, unless a prepared plan compiles them in */
     "uniform float u_weight[2 * " AMBS__STR(AMBS_MAX_BLUR_RADIUS) " + 1];\n" /* integers 0..65536, exact */
     "uniform int u_tolerance;\n"
@@ -5090,43 +5100,61 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "#define AMBS_AWARE (u_aware != 0)\n"
     "#endif\n"
     "out vec4 o_value;\n"
+    "float ambs_w_at(int k) { return k >= 0 && k <= 2 * AMBS_R ? AMBS_W(k) : 0.0; }\n"
+    "vec4 ambs_w4(int t) { return vec4(ambs_w_at(t), ambs_w_at(t - 1), ambs_w_at(t - 2), ambs_w_at(t - 3)); }\n"
     "void main() {\n"
-    /* taps at texel centres through the context's NEAREST / CLAMP_TO_EDGE
-       sampler: the clamped texels, with no clamp per tap */
-    "    vec2 inv = 1.0 / vec2(textureSize(u_src, 0));\n"
-    "    vec2 uv = gl_FragCoord.xy * inv, step = vec2(u_dir) * inv;\n"
-    "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
-    "    float centre = AMBS_AWARE ? floor(texelFetch(u_depth, p, 0).r * 255.0 + 0.5) : 0.0;\n"
-    "    float sum = 0.0;\n"
-    "    float wsum = 0.0;\n"
-    "    for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
-    "        vec2 q = uv + float(k) * step;\n"
-    "        float w = AMBS_W(k + AMBS_R);\n"
-    "        if (AMBS_AWARE) {\n"
-    "            float d = abs(floor(texture(u_depth, q).r * 255.0 + 0.5) - centre);\n"
-    "            w *= float(d <= float(AMBS_TOL));\n"
-    "            wsum += w;\n"
+    "    ivec2 size = u_size, p = ivec2(gl_FragCoord.xy);\n"
+    "    int x0 = 4 * p.x;\n"
+    "    ivec4 xs = min(ivec4(x0, x0 + 1, x0 + 2, x0 + 3), size.x - 1);\n"
+    "    vec4 centre = vec4(0.0);\n"
+    "    if (AMBS_AWARE)\n"
+    "        for (int c = 0; c < 4; ++c) centre[c] = floor(texelFetch(u_depth, ivec2(xs[c], p.y), 0).r * 255.0 + 0.5);\n"
+    "    vec4 sum = vec4(0.0);\n"
+    "    vec4 wsum = vec4(0.0);\n"
+    "    if (u_dir.x != 0) {\n" /* along the row, from the one-byte-a-pixel raw ambient */
+    "        for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {\n"
+    "            ivec2 q = ivec2(clamp(x0 - AMBS_R + t, 0, size.x - 1), p.y);\n"
+    "            vec4 w = ambs_w4(t);\n"
+    "            if (AMBS_AWARE) {\n"
+    "                float d = floor(texelFetch(u_depth, q, 0).r * 255.0 + 0.5);\n"
+    "                w *= vec4(lessThanEqual(abs(vec4(d) - centre), vec4(float(AMBS_TOL))));\n"
+    "                wsum += w;\n"
+    "            }\n"
+    "            sum += w * floor(texelFetch(u_src, q, 0).r * 255.0 + 0.5);\n"
     "        }\n"
-    "        sum += w * floor(texture(u_src, q).r * 255.0 + 0.5);\n"
+    "    } else {\n" /* down the columns, 4 pixels a fetch */
+    "        for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
+    "            int y = clamp(p.y + k, 0, size.y - 1);\n"
+    "            vec4 w = vec4(AMBS_W(k + AMBS_R));\n"
+    "            if (AMBS_AWARE) {\n"
+    "                vec4 d;\n"
+    "                for (int c = 0; c < 4; ++c) d[c] = floor(texelFetch(u_depth, ivec2(xs[c], y), 0).r * 255.0 + 0.5);\n"
+    "                w *= vec4(lessThanEqual(abs(d - centre), vec4(float(AMBS_TOL))));\n"
+    "                wsum += w;\n"
+    "            }\n"
+    "            sum += w * floor(texelFetch(u_src, ivec2(p.x, y), 0) * 255.0 + 0.5);\n"
+    "        }\n"
     "    }\n"
-    "    int v = AMBS_AWARE ? (2 * int(sum) + int(wsum)) / (2 * int(wsum)) : (int(sum) + 32768) >> 16;\n"
-    "    o_value = vec4(float(v) / 255.0);\n"
+    "    ivec4 s = ivec4(sum), q = ivec4(wsum);\n"
+    "    ivec4 v = AMBS_AWARE ? (2 * s + q) / (2 * q) : (s + 32768) >> 16;\n"
+    "    o_value = vec4(v) / 255.0;\n"
     "}\n",
     /* AMBS_GL_FS_COMPOSITE: section 8's composite, nearest-scaled to the
        viewport. */
     "uniform sampler2D u_colour;\n"
-    "uniform sampler2D u_ambient;\n"
+    "uniform sampler2D u_ambient;\n" /* 4 pixels a texel (the blur's) */
+    "uniform ivec2 u_size;\n" /* its size in pixels */
     "uniform ivec4 u_view;\n"
     "uniform int u_strength;\n"
     "uniform ivec3 u_tint;\n"
     "out vec4 o_colour;\n"
     "void main() {\n"
-    "    ivec2 size = textureSize(u_ambient, 0);\n"
+    "    ivec2 size = u_size;\n"
     "    ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;\n"
     "    ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);\n"
     "    vec4 cf = texelFetch(u_colour, p, 0);\n"
     "    ivec4 c = ivec4(floor(cf * 255.0 + 0.5));\n"
-    "    int a = ambs_level(texelFetch(u_ambient, p, 0).r);\n"
+    "    int a = ambs_level(texelFetch(u_ambient, ivec2(p.x >> 2, p.y), 0)[p.x & 3]);\n"
     "    int ae = 255 - ambs_div255((255 - a) * u_strength);\n"
     "    ivec3 f = ivec3(ae) + ivec3(ambs_div255((255 - ae) * u_tint.r),\n"
     "                                ambs_div255((255 - ae) * u_tint.g),\n"
@@ -5134,16 +5162,19 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    ivec3 o = ivec3(ambs_div255(c.r * f.r), ambs_div255(c.g * f.g), ambs_div255(c.b * f.b));\n"
     "    o_colour = vec4(vec3(o), float(c.a)) / 255.0;\n"
     "}\n",
-    /* AMBS_GL_FS_SHOW: a texture as it is, or its red channel as grey. */
+    /* AMBS_GL_FS_SHOW: a texture as it is, or its red channel as grey (a
+       map of 4 pixels a texel, u_packed, its pixel's byte). */
     "uniform sampler2D u_src;\n"
     "uniform ivec4 u_view;\n"
     "uniform int u_grey;\n"
+    "uniform int u_packed;\n"
+    "uniform ivec2 u_size;\n" /* a packed map's size in pixels */
     "out vec4 o_colour;\n"
     "void main() {\n"
-    "    ivec2 size = textureSize(u_src, 0);\n"
+    "    ivec2 size = u_packed != 0 ? u_size : textureSize(u_src, 0);\n"
     "    ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;\n"
     "    ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);\n"
-    "    vec4 c = texelFetch(u_src, p, 0);\n"
+    "    vec4 c = u_packed != 0 ? vec4(texelFetch(u_src, ivec2(p.x >> 2, p.y), 0)[p.x & 3]) : texelFetch(u_src, p, 0);\n"
     "    o_colour = u_grey != 0 ? vec4(c.rrr, 1.0) : c;\n"
     "}\n",
     /* AMBS_GL_FS_UPSAMPLE: section 8's nearest-depth upsample of a half-size
@@ -5245,17 +5276,18 @@ enum { AMBS__PROGRAMS(AMBS__PROG_ENUM) AMBS__PROG_COUNT };
 
 /* The context's textures, by ambs_gl_texture_id: internal format, pixel
    format and type, bytes a pixel on the CPU side, whether it gets a
-   framebuffer (R32F need not be renderable in GLES 3.0), and whether it is
-   half size. */
-typedef struct ambs__gl_format { int internal; unsigned int format, type; int bytes, renderable, half; } ambs__gl_format;
+   framebuffer (R32F need not be renderable in GLES 3.0), whether it is
+   half size, and whether it holds 4 one-byte pixels a texel (RGBA8 of
+   (W + 3) / 4 texels a row: the blur's). */
+typedef struct ambs__gl_format { int internal; unsigned int format, type; int bytes, renderable, half, packed; } ambs__gl_format;
 static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
-    {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 4, 1, 0}, /* COLOUR       */
-    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0},     /* DEPTH        */
-    {AMBS__GL_R32F, AMBS__GL_RED, AMBS__GL_FLOAT, 4, 0, 0},           /* DEPTH_F32    */
-    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0},     /* RAW_AMBIENT  */
-    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0},     /* BLUR_TMP     */
-    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0},     /* AMBIENT      */
-    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 1}};    /* HALF_AMBIENT */
+    {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 4, 1, 0, 0}, /* COLOUR       */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0, 0},     /* DEPTH        */
+    {AMBS__GL_R32F, AMBS__GL_RED, AMBS__GL_FLOAT, 4, 0, 0, 0},           /* DEPTH_F32    */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0, 0},     /* RAW_AMBIENT  */
+    {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0, 1}, /* BLUR_TMP     */
+    {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0, 1}, /* AMBIENT      */
+    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 1, 0}};    /* HALF_AMBIENT */
 
 /* Every uniform of every program, by name: AMBS__U_<NAME> is the index,
    "u_<name>" the GLSL name. */
@@ -5267,7 +5299,8 @@ static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
     X(WEIGHT, weight) X(AWARE, aware) X(TOLERANCE, tolerance) X(COLOUR, colour) X(AMBIENT, ambient) X(VIEW, view) \
     X(STRENGTH, strength) X(TINT, tint) X(GREY, grey) X(HALF, half) X(LEVELS, levels) X(LAYERED, layered) \
     X(LAYER_COUNT, layer_count) X(LAYERS, layers) X(CELL, cell) X(FLIP, flip) X(OFFSET_UV, offset_uv) \
-    X(LAYER_PATTERN, layer_pattern) X(LAYER_DEPTH, layer_depth) X(LAYER_ORIGINS, layer_origins)
+    X(LAYER_PATTERN, layer_pattern) X(LAYER_DEPTH, layer_depth) X(LAYER_ORIGINS, layer_origins) \
+    X(SIZE, size) X(PACKED, packed)
 #define AMBS__U_ENUM(NAME, name) AMBS__U_##NAME,
 enum { AMBS__UNIFORMS(AMBS__U_ENUM) AMBS__U_NAMES };
 #undef AMBS__U_ENUM
@@ -5783,6 +5816,11 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
 
 /* A context texture's size: the context's, or half of it. */
 static int ambs__gl_w(const ambs_gl *g, ambs_gl_texture_id id) { return ambs__gl_formats[id].half ? AMBS_HALF_SIZE(g->t.width) : g->t.width; }
+/* its width in texels (a packed map's: 4 pixels a texel) */
+static int ambs__gl_texels(const ambs_gl *g, ambs_gl_texture_id id)
+{
+    return ambs__gl_formats[id].packed ? (ambs__gl_w(g, id) + 3) / 4 : ambs__gl_w(g, id);
+}
 static int ambs__gl_h(const ambs_gl *g, ambs_gl_texture_id id) { return ambs__gl_formats[id].half ? AMBS_HALF_SIZE(g->t.height) : g->t.height; }
 
 static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id)
@@ -5796,7 +5834,8 @@ static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id)
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_WRAP_S, AMBS__GL_CLAMP_TO_EDGE);
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_WRAP_T, AMBS__GL_CLAMP_TO_EDGE);
-    gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, f->internal, ambs__gl_w(g, id), ambs__gl_h(g, id), 0, f->format, f->type, NULL);
+    gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, f->internal, ambs__gl_texels(g, id), ambs__gl_h(g, id), 0, f->format, f->type,
+                   NULL);
 }
 
 /* The framebuffer being built is complete. */
@@ -5896,13 +5935,16 @@ AMBSHADOW_DEF ambs_result ambs_gl_upload(ambs_gl *gl, ambs_gl_texture_id id, con
     h = ambs__gl_h(gl, id);
     r = ambs__check_image(pixels, w, h, stride, f->bytes, f->type == AMBS__GL_FLOAT ? 4 : 1, &st);
     if (r != AMBS_OK) return r;
-    row = (size_t)w * (size_t)f->bytes;
-    for (y = 0; y < h; ++y) /* CPU row y is GL row h-1-y */
-        memcpy(gl->t.scratch + (size_t)(h - 1 - y) * row, (const unsigned char *)pixels + (size_t)y * st, row);
+    row = f->packed ? 4 * (size_t)ambs__gl_texels(gl, id) : (size_t)w * (size_t)f->bytes; /* a packed row: its last texel padded */
+    for (y = 0; y < h; ++y) { /* CPU row y is GL row h-1-y */
+        unsigned char *to = gl->t.scratch + (size_t)(h - 1 - y) * row;
+        memcpy(to, (const unsigned char *)pixels + (size_t)y * st, (size_t)w * (size_t)f->bytes);
+        memset(to + (size_t)w * (size_t)f->bytes, 0, row - (size_t)w * (size_t)f->bytes);
+    }
     ambs__gl_begin(gl, &s);
     gl->gl.ActiveTexture(AMBS__GL_TEXTURE0);
     gl->gl.BindTexture(AMBS__GL_TEXTURE_2D, gl->t.texture[id]);
-    gl->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, w, h, f->format, f->type, gl->t.scratch);
+    gl->gl.TexSubImage2D(AMBS__GL_TEXTURE_2D, 0, 0, 0, ambs__gl_texels(gl, id), h, f->format, f->type, gl->t.scratch);
     ambs__gl_end(gl, &s);
     return AMBS_OK;
 }
@@ -5925,12 +5967,12 @@ AMBSHADOW_DEF ambs_result ambs_gl_read(ambs_gl *gl, ambs_gl_texture_id id, void 
        each); RGBA/UNSIGNED_BYTE is the one read format every GLES 3.0
        accepts. */
     gl->gl.BindFramebuffer(AMBS__GL_READ_FRAMEBUFFER, gl->t.fbo[id]);
-    gl->gl.ReadPixels(0, 0, w, h, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, gl->t.scratch);
+    gl->gl.ReadPixels(0, 0, ambs__gl_texels(gl, id), h, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, gl->t.scratch);
     ambs__gl_end(gl, &s);
     for (y = 0; y < h; ++y) { /* GL row h-1-y is CPU row y */
-        const unsigned char *src = gl->t.scratch + (size_t)(h - 1 - y) * (size_t)w * 4;
+        const unsigned char *src = gl->t.scratch + (size_t)(h - 1 - y) * (size_t)ambs__gl_texels(gl, id) * 4;
         unsigned char *dst = (unsigned char *)pixels + (size_t)y * st;
-        if (bytes == 4) memcpy(dst, src, (size_t)w * 4);
+        if (bytes == 4 || ambs__gl_formats[id].packed) memcpy(dst, src, (size_t)w * (size_t)bytes); /* packed: in order */
         else for (x = 0; x < w; ++x) dst[x] = src[4 * x];
     }
     return AMBS_OK;
@@ -6260,8 +6302,10 @@ static void ambs__gl_blur_passes(ambs_gl *g, const ambs__gl_chain *c)
     for (k = 0; k <= 2 * plan->radius; ++k) weight[k] = (float)plan->weight[k]; /* exact: <= 2^16 */
     for (pass = 0; pass < 2; ++pass) {
         ambs_gl_texture_id src = pass ? AMBS_GL_BLUR_TMP : AMBS_GL_RAW_AMBIENT;
-        ambs__gl_use(g, sp ? sp->program : g->program[AMBS__PROG_BLUR], g->t.fbo[pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP],
-                     0, 0, g->t.width, g->t.height);
+        ambs_gl_texture_id to = pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP;
+        ambs__gl_use(g, sp ? sp->program : g->program[AMBS__PROG_BLUR], g->t.fbo[to], 0, 0, ambs__gl_texels(g, to),
+                     g->t.height);
+        g->gl.Uniform2i(u[AMBS__U_SIZE], g->t.width, g->t.height);
         ambs__gl_bind_at(g, u[AMBS__U_SRC], 0, g->t.texture[src]);
         ambs__gl_bind_at(g, u[AMBS__U_DEPTH], 1, c->depth8);
         g->gl.Uniform2i(u[AMBS__U_DIR], pass ? 0 : 1, pass ? 1 : 0);
@@ -6286,6 +6330,7 @@ static void ambs__gl_composite_pass(ambs_gl *g, const ambs__gl_chain *c)
     }
     ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_COLOUR, 0, c->colour);
     ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_AMBIENT, 1, g->t.texture[AMBS_GL_AMBIENT]);
+    g->gl.Uniform2i(u[AMBS__U_SIZE], g->t.width, g->t.height);
     g->gl.Uniform1i(u[AMBS__U_STRENGTH], ambs__strength_q(&c->composite));
     g->gl.Uniform3i(u[AMBS__U_TINT], c->composite.tint[0], c->composite.tint[1], c->composite.tint[2]);
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
@@ -6362,6 +6407,8 @@ AMBSHADOW_DEF ambs_result ambs_gl_show(ambs_gl *gl, ambs_gl_texture_id id, const
     ambs__gl_pass(gl, AMBS__PROG_SHOW, t.fbo, t.x, t.y, t.w, t.h);
     ambs__gl_bind(gl, AMBS__PROG_SHOW, AMBS__U_SRC, 0, gl->t.texture[id]);
     gl->gl.Uniform1i(gl->uniform[AMBS__PROG_SHOW][AMBS__U_GREY], id != AMBS_GL_COLOUR);
+    gl->gl.Uniform1i(gl->uniform[AMBS__PROG_SHOW][AMBS__U_PACKED], ambs__gl_formats[id].packed);
+    gl->gl.Uniform2i(gl->uniform[AMBS__PROG_SHOW][AMBS__U_SIZE], ambs__gl_w(gl, id), ambs__gl_h(gl, id));
     gl->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
     ambs__gl_end(gl, &s);
     return AMBS_OK;
@@ -6511,7 +6558,8 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    R = ceil(3 sigma), quantised to q_k = floor(w_k / SUM w * 65536 + 0.5);
    the centre weight takes the rounding remainder so the q_k sum to exactly
    65536. Horizontal pass then vertical pass, each with clamp to edge and
-   an 8-bit result (the same bytes a GPU ping-pong through R8 gives):
+   an 8-bit result (the same bytes a GPU ping-pong through 8-bit
+   texels gives):
        out = (SUM q_k * v_k + 32768) >> 16
    Depth-aware: a tap counts only if |depth_tap - depth_centre| <= tol,
    tol = floor(depth_tolerance * 255); with Q = SUM of the counted q_k:

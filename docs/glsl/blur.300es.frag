@@ -7,6 +7,7 @@ int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }
 uniform sampler2D u_src;
 uniform sampler2D u_depth;
 uniform ivec2 u_dir;
+uniform ivec2 u_size;
 #ifndef AMBS_TOL
 uniform float u_weight[2 * 64 + 1];
 uniform int u_tolerance;
@@ -20,23 +21,42 @@ uniform int u_aware;
 #define AMBS_AWARE (u_aware != 0)
 #endif
 out vec4 o_value;
+float ambs_w_at(int k) { return k >= 0 && k <= 2 * AMBS_R ? AMBS_W(k) : 0.0; }
+vec4 ambs_w4(int t) { return vec4(ambs_w_at(t), ambs_w_at(t - 1), ambs_w_at(t - 2), ambs_w_at(t - 3)); }
 void main() {
-    vec2 inv = 1.0 / vec2(textureSize(u_src, 0));
-    vec2 uv = gl_FragCoord.xy * inv, step = vec2(u_dir) * inv;
-    ivec2 p = ivec2(gl_FragCoord.xy);
-    float centre = AMBS_AWARE ? floor(texelFetch(u_depth, p, 0).r * 255.0 + 0.5) : 0.0;
-    float sum = 0.0;
-    float wsum = 0.0;
-    for (int k = -AMBS_R; k <= AMBS_R; ++k) {
-        vec2 q = uv + float(k) * step;
-        float w = AMBS_W(k + AMBS_R);
-        if (AMBS_AWARE) {
-            float d = abs(floor(texture(u_depth, q).r * 255.0 + 0.5) - centre);
-            w *= float(d <= float(AMBS_TOL));
-            wsum += w;
+    ivec2 size = u_size, p = ivec2(gl_FragCoord.xy);
+    int x0 = 4 * p.x;
+    ivec4 xs = min(ivec4(x0, x0 + 1, x0 + 2, x0 + 3), size.x - 1);
+    vec4 centre = vec4(0.0);
+    if (AMBS_AWARE)
+        for (int c = 0; c < 4; ++c) centre[c] = floor(texelFetch(u_depth, ivec2(xs[c], p.y), 0).r * 255.0 + 0.5);
+    vec4 sum = vec4(0.0);
+    vec4 wsum = vec4(0.0);
+    if (u_dir.x != 0) {
+        for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {
+            ivec2 q = ivec2(clamp(x0 - AMBS_R + t, 0, size.x - 1), p.y);
+            vec4 w = ambs_w4(t);
+            if (AMBS_AWARE) {
+                float d = floor(texelFetch(u_depth, q, 0).r * 255.0 + 0.5);
+                w *= vec4(lessThanEqual(abs(vec4(d) - centre), vec4(float(AMBS_TOL))));
+                wsum += w;
+            }
+            sum += w * floor(texelFetch(u_src, q, 0).r * 255.0 + 0.5);
         }
-        sum += w * floor(texture(u_src, q).r * 255.0 + 0.5);
+    } else {
+        for (int k = -AMBS_R; k <= AMBS_R; ++k) {
+            int y = clamp(p.y + k, 0, size.y - 1);
+            vec4 w = vec4(AMBS_W(k + AMBS_R));
+            if (AMBS_AWARE) {
+                vec4 d;
+                for (int c = 0; c < 4; ++c) d[c] = floor(texelFetch(u_depth, ivec2(xs[c], y), 0).r * 255.0 + 0.5);
+                w *= vec4(lessThanEqual(abs(d - centre), vec4(float(AMBS_TOL))));
+                wsum += w;
+            }
+            sum += w * floor(texelFetch(u_src, ivec2(p.x, y), 0) * 255.0 + 0.5);
+        }
     }
-    int v = AMBS_AWARE ? (2 * int(sum) + int(wsum)) / (2 * int(wsum)) : (int(sum) + 32768) >> 16;
-    o_value = vec4(float(v) / 255.0);
+    ivec4 s = ivec4(sum), q = ivec4(wsum);
+    ivec4 v = AMBS_AWARE ? (2 * s + q) / (2 * q) : (s + 32768) >> 16;
+    o_value = vec4(v) / 255.0;
 }

@@ -3,17 +3,18 @@ int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
 int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }
 uniform sampler2D u_colour;
 uniform sampler2D u_ambient;
+uniform ivec2 u_size;
 uniform ivec4 u_view;
 uniform int u_strength;
 uniform ivec3 u_tint;
 out vec4 o_colour;
 void main() {
-    ivec2 size = textureSize(u_ambient, 0);
+    ivec2 size = u_size;
     ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;
     ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);
     vec4 cf = texelFetch(u_colour, p, 0);
     ivec4 c = ivec4(floor(cf * 255.0 + 0.5));
-    int a = ambs_level(texelFetch(u_ambient, p, 0).r);
+    int a = ambs_level(texelFetch(u_ambient, ivec2(p.x >> 2, p.y), 0)[p.x & 3]);
     int ae = 255 - ambs_div255((255 - a) * u_strength);
     ivec3 f = ivec3(ae) + ivec3(ambs_div255((255 - ae) * u_tint.r),
                                 ambs_div255((255 - ae) * u_tint.g),

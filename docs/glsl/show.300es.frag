@@ -7,11 +7,13 @@ int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }
 uniform sampler2D u_src;
 uniform ivec4 u_view;
 uniform int u_grey;
+uniform int u_packed;
+uniform ivec2 u_size;
 out vec4 o_colour;
 void main() {
-    ivec2 size = textureSize(u_src, 0);
+    ivec2 size = u_packed != 0 ? u_size : textureSize(u_src, 0);
     ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;
     ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);
-    vec4 c = texelFetch(u_src, p, 0);
+    vec4 c = u_packed != 0 ? vec4(texelFetch(u_src, ivec2(p.x >> 2, p.y), 0)[p.x & 3]) : texelFetch(u_src, p, 0);
     o_colour = u_grey != 0 ? vec4(c.rrr, 1.0) : c;
 }
