@@ -4861,7 +4861,15 @@ static const char ambs__glsl_common[] =
     /* (x + 127) / 255 for 0 <= x <= 65025 (the CPU's identity, checked for
        every x there): shifts, where a division is many instructions on a
        software rasteriser */
-    "int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }\n";
+    "int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }\n"
+    /* floor(n / d) for 0 <= n < 2^18, d >= 1, without an integer division
+       (a software rasteriser's is a loop a lane; a uniform d is not folded):
+       the float quotient (GLSL: within 2.5 ulp, so within 0.04 here) is the
+       answer or one off, and one exact integer step either way mends it */
+    "int ambs_idiv(int n, int d) {\n"
+    "    int q = int(float(n) / float(d));\n"
+    "    return q + int((q + 1) * d <= n) - int(q * d > n);\n"
+    "}\n";
 
 static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     /* AMBS_GL_VS_FULLSCREEN: one triangle over the viewport, no buffers. */
@@ -5022,9 +5030,12 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    }\n"
     "    int n = int(nf);\n"
     "    int lsum = int(floor(lf * 255.0 + 0.5));\n"
-    "    int seed_q = (1024 * lsum + AMBS_SPACING / 2) / AMBS_SPACING;\n"
+    /* section 8's two divisions, split so that each numerator is below
+       2^18 (lsum = S l + r; floor(x / 256N) = floor(floor(x / 256) / N)) */
+    "    int l = ambs_idiv(lsum, AMBS_SPACING), r = lsum - l * AMBS_SPACING;\n"
+    "    int seed_q = 1024 * l + ambs_idiv(1024 * r + AMBS_SPACING / 2, AMBS_SPACING);\n"
     "    int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));\n"
-    "    o_ambient = vec4(float((a + 128 * AMBS_N) / (256 * AMBS_N)) / 255.0);\n"
+    "    o_ambient = vec4(float(ambs_idiv((a + 128 * AMBS_N) >> 8, AMBS_N)) / 255.0);\n"
     "}\n",
     /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions; a layer table
        maps each depth as ambs__layer_depth does, the same operations in the

@@ -4,6 +4,10 @@ precision highp int;
 precision highp sampler2D;
 int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
 int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }
+int ambs_idiv(int n, int d) {
+    int q = int(float(n) / float(d));
+    return q + int((q + 1) * d <= n) - int(q * d > n);
+}
 uniform sampler2D u_depth;
 uniform sampler2D u_levels;
 uniform ivec2 u_pattern;
@@ -88,7 +92,8 @@ void main() {
     }
     int n = int(nf);
     int lsum = int(floor(lf * 255.0 + 0.5));
-    int seed_q = (1024 * lsum + AMBS_SPACING / 2) / AMBS_SPACING;
+    int l = ambs_idiv(lsum, AMBS_SPACING), r = lsum - l * AMBS_SPACING;
+    int seed_q = 1024 * l + ambs_idiv(1024 * r + AMBS_SPACING / 2, AMBS_SPACING);
     int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));
-    o_ambient = vec4(float((a + 128 * AMBS_N) / (256 * AMBS_N)) / 255.0);
+    o_ambient = vec4(float(ambs_idiv((a + 128 * AMBS_N) >> 8, AMBS_N)) / 255.0);
 }

@@ -1,6 +1,10 @@
 #version 330 core
 int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
 int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }
+int ambs_idiv(int n, int d) {
+    int q = int(float(n) / float(d));
+    return q + int((q + 1) * d <= n) - int(q * d > n);
+}
 in vec2 v_texel;
 uniform sampler2D u_image;
 uniform float u_layer;

@@ -1,6 +1,10 @@
 #version 330 core
 int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }
 int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }
+int ambs_idiv(int n, int d) {
+    int q = int(float(n) / float(d));
+    return q + int((q + 1) * d <= n) - int(q * d > n);
+}
 uniform sampler2D u_src;
 uniform sampler2D u_depth;
 out vec4 o_value;
