@@ -4862,10 +4862,12 @@ static const char ambs__glsl_common[] =
        every x there): shifts, where a division is many instructions on a
        software rasteriser */
     "int ambs_div255(int x) { x += 128; return (x + (x >> 8)) >> 8; }\n"
-    /* floor(n / d) for 0 <= n < 2^18, d >= 1, without an integer division
-       (a software rasteriser's is a loop a lane; a uniform d is not folded):
-       the float quotient (GLSL: within 2.5 ulp, so within 0.04 here) is the
-       answer or one off, and one exact integer step either way mends it */
+    /* floor(n / d) for 0 <= n < 2^30, d >= 1 and a quotient below 2^15,
+       without an integer division (a software rasteriser's is a loop a
+       lane, and it runs on both sides of a uniform branch): the float
+       quotient (n rounded to 24 bits, GLSL's division within 2.5 ulp: within
+       0.02 here) is the answer or one off, and one exact integer step
+       either way mends it */
     "int ambs_idiv(int n, int d) {\n"
     "    int q = int(float(n) / float(d));\n"
     "    return q + int((q + 1) * d <= n) - int(q * d > n);\n"
@@ -5030,8 +5032,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    }\n"
     "    int n = int(nf);\n"
     "    int lsum = int(floor(lf * 255.0 + 0.5));\n"
-    /* section 8's two divisions, split so that each numerator is below
-       2^18 (lsum = S l + r; floor(x / 256N) = floor(floor(x / 256) / N)) */
+    /* section 8's two divisions, split so that each quotient is below 2^15
+       (lsum = S l + r; floor(x / 256N) = floor(floor(x / 256) / N)) */
     "    int l = ambs_idiv(lsum, AMBS_SPACING), r = lsum - l * AMBS_SPACING;\n"
     "    int seed_q = 1024 * l + ambs_idiv(1024 * r + AMBS_SPACING / 2, AMBS_SPACING);\n"
     "    int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));\n"
@@ -5114,36 +5116,40 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "float ambs_w_at(int k) { return k >= 0 && k <= 2 * AMBS_R ? AMBS_W(k) : 0.0; }\n"
     "vec4 ambs_w4(int t) { return vec4(ambs_w_at(t), ambs_w_at(t - 1), ambs_w_at(t - 2), ambs_w_at(t - 3)); }\n"
     "void main() {\n"
-    "    ivec2 size = u_size, p = ivec2(gl_FragCoord.xy);\n"
-    "    int x0 = 4 * p.x;\n"
-    "    ivec4 xs = min(ivec4(x0, x0 + 1, x0 + 2, x0 + 3), size.x - 1);\n"
+    /* taps at texel centres through the context's NEAREST / CLAMP_TO_EDGE
+       sampler: the clamped texels with no clamp a tap (on a software
+       rasteriser cheaper than texelFetch, too) */
+    "    vec2 inv = 1.0 / vec2(u_size), tinv = 1.0 / vec2(textureSize(u_src, 0));\n"
+    "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    "    float x0 = 4.0 * float(p.x) + 0.5, y0 = float(p.y) + 0.5;\n"
+    "    vec4 xs = min(vec4(x0, x0 + 1.0, x0 + 2.0, x0 + 3.0), float(u_size.x) - 0.5) * inv.x;\n"
     "    vec4 centre = vec4(0.0);\n"
     "    if (AMBS_AWARE)\n"
-    "        for (int c = 0; c < 4; ++c) centre[c] = floor(texelFetch(u_depth, ivec2(xs[c], p.y), 0).r * 255.0 + 0.5);\n"
+    "        for (int c = 0; c < 4; ++c) centre[c] = floor(texture(u_depth, vec2(xs[c], y0 * inv.y)).r * 255.0 + 0.5);\n"
     "    vec4 sum = vec4(0.0);\n"
     "    vec4 wsum = vec4(0.0);\n"
     "    if (u_dir.x != 0) {\n" /* along the row, from the one-byte-a-pixel raw ambient */
     "        for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {\n"
-    "            ivec2 q = ivec2(clamp(x0 - AMBS_R + t, 0, size.x - 1), p.y);\n"
+    "            vec2 q = vec2(x0 + float(t - AMBS_R), y0) * inv;\n"
     "            vec4 w = ambs_w4(t);\n"
     "            if (AMBS_AWARE) {\n"
-    "                float d = floor(texelFetch(u_depth, q, 0).r * 255.0 + 0.5);\n"
+    "                float d = floor(texture(u_depth, q).r * 255.0 + 0.5);\n"
     "                w *= vec4(lessThanEqual(abs(vec4(d) - centre), vec4(float(AMBS_TOL))));\n"
     "                wsum += w;\n"
     "            }\n"
-    "            sum += w * floor(texelFetch(u_src, q, 0).r * 255.0 + 0.5);\n"
+    "            sum += w * floor(texture(u_src, q).r * 255.0 + 0.5);\n"
     "        }\n"
     "    } else {\n" /* down the columns, 4 pixels a fetch */
     "        for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
-    "            int y = clamp(p.y + k, 0, size.y - 1);\n"
+    "            float y = (y0 + float(k)) * inv.y;\n"
     "            vec4 w = vec4(AMBS_W(k + AMBS_R));\n"
     "            if (AMBS_AWARE) {\n"
     "                vec4 d;\n"
-    "                for (int c = 0; c < 4; ++c) d[c] = floor(texelFetch(u_depth, ivec2(xs[c], y), 0).r * 255.0 + 0.5);\n"
+    "                for (int c = 0; c < 4; ++c) d[c] = floor(texture(u_depth, vec2(xs[c], y)).r * 255.0 + 0.5);\n"
     "                w *= vec4(lessThanEqual(abs(d - centre), vec4(float(AMBS_TOL))));\n"
     "                wsum += w;\n"
     "            }\n"
-    "            sum += w * floor(texelFetch(u_src, ivec2(p.x, y), 0) * 255.0 + 0.5);\n"
+    "            sum += w * floor(texture(u_src, vec2((float(p.x) + 0.5) * tinv.x, y)) * 255.0 + 0.5);\n"
     "        }\n"
     "    }\n"
     "    ivec4 s = ivec4(sum), q = ivec4(wsum);\n"
@@ -5162,7 +5168,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "void main() {\n"
     "    ivec2 size = u_size;\n"
     "    ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;\n"
-    "    ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);\n"
+    "    ivec2 p = clamp(ivec2(ambs_idiv(q.x * size.x, u_view.z), ambs_idiv(q.y * size.y, u_view.w)), ivec2(0), size - 1);\n"
     "    vec4 cf = texelFetch(u_colour, p, 0);\n"
     "    ivec4 c = ivec4(floor(cf * 255.0 + 0.5));\n"
     "    int a = ambs_level(texelFetch(u_ambient, ivec2(p.x >> 2, p.y), 0)[p.x & 3]);\n"
@@ -5184,7 +5190,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "void main() {\n"
     "    ivec2 size = u_packed != 0 ? u_size : textureSize(u_src, 0);\n"
     "    ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;\n"
-    "    ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);\n"
+    "    ivec2 p = clamp(ivec2(ambs_idiv(q.x * size.x, u_view.z), ambs_idiv(q.y * size.y, u_view.w)), ivec2(0), size - 1);\n"
     "    vec4 c = u_packed != 0 ? vec4(texelFetch(u_src, ivec2(p.x >> 2, p.y), 0)[p.x & 3]) : texelFetch(u_src, p, 0);\n"
     "    o_colour = u_grey != 0 ? vec4(c.rrr, 1.0) : c;\n"
     "}\n",

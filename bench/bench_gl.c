@@ -82,9 +82,15 @@ static const char seed_fs[] =
 #define GL_MEMBER(type, name) type name;
 static struct { GL_FUNCS(GL_MEMBER) } gl;
 
-static unsigned compile_seed(void)
+/* The floor of any pass on this driver: a 1920x1080 pass that writes a
+   constant into an R8 map, and one that fetches one texel a pixel. */
+static const char empty_fs[] = "#version 330 core\nout vec4 o;\nvoid main() { o = vec4(0.5); }\n";
+static const char fetch_fs[] = "#version 330 core\nuniform sampler2D depthMap;\nout vec4 o;\n"
+                               "void main() { o = vec4(texelFetch(depthMap, ivec2(gl_FragCoord.xy), 0).r); }\n";
+
+static unsigned compile_fs(const char *f)
 {
-    const char *v = seed_vs, *f = seed_fs;
+    const char *v = seed_vs;
     unsigned p = gl.CreateProgram(), vs = gl.CreateShader(GL_VERTEX_SHADER), fs = gl.CreateShader(GL_FRAGMENT_SHADER);
     int ok = 0;
     gl.ShaderSource(vs, 1, &v, NULL);
@@ -159,8 +165,8 @@ int main(int argc, char **argv)
     scene s;
     char err[1024], log[4096];
     static unsigned char colour[W * H * 4], depth[W * H];
-    unsigned seed, vao;
-    timing t_seed, t_amb, t_blur, t_comp, t_chain;
+    unsigned seed, empty, fetch, vao;
+    timing t_seed, t_amb, t_blur, t_comp, t_chain, t_empty, t_fetch, p_amb, p_blur, p_chain;
     int use_query;
     if (runs < 1 || runs > 50) runs = 5;
     if (!egl_headless_open(&e, 0, err, sizeof err)) {
@@ -172,7 +178,8 @@ int main(int argc, char **argv)
     memset(&desc, 0, sizeof desc);
     desc.get_proc_address = loader;
     if (ambs_gl_create(&ctx, &desc, log, sizeof log) != AMBS_OK || ambs_gl_resize(ctx, W, H) != AMBS_OK ||
-        !scene_build(&s, W, H) || ambs_ambient_plan_init(&plan, &ap) != AMBS_OK || !(seed = compile_seed())) {
+        !scene_build(&s, W, H) || ambs_ambient_plan_init(&plan, &ap) != AMBS_OK || !(seed = compile_fs(seed_fs)) ||
+        !(empty = compile_fs(empty_fs)) || !(fetch = compile_fs(fetch_fs))) {
         fprintf(stderr, "bench_gl: set-up failed\n%s\n", log);
         return 1;
     }
@@ -202,6 +209,19 @@ int main(int argc, char **argv)
     t_blur = best_ms(ctx, BLUR, seed, vao, &passes, runs);
     t_comp = best_ms(ctx, COMPOSITE, seed, vao, &passes, runs);
     t_chain = best_ms(ctx, CHAIN, seed, vao, &passes, runs);
+    t_empty = best_ms(ctx, SEED, empty, vao, &passes, runs);
+    t_fetch = best_ms(ctx, SEED, fetch, vao, &passes, runs);
+    { /* the same passes prepared (ambs_gl_prepare: the plan's values compiled in), on a context of their own */
+        ambs_gl *pc = NULL;
+        if (ambs_gl_create(&pc, &desc, log, sizeof log) != AMBS_OK || ambs_gl_resize(pc, W, H) != AMBS_OK ||
+            ambs_gl_upload(pc, AMBS_GL_DEPTH, depth, 0) != AMBS_OK || ambs_gl_upload(pc, AMBS_GL_COLOUR, colour, 0) != AMBS_OK ||
+            ambs_gl_prepare(pc, &passes) != AMBS_OK)
+            return 1;
+        p_amb = best_ms(pc, AMBIENT, seed, vao, &passes, runs);
+        p_blur = best_ms(pc, BLUR, seed, vao, &passes, runs);
+        p_chain = best_ms(pc, CHAIN, seed, vao, &passes, runs);
+        ambs_gl_destroy(pc);
+    }
     printf("\n## GL passes (bench/bench_gl.c): %s | %s, EGL %s\n\n", (const char *)gl.GetString(GL_RENDERER),
            (const char *)gl.GetString(GL_VERSION), e.platform);
     /* A query is the GPU's time only where the driver times the work itself:
@@ -224,20 +244,39 @@ int main(int argc, char **argv)
     printf("| ambs_gl_composite | %.2f ms | %.2f ms | %.2fx | |\n", t_comp.gpu, t_comp.finish, PICK(t_comp) / PICK(t_seed));
     printf("| ambs_gl_run_passes (the chain) | %.2f ms | %.2f ms | %.2fx | <= 2.5x |\n", t_chain.gpu, t_chain.finish,
            PICK(t_chain) / PICK(t_seed));
+    printf("| ambs_gl_ambient, prepared (ambs_gl_prepare: the plan's values compiled in) | %.2f ms | %.2f ms | %.2fx | <= 1.0x |\n",
+           p_amb.gpu, p_amb.finish, PICK(p_amb) / PICK(t_seed));
+    printf("| ambs_gl_blur, prepared | %.2f ms | %.2f ms | %.2fx | <= 1.2x |\n", p_blur.gpu, p_blur.finish,
+           PICK(p_blur) / PICK(t_seed));
+    printf("| ambs_gl_run_passes, prepared | %.2f ms | %.2f ms | %.2fx | <= 2.5x |\n", p_chain.gpu, p_chain.finish,
+           PICK(p_chain) / PICK(t_seed));
+    printf("| a pass that writes a constant (this driver's floor of any pass) | %.2f ms | %.2f ms | %.2fx | |\n",
+           t_empty.gpu, t_empty.finish, PICK(t_empty) / PICK(t_seed));
+    printf("| a pass that fetches one texel a pixel | %.2f ms | %.2f ms | %.2fx | |\n", t_fetch.gpu, t_fetch.finish,
+           PICK(t_fetch) / PICK(t_seed));
     {
         const double r[3] = {PICK(t_amb) / PICK(t_seed), PICK(t_blur) / PICK(t_seed), PICK(t_chain) / PICK(t_seed)};
+        const double rp[3] = {PICK(p_amb) / PICK(t_seed), PICK(p_blur) / PICK(t_seed), PICK(p_chain) / PICK(t_seed)};
         const double want[3] = {1.0, 1.2, 2.5};
         const char *name[3] = {"ambient", "blur", "chain"};
+        /* fetches a pixel: the ambient's 17 (the seed's), the blur's 4 pixels a texel (2R + 4 = 16 a row of
+           4, 13 a column of 4), the composite's 2 (the colour, the packed ambient) */
+        const double fetch_ms = PICK(t_fetch) - PICK(t_empty), floor_chain = 4.0 * PICK(t_empty) + (17.0 + 29.0 / 4.0 + 2.0) * fetch_ms;
         int i;
         printf("\nTargets:");
         for (i = 0; i < 3; ++i)
-            printf(" %s %.2fx (%s %.2fx)%s", name[i], r[i], r[i] <= want[i] ? "met, <=" : "missed, wanted <=", want[i],
+            printf(" %s %.2fx, prepared %.2fx (%s %.2fx)%s", name[i], r[i], rp[i],
+                   r[i] <= want[i] ? "met, <=" : rp[i] <= want[i] ? "met prepared, <=" : "missed, wanted <=", want[i],
                    i < 2 ? ";" : ".");
-        printf(" The ambient does the seed's per-tap work (one lookup through a NEAREST/CLAMP_TO_EDGE "
-               "sampler, a subtract, two compares, two adds) and keeps the 8-bit model exact; the blur "
-               "converts every tap to its level (a floor a tap) so that its sums are exact integers in float, "
-               "and runs as two passes through an R8 texture, as the CPU's bytes require; the composite "
-               "writes RGBA8 with the exact integer arithmetic of section 8.\n");
+        printf(" On this driver a pass costs %.2f ms however little it does and each texel fetched a pixel "
+               "%.2f ms more: the seed's 17 fetches are %.2f ms of its %.2f. The ambient does the seed's "
+               "per-tap work (one lookup, a subtract, two compares, two adds) and keeps the 8-bit model exact; "
+               "the blur's two passes write 4 pixels a texel, so a row of 4 pixels is 2R + 4 = 16 fetches and a "
+               "column 13; the composite fetches the colour and the packed ambient and writes RGBA8 with the "
+               "exact integer arithmetic of section 8. Those 26.25 fetches a pixel in 4 passes (the raw "
+               "ambient, the blur's two, the composite) are %.2f ms on this driver, %.2fx the seed's shader: "
+               "the floor of this chain, against the 2.5x wanted.\n",
+               PICK(t_empty), fetch_ms, 17.0 * fetch_ms, PICK(t_seed), floor_chain, floor_chain / PICK(t_seed));
     }
     { /* live parameters (issue 17): the chain with a new plan every frame
          (spread and offset moving, as a jumping sprite's shadow would)
