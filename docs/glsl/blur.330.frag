@@ -25,36 +25,37 @@ out vec4 o_value;
 float ambs_w_at(int k) { return k >= 0 && k <= 2 * AMBS_R ? AMBS_W(k) : 0.0; }
 vec4 ambs_w4(int t) { return vec4(ambs_w_at(t), ambs_w_at(t - 1), ambs_w_at(t - 2), ambs_w_at(t - 3)); }
 void main() {
-    ivec2 size = u_size, p = ivec2(gl_FragCoord.xy);
-    int x0 = 4 * p.x;
-    ivec4 xs = min(ivec4(x0, x0 + 1, x0 + 2, x0 + 3), size.x - 1);
+    vec2 inv = 1.0 / vec2(u_size), tinv = 1.0 / vec2(textureSize(u_src, 0));
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    float x0 = 4.0 * float(p.x) + 0.5, y0 = float(p.y) + 0.5;
+    vec4 xs = min(vec4(x0, x0 + 1.0, x0 + 2.0, x0 + 3.0), float(u_size.x) - 0.5) * inv.x;
     vec4 centre = vec4(0.0);
     if (AMBS_AWARE)
-        for (int c = 0; c < 4; ++c) centre[c] = floor(texelFetch(u_depth, ivec2(xs[c], p.y), 0).r * 255.0 + 0.5);
+        for (int c = 0; c < 4; ++c) centre[c] = floor(texture(u_depth, vec2(xs[c], y0 * inv.y)).r * 255.0 + 0.5);
     vec4 sum = vec4(0.0);
     vec4 wsum = vec4(0.0);
     if (u_dir.x != 0) {
         for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {
-            ivec2 q = ivec2(clamp(x0 - AMBS_R + t, 0, size.x - 1), p.y);
+            vec2 q = vec2(x0 + float(t - AMBS_R), y0) * inv;
             vec4 w = ambs_w4(t);
             if (AMBS_AWARE) {
-                float d = floor(texelFetch(u_depth, q, 0).r * 255.0 + 0.5);
+                float d = floor(texture(u_depth, q).r * 255.0 + 0.5);
                 w *= vec4(lessThanEqual(abs(vec4(d) - centre), vec4(float(AMBS_TOL))));
                 wsum += w;
             }
-            sum += w * floor(texelFetch(u_src, q, 0).r * 255.0 + 0.5);
+            sum += w * floor(texture(u_src, q).r * 255.0 + 0.5);
         }
     } else {
         for (int k = -AMBS_R; k <= AMBS_R; ++k) {
-            int y = clamp(p.y + k, 0, size.y - 1);
+            float y = (y0 + float(k)) * inv.y;
             vec4 w = vec4(AMBS_W(k + AMBS_R));
             if (AMBS_AWARE) {
                 vec4 d;
-                for (int c = 0; c < 4; ++c) d[c] = floor(texelFetch(u_depth, ivec2(xs[c], y), 0).r * 255.0 + 0.5);
+                for (int c = 0; c < 4; ++c) d[c] = floor(texture(u_depth, vec2(xs[c], y)).r * 255.0 + 0.5);
                 w *= vec4(lessThanEqual(abs(d - centre), vec4(float(AMBS_TOL))));
                 wsum += w;
             }
-            sum += w * floor(texelFetch(u_src, ivec2(p.x, y), 0) * 255.0 + 0.5);
+            sum += w * floor(texture(u_src, vec2((float(p.x) + 0.5) * tinv.x, y)) * 255.0 + 0.5);
         }
     }
     ivec4 s = ivec4(sum), q = ivec4(wsum);

@@ -18,7 +18,7 @@ out vec4 o_colour;
 void main() {
     ivec2 size = u_size;
     ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;
-    ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);
+    ivec2 p = clamp(ivec2(ambs_idiv(q.x * size.x, u_view.z), ambs_idiv(q.y * size.y, u_view.w)), ivec2(0), size - 1);
     vec4 cf = texelFetch(u_colour, p, 0);
     ivec4 c = ivec4(floor(cf * 255.0 + 0.5));
     int a = ambs_level(texelFetch(u_ambient, ivec2(p.x >> 2, p.y), 0)[p.x & 3]);

@@ -14,7 +14,7 @@ out vec4 o_colour;
 void main() {
     ivec2 size = u_packed != 0 ? u_size : textureSize(u_src, 0);
     ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;
-    ivec2 p = clamp(u_view.zw == size ? q : q * size / u_view.zw, ivec2(0), size - 1);
+    ivec2 p = clamp(ivec2(ambs_idiv(q.x * size.x, u_view.z), ambs_idiv(q.y * size.y, u_view.w)), ivec2(0), size - 1);
     vec4 c = u_packed != 0 ? vec4(texelFetch(u_src, ivec2(p.x >> 2, p.y), 0)[p.x & 3]) : texelFetch(u_src, p, 0);
     o_colour = u_grey != 0 ? vec4(c.rrr, 1.0) : c;
 }
