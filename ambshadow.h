@@ -948,7 +948,8 @@ typedef struct ambs_gl_passes {
                                     depth_is_float); else the caller's R8
                                     (or float) texture of the context's size */
     int          depth_is_float; /* the ambient pass reads float depth    */
-    unsigned int colour_texture; /* 0 = the context's COLOUR              */
+    unsigned int colour_texture; /* 0 = the context's COLOUR; else the
+                                    caller's RGBA texture of its size      */
     ambs_gl_target target;       /* where the composite draws             */
 } ambs_gl_passes;
 
@@ -5169,9 +5170,12 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    ivec2 size = u_size;\n"
     "    ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;\n"
     "    ivec2 p = clamp(ivec2(ambs_idiv(q.x * size.x, u_view.z), ambs_idiv(q.y * size.y, u_view.w)), ivec2(0), size - 1);\n"
-    "    vec4 cf = texelFetch(u_colour, p, 0);\n"
+    /* texel centres through the context's NEAREST sampler: texture() is
+       cheaper than texelFetch on a software rasteriser */
+    "    vec2 c0 = vec2(p) + 0.5;\n"
+    "    vec4 cf = texture(u_colour, c0 / vec2(size));\n"
     "    ivec4 c = ivec4(floor(cf * 255.0 + 0.5));\n"
-    "    int a = ambs_level(texelFetch(u_ambient, ivec2(p.x >> 2, p.y), 0)[p.x & 3]);\n"
+    "    int a = ambs_level(texture(u_ambient, vec2(float(p.x >> 2) + 0.5, c0.y) / vec2(textureSize(u_ambient, 0)))[p.x & 3]);\n"
     "    int ae = 255 - ambs_div255((255 - a) * u_strength);\n"
     "    ivec3 f = ivec3(ae) + ivec3(ambs_div255((255 - ae) * u_tint.r),\n"
     "                                ambs_div255((255 - ae) * u_tint.g),\n"
