@@ -260,23 +260,30 @@ int main(int argc, char **argv)
         const double want[3] = {1.0, 1.2, 2.5};
         const char *name[3] = {"ambient", "blur", "chain"};
         /* fetches a pixel: the ambient's 17 (the seed's), the blur's 4 pixels a texel (2R + 4 = 16 a row of
-           4, 13 a column of 4), the composite's 2 (the colour, the packed ambient) */
-        const double fetch_ms = PICK(t_fetch) - PICK(t_empty), floor_chain = 4.0 * PICK(t_empty) + (17.0 + 29.0 / 4.0 + 2.0) * fetch_ms;
+           4, 13 a column of 4), the composite's 2 (the colour, the packed ambient); a fetch costs what one of
+           the seed's does (its time less an empty pass's, over its 17: fetches in a row overlap, so a pass
+           of one fetch costs more a fetch) */
+        const double fetch_ms = (PICK(t_seed) - PICK(t_empty)) / 17.0;
+        const double floor_chain = 4.0 * PICK(t_empty) + (17.0 + 29.0 / 4.0 + 2.0) * fetch_ms;
         int i;
         printf("\nTargets:");
         for (i = 0; i < 3; ++i)
             printf(" %s %.2fx, prepared %.2fx (%s %.2fx)%s", name[i], r[i], rp[i],
                    r[i] <= want[i] ? "met, <=" : rp[i] <= want[i] ? "met prepared, <=" : "missed, wanted <=", want[i],
                    i < 2 ? ";" : ".");
-        printf(" On this driver a pass costs %.2f ms however little it does and each texel fetched a pixel "
-               "%.2f ms more: the seed's 17 fetches are %.2f ms of its %.2f. The ambient does the seed's "
+        printf(" On this driver a pass costs %.2f ms however little it does, and each of the seed's 17 fetches "
+               "a pixel %.2f ms more (its %.2f ms less an empty pass, over 17). The ambient does the seed's "
                "per-tap work (one lookup, a subtract, two compares, two adds) and keeps the 8-bit model exact; "
                "the blur's two passes write 4 pixels a texel, so a row of 4 pixels is 2R + 4 = 16 fetches and a "
                "column 13; the composite fetches the colour and the packed ambient and writes RGBA8 with the "
                "exact integer arithmetic of section 8. Those 26.25 fetches a pixel in 4 passes (the raw "
-               "ambient, the blur's two, the composite) are %.2f ms on this driver, %.2fx the seed's shader: "
-               "the floor of this chain, against the 2.5x wanted.\n",
-               PICK(t_empty), fetch_ms, 17.0 * fetch_ms, PICK(t_seed), floor_chain, floor_chain / PICK(t_seed));
+               "ambient, the blur's two, the composite) are %.2f ms at that cost, %.2fx the seed's shader, %s.\n",
+               PICK(t_empty), fetch_ms, PICK(t_seed), floor_chain, floor_chain / PICK(t_seed),
+               floor_chain / PICK(t_seed) <= 2.5
+                   ? "below the 2.5x wanted: the rest of the chain's time goes to its exact 8-bit arithmetic (the "
+                     "ambient's finish, the blur's weights and conversions for 4 pixels, the composite's integers), "
+                     "not to fetches"
+                   : "above the 2.5x wanted: no chain of these passes fetches less");
     }
     { /* live parameters (issue 17): the chain with a new plan every frame
          (spread and offset moving, as a jumping sprite's shadow would)
