@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.11 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.12 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -426,6 +426,8 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.12 2026-12-21  the blur's borders in the kernel, a row's taps two a madd; GL's blur
+                      maps 4 pixels a texel (BLUR_TMP, AMBIENT); composite in place
      0.11 2026-12-15  ambs_image (calls of <= 7 args); kernels as code; a block a pass;
                       an interleave origin per layer; the blur told the layer table
      0.10 2026-12-15  LOW..ULTRA halo-free (their bytes change); vector depth-aware blur
