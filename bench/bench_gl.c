@@ -236,24 +236,23 @@ int main(int argc, char **argv)
     printf("| pass | GPU time (query) | to glFinish | vs the seed's ambient shader | target (issue 11) |\n"
            "|---|---|---|---|---|\n");
 #define PICK(t) (use_query ? (t).gpu : (t).finish)
-    printf("| the seed's ambient shader, as written | %.2f ms | %.2f ms | 1.00x | |\n", t_seed.gpu, t_seed.finish);
-    printf("| ambs_gl_ambient, 16 samples | %.2f ms | %.2f ms | %.2fx | <= 1.0x |\n", t_amb.gpu, t_amb.finish,
-           PICK(t_amb) / PICK(t_seed));
-    printf("| ambs_gl_blur, sigma 2, both passes | %.2f ms | %.2f ms | %.2fx | <= 1.2x |\n", t_blur.gpu, t_blur.finish,
-           PICK(t_blur) / PICK(t_seed));
-    printf("| ambs_gl_composite | %.2f ms | %.2f ms | %.2fx | |\n", t_comp.gpu, t_comp.finish, PICK(t_comp) / PICK(t_seed));
-    printf("| ambs_gl_run_passes (the chain) | %.2f ms | %.2f ms | %.2fx | <= 2.5x |\n", t_chain.gpu, t_chain.finish,
-           PICK(t_chain) / PICK(t_seed));
-    printf("| ambs_gl_ambient, prepared (ambs_gl_prepare: the plan's values compiled in) | %.2f ms | %.2f ms | %.2fx | <= 1.0x |\n",
-           p_amb.gpu, p_amb.finish, PICK(p_amb) / PICK(t_seed));
-    printf("| ambs_gl_blur, prepared | %.2f ms | %.2f ms | %.2fx | <= 1.2x |\n", p_blur.gpu, p_blur.finish,
-           PICK(p_blur) / PICK(t_seed));
-    printf("| ambs_gl_run_passes, prepared | %.2f ms | %.2f ms | %.2fx | <= 2.5x |\n", p_chain.gpu, p_chain.finish,
-           PICK(p_chain) / PICK(t_seed));
-    printf("| a pass that writes a constant (this driver's floor of any pass) | %.2f ms | %.2f ms | %.2fx | |\n",
-           t_empty.gpu, t_empty.finish, PICK(t_empty) / PICK(t_seed));
-    printf("| a pass that fetches one texel a pixel | %.2f ms | %.2f ms | %.2fx | |\n", t_fetch.gpu, t_fetch.finish,
-           PICK(t_fetch) / PICK(t_seed));
+    {
+        const struct { const char *what; const timing *t; const char *want; } row[] = {
+            {"the seed's ambient shader, as written", &t_seed, ""},
+            {"ambs_gl_ambient, 16 samples", &t_amb, "<= 1.0x"},
+            {"ambs_gl_blur, sigma 2, both passes", &t_blur, "<= 1.2x"},
+            {"ambs_gl_composite", &t_comp, ""},
+            {"ambs_gl_run_passes (the chain)", &t_chain, "<= 2.5x"},
+            {"ambs_gl_ambient, prepared (ambs_gl_prepare: the plan's values compiled in)", &p_amb, "<= 1.0x"},
+            {"ambs_gl_blur, prepared", &p_blur, "<= 1.2x"},
+            {"ambs_gl_run_passes, prepared", &p_chain, "<= 2.5x"},
+            {"a pass that writes a constant (this driver's floor of any pass)", &t_empty, ""},
+            {"a pass that fetches one texel a pixel", &t_fetch, ""}};
+        size_t i;
+        for (i = 0; i < sizeof row / sizeof row[0]; ++i)
+            printf("| %s | %.2f ms | %.2f ms | %.2fx | %s |\n", row[i].what, row[i].t->gpu, row[i].t->finish,
+                   PICK(*row[i].t) / PICK(t_seed), row[i].want);
+    }
     {
         const double r[3] = {PICK(t_amb) / PICK(t_seed), PICK(t_blur) / PICK(t_seed), PICK(t_chain) / PICK(t_seed)};
         const double rp[3] = {PICK(p_amb) / PICK(t_seed), PICK(p_blur) / PICK(t_seed), PICK(p_chain) / PICK(t_seed)};
