@@ -3866,10 +3866,14 @@ static int ambs__blur_row_v(const ambs__blur_k *k, const unsigned char *src, siz
 }
 
 /* ---- the fast blur ----------------------------------------------------------
-   Away from the borders no tap needs clamping: taps are fixed offsets, and
-   both blurs, plain and depth-aware, go through the SIMD layer's kernel
-   (weights below 65536 multiply 16-bit values into 32-bit sums). The same integers as the
-   reference, so the same bytes; pixels near a border take the reference. */
+   Taps are fixed offsets, and both blurs, plain and depth-aware, go
+   through the SIMD layer's kernel (weights below 65536 multiply 16-bit
+   values into 32-bit sums), the border pixels too: along a row from
+   copies of the edges' taps with the end pixels repeated, down the
+   columns with the clamped rows' offsets, which is what the reference's
+   clamped taps read. The same integers as the reference, so the same
+   bytes; only a row narrower than the kernel's block, or a build without
+   one, takes the scalar pixel. */
 
 /* One pixel whose taps all lie inside the line: v and d point at it. */
 static int ambs__blur_tap_interior(const ambs_blur_plan *plan, const unsigned char *v,
@@ -6588,9 +6592,10 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    tol = floor(depth_tolerance * 255); with Q = SUM of the counted q_k:
        out = (2 * SUM q_k * v_k + Q) / (2 * Q)     (round half up)
    With every tap counted that equals the plain blur.
-   ambs_blur_u8 and its _rows passes are the fast path (unclamped interior
-   taps; the SIMD layer's kernel for the plain blur, the two taps of equal
-   weight added first; for the depth-aware blur the same kernel, and where
+   ambs_blur_u8 and its _rows passes are the fast path (the SIMD layer's
+   kernel, the border pixels' taps from clamped copies or rows; along a
+   row two taps of one pixel a 16-bit pair, down the columns the two taps
+   of equal weight added first; for the depth-aware blur the same kernel, and where
    a block's taps may cross a depth edge (a depth more than tolerance / 2
    from the first tap's along a row, or from the run's first row in the
    vertical pass) the same kernel over the kept taps and their weights,
