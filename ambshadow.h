@@ -5149,7 +5149,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    } else {\n" /* down the columns, 4 pixels a fetch */
     "        for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
     "            float y = (y0 + float(k)) * inv.y;\n"
-    "            vec4 w = vec4(AMBS_W(k + AMBS_R));\n"
+    "            vec4 w = vec4(AMBS_W(AMBS_R - k));\n" /* GL row p.y + k is the CPU's row y - k */
     "            if (AMBS_AWARE) {\n"
     "                vec4 d;\n"
     "                for (int c = 0; c < 4; ++c) d[c] = floor(texture(u_depth, vec2(xs[c], y)).r * 255.0 + 0.5);\n"

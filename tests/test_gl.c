@@ -390,6 +390,55 @@ static void test_hard_cases(ambs_gl *ctx)
         }
 }
 
+/* A caller's own blur plan need not be symmetric (section 7): weights
+   that shift the image a row or a column, a lopsided kernel, plain and
+   depth-aware; GL rows run bottom-up, so a pass that reads its taps the
+   wrong way round mirrors these and only these. GL == CPU byte for byte. */
+static void test_asymmetric_blur(ambs_gl *ctx)
+{
+    static const int sizes[][2] = {{4, 3}, {37, 23}};
+    static const int weights[][7] = {{0, 0, 65536}, {0, 1, 65535}, {3000, 20000, 42536},
+                                     {9000, 0, 4000, 30000, 12536, 0, 10000}};
+    static const int radius[] = {1, 1, 1, 3};
+    size_t s, p;
+    int aware, i;
+    for (s = 0; s < sizeof sizes / sizeof sizes[0]; ++s)
+        for (p = 0; p < sizeof radius / sizeof radius[0]; ++p)
+            for (aware = 0; aware < 2; ++aware) {
+                int w = sizes[s][0], h = sizes[s][1];
+                size_t n = (size_t)w * (size_t)h;
+                unsigned char *raw = (unsigned char *)malloc(n), *depth = (unsigned char *)malloc(n);
+                unsigned char *tmp = (unsigned char *)malloc(n), *cpu = (unsigned char *)malloc(n);
+                unsigned char *gpu = (unsigned char *)malloc(n);
+                ambs_blur_plan plan;
+                ambs_gl_passes passes;
+                if (!raw || !depth || !tmp || !cpu || !gpu) return;
+                memset(&plan, 0, sizeof plan);
+                memset(&passes, 0, sizeof passes);
+                plan.radius = radius[p];
+                for (i = 0; i <= 2 * radius[p]; ++i) plan.weight[i] = weights[p][i];
+                plan.depth_aware = aware && plan.weight[plan.radius] > 0; /* an aware plan keeps its centre */
+                plan.tolerance_levels = 3;
+                for (i = 0; i < (int)n; ++i) {
+                    raw[i] = (unsigned char)(i / w * 97 + i % w * 31 + hash2((unsigned)i, 9u) % 40);
+                    depth[i] = (unsigned char)((i % w / 3 + i / w / 2) % 4 * 5);
+                }
+                CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(raw, w, h, 0), ambs_image_make(depth, w, h, 0),
+                    ambs_image_make(tmp, w, h, 0), ambs_image_make(cpu, w, h, 0)), AMBS_OK);
+                passes.blur = &plan;
+                CHECK_EQ_INT(ambs_gl_resize(ctx, w, h), AMBS_OK);
+                CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_RAW_AMBIENT, raw, 0), AMBS_OK);
+                CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, depth, 0), AMBS_OK);
+                CHECK_EQ_INT(ambs_gl_blur(ctx, &passes), AMBS_OK);
+                CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_AMBIENT, gpu, 0), AMBS_OK);
+                if (memcmp(cpu, gpu, n) != 0)
+                    printf("  asymmetric blur plan %d (radius %d%s) at %dx%d: GL differs from the CPU\n", (int)p,
+                           radius[p], plan.depth_aware ? ", depth-aware" : "", w, h);
+                CHECK(memcmp(cpu, gpu, n) == 0);
+                free(raw); free(depth); free(tmp); free(cpu); free(gpu);
+            }
+}
+
 /* Every quality variant with integer arithmetic: the project's sample
    sets, interleaved at several scroll origins, at half resolution, the
    box blur, the named levels; CPU == GL byte for byte. */
@@ -1507,6 +1556,7 @@ static ambs_gl *suite_ctx;
 static int suite_es;
 static void suite_scene(void) { test_scene(suite_ctx); }
 static void suite_hard_cases(void) { test_hard_cases(suite_ctx); }
+static void suite_asymmetric_blur(void) { test_asymmetric_blur(suite_ctx); }
 static void suite_float_path(void) { test_float_path(suite_ctx); }
 static void suite_caller_frame(void) { test_caller_frame(suite_ctx); }
 static void suite_layer_tables(void) { test_layer_tables(suite_ctx); }
@@ -1577,6 +1627,7 @@ static int run_api(int es)
     desktop = !es;
     TEST(suite_scene);
     TEST(suite_hard_cases);
+    TEST(suite_asymmetric_blur);
     TEST(suite_float_path);
     TEST(suite_caller_frame);
     TEST(suite_layer_tables);

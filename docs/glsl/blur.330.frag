@@ -48,7 +48,7 @@ void main() {
     } else {
         for (int k = -AMBS_R; k <= AMBS_R; ++k) {
             float y = (y0 + float(k)) * inv.y;
-            vec4 w = vec4(AMBS_W(k + AMBS_R));
+            vec4 w = vec4(AMBS_W(AMBS_R - k));
             if (AMBS_AWARE) {
                 vec4 d;
                 for (int c = 0; c < 4; ++c) d[c] = floor(texture(u_depth, vec2(xs[c], y)).r * 255.0 + 0.5);
