@@ -48,6 +48,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     r.n = size;
     ap = ambs_ambient_default(); /* every field the input does not give */
     bp = ambs_blur_default();
+    cp = ambs_composite_default(); /* replace: its blend was the stack's, and "over" may brighten */
     ap.sample_count = take_int(&r);
     use_custom = take_int(&r) & 1;
     for (i = 0; i < 2 * AMBS_MAX_SAMPLES; ++i) samples[i] = take_float(&r);
