@@ -1987,8 +1987,8 @@ typedef struct ambs__kernels {
     int (*ambient_span_flip)(const struct ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
                              int x1, unsigned char *dst);
     int (*ambient_f32_span)(const struct ambs__f32_k *k, const float *row, int x, int x1, float *dst); /* or NULL */
-    int (*blur_span)(const struct ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x, int x1,
-                     unsigned char *out, const unsigned char *dfirst);
+    int (*blur_span)(const struct ambs__blur_k *k, const unsigned char *first, int x, int x1, unsigned char *out,
+                     const unsigned char *dfirst);
     int (*composite_span)(const struct ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb, int x,
                           int x1, unsigned char *out);
     const struct ambs__kernels *below;
@@ -3722,9 +3722,10 @@ static AMBS__ATTR ambs__v_V8 ambs__v_blur_along(const ambs__blur_k *k, const uns
 }
 
 #define ambs__v_blur_span AMBS__V(blur_span)
-static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x,
-                                        int x1, unsigned char *out, const unsigned char *dfirst)
+static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
+                                        unsigned char *out, const unsigned char *dfirst)
 {
+    const ptrdiff_t span = 2 * (ptrdiff_t)k->radius; /* along a row: a block's taps, [p, p + span + LANES) */
     int block = 0, t;
     const int start = x;
     for (; x < x1; x += AMBS__LANES, ++block) {
@@ -3791,11 +3792,11 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
 
 /* The best blur kernel this build and this CPU have, over [x, x1);
    returns where it stopped (x itself without one). */
-static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, ptrdiff_t span, int x, int x1,
-                           unsigned char *out, const unsigned char *dfirst)
+static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, int x, int x1, unsigned char *out,
+                           const unsigned char *dfirst)
 {
     const ambs__kernels *v = ambs__best_kernels();
-    return v ? v->blur_span(k, first, span, x, x1, out, dfirst) : x;
+    return v ? v->blur_span(k, first, x, x1, out, dfirst) : x;
 }
 
 /* n values of a row from position from on, the row's first and last
@@ -3819,21 +3820,20 @@ static int ambs__blur_row_h(const ambs__blur_k *k, const unsigned char *row, con
 {
     unsigned char v[AMBS__EDGE_BUF], d[AMBS__EDGE_BUF];
     const int r = k->radius, e = AMBS__EDGE, n = e + 2 * r;
-    const ptrdiff_t span = 2 * (ptrdiff_t)r;
     if (width + 2 * r <= AMBS__EDGE_BUF) { /* narrow: the whole row from its copy */
         ambs__clamped_copy(v, row, width, -r, width + 2 * r);
         if (drow) ambs__clamped_copy(d, drow, width, -r, width + 2 * r);
-        return ambs__blur_span(k, v, span, 0, width, out, drow ? d : NULL) >= width ? width : 0;
+        return ambs__blur_span(k, v, 0, width, out, drow ? d : NULL) >= width ? width : 0;
     }
     /* width > 320 - 2 r >= e + r: the edges' copies reach one end each, and
        the middle holds at least a block */
     ambs__clamped_copy(v, row, width, -r, n);
     if (drow) ambs__clamped_copy(d, drow, width, -r, n);
-    if (ambs__blur_span(k, v, span, 0, e, out, drow ? d : NULL) < e) return 0; /* no kernel */
-    ambs__blur_span(k, row + e - r, span, 0, width - 2 * e, out + e, drow ? drow + e - r : NULL);
+    ambs__blur_span(k, v, 0, e, out, drow ? d : NULL); /* e >= every target's block */
+    ambs__blur_span(k, row + e - r, 0, width - 2 * e, out + e, drow ? drow + e - r : NULL);
     ambs__clamped_copy(v, row, width, width - e - r, n);
     if (drow) ambs__clamped_copy(d, drow, width, width - e - r, n);
-    ambs__blur_span(k, v, span, 0, e, out + width - e, drow ? d : NULL);
+    ambs__blur_span(k, v, 0, e, out + width - e, drow ? d : NULL);
     return width;
 }
 
@@ -3848,8 +3848,10 @@ static int ambs__blur_row_v(const ambs__blur_k *k, const unsigned char *src, siz
     ambs__blur_k edge;
     int t, top;
     if (y >= r && y < height - r)
-        return ambs__blur_span(k, src + (size_t)(y - r) * ss, 2 * (ptrdiff_t)r * (ptrdiff_t)ss, 0, width, out,
-                               depth ? depth + (size_t)(y - r) * ds : NULL) >= width ? width : 0;
+        return ambs__blur_span(k, src + (size_t)(y - r) * ss, 0, width, out, depth ? depth + (size_t)(y - r) * ds : NULL) >=
+                       width
+                   ? width
+                   : 0;
     edge = *k;
     edge.runs = NULL;
     top = ambs__clamp(y - r, 0, height - 1);
@@ -3859,7 +3861,7 @@ static int ambs__blur_row_v(const ambs__blur_k *k, const unsigned char *src, siz
         edge.dat[t] = (ptrdiff_t)row * (ptrdiff_t)ds;
     }
     ambs__blur_k_terms(&edge);
-    return ambs__blur_span(&edge, src + (size_t)top * ss, 0, 0, width, out, depth ? depth + (size_t)top * ds : NULL) >=
+    return ambs__blur_span(&edge, src + (size_t)top * ss, 0, width, out, depth ? depth + (size_t)top * ds : NULL) >=
                    width
                ? width
                : 0;
