@@ -133,6 +133,22 @@ static double time_passes(frame *f, int first, int last, int threads, int runs)
     return median_ms(t, runs);
 }
 
+/* Median ms of both blur passes with one of the frame's maps (*map: its
+   depth or its raw ambient) replaced by one of a single value; -1 without
+   memory. */
+static double time_blur_with(frame *f, unsigned char **map, int value, int runs)
+{
+    unsigned char *keep = *map, *one = (unsigned char *)malloc((size_t)f->w * (size_t)f->h);
+    double t;
+    if (!one) return -1.0;
+    memset(one, value, (size_t)f->w * (size_t)f->h);
+    *map = one;
+    t = time_passes(f, 1, 2, 1, runs);
+    *map = keep;
+    free(one);
+    return t;
+}
+
 /* The CPU's retired-instruction counter for this thread, user space only
    (Linux perf_event_open), or -1 with why: virtual machines often have no
    counters to give. */
@@ -375,24 +391,11 @@ int main(int argc, char **argv)
         t_aware1 = time_passes(&f, 1, 2, 1, runs);
         t_aware2 = time_passes(&f, 1, 2, 2, runs);
         d_aware = count_diff(ref, f.blurred, n);
-        { /* what the depth-aware blur costs where no tap crosses an edge: the same ambient, one depth level */
-            unsigned char *depth = f.depth, *level = (unsigned char *)calloc(n, 1);
-            if (!level) return 1;
-            f.depth = level;
-            t_aware_level = time_passes(&f, 1, 2, 1, runs);
-            f.depth = depth;
-            free(level);
-        }
+        /* what the depth-aware blur costs where no tap crosses an edge: the same ambient, one depth level */
+        if ((t_aware_level = time_blur_with(&f, &f.depth, 0, runs)) < 0.0) return 1;
         f.blur = plain;
-        { /* the plain blur where every tap is 255 (nothing shaded): its flat tests and stores alone */
-            unsigned char *raw = f.raw, *blank = (unsigned char *)malloc(n);
-            if (!blank) return 1;
-            memset(blank, 255, n);
-            f.raw = blank;
-            t_blank_blur = time_passes(&f, 1, 2, 1, runs);
-            f.raw = raw;
-            free(blank);
-        }
+        /* the plain blur where every tap is 255 (nothing shaded): its flat tests and stores alone */
+        if ((t_blank_blur = time_blur_with(&f, &f.raw, 255, runs)) < 0.0) return 1;
     }
     { /* sigma 0, the blur turned off: the identity costs a copy (the blur's
          both passes, src to dst) and the fused call composites the raw rows */
