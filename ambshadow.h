@@ -4883,9 +4883,21 @@ static const char ambs__glsl_common[] =
     "}\n";
 
 static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
-    /* AMBS_GL_VS_FULLSCREEN: one triangle over the viewport, no buffers. */
+    /* AMBS_GL_VS_FULLSCREEN: one triangle over the viewport, no buffers.
+       The ambient's program with live offsets defines AMBS_VTAPS: then each
+       tap's texture coordinate comes interpolated, two a vector (llvmpipe
+       samples at an interpolated coordinate much faster than at one a
+       uniform moves; docs/bench.md). */
+    "#ifdef AMBS_VTAPS\n"
+    "uniform vec2 u_offset_uv[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n"
+    "out vec4 v_tap[AMBS_VTAPS];\n"
+    "#endif\n"
     "void main() {\n"
     "    vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));\n"
+    "#ifdef AMBS_VTAPS\n" /* at a pixel's centre: its own uv, as the ambient's gl_FragCoord / size */
+    "    vec2 uv = p * 0.5 + 0.5;\n"
+    "    for (int j = 0; j < AMBS_VTAPS; ++j) v_tap[j] = vec4(uv + u_offset_uv[2 * j], uv + u_offset_uv[2 * j + 1]);\n"
+    "#endif\n"
     "    gl_Position = vec4(p, 0.0, 1.0);\n"
     "}\n",
     /* AMBS_GL_VS_SPRITE: the visible rectangle, screen pixels with +y down.
@@ -4959,6 +4971,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform int u_spacing;\n"
     "#define AMBS_OFF(i) u_offset[i]\n"
     "#define AMBS_TAP_UV(i) u_offset_uv[i]\n"
+    "#define AMBS_DIV_S(x) ambs_idiv(x, u_spacing)\n"
     "#define AMBS_LMIN u_level_min\n"
     "#define AMBS_LMAX u_level_max\n"
     "#define AMBS_CUTOFF_Q u_cutoff_q\n"
@@ -4970,9 +4983,16 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform int u_half;\n"
     "uniform int u_layered;\n"
     "#define AMBS_N u_count\n"
+    "#define AMBS_DIV_N(x) ambs_idiv(x, u_count)\n"
     "#define AMBS_IL (u_interleave != 0)\n"
     "#define AMBS_HALF (u_half != 0)\n"
     "#define AMBS_LAYERED (u_layered != 0)\n"
+    "#endif\n"
+    "#ifdef AMBS_VTAPS\n" /* tap i's coordinate, from the vertex shader */
+    "in vec4 v_tap[AMBS_VTAPS];\n"
+    "#define AMBS_TAP_COORD(i) ((i) % 2 == 0 ? v_tap[(i) / 2].xy : v_tap[(i) / 2].zw)\n"
+    "#else\n"
+    "#define AMBS_TAP_COORD(i) (uv + AMBS_TAP_UV(first + (i)))\n"
     "#endif\n"
     "out vec4 o_ambient;\n"
     /* a depth (level / 255) as the plan compares it: through the layer
@@ -5033,7 +5053,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "        float base = ambs_mapped(texelFetch(u_depth, p, 0).r);\n"
     "        float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;\n"
     "        for (int i = 0; i < AMBS_N; ++i) {\n"
-    "            float d = ambs_mapped(texture(u_depth, uv + AMBS_TAP_UV(first + i)).r) - base;\n"
+    "            float d = ambs_mapped(texture(u_depth, AMBS_TAP_COORD(i)).r) - base;\n"
     "            float c = float(d > lo && d < hi);\n"
     "            nf += c;\n"
     "            lf += c * d;\n"
@@ -5043,10 +5063,10 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    int lsum = int(floor(lf * 255.0 + 0.5));\n"
     /* section 8's two divisions, split so that each quotient is below 2^15
        (lsum = S l + r; floor(x / 256N) = floor(floor(x / 256) / N)) */
-    "    int l = ambs_idiv(lsum, AMBS_SPACING), r = lsum - l * AMBS_SPACING;\n"
-    "    int seed_q = 1024 * l + ambs_idiv(1024 * r + AMBS_SPACING / 2, AMBS_SPACING);\n"
+    "    int l = AMBS_DIV_S(lsum), r = lsum - l * AMBS_SPACING;\n"
+    "    int seed_q = 1024 * l + AMBS_DIV_S(1024 * r + AMBS_SPACING / 2);\n"
     "    int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));\n"
-    "    o_ambient = vec4(float(ambs_idiv((a + 128 * AMBS_N) >> 8, AMBS_N)) / 255.0);\n"
+    "    o_ambient = vec4(float(AMBS_DIV_N((a + 128 * AMBS_N) >> 8)) / 255.0);\n"
     "}\n",
     /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions; a layer table
        maps each depth as ambs__layer_depth does, the same operations in the
@@ -5585,7 +5605,7 @@ static ambs_result ambs__gl_link(ambs_gl *g, ambs_gl_shader_id vs_id, ambs_gl_sh
                                  unsigned int *out)
 {
     const ambs__gl_table *gl = &g->gl;
-    unsigned int vs = ambs__gl_shader(g, vs_id, version, "", log, log_size), fs, p;
+    unsigned int vs = ambs__gl_shader(g, vs_id, version, defines, log, log_size), fs, p;
     int ok = 0;
     if (!vs) return AMBS_ERR_GL_COMPILE;
     fs = ambs__gl_shader(g, fs_id, version, defines, log, log_size);
@@ -5636,9 +5656,15 @@ static void ambs__gl_plan_defines(const ambs_ambient_plan *plan, int exact, char
 {
     size_t n = 0;
     int i, taps = plan->count * (plan->interleave ? 4 : 1);
-    n += (size_t)snprintf(buf, size, "#define AMBS_N %d\n#define AMBS_IL %s\n#define AMBS_HALF %s\n#define AMBS_LAYERED %s\n",
-                          plan->count, plan->interleave ? "true" : "false", plan->half_resolution ? "true" : "false",
-                          plan->layer_count ? "true" : "false");
+    n += (size_t)snprintf(buf, size,
+                          "#define AMBS_N %d\n#define AMBS_DIV_N(x) ((x) / %d)\n#define AMBS_IL %s\n#define AMBS_HALF %s\n"
+                          "#define AMBS_LAYERED %s\n",
+                          plan->count, plan->count, plan->interleave ? "true" : "false",
+                          plan->half_resolution ? "true" : "false", plan->layer_count ? "true" : "false");
+    /* live offsets of one subset of at most 16 taps read at full size: as
+       varyings (8 vectors; GLSL ES promises 15) */
+    if (!exact && !plan->interleave && !plan->half_resolution && plan->count <= 16 && n < size)
+        snprintf(buf + n, size - n, "#define AMBS_VTAPS %d\n", (plan->count + 1) / 2);
     if (!exact || n >= size) return;
     n += (size_t)snprintf(buf + n, size - n, "const ivec2 ambs_off[%d] = ivec2[%d](", taps, taps);
     for (i = 0; i < taps && n < size; ++i)
@@ -5646,8 +5672,9 @@ static void ambs__gl_plan_defines(const ambs_ambient_plan *plan, int exact, char
     if (n < size)
         snprintf(buf + n, size - n,
                  ");\n#define AMBS_OFF(i) ambs_off[i]\n#define AMBS_TAP_UV(i) (vec2(ambs_off[i]) * inv)\n"
-                 "#define AMBS_LMIN %d\n#define AMBS_LMAX %d\n#define AMBS_CUTOFF_Q %d\n#define AMBS_SPACING %d\n",
-                 plan->level_min, plan->level_max, plan->cutoff_q, plan->layer_spacing);
+                 "#define AMBS_LMIN %d\n#define AMBS_LMAX %d\n#define AMBS_CUTOFF_Q %d\n#define AMBS_SPACING %d\n"
+                 "#define AMBS_DIV_S(x) ((x) / %d)\n",
+                 plan->level_min, plan->level_max, plan->cutoff_q, plan->layer_spacing, plan->layer_spacing);
 }
 
 /* Whether a program made for plan a serves plan b: the same structure;

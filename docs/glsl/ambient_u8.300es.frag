@@ -26,6 +26,7 @@ uniform int u_cutoff_q;
 uniform int u_spacing;
 #define AMBS_OFF(i) u_offset[i]
 #define AMBS_TAP_UV(i) u_offset_uv[i]
+#define AMBS_DIV_S(x) ambs_idiv(x, u_spacing)
 #define AMBS_LMIN u_level_min
 #define AMBS_LMAX u_level_max
 #define AMBS_CUTOFF_Q u_cutoff_q
@@ -37,9 +38,16 @@ uniform int u_interleave;
 uniform int u_half;
 uniform int u_layered;
 #define AMBS_N u_count
+#define AMBS_DIV_N(x) ambs_idiv(x, u_count)
 #define AMBS_IL (u_interleave != 0)
 #define AMBS_HALF (u_half != 0)
 #define AMBS_LAYERED (u_layered != 0)
+#endif
+#ifdef AMBS_VTAPS
+in vec4 v_tap[AMBS_VTAPS];
+#define AMBS_TAP_COORD(i) ((i) % 2 == 0 ? v_tap[(i) / 2].xy : v_tap[(i) / 2].zw)
+#else
+#define AMBS_TAP_COORD(i) (uv + AMBS_TAP_UV(first + (i)))
 #endif
 out vec4 o_ambient;
 float ambs_mapped(float v) {
@@ -84,7 +92,7 @@ void main() {
         float base = ambs_mapped(texelFetch(u_depth, p, 0).r);
         float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;
         for (int i = 0; i < AMBS_N; ++i) {
-            float d = ambs_mapped(texture(u_depth, uv + AMBS_TAP_UV(first + i)).r) - base;
+            float d = ambs_mapped(texture(u_depth, AMBS_TAP_COORD(i)).r) - base;
             float c = float(d > lo && d < hi);
             nf += c;
             lf += c * d;
@@ -92,8 +100,8 @@ void main() {
     }
     int n = int(nf);
     int lsum = int(floor(lf * 255.0 + 0.5));
-    int l = ambs_idiv(lsum, AMBS_SPACING), r = lsum - l * AMBS_SPACING;
-    int seed_q = 1024 * l + ambs_idiv(1024 * r + AMBS_SPACING / 2, AMBS_SPACING);
+    int l = AMBS_DIV_S(lsum), r = lsum - l * AMBS_SPACING;
+    int seed_q = 1024 * l + AMBS_DIV_S(1024 * r + AMBS_SPACING / 2);
     int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));
-    o_ambient = vec4(float(ambs_idiv((a + 128 * AMBS_N) >> 8, AMBS_N)) / 255.0);
+    o_ambient = vec4(float(AMBS_DIV_N((a + 128 * AMBS_N) >> 8)) / 255.0);
 }
