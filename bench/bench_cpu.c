@@ -39,6 +39,7 @@ typedef struct frame {
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
     ambs_composite_params cp;
+    int split; /* two threads of the fused call: the first takes rows [0, split), 0 = half the frame */
 } frame;
 
 /* One thread's share of a pass: stripes of STRIPE rows, every `every`-th
@@ -55,8 +56,9 @@ static void run_rows(const job *j)
     job s = *j;
     int k;
     if (j->pass >= 4) { /* the fused call: a thread's rows in one piece, or every band would shade its halo again */
-        s.y0 = j->f->h * j->first / j->every;
-        s.y1 = j->f->h * (j->first + 1) / j->every;
+        const int split = j->f->split > 0 ? j->f->split : j->f->h / 2;
+        s.y0 = j->every == 1 || j->first == 0 ? 0 : split;
+        s.y1 = j->every == 1 || j->first == 1 ? j->f->h : split;
         run_stripe(&s);
         return;
     }
@@ -89,10 +91,50 @@ static void run_stripe(const job *j)
     }
 }
 
-static void *thread_main(void *arg)
+/* The second thread: made once, and handed each pass through two barriers,
+   as a game's job system keeps its threads (making one a pass would time
+   the system's thread start too, about 0.05 ms here). */
+static struct {
+    pthread_t thread;
+    pthread_barrier_t go, done;
+    job job;
+    int running, quit;
+} worker;
+
+static void *worker_main(void *arg)
 {
-    run_rows((const job *)arg);
-    return NULL;
+    (void)arg;
+    for (;;) {
+        pthread_barrier_wait(&worker.go);
+        if (worker.quit) return NULL;
+        run_rows(&worker.job);
+        pthread_barrier_wait(&worker.done);
+    }
+}
+
+static void worker_start(void)
+{
+    if (pthread_barrier_init(&worker.go, NULL, 2) != 0) return;
+    if (pthread_barrier_init(&worker.done, NULL, 2) != 0) {
+        pthread_barrier_destroy(&worker.go);
+        return;
+    }
+    worker.running = pthread_create(&worker.thread, NULL, worker_main, NULL) == 0;
+    if (!worker.running) {
+        pthread_barrier_destroy(&worker.go);
+        pthread_barrier_destroy(&worker.done);
+    }
+}
+
+static void worker_stop(void)
+{
+    if (!worker.running) return;
+    worker.quit = 1;
+    pthread_barrier_wait(&worker.go);
+    pthread_join(worker.thread, NULL);
+    pthread_barrier_destroy(&worker.go);
+    pthread_barrier_destroy(&worker.done);
+    worker.running = 0;
 }
 
 /* Passes first..last (0 ambient, 1-2 blur, 3 composite, 4 fused, 5 fused in place) over the frame,
@@ -101,18 +143,18 @@ static void run_passes(frame *f, int first, int last, int threads)
 {
     int pass;
     for (pass = first; pass <= last; ++pass) {
-        job a, b;
-        pthread_t t;
-        a.f = b.f = f;
-        a.pass = b.pass = pass;
+        job a;
+        a.f = f;
+        a.pass = pass;
         a.first = 0;
-        b.first = 1;
-        a.every = b.every = threads;
-        if (threads == 2 && pthread_create(&t, NULL, thread_main, &b) == 0) {
+        a.every = threads == 2 && worker.running ? 2 : 1; /* no second thread: every stripe here */
+        if (a.every == 2) {
+            worker.job = a;
+            worker.job.first = 1;
+            pthread_barrier_wait(&worker.go);
             run_rows(&a);
-            pthread_join(t, NULL);
-        } else { /* one thread (or none could be made): every stripe here */
-            a.every = 1;
+            pthread_barrier_wait(&worker.done);
+        } else {
             run_rows(&a);
         }
     }
@@ -131,6 +173,41 @@ static double time_passes(frame *f, int first, int last, int threads, int runs)
         t[i] = now_ms() - t0;
     }
     return median_ms(t, runs);
+}
+
+/* Median ms of one thread's fused call over rows [y0, y1). */
+static double time_fused_rows(frame *f, int y0, int y1, int runs)
+{
+    double t[MAX_RUNS];
+    job j;
+    int i;
+    j.f = f;
+    j.pass = 4;
+    j.first = 0;
+    j.every = 1;
+    j.y0 = y0;
+    j.y1 = y1;
+    for (i = 0; i < runs; ++i) {
+        double t0 = now_ms();
+        run_stripe(&j);
+        t[i] = now_ms() - t0;
+    }
+    return median_ms(t, runs);
+}
+
+/* The row that gives two threads of the fused call the same work: where
+   one thread takes as long for the rows above it as for those below (a
+   game's job system balances its split by the last frame's cost the same
+   way). The halves of the scene differ: its sky casts less than its hills. */
+static int balanced_split(frame *f, int runs)
+{
+    int lo = 1, hi = f->h - 1;
+    while (hi - lo > 4) {
+        const int y = (lo + hi) / 2;
+        if (time_fused_rows(f, 0, y, runs) < time_fused_rows(f, y, f->h, runs)) lo = y;
+        else hi = y;
+    }
+    return (lo + hi) / 2;
 }
 
 /* Median ms of both blur passes with one of the frame's maps (*map: its
@@ -346,6 +423,7 @@ int main(int argc, char **argv)
     scene_clear(&s, f.colour, f.depth);
     ambs_draw_sprites(s.sprite, s.count, ambs_image_make(f.colour, f.w, f.h, 0),
         ambs_image_make(f.depth, f.w, f.h, 0));
+    worker_start();
 
     /* the baseline before and after the passes: this host's speed drifts,
        and the ratios use the mean of the two medians */
@@ -370,6 +448,7 @@ int main(int argc, char **argv)
     t_all2 = time_passes(&f, 0, 3, 2, runs);
     memcpy(frame_ref, f.final_rgba, 4 * n); /* the pass-by-pass frame */
     t_fused1 = time_passes(&f, 4, 4, 1, runs);
+    f.split = balanced_split(&f, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
     d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
     memcpy(f.final_rgba, f.colour, 4 * n); /* in place: the frame shaded where it lies, once against the passes */
@@ -484,8 +563,9 @@ int main(int argc, char **argv)
     printf("| ambient fast, random depth (no flat block) | %.2f ms | %.0fx | | | |\n", t_worst_amb, t_naive / t_worst_amb);
     printf("| blur fast, on that ambient | %.2f ms | | | | |\n", t_worst_blur);
     printf("| whole pipeline, random depth | %.2f ms | %.0fx | | | |\n", t_worst_all, t_naive / t_worst_all);
-    printf("| whole pipeline fused (ambs_shade, bands of 64 rows) | %.2f ms | %.0fx | %.2f ms | %.2fx | %zu from pass by pass |\n",
-           t_fused1, t_naive / t_fused1, t_fused2, t_fused1 / t_fused2, d_fused);
+    printf("| whole pipeline fused (ambs_shade, bands of 64 rows; 2 threads: ambs_shade_rows split at row %d, "
+           "where one thread takes as long above as below) | %.2f ms | %.0fx | %.2f ms | %.2fx | %zu from pass by pass |\n",
+           f.split, t_fused1, t_naive / t_fused1, t_fused2, t_fused1 / t_fused2, d_fused);
     printf("| whole pipeline fused, in place (out = colour: the unshaded pixels left as they are) | %.2f ms | %.0fx | | | %zu from pass by pass |\n",
            t_inplace, t_naive / t_inplace, d_inplace);
     printf("| blur sigma 0 (off: the identity), ambs_blur_u8 / a memcpy of the map | %.3f ms / %.3f ms | | | | |\n",
@@ -550,6 +630,7 @@ int main(int argc, char **argv)
                t_naive_before, t_naive_after, t_worst_amb, t_amb1, t_fused1, t_all1, t_blur1, t_blank_blur, t_aware1,
                t_aware_level, t_aware_level - t_blur1, t_aware1 - t_aware_level, t_inplace, t_comp1);
     }
+    worker_stop();
     scene_free(&s);
     free(f.colour); free(f.final_rgba); free(f.depth); free(f.raw); free(f.tmp); free(f.blurred);
     free(naive); free(ref); free(frame_ref); free(f.scratch[0]); free(f.scratch[1]);
