@@ -5141,6 +5141,9 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "#define AMBS_R u_radius\n"
     "#define AMBS_AWARE (u_aware != 0)\n"
     "#endif\n"
+    "#ifndef AMBS_ALONG_ROWS\n" /* the direction: compiled in beside the structure, or u_dir */
+    "#define AMBS_ALONG_ROWS (u_dir.x != 0)\n"
+    "#endif\n"
     "out vec4 o_value;\n"
     "float ambs_w_at(int k) { return k >= 0 && k <= 2 * AMBS_R ? AMBS_W(k) : 0.0; }\n"
     "vec4 ambs_w4(int t) { return vec4(ambs_w_at(t), ambs_w_at(t - 1), ambs_w_at(t - 2), ambs_w_at(t - 3)); }\n"
@@ -5157,7 +5160,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "        for (int c = 0; c < 4; ++c) centre[c] = floor(texture(u_depth, vec2(xs[c], y0 * inv.y)).r * 255.0 + 0.5);\n"
     "    vec4 sum = vec4(0.0);\n"
     "    vec4 wsum = vec4(0.0);\n"
-    "    if (u_dir.x != 0) {\n" /* along the row, from the one-byte-a-pixel raw ambient */
+    "    if (AMBS_ALONG_ROWS) {\n" /* along the row, from the one-byte-a-pixel raw ambient */
     "        for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {\n"
     "            vec2 q = vec2(x0 + float(t - AMBS_R), y0) * inv;\n"
     "            vec4 w = ambs_w4(t);\n"
@@ -5197,17 +5200,25 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "void main() {\n"
     "    ivec2 size = u_size;\n"
     "    ivec2 q = ivec2(gl_FragCoord.xy) - u_view.xy;\n"
+    "#ifdef AMBS_SAME_SIZE\n" /* a viewport of the maps' size: pixel q is theirs */
+    "    ivec2 p = q;\n"
+    "#else\n"
     "    ivec2 p = clamp(ivec2(ambs_idiv(q.x * size.x, u_view.z), ambs_idiv(q.y * size.y, u_view.w)), ivec2(0), size - 1);\n"
+    "#endif\n"
     /* texel centres through the context's NEAREST sampler: texture() is
        cheaper than texelFetch on a software rasteriser */
     "    vec2 c0 = vec2(p) + 0.5;\n"
     "    vec4 cf = texture(u_colour, c0 / vec2(size));\n"
     "    ivec4 c = ivec4(floor(cf * 255.0 + 0.5));\n"
     "    int a = ambs_level(texture(u_ambient, vec2(float(p.x >> 2) + 0.5, c0.y) / vec2(textureSize(u_ambient, 0)))[p.x & 3]);\n"
+    "#ifdef AMBS_PLAIN\n" /* strength 1 (u_strength 255), black tint: ae = a, f = ae */
+    "    ivec3 f = ivec3(a);\n"
+    "#else\n"
     "    int ae = 255 - ambs_div255((255 - a) * u_strength);\n"
     "    ivec3 f = ivec3(ae) + ivec3(ambs_div255((255 - ae) * u_tint.r),\n"
     "                                ambs_div255((255 - ae) * u_tint.g),\n"
     "                                ambs_div255((255 - ae) * u_tint.b));\n"
+    "#endif\n"
     "    ivec3 o = ivec3(ambs_div255(c.r * f.r), ambs_div255(c.g * f.g), ambs_div255(c.b * f.b));\n"
     "    o_colour = vec4(vec3(o), float(c.a)) / 255.0;\n"
     "}\n",
@@ -5309,17 +5320,24 @@ AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_
 
 /* ---- the context --------------------------------------------------------- */
 
-/* The programs: AMBS__PROG_<NAME>, its vertex and fragment shader. */
-#define AMBS__PROGRAMS(X)                                         \
-    X(SPRITE_DEPTH, AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_DEPTH)   \
-    X(SPRITE_BOTH, AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_COLOUR_DEPTH) \
-    X(AMBIENT_U8, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_U8)   \
-    X(AMBIENT_F32, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_F32) \
-    X(BLUR, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_BLUR)               \
-    X(COMPOSITE, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_COMPOSITE)     \
-    X(SHOW, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_SHOW)               \
-    X(UPSAMPLE, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_UPSAMPLE)
-#define AMBS__PROG_ENUM(name, vs, fs) AMBS__PROG_##name,
+/* The programs: AMBS__PROG_<NAME>, its vertex and fragment shader, and
+   what it compiles in. The composite's four, in this order: a target of
+   the maps' own size (no scaling) and a plain composite (strength 1, black
+   tint: f = a, as the CPU's kernel) each drop arithmetic a pixel. */
+#define AMBS__PROGRAMS(X)                                                                   \
+    X(SPRITE_DEPTH, AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_DEPTH, "")                         \
+    X(SPRITE_BOTH, AMBS_GL_VS_SPRITE, AMBS_GL_FS_SPRITE_COLOUR_DEPTH, "")                   \
+    X(AMBIENT_U8, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_U8, "")                         \
+    X(AMBIENT_F32, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_AMBIENT_F32, "")                       \
+    X(BLUR, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_BLUR, "")                                     \
+    X(COMPOSITE, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_COMPOSITE, "")                           \
+    X(COMPOSITE_SAME, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_COMPOSITE, "#define AMBS_SAME_SIZE\n") \
+    X(COMPOSITE_PLAIN, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_COMPOSITE, "#define AMBS_PLAIN\n")  \
+    X(COMPOSITE_SAME_PLAIN, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_COMPOSITE,                    \
+      "#define AMBS_SAME_SIZE\n#define AMBS_PLAIN\n")                                        \
+    X(SHOW, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_SHOW, "")                                     \
+    X(UPSAMPLE, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_UPSAMPLE, "")
+#define AMBS__PROG_ENUM(name, vs, fs, defines) AMBS__PROG_##name,
 enum { AMBS__PROGRAMS(AMBS__PROG_ENUM) AMBS__PROG_COUNT };
 #undef AMBS__PROG_ENUM
 
@@ -5361,13 +5379,16 @@ static const char *const ambs__uniform_names[AMBS__U_NAMES] = {AMBS__UNIFORMS(AM
    interleave, half resolution, a layer table; a blur's radius and
    depth-awareness), its values uniforms (ambs__gl_special_for). 16 of them:
    the named levels' structures are compiled at ambs_gl_create, and a
-   game's few other structures (ambs_gl_prepare) fit beside them. */
+   game's few other structures (ambs_gl_prepare) fit beside them. A blur's
+   is two programs, its direction compiled in too: a software rasteriser
+   runs both sides of a branch on a uniform (llvmpipe: 21 -> 12 ms, both
+   passes at 1080p), as it runs both of a select. */
 enum { AMBS__GL_SPECIAL = 16 };
 typedef struct ambs__gl_special {
-    unsigned int program;
+    unsigned int program[2];     /* the ambient's; a blur's along rows, then down columns */
     int is_blur;                 /* which plan below is the key            */
     int exact;                   /* a prepared plan's: its values compiled in */
-    int uniform[AMBS__U_NAMES];  /* -1 where the program has none          */
+    int uniform[2][AMBS__U_NAMES]; /* -1 where the program has none        */
     unsigned long used;
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
@@ -5633,12 +5654,12 @@ static ambs_result ambs__gl_link(ambs_gl *g, ambs_gl_shader_id vs_id, ambs_gl_sh
 }
 
 static ambs_result ambs__gl_program(ambs_gl *g, int prog, ambs_gl_shader_id vs_id,
-                                    ambs_gl_shader_id fs_id, const char *version, char *log,
+                                    ambs_gl_shader_id fs_id, const char *defines, const char *version, char *log,
                                     int log_size)
 {
     unsigned int p;
     int u;
-    ambs_result r = ambs__gl_link(g, vs_id, fs_id, version, "", log, log_size, &p);
+    ambs_result r = ambs__gl_link(g, vs_id, fs_id, version, defines, log, log_size, &p);
     if (r != AMBS_OK) return r;
     g->program[prog] = p;
     for (u = 0; u < AMBS__U_NAMES; ++u)
@@ -5722,15 +5743,22 @@ static void ambs__gl_blur_defines(const ambs_blur_plan *plan, int exact, char *b
    prepared plan's own (values compiled in) where there is one, else its
    structure's, compiled now if need be (exact: make the prepared one).
    NULL where a compile failed: the uniform program serves. */
+static void ambs__gl_special_free(ambs_gl *g, ambs__gl_special *c)
+{
+    if (c->program[0]) g->gl.DeleteProgram(c->program[0]);
+    if (c->program[1]) g->gl.DeleteProgram(c->program[1]);
+    memset(c, 0, sizeof *c);
+}
+
 static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambient_plan *plan,
                                                     const ambs_blur_plan *blur, int exact)
 {
     char defines[4096];
     ambs__gl_special *slot = NULL, *found = NULL;
-    int i;
+    int i, dir;
     for (i = 0; i < AMBS__GL_SPECIAL; ++i) {
         ambs__gl_special *c = &g->special[i];
-        if (!c->program || c->is_blur != (blur != NULL) || (exact && !c->exact)) continue;
+        if (!c->program[0] || c->is_blur != (blur != NULL) || (exact && !c->exact)) continue;
         if (blur ? ambs__same_blur(&c->blur, blur, c->exact) : ambs__same_plan(&c->plan, plan, c->exact))
             if (!found || c->exact > found->exact) found = c; /* a prepared plan's own first */
     }
@@ -5740,25 +5768,31 @@ static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambie
     }
     for (i = 0; i < AMBS__GL_SPECIAL; ++i) { /* an empty slot, else the least recently used */
         ambs__gl_special *c = &g->special[i];
-        if (!c->program) {
+        if (!c->program[0]) {
             slot = c;
             break;
         }
         if (!slot || c->used < slot->used) slot = c;
     }
-    if (slot->program) g->gl.DeleteProgram(slot->program);
-    memset(slot, 0, sizeof *slot);
-    if (blur) ambs__gl_blur_defines(blur, exact, defines, sizeof defines);
-    else ambs__gl_plan_defines(plan, exact, defines, sizeof defines);
-    if (ambs__gl_link(g, AMBS_GL_VS_FULLSCREEN, blur ? AMBS_GL_FS_BLUR : AMBS_GL_FS_AMBIENT_U8, g->version,
-                      defines, NULL, 0, &slot->program) != AMBS_OK)
-        return NULL;
+    ambs__gl_special_free(g, slot);
+    for (dir = 0; dir < (blur ? 2 : 1); ++dir) {
+        size_t n;
+        if (blur) ambs__gl_blur_defines(blur, exact, defines, sizeof defines);
+        else ambs__gl_plan_defines(plan, exact, defines, sizeof defines);
+        n = strlen(defines);
+        if (blur) snprintf(defines + n, sizeof defines - n, "#define AMBS_ALONG_ROWS %s\n", dir ? "false" : "true");
+        if (ambs__gl_link(g, AMBS_GL_VS_FULLSCREEN, blur ? AMBS_GL_FS_BLUR : AMBS_GL_FS_AMBIENT_U8, g->version,
+                          defines, NULL, 0, &slot->program[dir]) != AMBS_OK) {
+            ambs__gl_special_free(g, slot);
+            return NULL;
+        }
+        for (i = 0; i < AMBS__U_NAMES; ++i)
+            slot->uniform[dir][i] = g->gl.GetUniformLocation(slot->program[dir], ambs__uniform_names[i]);
+    }
     slot->is_blur = blur != NULL;
     slot->exact = exact;
     if (blur) slot->blur = *blur;
     else slot->plan = *plan;
-    for (i = 0; i < AMBS__U_NAMES; ++i)
-        slot->uniform[i] = g->gl.GetUniformLocation(slot->program, ambs__uniform_names[i]);
     slot->used = ++g->clock;
     return slot;
 }
@@ -5785,7 +5819,7 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *gl)
     for (i = 0; i < AMBS__PROG_COUNT; ++i)
         if (gl->program[i]) gl->gl.DeleteProgram(gl->program[i]);
     for (i = 0; i < AMBS__GL_SPECIAL; ++i)
-        if (gl->special[i].program) gl->gl.DeleteProgram(gl->special[i].program);
+        ambs__gl_special_free(gl, &gl->special[i]);
     if (gl->vao) gl->gl.DeleteVertexArrays(1, &gl->vao);
     if (gl->levels) gl->gl.DeleteTextures(1, &gl->levels);
     if (gl->sampler) gl->gl.DeleteSamplers(1, &gl->sampler);
@@ -5816,8 +5850,9 @@ static void ambs__gl_prepare_levels(ambs_gl *g)
 AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc, char *log,
                                          int log_size)
 {
-#define AMBS__PROG_SHADERS(name, vs, fs) {vs, fs},
-    static const int programs[AMBS__PROG_COUNT][2] = {AMBS__PROGRAMS(AMBS__PROG_SHADERS)};
+#define AMBS__PROG_SHADERS(name, vs, fs, defines) {vs, fs, defines},
+    static const struct { ambs_gl_shader_id vs, fs; const char *defines; } programs[AMBS__PROG_COUNT] = {
+        AMBS__PROGRAMS(AMBS__PROG_SHADERS)};
 #undef AMBS__PROG_SHADERS
     ambs_gl *g;
     ambs_result r;
@@ -5845,8 +5880,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
     strcpy(g->version, version);
     g->caller_resets_state = desc->caller_resets_state != 0;
     for (i = 0; i < AMBS__PROG_COUNT; ++i) {
-        r = ambs__gl_program(g, i, (ambs_gl_shader_id)programs[i][0],
-                             (ambs_gl_shader_id)programs[i][1], version, log, log_size);
+        r = ambs__gl_program(g, i, programs[i].vs, programs[i].fs, programs[i].defines, version, log, log_size);
         if (r != AMBS_OK) {
             ambs_gl_destroy(g);
             return r;
@@ -6292,8 +6326,8 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
        as a uniform: the same uniforms either way (a name the program lacks
        is -1, which GL ignores) */
     const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan, NULL, 0);
-    const int *u = sp ? sp->uniform : g->uniform[prog];
-    ambs__gl_use(g, sp ? sp->program : g->program[prog], g->t.fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
+    const int *u = sp ? sp->uniform[0] : g->uniform[prog];
+    ambs__gl_use(g, sp ? sp->program[0] : g->program[prog], g->t.fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
     /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
     for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
         offsets[2 * i] = plan->dx[i];
@@ -6352,15 +6386,15 @@ static void ambs__gl_blur_passes(ambs_gl *g, const ambs__gl_chain *c)
 {
     const ambs_blur_plan *plan = c->blur;
     const ambs__gl_special *sp = ambs__gl_special_for(g, NULL, plan, 0); /* as for the ambient */
-    const int *u = sp ? sp->uniform : g->uniform[AMBS__PROG_BLUR];
     float weight[2 * AMBS_MAX_BLUR_RADIUS + 1];
     int pass, k;
     for (k = 0; k <= 2 * plan->radius; ++k) weight[k] = (float)plan->weight[k]; /* exact: <= 2^16 */
     for (pass = 0; pass < 2; ++pass) {
         ambs_gl_texture_id src = pass ? AMBS_GL_BLUR_TMP : AMBS_GL_RAW_AMBIENT;
         ambs_gl_texture_id to = pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP;
-        ambs__gl_use(g, sp ? sp->program : g->program[AMBS__PROG_BLUR], g->t.fbo[to], 0, 0, ambs__gl_texels(g, to),
-                     g->t.height);
+        const int *u = sp ? sp->uniform[pass] : g->uniform[AMBS__PROG_BLUR];
+        ambs__gl_use(g, sp ? sp->program[pass] : g->program[AMBS__PROG_BLUR], g->t.fbo[to], 0, 0,
+                     ambs__gl_texels(g, to), g->t.height);
         g->gl.Uniform2i(u[AMBS__U_SIZE], g->t.width, g->t.height);
         ambs__gl_bind_at(g, u[AMBS__U_SRC], 0, g->t.texture[src]);
         ambs__gl_bind_at(g, u[AMBS__U_DEPTH], 1, c->depth8);
@@ -6375,19 +6409,22 @@ static void ambs__gl_blur_passes(ambs_gl *g, const ambs__gl_chain *c)
 
 static void ambs__gl_composite_pass(ambs_gl *g, const ambs__gl_chain *c)
 {
-    const int *u = g->uniform[AMBS__PROG_COMPOSITE];
     const ambs__gl_rect *t = &c->rect;
-    ambs__gl_pass(g, AMBS__PROG_COMPOSITE, t->fbo, t->x, t->y, t->w, t->h);
+    const int strength_q = ambs__strength_q(&c->composite);
+    const int plain = strength_q == 255 && !c->composite.tint[0] && !c->composite.tint[1] && !c->composite.tint[2];
+    const int prog = AMBS__PROG_COMPOSITE + (t->w == g->t.width && t->h == g->t.height) + 2 * plain;
+    const int *u = g->uniform[prog];
+    ambs__gl_pass(g, prog, t->fbo, t->x, t->y, t->w, t->h);
     if (c->composite.blend == AMBS_BLEND_OVER) { /* premultiplied "over" (section 8) */
         g->gl.Enable(AMBS__GL_BLEND);
         g->gl.BlendEquationSeparate(AMBS__GL_FUNC_ADD, AMBS__GL_FUNC_ADD);
         g->gl.BlendFuncSeparate(AMBS__GL_ONE, AMBS__GL_ONE_MINUS_SRC_ALPHA, AMBS__GL_ONE,
                                 AMBS__GL_ONE_MINUS_SRC_ALPHA);
     }
-    ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_COLOUR, 0, c->colour);
-    ambs__gl_bind(g, AMBS__PROG_COMPOSITE, AMBS__U_AMBIENT, 1, g->t.texture[AMBS_GL_AMBIENT]);
+    ambs__gl_bind(g, prog, AMBS__U_COLOUR, 0, c->colour);
+    ambs__gl_bind(g, prog, AMBS__U_AMBIENT, 1, g->t.texture[AMBS_GL_AMBIENT]);
     g->gl.Uniform2i(u[AMBS__U_SIZE], g->t.width, g->t.height);
-    g->gl.Uniform1i(u[AMBS__U_STRENGTH], ambs__strength_q(&c->composite));
+    g->gl.Uniform1i(u[AMBS__U_STRENGTH], strength_q);
     g->gl.Uniform3i(u[AMBS__U_TINT], c->composite.tint[0], c->composite.tint[1], c->composite.tint[2]);
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
     g->gl.Disable(AMBS__GL_BLEND);

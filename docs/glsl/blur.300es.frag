@@ -24,6 +24,9 @@ uniform int u_aware;
 #define AMBS_R u_radius
 #define AMBS_AWARE (u_aware != 0)
 #endif
+#ifndef AMBS_ALONG_ROWS
+#define AMBS_ALONG_ROWS (u_dir.x != 0)
+#endif
 out vec4 o_value;
 float ambs_w_at(int k) { return k >= 0 && k <= 2 * AMBS_R ? AMBS_W(k) : 0.0; }
 vec4 ambs_w4(int t) { return vec4(ambs_w_at(t), ambs_w_at(t - 1), ambs_w_at(t - 2), ambs_w_at(t - 3)); }
@@ -37,7 +40,7 @@ void main() {
         for (int c = 0; c < 4; ++c) centre[c] = floor(texture(u_depth, vec2(xs[c], y0 * inv.y)).r * 255.0 + 0.5);
     vec4 sum = vec4(0.0);
     vec4 wsum = vec4(0.0);
-    if (u_dir.x != 0) {
+    if (AMBS_ALONG_ROWS) {
         for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {
             vec2 q = vec2(x0 + float(t - AMBS_R), y0) * inv;
             vec4 w = ambs_w4(t);
