@@ -913,12 +913,13 @@ typedef enum ambs_gl_texture_id {
     AMBS_GL_COLOUR = 0,  /* RGBA8: the colour pass                      */
     AMBS_GL_DEPTH,       /* R8: the depth pass                          */
     AMBS_GL_DEPTH_F32,   /* R32F: float depth, filled by ambs_gl_upload */
-    AMBS_GL_RAW_AMBIENT, /* R8: the ambient pass                        */
+    AMBS_GL_RAW_AMBIENT, /* the ambient pass,                           */
     AMBS_GL_BLUR_TMP,    /* the horizontal blur pass, and               */
     AMBS_GL_AMBIENT,     /* the blurred ambient: one byte a pixel held 4
                             pixels a texel (RGBA8, (W + 3) / 4 texels a
-                            row: pixels 4i..4i+3 in texel i's R, G, B, A),
-                            so that a fetch brings 4; ambs_gl_upload and
+                            row: pixels 4i..4i+3 in texel i's R, G, B, A;
+                            the last texel's padding undefined), so that
+                            a fetch brings 4; ambs_gl_upload and
                             ambs_gl_read take and give one byte a pixel */
     AMBS_GL_HALF_AMBIENT,/* R8, AMBS_HALF_SIZE(W) x AMBS_HALF_SIZE(H): a
                             half-resolution plan's ambient, before the
@@ -961,6 +962,7 @@ typedef enum ambs_gl_shader_id {
     AMBS_GL_FS_SPRITE_COLOUR_DEPTH, AMBS_GL_FS_AMBIENT_U8, AMBS_GL_FS_AMBIENT_F32,
     AMBS_GL_FS_BLUR, AMBS_GL_FS_COMPOSITE, AMBS_GL_FS_SHOW, AMBS_GL_FS_UPSAMPLE,
     AMBS_GL_FS_GAME_SPRITE, /* yours to copy: a game's sprite shader (section 4) */
+    AMBS_GL_FS_DEPTH_WINDOW, /* the depth 4 pixels a texel, for the ambient */
     AMBS_GL_SHADER_COUNT
 } ambs_gl_shader_id;
 
@@ -4880,23 +4882,29 @@ static const char ambs__glsl_common[] =
     "int ambs_idiv(int n, int d) {\n"
     "    int q = int(float(n) / float(d));\n"
     "    return q + int((q + 1) * d <= n) - int(q * d > n);\n"
+    "}\n"
+    "ivec4 ambs_idiv(ivec4 n, int d) {\n"
+    "    ivec4 q = ivec4(vec4(n) / float(d));\n"
+    "    return q + ivec4(lessThanEqual((q + 1) * d, n)) - ivec4(greaterThan(q * d, n));\n"
     "}\n";
 
 static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     /* AMBS_GL_VS_FULLSCREEN: one triangle over the viewport, no buffers.
-       The ambient's program with live offsets defines AMBS_VTAPS: then each
-       tap's texture coordinate comes interpolated, two a vector (llvmpipe
-       samples at an interpolated coordinate much faster than at one a
-       uniform moves; docs/bench.md). */
+       The ambient's program with live offsets over the depth window defines
+       AMBS_VTAPS: then each tap's window coordinate comes interpolated, two
+       a vector (llvmpipe samples at an interpolated coordinate much faster
+       than at one a uniform moves; docs/bench.md): the fragment's x scaled
+       to the window's texels (u_window_scale) plus the tap's u_window_tap. */
     "#ifdef AMBS_VTAPS\n"
-    "uniform vec2 u_offset_uv[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n"
+    "uniform float u_window_scale;\n"
+    "uniform vec2 u_window_tap[2 * AMBS_VTAPS];\n"
     "out vec4 v_tap[AMBS_VTAPS];\n"
     "#endif\n"
     "void main() {\n"
     "    vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));\n"
-    "#ifdef AMBS_VTAPS\n" /* at a pixel's centre: its own uv, as the ambient's gl_FragCoord / size */
-    "    vec2 uv = p * 0.5 + 0.5;\n"
-    "    for (int j = 0; j < AMBS_VTAPS; ++j) v_tap[j] = vec4(uv + u_offset_uv[2 * j], uv + u_offset_uv[2 * j + 1]);\n"
+    "#ifdef AMBS_VTAPS\n"
+    "    vec2 uv = (p * 0.5 + 0.5) * vec2(u_window_scale, 1.0);\n"
+    "    for (int j = 0; j < AMBS_VTAPS; ++j) v_tap[j] = vec4(uv + u_window_tap[2 * j], uv + u_window_tap[2 * j + 1]);\n"
     "#endif\n"
     "    gl_Position = vec4(p, 0.0, 1.0);\n"
     "}\n",
@@ -4988,11 +4996,14 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "#define AMBS_HALF (u_half != 0)\n"
     "#define AMBS_LAYERED (u_layered != 0)\n"
     "#endif\n"
-    "#ifdef AMBS_VTAPS\n" /* tap i's coordinate, from the vertex shader */
+    "#ifdef AMBS_WINDOW\n" /* full size, one subset, no table: 4 pixels a tap from the depth window */
+    "uniform sampler2D u_window;\n" /* texel t of a row: the depths of its pixels t - 3 .. t, clamped */
+    "#ifdef AMBS_VTAPS\n" /* tap i's window coordinate, from the vertex shader */
     "in vec4 v_tap[AMBS_VTAPS];\n"
-    "#define AMBS_TAP_COORD(i) ((i) % 2 == 0 ? v_tap[(i) / 2].xy : v_tap[(i) / 2].zw)\n"
+    "#define AMBS_WINDOW_TAP(i) ((i) % 2 == 0 ? v_tap[(i) / 2].xy : v_tap[(i) / 2].zw)\n"
     "#else\n"
-    "#define AMBS_TAP_COORD(i) (uv + AMBS_TAP_UV(first + (i)))\n"
+    "#define AMBS_WINDOW_TAP(i) ((c0 + vec2(AMBS_OFF(i))) * winv)\n"
+    "#endif\n"
     "#endif\n"
     "out vec4 o_ambient;\n"
     /* a depth (level / 255) as the plan compares it: through the layer
@@ -5015,10 +5026,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    for (int i = 1; i < u_layer_count; ++i) layer += int(2 * d >= ambs_layer_depth(i - 1) + ambs_layer_depth(i));\n"
     "    return layer;\n"
     "}\n"
-    "void main() {\n"
-    "    ivec2 full = textureSize(u_depth, 0);\n"
-    "    ivec2 size = AMBS_HALF ? (full + 1) / 2 : full;\n"
-    "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    /* pixel p's casting taps, n, and their level differences' sum / 255 */
+    "vec2 ambs_sums(ivec2 p, ivec2 full, ivec2 size) {\n"
     /* interleaved: the subset of the pixel's CPU coordinates (row 0 = top),
        from the origin of the layer of its own depth */
     "    int first = 0;\n"
@@ -5049,25 +5058,18 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
        texel; differences of levels / 255 are compared half a level from
        the bounds and summed (64 taps err by far less than half a level),
        so n and the level sum come out exact */
-    "        vec2 inv = 1.0 / vec2(full), uv = gl_FragCoord.xy * inv;\n"
+    "        vec2 inv = 1.0 / vec2(full), uv = (vec2(p) + 0.5) * inv;\n"
     "        float base = ambs_mapped(texelFetch(u_depth, p, 0).r);\n"
     "        float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;\n"
     "        for (int i = 0; i < AMBS_N; ++i) {\n"
-    "            float d = ambs_mapped(texture(u_depth, AMBS_TAP_COORD(i)).r) - base;\n"
+    "            float d = ambs_mapped(texture(u_depth, uv + AMBS_TAP_UV(first + i)).r) - base;\n"
     "            float c = float(d > lo && d < hi);\n"
     "            nf += c;\n"
     "            lf += c * d;\n"
     "        }\n"
     "    }\n"
-    "    int n = int(nf);\n"
-    "    int lsum = int(floor(lf * 255.0 + 0.5));\n"
-    /* section 8's two divisions, split so that each quotient is below 2^15
-       (lsum = S l + r; floor(x / 256N) = floor(floor(x / 256) / N)) */
-    "    int l = AMBS_DIV_S(lsum), r = lsum - l * AMBS_SPACING;\n"
-    "    int seed_q = 1024 * l + AMBS_DIV_S(1024 * r + AMBS_SPACING / 2);\n"
-    "    int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));\n"
-    "    o_ambient = vec4(float(AMBS_DIV_N((a + 128 * AMBS_N) >> 8)) / 255.0);\n"
-    "}\n",
+    "    return vec2(nf, lf);\n"
+    "}\n", /* its finish and main follow: ambs__glsl_ambient_main */
     /* AMBS_GL_FS_AMBIENT_F32: the seed's float expressions; a layer table
        maps each depth as ambs__layer_depth does, the same operations in the
        same order (u_layers: the levels L_i). */
@@ -5102,9 +5104,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    for (int j = 1; j < u_layer_count - 1; ++j) i += int(level >= u_layers[j]);\n"
     "    return (4.0 * float(i) + 4.0 * (level - u_layers[i]) / (u_layers[i + 1] - u_layers[i])) / 255.0;\n"
     "}\n"
-    "void main() {\n"
-    "    ivec2 size = textureSize(u_depth, 0);\n"
-    "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    "float ambs_ambient_at(ivec2 p, ivec2 size) {\n"
     "    ivec2 o = u_layer_origins == 0 ? u_pattern\n"
     "              : u_pattern + ambs_layer_pattern(ambs_layer_of(texelFetch(u_depth, p, 0).r));\n"
     "    int first = u_interleave != 0 ? u_count * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1)) : 0;\n"
@@ -5115,7 +5115,15 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "        float diff = (ambs_layer_depth(texelFetch(u_depth, q, 0).r) - base) * u_depth_scale;\n"
     "        if (diff < u_cutoff && diff > u_threshold) ambient -= (u_cutoff - diff) * u_tap_weight;\n"
     "    }\n"
-    "    o_ambient = vec4(clamp(ambient, 0.0, 1.0));\n"
+    "    return clamp(ambient, 0.0, 1.0);\n"
+    "}\n"
+    /* 4 pixels a texel, as the raw ambient is held; past the row's end
+       its last pixel again */
+    "void main() {\n"
+    "    ivec2 size = textureSize(u_depth, 0), f = ivec2(gl_FragCoord.xy);\n"
+    "    vec4 v;\n" /* (GLSL ES indexes no output with a variable) */
+    "    for (int j = 0; j < 4; ++j) v[j] = ambs_ambient_at(ivec2(min(4 * f.x + j, size.x - 1), f.y), size);\n"
+    "    o_ambient = v;\n"
     "}\n",
     /* AMBS_GL_FS_BLUR: one separable pass along u_dir, plain or depth-aware;
        a plan as uniforms or compiled in, as for the ambient. Both passes
@@ -5160,16 +5168,29 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "        for (int c = 0; c < 4; ++c) centre[c] = floor(texture(u_depth, vec2(xs[c], y0 * inv.y)).r * 255.0 + 0.5);\n"
     "    vec4 sum = vec4(0.0);\n"
     "    vec4 wsum = vec4(0.0);\n"
-    "    if (AMBS_ALONG_ROWS) {\n" /* along the row, from the one-byte-a-pixel raw ambient */
+    "    if (AMBS_ALONG_ROWS) {\n"
+    /* along the row: taps t = 0 .. 2R + 3 are pixels 4 p.x - R + t, in
+       texels p.x + k0 .. p.x + k1 of the raw ambient (4 pixels a texel),
+       each fetched once; left of the row its first pixel, right of it its
+       last (the last texel's padding, and texels past it, replaced) */
+    "        int k0 = -((AMBS_R + 3) >> 2), k1 = (AMBS_R + 3) >> 2, last = (u_size.x - 1) & 3;\n"
+    "        vec4 tx[2 * ((" AMBS__STR(AMBS_MAX_BLUR_RADIUS) " + 3) >> 2) + 1];\n"
+    "        for (int k = k0; k <= k1; ++k) {\n"
+    "            vec4 v = floor(texture(u_src, vec2(float(p.x + k) + 0.5, y0) * tinv) * 255.0 + 0.5);\n"
+    "            vec4 x = vec4(4 * (p.x + k)) + vec4(0.0, 1.0, 2.0, 3.0);\n"
+    "            v = p.x + k < 0 ? vec4(v.x) : v;\n"
+    "            tx[k - k0] = mix(v, vec4(v[last]), greaterThan(x, vec4(float(u_size.x - 1))));\n"
+    "        }\n"
     "        for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {\n"
-    "            vec2 q = vec2(x0 + float(t - AMBS_R), y0) * inv;\n"
+    "            int m = t - AMBS_R;\n"
+    "            vec2 q = vec2(x0 + float(m), y0) * inv;\n"
     "            vec4 w = ambs_w4(t);\n"
     "            if (AMBS_AWARE) {\n"
     "                float d = floor(texture(u_depth, q).r * 255.0 + 0.5);\n"
     "                w *= vec4(lessThanEqual(abs(vec4(d) - centre), vec4(float(AMBS_TOL))));\n"
     "                wsum += w;\n"
     "            }\n"
-    "            sum += w * floor(texture(u_src, q).r * 255.0 + 0.5);\n"
+    "            sum += w * tx[(m >> 2) - k0][m & 3];\n"
     "        }\n"
     "    } else {\n" /* down the columns, 4 pixels a fetch */
     "        for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
@@ -5242,10 +5263,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform sampler2D u_src;\n"
     "uniform sampler2D u_depth;\n"
     "out vec4 o_value;\n"
-    "void main() {\n"
-    "    ivec2 full = textureSize(u_depth, 0);\n"
-    "    ivec2 hs = textureSize(u_src, 0);\n"
-    "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    "float ambs_upsampled(ivec2 p, ivec2 full, ivec2 hs) {\n"
     "    int x = p.x, y = full.y - 1 - p.y;\n"
     "    ivec2 c0 = ivec2(x >> 1, y >> 1);\n"
     "    ivec2 c1 = clamp(ivec2((x & 1) != 0 ? c0.x + 1 : c0.x - 1, (y & 1) != 0 ? c0.y + 1 : c0.y - 1), ivec2(0), hs - 1);\n"
@@ -5260,7 +5278,15 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "            best = cc;\n"
     "        }\n"
     "    }\n"
-    "    o_value = vec4(texelFetch(u_src, ivec2(best.x, hs.y - 1 - best.y), 0).r);\n"
+    "    return texelFetch(u_src, ivec2(best.x, hs.y - 1 - best.y), 0).r;\n"
+    "}\n"
+    /* into the raw ambient, 4 pixels a texel; past the row's end its last
+       pixel again */
+    "void main() {\n"
+    "    ivec2 full = textureSize(u_depth, 0), hs = textureSize(u_src, 0), f = ivec2(gl_FragCoord.xy);\n"
+    "    vec4 v;\n" /* (GLSL ES indexes no output with a variable) */
+    "    for (int j = 0; j < 4; ++j) v[j] = ambs_upsampled(ivec2(min(4 * f.x + j, full.x - 1), f.y), full, hs);\n"
+    "    o_value = v;\n"
     "}\n",
     /* AMBS_GL_FS_GAME_SPRITE: not one the helpers run: the fragment shader
        of a game's own sprite renderer, to copy (section 4): it writes
@@ -5276,7 +5302,65 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "    vec4 c = texelFetch(u_image, ivec2(floor(v_texel)), 0);\n"
     "    o_colour = c;\n"
     "    o_depth = vec4(u_layer, 0.0, 0.0, ambs_level(c.a) >= 128 ? 1.0 : 0.0);\n"
+    "}\n",
+    /* AMBS_GL_FS_DEPTH_WINDOW: the depth as the 8-bit ambient reads it at
+       full size, into a target W + 3 texels wide: texel t of a row holds
+       the depths of pixels t - 3 .. t of that row (clamped at its ends), so
+       that one fetch brings a tap's depths for 4 pixels side by side. */
+    "uniform sampler2D u_depth;\n"
+    "out vec4 o_window;\n"
+    "void main() {\n"
+    "    vec2 inv = 1.0 / vec2(textureSize(u_depth, 0)), c = vec2(gl_FragCoord.x - 3.0, gl_FragCoord.y);\n"
+    "    o_window = vec4(texture(u_depth, c * inv).r, texture(u_depth, (c + vec2(1.0, 0.0)) * inv).r,\n"
+    "                    texture(u_depth, (c + vec2(2.0, 0.0)) * inv).r, texture(u_depth, (c + vec2(3.0, 0.0)) * inv).r);\n"
     "}\n"};
+
+/* The 8-bit ambient's finish and main, after its table entry: the whole
+   text is longer than a C99 string literal may be (4095 bytes). */
+static const char ambs__glsl_ambient_main[] =
+    /* section 8's finish for 4 pixels: the two divisions split so that each
+       quotient is below 2^15 (lsum = S l + r; floor(x / 256N) =
+       floor(floor(x / 256) / N)) */
+    "ivec4 ambs_finish(vec4 nf, vec4 lf) {\n"
+    "    ivec4 n = ivec4(nf);\n"
+    "    ivec4 lsum = ivec4(floor(lf * 255.0 + 0.5));\n"
+    "    ivec4 l = AMBS_DIV_S(lsum), r = lsum - l * AMBS_SPACING;\n"
+    "    ivec4 seed_q = 1024 * l + AMBS_DIV_S(1024 * r + AMBS_SPACING / 2);\n"
+    "    ivec4 a = max(ivec4(0), 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));\n"
+    "    return AMBS_DIV_N((a + 128 * AMBS_N) >> 8);\n"
+    "}\n"
+    /* a full-size map is written 4 pixels a texel (the raw ambient's
+       layout), a half-size one a pixel a texel */
+    "void main() {\n"
+    "    ivec2 full = textureSize(u_depth, 0);\n"
+    "    ivec2 size = AMBS_HALF ? (full + 1) / 2 : full;\n"
+    "    ivec2 f = ivec2(gl_FragCoord.xy);\n"
+    "    vec4 nf = vec4(0.0), lf = vec4(0.0);\n"
+    "#ifdef AMBS_WINDOW\n"
+    /* pixels 4 f.x .. 4 f.x + 3 at once: window texel 4 f.x + 3 + dx holds
+       the depths of their taps at dx. Differences of levels / 255, as
+       ambs_sums compares them. Past the row's end (its last texel's
+       padding) whatever comes out: the blur reads the row's last pixel
+       there */
+    "    vec2 winv = 1.0 / vec2(textureSize(u_window, 0)), c0 = vec2(4.0 * float(f.x) + 3.5, gl_FragCoord.y);\n"
+    "    vec4 base = texture(u_window, c0 * winv);\n"
+    "    float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;\n"
+    "    for (int i = 0; i < AMBS_N; ++i) {\n"
+    "        vec4 d = texture(u_window, AMBS_WINDOW_TAP(i)) - base;\n"
+    "        vec4 c = vec4(greaterThan(d, vec4(lo))) * vec4(lessThan(d, vec4(hi)));\n"
+    "        nf += c;\n"
+    "        lf += c * d;\n"
+    "    }\n"
+    "#else\n"
+    "    for (int j = 0; j < 4; ++j) {\n"
+    "        vec2 s = ambs_sums(AMBS_HALF ? f : ivec2(min(4 * f.x + j, size.x - 1), f.y), full, size);\n"
+    "        nf[j] = s.x;\n"
+    "        lf[j] = s.y;\n"
+    "        if (AMBS_HALF) break;\n"
+    "    }\n"
+    "#endif\n"
+    "    o_ambient = vec4(ambs_finish(nf, lf)) / 255.0;\n"
+    "}\n";
 
 static int ambs__is_es_version(const char *version_line)
 {
@@ -5290,7 +5374,7 @@ static int ambs__gl_shader_text(ambs_gl_shader_id id, const char *version_line, 
 {
     static const char precision[] =
         "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\n";
-    const char *parts[6];
+    const char *parts[7];
     size_t len = 0, i;
     int is_fragment = id >= AMBS_GL_FS_SPRITE_DEPTH;
     if ((int)id < 0 || id >= AMBS_GL_SHADER_COUNT || !version_line) return -1;
@@ -5300,7 +5384,8 @@ static int ambs__gl_shader_text(ambs_gl_shader_id id, const char *version_line, 
     parts[3] = defines;
     parts[4] = is_fragment ? ambs__glsl_common : "";
     parts[5] = ambs__glsl[id];
-    for (i = 0; i < 6; ++i) {
+    parts[6] = id == AMBS_GL_FS_AMBIENT_U8 ? ambs__glsl_ambient_main : "";
+    for (i = 0; i < 7; ++i) {
         size_t n = strlen(parts[i]);
         if (buf && size > 0 && len < (size_t)size - 1) {
             size_t room = (size_t)size - 1 - len;
@@ -5336,7 +5421,8 @@ AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_
     X(COMPOSITE_SAME_PLAIN, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_COMPOSITE,                    \
       "#define AMBS_SAME_SIZE\n#define AMBS_PLAIN\n")                                        \
     X(SHOW, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_SHOW, "")                                     \
-    X(UPSAMPLE, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_UPSAMPLE, "")
+    X(UPSAMPLE, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_UPSAMPLE, "")                             \
+    X(DEPTH_WINDOW, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_DEPTH_WINDOW, "")
 #define AMBS__PROG_ENUM(name, vs, fs, defines) AMBS__PROG_##name,
 enum { AMBS__PROGRAMS(AMBS__PROG_ENUM) AMBS__PROG_COUNT };
 #undef AMBS__PROG_ENUM
@@ -5351,7 +5437,7 @@ static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
     {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 4, 1, 0, 0}, /* COLOUR       */
     {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0, 0},     /* DEPTH        */
     {AMBS__GL_R32F, AMBS__GL_RED, AMBS__GL_FLOAT, 4, 0, 0, 0},           /* DEPTH_F32    */
-    {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0, 0},     /* RAW_AMBIENT  */
+    {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0, 1}, /* RAW_AMBIENT  */
     {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0, 1}, /* BLUR_TMP     */
     {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 1, 1, 0, 1}, /* AMBIENT      */
     {AMBS__GL_R8, AMBS__GL_RED, AMBS__GL_UNSIGNED_BYTE, 1, 1, 1, 0}};    /* HALF_AMBIENT */
@@ -5364,6 +5450,7 @@ static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
     X(THRESHOLD, threshold) X(CUTOFF, cutoff) X(DEPTH_SCALE, depth_scale) X(TAP_WEIGHT, tap_weight) \
     X(INTERLEAVE, interleave) X(PATTERN, pattern) X(SRC, src) X(DIR, dir) X(RADIUS, radius) \
     X(WEIGHT, weight) X(AWARE, aware) X(TOLERANCE, tolerance) X(COLOUR, colour) X(AMBIENT, ambient) X(VIEW, view) \
+    X(WINDOW, window) X(WINDOW_SCALE, window_scale) X(WINDOW_TAP, window_tap) \
     X(STRENGTH, strength) X(TINT, tint) X(GREY, grey) X(HALF, half) X(LEVELS, levels) X(LAYERED, layered) \
     X(LAYER_COUNT, layer_count) X(LAYERS, layers) X(CELL, cell) X(FLIP, flip) X(OFFSET_UV, offset_uv) \
     X(LAYER_PATTERN, layer_pattern) X(LAYER_DEPTH, layer_depth) X(LAYER_ORIGINS, layer_origins) \
@@ -5400,6 +5487,9 @@ typedef struct ambs__gl_targets {
     unsigned int texture[AMBS_GL_TEXTURE_COUNT];
     unsigned int fbo[AMBS_GL_TEXTURE_COUNT]; /* each texture alone          */
     unsigned int fbo_sprites;                /* COLOUR + DEPTH, the sprites */
+    unsigned int window, fbo_window;         /* the 8-bit ambient's view of
+                                                the depth: RGBA8, W + 3 texels
+                                                a row (AMBS_GL_FS_DEPTH_WINDOW) */
     unsigned char *scratch;                  /* W x H RGBA for copies       */
 } ambs__gl_targets;
 
@@ -5599,7 +5689,7 @@ static unsigned int ambs__gl_shader(ambs_gl *g, ambs_gl_shader_id id, const char
                                     const char *defines, char *log, int log_size)
 {
     const ambs__gl_table *gl = &g->gl;
-    char text[8192], info[2048];
+    char text[16384], info[2048];
     const char *src = text;
     int ok = 0, len;
     unsigned int sh;
@@ -5682,10 +5772,14 @@ static void ambs__gl_plan_defines(const ambs_ambient_plan *plan, int exact, char
                           "#define AMBS_LAYERED %s\n",
                           plan->count, plan->count, plan->interleave ? "true" : "false",
                           plan->half_resolution ? "true" : "false", plan->layer_count ? "true" : "false");
-    /* live offsets of one subset of at most 16 taps read at full size: as
-       varyings (8 vectors; GLSL ES promises 15) */
-    if (!exact && !plan->interleave && !plan->half_resolution && plan->count <= 16 && n < size)
-        snprintf(buf + n, size - n, "#define AMBS_VTAPS %d\n", (plan->count + 1) / 2);
+    /* one subset read at full size without a table: 4 pixels a tap from
+       the depth window; live offsets of at most 16 taps there as varyings
+       (8 vectors; GLSL ES promises 15) */
+    if (!plan->interleave && !plan->half_resolution && !plan->layer_count && n < size) {
+        n += (size_t)snprintf(buf + n, size - n, "#define AMBS_WINDOW\n");
+        if (!exact && plan->count <= 16 && n < size)
+            n += (size_t)snprintf(buf + n, size - n, "#define AMBS_VTAPS %d\n", (plan->count + 1) / 2);
+    }
     if (!exact || n >= size) return;
     n += (size_t)snprintf(buf + n, size - n, "const ivec2 ambs_off[%d] = ivec2[%d](", taps, taps);
     for (i = 0; i < taps && n < size; ++i)
@@ -5801,7 +5895,9 @@ static void ambs__gl_delete_targets(const ambs__gl_table *gl, ambs__gl_targets *
 {
     gl->DeleteFramebuffers(AMBS_GL_TEXTURE_COUNT, t->fbo); /* 0 names are ignored */
     gl->DeleteFramebuffers(1, &t->fbo_sprites);
+    gl->DeleteFramebuffers(1, &t->fbo_window);
     gl->DeleteTextures(AMBS_GL_TEXTURE_COUNT, t->texture);
+    gl->DeleteTextures(1, &t->window);
     AMBSHADOW_FREE(t->scratch);
 }
 
@@ -5913,19 +6009,17 @@ static int ambs__gl_texels(const ambs_gl *g, ambs_gl_texture_id id)
 }
 static int ambs__gl_h(const ambs_gl *g, ambs_gl_texture_id id) { return ambs__gl_formats[id].half ? AMBS_HALF_SIZE(g->t.height) : g->t.height; }
 
-static void ambs__gl_target(ambs_gl *g, ambs_gl_texture_id id)
+static void ambs__gl_texture(ambs_gl *g, unsigned int *texture, const ambs__gl_format *f, int w, int h)
 {
     const ambs__gl_table *gl = &g->gl;
-    const ambs__gl_format *f = &ambs__gl_formats[id];
-    gl->GenTextures(1, &g->t.texture[id]);
-    gl->BindTexture(AMBS__GL_TEXTURE_2D, g->t.texture[id]);
+    gl->GenTextures(1, texture);
+    gl->BindTexture(AMBS__GL_TEXTURE_2D, *texture);
     /* NEAREST: no mipmaps needed for completeness (texelFetch needs it). */
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MIN_FILTER, AMBS__GL_NEAREST);
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_MAG_FILTER, AMBS__GL_NEAREST);
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_WRAP_S, AMBS__GL_CLAMP_TO_EDGE);
     gl->TexParameteri(AMBS__GL_TEXTURE_2D, AMBS__GL_TEXTURE_WRAP_T, AMBS__GL_CLAMP_TO_EDGE);
-    gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, f->internal, ambs__gl_texels(g, id), ambs__gl_h(g, id), 0, f->format, f->type,
-                   NULL);
+    gl->TexImage2D(AMBS__GL_TEXTURE_2D, 0, f->internal, w, h, 0, f->format, f->type, NULL);
 }
 
 /* The framebuffer being built is complete. */
@@ -5936,20 +6030,32 @@ static ambs_result ambs__gl_complete(const ambs_gl *g)
                ? AMBS_OK : AMBS_ERR_GL_FRAMEBUFFER;
 }
 
+/* A framebuffer of one texture; complete or not. */
+static ambs_result ambs__gl_framebuffer_of(ambs_gl *g, unsigned int *fbo, unsigned int texture)
+{
+    g->gl.GenFramebuffers(1, fbo);
+    g->gl.BindFramebuffer(AMBS__GL_FRAMEBUFFER, *fbo);
+    g->gl.FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT0, AMBS__GL_TEXTURE_2D, texture, 0);
+    return ambs__gl_complete(g);
+}
+
 static ambs_result ambs__gl_make_targets(ambs_gl *g)
 {
     static const unsigned int both[2] = {AMBS__GL_COLOR_ATTACHMENT0, AMBS__GL_COLOR_ATTACHMENT1};
     const ambs__gl_table *gl = &g->gl;
     ambs_result r;
     int i;
-    for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i) ambs__gl_target(g, (ambs_gl_texture_id)i);
-    for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i) {
-        if (!ambs__gl_formats[i].renderable) continue;
-        gl->GenFramebuffers(1, &g->t.fbo[i]);
-        gl->BindFramebuffer(AMBS__GL_FRAMEBUFFER, g->t.fbo[i]);
-        gl->FramebufferTexture2D(AMBS__GL_FRAMEBUFFER, AMBS__GL_COLOR_ATTACHMENT0,
-                                 AMBS__GL_TEXTURE_2D, g->t.texture[i], 0);
-        if ((r = ambs__gl_complete(g)) != AMBS_OK) return r;
+    for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i)
+        ambs__gl_texture(g, &g->t.texture[i], &ambs__gl_formats[i], ambs__gl_texels(g, (ambs_gl_texture_id)i),
+                         ambs__gl_h(g, (ambs_gl_texture_id)i));
+    for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i)
+        if (ambs__gl_formats[i].renderable && (r = ambs__gl_framebuffer_of(g, &g->t.fbo[i], g->t.texture[i])) != AMBS_OK)
+            return r;
+    /* (a map within 3 texels of the driver's limit goes without: its
+       ambient takes the program that reads the depth a pixel a fetch) */
+    if (g->t.width + 3 <= g->max_size) {
+        ambs__gl_texture(g, &g->t.window, &ambs__gl_formats[AMBS_GL_COLOUR], g->t.width + 3, g->t.height);
+        if ((r = ambs__gl_framebuffer_of(g, &g->t.fbo_window, g->t.window)) != AMBS_OK) return r;
     }
     /* The sprite pass writes colour and depth in one draw. */
     gl->GenFramebuffers(1, &g->t.fbo_sprites);
@@ -6326,8 +6432,19 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
        as a uniform: the same uniforms either way (a name the program lacks
        is -1, which GL ignores) */
     const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan, NULL, 0);
-    const int *u = sp ? sp->uniform[0] : g->uniform[prog];
-    ambs__gl_use(g, sp ? sp->program[0] : g->program[prog], g->t.fbo[to], 0, 0, ambs__gl_w(g, to), ambs__gl_h(g, to));
+    const int *u;
+    float window_tap[2 * AMBS_MAX_SAMPLES];
+    if (sp && sp->uniform[0][AMBS__U_WINDOW] >= 0) { /* the program reads the depth window: make it */
+        if (!g->t.window) sp = NULL; /* (none at this size: the program that reads a pixel a fetch) */
+        else {
+            ambs__gl_pass(g, AMBS__PROG_DEPTH_WINDOW, g->t.fbo_window, 0, 0, g->t.width + 3, g->t.height);
+            ambs__gl_bind(g, AMBS__PROG_DEPTH_WINDOW, AMBS__U_DEPTH, 0, c->depth);
+            g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+        }
+    }
+    u = sp ? sp->uniform[0] : g->uniform[prog];
+    ambs__gl_use(g, sp ? sp->program[0] : g->program[prog], g->t.fbo[to], 0, 0, ambs__gl_texels(g, to),
+                 ambs__gl_h(g, to));
     /* GL rows run bottom-up, so a screen offset dy is -dy in texels. */
     for (i = 0; i < plan->count * (plan->interleave ? 4 : 1); ++i) {
         offsets[2 * i] = plan->dx[i];
@@ -6336,8 +6453,17 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
            width from a texel centre, half a texel from its edges */
         uv[2 * i] = (float)plan->dx[i] / (float)g->t.width;
         uv[2 * i + 1] = (float)-plan->dy[i] / (float)g->t.height;
+        /* in the window, from the fragment's 4 pixels' texel (4 x + 3) */
+        window_tap[2 * i] = (1.5f + (float)plan->dx[i]) / (float)(g->t.width + 3);
+        window_tap[2 * i + 1] = uv[2 * i + 1];
     }
     ambs__gl_bind_at(g, u[AMBS__U_DEPTH], 0, c->depth);
+    if (u[AMBS__U_WINDOW] >= 0) {
+        ambs__gl_bind_at(g, u[AMBS__U_WINDOW], 2, g->t.window);
+        g->gl.Uniform1f(u[AMBS__U_WINDOW_SCALE],
+                        (float)(4 * ambs__gl_texels(g, AMBS_GL_RAW_AMBIENT)) / (float)(g->t.width + 3));
+        g->gl.Uniform2fv(u[AMBS__U_WINDOW_TAP], plan->count, window_tap);
+    }
     g->gl.Uniform1i(u[AMBS__U_COUNT], plan->count);
     g->gl.Uniform2iv(u[AMBS__U_OFFSET], plan->count * (plan->interleave ? 4 : 1), offsets);
     g->gl.Uniform2fv(u[AMBS__U_OFFSET_UV], plan->count * (plan->interleave ? 4 : 1), uv);
@@ -6376,7 +6502,8 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
     }
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
     if (!plan->half_resolution) return;
-    ambs__gl_pass(g, AMBS__PROG_UPSAMPLE, g->t.fbo[AMBS_GL_RAW_AMBIENT], 0, 0, g->t.width, g->t.height);
+    ambs__gl_pass(g, AMBS__PROG_UPSAMPLE, g->t.fbo[AMBS_GL_RAW_AMBIENT], 0, 0,
+                  ambs__gl_texels(g, AMBS_GL_RAW_AMBIENT), g->t.height);
     ambs__gl_bind(g, AMBS__PROG_UPSAMPLE, AMBS__U_SRC, 0, g->t.texture[AMBS_GL_HALF_AMBIENT]);
     ambs__gl_bind(g, AMBS__PROG_UPSAMPLE, AMBS__U_DEPTH, 1, c->depth);
     g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);

@@ -106,11 +106,13 @@ static unsigned compile_fs(const char *f)
 
 typedef enum { SEED, AMBIENT, BLUR, COMPOSITE, CHAIN } what;
 
+static unsigned seed_fbo; /* the seed's target: an R8 map of the frame's size, as its shader writes */
+
 static void run_once(ambs_gl *ctx, what w, unsigned seed, unsigned vao, const ambs_gl_passes *p)
 {
     switch (w) {
-    case SEED: /* into the context's raw ambient map */
-        gl.BindFramebuffer(GL_FRAMEBUFFER, ambs_gl_framebuffer(ctx, AMBS_GL_RAW_AMBIENT));
+    case SEED:
+        gl.BindFramebuffer(GL_FRAMEBUFFER, seed_fbo);
         gl.Viewport(0, 0, W, H);
         gl.UseProgram(seed);
         gl.ActiveTexture(GL_TEXTURE0);
@@ -203,6 +205,14 @@ int main(int argc, char **argv)
         gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
         gl.BindTexture(GL_TEXTURE_2D, 0);
         passes.target.framebuffer = fbo;
+        gl.GenTextures(1, &tex);
+        gl.BindTexture(GL_TEXTURE_2D, tex);
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, W, H, 0, GL_RED, GL_UNSIGNED_BYTE, NULL);
+        gl.GenFramebuffers(1, &seed_fbo);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, seed_fbo);
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+        gl.BindTexture(GL_TEXTURE_2D, 0);
     }
     t_seed = best_ms(ctx, SEED, seed, vao, &passes, runs);
     t_amb = best_ms(ctx, AMBIENT, seed, vao, &passes, runs);
@@ -258,12 +268,14 @@ int main(int argc, char **argv)
         const double rp[3] = {PICK(p_amb) / PICK(t_seed), PICK(p_blur) / PICK(t_seed), PICK(p_chain) / PICK(t_seed)};
         const double want[3] = {1.0, 1.2, 2.5};
         const char *name[3] = {"ambient", "blur", "chain"};
-        /* fetches a pixel: the ambient's 17 (the seed's), the blur's 4 pixels a texel (2R + 4 = 16 a row of
-           4, 13 a column of 4), the composite's 2 (the colour, the packed ambient); a fetch costs what one of
-           the seed's does (its time less an empty pass's, over its 17: fetches in a row overlap, so a pass
-           of one fetch costs more a fetch) */
+        /* fetches a pixel, 4 pixels a texel wherever the model allows: the depth window's 4 (each texel the
+           depths of 4 pixels side by side), the ambient's 17 for 4 pixels (the seed's 17 for one), the blur's
+           5 texels for a row of 4 (its 2R + 4 = 16 taps) and 13 for a column of 4, the composite's 2 (the
+           colour, the packed ambient); a fetch costs what one of the seed's does (its time less an empty
+           pass's, over its 17: fetches in a row overlap, so a pass of one fetch costs more a fetch) */
         const double fetch_ms = (PICK(t_seed) - PICK(t_empty)) / 17.0;
-        const double floor_chain = 4.0 * PICK(t_empty) + (17.0 + 29.0 / 4.0 + 2.0) * fetch_ms;
+        const double fetches = 4.0 + 17.0 / 4.0 + 5.0 / 4.0 + 13.0 / 4.0 + 2.0;
+        const double floor_chain = 5.0 * PICK(t_empty) + fetches * fetch_ms;
         int i;
         printf("\nTargets:");
         for (i = 0; i < 3; ++i)
@@ -272,12 +284,14 @@ int main(int argc, char **argv)
                    i < 2 ? ";" : ".");
         printf(" On this driver a pass costs %.2f ms however little it does, and each of the seed's 17 fetches "
                "a pixel %.2f ms more (its %.2f ms less an empty pass, over 17). The ambient does the seed's "
-               "per-tap work (one lookup, a subtract, two compares, two adds) and keeps the 8-bit model exact; "
-               "the blur's two passes write 4 pixels a texel, so a row of 4 pixels is 2R + 4 = 16 fetches and a "
-               "column 13; the composite fetches the colour and the packed ambient and writes RGBA8 with the "
-               "exact integer arithmetic of section 8. Those 26.25 fetches a pixel in 4 passes (the raw "
-               "ambient, the blur's two, the composite) are %.2f ms at that cost, %.2fx the seed's shader, %s.\n",
-               PICK(t_empty), fetch_ms, PICK(t_seed), floor_chain, floor_chain / PICK(t_seed),
+               "per-tap work (one lookup, a subtract, two compares, two adds) for 4 pixels side by side a "
+               "fragment, each lookup bringing their 4 depths from a window of the depth map (its own pass: 4 "
+               "fetches a pixel), and keeps the 8-bit model exact; the raw ambient and the blur's two maps hold "
+               "4 pixels a texel, so the blur's row of 4 pixels is 5 fetches and its column 13; the composite "
+               "fetches the colour and the packed ambient and writes RGBA8 with the exact integer arithmetic of "
+               "section 8. Those %.2f fetches a pixel in 5 passes (the window, the raw ambient, the blur's two, "
+               "the composite) are %.2f ms at that cost, %.2fx the seed's shader, %s.\n",
+               PICK(t_empty), fetch_ms, PICK(t_seed), fetches, floor_chain, floor_chain / PICK(t_seed),
                floor_chain / PICK(t_seed) <= 2.5
                    ? "below the 2.5x wanted: the rest of the chain's time goes to its exact 8-bit arithmetic (the "
                      "ambient's finish, the blur's weights and conversions for 4 pixels, the composite's integers), "

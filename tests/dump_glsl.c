@@ -13,10 +13,11 @@ int main(int argc, char **argv)
     /* in ambs_gl_shader_id's order; the array's size must be the count */
     static const char *const names[] = {
         "fullscreen", "sprite", "sprite_depth", "sprite_colour_depth",
-        "ambient_u8", "ambient_f32", "blur", "composite", "show", "upsample", "game_sprite"};
+        "ambient_u8", "ambient_f32", "blur", "composite", "show", "upsample", "game_sprite",
+        "depth_window"};
     typedef char one_name_a_shader[sizeof names / sizeof names[0] == AMBS_GL_SHADER_COUNT ? 1 : -1];
     static const char *const versions[2][2] = {{"#version 330 core", "330"}, {"#version 300 es", "300es"}};
-    char text[8192], path[4096];
+    char text[16384], path[4096];
     int id, v;
     (void)sizeof(one_name_a_shader);
     if (argc != 2) {

@@ -5,6 +5,10 @@ int ambs_idiv(int n, int d) {
     int q = int(float(n) / float(d));
     return q + int((q + 1) * d <= n) - int(q * d > n);
 }
+ivec4 ambs_idiv(ivec4 n, int d) {
+    ivec4 q = ivec4(vec4(n) / float(d));
+    return q + ivec4(lessThanEqual((q + 1) * d, n)) - ivec4(greaterThan(q * d, n));
+}
 uniform sampler2D u_depth;
 uniform int u_layer_count;
 uniform float u_layers[64];
@@ -34,9 +38,7 @@ float ambs_layer_depth(float d) {
     for (int j = 1; j < u_layer_count - 1; ++j) i += int(level >= u_layers[j]);
     return (4.0 * float(i) + 4.0 * (level - u_layers[i]) / (u_layers[i + 1] - u_layers[i])) / 255.0;
 }
-void main() {
-    ivec2 size = textureSize(u_depth, 0);
-    ivec2 p = ivec2(gl_FragCoord.xy);
+float ambs_ambient_at(ivec2 p, ivec2 size) {
     ivec2 o = u_layer_origins == 0 ? u_pattern
               : u_pattern + ambs_layer_pattern(ambs_layer_of(texelFetch(u_depth, p, 0).r));
     int first = u_interleave != 0 ? u_count * (((p.x + o.x) & 1) + 2 * ((size.y - 1 - p.y + o.y) & 1)) : 0;
@@ -47,5 +49,11 @@ void main() {
         float diff = (ambs_layer_depth(texelFetch(u_depth, q, 0).r) - base) * u_depth_scale;
         if (diff < u_cutoff && diff > u_threshold) ambient -= (u_cutoff - diff) * u_tap_weight;
     }
-    o_ambient = vec4(clamp(ambient, 0.0, 1.0));
+    return clamp(ambient, 0.0, 1.0);
+}
+void main() {
+    ivec2 size = textureSize(u_depth, 0), f = ivec2(gl_FragCoord.xy);
+    vec4 v;
+    for (int j = 0; j < 4; ++j) v[j] = ambs_ambient_at(ivec2(min(4 * f.x + j, size.x - 1), f.y), size);
+    o_ambient = v;
 }

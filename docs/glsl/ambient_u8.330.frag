@@ -5,6 +5,10 @@ int ambs_idiv(int n, int d) {
     int q = int(float(n) / float(d));
     return q + int((q + 1) * d <= n) - int(q * d > n);
 }
+ivec4 ambs_idiv(ivec4 n, int d) {
+    ivec4 q = ivec4(vec4(n) / float(d));
+    return q + ivec4(lessThanEqual((q + 1) * d, n)) - ivec4(greaterThan(q * d, n));
+}
 uniform sampler2D u_depth;
 uniform sampler2D u_levels;
 uniform ivec2 u_pattern;
@@ -40,11 +44,14 @@ uniform int u_layered;
 #define AMBS_HALF (u_half != 0)
 #define AMBS_LAYERED (u_layered != 0)
 #endif
+#ifdef AMBS_WINDOW
+uniform sampler2D u_window;
 #ifdef AMBS_VTAPS
 in vec4 v_tap[AMBS_VTAPS];
-#define AMBS_TAP_COORD(i) ((i) % 2 == 0 ? v_tap[(i) / 2].xy : v_tap[(i) / 2].zw)
+#define AMBS_WINDOW_TAP(i) ((i) % 2 == 0 ? v_tap[(i) / 2].xy : v_tap[(i) / 2].zw)
 #else
-#define AMBS_TAP_COORD(i) (uv + AMBS_TAP_UV(first + (i)))
+#define AMBS_WINDOW_TAP(i) ((c0 + vec2(AMBS_OFF(i))) * winv)
+#endif
 #endif
 out vec4 o_ambient;
 float ambs_mapped(float v) {
@@ -61,10 +68,7 @@ int ambs_layer_of(int d) {
     for (int i = 1; i < u_layer_count; ++i) layer += int(2 * d >= ambs_layer_depth(i - 1) + ambs_layer_depth(i));
     return layer;
 }
-void main() {
-    ivec2 full = textureSize(u_depth, 0);
-    ivec2 size = AMBS_HALF ? (full + 1) / 2 : full;
-    ivec2 p = ivec2(gl_FragCoord.xy);
+vec2 ambs_sums(ivec2 p, ivec2 full, ivec2 size) {
     int first = 0;
     if (AMBS_IL) {
         ivec2 own = ambs_depth_texel(p, full, size);
@@ -85,20 +89,48 @@ void main() {
         }
         lf /= 255.0;
     } else {
-        vec2 inv = 1.0 / vec2(full), uv = gl_FragCoord.xy * inv;
+        vec2 inv = 1.0 / vec2(full), uv = (vec2(p) + 0.5) * inv;
         float base = ambs_mapped(texelFetch(u_depth, p, 0).r);
         float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;
         for (int i = 0; i < AMBS_N; ++i) {
-            float d = ambs_mapped(texture(u_depth, AMBS_TAP_COORD(i)).r) - base;
+            float d = ambs_mapped(texture(u_depth, uv + AMBS_TAP_UV(first + i)).r) - base;
             float c = float(d > lo && d < hi);
             nf += c;
             lf += c * d;
         }
     }
-    int n = int(nf);
-    int lsum = int(floor(lf * 255.0 + 0.5));
-    int l = AMBS_DIV_S(lsum), r = lsum - l * AMBS_SPACING;
-    int seed_q = 1024 * l + AMBS_DIV_S(1024 * r + AMBS_SPACING / 2);
-    int a = max(0, 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));
-    o_ambient = vec4(float(AMBS_DIV_N((a + 128 * AMBS_N) >> 8)) / 255.0);
+    return vec2(nf, lf);
+}
+ivec4 ambs_finish(vec4 nf, vec4 lf) {
+    ivec4 n = ivec4(nf);
+    ivec4 lsum = ivec4(floor(lf * 255.0 + 0.5));
+    ivec4 l = AMBS_DIV_S(lsum), r = lsum - l * AMBS_SPACING;
+    ivec4 seed_q = 1024 * l + AMBS_DIV_S(1024 * r + AMBS_SPACING / 2);
+    ivec4 a = max(ivec4(0), 255 * 256 * AMBS_N - 16 * (n * AMBS_CUTOFF_Q - seed_q));
+    return AMBS_DIV_N((a + 128 * AMBS_N) >> 8);
+}
+void main() {
+    ivec2 full = textureSize(u_depth, 0);
+    ivec2 size = AMBS_HALF ? (full + 1) / 2 : full;
+    ivec2 f = ivec2(gl_FragCoord.xy);
+    vec4 nf = vec4(0.0), lf = vec4(0.0);
+#ifdef AMBS_WINDOW
+    vec2 winv = 1.0 / vec2(textureSize(u_window, 0)), c0 = vec2(4.0 * float(f.x) + 3.5, gl_FragCoord.y);
+    vec4 base = texture(u_window, c0 * winv);
+    float lo = (float(AMBS_LMIN) - 0.5) / 255.0, hi = (float(AMBS_LMAX) + 0.5) / 255.0;
+    for (int i = 0; i < AMBS_N; ++i) {
+        vec4 d = texture(u_window, AMBS_WINDOW_TAP(i)) - base;
+        vec4 c = vec4(greaterThan(d, vec4(lo))) * vec4(lessThan(d, vec4(hi)));
+        nf += c;
+        lf += c * d;
+    }
+#else
+    for (int j = 0; j < 4; ++j) {
+        vec2 s = ambs_sums(AMBS_HALF ? f : ivec2(min(4 * f.x + j, size.x - 1), f.y), full, size);
+        nf[j] = s.x;
+        lf[j] = s.y;
+        if (AMBS_HALF) break;
+    }
+#endif
+    o_ambient = vec4(ambs_finish(nf, lf)) / 255.0;
 }

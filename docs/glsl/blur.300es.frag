@@ -8,6 +8,10 @@ int ambs_idiv(int n, int d) {
     int q = int(float(n) / float(d));
     return q + int((q + 1) * d <= n) - int(q * d > n);
 }
+ivec4 ambs_idiv(ivec4 n, int d) {
+    ivec4 q = ivec4(vec4(n) / float(d));
+    return q + ivec4(lessThanEqual((q + 1) * d, n)) - ivec4(greaterThan(q * d, n));
+}
 uniform sampler2D u_src;
 uniform sampler2D u_depth;
 uniform ivec2 u_dir;
@@ -41,15 +45,24 @@ void main() {
     vec4 sum = vec4(0.0);
     vec4 wsum = vec4(0.0);
     if (AMBS_ALONG_ROWS) {
+        int k0 = -((AMBS_R + 3) >> 2), k1 = (AMBS_R + 3) >> 2, last = (u_size.x - 1) & 3;
+        vec4 tx[2 * ((64 + 3) >> 2) + 1];
+        for (int k = k0; k <= k1; ++k) {
+            vec4 v = floor(texture(u_src, vec2(float(p.x + k) + 0.5, y0) * tinv) * 255.0 + 0.5);
+            vec4 x = vec4(4 * (p.x + k)) + vec4(0.0, 1.0, 2.0, 3.0);
+            v = p.x + k < 0 ? vec4(v.x) : v;
+            tx[k - k0] = mix(v, vec4(v[last]), greaterThan(x, vec4(float(u_size.x - 1))));
+        }
         for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {
-            vec2 q = vec2(x0 + float(t - AMBS_R), y0) * inv;
+            int m = t - AMBS_R;
+            vec2 q = vec2(x0 + float(m), y0) * inv;
             vec4 w = ambs_w4(t);
             if (AMBS_AWARE) {
                 float d = floor(texture(u_depth, q).r * 255.0 + 0.5);
                 w *= vec4(lessThanEqual(abs(vec4(d) - centre), vec4(float(AMBS_TOL))));
                 wsum += w;
             }
-            sum += w * floor(texture(u_src, q).r * 255.0 + 0.5);
+            sum += w * tx[(m >> 2) - k0][m & 3];
         }
     } else {
         for (int k = -AMBS_R; k <= AMBS_R; ++k) {

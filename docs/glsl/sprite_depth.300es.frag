@@ -8,6 +8,10 @@ int ambs_idiv(int n, int d) {
     int q = int(float(n) / float(d));
     return q + int((q + 1) * d <= n) - int(q * d > n);
 }
+ivec4 ambs_idiv(ivec4 n, int d) {
+    ivec4 q = ivec4(vec4(n) / float(d));
+    return q + ivec4(lessThanEqual((q + 1) * d, n)) - ivec4(greaterThan(q * d, n));
+}
 uniform sampler2D u_sprite;
 uniform ivec2 u_origin;
 uniform ivec2 u_target;

@@ -8,13 +8,14 @@ int ambs_idiv(int n, int d) {
     int q = int(float(n) / float(d));
     return q + int((q + 1) * d <= n) - int(q * d > n);
 }
+ivec4 ambs_idiv(ivec4 n, int d) {
+    ivec4 q = ivec4(vec4(n) / float(d));
+    return q + ivec4(lessThanEqual((q + 1) * d, n)) - ivec4(greaterThan(q * d, n));
+}
 uniform sampler2D u_src;
 uniform sampler2D u_depth;
 out vec4 o_value;
-void main() {
-    ivec2 full = textureSize(u_depth, 0);
-    ivec2 hs = textureSize(u_src, 0);
-    ivec2 p = ivec2(gl_FragCoord.xy);
+float ambs_upsampled(ivec2 p, ivec2 full, ivec2 hs) {
     int x = p.x, y = full.y - 1 - p.y;
     ivec2 c0 = ivec2(x >> 1, y >> 1);
     ivec2 c1 = clamp(ivec2((x & 1) != 0 ? c0.x + 1 : c0.x - 1, (y & 1) != 0 ? c0.y + 1 : c0.y - 1), ivec2(0), hs - 1);
@@ -29,5 +30,11 @@ void main() {
             best = cc;
         }
     }
-    o_value = vec4(texelFetch(u_src, ivec2(best.x, hs.y - 1 - best.y), 0).r);
+    return texelFetch(u_src, ivec2(best.x, hs.y - 1 - best.y), 0).r;
+}
+void main() {
+    ivec2 full = textureSize(u_depth, 0), hs = textureSize(u_src, 0), f = ivec2(gl_FragCoord.xy);
+    vec4 v;
+    for (int j = 0; j < 4; ++j) v[j] = ambs_upsampled(ivec2(min(4 * f.x + j, full.x - 1), f.y), full, hs);
+    o_value = v;
 }
