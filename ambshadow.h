@@ -2518,7 +2518,23 @@ typedef struct ambs__amb_k {
     int flip_ranges[2];
     unsigned char flip_lo[2][AMBS_MAX_LAYERS], flip_span[2][AMBS_MAX_LAYERS];
     ptrdiff_t offy[AMBS_MAX_SAMPLES], offy2[AMBS_MAX_SAMPLES];
+    /* Row after row over the same columns (the driver's interior; else
+       NULL): each block's run of rows whose columns within the taps' reach
+       (dx_min..dx_max, dy_min..dy_max) hold one depth. A block whose whole
+       reach holds one depth casts nothing (level_min >= 1), known from the
+       one new row's loads instead of its taps' (90% of the scene's blocks
+       that cast nothing). */
+    struct ambs__amb_runs *runs;
+    int dx_min, dx_max, dy_min, dy_max;
 } ambs__amb_k;
+
+enum { AMBS__AMB_RUNS = 512, AMBS__AMB_RUN_ROWS = 64 };
+typedef struct ambs__amb_runs {
+    int row;                             /* the row the kernel shades         */
+    ptrdiff_t win[AMBS__AMB_RUN_ROWS];   /* row + dy_min + i, clamped, from it */
+    int first[AMBS__AMB_RUNS], last[AMBS__AMB_RUNS]; /* the run; its last row */
+    unsigned char value[AMBS__AMB_RUNS]; /* the depth it holds                */
+} ambs__amb_runs;
 
 static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
 {
@@ -2558,6 +2574,8 @@ static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
     }
     k->own = k->flips = NULL;
     k->flip_ranges[0] = k->flip_ranges[1] = 0;
+    k->runs = NULL;
+    k->dx_min = k->dx_max = k->dy_min = k->dy_max = 0;
 }
 
 /* floor((1024 SL + floor(S/2)) / S) by multiplication: the numerator is
@@ -2706,6 +2724,32 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_span_of(const ambs__amb_k *k,
         ambs__v_V8 n = ambs__v_zero();
         if (il == 2) /* per-layer origins: the lanes whose layer flips a parity, by their own depths */
             ambs__v_ambient_flips(k, x, &alt, &other_row);
+        if (k->runs && block < AMBS__AMB_RUNS) { /* the run of rows whose reach holds one depth */
+            ambs__amb_runs *rs = k->runs;
+            const int top = rs->row + k->dy_min, bottom = rs->row + k->dy_max;
+            int r = rs->last[block] == bottom - 1 ? bottom : top; /* the new row, or all of them */
+            if (r == top) rs->first[block] = top;
+            for (; r <= bottom; ++r) {
+                const unsigned char *q = p + rs->win[r - top];
+                ambs__v_V8 hi = ambs__v_load(q + k->dx_max), lo = hi, v;
+                ptrdiff_t o;
+                if (rs->first[block] == r) rs->value[block] = q[k->dx_min];
+                v = ambs__v_splat8(rs->value[block]);
+                for (o = k->dx_min; o < k->dx_max; o += AMBS__LANES) {
+                    const ambs__v_V8 t = ambs__v_load(q + o);
+                    hi = ambs__v_max_u8(hi, t);
+                    lo = ambs__v_min_u8(lo, t);
+                }
+                if (!ambs__v_allzero(ambs__v_max_u8(ambs__v_subs_u8(hi, v), ambs__v_subs_u8(v, lo))))
+                    rs->first[block] = r + 1; /* another depth: a new run after this row */
+            }
+            rs->last[block] = bottom;
+            if (rs->first[block] <= top) {
+                ambs__v_store(dst + x, ambs__v_splat8(255));
+                flat = 1;
+                continue;
+            }
+        }
         if (flat || block % 8 == 0) { /* the block's nearest sample: within threshold? */
             ambs__v_V8 hi = b;
             for (i = 0; i < k->count; ++i)
@@ -2879,7 +2923,9 @@ enum { AMBS__RING_BYTES = 16384, AMBS__RING_ROWS = 128 };
 typedef struct ambs__edge_ring {
     unsigned char strip[AMBS__RING_BYTES];
     int held[AMBS__RING_ROWS]; /* the image row in each slot, -1: none */
-    int rows, pad_l, strip_w;  /* slots; pad_l; one strip's width      */
+    int rows, pad_l, strip_w;  /* slots (a power of two: row c's is c & (rows - 1),
+                                  where a % cost a division a tap); pad_l;
+                                  one strip's width                    */
     ambs__amb_k k;             /* offsets within the ring              */
     const unsigned char *depth; /* the call's map and its edge columns  */
     size_t ds;
@@ -2891,7 +2937,7 @@ static int ambs__edge_ring_init(ambs__edge_ring *e, const ambs__amb_k *k, const 
                                 int dy_min, int dy_max)
 {
     int i;
-    e->rows = dy_max - dy_min + 1;
+    for (e->rows = 1; e->rows < dy_max - dy_min + 1; e->rows *= 2) {}
     e->pad_l = -dx_min;
     e->strip_w = AMBS__SEG + dx_max - dx_min;
     if (x_first > AMBS__SEG || width - x_last > AMBS__SEG || width < AMBS__SEG || e->rows > AMBS__RING_ROWS ||
@@ -2916,18 +2962,19 @@ static void ambs__edge_ring_row(ambs__edge_ring *e, const ambs__amb_k *k, int y,
                                 const int *const dx[2], unsigned char *dst)
 {
     unsigned char res[AMBS__SEG];
-    ptrdiff_t pair = 2 * e->strip_w, own = (ptrdiff_t)(y % e->rows) * pair;
+    const int slot = e->rows - 1;
+    ptrdiff_t pair = 2 * e->strip_w, own = (ptrdiff_t)(y & slot) * pair;
     int c, i, j, side, w = e->width;
     for (c = ambs__clamp(y + e->dy_min, 0, e->height - 1); c <= ambs__clamp(y + e->dy_max, 0, e->height - 1); ++c)
-        if (e->held[c % e->rows] != c) {
-            unsigned char *s = e->strip + (ptrdiff_t)(c % e->rows) * pair;
-            e->held[c % e->rows] = c;
+        if (e->held[c & slot] != c) {
+            unsigned char *s = e->strip + (ptrdiff_t)(c & slot) * pair;
+            e->held[c & slot] = c;
             ambs__gather_clamped(s, e->depth + (size_t)c * e->ds, w, -e->pad_l, e->strip_w);
             ambs__gather_clamped(s + e->strip_w, e->depth + (size_t)c * e->ds, w, w - AMBS__SEG - e->pad_l, e->strip_w);
         }
     for (i = 0; i < k->count; ++i) { /* the same samples, within the ring */
-        e->k.off[i] = (ptrdiff_t)(sy[0][i] % e->rows) * pair - own + dx[0][i];
-        e->k.off2[i] = (ptrdiff_t)(sy[1][i] % e->rows) * pair - own + dx[1][i];
+        e->k.off[i] = (ptrdiff_t)(sy[0][i] & slot) * pair - own + dx[0][i];
+        e->k.off2[i] = (ptrdiff_t)(sy[1][i] & slot) * pair - own + dx[1][i];
     }
     for (side = 0; side < 2; ++side) { /* the left segment, then the right */
         int x0 = side ? w - AMBS__SEG : 0;
@@ -3022,6 +3069,7 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
 {
     ambs__amb_k k, ks;
     ambs__edge_ring ring;
+    ambs__amb_runs runs;
     int x, y, i, x_first, x_last, reach[4], use_ring;
     if (plan->layer_count) {
         ambs__ambient_rows_layered(plan, depth, width, height, ds, y0, y1, first_out, os);
@@ -3038,6 +3086,11 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
     if (x_last < x_first) x_last = x_first = width; /* no interior column */
     use_ring = ambs__edge_ring_init(&ring, &k, depth, ds, width, height, x_first, x_last, reach[0], reach[1],
                                     reach[2], reach[3]);
+    if (plan->level_min >= 1 && reach[3] - reach[2] < AMBS__AMB_RUN_ROWS) { /* (the edges' copies go without) */
+        k.runs = &runs;
+        k.dx_min = reach[0], k.dx_max = reach[1], k.dy_min = reach[2], k.dy_max = reach[3];
+        for (i = 0; i < AMBS__AMB_RUNS; ++i) runs.last[i] = -2 - AMBSHADOW_MAX_DIMENSION; /* no run yet */
+    }
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
         unsigned char *dst = first_out + (size_t)(y - y0) * os;
@@ -3045,6 +3098,9 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
         int sy[2][AMBS_MAX_SAMPLES];
         const int *const dx[2] = {plan->dx + even, plan->dx + odd};
         ambs__row_samples(plan, y, height, (ptrdiff_t)ds, even, odd, sy, k.off, k.off2);
+        runs.row = y;
+        for (i = reach[2]; k.runs && i <= reach[3]; ++i)
+            runs.win[i - reach[2]] = (ptrdiff_t)(ambs__clamp(y + i, 0, height - 1) - y) * (ptrdiff_t)ds;
         if (use_ring) {
             ambs__edge_ring_row(&ring, &k, y, sy, dx, dst);
         } else { /* a reach too wide for the ring: each row gathers its own */

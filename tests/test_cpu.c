@@ -39,6 +39,7 @@ int main(int argc, char **argv)
     TEST(test_ambient_f32_fast_matches_reference);
     TEST(test_seed_shader_preset);
     TEST(test_fast_matches_reference);
+    TEST(test_fast_matches_reference_uniform);
     TEST(test_sample_sets);
     TEST(test_tap_count_finishes);
     TEST(test_interleave_is_subsets);

@@ -312,6 +312,57 @@ static void test_fast_matches_reference(void)
     CHECK_EQ_INT(bad, 0);
 }
 
+/* Maps of one depth with a few casters and holes in it (rectangles and
+   bars of other depths, as a 2D scene's layers are): a block whose taps'
+   whole reach holds one depth is known to cast nothing from a run of
+   uniform rows the fast path keeps block by block; every caster that
+   enters a block's reach from below, above or the sides, at every row
+   split, must still shade it as the reference does. */
+static void test_fast_matches_reference_uniform(void)
+{
+    enum { MW = 300, MH = 90 };
+    static unsigned char d[MW * MH], fast[MW * MH], ref[MW * MH];
+    int trial, bad = 0;
+    for (trial = 0; trial < 60; ++trial) {
+        unsigned r = hash2((unsigned)trial, 77u);
+        int w = 64 + (int)(r % 237), h = 20 + (int)((r >> 8) % 71), i, x, y, cut = (int)((r >> 3) % (unsigned)h);
+        const int ground = 20 + (int)((r >> 5) % 60);
+        ambs_ambient_params p = trial % 3 ? ambs_ambient_seed_shader(w * 4, h * 4) : ambs_ambient_default();
+        ambs_ambient_plan plan;
+        if (trial % 5 == 4) p.interleave = 1, p.sample_count = 4;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        memset(d, ground, sizeof d);
+        for (i = 0; i < 1 + trial % 6; ++i) { /* rectangles: nearer (casting), farther, far nearer */
+            unsigned q = hash2((unsigned)i, r);
+            int x0 = (int)(q % (unsigned)w), y0 = (int)((q >> 9) % (unsigned)h);
+            int rw = 1 + (int)((q >> 4) % 40), rh = 1 + (int)((q >> 13) % 12);
+            int v = ground + (i % 3 == 0 ? plan.level_min + (int)(q % 8) : i % 3 == 1 ? -15 : 90);
+            if (i % 4 == 3) rw = w, x0 = 0; /* a bar across the map */
+            if (i % 4 == 2) { /* a casting column at (or beside) the first or last column of a block's reach */
+                int j, dx_min = 0, dx_max = 0;
+                for (j = 0; j < plan.count * (plan.interleave ? 4 : 1); ++j) {
+                    dx_min = plan.dx[j] < dx_min ? plan.dx[j] : dx_min;
+                    dx_max = plan.dx[j] > dx_max ? plan.dx[j] : dx_max;
+                }
+                rw = 1, rh = h, y0 = 0, v = ground + plan.level_min;
+                x0 = 64 * (int)(q % 3) + ((q >> 2) % 2 ? 63 + dx_max - dx_min : 0) + (int)((q >> 3) % 3) - 1;
+            }
+            for (y = y0; y < y0 + rh && y < h; ++y)
+                for (x = x0; x < x0 + rw && x < w; ++x) d[y * w + x] = (unsigned char)v;
+        }
+        memset(fast, 1, sizeof fast);
+        memset(ref, 1, sizeof ref);
+        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, ambs_image_make(d, w, h, 0), ambs_image_make(fast, w, h, 0), 0, cut),
+                     AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, ambs_image_make(d, w, h, 0), ambs_image_make(fast, w, h, 0), cut, h),
+                     AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8_reference(&plan, ambs_image_make(d, w, h, 0), ambs_image_make(ref, w, h, 0)),
+                     AMBS_OK);
+        bad += memcmp(fast, ref, (size_t)(w * h)) != 0;
+    }
+    CHECK_EQ_INT(bad, 0);
+}
+
 /* The float fast path (vector kernels, unclamped interior) against the
    float reference, bit for bit: random and hostile depths (NaN, +-Inf,
    denormals, values outside [0, 1], steps at threshold), custom sets,
