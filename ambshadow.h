@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.12 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.13 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -242,7 +242,7 @@
    back, on llvmpipe in CI, and in headless Chromium's WebGL2). The colour
    "over" of ambs_gl_draw_sprites and the composite's AMBS_BLEND_OVER are
    GPU blending: within 1 level of the CPU's. The float ambient pass is
-   written to R8: within 1 level of the CPU float path rounded to 8 bits.
+   written in 8 bits: within 1 level of the CPU float path rounded to 8 bits.
    GLSL does not promise IEEE NaN or denormals: NaN or infinite float
    depths give the driver's answer on the GPU (the CPU's rule, section 8,
    is only promised by ambs_ambient_f32), and a GPU that flushes
@@ -426,6 +426,9 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.13 2026-12-21  GL: RAW_AMBIENT 4 pixels a texel, the 8-bit ambient 4 pixels a fragment
+                      from a depth window; the blur's direction and the composite's case
+                      compiled in; CPU ambient: a run of one depth casts nothing
      0.12 2026-12-21  the blur's borders in the kernel, a row's taps two a madd; GL's blur
                       maps 4 pixels a texel (BLUR_TMP, AMBIENT); composite in place
      0.11 2026-12-15  ambs_image (calls of <= 7 args); kernels as code; a block a pass;
@@ -4949,8 +4952,10 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
        The ambient's program with live offsets over the depth window defines
        AMBS_VTAPS: then each tap's window coordinate comes interpolated, two
        a vector (llvmpipe samples at an interpolated coordinate much faster
-       than at one a uniform moves; docs/bench.md): the fragment's x scaled
-       to the window's texels (u_window_scale) plus the tap's u_window_tap. */
+       than at one a uniform moves: the 16-tap ambient at 1080p took 35 ms
+       with its offsets uniforms, 27 ms as varyings, before the window): the
+       fragment's x scaled to the window's texels (u_window_scale) plus the
+       tap's u_window_tap. */
     "#ifdef AMBS_VTAPS\n"
     "uniform float u_window_scale;\n"
     "uniform vec2 u_window_tap[2 * AMBS_VTAPS];\n"
@@ -5026,7 +5031,7 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "uniform ivec4 u_layer_pattern[" AMBS__STR(AMBS_MAX_LAYERS) " / 2];\n"
     "int ambs_layer_depth(int i) { return u_layer_depth[i / 4][i % 4]; }\n"
     "ivec2 ambs_layer_pattern(int i) { ivec4 v = u_layer_pattern[i / 2]; return i % 2 == 0 ? v.xy : v.zw; }\n"
-    "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n" /* in texels, GL rows (half size) */
+    "uniform ivec2 u_offset[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n" /* in texels, GL rows (half size; the window, past 16 taps) */
     "uniform vec2 u_offset_uv[" AMBS__STR(AMBS_MAX_SAMPLES) "];\n" /* the same / the map's size (full size) */
     "#ifndef AMBS_LMIN\n" /* the values, unless a prepared plan compiles them in */
     "uniform int u_level_min;\n"
@@ -5487,7 +5492,7 @@ enum { AMBS__PROGRAMS(AMBS__PROG_ENUM) AMBS__PROG_COUNT };
    format and type, bytes a pixel on the CPU side, whether it gets a
    framebuffer (R32F need not be renderable in GLES 3.0), whether it is
    half size, and whether it holds 4 one-byte pixels a texel (RGBA8 of
-   (W + 3) / 4 texels a row: the blur's). */
+   (W + 3) / 4 texels a row: the ambient's maps). */
 typedef struct ambs__gl_format { int internal; unsigned int format, type; int bytes, renderable, half, packed; } ambs__gl_format;
 static const ambs__gl_format ambs__gl_formats[AMBS_GL_TEXTURE_COUNT] = {
     {AMBS__GL_RGBA8, AMBS__GL_RGBA, AMBS__GL_UNSIGNED_BYTE, 4, 1, 0, 0}, /* COLOUR       */
@@ -5545,7 +5550,9 @@ typedef struct ambs__gl_targets {
     unsigned int fbo_sprites;                /* COLOUR + DEPTH, the sprites */
     unsigned int window, fbo_window;         /* the 8-bit ambient's view of
                                                 the depth: RGBA8, W + 3 texels
-                                                a row (AMBS_GL_FS_DEPTH_WINDOW) */
+                                                a row (AMBS_GL_FS_DEPTH_WINDOW),
+                                                made on first use   */
+    int window_failed;                       /* none can be made    */
     unsigned char *scratch;                  /* W x H RGBA for copies       */
 } ambs__gl_targets;
 
@@ -5751,6 +5758,7 @@ static unsigned int ambs__gl_shader(ambs_gl *g, ambs_gl_shader_id id, const char
     unsigned int sh;
     len = ambs__gl_shader_text(id, version, defines, text, (int)sizeof text);
     AMBSHADOW_ASSERT(len > 0 && len < (int)sizeof text);
+    if (len <= 0 || len >= (int)sizeof text) return 0; /* (without asserts: a failed compile, not a read past text) */
     sh = gl->CreateShader(id <= AMBS_GL_VS_SPRITE ? AMBS__GL_VERTEX_SHADER : AMBS__GL_FRAGMENT_SHADER);
     gl->ShaderSource(sh, 1, &src, &len);
     gl->CompileShader(sh);
@@ -5765,8 +5773,8 @@ static unsigned int ambs__gl_shader(ambs_gl *g, ambs_gl_shader_id id, const char
     return sh;
 }
 
-/* Compiles and links a vertex and fragment shader (defines before the
-   fragment shader's text) into *out. */
+/* Compiles and links a vertex and fragment shader (defines before each
+   one's text) into *out. */
 static ambs_result ambs__gl_link(ambs_gl *g, ambs_gl_shader_id vs_id, ambs_gl_shader_id fs_id,
                                  const char *version, const char *defines, char *log, int log_size,
                                  unsigned int *out)
@@ -5889,10 +5897,6 @@ static void ambs__gl_blur_defines(const ambs_blur_plan *plan, int exact, char *b
         snprintf(buf + n, size - n, ");\n#define AMBS_W(k) ambs_w[k]\n#define AMBS_TOL %d\n", plan->tolerance_levels);
 }
 
-/* The cached program for an ambient plan (blur NULL) or a blur plan: a
-   prepared plan's own (values compiled in) where there is one, else its
-   structure's, compiled now if need be (exact: make the prepared one).
-   NULL where a compile failed: the uniform program serves. */
 static void ambs__gl_special_free(ambs_gl *g, ambs__gl_special *c)
 {
     if (c->program[0]) g->gl.DeleteProgram(c->program[0]);
@@ -5900,6 +5904,10 @@ static void ambs__gl_special_free(ambs_gl *g, ambs__gl_special *c)
     memset(c, 0, sizeof *c);
 }
 
+/* The cached program for an ambient plan (blur NULL) or a blur plan: a
+   prepared plan's own (values compiled in) where there is one, else its
+   structure's, compiled now if need be (exact: make the prepared one).
+   NULL where a compile failed: the uniform program serves. */
 static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambient_plan *plan,
                                                     const ambs_blur_plan *blur, int exact)
 {
@@ -6107,12 +6115,7 @@ static ambs_result ambs__gl_make_targets(ambs_gl *g)
     for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i)
         if (ambs__gl_formats[i].renderable && (r = ambs__gl_framebuffer_of(g, &g->t.fbo[i], g->t.texture[i])) != AMBS_OK)
             return r;
-    /* (a map within 3 texels of the driver's limit goes without: its
-       ambient takes the program that reads the depth a pixel a fetch) */
-    if (g->t.width + 3 <= g->max_size) {
-        ambs__gl_texture(g, &g->t.window, &ambs__gl_formats[AMBS_GL_COLOUR], g->t.width + 3, g->t.height);
-        if ((r = ambs__gl_framebuffer_of(g, &g->t.fbo_window, g->t.window)) != AMBS_OK) return r;
-    }
+
     /* The sprite pass writes colour and depth in one draw. */
     gl->GenFramebuffers(1, &g->t.fbo_sprites);
     gl->BindFramebuffer(AMBS__GL_FRAMEBUFFER, g->t.fbo_sprites);
@@ -6474,6 +6477,26 @@ static void ambs__gl_bind_levels(ambs_gl *g, const ambs_ambient_plan *plan, int 
     }
 }
 
+/* The depth window of this size, made on its first use (only the 8-bit
+   ambient of one subset at full size without a table reads it: 4 bytes a
+   pixel no other plan pays for); 0 where it cannot be (a map within 3
+   texels of the driver's limit; no memory, which shows as an incomplete
+   framebuffer, as for ambs_gl_resize), and then never tried again at this
+   size. */
+static int ambs__gl_window(ambs_gl *g)
+{
+    if (g->t.window || g->t.window_failed) return g->t.window != 0;
+    if (g->t.width + 3 <= g->max_size) {
+        ambs__gl_texture(g, &g->t.window, &ambs__gl_formats[AMBS_GL_COLOUR], g->t.width + 3, g->t.height);
+        if (ambs__gl_framebuffer_of(g, &g->t.fbo_window, g->t.window) == AMBS_OK) return 1;
+        g->gl.DeleteFramebuffers(1, &g->t.fbo_window);
+        g->gl.DeleteTextures(1, &g->t.window);
+        g->t.fbo_window = g->t.window = 0;
+    }
+    g->t.window_failed = 1;
+    return 0;
+}
+
 /* The ambient into RAW_AMBIENT; a half-resolution plan's into
    HALF_AMBIENT first, then the nearest-depth upsample. */
 static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
@@ -6490,8 +6513,8 @@ static void ambs__gl_ambient_pass(ambs_gl *g, const ambs__gl_chain *c)
     const ambs__gl_special *sp = c->depth_is_float ? NULL : ambs__gl_special_for(g, plan, NULL, 0);
     const int *u;
     float window_tap[2 * AMBS_MAX_SAMPLES];
-    if (sp && sp->uniform[0][AMBS__U_WINDOW] >= 0) { /* the program reads the depth window: make it */
-        if (!g->t.window) sp = NULL; /* (none at this size: the program that reads a pixel a fetch) */
+    if (sp && sp->uniform[0][AMBS__U_WINDOW] >= 0) { /* the program reads the depth window: draw it */
+        if (!ambs__gl_window(g)) sp = NULL; /* (none: the uniform program, which reads a pixel a fetch) */
         else {
             ambs__gl_pass(g, AMBS__PROG_DEPTH_WINDOW, g->t.fbo_window, 0, 0, g->t.width + 3, g->t.height);
             ambs__gl_bind(g, AMBS__PROG_DEPTH_WINDOW, AMBS__U_DEPTH, 0, c->depth);

@@ -424,6 +424,7 @@ int main(int argc, char **argv)
     ambs_draw_sprites(s.sprite, s.count, ambs_image_make(f.colour, f.w, f.h, 0),
         ambs_image_make(f.depth, f.w, f.h, 0));
     worker_start();
+    if (!worker.running) printf("(no second thread could be made: the 2-thread columns are one thread's)\n");
 
     /* the baseline before and after the passes: this host's speed drifts,
        and the ratios use the mean of the two medians */

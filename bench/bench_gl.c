@@ -106,7 +106,7 @@ static unsigned compile_fs(const char *f)
 
 typedef enum { SEED, AMBIENT, BLUR, COMPOSITE, CHAIN } what;
 
-static unsigned seed_fbo; /* the seed's target: an R8 map of the frame's size, as its shader writes */
+static unsigned seed_tex, seed_fbo; /* the seed's target: an R8 map of the frame's size, as its shader writes */
 
 static void run_once(ambs_gl *ctx, what w, unsigned seed, unsigned vao, const ambs_gl_passes *p)
 {
@@ -205,12 +205,12 @@ int main(int argc, char **argv)
         gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
         gl.BindTexture(GL_TEXTURE_2D, 0);
         passes.target.framebuffer = fbo;
-        gl.GenTextures(1, &tex);
-        gl.BindTexture(GL_TEXTURE_2D, tex);
+        gl.GenTextures(1, &seed_tex);
+        gl.BindTexture(GL_TEXTURE_2D, seed_tex);
         gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, W, H, 0, GL_RED, GL_UNSIGNED_BYTE, NULL);
         gl.GenFramebuffers(1, &seed_fbo);
         gl.BindFramebuffer(GL_FRAMEBUFFER, seed_fbo);
-        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, seed_tex, 0);
         gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
         gl.BindTexture(GL_TEXTURE_2D, 0);
     }

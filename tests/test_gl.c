@@ -390,6 +390,49 @@ static void test_hard_cases(ambs_gl *ctx)
         }
 }
 
+/* The 8-bit ambient's depth window is W + 3 texels a row: at the driver's
+   widest maps it cannot be made, and the ambient reads the depth a pixel
+   a fetch instead (the uniform program). Both sides of that limit, live
+   and prepared: the CPU's bytes. */
+static void test_window_limit(ambs_gl *ctx)
+{
+    GLint max = 0;
+    int k, prepared;
+    gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
+    if (max <= 0 || max > AMBSHADOW_MAX_DIMENSION) return; /* (the library's own limit is smaller) */
+    for (k = 0; k < 2; ++k)
+        for (prepared = 0; prepared < 2; ++prepared) {
+            int w = (int)max - 3 + k, h = 3;
+            size_t n = (size_t)w * (size_t)h, i;
+            unsigned char *d = (unsigned char *)malloc(n), *c = (unsigned char *)malloc(4 * n);
+            pipeline_case pc;
+            if (!d || !c) return;
+            memset(&pc, 0, sizeof pc);
+            hard_depth(d, w, h, 2);
+            for (i = 0; i < 4 * n; ++i) c[i] = (unsigned char)hash2((unsigned)i, 7u);
+            pc.name = k ? "no depth window (W + 3 > GL_MAX_TEXTURE_SIZE)" : "depth window of GL_MAX_TEXTURE_SIZE";
+            pc.w = w;
+            pc.h = h;
+            pc.depth = d;
+            pc.colour = c;
+            pc.ambient = ambs_ambient_default(); /* one subset, full size: the window's plan */
+            pc.ambient.spread_x = 12.0f;
+            pc.blur = ambs_blur_default();
+            pc.composite = ambs_composite_default();
+            if (prepared) {
+                ambs_ambient_plan plan;
+                ambs_gl_passes p;
+                CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &pc.ambient), AMBS_OK);
+                memset(&p, 0, sizeof p);
+                p.ambient = &plan;
+                CHECK_EQ_INT(ambs_gl_prepare(ctx, &p), AMBS_OK);
+            }
+            check_pipeline(ctx, &pc);
+            free(d);
+            free(c);
+        }
+}
+
 /* A caller's own blur plan need not be symmetric (section 7): weights
    that shift the image a row or a column, a lopsided kernel, plain and
    depth-aware; GL rows run bottom-up, so a pass that reads its taps the
@@ -1567,6 +1610,7 @@ static void suite_live_and_prepared(void) { test_live_and_prepared(suite_ctx); }
    seconds; there one map, one half-resolution interleaved plan and the
    caller's texture (the new code paths), and no second context. */
 static int quick(void) { return getenv("AMBS_TEST_QUICK") != NULL; }
+static void suite_window_limit(void) { if (!quick()) test_window_limit(suite_ctx); }
 static void suite_quality_variants(void) { test_quality_variants(suite_ctx, !quick()); }
 /* A context whose caller resets state itself: no save and restore, the
    same bytes (the passes set all they rely on). */
@@ -1627,6 +1671,7 @@ static int run_api(int es)
     desktop = !es;
     TEST(suite_scene);
     TEST(suite_hard_cases);
+    TEST(suite_window_limit);
     TEST(suite_asymmetric_blur);
     TEST(suite_float_path);
     TEST(suite_caller_frame);
