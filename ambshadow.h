@@ -2537,6 +2537,9 @@ typedef struct ambs__amb_runs {
     ptrdiff_t win[AMBS__AMB_RUN_ROWS];   /* row + dy_min + i, clamped, from it */
     int first[AMBS__AMB_RUNS], last[AMBS__AMB_RUNS]; /* the run; its last row */
     unsigned char value[AMBS__AMB_RUNS]; /* the depth it holds                */
+    unsigned char flat[AMBS__AMB_RUNS];  /* it cast nothing the row before: a
+                                            run is kept only there, so shaded
+                                            regions (random depth) pay nothing */
 } ambs__amb_runs;
 
 static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
@@ -2699,6 +2702,36 @@ static AMBS__INLINE AMBS__ATTR void ambs__v_ambient_flips(const ambs__amb_k *k, 
     *other_row = f[1];
 }
 
+#define ambs__v_ambient_one_depth AMBS__V(ambient_one_depth)
+/* A block (at p) that cast nothing the row before: its run of rows whose
+   columns within the taps' reach hold one depth, carried on by the new
+   row (all of them where the run was not kept); whether it now covers the
+   reach. Out of line, so that the shading loop keeps its registers (in
+   line it cost random depth 7 %). */
+static AMBS__NOINLINE AMBS__ATTR int ambs__v_ambient_one_depth(const ambs__amb_k *k, const unsigned char *p, int block)
+{
+    ambs__amb_runs *rs = k->runs;
+    const int top = rs->row + k->dy_min, bottom = rs->row + k->dy_max;
+    int r = rs->last[block] == bottom - 1 ? bottom : top; /* the new row, or all of them */
+    if (r == top) rs->first[block] = top;
+    for (; r <= bottom; ++r) {
+        const unsigned char *q = p + rs->win[r - top];
+        ambs__v_V8 hi = ambs__v_load(q + k->dx_max), lo = hi, v;
+        ptrdiff_t o;
+        if (rs->first[block] == r) rs->value[block] = q[k->dx_min];
+        v = ambs__v_splat8(rs->value[block]);
+        for (o = k->dx_min; o < k->dx_max; o += AMBS__LANES) {
+            const ambs__v_V8 t = ambs__v_load(q + o);
+            hi = ambs__v_max_u8(hi, t);
+            lo = ambs__v_min_u8(lo, t);
+        }
+        if (!ambs__v_allzero(ambs__v_max_u8(ambs__v_subs_u8(hi, v), ambs__v_subs_u8(v, lo))))
+            rs->first[block] = r + 1; /* another depth: a new run after this row */
+    }
+    rs->last[block] = bottom;
+    return rs->first[block] <= top;
+}
+
 #define ambs__v_ambient_span_of AMBS__V(ambient_span_of)
 /* Pixels [x, x1) of the row starting at depth + row, in blocks of the
    target's lanes (the last block overlaps the one before, the same bytes
@@ -2727,42 +2760,23 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_span_of(const ambs__amb_k *k,
         ambs__v_V8 n = ambs__v_zero();
         if (il == 2) /* per-layer origins: the lanes whose layer flips a parity, by their own depths */
             ambs__v_ambient_flips(k, x, &alt, &other_row);
-        if (k->runs && block < AMBS__AMB_RUNS) { /* the run of rows whose reach holds one depth */
-            ambs__amb_runs *rs = k->runs;
-            const int top = rs->row + k->dy_min, bottom = rs->row + k->dy_max;
-            int r = rs->last[block] == bottom - 1 ? bottom : top; /* the new row, or all of them */
-            if (r == top) rs->first[block] = top;
-            for (; r <= bottom; ++r) {
-                const unsigned char *q = p + rs->win[r - top];
-                ambs__v_V8 hi = ambs__v_load(q + k->dx_max), lo = hi, v;
-                ptrdiff_t o;
-                if (rs->first[block] == r) rs->value[block] = q[k->dx_min];
-                v = ambs__v_splat8(rs->value[block]);
-                for (o = k->dx_min; o < k->dx_max; o += AMBS__LANES) {
-                    const ambs__v_V8 t = ambs__v_load(q + o);
-                    hi = ambs__v_max_u8(hi, t);
-                    lo = ambs__v_min_u8(lo, t);
-                }
-                if (!ambs__v_allzero(ambs__v_max_u8(ambs__v_subs_u8(hi, v), ambs__v_subs_u8(v, lo))))
-                    rs->first[block] = r + 1; /* another depth: a new run after this row */
-            }
-            rs->last[block] = bottom;
-            if (rs->first[block] <= top) {
-                ambs__v_store(dst + x, ambs__v_splat8(255));
-                flat = 1;
-                continue;
-            }
+        if (k->runs && block < AMBS__AMB_RUNS && k->runs->flat[block] && ambs__v_ambient_one_depth(k, p, block)) {
+            ambs__v_store(dst + x, ambs__v_splat8(255)); /* one depth over the taps' reach: nothing casts */
+            flat = 1;
+            continue;
         }
         if (flat || block % 8 == 0) { /* the block's nearest sample: within threshold? */
             ambs__v_V8 hi = b;
             for (i = 0; i < k->count; ++i)
                 hi = ambs__v_max_u8(hi, ambs__v_ambient_tap(k, p, alt, other_row, i, il));
             flat = ambs__v_allzero(ambs__v_subs_u8(ambs__v_subs_u8(hi, b), below));
+            if (k->runs && block < AMBS__AMB_RUNS) k->runs->flat[block] = (unsigned char)flat;
             if (flat) {
                 ambs__v_store(dst + x, ambs__v_splat8(255));
                 continue;
             }
         }
+        if (k->runs && block < AMBS__AMB_RUNS) k->runs->flat[block] = 0; /* shaded: no run kept */
         ambs__v_V16 s_lo = ambs__v_splat16(0), s_hi = ambs__v_splat16(0), nl;
         for (i = 0; i < k->count;) {
             ambs__v_V8 acc = ambs__v_zero();
@@ -3092,7 +3106,10 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
     if (plan->level_min >= 1 && reach[3] - reach[2] < AMBS__AMB_RUN_ROWS) { /* (the edges' copies go without) */
         k.runs = &runs;
         k.dx_min = reach[0], k.dx_max = reach[1], k.dy_min = reach[2], k.dy_max = reach[3];
-        for (i = 0; i < AMBS__AMB_RUNS; ++i) runs.last[i] = -2 - AMBSHADOW_MAX_DIMENSION; /* no run yet */
+        for (i = 0; i < AMBS__AMB_RUNS; ++i) { /* no run yet */
+            runs.last[i] = -2 - AMBSHADOW_MAX_DIMENSION;
+            runs.flat[i] = 0;
+        }
     }
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
