@@ -106,7 +106,22 @@ static unsigned compile_fs(const char *f)
 
 typedef enum { SEED, AMBIENT, BLUR, COMPOSITE, CHAIN } what;
 
-static unsigned seed_tex, seed_fbo; /* the seed's target: an R8 map of the frame's size, as its shader writes */
+static unsigned seed_fbo; /* the seed's target: an R8 map of the frame's size, as its shader writes */
+
+/* A framebuffer of a new W x H texture of that format. */
+static unsigned target_of(int internal, unsigned format)
+{
+    unsigned tex, fbo;
+    gl.GenTextures(1, &tex);
+    gl.BindTexture(GL_TEXTURE_2D, tex);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, internal, W, H, 0, format, GL_UNSIGNED_BYTE, NULL);
+    gl.GenFramebuffers(1, &fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    return fbo;
+}
 
 static void run_once(ambs_gl *ctx, what w, unsigned seed, unsigned vao, const ambs_gl_passes *p)
 {
@@ -194,26 +209,9 @@ int main(int argc, char **argv)
     gl.GenQueries(1, &query);
     memset(&passes, 0, sizeof passes);
     passes.ambient = &plan;
-    {   /* the composite's target: a surfaceless context has no window */
-        unsigned tex, fbo;
-        gl.GenTextures(1, &tex);
-        gl.BindTexture(GL_TEXTURE_2D, tex);
-        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, W, H, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
-        gl.GenFramebuffers(1, &fbo);
-        gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
-        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-        gl.BindTexture(GL_TEXTURE_2D, 0);
-        passes.target.framebuffer = fbo;
-        gl.GenTextures(1, &seed_tex);
-        gl.BindTexture(GL_TEXTURE_2D, seed_tex);
-        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, W, H, 0, GL_RED, GL_UNSIGNED_BYTE, NULL);
-        gl.GenFramebuffers(1, &seed_fbo);
-        gl.BindFramebuffer(GL_FRAMEBUFFER, seed_fbo);
-        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, seed_tex, 0);
-        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-        gl.BindTexture(GL_TEXTURE_2D, 0);
-    }
+    /* the composite's target (a surfaceless context has no window), and the seed's */
+    passes.target.framebuffer = target_of(GL_RGBA8, GL_RGBA);
+    seed_fbo = target_of(GL_R8, GL_RED);
     t_seed = best_ms(ctx, SEED, seed, vao, &passes, runs);
     t_amb = best_ms(ctx, AMBIENT, seed, vao, &passes, runs);
     t_blur = best_ms(ctx, BLUR, seed, vao, &passes, runs);
