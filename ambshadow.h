@@ -2537,9 +2537,10 @@ typedef struct ambs__amb_runs {
     ptrdiff_t win[AMBS__AMB_RUN_ROWS];   /* row + dy_min + i, clamped, from it */
     int first[AMBS__AMB_RUNS], last[AMBS__AMB_RUNS]; /* the run; its last row */
     unsigned char value[AMBS__AMB_RUNS]; /* the depth it holds                */
-    unsigned char flat[AMBS__AMB_RUNS];  /* it cast nothing the row before: a
-                                            run is kept only there, so shaded
-                                            regions (random depth) pay nothing */
+    unsigned char flat[AMBS__AMB_RUNS];  /* the row before found it flat (its
+                                            run or its taps): a run is kept
+                                            only there, so shaded regions
+                                            (random depth) pay nothing      */
 } ambs__amb_runs;
 
 static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
@@ -2702,6 +2703,22 @@ static AMBS__INLINE AMBS__ATTR void ambs__v_ambient_flips(const ambs__amb_k *k, 
     *other_row = f[1];
 }
 
+#define ambs__v_ambient_row_is AMBS__V(ambient_row_is)
+/* Whether the row at q holds depth d in every column of the block's taps'
+   reach, [dx_min, dx_max + LANES). */
+static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_row_is(const ambs__amb_k *k, const unsigned char *q, int d)
+{
+    const ambs__v_V8 v = ambs__v_splat8(d);
+    ambs__v_V8 hi = ambs__v_load(q + k->dx_max), lo = hi;
+    ptrdiff_t o;
+    for (o = k->dx_min; o < k->dx_max; o += AMBS__LANES) {
+        const ambs__v_V8 t = ambs__v_load(q + o);
+        hi = ambs__v_max_u8(hi, t);
+        lo = ambs__v_min_u8(lo, t);
+    }
+    return ambs__v_allzero(ambs__v_max_u8(ambs__v_subs_u8(hi, v), ambs__v_subs_u8(v, lo)));
+}
+
 #define ambs__v_ambient_one_depth AMBS__V(ambient_one_depth)
 /* A block (at p) that cast nothing the row before: its run of rows whose
    columns within the taps' reach hold one depth, carried on by the new
@@ -2712,21 +2729,15 @@ static AMBS__NOINLINE AMBS__ATTR int ambs__v_ambient_one_depth(const ambs__amb_k
 {
     ambs__amb_runs *rs = k->runs;
     const int top = rs->row + k->dy_min, bottom = rs->row + k->dy_max;
-    int r = rs->last[block] == bottom - 1 ? bottom : top; /* the new row, or all of them */
-    if (r == top) rs->first[block] = top;
-    for (; r <= bottom; ++r) {
-        const unsigned char *q = p + rs->win[r - top];
-        ambs__v_V8 hi = ambs__v_load(q + k->dx_max), lo = hi, v;
-        ptrdiff_t o;
-        if (rs->first[block] == r) rs->value[block] = q[k->dx_min];
-        v = ambs__v_splat8(rs->value[block]);
-        for (o = k->dx_min; o < k->dx_max; o += AMBS__LANES) {
-            const ambs__v_V8 t = ambs__v_load(q + o);
-            hi = ambs__v_max_u8(hi, t);
-            lo = ambs__v_min_u8(lo, t);
-        }
-        if (!ambs__v_allzero(ambs__v_max_u8(ambs__v_subs_u8(hi, v), ambs__v_subs_u8(v, lo))))
-            rs->first[block] = r + 1; /* another depth: a new run after this row */
+    int r;
+    if (rs->last[block] == bottom - 1) { /* the run goes on: the new row */
+        if (rs->first[block] == bottom) rs->value[block] = p[rs->win[bottom - top] + k->dx_min];
+        if (!ambs__v_ambient_row_is(k, p + rs->win[bottom - top], rs->value[block]))
+            rs->first[block] = bottom + 1; /* another depth: a new run after it */
+    } else { /* a new run: from the bottom row up, as far as its depth goes */
+        rs->value[block] = p[rs->win[bottom - top] + k->dx_min];
+        for (r = bottom; r >= top && ambs__v_ambient_row_is(k, p + rs->win[r - top], rs->value[block]); --r) {}
+        rs->first[block] = r + 1;
     }
     rs->last[block] = bottom;
     return rs->first[block] <= top;
@@ -2770,8 +2781,8 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_span_of(const ambs__amb_k *k,
             for (i = 0; i < k->count; ++i)
                 hi = ambs__v_max_u8(hi, ambs__v_ambient_tap(k, p, alt, other_row, i, il));
             flat = ambs__v_allzero(ambs__v_subs_u8(ambs__v_subs_u8(hi, b), below));
-            if (k->runs && block < AMBS__AMB_RUNS) k->runs->flat[block] = (unsigned char)flat;
             if (flat) {
+                if (k->runs && block < AMBS__AMB_RUNS) k->runs->flat[block] = 1;
                 ambs__v_store(dst + x, ambs__v_splat8(255));
                 continue;
             }
@@ -2930,18 +2941,20 @@ static void ambs__ambient_edge(const ambs__amb_k *k, const ambs__amb_k *ks, cons
     }
 }
 
-/* The edge columns through a ring of strips, where they fit: slot c % rows
-   holds image row c's columns clamped around the left segment [0, SEG)
-   and, after it, around the right one [width - SEG, width), with pad_l and
-   pad_r more on either side for the samples' dx. Each image row is then
+/* The edge columns through a ring of strips, where they fit: slot
+   ambs__ring_slot(c) holds image row c's columns clamped around the left
+   segment [0, SEG) and, after it, around the right one [width - SEG,
+   width), pad_l more on the left and the samples' dx_max more on the
+   right (strip_w in all). Each image row is then
    gathered once, not once for every sample of every row that reads it
    (at 1080p that was a third of the pass). */
 enum { AMBS__RING_BYTES = 16384, AMBS__RING_ROWS = 128 };
 typedef struct ambs__edge_ring {
     unsigned char strip[AMBS__RING_BYTES];
     int held[AMBS__RING_ROWS]; /* the image row in each slot, -1: none */
-    int rows, pad_l, strip_w;  /* slots (a power of two: row c's is c & (rows - 1),
-                                  where a % cost a division a tap); pad_l;
+    int rows, mask, pad_l, strip_w; /* slots: a power of two where it fits (row
+                                  c's is c & mask; a % is a division a tap),
+                                  else the window's rows (mask -1); pad_l;
                                   one strip's width                    */
     ambs__amb_k k;             /* offsets within the ring              */
     const unsigned char *depth; /* the call's map and its edge columns  */
@@ -2954,9 +2967,12 @@ static int ambs__edge_ring_init(ambs__edge_ring *e, const ambs__amb_k *k, const 
                                 int dy_min, int dy_max)
 {
     int i;
-    for (e->rows = 1; e->rows < dy_max - dy_min + 1; e->rows *= 2) {}
     e->pad_l = -dx_min;
     e->strip_w = AMBS__SEG + dx_max - dx_min;
+    for (e->rows = 1; e->rows < dy_max - dy_min + 1; e->rows *= 2) {}
+    e->mask = e->rows - 1;
+    if (e->rows > AMBS__RING_ROWS || 2 * e->rows * e->strip_w > AMBS__RING_BYTES)
+        e->rows = dy_max - dy_min + 1, e->mask = -1;
     if (x_first > AMBS__SEG || width - x_last > AMBS__SEG || width < AMBS__SEG || e->rows > AMBS__RING_ROWS ||
         2 * e->rows * e->strip_w > AMBS__RING_BYTES)
         return 0;
@@ -2975,23 +2991,24 @@ static int ambs__edge_ring_init(ambs__edge_ring *e, const ambs__amb_k *k, const 
 
 /* Row y of the edges: sy[s][i] and dx[s][i] are sample i's clamped row
    and column offset in k's even (s = 0) and odd (s = 1) columns' subset. */
+static int ambs__ring_slot(const ambs__edge_ring *e, int c) { return e->mask >= 0 ? c & e->mask : c % e->rows; }
+
 static void ambs__edge_ring_row(ambs__edge_ring *e, const ambs__amb_k *k, int y, int sy[2][AMBS_MAX_SAMPLES],
                                 const int *const dx[2], unsigned char *dst)
 {
     unsigned char res[AMBS__SEG];
-    const int slot = e->rows - 1;
-    ptrdiff_t pair = 2 * e->strip_w, own = (ptrdiff_t)(y & slot) * pair;
+    ptrdiff_t pair = 2 * e->strip_w, own = (ptrdiff_t)ambs__ring_slot(e, y) * pair;
     int c, i, j, side, w = e->width;
     for (c = ambs__clamp(y + e->dy_min, 0, e->height - 1); c <= ambs__clamp(y + e->dy_max, 0, e->height - 1); ++c)
-        if (e->held[c & slot] != c) {
-            unsigned char *s = e->strip + (ptrdiff_t)(c & slot) * pair;
-            e->held[c & slot] = c;
+        if (e->held[ambs__ring_slot(e, c)] != c) {
+            unsigned char *s = e->strip + (ptrdiff_t)ambs__ring_slot(e, c) * pair;
+            e->held[ambs__ring_slot(e, c)] = c;
             ambs__gather_clamped(s, e->depth + (size_t)c * e->ds, w, -e->pad_l, e->strip_w);
             ambs__gather_clamped(s + e->strip_w, e->depth + (size_t)c * e->ds, w, w - AMBS__SEG - e->pad_l, e->strip_w);
         }
     for (i = 0; i < k->count; ++i) { /* the same samples, within the ring */
-        e->k.off[i] = (ptrdiff_t)(sy[0][i] & slot) * pair - own + dx[0][i];
-        e->k.off2[i] = (ptrdiff_t)(sy[1][i] & slot) * pair - own + dx[1][i];
+        e->k.off[i] = (ptrdiff_t)ambs__ring_slot(e, sy[0][i]) * pair - own + dx[0][i];
+        e->k.off2[i] = (ptrdiff_t)ambs__ring_slot(e, sy[1][i]) * pair - own + dx[1][i];
     }
     for (side = 0; side < 2; ++side) { /* the left segment, then the right */
         int x0 = side ? w - AMBS__SEG : 0;
@@ -3103,10 +3120,17 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
     if (x_last < x_first) x_last = x_first = width; /* no interior column */
     use_ring = ambs__edge_ring_init(&ring, &k, depth, ds, width, height, x_first, x_last, reach[0], reach[1],
                                     reach[2], reach[3]);
-    if (plan->level_min >= 1 && reach[3] - reach[2] < AMBS__AMB_RUN_ROWS) { /* (the edges' copies go without) */
+    /* The runs: set after ks and the ring took their copies of k, which
+       keep none (their columns are not the interior's). One depth over
+       the reach casts nothing because level_min >= 1: a tap of the pixel's
+       own depth never casts (section 8; a plan that says otherwise is
+       refused by ambs__check_plan). */
+    AMBSHADOW_ASSERT(plan->level_min >= 1);
+    if (reach[3] - reach[2] < AMBS__AMB_RUN_ROWS) {
+        const int blocks = width / 16 + 2 < AMBS__AMB_RUNS ? width / 16 + 2 : AMBS__AMB_RUNS; /* the narrowest lanes' */
         k.runs = &runs;
         k.dx_min = reach[0], k.dx_max = reach[1], k.dy_min = reach[2], k.dy_max = reach[3];
-        for (i = 0; i < AMBS__AMB_RUNS; ++i) { /* no run yet */
+        for (i = 0; i < blocks; ++i) { /* no run yet */
             runs.last[i] = -2 - AMBSHADOW_MAX_DIMENSION;
             runs.flat[i] = 0;
         }
@@ -3118,9 +3142,11 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
         int sy[2][AMBS_MAX_SAMPLES];
         const int *const dx[2] = {plan->dx + even, plan->dx + odd};
         ambs__row_samples(plan, y, height, (ptrdiff_t)ds, even, odd, sy, k.off, k.off2);
-        runs.row = y;
-        for (i = reach[2]; k.runs && i <= reach[3]; ++i)
-            runs.win[i - reach[2]] = (ptrdiff_t)(ambs__clamp(y + i, 0, height - 1) - y) * (ptrdiff_t)ds;
+        if (k.runs) {
+            runs.row = y;
+            for (i = reach[2]; i <= reach[3]; ++i)
+                runs.win[i - reach[2]] = (ptrdiff_t)(ambs__clamp(y + i, 0, height - 1) - y) * (ptrdiff_t)ds;
+        }
         if (use_ring) {
             ambs__edge_ring_row(&ring, &k, y, sy, dx, dst);
         } else { /* a reach too wide for the ring: each row gathers its own */
