@@ -348,7 +348,7 @@ static void test_fast_matches_reference_uniform(void)
                 x0 = 64 * (int)(q % 3) + ((q >> 2) % 2 ? 63 + dx_max - dx_min : 0) + (int)((q >> 3) % 3) - 1;
             }
             for (y = y0; y < y0 + rh && y < h; ++y)
-                for (x = x0; x < x0 + rw && x < w; ++x) d[y * w + x] = (unsigned char)v;
+                for (x = x0 < 0 ? 0 : x0; x < x0 + rw && x < w; ++x) d[y * w + x] = (unsigned char)v;
         }
         memset(fast, 1, sizeof fast);
         memset(ref, 1, sizeof ref);
