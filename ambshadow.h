@@ -1996,6 +1996,7 @@ typedef struct ambs__kernels {
                      const unsigned char *dfirst);
     int (*composite_span)(const struct ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb, int x,
                           int x1, unsigned char *out);
+    int (*unshaded)(const unsigned char *p, int n); /* n >= 64 */
     const struct ambs__kernels *below;
 } ambs__kernels;
 
@@ -2537,6 +2538,8 @@ typedef struct ambs__amb_runs {
     ptrdiff_t win[AMBS__AMB_RUN_ROWS];   /* row + dy_min + i, clamped, from it */
     int first[AMBS__AMB_RUNS], last[AMBS__AMB_RUNS]; /* the run; its last row */
     unsigned char value[AMBS__AMB_RUNS]; /* the depth it holds                */
+    int blocks, covered;                 /* the row's blocks; all covered (the
+                                            row cast nothing but at its edges) */
     unsigned char flat[AMBS__AMB_RUNS];  /* the row before found it flat (its
                                             run or its taps): a run is kept
                                             only there, so shaded regions
@@ -2758,7 +2761,7 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_span_of(const ambs__amb_k *k,
     const ambs__v_V8 below = ambs__v_splat8(k->level_min - 1);
     unsigned short sums[AMBS__LANES];
     unsigned char counts[AMBS__LANES];
-    int i, j, flat = 1, block = 0;
+    int i, j, flat = 1, block = 0, uncovered = 0;
     const int start = x;
     for (; x < x1; x += AMBS__LANES, ++block) {
         if (x + AMBS__LANES > x1) { /* the last block */
@@ -2776,6 +2779,7 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_span_of(const ambs__amb_k *k,
             flat = 1;
             continue;
         }
+        ++uncovered;
         if (flat || block % 8 == 0) { /* the block's nearest sample: within threshold? */
             ambs__v_V8 hi = b;
             for (i = 0; i < k->count; ++i)
@@ -2821,6 +2825,10 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_ambient_span_of(const ambs__amb_k *k,
         ambs__v_store16(sums + AMBS__LANES / 2, s_hi);
         for (j = 0; j < AMBS__LANES; ++j)
             dst[x + j] = (unsigned char)ambs__ambient_finish(k, counts[j], sums[AMBS__SUMIX(j)]);
+    }
+    if (k->runs) {
+        k->runs->blocks = block;
+        k->runs->covered = !uncovered && x >= x1;
     }
     return x;
 }
@@ -3134,6 +3142,7 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
             runs.last[i] = -2 - AMBSHADOW_MAX_DIMENSION;
             runs.flat[i] = 0;
         }
+        runs.covered = 0;
     }
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
@@ -3152,6 +3161,15 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
         } else { /* a reach too wide for the ring: each row gathers its own */
             ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst, even, odd);
             ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst, even, odd);
+        }
+        if (k.runs && runs.covered && y > y0 &&
+            !memcmp(depth + (size_t)ambs__clamp(y + reach[3], 0, height - 1) * ds,
+                    depth + (size_t)ambs__clamp(y - 1 + reach[3], 0, height - 1) * ds, (size_t)width)) {
+            /* every block's run covered the row before and the new row
+               repeats the last: they all go on, the interior casts nothing */
+            for (i = 0; i < runs.blocks; ++i) runs.last[i] = y + reach[3];
+            memset(dst + x_first, 255, (size_t)(x_last - x_first));
+            continue;
         }
         x = ambs__ambient_span(&k, depth, row, x_first, x_last, dst);
         for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x, x);
@@ -3825,6 +3843,27 @@ static AMBS__ATTR ambs__v_V8 ambs__v_blur_along(const ambs__blur_k *k, const uns
     return ambs__v_pack16(ambs__v_merge_hi16(even_lo, odd_lo), ambs__v_merge_hi16(even_hi, odd_hi));
 }
 
+#define ambs__v_unshaded AMBS__V(unshaded)
+/* Whether the n >= LANES bytes at p are all 255 (nothing shaded there):
+   four blocks a test, so that a row of them costs little more than its
+   loads, and a shaded one stops at its first shaded blocks */
+static AMBS__ATTR int ambs__v_unshaded(const unsigned char *p, int n)
+{
+    const ambs__v_V8 full = ambs__v_splat8(255);
+    int x;
+    for (x = 0; x + 4 * AMBS__LANES <= n; x += 4 * AMBS__LANES) {
+        const ambs__v_V8 m = ambs__v_min_u8(ambs__v_min_u8(ambs__v_load(p + x), ambs__v_load(p + x + AMBS__LANES)),
+                                            ambs__v_min_u8(ambs__v_load(p + x + 2 * AMBS__LANES),
+                                                           ambs__v_load(p + x + 3 * AMBS__LANES)));
+        if (!ambs__v_allzero(ambs__v_subs_u8(full, m))) return 0;
+    }
+    for (; x < n; x += AMBS__LANES) {
+        if (x + AMBS__LANES > n) x = n - AMBS__LANES; /* the last block overlaps the one before */
+        if (!ambs__v_allzero(ambs__v_subs_u8(full, ambs__v_load(p + x)))) return 0;
+    }
+    return 1;
+}
+
 #define ambs__v_blur_span AMBS__V(blur_span)
 static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
                                         unsigned char *out, const unsigned char *dfirst)
@@ -3901,6 +3940,18 @@ static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, in
 {
     const ambs__kernels *v = ambs__best_kernels();
     return v ? v->blur_span(k, first, x, x1, out, dfirst) : x;
+}
+
+/* Whether a row's n bytes are all 255: the kernel's test (every target's
+   block is at most 64 bytes), else byte by byte. */
+static int ambs__unshaded(const unsigned char *p, int n)
+{
+    const ambs__kernels *v = ambs__best_kernels();
+    int x;
+    if (v && n >= 64) return v->unshaded(p, n);
+    for (x = 0; x < n; ++x)
+        if (p[x] != 255) return 0;
+    return 1;
 }
 
 /* n values of a row from position from on, the row's first and last
@@ -4025,7 +4076,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     size_t ss, ds = 0, os;
     ambs__blur_k bk;
     ambs__blur_runs runs;
-    int x, y, r, simd, symmetric = 1;
+    int x, y, r, simd, symmetric = 1, checked, shaded;
     ambs_result res;
     if (!plan) return AMBS_ERR_NULL_POINTER;
     own = *plan; /* the call's own copy: an output may hold the caller's struct */
@@ -4053,11 +4104,27 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         for (x = 0; x < AMBS__RUNS; ++x) runs.last[x] = runs.flat_last[x] = -2; /* nothing read yet (rows are >= 0) */
         bk.runs = &runs;
     }
+    /* Rows whose taps are all 255 (45 % of the scene's) are set whole: the
+       source rows up to checked are tested, shaded the last of them that
+       is not all 255; a row skipped leaves the runs to start again after
+       it (the kernel's runs see their row missing). */
+    checked = (vertical ? ambs__clamp(y0 - r, 0, height - 1) : y0) - 1;
+    shaded = -1;
     for (y = y0; y < y1; ++y) {
         runs.row = y;
         const unsigned char *row = src + (size_t)y * ss;
         const unsigned char *drow = plan->depth_aware ? depth + (size_t)y * ds : NULL;
         unsigned char *out = dst + (size_t)y * os;
+        if (!reference) { /* every tap of the row 255: every result 255, plain or depth-aware */
+            const int top = vertical ? ambs__clamp(y - r, 0, height - 1) : y;
+            const int bottom = vertical ? ambs__clamp(y + r, 0, height - 1) : y;
+            for (; checked < bottom; ++checked) /* each source row tested once */
+                if (!ambs__unshaded(src + (size_t)(checked + 1) * ss, width)) shaded = checked + 1;
+            if (shaded < top) {
+                memset(out, 255, (size_t)width);
+                continue;
+            }
+        }
         /* [lo, hi): the pixels of this row whose taps need no clamping */
         int lo = vertical ? (y >= r && y < height - r ? 0 : width) : (r < width ? r : width);
         int hi = vertical ? width : (width - r > lo ? width - r : lo);
@@ -4363,6 +4430,10 @@ static ambs_result ambs__composite_rows(const ambs_composite_params *params,
         const unsigned char *src = rgba + (size_t)y * cs;
         const unsigned char *amb = ambient + (size_t)y * as;
         unsigned char *dst = out + (size_t)y * os;
+        if (!reference && !ck.over && ambs__unshaded(amb, width)) { /* f = 255 everywhere: out = colour */
+            if (dst != src) memcpy(dst, src, 4 * (size_t)width);
+            continue;
+        }
         const int x0 = reference ? 0 : ambs__composite_span(&ck, src, amb, 0, width, dst);
         if (ck.over)
             for (x = x0; x < width; ++x) {
@@ -6777,7 +6848,7 @@ static const ambs__kernels AMBS__V(kernels) = {
 #else
     NULL,
 #endif
-    ambs__v_blur_span, ambs__v_composite_span, AMBS__BEST_SO_FAR};
+    ambs__v_blur_span, ambs__v_composite_span, ambs__v_unshaded, AMBS__BEST_SO_FAR};
 #endif /* AMBS__T */
 #ifndef AMBS__T
 
