@@ -2541,9 +2541,10 @@ typedef struct ambs__amb_runs {
     int blocks, covered;                 /* the row's blocks; all covered (the
                                             row cast nothing but at its edges) */
     unsigned char flat[AMBS__AMB_RUNS];  /* the row before found it flat (its
-                                            run or its taps): a run is kept
-                                            only there, so shaded regions
-                                            (random depth) pay nothing      */
+                                            run or its taps), or the first
+                                            row: a run is kept only there, so
+                                            shaded regions (random depth) pay
+                                            nothing                         */
 } ambs__amb_runs;
 
 static void ambs__amb_k_init(ambs__amb_k *k, const ambs_ambient_plan *plan)
@@ -3106,28 +3107,42 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
 
 /* Rows y0..y1-1 of a checked call; row y goes to first_out + (y - y0) os
    (the fused call writes into a band). */
-static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
-                               int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
-{
-    ambs__amb_k k, ks;
+/* The driver's state over a map's rows, kept between calls on the same
+   map (the fused call's bands): the kernel's offsets, the edge ring's rows
+   and the runs go on from the last row done instead of starting again. */
+typedef struct ambs__amb_sweep {
+    const ambs_ambient_plan *plan;
+    const unsigned char *depth;
+    int width, height, x_first, x_last, reach[4], use_ring;
+    int done; /* the last row shaded (the runs' row), else -2 */
+    size_t ds;
+    ambs__amb_k k, ks; /* the interior's (with the runs), the edges' without the ring */
     ambs__edge_ring ring;
     ambs__amb_runs runs;
-    int x, y, i, x_first, x_last, reach[4], use_ring;
-    if (plan->layer_count) {
-        ambs__ambient_rows_layered(plan, depth, width, height, ds, y0, y1, first_out, os);
-        return;
-    }
-    ambs__amb_k_init(&k, plan);
-    ks = k;
+} ambs__amb_sweep;
+
+static void ambs__amb_sweep_init(ambs__amb_sweep *sw, const ambs_ambient_plan *plan, const unsigned char *depth,
+                                 int width, int height, size_t ds)
+{
+    int i, *reach = sw->reach;
+    sw->plan = plan;
+    sw->depth = depth;
+    sw->width = width;
+    sw->height = height;
+    sw->ds = ds;
+    sw->done = -2;
+    if (plan->layer_count) return; /* its tiles keep nothing */
+    ambs__amb_k_init(&sw->k, plan);
+    sw->ks = sw->k;
     for (i = 0; i < plan->count; ++i) {
-        ks.off[i] = 2 * AMBS__SEG * (i + 1);
-        ks.off2[i] = plan->interleave ? 2 * AMBS__SEG * (plan->count + i + 1) : ks.off[i];
+        sw->ks.off[i] = 2 * AMBS__SEG * (i + 1);
+        sw->ks.off2[i] = plan->interleave ? 2 * AMBS__SEG * (plan->count + i + 1) : sw->ks.off[i];
     }
     ambs__plan_reach(plan, reach);
-    ambs__interior(width, reach[0], reach[1], &x_first, &x_last);
-    if (x_last < x_first) x_last = x_first = width; /* no interior column */
-    use_ring = ambs__edge_ring_init(&ring, &k, depth, ds, width, height, x_first, x_last, reach[0], reach[1],
-                                    reach[2], reach[3]);
+    ambs__interior(width, reach[0], reach[1], &sw->x_first, &sw->x_last);
+    if (sw->x_last < sw->x_first) sw->x_last = sw->x_first = width; /* no interior column */
+    sw->use_ring = ambs__edge_ring_init(&sw->ring, &sw->k, depth, ds, width, height, sw->x_first, sw->x_last,
+                                        reach[0], reach[1], reach[2], reach[3]);
     /* The runs: set after ks and the ring took their copies of k, which
        keep none (their columns are not the interior's). One depth over
        the reach casts nothing because level_min >= 1: a tap of the pixel's
@@ -3136,44 +3151,71 @@ static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned cha
     AMBSHADOW_ASSERT(plan->level_min >= 1);
     if (reach[3] - reach[2] < AMBS__AMB_RUN_ROWS) {
         const int blocks = width / 16 + 2 < AMBS__AMB_RUNS ? width / 16 + 2 : AMBS__AMB_RUNS; /* the narrowest lanes' */
-        k.runs = &runs;
-        k.dx_min = reach[0], k.dx_max = reach[1], k.dy_min = reach[2], k.dy_max = reach[3];
+        sw->k.runs = &sw->runs;
+        sw->k.dx_min = reach[0], sw->k.dx_max = reach[1], sw->k.dy_min = reach[2], sw->k.dy_max = reach[3];
         for (i = 0; i < blocks; ++i) { /* no run yet */
-            runs.last[i] = -2 - AMBSHADOW_MAX_DIMENSION;
-            runs.flat[i] = 0;
+            sw->runs.last[i] = -2 - AMBSHADOW_MAX_DIMENSION;
+            sw->runs.flat[i] = 1; /* a run tried at once: where it fails, one row read */
         }
-        runs.covered = 0;
+        sw->runs.covered = 0;
+    }
+}
+
+/* Rows y0..y1-1 of the sweep's map into first_out (row y0), rows os apart. */
+static void ambs__amb_sweep_rows(ambs__amb_sweep *sw, int y0, int y1, unsigned char *first_out, size_t os)
+{
+    const ambs_ambient_plan *plan = sw->plan;
+    const unsigned char *depth = sw->depth;
+    const int width = sw->width, height = sw->height, x_first = sw->x_first, x_last = sw->x_last;
+    const int *reach = sw->reach;
+    const size_t ds = sw->ds;
+    ambs__amb_k *k = &sw->k;
+    ambs__amb_runs *runs = &sw->runs;
+    int x, y, i;
+    if (plan->layer_count) {
+        ambs__ambient_rows_layered(plan, depth, width, height, ds, y0, y1, first_out, os);
+        return;
     }
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
         unsigned char *dst = first_out + (size_t)(y - y0) * os;
-        int even = ambs__subset(plan, -k.odd, y, 0), odd = ambs__subset(plan, 1 - k.odd, y, 0);
+        int even = ambs__subset(plan, -k->odd, y, 0), odd = ambs__subset(plan, 1 - k->odd, y, 0);
         int sy[2][AMBS_MAX_SAMPLES];
         const int *const dx[2] = {plan->dx + even, plan->dx + odd};
-        ambs__row_samples(plan, y, height, (ptrdiff_t)ds, even, odd, sy, k.off, k.off2);
-        if (k.runs) {
-            runs.row = y;
+        const int after = sw->done == y - 1; /* the runs saw the row before */
+        ambs__row_samples(plan, y, height, (ptrdiff_t)ds, even, odd, sy, k->off, k->off2);
+        sw->done = y;
+        if (k->runs) {
+            runs->row = y;
             for (i = reach[2]; i <= reach[3]; ++i)
-                runs.win[i - reach[2]] = (ptrdiff_t)(ambs__clamp(y + i, 0, height - 1) - y) * (ptrdiff_t)ds;
+                runs->win[i - reach[2]] = (ptrdiff_t)(ambs__clamp(y + i, 0, height - 1) - y) * (ptrdiff_t)ds;
         }
-        if (use_ring) {
-            ambs__edge_ring_row(&ring, &k, y, sy, dx, dst);
+        if (sw->use_ring) {
+            ambs__edge_ring_row(&sw->ring, k, y, sy, dx, dst);
         } else { /* a reach too wide for the ring: each row gathers its own */
-            ambs__ambient_edge(&k, &ks, depth, row, width, 0, x_first, dst, even, odd);
-            ambs__ambient_edge(&k, &ks, depth, row, width, x_last, width, dst, even, odd);
+            ambs__ambient_edge(k, &sw->ks, depth, row, width, 0, x_first, dst, even, odd);
+            ambs__ambient_edge(k, &sw->ks, depth, row, width, x_last, width, dst, even, odd);
         }
-        if (k.runs && runs.covered && y > y0 &&
+        if (k->runs && runs->covered && after &&
             !memcmp(depth + (size_t)ambs__clamp(y + reach[3], 0, height - 1) * ds,
                     depth + (size_t)ambs__clamp(y - 1 + reach[3], 0, height - 1) * ds, (size_t)width)) {
             /* every block's run covered the row before and the new row
                repeats the last: they all go on, the interior casts nothing */
-            for (i = 0; i < runs.blocks; ++i) runs.last[i] = y + reach[3];
+            for (i = 0; i < runs->blocks; ++i) runs->last[i] = y + reach[3];
             memset(dst + x_first, 255, (size_t)(x_last - x_first));
             continue;
         }
-        x = ambs__ambient_span(&k, depth, row, x_first, x_last, dst);
-        for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(&k, depth, row + x, x);
+        x = ambs__ambient_span(k, depth, row, x_first, x_last, dst);
+        for (; x < x_last; ++x) dst[x] = (unsigned char)ambs__ambient_interior_pixel(k, depth, row + x, x);
     }
+}
+
+static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
+                               int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
+{
+    ambs__amb_sweep sw;
+    ambs__amb_sweep_init(&sw, plan, depth, width, height, ds);
+    ambs__amb_sweep_rows(&sw, y0, y1, first_out, os);
 }
 
 static ambs_result ambs__ambient_u8_rows(const ambs_ambient_plan *plan,
@@ -3868,7 +3910,11 @@ static AMBS__ATTR int ambs__v_unshaded(const unsigned char *p, int n)
 static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
                                         unsigned char *out, const unsigned char *dfirst)
 {
-    const ptrdiff_t span = 2 * (ptrdiff_t)k->radius; /* along a row: a block's taps, [p, p + span + LANES) */
+    /* k's fields the flat tests read, held here: out's byte stores may
+       alias anything, so read through k they would be read again a block */
+    ambs__blur_runs *const rs = k->runs;
+    const int r = k->radius, y = rs ? rs->row : 0, along = k->step == 1;
+    const ptrdiff_t step = k->step, span = 2 * (ptrdiff_t)r; /* along a row: a block's taps, [p, p + span + LANES) */
     int block = 0, t;
     const int start = x;
     for (; x < x1; x += AMBS__LANES, ++block) {
@@ -3879,34 +3925,33 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
         const unsigned char *p = first + x;
         ambs__v_V32 a[4];
         ambs__v_V16 lo, hi, lo2, hi2;
-        if (k->runs && block < AMBS__RUNS) { /* row after row: the run of rows all 255 */
-            ambs__blur_runs *rs = k->runs;
-            int y = rs->row, rr = rs->flat_last[block] == y + k->radius - 1 ? y + k->radius : y - k->radius;
-            if (rr == y - k->radius) rs->flat_first[block] = rr;
-            for (; rr <= y + k->radius; ++rr)
-                if (!ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255),
-                                                     ambs__v_load(p + (ptrdiff_t)(rr - y + k->radius) * k->step))))
-                    rs->flat_first[block] = rr + 1;
-            rs->flat_last[block] = y + k->radius;
-            if (rs->flat_first[block] <= y - k->radius) {
+        if (rs && block < AMBS__RUNS) { /* row after row: the run of rows all 255 */
+            int rr = rs->flat_last[block] == y + r - 1 ? y + r : y - r, flat_first = rs->flat_first[block];
+            if (rr == y - r) flat_first = rr;
+            for (; rr <= y + r; ++rr)
+                if (!ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), ambs__v_load(p + (ptrdiff_t)(rr - y + r) * step))))
+                    flat_first = rr + 1;
+            rs->flat_first[block] = flat_first;
+            rs->flat_last[block] = y + r;
+            if (flat_first <= y - r) {
                 ambs__v_store(out + x, ambs__v_splat8(255));
                 continue;
             }
         } else { /* every tap 255 (unshaded): the result is 255 */
             ambs__v_V8 m = ambs__v_load(p);
             ptrdiff_t o;
-            if (k->step == 1) { /* taps side by side: a few loads hold them all */
+            if (along) { /* taps side by side: a few loads hold them all */
                 for (o = AMBS__LANES; o < span; o += AMBS__LANES) m = ambs__v_min_u8(m, ambs__v_load(p + o));
                 m = ambs__v_min_u8(m, ambs__v_load(p + span));
             } else
-                for (t = 1; t <= 2 * k->radius; ++t) m = ambs__v_min_u8(m, ambs__v_load(p + k->at[t]));
+                for (t = 1; t <= 2 * r; ++t) m = ambs__v_min_u8(m, ambs__v_load(p + k->at[t]));
             if (ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), m))) {
                 ambs__v_store(out + x, m);
                 continue;
             }
         }
         if (dfirst && ambs__v_blur_aware_block(k, p, dfirst, x, block, out + x)) continue;
-        if (k->step == 1 && k->madd) {
+        if (along && k->madd) {
             ambs__v_store(out + x, ambs__v_blur_along(k, p));
             continue;
         }
@@ -4398,7 +4443,7 @@ static ambs_result ambs__composite_rows(const ambs_composite_params *params,
     ambs_composite_params own;
     size_t cs, as, os;
     ambs_result r;
-    int x, y, c, strength_q, factor[3][256];
+    int x, y, c, strength_q, factor[3][256], factors = 0;
     ambs__comp_k ck;
     if (!params) return AMBS_ERR_NULL_POINTER;
     own = *params; /* the call's own copy: an output may hold the caller's struct */
@@ -4421,11 +4466,6 @@ static ambs_result ambs__composite_rows(const ambs_composite_params *params,
         ck.tint[x] = x % 4 == 3 ? 0 : params->tint[x % 4];
         ck.alpha[x] = x % 4 == 3 ? 255 : 0;
     }
-    /* f depends on the ambient byte and the channel only: 3 x 256 values */
-    for (x = 0; x < 256; ++x) {
-        int ae = 255 - ambs__div255((255 - x) * strength_q);
-        for (c = 0; c < 3; ++c) factor[c][x] = ae + ambs__div255((255 - ae) * params->tint[c]);
-    }
     for (y = y0; y < y1; ++y) {
         const unsigned char *src = rgba + (size_t)y * cs;
         const unsigned char *amb = ambient + (size_t)y * as;
@@ -4435,6 +4475,15 @@ static ambs_result ambs__composite_rows(const ambs_composite_params *params,
             continue;
         }
         const int x0 = reference ? 0 : ambs__composite_span(&ck, src, amb, 0, width, dst);
+        if (x0 < width && !factors) { /* the scalar pixels' f: it depends on the ambient byte and the
+                                         channel only, 3 x 256 values (made once a call, and only
+                                         where the kernel leaves pixels: the fused call's bands) */
+            for (x = 0; x < 256; ++x) {
+                int ae = 255 - ambs__div255((255 - x) * strength_q);
+                for (c = 0; c < 3; ++c) factor[c][x] = ae + ambs__div255((255 - ae) * params->tint[c]);
+            }
+            factors = 1;
+        }
         if (ck.over)
             for (x = x0; x < width; ++x) {
                 int a = src[4 * x + 3];
@@ -4544,6 +4593,7 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, i
     const ambs_shade_desc *d;
     const ambs_ambient_plan *plan;
     const ambs_blur_plan *blur;
+    ambs__amb_sweep sweep;
     size_t ds, cs, os, need, rows;
     unsigned char *raw, *tmp, *blurred, *shaded;
     ambs_result r;
@@ -4579,6 +4629,7 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, i
         return AMBS_ERR_OVERLAP;
     band = ambs__band_rows(d->band_rows);
     rows = (size_t)band + 2 * (size_t)radius;
+    ambs__amb_sweep_init(&sweep, plan, d->depth, w, h, ds); /* one sweep down the bands: each row's runs go on */
     raw = (unsigned char *)d->scratch;
     tmp = raw + rows * (size_t)w;
     blurred = tmp + rows * (size_t)w;
@@ -4594,7 +4645,7 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, i
             k = done - s0;
             memmove(tmp, tmp + (size_t)(s0 - prev_s0) * (size_t)w, (size_t)k * (size_t)w);
         }
-        ambs__ambient_rows(plan, d->depth, w, h, ds, s0 + k, s1, raw + (size_t)k * (size_t)w, (size_t)w);
+        ambs__amb_sweep_rows(&sweep, s0 + k, s1, raw + (size_t)k * (size_t)w, (size_t)w);
         if (radius == 0) { /* the blur is a copy: composite the raw rows */
             r = AMBS_OK;
             shaded = raw;

@@ -1,9 +1,9 @@
 /* bench_cpu.c - the CPU path against the naive per-pixel transliteration
    of the seed's shader, built with the same flags and timed in the same
    run: the example scene, seed geometry, medians of repeated runs, one
-   thread and two (the bench's own threads over the _rows calls, stripes
-   of 32 rows dealt out in turn; the fused call's rows in one piece a
-   thread), the bytes each fast path differs from its reference (must be
+   thread (one call over the frame) and two (the bench's own threads over
+   the _rows calls, stripes of 32 rows dealt out in turn; the fused call's
+   rows in one piece a thread), the bytes each fast path differs from its reference (must be
    0), and instructions a pixel where the CPU's counter can be read.
 
    usage: bench_cpu [--header] [runs]
@@ -42,8 +42,8 @@ typedef struct frame {
     int split; /* two threads of the fused call: the first takes rows [0, split), 0 = half the frame */
 } frame;
 
-/* One thread's share of a pass: stripes of STRIPE rows, every `every`-th
-   one from `first` (so that flat and busy parts of a frame spread over both
+/* One thread's share of a pass: with one thread the frame in one call,
+   else stripes of STRIPE rows, every `every`-th one from `first` (so that flat and busy parts of a frame spread over both
    threads, as a job system's work queue would); passes are separated by
    joins. */
 enum { STRIPE = 32 };
@@ -55,6 +55,12 @@ static void run_rows(const job *j)
 {
     job s = *j;
     int k;
+    if (j->every == 1) { /* one thread: one call over the frame, as a game without threads makes it */
+        s.y0 = 0;
+        s.y1 = j->f->h;
+        run_stripe(&s);
+        return;
+    }
     if (j->pass >= 4) { /* the fused call: a thread's rows in one piece, or every band would shade its halo again */
         const int split = j->f->split > 0 ? j->f->split : j->f->h / 2;
         s.y0 = j->every == 1 || j->first == 0 ? 0 : split;
