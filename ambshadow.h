@@ -3736,21 +3736,21 @@ static AMBS__ATTR void ambs__v_blur_term(const ambs__blur_k *k, const unsigned c
 
 #define ambs__v_blur_term_kept AMBS__V(blur_term_kept)
 /* the same over the taps within the tolerance of the centre depth c
-   (depths at dp), and in *mlo, *mhi how many of its taps (0..2) those are */
+   (depths at dp; kept: c - tol <= d <= c + tol, clamped to 0..255, that
+   is (d - lo) mod 256 <= range with lo and lo + range those bounds), and
+   in *mlo, *mhi how many of its taps (0..2) those are */
 static AMBS__ATTR void ambs__v_blur_term_kept(const ambs__blur_k *k, const unsigned char *p, int t,
-                                              const unsigned char *dp, ambs__v_V8 c, ambs__v_V16 *lo,
-                                              ambs__v_V16 *hi, ambs__v_V16 *mlo, ambs__v_V16 *mhi)
+                                              const unsigned char *dp, ambs__v_V8 lo_d, ambs__v_V8 range,
+                                              ambs__v_V16 *lo, ambs__v_V16 *hi, ambs__v_V16 *mlo, ambs__v_V16 *mhi)
 {
-    const ambs__v_V8 tol = ambs__v_splat8(k->tolerance), one = ambs__v_splat8(1);
-    ambs__v_V8 d = ambs__v_load(dp + k->dtap[t]);
-    ambs__v_M keep = ambs__v_le8(ambs__v_absdiff(d, c), tol);
+    const ambs__v_V8 one = ambs__v_splat8(1);
+    ambs__v_M keep = ambs__v_le8(ambs__v_sub8(ambs__v_load(dp + k->dtap[t]), lo_d), range);
     ambs__v_V8 v = ambs__v_add_where(ambs__v_zero(), keep, ambs__v_load(p + k->tap[t]));
     ambs__v_V8 m = ambs__v_add_where(ambs__v_zero(), keep, one);
     *lo = ambs__v_lo16(v);
     *hi = ambs__v_hi16(v);
     if (k->twin[t] >= 0) {
-        d = ambs__v_load(dp + k->dtwin[t]);
-        keep = ambs__v_le8(ambs__v_absdiff(d, c), tol);
+        keep = ambs__v_le8(ambs__v_sub8(ambs__v_load(dp + k->dtwin[t]), lo_d), range);
         v = ambs__v_add_where(ambs__v_zero(), keep, ambs__v_load(p + k->twin[t]));
         m = ambs__v_add_where(m, keep, one);
         *lo = ambs__v_add16(*lo, ambs__v_lo16(v));
@@ -3787,7 +3787,9 @@ static AMBS__ATTR ambs__v_V32 ambs__v_blur_divide(ambs__v_V32 s, ambs__v_V32 q)
 static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__blur_k *k, const unsigned char *p,
                                                                     const unsigned char *dp)
 {
-    const ambs__v_V8 c = ambs__v_load(dp + k->dtap[k->radius]);
+    const ambs__v_V8 c = ambs__v_load(dp + k->dtap[k->radius]), tol = ambs__v_splat8(k->tolerance);
+    const ambs__v_V8 full = ambs__v_splat8(255), lo_d = ambs__v_subs_u8(c, tol);
+    const ambs__v_V8 range = ambs__v_sub8(ambs__v_sub8(full, ambs__v_subs_u8(ambs__v_sub8(full, c), tol)), lo_d);
     ambs__v_V32 a[4], q[4];
     ambs__v_V16 lo, hi, lo2, hi2, mlo, mhi, mlo2, mhi2;
     int t;
@@ -3795,15 +3797,18 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
     if (k->madd)
         for (t = 0; t < k->terms; t += 2) {
             const ambs__v_V32 w = ambs__v_splat32(k->pair[t / 2]);
-            ambs__v_blur_term_kept(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);
-            ambs__v_blur_term_kept(k, p, t + 1, dp, c, &lo2, &hi2, &mlo2, &mhi2); /* past the last: weight 0 */
+            ambs__v_blur_term_kept(k, p, t, dp, lo_d, range, &lo, &hi, &mlo, &mhi);
+            if (t + 1 < k->terms)
+                ambs__v_blur_term_kept(k, p, t + 1, dp, lo_d, range, &lo2, &hi2, &mlo2, &mhi2);
+            else /* past the last: nothing (its weight is 0) */
+                lo2 = hi2 = mlo2 = mhi2 = ambs__v_splat16(0);
             ambs__v_blur_madd(a, lo, hi, lo2, hi2, w);
             ambs__v_blur_madd(q, mlo, mhi, mlo2, mhi2, w);
         }
     else
         for (t = 0; t < k->terms; ++t) {
             const ambs__v_V16 w = ambs__v_splat16(k->weight[t]);
-            ambs__v_blur_term_kept(k, p, t, dp, c, &lo, &hi, &mlo, &mhi);
+            ambs__v_blur_term_kept(k, p, t, dp, lo_d, range, &lo, &hi, &mlo, &mhi);
             ambs__v_blur_mulw(a, lo, hi, w);
             ambs__v_blur_mulw(q, mlo, mhi, w);
         }
