@@ -4381,7 +4381,7 @@ static AMBS__ATTR ambs__v_V16 ambs__v_div255(ambs__v_V16 x)
 }
 
 #define ambs__v_shade AMBS__V(shade)
-static AMBS__ATTR ambs__v_V16 ambs__v_shade(const ambs__comp_k *k, ambs__v_V16 c, ambs__v_V16 a)
+static AMBS__INLINE AMBS__ATTR ambs__v_V16 ambs__v_shade(const ambs__comp_k *k, ambs__v_V16 c, ambs__v_V16 a)
 {
     const ambs__v_V16 full = ambs__v_splat16(255);
     ambs__v_V16 f = a; /* strength 1, tint black: f = a */

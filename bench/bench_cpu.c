@@ -316,13 +316,19 @@ static void game_loop_rows(int runs, double *warm_4k, double *naive_4k)
         ambs_ambient_plan plan;
         size_t scratch_size = ambs_shade_scratch_size(NULL, w, 0);
         ambs_shade_desc d = bench_shade_desc(depth, colour, out, w, h, &plan, NULL, malloc(scratch_size), scratch_size);
-        double cold[MAX_RUNS], warm[MAX_RUNS], t_naive;
+        double cold[MAX_RUNS], warm[MAX_RUNS], t_naive, t_before;
         scene sc;
         if (!colour || !depth || !out || !naive || !d.scratch || !scene_build(&sc, w, h) ||
             ambs_ambient_plan_init(&plan, &ap) != AMBS_OK) {
             printf("| %dx%d | (no memory) | | |\n", w, h);
             return;
         }
+        /* the baseline before and after, as for the passes above: one of 4K is 0.6 s, long enough for
+           the host's load to move */
+        scene_scroll(&sc, 0.0);
+        scene_clear(&sc, colour, depth);
+        ambs_draw_sprites(sc.sprite, sc.count, ambs_image_make(colour, w, h, 0), ambs_image_make(depth, w, h, 0));
+        t_before = time_seed_shader(depth, w, h, naive, si == 2 ? 3 : 5);
         for (r = 0; r < runs; ++r) {
             double t0;
             scene_scroll(&sc, (double)r);
@@ -340,8 +346,9 @@ static void game_loop_rows(int runs, double *warm_4k, double *naive_4k)
             warm[r] = now_ms() - t0;
         }
         t_naive = time_seed_shader(depth, w, h, naive, si == 2 ? 3 : 5);
-        printf("| %dx%d | %.2f ms | %.2f ms | %.0fx |\n", w, h, median_ms(cold, runs), median_ms(warm, runs),
-               t_naive / median_ms(cold, runs));
+        printf("| %dx%d (the naive baseline %.0f ms before, %.0f after) | %.2f ms | %.2f ms | %.0fx |\n", w, h, t_before,
+               t_naive, median_ms(cold, runs), median_ms(warm, runs), 0.5 * (t_before + t_naive) / median_ms(cold, runs));
+        t_naive = 0.5 * (t_before + t_naive);
         if (si == 2) *warm_4k = median_ms(warm, runs), *naive_4k = t_naive;
         scene_free(&sc);
         free(colour); free(depth); free(out); free(naive); free(d.scratch);
@@ -376,7 +383,7 @@ static void print_header(void)
 
 int main(int argc, char **argv)
 {
-    int runs = 21, a, header = 0;
+    int runs = 41, a, header = 0;
     frame f;
     scene s;
     size_t n;
@@ -401,7 +408,7 @@ int main(int argc, char **argv)
         if (!strcmp(argv[a], "--header")) header = 1;
         else runs = atoi(argv[a]);
     }
-    if (runs < 1 || runs > MAX_RUNS) runs = 21;
+    if (runs < 1 || runs > MAX_RUNS) runs = 41;
     memset(&f, 0, sizeof f);
     f.w = 1920;
     f.h = 1080;
