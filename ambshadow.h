@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.13 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.14 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -426,6 +426,8 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.14 2026-12-21  rows with nothing to shade skipped whole (blur, composite, ambient);
+                      the fused call's ambient one sweep; a cheaper depth-aware kept test
      0.13 2026-12-21  GL: RAW_AMBIENT 4 pixels a texel, the 8-bit ambient 4 pixels a fragment
                       from a depth window; the blur's direction and the composite's case
                       compiled in; CPU ambient: a run of one depth casts nothing
@@ -2142,7 +2144,8 @@ AMBSHADOW_DEF ambs_result ambs_draw_sprites(
    (ambs_ambient_plan_init), the reference (ambs__ambient_u8_pixel,
    ambs_ambient_u8_reference_rows), the fast path's state and finish
    (ambs__amb_k), the kernel (ambs__v_ambient_span, once per target), the
-   driver (ambs__ambient_rows: ambs_ambient_u8_rows, ambs_ambient_u8).
+   driver (ambs__amb_sweep, one down a map's rows, kept across the fused
+   call's bands: ambs__ambient_rows, ambs_ambient_u8_rows, ambs_ambient_u8).
    GLSL: AMBS_GL_FS_AMBIENT_U8; GL driver: ambs__gl_ambient_pass (block [10]).
    Tests: tests/cpu/ambient.c, layers.c, hard.c; GL == CPU: tests/test_gl.c.
    ========================================================================== */
@@ -3603,7 +3606,9 @@ static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
    255 * 65536 and the result exactly 255. Along a row the taps lie side by
    side and a few loads hold them all (tried on every block: a few
    operations against the kernel's hundred); the vertical pass keeps a run
-   of rows all 255 per block (ambs__blur_runs), one new row a block. */
+   of rows all 255 per block (ambs__blur_runs), one new row a block. A row
+   whose taps are all 255 the driver sets whole, after one vector test of
+   each source row (ambs__unshaded): 45 % of the scene's rows. */
 /* The taps a kernel sums, as terms: a symmetric kernel's pairs of equal
    weight added first (t < R: taps t and 2R - t; t = R: the centre), else
    each tap; the weights of two terms side by side as one 32-bit pattern
