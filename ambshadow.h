@@ -889,7 +889,8 @@ typedef struct ambs_shade_desc {
 /* Bytes of scratch ambs_shade needs (blur NULL: the default blur). */
 AMBSHADOW_DEF size_t ambs_shade_scratch_size(const ambs_blur_plan *blur, int width, int band_rows);
 AMBSHADOW_DEF ambs_result ambs_shade(const ambs_shade_desc *desc);
-/* Rows y0..y1-1 only (a job system's split; each job its own scratch). */
+/* Rows y0..y1-1 only (a job system's split; each job its own scratch and
+   about 60 KB of stack: the ambient's state kept across the bands). */
 AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, int y1);
 
 /* ---- GL helpers (section 4) ---------------------------------------------- */
@@ -1998,7 +1999,7 @@ typedef struct ambs__kernels {
                      const unsigned char *dfirst);
     int (*composite_span)(const struct ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb, int x,
                           int x1, unsigned char *out);
-    int (*unshaded)(const unsigned char *p, int n); /* n >= 64 */
+    int (*unshaded)(const unsigned char *p, int n);
     const struct ambs__kernels *below;
 } ambs__kernels;
 
@@ -2541,8 +2542,8 @@ typedef struct ambs__amb_runs {
     ptrdiff_t win[AMBS__AMB_RUN_ROWS];   /* row + dy_min + i, clamped, from it */
     int first[AMBS__AMB_RUNS], last[AMBS__AMB_RUNS]; /* the run; its last row */
     unsigned char value[AMBS__AMB_RUNS]; /* the depth it holds                */
-    int blocks, covered;                 /* the row's blocks; all covered (the
-                                            row cast nothing but at its edges) */
+    int blocks, covered;                 /* the row's blocks; every one's run
+                                            covered its reach (none cast)   */
     unsigned char flat[AMBS__AMB_RUNS];  /* the row before found it flat (its
                                             run or its taps), or the first
                                             row: a run is kept only there, so
@@ -3108,8 +3109,6 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
     }
 }
 
-/* Rows y0..y1-1 of a checked call; row y goes to first_out + (y - y0) os
-   (the fused call writes into a band). */
 /* The driver's state over a map's rows, kept between calls on the same
    map (the fused call's bands): the kernel's offsets, the edge ring's rows
    and the runs go on from the last row done instead of starting again. */
@@ -3117,7 +3116,7 @@ typedef struct ambs__amb_sweep {
     const ambs_ambient_plan *plan;
     const unsigned char *depth;
     int width, height, x_first, x_last, reach[4], use_ring;
-    int done; /* the last row shaded (the runs' row), else -2 */
+    int done; /* the last row shaded, else -2 (none: -1 would be the row before row 0) */
     size_t ds;
     ambs__amb_k k, ks; /* the interior's (with the runs), the edges' without the ring */
     ambs__edge_ring ring;
@@ -3169,25 +3168,27 @@ static void ambs__amb_sweep_rows(ambs__amb_sweep *sw, int y0, int y1, unsigned c
 {
     const ambs_ambient_plan *plan = sw->plan;
     const unsigned char *depth = sw->depth;
-    const int width = sw->width, height = sw->height, x_first = sw->x_first, x_last = sw->x_last;
     const int *reach = sw->reach;
     const size_t ds = sw->ds;
     ambs__amb_k *k = &sw->k;
     ambs__amb_runs *runs = &sw->runs;
-    int x, y, i;
+    const int width = sw->width, height = sw->height;
+    int x, y, i, x_first, x_last;
     if (plan->layer_count) {
         ambs__ambient_rows_layered(plan, depth, width, height, ds, y0, y1, first_out, os);
         return;
     }
+    x_first = sw->x_first;
+    x_last = sw->x_last;
+    if (sw->done != y0 - 1) runs->covered = 0; /* not the row after the last call's: no run carried on */
+    sw->done = y1 - 1;
     for (y = y0; y < y1; ++y) {
         ptrdiff_t row = (ptrdiff_t)((size_t)y * ds);
         unsigned char *dst = first_out + (size_t)(y - y0) * os;
         int even = ambs__subset(plan, -k->odd, y, 0), odd = ambs__subset(plan, 1 - k->odd, y, 0);
         int sy[2][AMBS_MAX_SAMPLES];
         const int *const dx[2] = {plan->dx + even, plan->dx + odd};
-        const int after = sw->done == y - 1; /* the runs saw the row before */
         ambs__row_samples(plan, y, height, (ptrdiff_t)ds, even, odd, sy, k->off, k->off2);
-        sw->done = y;
         if (k->runs) {
             runs->row = y;
             for (i = reach[2]; i <= reach[3]; ++i)
@@ -3199,7 +3200,7 @@ static void ambs__amb_sweep_rows(ambs__amb_sweep *sw, int y0, int y1, unsigned c
             ambs__ambient_edge(k, &sw->ks, depth, row, width, 0, x_first, dst, even, odd);
             ambs__ambient_edge(k, &sw->ks, depth, row, width, x_last, width, dst, even, odd);
         }
-        if (k->runs && runs->covered && after &&
+        if (k->runs && runs->covered &&
             !memcmp(depth + (size_t)ambs__clamp(y + reach[3], 0, height - 1) * ds,
                     depth + (size_t)ambs__clamp(y - 1 + reach[3], 0, height - 1) * ds, (size_t)width)) {
             /* every block's run covered the row before and the new row
@@ -3213,6 +3214,8 @@ static void ambs__amb_sweep_rows(ambs__amb_sweep *sw, int y0, int y1, unsigned c
     }
 }
 
+/* Rows y0..y1-1 of a checked call, a sweep of their own; row y goes to
+   first_out + (y - y0) os. */
 static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
                                int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
 {
@@ -3619,9 +3622,9 @@ typedef struct ambs__blur_k {
     int pair[AMBS_MAX_BLUR_RADIUS + 1];
     /* along a row (madd): taps 2m, 2m + 1 and 2m - 1, 2m as 32-bit pairs */
     int even[AMBS_MAX_BLUR_RADIUS + 1], odd[AMBS_MAX_BLUR_RADIUS + 1];
-    ptrdiff_t tap[2 * AMBS_MAX_BLUR_RADIUS + 2], twin[2 * AMBS_MAX_BLUR_RADIUS + 2]; /* -1: none */
+    ptrdiff_t tap[2 * AMBS_MAX_BLUR_RADIUS + 1], twin[2 * AMBS_MAX_BLUR_RADIUS + 1]; /* -1: none */
     /* depth-aware: where each term's depth taps are */
-    ptrdiff_t dtap[2 * AMBS_MAX_BLUR_RADIUS + 2], dtwin[2 * AMBS_MAX_BLUR_RADIUS + 2];
+    ptrdiff_t dtap[2 * AMBS_MAX_BLUR_RADIUS + 1], dtwin[2 * AMBS_MAX_BLUR_RADIUS + 1];
     /* tap i (0..2R) of the block at p: p + at[i], its depth dp + dat[i];
        at[0] = dat[0] = 0. Along a row: i; down the columns: i rows, or,
        where the taps reach past the top or bottom row, the clamped rows */
@@ -3655,9 +3658,6 @@ static void ambs__blur_k_terms(ambs__blur_k *k)
         k->dtap[t] = k->dat[t];
         k->dtwin[t] = k->symmetric && t < r ? k->dat[2 * r - t] : -1;
     }
-    k->tap[k->terms] = 0; /* tap 0, weight 0 */
-    k->dtap[k->terms] = 0;
-    k->twin[k->terms] = -1;
 }
 
 static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int symmetric, ptrdiff_t step,
@@ -3896,13 +3896,19 @@ static AMBS__ATTR ambs__v_V8 ambs__v_blur_along(const ambs__blur_k *k, const uns
 }
 
 #define ambs__v_unshaded AMBS__V(unshaded)
-/* Whether the n >= LANES bytes at p are all 255 (nothing shaded there):
-   four blocks a test, so that a row of them costs little more than its
-   loads, and a shaded one stops at its first shaded blocks */
+/* Whether the n bytes at p are all 255 (nothing shaded there): four
+   blocks a test, so that a row of them costs little more than its loads,
+   and a shaded one stops at its first shaded blocks; fewer than a block
+   byte by byte */
 static AMBS__ATTR int ambs__v_unshaded(const unsigned char *p, int n)
 {
     const ambs__v_V8 full = ambs__v_splat8(255);
     int x;
+    if (n < AMBS__LANES) {
+        for (x = 0; x < n; ++x)
+            if (p[x] != 255) return 0;
+        return 1;
+    }
     for (x = 0; x + 4 * AMBS__LANES <= n; x += 4 * AMBS__LANES) {
         const ambs__v_V8 m = ambs__v_min_u8(ambs__v_min_u8(ambs__v_load(p + x), ambs__v_load(p + x + AMBS__LANES)),
                                             ambs__v_min_u8(ambs__v_load(p + x + 2 * AMBS__LANES),
@@ -3970,8 +3976,10 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
             for (t = 0; t < k->terms; t += 2) {
                 const ambs__v_V32 w = ambs__v_splat32(k->pair[t / 2]);
                 ambs__v_blur_term(k, p, t, &lo, &hi);
-                ambs__v_blur_term(k, p, t + 1, &lo2, &hi2);
-                if (t + 1 == k->terms) lo2 = hi2 = ambs__v_splat16(0);
+                if (t + 1 < k->terms)
+                    ambs__v_blur_term(k, p, t + 1, &lo2, &hi2);
+                else /* past the last: nothing (its weight is 0) */
+                    lo2 = hi2 = ambs__v_splat16(0);
                 ambs__v_blur_madd(a, lo, hi, lo2, hi2, w);
             }
         else
@@ -3997,13 +4005,13 @@ static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, in
     return v ? v->blur_span(k, first, x, x1, out, dfirst) : x;
 }
 
-/* Whether a row's n bytes are all 255: the kernel's test (every target's
-   block is at most 64 bytes), else byte by byte. */
+/* Whether a row's n bytes are all 255: the kernel's test, else byte by
+   byte. */
 static int ambs__unshaded(const unsigned char *p, int n)
 {
     const ambs__kernels *v = ambs__best_kernels();
     int x;
-    if (v && n >= 64) return v->unshaded(p, n);
+    if (v) return v->unshaded(p, n);
     for (x = 0; x < n; ++x)
         if (p[x] != 255) return 0;
     return 1;
@@ -4166,7 +4174,6 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     checked = (vertical ? ambs__clamp(y0 - r, 0, height - 1) : y0) - 1;
     shaded = -1;
     for (y = y0; y < y1; ++y) {
-        runs.row = y;
         const unsigned char *row = src + (size_t)y * ss;
         const unsigned char *drow = plan->depth_aware ? depth + (size_t)y * ds : NULL;
         unsigned char *out = dst + (size_t)y * os;
@@ -4184,6 +4191,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         int lo = vertical ? (y >= r && y < height - r ? 0 : width) : (r < width ? r : width);
         int hi = vertical ? width : (width - r > lo ? width - r : lo);
         if (reference) lo = hi = width;
+        if (bk.runs) runs.row = y;
         x = !simd ? 0
             : vertical ? ambs__blur_row_v(&bk, src, ss, plan->depth_aware ? depth : NULL, ds, width, height, y, out)
                        : ambs__blur_row_h(&bk, row, drow, width, out);

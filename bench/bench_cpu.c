@@ -288,6 +288,34 @@ static double time_reference(frame *f, int blur, int runs)
     return median_ms(t, runs);
 }
 
+/* Of the blocks of 64 pixels a blur pass shades (some tap below 255),
+   how many have a pixel with a tap across a depth edge (more than the
+   plan's tolerance from its own depth), counted tap by tap: the blocks
+   the depth-aware blur must sum the kept taps of. Along the rows of src
+   (vertical 0) or down its columns; taps clamped as the blur clamps them. */
+static void count_edge_blocks(const frame *f, const unsigned char *src, int vertical, long *shaded, long *across)
+{
+    const int r = f->blur.radius, tol = f->blur.tolerance_levels;
+    int x, y, i, t;
+    *shaded = *across = 0;
+    for (y = 0; y < f->h; ++y)
+        for (x = 0; x < f->w; x += 64) {
+            int lit = 1, cross = 0;
+            for (i = x; i < x + 64 && i < f->w; ++i)
+                for (t = -r; t <= r; ++t) {
+                    int tx = vertical ? i : i + t, ty = vertical ? y + t : y;
+                    size_t at, own = (size_t)y * (size_t)f->w + (size_t)i;
+                    tx = tx < 0 ? 0 : tx >= f->w ? f->w - 1 : tx;
+                    ty = ty < 0 ? 0 : ty >= f->h ? f->h - 1 : ty;
+                    at = (size_t)ty * (size_t)f->w + (size_t)tx;
+                    lit &= src[at] == 255;
+                    cross |= abs(f->depth[at] - f->depth[own]) > tol;
+                }
+            *shaded += !lit;
+            *across += !lit && cross;
+        }
+}
+
 static size_t count_diff(const unsigned char *a, const unsigned char *b, size_t n)
 {
     size_t i, d = 0;
@@ -395,6 +423,7 @@ int main(int argc, char **argv)
     size_t d_aware, d_f32;
     double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy;
     double t_inplace, t_aware_level, t_blank_blur, t_warm_4k = 0.0, t_naive_4k = 0.0;
+    long edge_shaded[2], edge_across[2]; /* the depth-aware blur's shaded blocks, and those with a tap across an edge */
     size_t d_inplace;
     enum { COUNTED = 4 };
     static const struct { const char *what; int first, last; } counted[COUNTED] = {
@@ -484,6 +513,8 @@ int main(int argc, char **argv)
         t_aware1 = time_passes(&f, 1, 2, 1, runs);
         t_aware2 = time_passes(&f, 1, 2, 2, runs);
         d_aware = count_diff(ref, f.blurred, n);
+        count_edge_blocks(&f, f.raw, 0, &edge_shaded[0], &edge_across[0]);
+        count_edge_blocks(&f, f.tmp, 1, &edge_shaded[1], &edge_across[1]);
         /* what the depth-aware blur costs where no tap crosses an edge: the same ambient, one depth level */
         if ((t_aware_level = time_blur_with(&f, &f.depth, 0, runs)) < 0.0) return 1;
         f.blur = plain;
@@ -631,20 +662,24 @@ int main(int argc, char **argv)
                "%.0f ms after (the host's load moves every ratio with it; a quiet host keeps the two within a few "
                "percent). The ambient: %.2f ms on random depth (every block shaded) and %.2f ms on the scene, "
                "where the blocks that cast nothing are skipped (a block whose taps' whole reach holds one depth "
-               "known from the one new row's loads, the rest by their taps' maximum); each of its 16 taps is a "
-               "load, a saturating subtract, a subtract, a compare and two masked adds per 64 pixels on AVX-512, "
-               "and the fused call "
-               "is the passes' sum less the maps that stay in cache (%.2f ms fused, %.2f ms pass by pass). The "
+               "known from the one new row's loads, the rest by their taps' maximum; a row whose every block's "
+               "run goes on while its new row repeats the last, whole); each of its 16 taps is a "
+               "load, a saturating subtract, a subtract, a compare and two masked adds per 64 pixels on AVX-512. "
+               "The fused call keeps the bands' maps in cache (%.2f ms fused, %.2f ms pass by pass; the 2 MB maps "
+               "of the passes one by one stay in this machine's L3 cache as well, so fusing saves little here). The "
                "plain blur: %.2f ms, of which %.2f ms are what it costs where nothing is shaded (its flat tests "
                "and stores); along a row a block of 64 pixels is 7 loads and 28 madds (two taps of one pixel a "
                "16-bit pair), down the columns 13 loads, 16 zips and 16 madds. The depth-aware blur: %.2f ms; the "
                "same ambient over one depth level (no tap crosses an edge) %.2f ms, so %.2f ms go to its edge "
-               "tests and %.2f ms to the blocks whose taps cross an edge, which sum the kept taps' weights beside "
-               "the values (twice the plain kernel's products there) and divide a pixel. The composite in place "
+               "tests and %.2f ms to the blocks whose taps cross an edge (counted tap by tap: %ld of the %ld "
+               "blocks that shade anything along the rows, %ld of %ld down the columns; shade lies at depth edges), "
+               "which sum the kept taps' weights beside the values (twice the plain kernel's products there) and "
+               "divide a pixel. The composite in place "
                "(%.2f ms for the whole frame) writes only the shaded pixels; into its own out it streams the "
                "colour in and out (%.2f ms pass by pass).\n",
                t_naive_before, t_naive_after, t_worst_amb, t_amb1, t_fused1, t_all1, t_blur1, t_blank_blur, t_aware1,
-               t_aware_level, t_aware_level - t_blur1, t_aware1 - t_aware_level, t_inplace, t_comp1);
+               t_aware_level, t_aware_level - t_blur1, t_aware1 - t_aware_level, edge_across[0], edge_shaded[0],
+               edge_across[1], edge_shaded[1], t_inplace, t_comp1);
     }
     worker_stop();
     scene_free(&s);

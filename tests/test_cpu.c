@@ -40,6 +40,7 @@ int main(int argc, char **argv)
     TEST(test_seed_shader_preset);
     TEST(test_fast_matches_reference);
     TEST(test_fast_matches_reference_uniform);
+    TEST(test_ambient_repeated_rows);
     TEST(test_sample_sets);
     TEST(test_tap_count_finishes);
     TEST(test_interleave_is_subsets);

@@ -363,6 +363,43 @@ static void test_fast_matches_reference_uniform(void)
     CHECK_EQ_INT(bad, 0);
 }
 
+/* The ambient's whole-row shortcut: where every block's run of one depth
+   covered the row before and the new bottom row of the taps' reach
+   repeats the last, the interior is set whole. One pixel that differs
+   (a caster, level_min levels nearer) in a map of one depth, in every
+   column of the interior and its edges and at rows near the map's middle
+   and bottom (where the clamped bottom row repeats), so that exactly one
+   new bottom row differs from the one before; rows in two calls. */
+static void test_ambient_repeated_rows(void)
+{
+    enum { W = 200, H = 40 };
+    static unsigned char d[W * H], fast[W * H], ref[W * H];
+    static const int widths[] = {70, 200}, rows[] = {0, 19, 33, 39};
+    ambs_ambient_params p = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    size_t wi, ri;
+    int x, bad = 0, cases = 0;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+    for (wi = 0; wi < sizeof widths / sizeof widths[0]; ++wi)
+        for (ri = 0; ri < sizeof rows / sizeof rows[0]; ++ri)
+            for (x = 0; x < widths[wi]; ++x) {
+                const int w = widths[wi];
+                memset(d, 60, sizeof d);
+                d[rows[ri] * w + x] = (unsigned char)(60 + plan.level_min);
+                memset(fast, 1, sizeof fast);
+                CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, ambs_image_make(d, w, H, 0), ambs_image_make(fast, w, H, 0),
+                                                  0, H / 3), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_u8_rows(&plan, ambs_image_make(d, w, H, 0), ambs_image_make(fast, w, H, 0),
+                                                  H / 3, H), AMBS_OK);
+                CHECK_EQ_INT(ambs_ambient_u8_reference(&plan, ambs_image_make(d, w, H, 0),
+                                                       ambs_image_make(ref, w, H, 0)), AMBS_OK);
+                bad += memcmp(fast, ref, (size_t)(w * H)) != 0;
+                ++cases;
+            }
+    CHECK_EQ_INT(bad, 0);
+    CHECK(cases == 4 * 270);
+}
+
 /* The float fast path (vector kernels, unclamped interior) against the
    float reference, bit for bit: random and hostile depths (NaN, +-Inf,
    denormals, values outside [0, 1], steps at threshold), custom sets,

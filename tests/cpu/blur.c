@@ -386,10 +386,13 @@ done:
 /* Rows whose taps are all 255 are set whole (the blur) or copied (the
    composite) after a test of the row: one shaded pixel anywhere in a
    row of 255, at a block's first or last byte or in the row's last
-   partial block, must still be found. Widths around the vector blocks
-   (16..64 bytes) and the test's four blocks a step (256), every pass on
-   its own rows in two pieces (a piece's first rows read taps above it),
-   plain and depth-aware, against the references. */
+   partial block, must still be found, and so must a whole shaded row at
+   the edge of a box blur's reach (its outermost taps weigh as much as its
+   centre). Widths around the vector blocks (16..64 bytes) and the test's
+   four blocks a step (256), every pass on its own rows in two pieces (a
+   piece's first rows read taps above it), plain and depth-aware, the
+   composite out of place, in place and over what out holds, against the
+   references. */
 static void test_unshaded_rows(void)
 {
     enum { H = 20, MAXW = 1000 };
@@ -398,46 +401,57 @@ static void test_unshaded_rows(void)
     static unsigned char rgba[4 * MAXW * H], out[4 * MAXW * H], want[4 * MAXW * H];
     ambs_composite_params cp = ambs_composite_default();
     size_t wi;
-    int aware, bad = 0, bad_composite = 0, i, xi, yi;
+    int aware, box, bad = 0, bad_composite = 0, i, xi, yi;
     for (i = 0; i < 4 * MAXW * H; ++i) rgba[i] = (unsigned char)hash2((unsigned)i, 3u);
-    for (aware = 0; aware < 2; ++aware) {
-        ambs_blur_params bp = ambs_blur_default();
-        ambs_blur_plan plan;
-        bp.depth_aware = aware;
-        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
-        for (wi = 0; wi < sizeof widths / sizeof widths[0]; ++wi) {
-            const int w = widths[wi], xs[5] = {0, 1, w / 2, w - 2, w - 1}, ys[4] = {0, 7, H / 2 - 3, H - 1};
-            for (xi = 0; xi < 5; ++xi)
-                for (yi = 0; yi < 4; ++yi) {
-                    const int x = xs[xi] < 0 ? 0 : xs[xi], y = ys[yi];
-                    ambs_image a = ambs_image_make(amb, w, H, 0), d = ambs_image_make(depth, w, H, 0);
-                    ambs_image t = ambs_image_make(tmp, w, H, 0), f = ambs_image_make(fast, w, H, 0);
-                    memset(amb, 255, sizeof amb);
-                    for (i = 0; i < w * H; ++i) depth[i] = (unsigned char)(i % w < w / 3 ? 10 : 200);
-                    amb[y * w + x] = (unsigned char)(40 + xi + yi);
-                    CHECK_EQ_INT(ambs_blur_u8_reference(&plan, a, d, t, ambs_image_make(ref, w, H, 0)), AMBS_OK);
-                    memset(tmp, 7, sizeof tmp);
-                    memset(fast, 7, sizeof fast);
-                    CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, a, d, t, H / 2, H), AMBS_OK);
-                    CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, a, d, t, 0, H / 2), AMBS_OK);
-                    CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, t, d, f, H / 2, H), AMBS_OK);
-                    CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, t, d, f, 0, H / 2), AMBS_OK);
-                    bad += memcmp(fast, ref, (size_t)(w * H)) != 0;
-                    if (aware) continue;
-                    /* the composite of that one shaded pixel: out of place and in place */
-                    CHECK_EQ_INT(ambs_composite_reference(&cp, ambs_image_make(rgba, w, H, 0), a,
-                        ambs_image_make(want, w, H, 0)), AMBS_OK);
-                    memset(out, 7, sizeof out);
-                    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(rgba, w, H, 0), a,
-                        ambs_image_make(out, w, H, 0)), AMBS_OK);
-                    bad_composite += memcmp(out, want, (size_t)(4 * w * H)) != 0;
-                    memcpy(out, rgba, (size_t)(4 * w * H));
-                    CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(out, w, H, 0), a,
-                        ambs_image_make(out, w, H, 0)), AMBS_OK);
-                    bad_composite += memcmp(out, want, (size_t)(4 * w * H)) != 0;
-                }
+    for (box = 0; box < 2; ++box)
+        for (aware = 0; aware < 2; ++aware) {
+            ambs_blur_params bp = ambs_blur_default();
+            ambs_blur_plan plan;
+            bp.depth_aware = aware;
+            if (box) bp.shape = AMBS_BLUR_BOX, bp.sigma = 6.0f;
+            CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+            for (wi = 0; wi < sizeof widths / sizeof widths[0]; ++wi) {
+                const int w = widths[wi], xs[6] = {0, 1, w / 2, w - 2, w - 1, -1}, ys[4] = {0, 7, H / 2 - 3, H - 1};
+                for (xi = 0; xi < 6; ++xi) /* x -1: the whole row shaded (0) */
+                    for (yi = 0; yi < 4; ++yi) {
+                        const int x = xs[xi] < 0 ? 0 : xs[xi], y = ys[yi];
+                        ambs_image a = ambs_image_make(amb, w, H, 0), d = ambs_image_make(depth, w, H, 0);
+                        ambs_image t = ambs_image_make(tmp, w, H, 0), f = ambs_image_make(fast, w, H, 0);
+                        memset(amb, 255, sizeof amb);
+                        for (i = 0; i < w * H; ++i) depth[i] = (unsigned char)(i % w < w / 3 ? 10 : 200);
+                        if (xs[xi] < 0) memset(amb + y * w, 0, (size_t)w);
+                        else amb[y * w + x] = (unsigned char)(40 + xi + yi);
+                        CHECK_EQ_INT(ambs_blur_u8_reference(&plan, a, d, t, ambs_image_make(ref, w, H, 0)), AMBS_OK);
+                        memset(tmp, 7, sizeof tmp);
+                        memset(fast, 7, sizeof fast);
+                        CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, a, d, t, H / 2, H), AMBS_OK);
+                        CHECK_EQ_INT(ambs_blur_u8_h_rows(&plan, a, d, t, 0, H / 2), AMBS_OK);
+                        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, t, d, f, H / 2, H), AMBS_OK);
+                        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, t, d, f, 0, H / 2), AMBS_OK);
+                        bad += memcmp(fast, ref, (size_t)(w * H)) != 0;
+                        if (aware || box) continue;
+                        /* the composite of that shade: out of place, in place, and over what out holds */
+                        cp.blend = AMBS_BLEND_REPLACE;
+                        CHECK_EQ_INT(ambs_composite_reference(&cp, ambs_image_make(rgba, w, H, 0), a,
+                            ambs_image_make(want, w, H, 0)), AMBS_OK);
+                        memset(out, 7, sizeof out);
+                        CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(rgba, w, H, 0), a,
+                            ambs_image_make(out, w, H, 0)), AMBS_OK);
+                        bad_composite += memcmp(out, want, (size_t)(4 * w * H)) != 0;
+                        memcpy(out, rgba, (size_t)(4 * w * H));
+                        CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(out, w, H, 0), a,
+                            ambs_image_make(out, w, H, 0)), AMBS_OK);
+                        bad_composite += memcmp(out, want, (size_t)(4 * w * H)) != 0;
+                        cp.blend = AMBS_BLEND_OVER; /* out holds the colour reversed: alpha < 255 shows it */
+                        for (i = 0; i < 4 * w * H; ++i) out[i] = want[i] = rgba[4 * w * H - 1 - i];
+                        CHECK_EQ_INT(ambs_composite_reference(&cp, ambs_image_make(rgba, w, H, 0), a,
+                            ambs_image_make(want, w, H, 0)), AMBS_OK);
+                        CHECK_EQ_INT(ambs_composite(&cp, ambs_image_make(rgba, w, H, 0), a,
+                            ambs_image_make(out, w, H, 0)), AMBS_OK);
+                        bad_composite += memcmp(out, want, (size_t)(4 * w * H)) != 0;
+                    }
+            }
         }
-    }
     CHECK_EQ_INT(bad, 0);
     CHECK_EQ_INT(bad_composite, 0);
 }
