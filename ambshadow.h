@@ -3692,6 +3692,16 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
     }
 }
 
+/* Whether n bytes at p are all 255, byte by byte: a row shorter than a
+   vector block, or a build without kernels (ambs__unshaded). */
+static int ambs__unshaded_bytes(const unsigned char *p, int n)
+{
+    int x;
+    for (x = 0; x < n; ++x)
+        if (p[x] != 255) return 0;
+    return 1;
+}
+
 #endif /* !AMBS__T */
 #ifdef AMBS__T /* ---- the blur kernel, once per target ---- */
 
@@ -3904,11 +3914,7 @@ static AMBS__ATTR int ambs__v_unshaded(const unsigned char *p, int n)
 {
     const ambs__v_V8 full = ambs__v_splat8(255);
     int x;
-    if (n < AMBS__LANES) {
-        for (x = 0; x < n; ++x)
-            if (p[x] != 255) return 0;
-        return 1;
-    }
+    if (n < AMBS__LANES) return ambs__unshaded_bytes(p, n);
     for (x = 0; x + 4 * AMBS__LANES <= n; x += 4 * AMBS__LANES) {
         const ambs__v_V8 m = ambs__v_min_u8(ambs__v_min_u8(ambs__v_load(p + x), ambs__v_load(p + x + AMBS__LANES)),
                                             ambs__v_min_u8(ambs__v_load(p + x + 2 * AMBS__LANES),
@@ -4010,11 +4016,7 @@ static int ambs__blur_span(const ambs__blur_k *k, const unsigned char *first, in
 static int ambs__unshaded(const unsigned char *p, int n)
 {
     const ambs__kernels *v = ambs__best_kernels();
-    int x;
-    if (v) return v->unshaded(p, n);
-    for (x = 0; x < n; ++x)
-        if (p[x] != 255) return 0;
-    return 1;
+    return v ? v->unshaded(p, n) : ambs__unshaded_bytes(p, n);
 }
 
 /* n values of a row from position from on, the row's first and last
