@@ -351,18 +351,15 @@ static void game_loop_rows(int runs, double *warm_4k, double *naive_4k)
             printf("| %dx%d | (no memory) | | |\n", w, h);
             return;
         }
-        /* the baseline before and after, as for the passes above: one of 4K is 0.6 s, long enough for
-           the host's load to move */
-        scene_scroll(&sc, 0.0);
-        scene_clear(&sc, colour, depth);
-        ambs_draw_sprites(sc.sprite, sc.count, ambs_image_make(colour, w, h, 0), ambs_image_make(depth, w, h, 0));
-        t_before = time_seed_shader(depth, w, h, naive, si == 2 ? 3 : 5);
         for (r = 0; r < runs; ++r) {
             double t0;
             scene_scroll(&sc, (double)r);
             scene_clear(&sc, colour, depth);
             ambs_draw_sprites(sc.sprite, sc.count, ambs_image_make(colour, w, h, 0),
                 ambs_image_make(depth, w, h, 0));
+            /* the baseline before the frames and after, as for the passes above: one of 4K is 0.6 s,
+               long enough for the host's load to move */
+            if (r == 0) t_before = time_seed_shader(depth, w, h, naive, si == 2 ? 3 : 5);
             t0 = now_ms();
             ambs_shade(&d);
             cold[r] = now_ms() - t0;
