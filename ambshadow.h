@@ -3753,10 +3753,13 @@ static AMBS__ATTR void ambs__v_blur_term(const ambs__blur_k *k, const unsigned c
 /* the same over the taps within the tolerance of the centre depth c
    (depths at dp; kept: c - tol <= d <= c + tol, clamped to 0..255, that
    is (d - lo) mod 256 <= range with lo and lo + range those bounds), and
-   in *mlo, *mhi how many of its taps (0..2) those are */
-static AMBS__ATTR void ambs__v_blur_term_kept(const ambs__blur_k *k, const unsigned char *p, int t,
-                                              const unsigned char *dp, ambs__v_V8 lo_d, ambs__v_V8 range,
-                                              ambs__v_V16 *lo, ambs__v_V16 *hi, ambs__v_V16 *mlo, ambs__v_V16 *mhi)
+   in *mlo, *mhi how many of its taps (0..2) those are. Forced inline: gcc
+   -O2 called it, its four results through memory (a third of the
+   depth-aware blur's time) */
+static AMBS__INLINE AMBS__ATTR void ambs__v_blur_term_kept(const ambs__blur_k *k, const unsigned char *p, int t,
+                                                           const unsigned char *dp, ambs__v_V8 lo_d,
+                                                           ambs__v_V8 range, ambs__v_V16 *lo, ambs__v_V16 *hi,
+                                                           ambs__v_V16 *mlo, ambs__v_V16 *mhi)
 {
     const ambs__v_V8 one = ambs__v_splat8(1);
     ambs__v_M keep = ambs__v_le8(ambs__v_sub8(ambs__v_load(dp + k->dtap[t]), lo_d), range);
