@@ -3780,22 +3780,20 @@ static AMBS__INLINE AMBS__ATTR void ambs__v_blur_term_kept(const ambs__blur_k *k
 
 #define ambs__v_blur_divide AMBS__V(blur_divide)
 /* (2 s + q) / (2 q) per lane, exactly (the depth-aware rounding; s <=
-   255 q, 0 < q <= 65536): e = trunc(s / q + 1/2) in floats, with the
-   target's quick reciprocal of q (relative error below 2^-11), is the
-   quotient or one off (s and q are exact, the error below 1/8); e q - s,
-   2 (e q - s) and the tests on them are exact integers below 2^25, so
-   one step either way makes it exact */
+   255 q, 0 < q <= 65536), that is r = floor(s / q + 1/2): with the
+   target's quick reciprocal of q (relative error below 2^-11, so s / q
+   within 255 * 2^-11 < 1/4), e = trunc(s / q + 3/4) in floats is r or
+   r + 1 (never less: the quarter's bias), and it is r + 1 exactly where
+   2 (e q - s) > q; e q - s and the test are exact integers (e <= 256,
+   so e q <= 2^24), so one step down makes it exact */
 static AMBS__ATTR ambs__v_V32 ambs__v_blur_divide(ambs__v_V32 s, ambs__v_V32 q)
 {
-    const ambs__v_VF sf = ambs__v_i2f(s), qf = ambs__v_i2f(q), one = ambs__v_splatf(1.0f);
+    const ambs__v_VF sf = ambs__v_i2f(s), qf = ambs__v_i2f(q);
     ambs__v_VF e =
-        ambs__v_i2f(ambs__v_f2i(ambs__v_addf(ambs__v_mulf(sf, ambs__v_recipf(qf)), ambs__v_splatf(0.5f))));
+        ambs__v_i2f(ambs__v_f2i(ambs__v_addf(ambs__v_mulf(sf, ambs__v_recipf(qf)), ambs__v_splatf(0.75f))));
     ambs__v_VF err = ambs__v_subf(ambs__v_mulf(e, qf), sf);
     err = ambs__v_addf(err, err);
-    e = ambs__v_subf_where(e, ambs__v_gtf(err, qf), one); /* 2 (e q - s) > q: one less */
-    /* 2 (e q - s) <= -q: one more */
-    e = ambs__v_subf_where(e, ambs__v_gtf(ambs__v_subf(one, qf), err), ambs__v_splatf(-1.0f));
-    return ambs__v_f2i(e);
+    return ambs__v_f2i(ambs__v_subf_where(e, ambs__v_gtf(err, qf), ambs__v_splatf(1.0f)));
 }
 
 #define ambs__v_blur_block_kept AMBS__V(blur_block_kept)
