@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.14 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.15 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -75,7 +75,9 @@
    meaning packed; ambs_image_make for read-only pixels), inputs first,
    then outputs, then rows y0, y1 where a _rows call takes them. No CPU
    call allocates (ambs_ambient_converged, a measuring call, aside); plans
-   are plain structs.
+   are plain structs. Stack, for a job system's threads: ambs_shade_rows
+   runs on a 36 KB thread stack, the ambient passes on 44 KB (gcc -O2,
+   x86-64: measured).
 
    Every function, by task:
      set up        ambs_ambient_default, ambs_ambient_seed_shader,
@@ -426,6 +428,8 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.15 2026-12-21  ambs_shade keeps the ambient's state in its scratch (its stack 57 -> 27
+                      KB; the scratch 30 KB larger); the depth-aware blur's kept term inline
      0.14 2026-12-21  rows with nothing to shade skipped whole (blur, composite, ambient);
                       the fused call's ambient one sweep; a cheaper depth-aware kept test
      0.13 2026-12-21  GL: RAW_AMBIENT 4 pixels a texel, the 8-bit ambient 4 pixels a fragment
@@ -889,8 +893,7 @@ typedef struct ambs_shade_desc {
 /* Bytes of scratch ambs_shade needs (blur NULL: the default blur). */
 AMBSHADOW_DEF size_t ambs_shade_scratch_size(const ambs_blur_plan *blur, int width, int band_rows);
 AMBSHADOW_DEF ambs_result ambs_shade(const ambs_shade_desc *desc);
-/* Rows y0..y1-1 only (a job system's split; each job its own scratch and
-   about 60 KB of stack: the ambient's state kept across the bands). */
+/* Rows y0..y1-1 only (a job system's split; each job its own scratch). */
 AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, int y1);
 
 /* ---- GL helpers (section 4) ---------------------------------------------- */
@@ -4586,15 +4589,20 @@ static const ambs_blur_plan *ambs__blur_or_default(const ambs_blur_plan *given, 
     return store;
 }
 
-/* Three band buffers of (band + 2 radius) rows: raw, horizontal blur,
-   vertical blur. 0 on a bad argument. */
+/* What the scratch holds: three band buffers of (band + 2 radius) rows
+   (raw, horizontal blur, vertical blur), then the ambient's sweep, kept
+   there rather than on the stack (its 30 KB doubled the call's stack,
+   and a job system's threads may have little), at a multiple of its
+   alignment: pad bytes at most. 0 on a bad argument. */
+typedef struct ambs__sweep_align { char c; ambs__amb_sweep sweep; } ambs__sweep_align;
+enum { AMBS__SWEEP_PAD = (int)offsetof(ambs__sweep_align, sweep) - 1 };
 static size_t ambs__shade_scratch(int width, int radius, int band_rows)
 {
     size_t rows;
     if (width <= 0 || width > AMBSHADOW_MAX_DIMENSION || band_rows < 0 || band_rows > AMBSHADOW_MAX_DIMENSION)
         return 0;
     rows = (size_t)ambs__band_rows(band_rows) + 2 * (size_t)radius;
-    return 3 * rows * (size_t)width;
+    return 3 * rows * (size_t)width + AMBS__SWEEP_PAD + sizeof(ambs__amb_sweep);
 }
 
 AMBSHADOW_DEF size_t ambs_shade_scratch_size(const ambs_blur_plan *blur, int width, int band_rows)
@@ -4614,8 +4622,8 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, i
     const ambs_shade_desc *d;
     const ambs_ambient_plan *plan;
     const ambs_blur_plan *blur;
-    ambs__amb_sweep sweep;
-    size_t ds, cs, os, need, rows;
+    ambs__amb_sweep *sweep;
+    size_t ds, cs, os, need, rows, sweep_at;
     unsigned char *raw, *tmp, *blurred, *shaded;
     ambs_result r;
     int w, h, band, radius, b0, done, prev_s0 = 0;
@@ -4650,10 +4658,12 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, i
         return AMBS_ERR_OVERLAP;
     band = ambs__band_rows(d->band_rows);
     rows = (size_t)band + 2 * (size_t)radius;
-    ambs__amb_sweep_init(&sweep, plan, d->depth, w, h, ds); /* one sweep down the bands: each row's runs go on */
     raw = (unsigned char *)d->scratch;
     tmp = raw + rows * (size_t)w;
     blurred = tmp + rows * (size_t)w;
+    sweep_at = (size_t)((uintptr_t)(blurred + rows * (size_t)w) % (uintptr_t)(AMBS__SWEEP_PAD + 1));
+    sweep = (ambs__amb_sweep *)(void *)(blurred + rows * (size_t)w + (sweep_at ? AMBS__SWEEP_PAD + 1 - sweep_at : 0));
+    ambs__amb_sweep_init(sweep, plan, d->depth, w, h, ds); /* one sweep down the bands: each row's runs go on */
     for (b0 = y0, done = -1; b0 < y1; b0 += band) {
         /* the band, and the halo rows its vertical blur reads (clamped taps
            only ever reach past the halo at the image's own edges); the rows
@@ -4666,7 +4676,7 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, i
             k = done - s0;
             memmove(tmp, tmp + (size_t)(s0 - prev_s0) * (size_t)w, (size_t)k * (size_t)w);
         }
-        ambs__amb_sweep_rows(&sweep, s0 + k, s1, raw + (size_t)k * (size_t)w, (size_t)w);
+        ambs__amb_sweep_rows(sweep, s0 + k, s1, raw + (size_t)k * (size_t)w, (size_t)w);
         if (radius == 0) { /* the blur is a copy: composite the raw rows */
             r = AMBS_OK;
             shaded = raw;

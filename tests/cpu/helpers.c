@@ -60,6 +60,11 @@ static void one_right_params(ambs_ambient_params *p)
     p->offset_y = 0.0f;
 }
 
+/* Bytes enough for a fused call's scratch of band_rows + 2 radius rows
+   of width w, for a static buffer: the three band maps and (under 64 KB)
+   the ambient's state; each test still asks ambs_shade_scratch_size. */
+#define SHADE_SCRATCH(rows, w) (3 * (rows) * (w) + 65536)
+
 /* A fused call on packed images: the fields every test sets (the rest 0,
    the defaults). */
 static ambs_shade_desc shade_desc(const unsigned char *depth, const unsigned char *colour, unsigned char *out, int w,

@@ -12,7 +12,7 @@ static void test_shade_matches_passes(void)
     enum { W = 97, H = 61 };
     static const int bands[] = {1, 2, 7, 0, 500};
     static unsigned char depth[W * H], colour[(W + 3) * 4 * H], raw[W * H], tmp[W * H], blurred[W * H];
-    static unsigned char want[(W + 3) * 4 * H], got[(W + 3) * 4 * H], scratch[3 * (500 + 2 * 64) * W];
+    static unsigned char want[(W + 3) * 4 * H], got[(W + 3) * 4 * H], scratch[SHADE_SCRATCH(500 + 2 * 64, W) + 64];
     ambs_ambient_params ap = ambs_ambient_default();
     ambs_blur_params bp = ambs_blur_default();
     ambs_ambient_plan plan;
@@ -39,12 +39,13 @@ static void test_shade_matches_passes(void)
             ambs_image_make(want, W, H, cs)), AMBS_OK);
         for (b = 0; b < sizeof bands / sizeof bands[0]; ++b) {
             int split;
-            d = shade_desc(depth, colour, got, W, H, &plan, &blur, scratch, ambs_shade_scratch_size(&blur, W,
+            /* exactly the size asked, at an odd address too (the ambient's state inside it is aligned) */
+            d = shade_desc(depth, colour, got, W, H, &plan, &blur, scratch + b, ambs_shade_scratch_size(&blur, W,
                 bands[b]));
             d.colour_stride = d.out_stride = cs;
             d.composite = &cp;
             d.band_rows = bands[b];
-            CHECK(d.scratch_size > 0 && d.scratch_size <= sizeof scratch);
+            CHECK(d.scratch_size > 0 && d.scratch_size + b <= sizeof scratch);
             for (split = 0; split <= H; split += 20) {
                 for (i = 0; i < cs * H; ++i) got[i] = (unsigned char)(i * 7);
                 CHECK_EQ_INT(ambs_shade_rows(&d, 0, split), AMBS_OK);
@@ -79,7 +80,7 @@ static void test_shade_matches_passes(void)
 static void test_shade_errors(void)
 {
     enum { W = 20, H = 10 };
-    static unsigned char depth[W * H], colour[W * H * 4], out[W * H * 4], scratch[8192];
+    static unsigned char depth[W * H], colour[W * H * 4], out[W * H * 4], scratch[SHADE_SCRATCH(64 + 2 * 6, W)];
     ambs_shade_desc d;
     ambs_composite_params cp = ambs_composite_default();
     memset(depth, 50, sizeof depth);

@@ -141,7 +141,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 abort(); /* the fast blur gives the reference's bytes */
             if (ambs_composite(&cp, ambs_image_make(rgba, w, h, 0), ambs_image_make(bref, w, h, 0),
                 ambs_image_make(final_rgba, w, h, 0)) == AMBS_OK) {
-                static unsigned char shaded[MAXW * MAXH * 4], scratch[3 * (64 + 2 * AMBS_MAX_BLUR_RADIUS) * MAXW];
+                static unsigned char shaded[MAXW * MAXH * 4], scratch[3 * (64 + 2 * AMBS_MAX_BLUR_RADIUS) * MAXW + 65536];
                 ambs_shade_desc d;
                 memset(&d, 0, sizeof d);
                 d.depth = depth;

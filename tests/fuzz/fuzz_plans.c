@@ -122,7 +122,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static unsigned char depth[W * H], raw[W * H], ref[W * H], tmp[W * H], out[W * H], bref[W * H];
     static unsigned char rgba[W * H * 4], shaded[W * H * 4], want[W * H * 4];
-    static unsigned char scratch[3 * (64 + 2 * AMBS_MAX_BLUR_RADIUS) * W];
+    static unsigned char scratch[3 * (64 + 2 * AMBS_MAX_BLUR_RADIUS) * W + 65536]; /* and the ambient's state */
     static float fd[W * H], fa[W * H], fr[W * H];
     reader r;
     ambs_ambient_plan plan;
