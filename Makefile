@@ -168,7 +168,7 @@ BENCH_CPU := $(B)/bench_cpu $(B)/noavx512/bench_cpu $(B)/sse2/bench_cpu $(B)/nos
 $(B)/noavx512/bench_cpu: BENCH_BUILD = -DAMBSHADOW_NO_AVX512
 $(B)/sse2/bench_cpu: BENCH_BUILD = -DAMBSHADOW_NO_RUNTIME_DISPATCH
 $(B)/nosimd/bench_cpu: BENCH_BUILD = -DAMBSHADOW_NO_SIMD
-$(BENCH_CPU): bench/bench_cpu.c bench/bench_common.h $(DEPS)
+$(BENCH_CPU): bench/bench_cpu.c bench/bench_common.h bench/bench_worker.h $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(BENCH_BUILD) -DBENCH_FLAGS='"$(strip $(CFLAGS) $(BENCH_BUILD))"' $(WARN) $< -o $@ $(BENCH_LIBS)
 # The GL passes against the seed's shader, where a headless EGL context opens.
@@ -177,7 +177,7 @@ $(B)/bench_gl: bench/bench_gl.c bench/bench_common.h $(DEPS)
 	$(CC) $(CFLAGS) $(WARN) $< -o $@ -lEGL -lm
 # Speed against error: every quality variant, three maps, three sizes; it
 # draws docs/speed_vs_error.svg too.
-$(B)/bench_quality: bench/bench_quality.c bench/bench_common.h $(DEPS)
+$(B)/bench_quality: bench/bench_quality.c bench/bench_common.h bench/bench_worker.h $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(WARN) $< -o $@ $(BENCH_LIBS)
 bench: $(BENCH_CPU) $(B)/bench_quality

@@ -15,8 +15,8 @@
 #include "../ambshadow.h"
 #include "../examples/scene_build.h"
 #include "bench_common.h"
+#include "bench_worker.h"
 
-#include <pthread.h>
 #include <unistd.h> /* sysconf */
 #include <stdio.h>
 #include <string.h>
@@ -97,51 +97,8 @@ static void run_stripe(const job *j)
     }
 }
 
-/* The second thread: made once, and handed each pass through two barriers,
-   as a game's job system keeps its threads (making one a pass would time
-   the system's thread start too, about 0.05 ms here). */
-static struct {
-    pthread_t thread;
-    pthread_barrier_t go, done;
-    job job;
-    int running, quit;
-} worker;
-
-static void *worker_main(void *arg)
-{
-    (void)arg;
-    for (;;) {
-        pthread_barrier_wait(&worker.go);
-        if (worker.quit) return NULL;
-        run_rows(&worker.job);
-        pthread_barrier_wait(&worker.done);
-    }
-}
-
-static void worker_start(void)
-{
-    if (pthread_barrier_init(&worker.go, NULL, 2) != 0) return;
-    if (pthread_barrier_init(&worker.done, NULL, 2) != 0) {
-        pthread_barrier_destroy(&worker.go);
-        return;
-    }
-    worker.running = pthread_create(&worker.thread, NULL, worker_main, NULL) == 0;
-    if (!worker.running) {
-        pthread_barrier_destroy(&worker.go);
-        pthread_barrier_destroy(&worker.done);
-    }
-}
-
-static void worker_stop(void)
-{
-    if (!worker.running) return;
-    worker.quit = 1;
-    pthread_barrier_wait(&worker.go);
-    pthread_join(worker.thread, NULL);
-    pthread_barrier_destroy(&worker.go);
-    pthread_barrier_destroy(&worker.done);
-    worker.running = 0;
-}
+/* run_rows as a bench_task */
+static void run_rows_task(void *j) { run_rows((const job *)j); }
 
 /* Passes first..last (0 ambient, 1-2 blur, 3 composite, 4 fused, 5 fused in place) over the frame,
    split between `threads` threads (1 or 2) by rows. */
@@ -153,13 +110,11 @@ static void run_passes(frame *f, int first, int last, int threads)
         a.f = f;
         a.pass = pass;
         a.first = 0;
-        a.every = threads == 2 && worker.running ? 2 : 1; /* no second thread: every stripe here */
+        a.every = threads == 2 && bench_worker.running ? 2 : 1; /* no second thread: every stripe here */
         if (a.every == 2) {
-            worker.job = a;
-            worker.job.first = 1;
-            pthread_barrier_wait(&worker.go);
-            run_rows(&a);
-            pthread_barrier_wait(&worker.done);
+            job b = a;
+            b.first = 1;
+            bench_run_both(run_rows_task, &a, &b);
         } else {
             run_rows(&a);
         }
@@ -462,8 +417,7 @@ int main(int argc, char **argv)
     scene_clear(&s, f.colour, f.depth);
     ambs_draw_sprites(s.sprite, s.count, ambs_image_make(f.colour, f.w, f.h, 0),
         ambs_image_make(f.depth, f.w, f.h, 0));
-    worker_start();
-    if (!worker.running) printf("(no second thread could be made: the 2-thread columns are one thread's)\n");
+    if (!bench_worker_start()) printf("(no second thread could be made: the 2-thread columns are one thread's)\n");
 
     /* the baseline before and after the passes: this host's speed drifts,
        and the ratios use the mean of the two medians */
@@ -678,7 +632,7 @@ int main(int argc, char **argv)
                t_aware_level, t_aware_level - t_blur1, t_aware1 - t_aware_level, edge_across[0], edge_shaded[0],
                edge_across[1], edge_shaded[1], t_inplace, t_comp1);
     }
-    worker_stop();
+    bench_worker_stop();
     scene_free(&s);
     free(f.colour); free(f.final_rgba); free(f.depth); free(f.raw); free(f.tmp); free(f.blurred);
     free(naive); free(ref); free(frame_ref); free(f.scratch[0]); free(f.scratch[1]);

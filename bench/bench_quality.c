@@ -14,8 +14,8 @@
 #include "../ambshadow.h"
 #include "../examples/scene_build.h"
 #include "bench_common.h"
+#include "bench_worker.h"
 
-#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -40,7 +40,7 @@ static void rows_of(int n, int p, int parts, int *y0, int *y1)
 
 /* Pass 0: ambient (half res: of the half-size map); pass 1:
    upsample (half res) and horizontal blur; pass 2: vertical blur. */
-static void *run_job(void *arg)
+static void run_job(void *arg)
 {
     const job *j = (const job *)arg;
     work *k = j->k;
@@ -65,13 +65,11 @@ static void *run_job(void *arg)
         if (k->use_blur && j->pass == 2) ambs_blur_u8_v_rows(&k->blur, ambs_image_make(k->tmp, k->w, k->h, 0),
             ambs_image_make(k->depth, k->w, k->h, 0), ambs_image_make(k->blurred, k->w, k->h, 0), y0, y1);
     }
-    return NULL;
 }
 
-/* The variant's frame on `threads` threads (1 or 2), passes joined. */
+/* The variant's frame on `threads` threads (1 or 2: the bench's worker), passes joined. */
 static void run_frame(work *k, int threads)
 {
-    pthread_t t;
     job jobs[2];
     int pass;
     for (pass = 0; pass < 3; ++pass) {
@@ -83,9 +81,8 @@ static void run_frame(work *k, int threads)
         if (pass == 0 && k->plan.half_resolution) /* the half-size map, before the threads */
             ambs_downsample_u8(ambs_image_make(k->depth, k->w, k->h, 0),
                 ambs_image_make(k->half, AMBS_HALF_SIZE(k->w), AMBS_HALF_SIZE(k->h), 0));
-        if (threads == 2) pthread_create(&t, NULL, run_job, &jobs[1]);
-        run_job(&jobs[0]);
-        if (threads == 2) pthread_join(t, NULL);
+        if (threads == 2) bench_run_both(run_job, &jobs[0], &jobs[1]);
+        else run_job(&jobs[0]);
     }
     if (!k->use_blur) memcpy(k->blurred, k->raw, (size_t)k->w * (size_t)k->h);
 }
@@ -471,11 +468,12 @@ int main(int argc, char **argv)
         return 0;
     }
     if (runs < 1 || runs > 64) runs = 7;
+    if (!bench_worker_start()) printf("(no second thread could be made: the 2-thread column is one thread's)\n");
     printf("\n## Speed against error (bench/bench_quality.c)\n\n"
            "Every variant on three depth maps at three sizes, the seed shader's geometry for each size "
            "(ambs_ambient_seed_shader), layers 4 levels apart. Time: ambient + blur (sigma 2; the "
-           "composite is the same for all), median of %d runs, one thread and two (the bench's own "
-           "threads over the _rows calls); speed-up against the naive per-pixel seed shader timed in "
+           "composite is the same for all), median of %d runs, one thread and two (the bench's "
+           "second thread, made once, over the _rows calls); speed-up against the naive per-pixel seed shader timed in "
            "this run. Errors in levels of 255, against the converged reference "
            "(ambs_ambient_converged, blurred by the exact sigma-2 Gaussian in float; for a depth-aware "
            "variant by the depth-aware Gaussian in float, the kept taps' weights normalised) and against the "
@@ -545,5 +543,6 @@ int main(int argc, char **argv)
     write_svg(svg, plot, sizes[1][0], sizes[1][1], map_names[0]);
     printf("\n![speed against error](speed_vs_error.svg)\n\n`%s`: the 1920x1080 scene's rows, drawn by the bench.\n", svg);
     parallax_bench();
+    bench_worker_stop();
     return 0;
 }
