@@ -308,10 +308,7 @@ static void game_loop_rows(int runs, double *warm_4k, double *naive_4k)
         }
         for (r = 0; r < runs; ++r) {
             double t0;
-            scene_scroll(&sc, (double)r);
-            scene_clear(&sc, colour, depth);
-            ambs_draw_sprites(sc.sprite, sc.count, ambs_image_make(colour, w, h, 0),
-                ambs_image_make(depth, w, h, 0));
+            scene_draw(&sc, (double)r, colour, depth);
             /* the baseline before the frames and after, as for the passes above: one of 4K is 0.6 s,
                long enough for the host's load to move */
             if (r == 0) t_before = time_seed_shader(depth, w, h, naive, si == 2 ? 3 : 5);
@@ -413,10 +410,7 @@ int main(int argc, char **argv)
         !scene_build(&s, f.w, f.h) || ambs_ambient_plan_init(&f.plan, &ap) != AMBS_OK ||
         ambs_blur_plan_init(&f.blur, &bp) != AMBS_OK)
         return 1;
-    scene_scroll(&s, 0.0);
-    scene_clear(&s, f.colour, f.depth);
-    ambs_draw_sprites(s.sprite, s.count, ambs_image_make(f.colour, f.w, f.h, 0),
-        ambs_image_make(f.depth, f.w, f.h, 0));
+    scene_draw(&s, 0.0, f.colour, f.depth);
     if (!bench_worker_start()) printf("(no second thread could be made: the 2-thread columns are one thread's)\n");
 
     /* the baseline before and after the passes: this host's speed drifts,

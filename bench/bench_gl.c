@@ -200,9 +200,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_gl: set-up failed\n%s\n", log);
         return 1;
     }
-    scene_scroll(&s, 0.0);
-    scene_clear(&s, colour, depth);
-    ambs_draw_sprites(s.sprite, s.count, ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0));
+    scene_draw(&s, 0.0, colour, depth);
     ambs_gl_upload(ctx, AMBS_GL_DEPTH, depth, 0);
     ambs_gl_upload(ctx, AMBS_GL_COLOUR, colour, 0);
     gl.GenVertexArrays(1, &vao);

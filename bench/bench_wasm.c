@@ -34,9 +34,7 @@ int main(int argc, char **argv)
     if (!colour || !depth || !raw || !tmp || !blurred || !out || !naive || !scene_build(&sc, W, H) || ambs_ambient_plan_init(&plan, &ap) != AMBS_OK ||
         ambs_blur_plan_init(&blur, &bp) != AMBS_OK)
         return 1;
-    scene_scroll(&sc, 0.0);
-    scene_clear(&sc, colour, depth);
-    ambs_draw_sprites(sc.sprite, sc.count, ambs_image_make(colour, W, H, 0), ambs_image_make(depth, W, H, 0));
+    scene_draw(&sc, 0.0, colour, depth);
     d = bench_shade_desc(depth, colour, out, W, H, &plan, &blur, malloc(ambs_shade_scratch_size(&blur, W, 0)),
                          ambs_shade_scratch_size(&blur, W, 0));
     if (!d.scratch) return 1;

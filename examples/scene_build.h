@@ -201,4 +201,14 @@ static inline void scene_clear(const scene *s, unsigned char *colour, unsigned c
     memset(depth, 0, n);
 }
 
+/* The frame at a camera position: placed, cleared, every sprite drawn
+   into colour and depth (packed, the scene's size). */
+static inline ambs_result scene_draw(scene *s, double scroll, unsigned char *colour, unsigned char *depth)
+{
+    scene_scroll(s, scroll);
+    scene_clear(s, colour, depth);
+    return ambs_draw_sprites(s->sprite, s->count, ambs_image_make(colour, s->width, s->height, 0),
+                             ambs_image_make(depth, s->width, s->height, 0));
+}
+
 #endif /* SCENE_BUILD_H */

@@ -613,10 +613,7 @@ static void test_scene(ambs_gl *ctx)
     CHECK(colour && depth && gpu && scene_build(&s, W, H));
     if (!colour || !depth || !gpu) return;
     memset(&pc, 0, sizeof pc);
-    scene_scroll(&s, 37.0);
-    scene_clear(&s, colour, depth);
-    CHECK_EQ_INT(ambs_draw_sprites(s.sprite, s.count, ambs_image_make(colour, W, H, 0),
-        ambs_image_make(depth, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(scene_draw(&s, 37.0, colour, depth), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
     for (k = 0; k < s.count; ++k) {
         /* the same sprite structs as the CPU pass, with their textures */
