@@ -971,7 +971,7 @@ typedef enum ambs_gl_shader_id {
     AMBS_GL_FS_SPRITE_COLOUR_DEPTH, AMBS_GL_FS_AMBIENT_U8, AMBS_GL_FS_AMBIENT_F32,
     AMBS_GL_FS_BLUR, AMBS_GL_FS_COMPOSITE, AMBS_GL_FS_SHOW, AMBS_GL_FS_UPSAMPLE,
     AMBS_GL_FS_GAME_SPRITE, /* yours to copy: a game's sprite shader (section 4) */
-    AMBS_GL_FS_DEPTH_WINDOW, /* the depth 4 pixels a texel, for the ambient */
+    AMBS_GL_FS_DEPTH_WINDOW, /* the depth 4 pixels a texel, for the ambient and the depth-aware blur */
     AMBS_GL_SHADER_COUNT
 } ambs_gl_shader_id;
 
@@ -5388,10 +5388,12 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
        row y in texel X), so that a fetch brings 4 of them: along a row the
        4 pixels' 2R + 4 source texels are fetched once each and weighed for
        all 4 at once (tap t - c of pixel c), down the columns each row is one
-       fetch of 4 pixels. Sums as floats: every product and sum is an
-       integer below 2^24, so exact. */
+       fetch of 4 pixels. Depth-aware, the depth comes the same way, 4
+       pixels a texel (AMBS_GL_FS_DEPTH_WINDOW's packed pass): a fetch of
+       it for a fetch of the map. Sums as floats: every product and sum is
+       an integer below 2^24, so exact. */
     "uniform sampler2D u_src;\n"
-    "uniform sampler2D u_depth;\n"
+    "uniform sampler2D u_depth;\n" /* 4 pixels a texel, as u_src */
     "uniform ivec2 u_dir;\n"
     "uniform ivec2 u_size;\n" /* the map's, in pixels */
     "#ifndef AMBS_TOL\n" /* the values, unless a prepared plan compiles them in */
@@ -5418,13 +5420,12 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
        rasteriser cheaper than texelFetch, too) */
     "    vec2 inv = 1.0 / vec2(u_size), tinv = 1.0 / vec2(textureSize(u_src, 0));\n"
     "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
-    "    float x0 = 4.0 * float(p.x) + 0.5, y0 = float(p.y) + 0.5;\n"
-    "    vec4 xs = min(vec4(x0, x0 + 1.0, x0 + 2.0, x0 + 3.0), float(u_size.x) - 0.5) * inv.x;\n"
+    "    float y0 = float(p.y) + 0.5;\n"
     "    vec4 centre = vec4(0.0);\n"
-    "    if (AMBS_AWARE)\n"
-    "        for (int c = 0; c < 4; ++c) centre[c] = floor(texture(u_depth, vec2(xs[c], y0 * inv.y)).r * 255.0 + 0.5);\n"
+    "    if (AMBS_AWARE) centre = floor(texture(u_depth, vec2(float(p.x) + 0.5, y0) * tinv) * 255.0 + 0.5);\n"
     "    vec4 sum = vec4(0.0);\n"
     "    vec4 wsum = vec4(0.0);\n"
+    "    bool aware = AMBS_AWARE;\n" /* and some tap may lie across a depth edge */
     "    if (AMBS_ALONG_ROWS) {\n"
     /* along the row: taps t = 0 .. 2R + 3 are pixels 4 p.x - R + t, in
        texels p.x + k0 .. p.x + k1 of the raw ambient (4 pixels a texel),
@@ -5432,38 +5433,69 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
        last (the last texel's padding, and texels past it, replaced) */
     "        int k0 = -((AMBS_R + 3) >> 2), k1 = (AMBS_R + 3) >> 2, last = (u_size.x - 1) & 3;\n"
     "        vec4 tx[2 * ((" AMBS__STR(AMBS_MAX_BLUR_RADIUS) " + 3) >> 2) + 1];\n"
+    "        vec4 dx[2 * ((" AMBS__STR(AMBS_MAX_BLUR_RADIUS) " + 3) >> 2) + 1];\n"
     "        for (int k = k0; k <= k1; ++k) {\n"
-    "            vec4 v = floor(texture(u_src, vec2(float(p.x + k) + 0.5, y0) * tinv) * 255.0 + 0.5);\n"
-    "            vec4 x = vec4(4 * (p.x + k)) + vec4(0.0, 1.0, 2.0, 3.0);\n"
+    "            vec2 q = vec2(float(p.x + k) + 0.5, y0) * tinv;\n"
+    "            vec4 v = floor(texture(u_src, q) * 255.0 + 0.5);\n"
+    "            bvec4 past = greaterThan(vec4(4 * (p.x + k)) + vec4(0.0, 1.0, 2.0, 3.0), vec4(float(u_size.x - 1)));\n"
     "            v = p.x + k < 0 ? vec4(v.x) : v;\n"
-    "            tx[k - k0] = mix(v, vec4(v[last]), greaterThan(x, vec4(float(u_size.x - 1))));\n"
-    "        }\n"
-    "        for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {\n"
-    "            int m = t - AMBS_R;\n"
-    "            vec2 q = vec2(x0 + float(m), y0) * inv;\n"
-    "            vec4 w = ambs_w4(t);\n"
-    "            if (AMBS_AWARE) {\n"
-    "                float d = floor(texture(u_depth, q).r * 255.0 + 0.5);\n"
-    "                w *= vec4(lessThanEqual(abs(vec4(d) - centre), vec4(float(AMBS_TOL))));\n"
-    "                wsum += w;\n"
+    "            tx[k - k0] = mix(v, vec4(v[last]), past);\n"
+    "            if (AMBS_AWARE) {\n" /* its depths, clamped the same way */
+    "                vec4 d = floor(texture(u_depth, q) * 255.0 + 0.5);\n"
+    "                d = p.x + k < 0 ? vec4(d.x) : d;\n"
+    "                dx[k - k0] = mix(d, vec4(d[last]), past);\n"
     "            }\n"
-    "            sum += w * tx[(m >> 2) - k0][m & 3];\n"
     "        }\n"
-    "    } else {\n" /* down the columns, 4 pixels a fetch */
-    "        for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
-    "            float y = (y0 + float(k)) * inv.y;\n"
-    "            vec4 w = vec4(AMBS_W(AMBS_R - k));\n" /* GL row p.y + k is the CPU's row y - k */
-    "            if (AMBS_AWARE) {\n"
-    "                vec4 d;\n"
-    "                for (int c = 0; c < 4; ++c) d[c] = floor(texture(u_depth, vec2(xs[c], y)).r * 255.0 + 0.5);\n"
-    "                w *= vec4(lessThanEqual(abs(d - centre), vec4(float(AMBS_TOL))));\n"
-    "                wsum += w;\n"
+    "        if (AMBS_AWARE) {\n" /* every depth within the tolerance of every other: every tap kept */
+    "            vec4 lo = dx[0], hi = dx[0];\n"
+    "            for (int k = 1; k <= k1 - k0; ++k) {\n"
+    "                lo = min(lo, dx[k]);\n"
+    "                hi = max(hi, dx[k]);\n"
     "            }\n"
-    "            sum += w * floor(texture(u_src, vec2((float(p.x) + 0.5) * tinv.x, y)) * 255.0 + 0.5);\n"
+    "            aware = max(max(hi.x, hi.y), max(hi.z, hi.w)) - min(min(lo.x, lo.y), min(lo.z, lo.w)) > float(AMBS_TOL);\n"
     "        }\n"
+    "        if (aware)\n"
+    "            for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {\n"
+    "                int m = t - AMBS_R;\n"
+    "                vec4 w = ambs_w4(t) * vec4(lessThanEqual(abs(vec4(dx[(m >> 2) - k0][m & 3]) - centre), vec4(float(AMBS_TOL))));\n"
+    "                wsum += w;\n"
+    "                sum += w * tx[(m >> 2) - k0][m & 3];\n"
+    "            }\n"
+    "        else\n"
+    "            for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {\n"
+    "                int m = t - AMBS_R;\n"
+    "                sum += ambs_w4(t) * tx[(m >> 2) - k0][m & 3];\n"
+    "            }\n"
+    "    } else {\n" /* down the columns, 4 pixels a fetch; GL row p.y + k is the CPU's row y - k */
+    "        float x = (float(p.x) + 0.5) * tinv.x;\n"
+    "        vec4 dy[2 * " AMBS__STR(AMBS_MAX_BLUR_RADIUS) " + 1];\n"
+    "        if (AMBS_AWARE) {\n" /* as along the rows: every tap kept, or the kept ones summed */
+    "            vec4 lo = centre, hi = centre;\n"
+    "            for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
+    "                dy[k + AMBS_R] = floor(texture(u_depth, vec2(x, (y0 + float(k)) * inv.y)) * 255.0 + 0.5);\n"
+    "                lo = min(lo, dy[k + AMBS_R]);\n"
+    "                hi = max(hi, dy[k + AMBS_R]);\n"
+    "            }\n"
+    "            aware = any(greaterThan(hi - lo, vec4(float(AMBS_TOL))));\n"
+    "        }\n"
+    "        if (aware)\n"
+    "            for (int k = -AMBS_R; k <= AMBS_R; ++k) {\n"
+    "                vec4 w = AMBS_W(AMBS_R - k) * vec4(lessThanEqual(abs(dy[k + AMBS_R] - centre), vec4(float(AMBS_TOL))));\n"
+    "                wsum += w;\n"
+    "                sum += w * floor(texture(u_src, vec2(x, (y0 + float(k)) * inv.y)) * 255.0 + 0.5);\n"
+    "            }\n"
+    "        else\n"
+    "            for (int k = -AMBS_R; k <= AMBS_R; ++k)\n"
+    "                sum += AMBS_W(AMBS_R - k) * floor(texture(u_src, vec2(x, (y0 + float(k)) * inv.y)) * 255.0 + 0.5);\n"
     "    }\n"
-    "    ivec4 s = ivec4(sum), q = ivec4(wsum);\n"
-    "    ivec4 v = AMBS_AWARE ? (2 * s + q) / (2 * q) : (s + 32768) >> 16;\n"
+    /* depth-aware: (2 s + q) / (2 q) in floats, as the CPU's vector
+       division (no integer division: a software rasteriser's is scalar):
+       s / q within 1/4 (any division of at least 16 bits), so e =
+       floor(s / q + 3/4) is the quotient or one more, and one more exactly
+       where 2 (e q - s) > q, which is exact (e <= 256, e q <= 2^24) */
+    "    vec4 e = floor(sum / max(wsum, 1.0) + 0.75);\n"
+    "    e -= vec4(greaterThan(2.0 * (e * wsum - sum), wsum));\n"
+    "    ivec4 v = aware ? ivec4(e) : (ivec4(sum) + 32768) >> 16;\n"
     "    o_value = vec4(v) / 255.0;\n"
     "}\n",
     /* AMBS_GL_FS_COMPOSITE: section 8's composite, nearest-scaled to the
@@ -5563,11 +5595,18 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     /* AMBS_GL_FS_DEPTH_WINDOW: the depth as the 8-bit ambient reads it at
        full size, into a target W + 3 texels wide: texel t of a row holds
        the depths of pixels t - 3 .. t of that row (clamped at its ends), so
-       that one fetch brings a tap's depths for 4 pixels side by side. */
+       that one fetch brings a tap's depths for 4 pixels side by side.
+       AMBS_PACKED (the depth-aware blur's): texel t holds pixels 4t ..
+       4t + 3, as the maps it blurs, so that a fetch of the depth brings
+       the depths of the 4 values a fetch of the map brings. */
     "uniform sampler2D u_depth;\n"
     "out vec4 o_window;\n"
     "void main() {\n"
+    "#ifdef AMBS_PACKED\n"
+    "    vec2 inv = 1.0 / vec2(textureSize(u_depth, 0)), c = vec2(4.0 * floor(gl_FragCoord.x) + 0.5, gl_FragCoord.y);\n"
+    "#else\n"
     "    vec2 inv = 1.0 / vec2(textureSize(u_depth, 0)), c = vec2(gl_FragCoord.x - 3.0, gl_FragCoord.y);\n"
+    "#endif\n"
     "    o_window = vec4(texture(u_depth, c * inv).r, texture(u_depth, (c + vec2(1.0, 0.0)) * inv).r,\n"
     "                    texture(u_depth, (c + vec2(2.0, 0.0)) * inv).r, texture(u_depth, (c + vec2(3.0, 0.0)) * inv).r);\n"
     "}\n"};
@@ -5679,7 +5718,8 @@ AMBSHADOW_DEF int ambs_gl_shader_text(ambs_gl_shader_id id, const char *version_
       "#define AMBS_SAME_SIZE\n#define AMBS_PLAIN\n")                                        \
     X(SHOW, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_SHOW, "")                                     \
     X(UPSAMPLE, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_UPSAMPLE, "")                             \
-    X(DEPTH_WINDOW, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_DEPTH_WINDOW, "")
+    X(DEPTH_WINDOW, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_DEPTH_WINDOW, "")                     \
+    X(DEPTH_PACKED, AMBS_GL_VS_FULLSCREEN, AMBS_GL_FS_DEPTH_WINDOW, "#define AMBS_PACKED\n")
 #define AMBS__PROG_ENUM(name, vs, fs, defines) AMBS__PROG_##name,
 enum { AMBS__PROGRAMS(AMBS__PROG_ENUM) AMBS__PROG_COUNT };
 #undef AMBS__PROG_ENUM
@@ -5749,6 +5789,9 @@ typedef struct ambs__gl_targets {
                                                 a row (AMBS_GL_FS_DEPTH_WINDOW),
                                                 made on first use   */
     int window_failed;                       /* none can be made    */
+    unsigned int depth4, fbo_depth4;         /* the depth-aware blur's:
+                                                the 8-bit depth 4 pixels a
+                                                texel, as the maps it blurs */
     unsigned char *scratch;                  /* W x H RGBA for copies       */
 } ambs__gl_targets;
 
@@ -6156,8 +6199,10 @@ static void ambs__gl_delete_targets(const ambs__gl_table *gl, ambs__gl_targets *
     gl->DeleteFramebuffers(AMBS_GL_TEXTURE_COUNT, t->fbo); /* 0 names are ignored */
     gl->DeleteFramebuffers(1, &t->fbo_sprites);
     gl->DeleteFramebuffers(1, &t->fbo_window);
+    gl->DeleteFramebuffers(1, &t->fbo_depth4);
     gl->DeleteTextures(AMBS_GL_TEXTURE_COUNT, t->texture);
     gl->DeleteTextures(1, &t->window);
+    gl->DeleteTextures(1, &t->depth4);
     AMBSHADOW_FREE(t->scratch);
 }
 
@@ -6311,6 +6356,9 @@ static ambs_result ambs__gl_make_targets(ambs_gl *g)
     for (i = 0; i < AMBS_GL_TEXTURE_COUNT; ++i)
         if (ambs__gl_formats[i].renderable && (r = ambs__gl_framebuffer_of(g, &g->t.fbo[i], g->t.texture[i])) != AMBS_OK)
             return r;
+    ambs__gl_texture(g, &g->t.depth4, &ambs__gl_formats[AMBS_GL_AMBIENT], ambs__gl_texels(g, AMBS_GL_AMBIENT),
+                     g->t.height);
+    if ((r = ambs__gl_framebuffer_of(g, &g->t.fbo_depth4, g->t.depth4)) != AMBS_OK) return r;
 
     /* The sprite pass writes colour and depth in one draw. */
     gl->GenFramebuffers(1, &g->t.fbo_sprites);
@@ -6795,11 +6843,17 @@ static void ambs__gl_blur_passes(ambs_gl *g, const ambs__gl_chain *c)
         ambs_gl_texture_id src = pass ? AMBS_GL_BLUR_TMP : AMBS_GL_RAW_AMBIENT;
         ambs_gl_texture_id to = pass ? AMBS_GL_AMBIENT : AMBS_GL_BLUR_TMP;
         const int *u = sp ? sp->uniform[pass] : g->uniform[AMBS__PROG_BLUR];
+        if (pass == 0 && plan->depth_aware) { /* the depth 4 pixels a texel, as the maps: for both passes */
+            ambs__gl_pass(g, AMBS__PROG_DEPTH_PACKED, g->t.fbo_depth4, 0, 0, ambs__gl_texels(g, AMBS_GL_AMBIENT),
+                          g->t.height);
+            ambs__gl_bind(g, AMBS__PROG_DEPTH_PACKED, AMBS__U_DEPTH, 0, c->depth8);
+            g->gl.DrawArrays(AMBS__GL_TRIANGLES, 0, 3);
+        }
         ambs__gl_use(g, sp ? sp->program[pass] : g->program[AMBS__PROG_BLUR], g->t.fbo[to], 0, 0,
                      ambs__gl_texels(g, to), g->t.height);
         g->gl.Uniform2i(u[AMBS__U_SIZE], g->t.width, g->t.height);
         ambs__gl_bind_at(g, u[AMBS__U_SRC], 0, g->t.texture[src]);
-        ambs__gl_bind_at(g, u[AMBS__U_DEPTH], 1, c->depth8);
+        ambs__gl_bind_at(g, u[AMBS__U_DEPTH], 1, g->t.depth4);
         g->gl.Uniform2i(u[AMBS__U_DIR], pass ? 0 : 1, pass ? 1 : 0);
         g->gl.Uniform1i(u[AMBS__U_RADIUS], plan->radius);
         g->gl.Uniform1fv(u[AMBS__U_WEIGHT], 2 * plan->radius + 1, weight);

@@ -12,7 +12,11 @@ ivec4 ambs_idiv(ivec4 n, int d) {
 uniform sampler2D u_depth;
 out vec4 o_window;
 void main() {
+#ifdef AMBS_PACKED
+    vec2 inv = 1.0 / vec2(textureSize(u_depth, 0)), c = vec2(4.0 * floor(gl_FragCoord.x) + 0.5, gl_FragCoord.y);
+#else
     vec2 inv = 1.0 / vec2(textureSize(u_depth, 0)), c = vec2(gl_FragCoord.x - 3.0, gl_FragCoord.y);
+#endif
     o_window = vec4(texture(u_depth, c * inv).r, texture(u_depth, (c + vec2(1.0, 0.0)) * inv).r,
                     texture(u_depth, (c + vec2(2.0, 0.0)) * inv).r, texture(u_depth, (c + vec2(3.0, 0.0)) * inv).r);
 }
