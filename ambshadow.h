@@ -429,7 +429,9 @@
    ======================================================================
    (one line each; the commits say the rest)
      0.15 2026-12-21  ambs_shade keeps the ambient's state in its scratch (its stack 57 -> 27
-                      KB; the scratch 30 KB larger); the depth-aware blur's kept term inline
+                      KB; the scratch 30 KB larger); the depth-aware blur's kept term inline;
+                      GL's depth-aware blur reads the depth 4 pixels a texel, tests taps only
+                      where the depths spread
      0.14 2026-12-21  rows with nothing to shade skipped whole (blur, composite, ambient);
                       the fused call's ambient one sweep; a cheaper depth-aware kept test
      0.13 2026-12-21  GL: RAW_AMBIENT 4 pixels a texel, the 8-bit ambient 4 pixels a fragment
