@@ -23,6 +23,7 @@ LIBS     = -lm
 EGL_PROGRAMS := test_gl gl_headless
 $(foreach v,/ /san/ /vg/,$(foreach p,$(EGL_PROGRAMS),$(B)$(v)$(p))): LIBS = -lEGL -lm
 $(foreach v,/ /san/ /vg/ /nosimd/,$(B)$(v)soft_game): LIBS = -lpthread -lm
+$(B)/test_stack: LIBS = -lpthread -lm
 
 .PHONY: all test check docs clean examples fuzz bench web glsl
 
@@ -122,6 +123,7 @@ TEST_SUITES := \
     "test_gl|egl|$(SUB) $(B)/test_gl && $(B)/test_gl" \
     "test_gl_headless|egl|$(SUB) $(B)/gl_headless && sh tests/test_gl_headless.sh $(B)/gl_headless" \
     "test_soft_game||$(SUB) $(B)/soft_game && sh tests/test_soft_game.sh $(B)/soft_game" \
+    "test_stack||$(SUB) $(B)/test_stack && $(B)/test_stack" \
     "test_readme||sh tests/test_readme.sh cpu" \
     "test_header_names||sh tests/test_header_names.sh"
 CHECK_SUITES := \

@@ -76,8 +76,9 @@
    then outputs, then rows y0, y1 where a _rows call takes them. No CPU
    call allocates (ambs_ambient_converged, a measuring call, aside); plans
    are plain structs. Stack, for a job system's threads: ambs_shade_rows
-   runs on a 36 KB thread stack, the ambient passes on 44 KB (gcc -O2,
-   x86-64: measured).
+   and the blur run on a thread of 36 KB, the ambient passes on 44 KB,
+   the composite on 12 KB (x86-64, gcc or clang -O2, every level and a
+   layer table; tests/test_stack.c holds it).
 
    Every function, by task:
      set up        ambs_ambient_default, ambs_ambient_seed_shader,
@@ -179,8 +180,9 @@
    The same passes as GLSL, run by small helpers, for GL 3.3 core and
    GLES 3.0 / WebGL2 (GLSL "#version 330 core" and "#version 300 es"; any
    later version line works too). GLSL 1.20 / ES 1.00 are not offered:
-   the passes rely on texelFetch and exact int arithmetic (the depth-aware
-   blur divides ints), which those versions lack or leave to mediump.
+   the passes rely on texelFetch, ints and highp floats exact to 2^24 (the
+   blur's sums, its depth-aware division), which those versions lack or
+   leave to mediump.
    No GL header and no loader: hand over a getProcAddress, e.g.
 
        ambs_gl *gl;
@@ -3219,14 +3221,24 @@ static void ambs__amb_sweep_rows(ambs__amb_sweep *sw, int y0, int y1, unsigned c
     }
 }
 
-/* Rows y0..y1-1 of a checked call, a sweep of their own; row y goes to
-   first_out + (y - y0) os. */
-static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
-                               int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
+/* A sweep of the call's own, on the stack (30 KB), kept out of line so
+   that a layer table's tiles (which keep nothing) do not stack their own
+   frame on it. */
+static AMBS__NOINLINE void ambs__ambient_rows_swept(const ambs_ambient_plan *plan, const unsigned char *depth,
+                                                    int width, int height, size_t ds, int y0, int y1,
+                                                    unsigned char *first_out, size_t os)
 {
     ambs__amb_sweep sw;
     ambs__amb_sweep_init(&sw, plan, depth, width, height, ds);
     ambs__amb_sweep_rows(&sw, y0, y1, first_out, os);
+}
+
+/* Rows y0..y1-1 of a checked call; row y goes to first_out + (y - y0) os. */
+static void ambs__ambient_rows(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
+                               int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
+{
+    if (plan->layer_count) ambs__ambient_rows_layered(plan, depth, width, height, ds, y0, y1, first_out, os);
+    else ambs__ambient_rows_swept(plan, depth, width, height, ds, y0, y1, first_out, os);
 }
 
 static ambs_result ambs__ambient_u8_rows(const ambs_ambient_plan *plan,
@@ -4607,12 +4619,15 @@ static size_t ambs__shade_scratch(int width, int radius, int band_rows)
     return 3 * rows * (size_t)width + AMBS__SWEEP_PAD + sizeof(ambs__amb_sweep);
 }
 
+/* The blur's reach in a band's halo: none for the identity (a copy). */
+static int ambs__shade_radius(const ambs_blur_plan *blur) { return ambs__blur_is_identity(blur) ? 0 : blur->radius; }
+
 AMBSHADOW_DEF size_t ambs_shade_scratch_size(const ambs_blur_plan *blur, int width, int band_rows)
 {
     ambs_blur_plan def;
     blur = ambs__blur_or_default(blur, &def);
     if (ambs__check_blur_plan(blur) != AMBS_OK) return 0;
-    return ambs__shade_scratch(width, blur->radius, band_rows);
+    return ambs__shade_scratch(width, ambs__shade_radius(blur), band_rows);
 }
 
 AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, int y1)
@@ -4649,7 +4664,7 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, i
         (r = ambs__check_rows(h, y0, y1)) != AMBS_OK)
         return r;
     if (d->band_rows < 0 || d->band_rows > AMBSHADOW_MAX_DIMENSION) return AMBS_ERR_BAD_ARGUMENT;
-    radius = ambs__blur_is_identity(blur) ? 0 : blur->radius; /* no blur: no halo */
+    radius = ambs__shade_radius(blur);
     need = ambs__shade_scratch(w, radius, d->band_rows);
     if (!d->scratch || d->scratch_size < need) return AMBS_ERR_SCRATCH_TOO_SMALL;
     if (ambs__overlap(d->depth, ds, 1, d->out, os, 4, w, h) ||
@@ -5121,8 +5136,10 @@ enum {
 #define AMBS__STR(x) AMBS__STR2(x)
 
 /* Every fragment shader works on whole texels (texelFetch at integer
-   coordinates, clamped to the edge) and on 8-bit levels as ints, so the
-   arithmetic is the CPU reference's, operation for operation. */
+   coordinates, or texture() at texel centres through the context's
+   NEAREST / CLAMP_TO_EDGE sampler) and on 8-bit levels as ints or as
+   floats holding integers below 2^24, so the arithmetic is the CPU
+   reference's, result for result. */
 
 static const char ambs__glsl_common[] =
     "int ambs_level(float v) { return int(floor(v * 255.0 + 0.5)); }\n"

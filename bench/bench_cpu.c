@@ -299,7 +299,7 @@ static void game_loop_rows(int runs, double *warm_4k, double *naive_4k)
         ambs_ambient_plan plan;
         size_t scratch_size = ambs_shade_scratch_size(NULL, w, 0);
         ambs_shade_desc d = bench_shade_desc(depth, colour, out, w, h, &plan, NULL, malloc(scratch_size), scratch_size);
-        double cold[MAX_RUNS], warm[MAX_RUNS], t_naive, t_before;
+        double cold[MAX_RUNS], warm[MAX_RUNS], t_naive, t_before = 0.0; /* (set on the first frame) */
         scene sc;
         if (!colour || !depth || !out || !naive || !d.scratch || !scene_build(&sc, w, h) ||
             ambs_ambient_plan_init(&plan, &ap) != AMBS_OK) {

@@ -67,6 +67,8 @@ static void bench_worker_post(bench_task task, void *arg, int quit)
 /* 1 if the second thread runs (else bench_run_both runs both here) */
 static int bench_worker_start(void)
 {
+    bench_worker.posted = bench_worker.finished = 0; /* after a stop: nothing handed over yet */
+    bench_worker.quit = 0;
     if (pthread_mutex_init(&bench_worker.lock, NULL) != 0) return 0;
     if (pthread_cond_init(&bench_worker.wake, NULL) != 0) {
         pthread_mutex_destroy(&bench_worker.lock);

@@ -116,7 +116,24 @@ static void test_shade_errors(void)
         d.ambient = NULL;
     }
     CHECK_EQ_INT(ambs_shade_rows(&d, 3, 2), AMBS_ERR_BAD_ROWS);
-    CHECK(untouched(out, sizeof out));
+    d.scratch_size = ambs_shade_scratch_size(NULL, W, 0) - 1; /* one byte short */
+    CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_SCRATCH_TOO_SMALL);
+    {   /* an identity plan of any radius is a copy: no halo rows, and its size exact too */
+        ambs_blur_plan copy;
+        memset(&copy, 0, sizeof copy);
+        copy.radius = 3;
+        copy.weight[3] = 65536;
+        d.blur = &copy;
+        d.scratch_size = ambs_shade_scratch_size(&copy, W, 0);
+        CHECK(d.scratch_size > 0 && d.scratch_size < ambs_shade_scratch_size(NULL, W, 0));
+        --d.scratch_size;
+        CHECK_EQ_INT(ambs_shade(&d), AMBS_ERR_SCRATCH_TOO_SMALL);
+        ++d.scratch_size;
+        CHECK(untouched(out, sizeof out));
+        CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
+        d.blur = NULL;
+        d.scratch_size = ambs_shade_scratch_size(NULL, W, 0);
+    }
     CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
     CHECK_EQ_INT(ambs_shade_scratch_size(NULL, 0, 0), 0);
 }
