@@ -3771,7 +3771,7 @@ static AMBS__ATTR void ambs__v_blur_term(const ambs__blur_k *k, const unsigned c
    (depths at dp; kept: c - tol <= d <= c + tol, clamped to 0..255, that
    is (d - lo) mod 256 <= range with lo and lo + range those bounds), and
    in *mlo, *mhi how many of its taps (0..2) those are. Forced inline: gcc
-   -O2 called it, its four results through memory (a third of the
+   -O2 called it, its four results through memory (a quarter of the
    depth-aware blur's time) */
 static AMBS__INLINE AMBS__ATTR void ambs__v_blur_term_kept(const ambs__blur_k *k, const unsigned char *p, int t,
                                                            const unsigned char *dp, ambs__v_V8 lo_d,
