@@ -39,16 +39,8 @@ static void *run(void *arg)
     ambs_image b = ambs_image_make(blurred, W, H, 0);
     switch (j->what) {
     case SHADE: {
-        ambs_shade_desc s;
-        memset(&s, 0, sizeof s);
-        s.depth = depth;
-        s.colour = colour;
-        s.out = out;
-        s.width = W;
-        s.height = H;
-        s.ambient = j->plan;
-        s.blur = j->blur;
-        s.scratch = scratch;
+        ambs_shade_desc s = {.depth = depth, .colour = colour, .out = out, .width = W, .height = H,
+                             .ambient = j->plan, .blur = j->blur, .scratch = scratch};
         s.scratch_size = ambs_shade_scratch_size(j->blur, W, 0);
         j->result = ambs_shade(&s);
     } break;
