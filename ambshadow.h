@@ -5473,6 +5473,8 @@ static const char *const ambs__glsl[AMBS_GL_SHADER_COUNT] = {
     "            }\n"
     "            aware = max(max(hi.x, hi.y), max(hi.z, hi.w)) - min(min(lo.x, lo.y), min(lo.z, lo.w)) > float(AMBS_TOL);\n"
     "        }\n"
+    /* two loops, not a test inside one: llvmpipe ran that test's work on
+       every tap (the depth-aware blur 41 against 27 ms at 1080p) */
     "        if (aware)\n"
     "            for (int t = 0; t <= 2 * AMBS_R + 3; ++t) {\n"
     "                int m = t - AMBS_R;\n"
