@@ -3665,16 +3665,18 @@ typedef struct ambs__blur_k {
 } ambs__blur_k;
 
 /* The vertical pass, row after row: for each block of the row (the first
-   AMBS__RUNS), the run of rows [flat_first, flat_last] all 255 there, and
-   (depth-aware) the run [first, last] whose depths lie, lane by lane,
-   within tolerance / 2 of row first's; so that a block's flat test reads
-   one new row and its edge test two (the new one and the run's first),
-   not 2R + 1: while a run holds the block's whole window, every tap is
-   255 (the result is 255) or no tap crosses an edge. */
+   AMBS__RUNS), the run of rows [flat_first, flat_last] all 255 there, so
+   that a block's flat test reads one new row, not 2R + 1; and
+   (depth-aware) the last row, up to swept, whose depths step from the
+   row above by more than tolerance / R in some lane of the block. Where
+   none does inside the window, every tap lies within R such steps of the
+   centre, so none crosses an edge. The steps are found a row at a time
+   for all the row's blocks (ambs__v_blur_steps), in one tight loop. */
 enum { AMBS__RUNS = 512 };
 typedef struct ambs__blur_runs {
-    int row; /* the row being blurred */
-    int first[AMBS__RUNS], last[AMBS__RUNS];
+    int row;   /* the row being blurred */
+    int swept; /* the rows' steps known up to here */
+    int step[AMBS__RUNS];
     int flat_first[AMBS__RUNS], flat_last[AMBS__RUNS]; /* the rows all 255 (unshaded) */
 } ambs__blur_runs;
 
@@ -3901,19 +3903,9 @@ static AMBS__ATTR int ambs__v_blur_aware_block(const ambs__blur_k *k, const unsi
         dmax = ambs__v_max_u8(dmax, ambs__v_load(dfirst + x + 2 * k->radius));
         spread = ambs__v_max_u8(ambs__v_subs_u8(dmax, d0), ambs__v_subs_u8(d0, dmin));
         limit /= 2;
-    } else if (k->runs && block < AMBS__RUNS) { /* one row a tap, row after row: the run */
-        ambs__blur_runs *rs = k->runs;
-        const ambs__v_V8 lim = ambs__v_splat8(k->tolerance / 2);
-        int y = rs->row, rr = rs->last[block] == y + k->radius - 1 ? y + k->radius : y - k->radius;
-        if (rr == y - k->radius) rs->first[block] = rr++; /* a new run, from the window's top */
-        for (; rr <= y + k->radius; ++rr) { /* in the run: each lane within tol / 2 of its first row's */
-            ambs__v_V8 d = ambs__v_load(dfirst + x + (ptrdiff_t)(rr - y + k->radius) * k->dstep);
-            ambs__v_V8 v = ambs__v_load(dfirst + x + (ptrdiff_t)(rs->first[block] - y + k->radius) * k->dstep);
-            if (!ambs__v_allzero(ambs__v_subs_u8(ambs__v_absdiff(d, v), lim)))
-                rs->first[block] = rr; /* a new run from this row */
-        }
-        rs->last[block] = y + k->radius;
-        spread = rs->first[block] <= y - k->radius ? ambs__v_zero() : ambs__v_splat8(255);
+    } else if (k->runs && block < AMBS__RUNS) { /* one row a tap, row after row: the steps */
+        if (k->runs->step[block] <= k->runs->row - k->radius) return 0;
+        spread = ambs__v_splat8(255);
     } else { /* one row a tap: each lane's depths within tol of each other */
         for (t = 1; t <= 2 * k->radius; ++t) {
             ambs__v_V8 d = ambs__v_load(dfirst + x + k->dat[t]);
@@ -3974,6 +3966,33 @@ static AMBS__ATTR int ambs__v_unshaded(const unsigned char *p, int n)
     return 1;
 }
 
+#define ambs__v_blur_steps AMBS__V(blur_steps)
+/* The vertical pass's depth steps (ambs__blur_runs) of the rows new to
+   row y's window, for the blocks the span [x, x1) has: the window's top
+   row is at dfirst, a row dstep bytes. */
+static AMBS__ATTR void ambs__v_blur_steps(const ambs__blur_k *k, const unsigned char *dfirst, int x, int x1)
+{
+    ambs__blur_runs *const rs = k->runs;
+    const int r = k->radius, y = rs->row;
+    const ambs__v_V8 lim = ambs__v_splat8(k->tolerance / r);
+    const ptrdiff_t dstep = k->dstep;
+    int row = rs->swept + 1 > y - r ? rs->swept + 1 : y - r + 1, block, at;
+    /* a step recorded before (at most the last swept row, above the
+       window's second) lies outside the window */
+    for (; row <= y + r; ++row) {
+        const unsigned char *d1 = dfirst + (ptrdiff_t)(row - y + r) * dstep, *d0 = d1 - dstep;
+        for (at = x, block = 0; at < x1 && block < AMBS__RUNS; at += AMBS__LANES, ++block) {
+            if (at + AMBS__LANES > x1) { /* the last block overlaps the one before, as the span's */
+                if (x1 - x < AMBS__LANES) break;
+                at = x1 - AMBS__LANES;
+            }
+            if (!ambs__v_allzero(ambs__v_subs_u8(ambs__v_absdiff(ambs__v_load(d1 + at), ambs__v_load(d0 + at)), lim)))
+                rs->step[block] = row;
+        }
+    }
+    rs->swept = y + r;
+}
+
 #define ambs__v_blur_span AMBS__V(blur_span)
 static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
                                         unsigned char *out, const unsigned char *dfirst)
@@ -3985,6 +4004,7 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
     const ptrdiff_t step = k->step, span = 2 * (ptrdiff_t)r; /* along a row: a block's taps, [p, p + span + LANES) */
     int block = 0, t;
     const int start = x;
+    if (rs && dfirst) ambs__v_blur_steps(k, dfirst, x, x1);
     for (; x < x1; x += AMBS__LANES, ++block) {
         if (x + AMBS__LANES > x1) { /* the last block overlaps the one before */
             if (x1 - start < AMBS__LANES) break;
@@ -4220,7 +4240,8 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     simd &= r > 0 && ambs__best_kernels() != NULL; /* radius 0 is the identity: weight 65536 */
     ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1, vertical ? (ptrdiff_t)ds : 1);
     if (simd && vertical) {
-        for (x = 0; x < AMBS__RUNS; ++x) runs.last[x] = runs.flat_last[x] = -2; /* nothing read yet (rows are >= 0) */
+        for (x = 0; x < AMBS__RUNS; ++x) runs.flat_last[x] = runs.step[x] = -2; /* nothing read yet (rows are >= 0) */
+        runs.swept = -2;
         bk.runs = &runs;
     }
     /* Rows whose taps are all 255 (45 % of the scene's) are set whole: the

@@ -383,6 +383,57 @@ done:
     free(src); free(depth); free(tmp); free(fast); free(ref);
 }
 
+/* The vertical pass tests a block's taps one by one only where its
+   window's rows step by more than tolerance / R in some lane (a tap is
+   at most R steps from the centre). Ramps down one column of every 16
+   (so every vector block holds one) by each step up to tolerance / R + 1
+   a row: up to tolerance / R no tap crosses an edge, above it the far
+   taps do. And an edge at every row of the image below rows all 255 (which
+   the pass skips, reading the steps of the rows after them afresh).
+   Box and Gaussian kernels, against the reference. */
+static void test_blur_depth_steps(void)
+{
+    enum { W = 150, H = 48, GAP = 20 };
+    static unsigned char src[W * H], depth[W * H], tmp[W * H], fast[W * H], ref[W * H];
+    static const int tolerances[] = {0, 5, 12, 40};
+    int ti, box, s, e, i, bad = 0;
+    for (box = 0; box < 2; ++box)
+        for (ti = 0; ti < 4; ++ti) {
+            ambs_blur_params bp = ambs_blur_default();
+            ambs_blur_plan plan;
+            int tol = tolerances[ti];
+            bp.depth_aware = 1;
+            if (box) bp.shape = AMBS_BLUR_BOX;
+            CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+            plan.tolerance_levels = tol;
+            for (s = 0; s <= tol / plan.radius + 1; ++s) { /* ramps */
+                for (i = 0; i < W * H; ++i) {
+                    int x = i % W, y = i / W, d = s * y;
+                    depth[i] = (unsigned char)(x % 16 == 5 ? (d < 255 ? d : 255) : 100);
+                    src[i] = (unsigned char)(hash2((unsigned)i, (unsigned)(s + 16 * ti)) >> 8);
+                }
+                CHECK_EQ_INT(ambs_blur_u8_reference(&plan, ambs_image_make(src, W, H, 0),
+                    ambs_image_make(depth, W, H, 0), ambs_image_make(tmp, W, H, 0), ambs_image_make(ref, W, H, 0)), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+                    ambs_image_make(tmp, W, H, 0), ambs_image_make(fast, W, H, 0)), AMBS_OK);
+                bad += memcmp(fast, ref, sizeof ref) != 0;
+            }
+            for (e = 1; e < H; ++e) { /* an edge above row e; rows above GAP all 255 */
+                for (i = 0; i < W * H; ++i) {
+                    int x = i % W, y = i / W;
+                    depth[i] = (unsigned char)(y < e ? 60 : 61 + tol);
+                    src[i] = (unsigned char)(y < GAP ? 255 : (x * 7 + y * 13) % 200);
+                }
+                CHECK_EQ_INT(ambs_blur_u8_reference(&plan, ambs_image_make(src, W, H, 0),
+                    ambs_image_make(depth, W, H, 0), ambs_image_make(tmp, W, H, 0), ambs_image_make(ref, W, H, 0)), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+                    ambs_image_make(tmp, W, H, 0), ambs_image_make(fast, W, H, 0)), AMBS_OK);
+                bad += memcmp(fast, ref, sizeof ref) != 0;
+            }
+        }
+    CHECK_EQ_INT(bad, 0);
+}
+
 /* Rows whose taps are all 255 are set whole (the blur) or copied (the
    composite) after a test of the row: one shaded pixel anywhere in a
    row of 255, at a block's first or last byte or in the row's last
