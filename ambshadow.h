@@ -3665,19 +3665,19 @@ typedef struct ambs__blur_k {
 } ambs__blur_k;
 
 /* The vertical pass, row after row: for each block of the row (the first
-   AMBS__RUNS), the run of rows [flat_first, flat_last] all 255 there, so
-   that a block's flat test reads one new row, not 2R + 1; and
-   (depth-aware) the last row, up to swept, whose depths step from the
-   row above by more than tolerance / R in some lane of the block. Where
-   none does inside the window, every tap lies within R such steps of the
-   centre, so none crosses an edge. The steps are found a row at a time
-   for all the row's blocks (ambs__v_blur_steps), in one tight loop. */
+   AMBS__RUNS), the last row, up to swept, that holds a value below 255
+   there (shaded), and (depth-aware) the last whose depths step from the
+   row above by more than tolerance / R in some lane (step). Where no row
+   of the window is shaded, the result is 255; where no step lies inside
+   it, every tap lies within R such steps of the centre, so none crosses
+   an edge. Both are found a row at a time for all the row's blocks
+   (ambs__v_blur_sweep), in one tight loop: a block reads one new row
+   and tests it once, not 2R + 1. */
 enum { AMBS__RUNS = 512 };
 typedef struct ambs__blur_runs {
     int row;   /* the row being blurred */
-    int swept; /* the rows' steps known up to here */
-    int step[AMBS__RUNS];
-    int flat_first[AMBS__RUNS], flat_last[AMBS__RUNS]; /* the rows all 255 (unshaded) */
+    int swept; /* the rows known up to here */
+    int shaded[AMBS__RUNS], step[AMBS__RUNS];
 } ambs__blur_runs;
 
 /* The terms' offsets from the taps' (k->at, k->dat). */
@@ -3966,27 +3966,33 @@ static AMBS__ATTR int ambs__v_unshaded(const unsigned char *p, int n)
     return 1;
 }
 
-#define ambs__v_blur_steps AMBS__V(blur_steps)
-/* The vertical pass's depth steps (ambs__blur_runs) of the rows new to
-   row y's window, for the blocks the span [x, x1) has: the window's top
-   row is at dfirst, a row dstep bytes. */
-static AMBS__ATTR void ambs__v_blur_steps(const ambs__blur_k *k, const unsigned char *dfirst, int x, int x1)
+#define ambs__v_blur_sweep AMBS__V(blur_sweep)
+/* The vertical pass's shaded rows and depth steps (ambs__blur_runs) of
+   the rows new to row y's window, for the blocks the span [x, x1) has:
+   the window's top row at first (a row k->step bytes), its depths at
+   dfirst (NULL: plain). A row recorded before, at most the last swept,
+   lies above the window then (a step above its second row, which is as
+   far as a step can lie from the centre). */
+static AMBS__ATTR void ambs__v_blur_sweep(const ambs__blur_k *k, const unsigned char *first, const unsigned char *dfirst,
+                                          int x, int x1)
 {
     ambs__blur_runs *const rs = k->runs;
     const int r = k->radius, y = rs->row;
-    const ambs__v_V8 lim = ambs__v_splat8(k->tolerance / r);
-    const ptrdiff_t dstep = k->dstep;
-    int row = rs->swept + 1 > y - r ? rs->swept + 1 : y - r + 1, block, at;
-    /* a step recorded before (at most the last swept row, above the
-       window's second) lies outside the window */
+    const ambs__v_V8 full = ambs__v_splat8(255), lim = ambs__v_splat8(k->tolerance / r);
+    const ptrdiff_t step = k->step, dstep = k->dstep;
+    int row = rs->swept + 1 > y - r ? rs->swept + 1 : y - r, block, at;
     for (; row <= y + r; ++row) {
-        const unsigned char *d1 = dfirst + (ptrdiff_t)(row - y + r) * dstep, *d0 = d1 - dstep;
+        const unsigned char *v = first + (ptrdiff_t)(row - y + r) * step;
+        const unsigned char *d1 = dfirst ? dfirst + (ptrdiff_t)(row - y + r) * dstep : NULL, *d0 = d1 - dstep;
+        const int steps = dfirst && row > y - r; /* the window's top row steps from a row outside it */
         for (at = x, block = 0; at < x1 && block < AMBS__RUNS; at += AMBS__LANES, ++block) {
             if (at + AMBS__LANES > x1) { /* the last block overlaps the one before, as the span's */
                 if (x1 - x < AMBS__LANES) break;
                 at = x1 - AMBS__LANES;
             }
-            if (!ambs__v_allzero(ambs__v_subs_u8(ambs__v_absdiff(ambs__v_load(d1 + at), ambs__v_load(d0 + at)), lim)))
+            if (!ambs__v_allzero(ambs__v_subs_u8(full, ambs__v_load(v + at)))) rs->shaded[block] = row;
+            if (steps &&
+                !ambs__v_allzero(ambs__v_subs_u8(ambs__v_absdiff(ambs__v_load(d1 + at), ambs__v_load(d0 + at)), lim)))
                 rs->step[block] = row;
         }
     }
@@ -4001,10 +4007,10 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
        alias anything, so read through k they would be read again a block */
     ambs__blur_runs *const rs = k->runs;
     const int r = k->radius, y = rs ? rs->row : 0, along = k->step == 1;
-    const ptrdiff_t step = k->step, span = 2 * (ptrdiff_t)r; /* along a row: a block's taps, [p, p + span + LANES) */
+    const ptrdiff_t span = 2 * (ptrdiff_t)r; /* along a row: a block's taps, [p, p + span + LANES) */
     int block = 0, t;
     const int start = x;
-    if (rs && dfirst) ambs__v_blur_steps(k, dfirst, x, x1);
+    if (rs) ambs__v_blur_sweep(k, first, dfirst, x, x1);
     for (; x < x1; x += AMBS__LANES, ++block) {
         if (x + AMBS__LANES > x1) { /* the last block overlaps the one before */
             if (x1 - start < AMBS__LANES) break;
@@ -4013,15 +4019,8 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
         const unsigned char *p = first + x;
         ambs__v_V32 a[4];
         ambs__v_V16 lo, hi, lo2, hi2;
-        if (rs && block < AMBS__RUNS) { /* row after row: the run of rows all 255 */
-            int rr = rs->flat_last[block] == y + r - 1 ? y + r : y - r, flat_first = rs->flat_first[block];
-            if (rr == y - r) flat_first = rr;
-            for (; rr <= y + r; ++rr)
-                if (!ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), ambs__v_load(p + (ptrdiff_t)(rr - y + r) * step))))
-                    flat_first = rr + 1;
-            rs->flat_first[block] = flat_first;
-            rs->flat_last[block] = y + r;
-            if (flat_first <= y - r) {
+        if (rs && block < AMBS__RUNS) { /* row after row: the last shaded row */
+            if (rs->shaded[block] < y - r) {
                 ambs__v_store(out + x, ambs__v_splat8(255));
                 continue;
             }
@@ -4240,7 +4239,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     simd &= r > 0 && ambs__best_kernels() != NULL; /* radius 0 is the identity: weight 65536 */
     ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1, vertical ? (ptrdiff_t)ds : 1);
     if (simd && vertical) {
-        for (x = 0; x < AMBS__RUNS; ++x) runs.flat_last[x] = runs.step[x] = -2; /* nothing read yet (rows are >= 0) */
+        for (x = 0; x < AMBS__RUNS; ++x) runs.shaded[x] = runs.step[x] = -2; /* nothing read yet (rows are >= 0) */
         runs.swept = -2;
         bk.runs = &runs;
     }
