@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.16 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.17 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -431,6 +431,8 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.17 2026-12-21  the vertical blur finds each block's last shaded row and (depth-aware) its
+                      last depth step a row at a time for the whole row, in one loop
      0.16 2026-12-21  ambs_shade tests a band's rows all 255 once and blurs only the rows that
                       can be shaded; the depth-aware division by IEEE division (not ARMv7); GL
                       remembers a program the driver refuses; sigma 64/3 taken
@@ -3638,8 +3640,8 @@ static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
    Flat blocks: where every tap is 255 (no shade anywhere near), the sum is
    255 * 65536 and the result exactly 255. Along a row the taps lie side by
    side and a few loads hold them all (tried on every block: a few
-   operations against the kernel's hundred); the vertical pass keeps a run
-   of rows all 255 per block (ambs__blur_runs), one new row a block. A row
+   operations against the kernel's hundred); the vertical pass keeps the
+   last shaded row of each block (ambs__blur_runs), one new row a block. A row
    whose taps are all 255 the driver sets whole, after one vector test of
    each source row (ambs__unshaded): 45 % of the scene's rows. */
 /* The taps a kernel sums, as terms: a symmetric kernel's pairs of equal
@@ -3880,11 +3882,12 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
 }
 
 #define ambs__v_blur_aware_block AMBS__V(blur_aware_block)
-/* depth-aware: a block whose taps may lie across a depth edge (a depth
-   more than tolerance / 2 from the first tap's along a row, or from
-   the run's first row vertically; else the per-lane spread) is blurred
-   over the kept taps into out (1); else 0, and the block is the plain
-   blur's */
+/* depth-aware: a block whose taps may lie across a depth edge (along a
+   row, a depth the block reads more than tolerance / 2 from its first;
+   down the columns, a depth step in its window, ambs__blur_runs, or past
+   the runs' blocks and near the top and bottom rows a lane's depths more
+   than tolerance apart) is blurred over the kept taps into out (1); else
+   0, and the block is the plain blur's */
 static AMBS__ATTR int ambs__v_blur_aware_block(const ambs__blur_k *k, const unsigned char *p,
                                                const unsigned char *dfirst, int x, int block, unsigned char *out)
 {
@@ -3970,9 +3973,10 @@ static AMBS__ATTR int ambs__v_unshaded(const unsigned char *p, int n)
 /* The vertical pass's shaded rows and depth steps (ambs__blur_runs) of
    the rows new to row y's window, for the blocks the span [x, x1) has:
    the window's top row at first (a row k->step bytes), its depths at
-   dfirst (NULL: plain). A row recorded before, at most the last swept,
-   lies above the window then (a step above its second row, which is as
-   far as a step can lie from the centre). */
+   dfirst (NULL: plain). The sweep goes on from the last row swept, or,
+   where that lies above the window (rows skipped), from the window's top:
+   a row recorded before it lies above the window then (a step counts
+   from the window's second row, the first whose row above is inside). */
 static AMBS__ATTR void ambs__v_blur_sweep(const ambs__blur_k *k, const unsigned char *first, const unsigned char *dfirst,
                                           int x, int x1)
 {
@@ -4124,7 +4128,7 @@ static int ambs__blur_row_h(const ambs__blur_k *k, const unsigned char *row, con
 
 /* Row y of the vertical pass through the kernel: taps 0..2R are rows y -
    R .. y + R, clamped to the image where they reach past it (the kernel
-   given those rows' offsets; the runs of rows are for the rows between).
+   given those rows' offsets; the runs' rows are for the rows between).
    Returns width, or 0 (as above). */
 static int ambs__blur_row_v(const ambs__blur_k *k, const unsigned char *src, size_t ss, const unsigned char *depth,
                             size_t ds, int width, int height, int y, unsigned char *out)
@@ -4245,8 +4249,8 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     }
     /* Rows whose taps are all 255 (45 % of the scene's) are set whole: the
        source rows up to checked are tested, shaded the last of them that
-       is not all 255; a row skipped leaves the runs to start again after
-       it (the kernel's runs see their row missing). */
+       is not all 255; a row skipped leaves the runs' rows to be swept
+       again after it (from the first row new to the window). */
     checked = (vertical ? ambs__clamp(y0 - r, 0, height - 1) : y0) - 1;
     shaded = -1;
     for (y = y0; y < y1; ++y) {
@@ -7232,8 +7236,8 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    row two taps of one pixel a 16-bit pair, down the columns the two taps
    of equal weight added first; for the depth-aware blur the same kernel, and where
    a block's taps may cross a depth edge (a depth more than tolerance / 2
-   from the first tap's along a row, or from the run's first row in the
-   vertical pass) the same kernel over the kept taps and their weights,
+   from the first tap's along a row; down the columns, two adjacent rows of its
+   window more than tolerance / R apart in some lane) the same kernel over the kept taps and their weights,
    with the division above per lane, in floats made exact by one integer
    step),
    ambs_blur_u8_reference the transcription above, held to the same bytes
