@@ -7234,12 +7234,12 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    ambs_blur_u8 and its _rows passes are the fast path (the SIMD layer's
    kernel, the border pixels' taps from clamped copies or rows; along a
    row two taps of one pixel a 16-bit pair, down the columns the two taps
-   of equal weight added first; for the depth-aware blur the same kernel, and where
-   a block's taps may cross a depth edge (a depth more than tolerance / 2
-   from the first tap's along a row; down the columns, two adjacent rows of its
-   window more than tolerance / R apart in some lane) the same kernel over the kept taps and their weights,
-   with the division above per lane, in floats made exact by one integer
-   step),
+   of equal weight added first; for the depth-aware blur the same kernel,
+   and where a block's taps may cross a depth edge (a depth more than
+   tolerance / 2 from the first tap's along a row; down the columns, two
+   adjacent rows of its window more than tolerance / R apart in some
+   lane) the same kernel over the kept taps and their weights, with the
+   division above per lane, in floats made exact by one integer step),
    ambs_blur_u8_reference the transcription above, held to the same bytes
    by the tests.
 
