@@ -7239,7 +7239,8 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    tolerance / 2 from the first tap's along a row; down the columns, two
    adjacent rows of its window more than tolerance / R apart in some
    lane) the same kernel over the kept taps and their weights, with the
-   division above per lane, in floats made exact by one integer step),
+   division above per lane in floats, exactly (the target's division;
+   ARMv7's NEON, which has none, a reciprocal and one integer step),
    ambs_blur_u8_reference the transcription above, held to the same bytes
    by the tests.
 
