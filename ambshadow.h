@@ -3639,11 +3639,12 @@ static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
    Every weight is below 65536 (the identity plan is not sent here).
    Flat blocks: where every tap is 255 (no shade anywhere near), the sum is
    255 * 65536 and the result exactly 255. Along a row the taps lie side by
-   side and a few loads hold them all (tried on every block: a few
-   operations against the kernel's hundred); the vertical pass keeps the
-   last shaded row of each block (ambs__blur_runs), one new row a block. A row
-   whose taps are all 255 the driver sets whole, after one vector test of
-   each source row (ambs__unshaded): 45 % of the scene's rows. */
+   side and a few loads hold them all (every block tried, 64 blocks at a
+   time ahead of them: a few operations against the kernel's hundred); the
+   vertical pass keeps the last shaded row of each block (ambs__blur_runs),
+   one new row a block. A row whose taps are all 255 the driver sets
+   whole, after one vector test of each source row (ambs__unshaded): 45 %
+   of the scene's rows. */
 /* The taps a kernel sums, as terms: a symmetric kernel's pairs of equal
    weight added first (t < R: taps t and 2R - t; t = R: the centre), else
    each tap; the weights of two terms side by side as one 32-bit pattern
@@ -3676,6 +3677,7 @@ typedef struct ambs__blur_k {
    (ambs__v_blur_sweep), in one tight loop: a block reads one new row
    and tests it once, not 2R + 1. */
 enum { AMBS__RUNS = 512 };
+enum { AMBS__ALONG_FLAT = 1, AMBS__ALONG_EDGE = 2 }; /* a block's flags along a row (ambs__v_blur_flags_along) */
 typedef struct ambs__blur_runs {
     int row;   /* the row being blurred */
     int swept; /* the rows known up to here */
@@ -3881,47 +3883,23 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
                           ambs__v_pack32(ambs__v_blur_divide(a[2], q[2]), ambs__v_blur_divide(a[3], q[3])));
 }
 
-#define ambs__v_blur_aware_block AMBS__V(blur_aware_block)
-/* depth-aware: a block whose taps may lie across a depth edge (along a
-   row, a depth the block reads more than tolerance / 2 from its first;
-   down the columns, a depth step in its window, ambs__blur_runs, or past
-   the runs' blocks and near the top and bottom rows a lane's depths more
-   than tolerance apart) is blurred over the kept taps into out (1); else
-   0, and the block is the plain blur's */
-static AMBS__ATTR int ambs__v_blur_aware_block(const ambs__blur_k *k, const unsigned char *p,
-                                               const unsigned char *dfirst, int x, int block, unsigned char *out)
+#define ambs__v_blur_crosses AMBS__V(blur_crosses)
+/* Down the columns, depth-aware: whether a tap of the block may lie
+   across a depth edge (a depth step in its window, ambs__blur_runs; past
+   the runs' blocks, and near the top and bottom rows, a lane's depths
+   more than tolerance apart). */
+static AMBS__ATTR int ambs__v_blur_crosses(const ambs__blur_k *k, const unsigned char *dfirst, int x, int block)
 {
+    ambs__v_V8 dmin, dmax;
     int t;
-    ambs__v_V8 dmin = ambs__v_load(dfirst + x), dmax = dmin, spread;
-    int limit = k->tolerance;
-    if (k->dstep == 1) { /* taps side by side: the depths the block reads (a few loads,
-                            not one a tap), each within tol / 2 of the first */
-        const ambs__v_V8 d0 = ambs__v_splat8(dfirst[x]);
-        ptrdiff_t o;
-        for (o = AMBS__LANES; o < 2 * k->radius; o += AMBS__LANES) {
-            dmin = ambs__v_min_u8(dmin, ambs__v_load(dfirst + x + o));
-            dmax = ambs__v_max_u8(dmax, ambs__v_load(dfirst + x + o));
-        }
-        dmin = ambs__v_min_u8(dmin, ambs__v_load(dfirst + x + 2 * k->radius));
-        dmax = ambs__v_max_u8(dmax, ambs__v_load(dfirst + x + 2 * k->radius));
-        spread = ambs__v_max_u8(ambs__v_subs_u8(dmax, d0), ambs__v_subs_u8(d0, dmin));
-        limit /= 2;
-    } else if (k->runs && block < AMBS__RUNS) { /* one row a tap, row after row: the steps */
-        if (k->runs->step[block] <= k->runs->row - k->radius) return 0;
-        spread = ambs__v_splat8(255);
-    } else { /* one row a tap: each lane's depths within tol of each other */
-        for (t = 1; t <= 2 * k->radius; ++t) {
-            ambs__v_V8 d = ambs__v_load(dfirst + x + k->dat[t]);
-            dmin = ambs__v_min_u8(dmin, d);
-            dmax = ambs__v_max_u8(dmax, d);
-        }
-        spread = ambs__v_subs_u8(dmax, dmin);
+    if (k->runs && block < AMBS__RUNS) return k->runs->step[block] > k->runs->row - k->radius;
+    dmin = dmax = ambs__v_load(dfirst + x);
+    for (t = 1; t <= 2 * k->radius; ++t) {
+        const ambs__v_V8 d = ambs__v_load(dfirst + x + k->dat[t]);
+        dmin = ambs__v_min_u8(dmin, d);
+        dmax = ambs__v_max_u8(dmax, d);
     }
-    if (!ambs__v_allzero(ambs__v_subs_u8(spread, ambs__v_splat8(limit)))) {
-        ambs__v_store(out, ambs__v_blur_block_kept(k, p, dfirst + x));
-        return 1;
-    }
-    return 0;
+    return !ambs__v_allzero(ambs__v_subs_u8(ambs__v_subs_u8(dmax, dmin), ambs__v_splat8(k->tolerance)));
 }
 
 #define ambs__v_blur_along AMBS__V(blur_along)
@@ -4003,6 +3981,105 @@ static AMBS__ATTR void ambs__v_blur_sweep(const ambs__blur_k *k, const unsigned 
     rs->swept = y + r;
 }
 
+#define ambs__v_blur_block AMBS__V(blur_block)
+/* the plain blur of the block at p, term by term */
+static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block(const ambs__blur_k *k, const unsigned char *p)
+{
+    ambs__v_V32 a[4];
+    ambs__v_V16 lo, hi, lo2, hi2;
+    int t;
+    a[0] = a[1] = a[2] = a[3] = ambs__v_splat32(32768); /* the rounding half */
+    if (k->madd)
+        for (t = 0; t < k->terms; t += 2) {
+            const ambs__v_V32 w = ambs__v_splat32(k->pair[t / 2]);
+            ambs__v_blur_term(k, p, t, &lo, &hi);
+            if (t + 1 < k->terms)
+                ambs__v_blur_term(k, p, t + 1, &lo2, &hi2);
+            else /* past the last: nothing (its weight is 0) */
+                lo2 = hi2 = ambs__v_splat16(0);
+            ambs__v_blur_madd(a, lo, hi, lo2, hi2, w);
+        }
+    else
+        for (t = 0; t < k->terms; ++t) {
+            const ambs__v_V16 w = ambs__v_splat16(k->weight[t]);
+            ambs__v_blur_term(k, p, t, &lo, &hi);
+            ambs__v_blur_mulw(a, lo, hi, w);
+        }
+    return ambs__v_pack16(ambs__v_pack32(ambs__v_shr32_16(a[0]), ambs__v_shr32_16(a[1])),
+                          ambs__v_pack32(ambs__v_shr32_16(a[2]), ambs__v_shr32_16(a[3])));
+}
+
+#define ambs__v_blur_flags_along AMBS__V(blur_flags_along)
+/* Along a row, for the next 64 blocks from x on (stepped as the span
+   steps them, from start): AMBS__ALONG_FLAT where every tap is 255 (the
+   result is 255), else AMBS__ALONG_EDGE where (depth-aware: dfirst) a
+   depth the block reads lies more than tolerance / 2 from its first, so
+   that a tap may cross an edge; a few loads hold a block's taps side by
+   side. One tight loop ahead of the blocks. */
+static AMBS__ATTR void ambs__v_blur_flags_along(const ambs__blur_k *k, const unsigned char *first,
+                                                const unsigned char *dfirst, int x, int x1, int start,
+                                                unsigned char *flags)
+{
+    const ambs__v_V8 full = ambs__v_splat8(255), lim = ambs__v_splat8(k->tolerance / 2);
+    const ptrdiff_t span = 2 * (ptrdiff_t)k->radius; /* a block's taps: [p, p + span + LANES) */
+    ptrdiff_t o;
+    int b;
+    for (b = 0; b < 64 && x < x1; ++b, x += AMBS__LANES) {
+        const unsigned char *p, *d;
+        ambs__v_V8 m, dmin, dmax, d0;
+        if (x + AMBS__LANES > x1) { /* the last block overlaps the one before, as the span's */
+            if (x1 - start < AMBS__LANES) break;
+            x = x1 - AMBS__LANES;
+        }
+        p = first + x;
+        m = ambs__v_min_u8(ambs__v_load(p), ambs__v_load(p + span));
+        for (o = AMBS__LANES; o < span; o += AMBS__LANES) m = ambs__v_min_u8(m, ambs__v_load(p + o));
+        flags[b] = 0;
+        if (ambs__v_allzero(ambs__v_subs_u8(full, m))) {
+            flags[b] = AMBS__ALONG_FLAT;
+            continue;
+        }
+        if (!dfirst) continue;
+        d = dfirst + x;
+        d0 = ambs__v_splat8(d[0]);
+        dmin = ambs__v_min_u8(ambs__v_load(d), ambs__v_load(d + span));
+        dmax = ambs__v_max_u8(ambs__v_load(d), ambs__v_load(d + span));
+        for (o = AMBS__LANES; o < span; o += AMBS__LANES) {
+            dmin = ambs__v_min_u8(dmin, ambs__v_load(d + o));
+            dmax = ambs__v_max_u8(dmax, ambs__v_load(d + o));
+        }
+        if (!ambs__v_allzero(ambs__v_subs_u8(ambs__v_max_u8(ambs__v_subs_u8(dmax, d0), ambs__v_subs_u8(d0, dmin)), lim)))
+            flags[b] = AMBS__ALONG_EDGE;
+    }
+}
+
+#define ambs__v_blur_span_along AMBS__V(blur_span_along)
+/* ambs__v_blur_span along a row: the blocks' flags 64 at a time, then
+   each block 255, over its kept taps, or plain */
+static AMBS__ATTR int ambs__v_blur_span_along(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
+                                              unsigned char *out, const unsigned char *dfirst)
+{
+    unsigned char flags[64];
+    int block = 0;
+    const int start = x;
+    for (; x < x1; x += AMBS__LANES, ++block) {
+        const unsigned char *p;
+        if (x + AMBS__LANES > x1) { /* the last block overlaps the one before */
+            if (x1 - start < AMBS__LANES) break;
+            x = x1 - AMBS__LANES;
+        }
+        if ((block & 63) == 0) ambs__v_blur_flags_along(k, first, dfirst, x, x1, start, flags);
+        p = first + x;
+        if (flags[block & 63] == AMBS__ALONG_FLAT)
+            ambs__v_store(out + x, ambs__v_splat8(255));
+        else if (flags[block & 63] == AMBS__ALONG_EDGE)
+            ambs__v_store(out + x, ambs__v_blur_block_kept(k, p, dfirst + x));
+        else
+            ambs__v_store(out + x, k->madd ? ambs__v_blur_along(k, p) : ambs__v_blur_block(k, p));
+    }
+    return x;
+}
+
 #define ambs__v_blur_span AMBS__V(blur_span)
 static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
                                         unsigned char *out, const unsigned char *dfirst)
@@ -4010,19 +4087,18 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
     /* k's fields the flat tests read, held here: out's byte stores may
        alias anything, so read through k they would be read again a block */
     ambs__blur_runs *const rs = k->runs;
-    const int r = k->radius, y = rs ? rs->row : 0, along = k->step == 1;
-    const ptrdiff_t span = 2 * (ptrdiff_t)r; /* along a row: a block's taps, [p, p + span + LANES) */
+    const int r = k->radius, y = rs ? rs->row : 0;
     int block = 0, t;
     const int start = x;
+    if (k->step == 1) return ambs__v_blur_span_along(k, first, x, x1, out, dfirst);
     if (rs) ambs__v_blur_sweep(k, first, dfirst, x, x1);
     for (; x < x1; x += AMBS__LANES, ++block) {
+        const unsigned char *p;
         if (x + AMBS__LANES > x1) { /* the last block overlaps the one before */
             if (x1 - start < AMBS__LANES) break;
             x = x1 - AMBS__LANES;
         }
-        const unsigned char *p = first + x;
-        ambs__v_V32 a[4];
-        ambs__v_V16 lo, hi, lo2, hi2;
+        p = first + x;
         if (rs && block < AMBS__RUNS) { /* row after row: the last shaded row */
             if (rs->shaded[block] < y - r) {
                 ambs__v_store(out + x, ambs__v_splat8(255));
@@ -4030,41 +4106,14 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
             }
         } else { /* every tap 255 (unshaded): the result is 255 */
             ambs__v_V8 m = ambs__v_load(p);
-            ptrdiff_t o;
-            if (along) { /* taps side by side: a few loads hold them all */
-                for (o = AMBS__LANES; o < span; o += AMBS__LANES) m = ambs__v_min_u8(m, ambs__v_load(p + o));
-                m = ambs__v_min_u8(m, ambs__v_load(p + span));
-            } else
-                for (t = 1; t <= 2 * r; ++t) m = ambs__v_min_u8(m, ambs__v_load(p + k->at[t]));
+            for (t = 1; t <= 2 * r; ++t) m = ambs__v_min_u8(m, ambs__v_load(p + k->at[t]));
             if (ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), m))) {
                 ambs__v_store(out + x, m);
                 continue;
             }
         }
-        if (dfirst && ambs__v_blur_aware_block(k, p, dfirst, x, block, out + x)) continue;
-        if (along && k->madd) {
-            ambs__v_store(out + x, ambs__v_blur_along(k, p));
-            continue;
-        }
-        a[0] = a[1] = a[2] = a[3] = ambs__v_splat32(32768); /* the rounding half */
-        if (k->madd)
-            for (t = 0; t < k->terms; t += 2) {
-                const ambs__v_V32 w = ambs__v_splat32(k->pair[t / 2]);
-                ambs__v_blur_term(k, p, t, &lo, &hi);
-                if (t + 1 < k->terms)
-                    ambs__v_blur_term(k, p, t + 1, &lo2, &hi2);
-                else /* past the last: nothing (its weight is 0) */
-                    lo2 = hi2 = ambs__v_splat16(0);
-                ambs__v_blur_madd(a, lo, hi, lo2, hi2, w);
-            }
-        else
-            for (t = 0; t < k->terms; ++t) {
-                const ambs__v_V16 w = ambs__v_splat16(k->weight[t]);
-                ambs__v_blur_term(k, p, t, &lo, &hi);
-                ambs__v_blur_mulw(a, lo, hi, w);
-            }
-        ambs__v_store(out + x, ambs__v_pack16(ambs__v_pack32(ambs__v_shr32_16(a[0]), ambs__v_shr32_16(a[1])),
-                                              ambs__v_pack32(ambs__v_shr32_16(a[2]), ambs__v_shr32_16(a[3]))));
+        ambs__v_store(out + x, dfirst && ambs__v_blur_crosses(k, dfirst, x, block) ? ambs__v_blur_block_kept(k, p, dfirst + x)
+                                                                                    : ambs__v_blur_block(k, p));
     }
     return x;
 }

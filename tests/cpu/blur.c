@@ -434,6 +434,46 @@ static void test_blur_depth_steps(void)
     CHECK_EQ_INT(bad, 0);
 }
 
+/* Along a row a block's flags (every tap 255; a depth that may cross an
+   edge) come from a few loads of its taps' reach, 64 blocks at a time:
+   one shaded pixel in a row of 255, and one depth above or below the
+   rest under a shaded row, at every position of a narrow row and about each 64th
+   block of wide ones (16, 32 and 64 lanes), with a box kernel (its
+   farthest tap weighs as much as its centre), against the reference. */
+static void test_blur_along_every_position(void)
+{
+    enum { H = 1, MAXW = 4400 };
+    static const int widths[] = {300, 1150, 2200, 4400};
+    static unsigned char src[MAXW * H], depth[MAXW * H], tmp[MAXW * H], fast[MAXW * H], ref[MAXW * H];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    size_t wi;
+    int bad = 0, cases = 0, s, i, what;
+    bp.depth_aware = 1;
+    bp.shape = AMBS_BLUR_BOX;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    for (wi = 0; wi < sizeof widths / sizeof widths[0]; ++wi) {
+        const int w = widths[wi], chunk = w > 300 ? (w > 2200 ? 4096 : w > 1150 ? 2048 : 1024) : 0;
+        ambs_image a = ambs_image_make(src, w, H, 0), d = ambs_image_make(depth, w, H, 0);
+        ambs_image t = ambs_image_make(tmp, w, H, 0);
+        for (s = 0; s < w; ++s) {
+            if (chunk && (s < chunk - 80 || s > chunk + 80) && s < w - 80) continue;
+            for (what = 0; what < 3; ++what) {
+                for (i = 0; i < w * H; ++i) {
+                    src[i] = (unsigned char)(what == 0 ? (i % w == s ? 0 : 255) : 40 + (i * 7) % 150);
+                    depth[i] = (unsigned char)(what > 0 && i % w == s ? (what == 1 ? 200 : 0) : 50);
+                }
+                CHECK_EQ_INT(ambs_blur_u8_reference(&plan, a, d, t, ambs_image_make(ref, w, H, 0)), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8(&plan, a, d, t, ambs_image_make(fast, w, H, 0)), AMBS_OK);
+                bad += memcmp(fast, ref, (size_t)(w * H)) != 0;
+                ++cases;
+            }
+        }
+    }
+    CHECK(cases > 1000);
+    CHECK_EQ_INT(bad, 0);
+}
+
 /* Rows whose taps are all 255 are set whole (the blur) or copied (the
    composite) after a test of the row: one shaded pixel anywhere in a
    row of 255, at a block's first or last byte or in the row's last
