@@ -432,7 +432,8 @@
    ======================================================================
    (one line each; the commits say the rest)
      0.17 2026-12-21  the vertical blur finds each block's last shaded row and (depth-aware) its
-                      last depth step a row at a time for the whole row, in one loop
+                      last depth step a row at a time for the whole row, in one loop; along a
+                      row each block's flags (all 255, a depth edge) 64 blocks ahead
      0.16 2026-12-21  ambs_shade tests a band's rows all 255 once and blurs only the rows that
                       can be shaded; the depth-aware division by IEEE division (not ARMv7); GL
                       remembers a program the driver refuses; sigma 64/3 taken
@@ -3641,7 +3642,7 @@ static ambs_result ambs__check_blur(const ambs_blur_plan *plan,
    255 * 65536 and the result exactly 255. Along a row the taps lie side by
    side and a few loads hold them all (every block tried, 64 blocks at a
    time ahead of them: a few operations against the kernel's hundred); the
-   vertical pass keeps the last shaded row of each block (ambs__blur_runs),
+   vertical pass keeps the last shaded row of each block (ambs__blur_swept),
    one new row a block. A row whose taps are all 255 the driver sets
    whole, after one vector test of each source row (ambs__unshaded): 45 %
    of the scene's rows. */
@@ -3664,25 +3665,24 @@ typedef struct ambs__blur_k {
     ptrdiff_t at[2 * AMBS_MAX_BLUR_RADIUS + 1], dat[2 * AMBS_MAX_BLUR_RADIUS + 1];
     ptrdiff_t step, dstep;
     int radius, tolerance, symmetric;
-    struct ambs__blur_runs *runs; /* the vertical pass's, else NULL */
+    struct ambs__blur_swept *swept; /* the vertical pass's, else NULL */
 } ambs__blur_k;
 
 /* The vertical pass, row after row: for each block of the row (the first
-   AMBS__RUNS), the last row, up to swept, that holds a value below 255
-   there (shaded), and (depth-aware) the last whose depths step from the
-   row above by more than tolerance / R in some lane (step). Where no row
-   of the window is shaded, the result is 255; where no step lies inside
-   it, every tap lies within R such steps of the centre, so none crosses
-   an edge. Both are found a row at a time for all the row's blocks
-   (ambs__v_blur_sweep), in one tight loop: a block reads one new row
-   and tests it once, not 2R + 1. */
-enum { AMBS__RUNS = 512 };
-enum { AMBS__ALONG_FLAT = 1, AMBS__ALONG_EDGE = 2 }; /* a block's flags along a row (ambs__v_blur_flags_along) */
-typedef struct ambs__blur_runs {
+   AMBS__SWEPT_BLOCKS), the last row, up to upto, that holds a value
+   below 255 there (shaded), and (depth-aware) the last whose depths step
+   from the row above by more than floor(tolerance / R) in some lane
+   (stepped). Where no row of the window is shaded, the result is 255;
+   where no step lies inside it, every tap lies within R such steps of
+   the centre, so none crosses an edge. Both are found a row at a time
+   for all the row's blocks (ambs__v_blur_sweep), in one tight loop: a
+   block reads one new row and tests it once, not 2R + 1. */
+enum { AMBS__SWEPT_BLOCKS = 512 };
+typedef struct ambs__blur_swept {
     int row;   /* the row being blurred */
-    int swept; /* the rows known up to here */
-    int shaded[AMBS__RUNS], step[AMBS__RUNS];
-} ambs__blur_runs;
+    int upto;  /* the rows known up to here */
+    int shaded[AMBS__SWEPT_BLOCKS], stepped[AMBS__SWEPT_BLOCKS];
+} ambs__blur_swept;
 
 /* The terms' offsets from the taps' (k->at, k->dat). */
 static void ambs__blur_k_terms(ambs__blur_k *k)
@@ -3701,7 +3701,7 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
 {
     int r = plan->radius, t;
     k->radius = r;
-    k->runs = NULL;
+    k->swept = NULL;
     k->step = step;
     k->dstep = dstep;
     k->symmetric = symmetric;
@@ -3737,6 +3737,9 @@ static int ambs__unshaded_bytes(const unsigned char *p, int n)
         if (p[x] != 255) return 0;
     return 1;
 }
+
+/* A block's flags along a row (ambs__v_blur_flags_along) */
+enum { AMBS__ALONG_FLAT = 1, AMBS__ALONG_EDGE = 2 };
 
 #endif /* !AMBS__T */
 #ifdef AMBS__T /* ---- the blur kernel, once per target ---- */
@@ -3885,14 +3888,14 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
 
 #define ambs__v_blur_crosses AMBS__V(blur_crosses)
 /* Down the columns, depth-aware: whether a tap of the block may lie
-   across a depth edge (a depth step in its window, ambs__blur_runs; past
-   the runs' blocks, and near the top and bottom rows, a lane's depths
+   across a depth edge (a depth step in its window, ambs__blur_swept; past
+   the swept blocks, and near the top and bottom rows, a lane's depths
    more than tolerance apart). */
 static AMBS__ATTR int ambs__v_blur_crosses(const ambs__blur_k *k, const unsigned char *dfirst, int x, int block)
 {
     ambs__v_V8 dmin, dmax;
     int t;
-    if (k->runs && block < AMBS__RUNS) return k->runs->step[block] > k->runs->row - k->radius;
+    if (k->swept && block < AMBS__SWEPT_BLOCKS) return k->swept->stepped[block] > k->swept->row - k->radius;
     dmin = dmax = ambs__v_load(dfirst + x);
     for (t = 1; t <= 2 * k->radius; ++t) {
         const ambs__v_V8 d = ambs__v_load(dfirst + x + k->dat[t]);
@@ -3947,38 +3950,42 @@ static AMBS__ATTR int ambs__v_unshaded(const unsigned char *p, int n)
     return 1;
 }
 
+#define ambs__v_block_at AMBS__V(block_at)
+/* A span's blocks lie AMBS__LANES apart from its first, the last one
+   moved back to end at the span's end (overlapping the one before); a
+   span narrower than a block has none (the callers' scalar pixels). */
+static AMBS__ATTR int ambs__v_block_at(int x, int x1) { return x + AMBS__LANES > x1 ? x1 - AMBS__LANES : x; }
+
 #define ambs__v_blur_sweep AMBS__V(blur_sweep)
-/* The vertical pass's shaded rows and depth steps (ambs__blur_runs) of
-   the rows new to row y's window, for the blocks the span [x, x1) has:
-   the window's top row at first (a row k->step bytes), its depths at
-   dfirst (NULL: plain). The sweep goes on from the last row swept, or,
-   where that lies above the window (rows skipped), from the window's top:
-   a row recorded before it lies above the window then (a step counts
-   from the window's second row, the first whose row above is inside). */
+/* The vertical pass's shaded rows and depth steps (ambs__blur_swept) of
+   the rows new to row y's window, for the blocks the span [x, x1) has (a
+   block wide at least, stepped as ambs__v_block_at): the window's top row
+   at first (a row k->step bytes), its depths at dfirst (NULL: plain).
+   The sweep goes on from the last row swept, or, where that lies above
+   the window (rows skipped), from the window's top: a row recorded
+   before it lies above the window then (a step counts from the window's
+   second row, the first whose row above is inside). */
 static AMBS__ATTR void ambs__v_blur_sweep(const ambs__blur_k *k, const unsigned char *first, const unsigned char *dfirst,
                                           int x, int x1)
 {
-    ambs__blur_runs *const rs = k->runs;
-    const int r = k->radius, y = rs->row;
+    ambs__blur_swept *const sw = k->swept;
+    const int r = k->radius, y = sw->row;
     const ambs__v_V8 full = ambs__v_splat8(255), lim = ambs__v_splat8(k->tolerance / r);
     const ptrdiff_t step = k->step, dstep = k->dstep;
-    int row = rs->swept + 1 > y - r ? rs->swept + 1 : y - r, block, at;
+    int row = sw->upto + 1 > y - r ? sw->upto + 1 : y - r, block, at;
     for (; row <= y + r; ++row) {
         const unsigned char *v = first + (ptrdiff_t)(row - y + r) * step;
-        const unsigned char *d1 = dfirst ? dfirst + (ptrdiff_t)(row - y + r) * dstep : NULL, *d0 = d1 - dstep;
-        const int steps = dfirst && row > y - r; /* the window's top row steps from a row outside it */
-        for (at = x, block = 0; at < x1 && block < AMBS__RUNS; at += AMBS__LANES, ++block) {
-            if (at + AMBS__LANES > x1) { /* the last block overlaps the one before, as the span's */
-                if (x1 - x < AMBS__LANES) break;
-                at = x1 - AMBS__LANES;
-            }
-            if (!ambs__v_allzero(ambs__v_subs_u8(full, ambs__v_load(v + at)))) rs->shaded[block] = row;
-            if (steps &&
-                !ambs__v_allzero(ambs__v_subs_u8(ambs__v_absdiff(ambs__v_load(d1 + at), ambs__v_load(d0 + at)), lim)))
-                rs->step[block] = row;
+        /* the depths: not for the window's top row, whose row above lies outside it */
+        const unsigned char *d1 = dfirst && row > y - r ? dfirst + (ptrdiff_t)(row - y + r) * dstep : NULL;
+        for (at = x, block = 0; at < x1 && block < AMBS__SWEPT_BLOCKS; at += AMBS__LANES, ++block) {
+            at = ambs__v_block_at(at, x1);
+            if (!ambs__v_allzero(ambs__v_subs_u8(full, ambs__v_load(v + at)))) sw->shaded[block] = row;
+            if (d1 && !ambs__v_allzero(ambs__v_subs_u8(
+                          ambs__v_absdiff(ambs__v_load(d1 + at), ambs__v_load(d1 - dstep + at)), lim)))
+                sw->stepped[block] = row;
         }
     }
-    rs->swept = y + r;
+    sw->upto = y + r;
 }
 
 #define ambs__v_blur_block AMBS__V(blur_block)
@@ -4010,15 +4017,15 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block(const ambs__blur_k 
 }
 
 #define ambs__v_blur_flags_along AMBS__V(blur_flags_along)
-/* Along a row, for the next 64 blocks from x on (stepped as the span
-   steps them, from start): AMBS__ALONG_FLAT where every tap is 255 (the
-   result is 255), else AMBS__ALONG_EDGE where (depth-aware: dfirst) a
-   depth the block reads lies more than tolerance / 2 from its first, so
-   that a tap may cross an edge; a few loads hold a block's taps side by
-   side. One tight loop ahead of the blocks. */
+/* Along a row, for the next 64 blocks from x on (as the span steps
+   them, ambs__v_block_at; the span is a block wide at least):
+   AMBS__ALONG_FLAT where every tap is 255 (the result is 255), else
+   AMBS__ALONG_EDGE where (depth-aware: dfirst) a depth the block reads
+   lies more than tolerance / 2 from its first, so that a tap may cross
+   an edge; a few loads hold a block's taps side by side. One tight loop
+   ahead of the blocks. */
 static AMBS__ATTR void ambs__v_blur_flags_along(const ambs__blur_k *k, const unsigned char *first,
-                                                const unsigned char *dfirst, int x, int x1, int start,
-                                                unsigned char *flags)
+                                                const unsigned char *dfirst, int x, int x1, unsigned char *flags)
 {
     const ambs__v_V8 full = ambs__v_splat8(255), lim = ambs__v_splat8(k->tolerance / 2);
     const ptrdiff_t span = 2 * (ptrdiff_t)k->radius; /* a block's taps: [p, p + span + LANES) */
@@ -4027,10 +4034,7 @@ static AMBS__ATTR void ambs__v_blur_flags_along(const ambs__blur_k *k, const uns
     for (b = 0; b < 64 && x < x1; ++b, x += AMBS__LANES) {
         const unsigned char *p, *d;
         ambs__v_V8 m, dmin, dmax, d0;
-        if (x + AMBS__LANES > x1) { /* the last block overlaps the one before, as the span's */
-            if (x1 - start < AMBS__LANES) break;
-            x = x1 - AMBS__LANES;
-        }
+        x = ambs__v_block_at(x, x1);
         p = first + x;
         m = ambs__v_min_u8(ambs__v_load(p), ambs__v_load(p + span));
         for (o = AMBS__LANES; o < span; o += AMBS__LANES) m = ambs__v_min_u8(m, ambs__v_load(p + o));
@@ -4054,21 +4058,17 @@ static AMBS__ATTR void ambs__v_blur_flags_along(const ambs__blur_k *k, const uns
 }
 
 #define ambs__v_blur_span_along AMBS__V(blur_span_along)
-/* ambs__v_blur_span along a row: the blocks' flags 64 at a time, then
-   each block 255, over its kept taps, or plain */
+/* ambs__v_blur_span along a row (a block wide at least): the blocks'
+   flags 64 at a time, then each block 255, over its kept taps, or plain */
 static AMBS__ATTR int ambs__v_blur_span_along(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
                                               unsigned char *out, const unsigned char *dfirst)
 {
     unsigned char flags[64];
     int block = 0;
-    const int start = x;
     for (; x < x1; x += AMBS__LANES, ++block) {
         const unsigned char *p;
-        if (x + AMBS__LANES > x1) { /* the last block overlaps the one before */
-            if (x1 - start < AMBS__LANES) break;
-            x = x1 - AMBS__LANES;
-        }
-        if ((block & 63) == 0) ambs__v_blur_flags_along(k, first, dfirst, x, x1, start, flags);
+        x = ambs__v_block_at(x, x1);
+        if ((block & 63) == 0) ambs__v_blur_flags_along(k, first, dfirst, x, x1, flags);
         p = first + x;
         if (flags[block & 63] == AMBS__ALONG_FLAT)
             ambs__v_store(out + x, ambs__v_splat8(255));
@@ -4086,21 +4086,18 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
 {
     /* k's fields the flat tests read, held here: out's byte stores may
        alias anything, so read through k they would be read again a block */
-    ambs__blur_runs *const rs = k->runs;
-    const int r = k->radius, y = rs ? rs->row : 0;
+    ambs__blur_swept *const sw = k->swept;
+    const int r = k->radius, y = sw ? sw->row : 0;
     int block = 0, t;
-    const int start = x;
+    if (x1 - x < AMBS__LANES) return x; /* no block: the caller's scalar pixels */
     if (k->step == 1) return ambs__v_blur_span_along(k, first, x, x1, out, dfirst);
-    if (rs) ambs__v_blur_sweep(k, first, dfirst, x, x1);
+    if (sw) ambs__v_blur_sweep(k, first, dfirst, x, x1);
     for (; x < x1; x += AMBS__LANES, ++block) {
         const unsigned char *p;
-        if (x + AMBS__LANES > x1) { /* the last block overlaps the one before */
-            if (x1 - start < AMBS__LANES) break;
-            x = x1 - AMBS__LANES;
-        }
+        x = ambs__v_block_at(x, x1);
         p = first + x;
-        if (rs && block < AMBS__RUNS) { /* row after row: the last shaded row */
-            if (rs->shaded[block] < y - r) {
+        if (sw && block < AMBS__SWEPT_BLOCKS) { /* row after row: the last shaded row */
+            if (sw->shaded[block] < y - r) {
                 ambs__v_store(out + x, ambs__v_splat8(255));
                 continue;
             }
@@ -4177,7 +4174,7 @@ static int ambs__blur_row_h(const ambs__blur_k *k, const unsigned char *row, con
 
 /* Row y of the vertical pass through the kernel: taps 0..2R are rows y -
    R .. y + R, clamped to the image where they reach past it (the kernel
-   given those rows' offsets; the runs' rows are for the rows between).
+   given those rows' offsets; the sweep is for the rows between).
    Returns width, or 0 (as above). */
 static int ambs__blur_row_v(const ambs__blur_k *k, const unsigned char *src, size_t ss, const unsigned char *depth,
                             size_t ds, int width, int height, int y, unsigned char *out)
@@ -4191,7 +4188,7 @@ static int ambs__blur_row_v(const ambs__blur_k *k, const unsigned char *src, siz
                    ? width
                    : 0;
     edge = *k;
-    edge.runs = NULL;
+    edge.swept = NULL;
     top = ambs__clamp(y - r, 0, height - 1);
     for (t = 0; t <= 2 * r; ++t) {
         int row = ambs__clamp(y - r + t, 0, height - 1) - top;
@@ -4266,7 +4263,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     ambs_blur_plan own;
     size_t ss, ds = 0, os;
     ambs__blur_k bk;
-    ambs__blur_runs runs;
+    ambs__blur_swept swept;
     int x, y, r, simd, symmetric = 1, checked, shaded;
     ambs_result res;
     if (!plan) return AMBS_ERR_NULL_POINTER;
@@ -4292,13 +4289,13 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     simd &= r > 0 && ambs__best_kernels() != NULL; /* radius 0 is the identity: weight 65536 */
     ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1, vertical ? (ptrdiff_t)ds : 1);
     if (simd && vertical) {
-        for (x = 0; x < AMBS__RUNS; ++x) runs.shaded[x] = runs.step[x] = -2; /* nothing read yet (rows are >= 0) */
-        runs.swept = -2;
-        bk.runs = &runs;
+        for (x = 0; x < AMBS__SWEPT_BLOCKS; ++x) swept.shaded[x] = swept.stepped[x] = -2; /* nothing read yet (rows are >= 0) */
+        swept.upto = -2;
+        bk.swept = &swept;
     }
     /* Rows whose taps are all 255 (45 % of the scene's) are set whole: the
        source rows up to checked are tested, shaded the last of them that
-       is not all 255; a row skipped leaves the runs' rows to be swept
+       is not all 255; a row skipped leaves the sweep's rows to be swept
        again after it (from the first row new to the window). */
     checked = (vertical ? ambs__clamp(y0 - r, 0, height - 1) : y0) - 1;
     shaded = -1;
@@ -4322,7 +4319,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         int lo = vertical ? (y >= r && y < height - r ? 0 : width) : (r < width ? r : width);
         int hi = vertical ? width : (width - r > lo ? width - r : lo);
         if (reference) lo = hi = width;
-        if (bk.runs) runs.row = y;
+        if (bk.swept) swept.row = y;
         x = !simd ? 0
             : vertical ? ambs__blur_row_v(&bk, src, ss, plan->depth_aware ? depth : NULL, ds, width, height, y, out)
                        : ambs__blur_row_h(&bk, row, drow, width, out);
@@ -7286,8 +7283,10 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    of equal weight added first; for the depth-aware blur the same kernel,
    and where a block's taps may cross a depth edge (a depth more than
    tolerance / 2 from the first tap's along a row; down the columns, two
-   adjacent rows of its window more than tolerance / R apart in some
-   lane) the same kernel over the kept taps and their weights, with the
+   adjacent rows of its window more than floor(tolerance / R) apart in
+   some lane: R such steps keep every tap within tolerance of the centre;
+   near the top and bottom rows a lane's depths more than tolerance
+   apart) the same kernel over the kept taps and their weights, with the
    division above per lane in floats, exactly (the target's division;
    ARMv7's NEON, which has none, a reciprocal and one integer step),
    ambs_blur_u8_reference the transcription above, held to the same bytes

@@ -73,9 +73,10 @@ int main(int argc, char **argv)
     TEST(test_blur_ties_round_up);
     TEST(test_blur_depth_aware_hard);
     TEST(test_blur_kept_division);
-    TEST(test_blur_past_the_runs);
+    TEST(test_blur_past_the_swept_blocks);
     TEST(test_blur_depth_steps);
     TEST(test_blur_along_every_position);
+    TEST(test_blur_columns_every_position);
     TEST(test_unshaded_rows);
     TEST(test_levels_halo_free);
     TEST(test_composite_rounding_exhaustive);

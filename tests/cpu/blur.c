@@ -350,10 +350,10 @@ static void test_blur_kept_division(void)
     CHECK_EQ_INT(bad, 0);
 }
 
-/* A row wider than the vertical pass's per-block runs hold (AMBS__RUNS
+/* A row wider than the vertical pass's sweep holds (AMBS__SWEPT_BLOCKS
    blocks: 8192 pixels at 16 lanes, 16384 at 32): the blocks past them take
    the per-lane edge test; the bytes are the reference's either way. */
-static void test_blur_past_the_runs(void)
+static void test_blur_past_the_swept_blocks(void)
 {
     enum { W = 32768, H = 16 }; /* the largest width (AMBSHADOW_MAX_DIMENSION) */
     unsigned char *src = (unsigned char *)malloc(W * H), *depth = (unsigned char *)malloc(W * H);
@@ -437,13 +437,14 @@ static void test_blur_depth_steps(void)
 /* Along a row a block's flags (every tap 255; a depth that may cross an
    edge) come from a few loads of its taps' reach, 64 blocks at a time:
    one shaded pixel in a row of 255, and one depth above or below the
-   rest under a shaded row, at every position of a narrow row and about each 64th
-   block of wide ones (16, 32 and 64 lanes), with a box kernel (its
-   farthest tap weighs as much as its centre), against the reference. */
+   rest under a shaded row, at every position of a narrow row and about
+   the 64th block of the wide rows' middle span (it starts at pixel 64) at
+   16, 32 and 64 lanes, with a box kernel (its farthest tap weighs as much
+   as its centre), against the reference. */
 static void test_blur_along_every_position(void)
 {
     enum { H = 1, MAXW = 4400 };
-    static const int widths[] = {300, 1150, 2200, 4400};
+    static const int widths[] = {300, 1200, 2300, 4400};
     static unsigned char src[MAXW * H], depth[MAXW * H], tmp[MAXW * H], fast[MAXW * H], ref[MAXW * H];
     ambs_blur_params bp = ambs_blur_default();
     ambs_blur_plan plan;
@@ -453,11 +454,11 @@ static void test_blur_along_every_position(void)
     bp.shape = AMBS_BLUR_BOX;
     CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
     for (wi = 0; wi < sizeof widths / sizeof widths[0]; ++wi) {
-        const int w = widths[wi], chunk = w > 300 ? (w > 2200 ? 4096 : w > 1150 ? 2048 : 1024) : 0;
+        const int w = widths[wi], chunk = w > 300 ? 64 + (w > 2300 ? 4096 : w > 1200 ? 2048 : 1024) : 0;
         ambs_image a = ambs_image_make(src, w, H, 0), d = ambs_image_make(depth, w, H, 0);
         ambs_image t = ambs_image_make(tmp, w, H, 0);
         for (s = 0; s < w; ++s) {
-            if (chunk && (s < chunk - 80 || s > chunk + 80) && s < w - 80) continue;
+            if (chunk && (s < chunk - 100 || s > chunk + 100) && s < w - 80) continue;
             for (what = 0; what < 3; ++what) {
                 for (i = 0; i < w * H; ++i) {
                     src[i] = (unsigned char)(what == 0 ? (i % w == s ? 0 : 255) : 40 + (i * 7) % 150);
@@ -471,6 +472,39 @@ static void test_blur_along_every_position(void)
         }
     }
     CHECK(cases > 1000);
+    CHECK_EQ_INT(bad, 0);
+}
+
+/* Down the columns the sweep finds each block's last shaded row and last
+   depth step: one shaded pixel in an image of 255, and one depth above or
+   below the rest under a shaded image, at every column (each block's
+   first and last, the overlapping last block's) and at rows near the
+   top, the middle and the bottom, box kernel, the vertical pass against
+   the reference's. */
+static void test_blur_columns_every_position(void)
+{
+    enum { W = 150, H = 40 };
+    static const int rows[] = {2, H / 2, H - 3};
+    static unsigned char src[W * H], depth[W * H], fast[W * H], ref[W * H];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    int bad = 0, c, ri, i, what;
+    bp.depth_aware = 1;
+    bp.shape = AMBS_BLUR_BOX;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    for (c = 0; c < W; ++c)
+        for (ri = 0; ri < 3; ++ri)
+            for (what = 0; what < 3; ++what) {
+                const int at = rows[ri] * W + c;
+                for (i = 0; i < W * H; ++i) {
+                    src[i] = (unsigned char)(what == 0 ? (i == at ? 0 : 255) : 40 + (i * 7) % 150);
+                    depth[i] = (unsigned char)(what > 0 && i == at ? (what == 1 ? 200 : 0) : 50);
+                }
+                CHECK_EQ_INT(ambs__blur_pass(&plan, src, W, H, W, depth, W, ref, W, 0, H, 1, 1, ambs__any_row), AMBS_OK);
+                CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+                    ambs_image_make(fast, W, H, 0), 0, H), AMBS_OK);
+                bad += memcmp(fast, ref, sizeof ref) != 0;
+            }
     CHECK_EQ_INT(bad, 0);
 }
 
