@@ -3792,18 +3792,26 @@ static AMBS__ATTR void ambs__v_blur_term(const ambs__blur_k *k, const unsigned c
 /* the same over the taps within the tolerance of the centre depth c
    (depths at dp; kept: c - tol <= d <= c + tol, clamped to 0..255, that
    is (d - lo) mod 256 <= range with lo and lo + range those bounds), and
-   in *mlo, *mhi how many of its taps (0..2) those are. Forced inline: gcc
-   -O2 called it, its four results through memory (a quarter of the
-   depth-aware blur's time) */
+   in *mlo, *mhi how many of its taps (0..2) those are; the centre (term
+   R, whose own depth it is) always kept and counted by the caller, so 0
+   here. Forced inline: gcc -O2 called it, its four results through
+   memory (a quarter of the depth-aware blur's time) */
 static AMBS__INLINE AMBS__ATTR void ambs__v_blur_term_kept(const ambs__blur_k *k, const unsigned char *p, int t,
                                                            const unsigned char *dp, ambs__v_V8 lo_d,
                                                            ambs__v_V8 range, ambs__v_V16 *lo, ambs__v_V16 *hi,
                                                            ambs__v_V16 *mlo, ambs__v_V16 *mhi)
 {
     const ambs__v_V8 one = ambs__v_splat8(1);
-    ambs__v_M keep = ambs__v_le8(ambs__v_sub8(ambs__v_load(dp + k->dtap[t]), lo_d), range);
-    ambs__v_V8 v = ambs__v_add_where(ambs__v_zero(), keep, ambs__v_load(p + k->tap[t]));
-    ambs__v_V8 m = ambs__v_add_where(ambs__v_zero(), keep, one);
+    ambs__v_M keep;
+    ambs__v_V8 v, m;
+    if (t == k->radius) {
+        ambs__v_blur_term(k, p, t, lo, hi);
+        *mlo = *mhi = ambs__v_splat16(0);
+        return;
+    }
+    keep = ambs__v_le8(ambs__v_sub8(ambs__v_load(dp + k->dtap[t]), lo_d), range);
+    v = ambs__v_add_where(ambs__v_zero(), keep, ambs__v_load(p + k->tap[t]));
+    m = ambs__v_add_where(ambs__v_zero(), keep, one);
     *lo = ambs__v_lo16(v);
     *hi = ambs__v_hi16(v);
     if (k->twin[t] >= 0) {
@@ -3863,7 +3871,8 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
     ambs__v_V32 a[4], q[4];
     ambs__v_V16 lo, hi, lo2, hi2, mlo, mhi, mlo2, mhi2;
     int t;
-    a[0] = a[1] = a[2] = a[3] = q[0] = q[1] = q[2] = q[3] = ambs__v_splat32(0);
+    a[0] = a[1] = a[2] = a[3] = ambs__v_splat32(0);
+    q[0] = q[1] = q[2] = q[3] = ambs__v_splat32(k->weight[k->radius]); /* the centre's, always kept */
     if (k->madd)
         for (t = 0; t < k->terms; t += 2) {
             const ambs__v_V32 w = ambs__v_splat32(k->pair[t / 2]);
@@ -3873,14 +3882,15 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
             else /* past the last: nothing (its weight is 0) */
                 lo2 = hi2 = mlo2 = mhi2 = ambs__v_splat16(0);
             ambs__v_blur_madd(a, lo, hi, lo2, hi2, w);
-            ambs__v_blur_madd(q, mlo, mhi, mlo2, mhi2, w);
+            if (t != k->radius || t + 1 < k->terms) /* not the centre alone: some count */
+                ambs__v_blur_madd(q, mlo, mhi, mlo2, mhi2, w);
         }
     else
         for (t = 0; t < k->terms; ++t) {
             const ambs__v_V16 w = ambs__v_splat16(k->weight[t]);
             ambs__v_blur_term_kept(k, p, t, dp, lo_d, range, &lo, &hi, &mlo, &mhi);
             ambs__v_blur_mulw(a, lo, hi, w);
-            ambs__v_blur_mulw(q, mlo, mhi, w);
+            if (t != k->radius) ambs__v_blur_mulw(q, mlo, mhi, w);
         }
     return ambs__v_pack16(ambs__v_pack32(ambs__v_blur_divide(a[0], q[0]), ambs__v_blur_divide(a[1], q[1])),
                           ambs__v_pack32(ambs__v_blur_divide(a[2], q[2]), ambs__v_blur_divide(a[3], q[3])));
