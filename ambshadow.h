@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.17 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.18 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -431,6 +431,8 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.18 2026-12-24  the depth-aware blur's kept weights four taps at a time from a 16-entry
+                      table (AVX2, AVX-512), a symmetric plan's terms two at a time with twins
      0.17 2026-12-21  the vertical blur finds each block's last shaded row and (depth-aware) its
                       last depth step a row at a time for the whole row, in one loop; along a
                       row each block's flags (all 255, a depth edge) 64 blocks ahead
@@ -1414,6 +1416,7 @@ enum { AMBS__s2_LANES = 16 };
 #define AMBS__s2_RUNS 1
 #define AMBS__s2_F32 1
 #define AMBS__s2_DIVF 1 /* an IEEE division (ARMv7's NEON has none) */
+#define AMBS__s2_TABLE8 0 /* a 16-byte table lookup (pshufb; SSE2 has none) */
 #define AMBS__s2_SUMIX(j) (j) /* where pixel j's 16-bit sum lands: lo16 then hi16, in order */
 #define ambs__s2_load(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #define ambs__s2_store(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
@@ -1428,6 +1431,7 @@ enum { AMBS__s2_LANES = 16 };
 #define ambs__s2_dec_where(n, m) _mm_sub_epi8(n, m) /* a true mask byte is 255: -1 */
 #define ambs__s2_add_where(acc, m, u) _mm_add_epi8(acc, _mm_and_si128(u, m))
 #define ambs__s2_sub8(a, b) _mm_sub_epi8(a, b)
+#define ambs__s2_add8(a, b) _mm_add_epi8(a, b)
 #define ambs__s2_allzero(v) (_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) == 0xFFFF)
 #define ambs__s2_lo16(v) _mm_unpacklo_epi8(v, _mm_setzero_si128())
 #define ambs__s2_hi16(v) _mm_unpackhi_epi8(v, _mm_setzero_si128())
@@ -1506,6 +1510,7 @@ enum { AMBS__a2_LANES = 32 };
 #endif
 #define AMBS__a2_F32 1
 #define AMBS__a2_DIVF 1
+#define AMBS__a2_TABLE8 1
 /* AVX2 widens within 128-bit halves, which swaps bits 3 and 4 of the index */
 #define AMBS__a2_SUMIX(j) (((j) & ~24) | (((j) & 8) << 1) | (((j) & 16) >> 1))
 #define ambs__a2_load(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
@@ -1521,8 +1526,13 @@ enum { AMBS__a2_LANES = 32 };
 #define ambs__a2_dec_where(n, m) _mm256_sub_epi8(n, m)
 #define ambs__a2_add_where(acc, m, u) _mm256_add_epi8(acc, _mm256_and_si256(u, m))
 #define ambs__a2_sub8(a, b) _mm256_sub_epi8(a, b)
+#define ambs__a2_add8(a, b) _mm256_add_epi8(a, b)
 #define ambs__a2_allzero(v) _mm256_testz_si256(v, v)
 #define ambs__a2_lo16(v) _mm256_unpacklo_epi8(v, _mm256_setzero_si256())
+#define ambs__a2_zip8_lo(a, b) _mm256_unpacklo_epi8(a, b)
+#define ambs__a2_zip8_hi(a, b) _mm256_unpackhi_epi8(a, b)
+#define ambs__a2_table8(p) _mm256_broadcastsi128_si256(_mm_loadu_si128((const __m128i *)(const void *)(p)))
+#define ambs__a2_lookup8(t, i) _mm256_shuffle_epi8(t, i)
 #define ambs__a2_hi16(v) _mm256_unpackhi_epi8(v, _mm256_setzero_si256())
 #define ambs__a2_pack16(lo, hi) _mm256_packus_epi16(lo, hi)
 #define ambs__a2_add16(a, b) _mm256_add_epi16(a, b)
@@ -1600,6 +1610,7 @@ enum { AMBS__a5_LANES = 64 };
 #endif
 #define AMBS__a5_F32 1
 #define AMBS__a5_DIVF 1
+#define AMBS__a5_TABLE8 1
 /* pixel 16 l + 8 h + i (128-bit lane l, half h) at 32 h + 8 l + i */
 #define AMBS__a5_SUMIX(j) (((j) & 7) | (((j) & 8) << 2) | (((j) & 48) >> 1))
 #define ambs__a5_load(p) _mm512_loadu_si512((const void *)(p))
@@ -1615,8 +1626,13 @@ enum { AMBS__a5_LANES = 64 };
 #define ambs__a5_dec_where(n, m) _mm512_mask_sub_epi8(n, m, n, _mm512_set1_epi8(-1))
 #define ambs__a5_add_where(acc, m, u) _mm512_mask_add_epi8(acc, m, acc, u)
 #define ambs__a5_sub8(a, b) _mm512_sub_epi8(a, b)
+#define ambs__a5_add8(a, b) _mm512_add_epi8(a, b)
 #define ambs__a5_allzero(v) (_mm512_test_epi64_mask(v, v) == 0)
 #define ambs__a5_lo16(v) _mm512_unpacklo_epi8(v, _mm512_setzero_si512())
+#define ambs__a5_zip8_lo(a, b) _mm512_unpacklo_epi8(a, b)
+#define ambs__a5_zip8_hi(a, b) _mm512_unpackhi_epi8(a, b)
+#define ambs__a5_table8(p) _mm512_broadcast_i32x4(_mm_loadu_si128((const __m128i *)(const void *)(p)))
+#define ambs__a5_lookup8(t, i) _mm512_shuffle_epi8(t, i)
 #define ambs__a5_hi16(v) _mm512_unpackhi_epi8(v, _mm512_setzero_si512())
 #define ambs__a5_pack16(lo, hi) _mm512_packus_epi16(lo, hi)
 #define ambs__a5_add16(a, b) _mm512_add_epi16(a, b)
@@ -1699,6 +1715,7 @@ enum { AMBS__ne_LANES = 16 };
 #define ambs__ne_dec_where(n, m) vsubq_u8(n, m)
 #define ambs__ne_add_where(acc, m, u) vaddq_u8(acc, vandq_u8(u, m))
 #define ambs__ne_sub8(a, b) vsubq_u8(a, b)
+#define ambs__ne_add8(a, b) vaddq_u8(a, b)
 #define ambs__ne_allzero(v) (vget_lane_u64(vreinterpret_u64_u8(vorr_u8(vget_low_u8(v), vget_high_u8(v))), 0) == 0)
 #define ambs__ne_lo16(v) vmovl_u8(vget_low_u8(v))
 #define ambs__ne_hi16(v) vmovl_u8(vget_high_u8(v))
@@ -1745,6 +1762,7 @@ static uint16x8_t ambs__ne_alpha16(uint16x8_t v)
     x = vorrq_u64(x, vshlq_n_u64(x, 16));
     return vreinterpretq_u16_u64(vorrq_u64(x, vshlq_n_u64(x, 32)));
 }
+#define AMBS__ne_TABLE8 0 /* vqtbl1q_u8 (vtbl2_u8 on ARMv7) would serve: not yet built, nor measured */
 #ifdef __aarch64__ /* ARMv7's NEON flushes denormal floats to zero: no float ambient kernel there
                       (the blur's division, which meets no denormal, runs on both) */
 #define AMBS__ne_F32 1
@@ -1798,6 +1816,7 @@ enum { AMBS__wa_LANES = 16 };
 #define AMBS__wa_RUNS 1
 #define AMBS__wa_F32 1
 #define AMBS__wa_DIVF 1
+#define AMBS__wa_TABLE8 0 /* i8x16.swizzle would serve: not yet built, nor measured */
 #define AMBS__wa_SUMIX(j) (j)
 #define ambs__wa_load(p) wasm_v128_load(p)
 #define ambs__wa_store(p, v) wasm_v128_store(p, v)
@@ -1812,6 +1831,7 @@ enum { AMBS__wa_LANES = 16 };
 #define ambs__wa_dec_where(n, m) wasm_i8x16_sub(n, m)
 #define ambs__wa_add_where(acc, m, u) wasm_i8x16_add(acc, wasm_v128_and(u, m))
 #define ambs__wa_sub8(a, b) wasm_i8x16_sub(a, b)
+#define ambs__wa_add8(a, b) wasm_i8x16_add(a, b)
 #define ambs__wa_allzero(v) (!wasm_v128_any_true(v))
 #define ambs__wa_lo16(v) wasm_u16x8_extend_low_u8x16(v)
 #define ambs__wa_hi16(v) wasm_u16x8_extend_high_u8x16(v)
@@ -1923,6 +1943,7 @@ static int ambs__cpu_has_avx512(void)
 #define AMBS__SUMIX AMBS__VC(SUMIX)
 #define AMBS__F32 AMBS__VC(F32)
 #define AMBS__DIVF AMBS__VC(DIVF)
+#define AMBS__TABLE8 AMBS__VC(TABLE8)
 #define ambs__v_V8 AMBS__V(V8)     /* bytes */
 #define ambs__v_M AMBS__V(M)       /* a mask of byte lanes */
 #define ambs__v_V16 AMBS__V(V16)   /* 16-bit lanes */
@@ -1939,11 +1960,17 @@ static int ambs__cpu_has_avx512(void)
 #define ambs__v_le8 AMBS__V(le8)
 #define ambs__v_dec_where AMBS__V(dec_where)
 #define ambs__v_add_where AMBS__V(add_where)
+#define ambs__v_add8 AMBS__V(add8)
 #define ambs__v_sub8 AMBS__V(sub8)
 #define ambs__v_allzero AMBS__V(allzero)
 #define ambs__v_sel AMBS__V(sel)
 #define ambs__v_spread AMBS__V(spread)
 #define ambs__v_lo16 AMBS__V(lo16)
+/* where AMBS__TABLE8 (a byte table lookup: AVX2, AVX-512; not SSE2): */
+#define ambs__v_zip8_lo AMBS__V(zip8_lo) /* 16-bit lanes a | b << 8, in lo16's order */
+#define ambs__v_zip8_hi AMBS__V(zip8_hi) /* the same in hi16's */
+#define ambs__v_table8 AMBS__V(table8)   /* the 16 bytes at p in every 128-bit lane */
+#define ambs__v_lookup8 AMBS__V(lookup8) /* byte i (below 16) of table t, a lane */
 #define ambs__v_hi16 AMBS__V(hi16)
 #define ambs__v_pack16 AMBS__V(pack16)
 #define ambs__v_load16 AMBS__V(load16)
@@ -3665,6 +3692,10 @@ typedef struct ambs__blur_k {
     ptrdiff_t at[2 * AMBS_MAX_BLUR_RADIUS + 1], dat[2 * AMBS_MAX_BLUR_RADIUS + 1];
     ptrdiff_t step, dstep;
     int radius, tolerance, symmetric;
+    /* depth-aware, symmetric: the kept weights of terms 2g and 2g + 1 off
+       the centre by which of their taps are kept (bit 0: term 2g's tap,
+       1: its twin, 2 and 3: term 2g + 1's), their low and high bytes */
+    unsigned char kept_lo[AMBS_MAX_BLUR_RADIUS / 2 + 1][16], kept_hi[AMBS_MAX_BLUR_RADIUS / 2 + 1][16];
     struct ambs__blur_swept *swept; /* the vertical pass's, else NULL */
 } ambs__blur_k;
 
@@ -3720,6 +3751,16 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
     k->weight[k->terms] = 0; /* an odd count pairs the last term with nothing */
     for (t = 0; t < k->terms; t += 2)
         k->pair[t / 2] = (int)((unsigned)k->weight[t] | ((unsigned)k->weight[t + 1] << 16));
+    for (t = 0; symmetric && plan->depth_aware && t < r; t += 2) {
+        /* below 65536 - the centre's weight: 16 bits */
+        const unsigned w0 = (unsigned)k->weight[t], w1 = t + 1 < r ? (unsigned)k->weight[t + 1] : 0u;
+        unsigned code;
+        for (code = 0; code < 16; ++code) {
+            const unsigned sum = (code & 1) * w0 + (code >> 1 & 1) * w0 + (code >> 2 & 1) * w1 + (code >> 3) * w1;
+            k->kept_lo[t / 2][code] = (unsigned char)(sum & 255);
+            k->kept_hi[t / 2][code] = (unsigned char)(sum >> 8);
+        }
+    }
     for (t = 0; t <= r; ++t) { /* the taps' own weights, q_{-1} = q_{2R+1} = 0 */
         unsigned before = t > 0 ? (unsigned)plan->weight[2 * t - 1] : 0u;
         unsigned after = 2 * t + 1 <= 2 * r ? (unsigned)plan->weight[2 * t + 1] : 0u;
@@ -3788,41 +3829,58 @@ static AMBS__ATTR void ambs__v_blur_term(const ambs__blur_k *k, const unsigned c
     }
 }
 
+#define ambs__v_blur_tap_kept AMBS__V(blur_tap_kept)
+/* A tap's value where its depth d (at dp) lies within the tolerance of
+   the centre's depth c, else 0: kept where c - tol <= d <= c + tol,
+   clamped to 0..255, that is (d - lo) mod 256 <= range with lo and lo +
+   range those bounds; and code added to *m where kept (1 for a count of
+   the kept taps, or a bit of a table's index, ambs__v_blur_kept_weights) */
+static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_tap_kept(const unsigned char *p, const unsigned char *dp,
+                                                                ambs__v_V8 lo_d, ambs__v_V8 range, ambs__v_V8 code,
+                                                                ambs__v_V8 *m)
+{
+    const ambs__v_M keep = ambs__v_le8(ambs__v_sub8(ambs__v_load(dp), lo_d), range);
+    *m = ambs__v_add_where(*m, keep, code);
+    return ambs__v_add_where(ambs__v_zero(), keep, ambs__v_load(p));
+}
+
+#define ambs__v_blur_twins_kept AMBS__V(blur_twins_kept)
+/* term t (off the centre, with a twin) of the block at p over its kept
+   taps, widened; in *m their codes */
+static AMBS__INLINE AMBS__ATTR void ambs__v_blur_twins_kept(const ambs__blur_k *k, const unsigned char *p, int t,
+                                                            const unsigned char *dp, ambs__v_V8 lo_d,
+                                                            ambs__v_V8 range, ambs__v_V8 code, ambs__v_V8 twin_code,
+                                                            ambs__v_V16 *lo, ambs__v_V16 *hi, ambs__v_V8 *m)
+{
+    const ambs__v_V8 v = ambs__v_blur_tap_kept(p + k->tap[t], dp + k->dtap[t], lo_d, range, code, m);
+    const ambs__v_V8 u = ambs__v_blur_tap_kept(p + k->twin[t], dp + k->dtwin[t], lo_d, range, twin_code, m);
+    *lo = ambs__v_add16(ambs__v_lo16(v), ambs__v_lo16(u));
+    *hi = ambs__v_add16(ambs__v_hi16(v), ambs__v_hi16(u));
+}
+
 #define ambs__v_blur_term_kept AMBS__V(blur_term_kept)
-/* the same over the taps within the tolerance of the centre depth c
-   (depths at dp; kept: c - tol <= d <= c + tol, clamped to 0..255, that
-   is (d - lo) mod 256 <= range with lo and lo + range those bounds), and
-   in *mlo, *mhi how many of its taps (0..2) those are; the centre (term
-   R, whose own depth it is) always kept and counted by the caller, so 0
-   here. Forced inline: gcc -O2 called it, its four results through
-   memory (a quarter of the depth-aware blur's time) */
+/* any term t over its kept taps, widened, and in *m how many those are;
+   the centre (term R, whose own depth it is) always kept and counted by
+   the caller, so 0 here */
 static AMBS__INLINE AMBS__ATTR void ambs__v_blur_term_kept(const ambs__blur_k *k, const unsigned char *p, int t,
                                                            const unsigned char *dp, ambs__v_V8 lo_d,
                                                            ambs__v_V8 range, ambs__v_V16 *lo, ambs__v_V16 *hi,
-                                                           ambs__v_V16 *mlo, ambs__v_V16 *mhi)
+                                                           ambs__v_V8 *m)
 {
     const ambs__v_V8 one = ambs__v_splat8(1);
-    ambs__v_M keep;
-    ambs__v_V8 v, m;
+    ambs__v_V8 v;
+    *m = ambs__v_zero();
     if (t == k->radius) {
         ambs__v_blur_term(k, p, t, lo, hi);
-        *mlo = *mhi = ambs__v_splat16(0);
         return;
     }
-    keep = ambs__v_le8(ambs__v_sub8(ambs__v_load(dp + k->dtap[t]), lo_d), range);
-    v = ambs__v_add_where(ambs__v_zero(), keep, ambs__v_load(p + k->tap[t]));
-    m = ambs__v_add_where(ambs__v_zero(), keep, one);
+    if (k->twin[t] >= 0) {
+        ambs__v_blur_twins_kept(k, p, t, dp, lo_d, range, one, one, lo, hi, m);
+        return;
+    }
+    v = ambs__v_blur_tap_kept(p + k->tap[t], dp + k->dtap[t], lo_d, range, one, m);
     *lo = ambs__v_lo16(v);
     *hi = ambs__v_hi16(v);
-    if (k->twin[t] >= 0) {
-        keep = ambs__v_le8(ambs__v_sub8(ambs__v_load(dp + k->dtwin[t]), lo_d), range);
-        v = ambs__v_add_where(ambs__v_zero(), keep, ambs__v_load(p + k->twin[t]));
-        m = ambs__v_add_where(m, keep, one);
-        *lo = ambs__v_add16(*lo, ambs__v_lo16(v));
-        *hi = ambs__v_add16(*hi, ambs__v_hi16(v));
-    }
-    *mlo = ambs__v_lo16(m);
-    *mhi = ambs__v_hi16(m);
 }
 
 #define ambs__v_blur_divide AMBS__V(blur_divide)
@@ -3858,40 +3916,96 @@ static AMBS__ATTR ambs__v_V32 ambs__v_blur_divide(ambs__v_V32 s, ambs__v_V32 q)
 #endif
 }
 
+#define ambs__v_blur_kept_weights AMBS__V(blur_kept_weights)
+/* The kept weights of terms t and t + 1, from which of their taps are
+   kept (m: codes 1, 2 and 4, 8): with a table lookup (AMBS__TABLE8),
+   k->kept_lo and kept_hi's entries into the 16-bit sums w16 (lo16 and
+   hi16 order; below 65536 less the centre's weight); else m is the two
+   terms' counts (m, m2), times their weights into the sums q */
+static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept_weights(const ambs__blur_k *k, int t, ambs__v_V8 m,
+                                                              ambs__v_V8 m2, ambs__v_V16 *w16, ambs__v_V32 *q)
+{
+#if AMBS__TABLE8
+    const ambs__v_V8 i = ambs__v_add8(m, m2);
+    const ambs__v_V8 l = ambs__v_lookup8(ambs__v_table8(k->kept_lo[t / 2]), i);
+    const ambs__v_V8 h = ambs__v_lookup8(ambs__v_table8(k->kept_hi[t / 2]), i);
+    w16[0] = ambs__v_add16(w16[0], ambs__v_zip8_lo(l, h));
+    w16[1] = ambs__v_add16(w16[1], ambs__v_zip8_hi(l, h));
+    (void)q;
+#else
+    ambs__v_blur_madd(q, ambs__v_lo16(m), ambs__v_hi16(m), ambs__v_lo16(m2), ambs__v_hi16(m2),
+                      ambs__v_splat32(k->pair[t / 2]));
+    (void)w16;
+#endif
+}
+
 #define ambs__v_blur_block_kept AMBS__V(blur_block_kept)
-/* a block whose taps may cross a depth edge: the sums of the kept taps
+/* A block whose taps may cross a depth edge: the sums of the kept taps
    and of their weights, then the division; the block's 8-bit results.
-   Out of line, so that the plain blur's loop stays as tight as without it */
+   A symmetric plan (madd) takes its terms off the centre two at a time,
+   each with its twin (codes 1, 2 and 4, 8 for the table); any other
+   term by term, counting. Out of line, so that the plain blur's loop
+   stays as tight as without it */
 static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__blur_k *k, const unsigned char *p,
                                                                     const unsigned char *dp)
 {
-    const ambs__v_V8 c = ambs__v_load(dp + k->dtap[k->radius]), tol = ambs__v_splat8(k->tolerance);
+    const int r = k->radius;
+    const ambs__v_V8 c = ambs__v_load(dp + k->dtap[r]), tol = ambs__v_splat8(k->tolerance);
     const ambs__v_V8 full = ambs__v_splat8(255), lo_d = ambs__v_subs_u8(c, tol);
     const ambs__v_V8 range = ambs__v_sub8(ambs__v_sub8(full, ambs__v_subs_u8(ambs__v_sub8(full, c), tol)), lo_d);
+    const ambs__v_V8 one = ambs__v_splat8(1), two = ambs__v_splat8(AMBS__TABLE8 ? 2 : 1);
+    const ambs__v_V8 four = ambs__v_splat8(AMBS__TABLE8 ? 4 : 1), eight = ambs__v_splat8(AMBS__TABLE8 ? 8 : 1);
+    const ambs__v_V16 z16 = ambs__v_splat16(0);
     ambs__v_V32 a[4], q[4];
-    ambs__v_V16 lo, hi, lo2, hi2, mlo, mhi, mlo2, mhi2;
+    ambs__v_V16 lo, hi, lo2, hi2, w16[2];
+    ambs__v_V8 m = ambs__v_zero(), m2 = ambs__v_zero();
     int t;
     a[0] = a[1] = a[2] = a[3] = ambs__v_splat32(0);
-    q[0] = q[1] = q[2] = q[3] = ambs__v_splat32(k->weight[k->radius]); /* the centre's, always kept */
-    if (k->madd)
+    q[0] = q[1] = q[2] = q[3] = ambs__v_splat32(k->weight[r]); /* the centre's, always kept */
+    w16[0] = w16[1] = z16;
+    if (k->madd && k->symmetric) {
+        for (t = 0; t + 2 <= r; t += 2) {
+            m = m2 = ambs__v_zero();
+            ambs__v_blur_twins_kept(k, p, t, dp, lo_d, range, one, two, &lo, &hi, &m);
+            ambs__v_blur_twins_kept(k, p, t + 1, dp, lo_d, range, four, eight, &lo2, &hi2, AMBS__TABLE8 ? &m : &m2);
+            ambs__v_blur_madd(a, lo, hi, lo2, hi2, ambs__v_splat32(k->pair[t / 2]));
+            ambs__v_blur_kept_weights(k, t, m, m2, w16, q);
+        }
+        ambs__v_blur_term(k, p, r, &lo2, &hi2); /* the centre, and term R - 1 where R is odd */
+        if (t < r) {
+            m = ambs__v_zero();
+            ambs__v_blur_twins_kept(k, p, t, dp, lo_d, range, one, two, &lo, &hi, &m);
+            ambs__v_blur_madd(a, lo, hi, lo2, hi2, ambs__v_splat32(k->pair[t / 2]));
+            ambs__v_blur_kept_weights(k, t, m, ambs__v_zero(), w16, q);
+        } else {
+            ambs__v_blur_madd(a, lo2, hi2, z16, z16, ambs__v_splat32(k->pair[t / 2]));
+        }
+#if AMBS__TABLE8
+        q[0] = ambs__v_add32(q[0], ambs__v_zip16_lo(w16[0], z16));
+        q[1] = ambs__v_add32(q[1], ambs__v_zip16_hi(w16[0], z16));
+        q[2] = ambs__v_add32(q[2], ambs__v_zip16_lo(w16[1], z16));
+        q[3] = ambs__v_add32(q[3], ambs__v_zip16_hi(w16[1], z16));
+#endif
+    } else if (k->madd) {
         for (t = 0; t < k->terms; t += 2) {
             const ambs__v_V32 w = ambs__v_splat32(k->pair[t / 2]);
-            ambs__v_blur_term_kept(k, p, t, dp, lo_d, range, &lo, &hi, &mlo, &mhi);
+            ambs__v_blur_term_kept(k, p, t, dp, lo_d, range, &lo, &hi, &m);
             if (t + 1 < k->terms)
-                ambs__v_blur_term_kept(k, p, t + 1, dp, lo_d, range, &lo2, &hi2, &mlo2, &mhi2);
+                ambs__v_blur_term_kept(k, p, t + 1, dp, lo_d, range, &lo2, &hi2, &m2);
             else /* past the last: nothing (its weight is 0) */
-                lo2 = hi2 = mlo2 = mhi2 = ambs__v_splat16(0);
+                lo2 = hi2 = z16, m2 = ambs__v_zero();
             ambs__v_blur_madd(a, lo, hi, lo2, hi2, w);
-            if (t != k->radius || t + 1 < k->terms) /* not the centre alone: some count */
-                ambs__v_blur_madd(q, mlo, mhi, mlo2, mhi2, w);
+            if (t != r || t + 1 < k->terms) /* not the centre alone: some count */
+                ambs__v_blur_madd(q, ambs__v_lo16(m), ambs__v_hi16(m), ambs__v_lo16(m2), ambs__v_hi16(m2), w);
         }
-    else
+    } else {
         for (t = 0; t < k->terms; ++t) {
             const ambs__v_V16 w = ambs__v_splat16(k->weight[t]);
-            ambs__v_blur_term_kept(k, p, t, dp, lo_d, range, &lo, &hi, &mlo, &mhi);
+            ambs__v_blur_term_kept(k, p, t, dp, lo_d, range, &lo, &hi, &m);
             ambs__v_blur_mulw(a, lo, hi, w);
-            if (t != k->radius) ambs__v_blur_mulw(q, mlo, mhi, w);
+            if (t != r) ambs__v_blur_mulw(q, ambs__v_lo16(m), ambs__v_hi16(m), w);
         }
+    }
     return ambs__v_pack16(ambs__v_pack32(ambs__v_blur_divide(a[0], q[0]), ambs__v_blur_divide(a[1], q[1])),
                           ambs__v_pack32(ambs__v_blur_divide(a[2], q[2]), ambs__v_blur_divide(a[3], q[3])));
 }
@@ -7296,8 +7410,11 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    adjacent rows of its window more than floor(tolerance / R) apart in
    some lane: R such steps keep every tap within tolerance of the centre;
    near the top and bottom rows a lane's depths more than tolerance
-   apart) the same kernel over the kept taps and their weights, with the
-   division above per lane in floats, exactly (the target's division;
+   apart) the same kernel over the kept taps and their weights (where the
+   target has a byte table lookup, AVX2 and AVX-512, the kept weights of
+   four taps at once: a 16-entry table of their sums indexed by which of
+   them are kept; else each term's count of kept taps times its weight),
+   with the division above per lane in floats, exactly (the target's division;
    ARMv7's NEON, which has none, a reciprocal and one integer step),
    ambs_blur_u8_reference the transcription above, held to the same bytes
    by the tests.
