@@ -432,7 +432,7 @@
    ======================================================================
    (one line each; the commits say the rest)
      0.18 2026-12-24  the depth-aware blur's kept weights four taps at a time from a 16-entry
-                      table (AVX2, AVX-512), a symmetric plan's terms two at a time with twins
+                      table (all but SSE2), a symmetric plan's terms two at a time with twins
      0.17 2026-12-21  the vertical blur finds each block's last shaded row and (depth-aware) its
                       last depth step a row at a time for the whole row, in one loop; along a
                       row each block's flags (all 255, a depth edge) 64 blocks ahead
@@ -1416,7 +1416,7 @@ enum { AMBS__s2_LANES = 16 };
 #define AMBS__s2_RUNS 1
 #define AMBS__s2_F32 1
 #define AMBS__s2_DIVF 1 /* an IEEE division (ARMv7's NEON has none) */
-#define AMBS__s2_TABLE8 0 /* a 16-byte table lookup (pshufb; SSE2 has none) */
+#define AMBS__s2_TABLE8 0 /* no byte table lookup (pshufb is SSSE3) */
 #define AMBS__s2_SUMIX(j) (j) /* where pixel j's 16-bit sum lands: lo16 then hi16, in order */
 #define ambs__s2_load(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #define ambs__s2_store(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
@@ -1435,6 +1435,8 @@ enum { AMBS__s2_LANES = 16 };
 #define ambs__s2_allzero(v) (_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) == 0xFFFF)
 #define ambs__s2_lo16(v) _mm_unpacklo_epi8(v, _mm_setzero_si128())
 #define ambs__s2_hi16(v) _mm_unpackhi_epi8(v, _mm_setzero_si128())
+#define ambs__s2_lo32(v) _mm_unpacklo_epi16(v, _mm_setzero_si128())
+#define ambs__s2_hi32(v) _mm_unpackhi_epi16(v, _mm_setzero_si128())
 #define ambs__s2_pack16(lo, hi) _mm_packus_epi16(lo, hi)
 #define ambs__s2_add16(a, b) _mm_add_epi16(a, b)
 #define ambs__s2_sub16(a, b) _mm_sub_epi16(a, b)
@@ -1534,6 +1536,8 @@ enum { AMBS__a2_LANES = 32 };
 #define ambs__a2_table8(p) _mm256_broadcastsi128_si256(_mm_loadu_si128((const __m128i *)(const void *)(p)))
 #define ambs__a2_lookup8(t, i) _mm256_shuffle_epi8(t, i)
 #define ambs__a2_hi16(v) _mm256_unpackhi_epi8(v, _mm256_setzero_si256())
+#define ambs__a2_lo32(v) _mm256_unpacklo_epi16(v, _mm256_setzero_si256())
+#define ambs__a2_hi32(v) _mm256_unpackhi_epi16(v, _mm256_setzero_si256())
 #define ambs__a2_pack16(lo, hi) _mm256_packus_epi16(lo, hi)
 #define ambs__a2_add16(a, b) _mm256_add_epi16(a, b)
 #define ambs__a2_sub16(a, b) _mm256_sub_epi16(a, b)
@@ -1634,6 +1638,8 @@ enum { AMBS__a5_LANES = 64 };
 #define ambs__a5_table8(p) _mm512_broadcast_i32x4(_mm_loadu_si128((const __m128i *)(const void *)(p)))
 #define ambs__a5_lookup8(t, i) _mm512_shuffle_epi8(t, i)
 #define ambs__a5_hi16(v) _mm512_unpackhi_epi8(v, _mm512_setzero_si512())
+#define ambs__a5_lo32(v) _mm512_unpacklo_epi16(v, _mm512_setzero_si512())
+#define ambs__a5_hi32(v) _mm512_unpackhi_epi16(v, _mm512_setzero_si512())
 #define ambs__a5_pack16(lo, hi) _mm512_packus_epi16(lo, hi)
 #define ambs__a5_add16(a, b) _mm512_add_epi16(a, b)
 #define ambs__a5_sub16(a, b) _mm512_sub_epi16(a, b)
@@ -1719,6 +1725,22 @@ enum { AMBS__ne_LANES = 16 };
 #define ambs__ne_allzero(v) (vget_lane_u64(vreinterpret_u64_u8(vorr_u8(vget_low_u8(v), vget_high_u8(v))), 0) == 0)
 #define ambs__ne_lo16(v) vmovl_u8(vget_low_u8(v))
 #define ambs__ne_hi16(v) vmovl_u8(vget_high_u8(v))
+#define ambs__ne_lo32(v) vmovl_u16(vget_low_u16(v))
+#define ambs__ne_hi32(v) vmovl_u16(vget_high_u16(v))
+#define ambs__ne_zip8_lo(a, b) vreinterpretq_u16_u8(vzipq_u8(a, b).val[0])
+#define ambs__ne_zip8_hi(a, b) vreinterpretq_u16_u8(vzipq_u8(a, b).val[1])
+#define ambs__ne_table8(p) vld1q_u8((const uint8_t *)(p))
+static uint8x16_t ambs__ne_lookup8(uint8x16_t t, uint8x16_t i)
+{
+#ifdef __aarch64__
+    return vqtbl1q_u8(t, i);
+#else
+    uint8x8x2_t t2;
+    t2.val[0] = vget_low_u8(t);
+    t2.val[1] = vget_high_u8(t);
+    return vcombine_u8(vtbl2_u8(t2, vget_low_u8(i)), vtbl2_u8(t2, vget_high_u8(i)));
+#endif
+}
 #define ambs__ne_pack16(lo, hi) vcombine_u8(vqmovn_u16(lo), vqmovn_u16(hi))
 #define ambs__ne_add16(a, b) vaddq_u16(a, b)
 #define ambs__ne_sub16(a, b) vsubq_u16(a, b)
@@ -1762,7 +1784,7 @@ static uint16x8_t ambs__ne_alpha16(uint16x8_t v)
     x = vorrq_u64(x, vshlq_n_u64(x, 16));
     return vreinterpretq_u16_u64(vorrq_u64(x, vshlq_n_u64(x, 32)));
 }
-#define AMBS__ne_TABLE8 0 /* vqtbl1q_u8 (vtbl2_u8 on ARMv7) would serve: not yet built, nor measured */
+#define AMBS__ne_TABLE8 1
 #ifdef __aarch64__ /* ARMv7's NEON flushes denormal floats to zero: no float ambient kernel there
                       (the blur's division, which meets no denormal, runs on both) */
 #define AMBS__ne_F32 1
@@ -1816,7 +1838,7 @@ enum { AMBS__wa_LANES = 16 };
 #define AMBS__wa_RUNS 1
 #define AMBS__wa_F32 1
 #define AMBS__wa_DIVF 1
-#define AMBS__wa_TABLE8 0 /* i8x16.swizzle would serve: not yet built, nor measured */
+#define AMBS__wa_TABLE8 1
 #define AMBS__wa_SUMIX(j) (j)
 #define ambs__wa_load(p) wasm_v128_load(p)
 #define ambs__wa_store(p, v) wasm_v128_store(p, v)
@@ -1835,6 +1857,12 @@ enum { AMBS__wa_LANES = 16 };
 #define ambs__wa_allzero(v) (!wasm_v128_any_true(v))
 #define ambs__wa_lo16(v) wasm_u16x8_extend_low_u8x16(v)
 #define ambs__wa_hi16(v) wasm_u16x8_extend_high_u8x16(v)
+#define ambs__wa_lo32(v) wasm_u32x4_extend_low_u16x8(v)
+#define ambs__wa_hi32(v) wasm_u32x4_extend_high_u16x8(v)
+#define ambs__wa_zip8_lo(a, b) wasm_i8x16_shuffle(a, b, 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23)
+#define ambs__wa_zip8_hi(a, b) wasm_i8x16_shuffle(a, b, 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31)
+#define ambs__wa_table8(p) wasm_v128_load(p)
+#define ambs__wa_lookup8(t, i) wasm_i8x16_swizzle(t, i)
 #define ambs__wa_pack16(lo, hi) wasm_u8x16_narrow_i16x8(lo, hi)
 #define ambs__wa_add16(a, b) wasm_i16x8_add(a, b)
 #define ambs__wa_sub16(a, b) wasm_i16x8_sub(a, b)
@@ -1966,12 +1994,14 @@ static int ambs__cpu_has_avx512(void)
 #define ambs__v_sel AMBS__V(sel)
 #define ambs__v_spread AMBS__V(spread)
 #define ambs__v_lo16 AMBS__V(lo16)
-/* where AMBS__TABLE8 (a byte table lookup: AVX2, AVX-512; not SSE2): */
+/* where AMBS__TABLE8 (a byte table lookup: every target but SSE2): */
 #define ambs__v_zip8_lo AMBS__V(zip8_lo) /* 16-bit lanes a | b << 8, in lo16's order */
 #define ambs__v_zip8_hi AMBS__V(zip8_hi) /* the same in hi16's */
 #define ambs__v_table8 AMBS__V(table8)   /* the 16 bytes at p in every 128-bit lane */
 #define ambs__v_lookup8 AMBS__V(lookup8) /* byte i (below 16) of table t, a lane */
 #define ambs__v_hi16 AMBS__V(hi16)
+#define ambs__v_lo32 AMBS__V(lo32) /* 16-bit lanes widened, in zip16_lo's order */
+#define ambs__v_hi32 AMBS__V(hi32) /* and zip16_hi's */
 #define ambs__v_pack16 AMBS__V(pack16)
 #define ambs__v_load16 AMBS__V(load16)
 #define ambs__v_store16 AMBS__V(store16)
@@ -3981,10 +4011,10 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
             ambs__v_blur_madd(a, lo2, hi2, z16, z16, ambs__v_splat32(k->pair[t / 2]));
         }
 #if AMBS__TABLE8
-        q[0] = ambs__v_add32(q[0], ambs__v_zip16_lo(w16[0], z16));
-        q[1] = ambs__v_add32(q[1], ambs__v_zip16_hi(w16[0], z16));
-        q[2] = ambs__v_add32(q[2], ambs__v_zip16_lo(w16[1], z16));
-        q[3] = ambs__v_add32(q[3], ambs__v_zip16_hi(w16[1], z16));
+        q[0] = ambs__v_add32(q[0], ambs__v_lo32(w16[0]));
+        q[1] = ambs__v_add32(q[1], ambs__v_hi32(w16[0]));
+        q[2] = ambs__v_add32(q[2], ambs__v_lo32(w16[1]));
+        q[3] = ambs__v_add32(q[3], ambs__v_hi32(w16[1]));
 #endif
     } else if (k->madd) {
         for (t = 0; t < k->terms; t += 2) {
@@ -7410,11 +7440,11 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    adjacent rows of its window more than floor(tolerance / R) apart in
    some lane: R such steps keep every tap within tolerance of the centre;
    near the top and bottom rows a lane's depths more than tolerance
-   apart) the same kernel over the kept taps and their weights (where the
-   target has a byte table lookup, AVX2 and AVX-512, the kept weights of
-   four taps at once: a 16-entry table of their sums indexed by which of
-   them are kept; else each term's count of kept taps times its weight),
-   with the division above per lane in floats, exactly (the target's division;
+   apart) the same kernel over the kept taps and their weights (the kept
+   weights of four taps at once from a 16-entry table of their sums
+   indexed by which of them are kept; on SSE2, which has no byte table
+   lookup, each term's count of kept taps times its weight), with the
+   division above per lane in floats, exactly (the target's division;
    ARMv7's NEON, which has none, a reciprocal and one integer step),
    ambs_blur_u8_reference the transcription above, held to the same bytes
    by the tests.
