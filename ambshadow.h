@@ -1635,7 +1635,7 @@ enum { AMBS__a5_LANES = 64 };
 #define ambs__a5_lo16(v) _mm512_unpacklo_epi8(v, _mm512_setzero_si512())
 #define ambs__a5_zip8_lo(a, b) _mm512_unpacklo_epi8(a, b)
 #define ambs__a5_zip8_hi(a, b) _mm512_unpackhi_epi8(a, b)
-#define ambs__a5_table8(p) _mm512_broadcast_i32x4(_mm_loadu_si128((const __m128i *)(const void *)(p)))
+#define ambs__a5_table8(p) _mm512_maskz_broadcast_i32x4((__mmask16)-1, _mm_loadu_si128((const __m128i *)(const void *)(p)))
 #define ambs__a5_lookup8(t, i) _mm512_shuffle_epi8(t, i)
 #define ambs__a5_hi16(v) _mm512_unpackhi_epi8(v, _mm512_setzero_si512())
 #define ambs__a5_lo32(v) _mm512_unpacklo_epi16(v, _mm512_setzero_si512())
@@ -3725,7 +3725,7 @@ typedef struct ambs__blur_k {
     /* depth-aware, symmetric: the kept weights of terms 2g and 2g + 1 off
        the centre by which of their taps are kept (bit 0: term 2g's tap,
        1: its twin, 2 and 3: term 2g + 1's), their low and high bytes */
-    unsigned char kept_lo[AMBS_MAX_BLUR_RADIUS / 2 + 1][16], kept_hi[AMBS_MAX_BLUR_RADIUS / 2 + 1][16];
+    unsigned char kept_lo[AMBS_MAX_BLUR_RADIUS / 2][16], kept_hi[AMBS_MAX_BLUR_RADIUS / 2][16];
     struct ambs__blur_swept *swept; /* the vertical pass's, else NULL */
 } ambs__blur_k;
 
@@ -3864,7 +3864,9 @@ static AMBS__ATTR void ambs__v_blur_term(const ambs__blur_k *k, const unsigned c
    the centre's depth c, else 0: kept where c - tol <= d <= c + tol,
    clamped to 0..255, that is (d - lo) mod 256 <= range with lo and lo +
    range those bounds; and code added to *m where kept (1 for a count of
-   the kept taps, or a bit of a table's index, ambs__v_blur_kept_weights) */
+   the kept taps, or a bit of a table's index, ambs__v_blur_kept_weights).
+   Forced inline, as the kept kernel's other helpers: gcc -O2 called them,
+   their results through memory (a quarter of the depth-aware blur's time) */
 static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_tap_kept(const unsigned char *p, const unsigned char *dp,
                                                                 ambs__v_V8 lo_d, ambs__v_V8 range, ambs__v_V8 code,
                                                                 ambs__v_V8 *m)
@@ -3948,10 +3950,10 @@ static AMBS__ATTR ambs__v_V32 ambs__v_blur_divide(ambs__v_V32 s, ambs__v_V32 q)
 
 #define ambs__v_blur_kept_weights AMBS__V(blur_kept_weights)
 /* The kept weights of terms t and t + 1, from which of their taps are
-   kept (m: codes 1, 2 and 4, 8): with a table lookup (AMBS__TABLE8),
-   k->kept_lo and kept_hi's entries into the 16-bit sums w16 (lo16 and
-   hi16 order; below 65536 less the centre's weight); else m is the two
-   terms' counts (m, m2), times their weights into the sums q */
+   kept (m term t's, m2 term t + 1's): with a table lookup (AMBS__TABLE8;
+   codes 1, 2 and 4, 8) k->kept_lo and kept_hi's entries into the 16-bit
+   sums w16 (lo16 and hi16 order; below 65536 less the centre's weight);
+   else (codes 1: counts) the counts times the terms' weights into q */
 static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept_weights(const ambs__blur_k *k, int t, ambs__v_V8 m,
                                                               ambs__v_V8 m2, ambs__v_V16 *w16, ambs__v_V32 *q)
 {
@@ -3997,7 +3999,7 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
         for (t = 0; t + 2 <= r; t += 2) {
             m = m2 = ambs__v_zero();
             ambs__v_blur_twins_kept(k, p, t, dp, lo_d, range, one, two, &lo, &hi, &m);
-            ambs__v_blur_twins_kept(k, p, t + 1, dp, lo_d, range, four, eight, &lo2, &hi2, AMBS__TABLE8 ? &m : &m2);
+            ambs__v_blur_twins_kept(k, p, t + 1, dp, lo_d, range, four, eight, &lo2, &hi2, &m2);
             ambs__v_blur_madd(a, lo, hi, lo2, hi2, ambs__v_splat32(k->pair[t / 2]));
             ambs__v_blur_kept_weights(k, t, m, m2, w16, q);
         }
@@ -4025,8 +4027,7 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
             else /* past the last: nothing (its weight is 0) */
                 lo2 = hi2 = z16, m2 = ambs__v_zero();
             ambs__v_blur_madd(a, lo, hi, lo2, hi2, w);
-            if (t != r || t + 1 < k->terms) /* not the centre alone: some count */
-                ambs__v_blur_madd(q, ambs__v_lo16(m), ambs__v_hi16(m), ambs__v_lo16(m2), ambs__v_hi16(m2), w);
+            ambs__v_blur_madd(q, ambs__v_lo16(m), ambs__v_hi16(m), ambs__v_lo16(m2), ambs__v_hi16(m2), w);
         }
     } else {
         for (t = 0; t < k->terms; ++t) {
@@ -7440,11 +7441,13 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    adjacent rows of its window more than floor(tolerance / R) apart in
    some lane: R such steps keep every tap within tolerance of the centre;
    near the top and bottom rows a lane's depths more than tolerance
-   apart) the same kernel over the kept taps and their weights (the kept
-   weights of four taps at once from a 16-entry table of their sums
-   indexed by which of them are kept; on SSE2, which has no byte table
-   lookup, each term's count of kept taps times its weight), with the
-   division above per lane in floats, exactly (the target's division;
+   apart) the same kernel over the kept taps and their weights (for a
+   symmetric plan with every weight below 32768, every sigma from about
+   0.8, the kept weights of two terms' four taps at once from a 16-entry
+   table of their sums indexed by which of them are kept; on SSE2, which
+   has no byte table lookup, and for any other plan, each term's count of
+   kept taps times its weight), with the division above per lane in
+   floats, exactly (the target's division;
    ARMv7's NEON, which has none, a reciprocal and one integer step),
    ambs_blur_u8_reference the transcription above, held to the same bytes
    by the tests.
