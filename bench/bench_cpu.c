@@ -650,8 +650,9 @@ int main(int argc, char **argv)
                "same ambient over one depth level (no tap crosses an edge) %.2f ms, so %.2f ms go to its edge "
                "tests and %.2f ms to the blocks whose taps cross an edge (counted tap by tap: %ld of the %ld "
                "blocks that shade anything along the rows, %ld of %ld down the columns; shade lies at depth edges), "
-               "which sum the kept taps' weights beside the values (twice the plain kernel's products there) and "
-               "divide a pixel. The composite in place "
+               "which test each tap's depth, find the kept taps' weights (for two terms' four taps at once in a "
+               "16-entry table, but on SSE2, which counts them beside the values) and divide a pixel. The "
+               "composite in place "
                "(%.2f ms for the whole frame) writes only the shaded pixels; into its own out it streams the "
                "colour in and out (%.2f ms pass by pass).\n",
                t_naive_before, t_naive_after, t_worst_amb, t_amb1, t_turn_fused, t_turn_all, t_fused1, t_all1,
