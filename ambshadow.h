@@ -3722,9 +3722,9 @@ typedef struct ambs__blur_k {
     ptrdiff_t at[2 * AMBS_MAX_BLUR_RADIUS + 1], dat[2 * AMBS_MAX_BLUR_RADIUS + 1];
     ptrdiff_t step, dstep;
     int radius, tolerance, symmetric;
-    /* depth-aware, symmetric: the kept weights of terms 2g and 2g + 1 off
-       the centre by which of their taps are kept (bit 0: term 2g's tap,
-       1: its twin, 2 and 3: term 2g + 1's), their low and high bytes */
+    /* depth-aware, symmetric, madd: the kept weights of terms 2g and
+       2g + 1 off the centre by which of their taps are kept (bit 0: term
+       2g's tap, 1: its twin, 2 and 3: term 2g + 1's), low and high bytes */
     unsigned char kept_lo[AMBS_MAX_BLUR_RADIUS / 2][16], kept_hi[AMBS_MAX_BLUR_RADIUS / 2][16];
     struct ambs__blur_swept *swept; /* the vertical pass's, else NULL */
 } ambs__blur_k;
@@ -3781,7 +3781,7 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
     k->weight[k->terms] = 0; /* an odd count pairs the last term with nothing */
     for (t = 0; t < k->terms; t += 2)
         k->pair[t / 2] = (int)((unsigned)k->weight[t] | ((unsigned)k->weight[t + 1] << 16));
-    for (t = 0; symmetric && plan->depth_aware && t < r; t += 2) {
+    for (t = 0; symmetric && k->madd && plan->depth_aware && t < r; t += 2) { /* the plans that read them */
         /* below 65536 - the centre's weight: 16 bits */
         const unsigned w0 = (unsigned)k->weight[t], w1 = t + 1 < r ? (unsigned)k->weight[t + 1] : 0u;
         unsigned code;
