@@ -136,23 +136,36 @@ static double time_passes(frame *f, int first, int last, int threads, int runs)
     return median_ms(t, runs);
 }
 
-/* Medians of two sets of passes (one thread), a run of each in turn: the
-   host's drift over the runs moves both alike, and their ratio is a
-   target. */
-static void time_pair(frame *f, int a_first, int a_last, int b_first, int b_last, int runs, double *ta, double *tb)
+/* Sets of passes (one thread) timed a run of each in turn, each set's
+   median into its ms: the host's drift over the runs moves them alike, so
+   their ratios hold (two are targets). A set runs with its own blur plan
+   where it has one (else f's), and with one of f's maps (map: &f->depth
+   or &f->raw) replaced by with where it has one. */
+typedef struct turn {
+    int first, last;
+    const ambs_blur_plan *blur;
+    unsigned char **map, *with;
+    double ms;
+} turn;
+static void time_in_turn(frame *f, turn *set, int sets, int runs)
 {
-    double t[2][MAX_RUNS];
-    int i;
-    for (i = 0; i < runs; ++i) {
-        double t0 = now_ms();
-        run_passes(f, a_first, a_last, 1);
-        t[0][i] = now_ms() - t0;
-        t0 = now_ms();
-        run_passes(f, b_first, b_last, 1);
-        t[1][i] = now_ms() - t0;
-    }
-    *ta = median_ms(t[0], runs);
-    *tb = median_ms(t[1], runs);
+    enum { MAX_SETS = 4 };
+    const ambs_blur_plan own = f->blur;
+    double t[MAX_SETS][MAX_RUNS];
+    int i, k;
+    for (i = 0; i < runs; ++i)
+        for (k = 0; k < sets && k < MAX_SETS; ++k) {
+            unsigned char *const keep = set[k].map ? *set[k].map : NULL;
+            double t0;
+            f->blur = set[k].blur ? *set[k].blur : own;
+            if (set[k].map) *set[k].map = set[k].with;
+            t0 = now_ms();
+            run_passes(f, set[k].first, set[k].last, 1);
+            t[k][i] = now_ms() - t0;
+            if (set[k].map) *set[k].map = keep;
+        }
+    f->blur = own;
+    for (k = 0; k < sets && k < MAX_SETS; ++k) set[k].ms = median_ms(t[k], runs);
 }
 
 /* Median ms of one thread's fused call over rows [y0, y1). */
@@ -188,22 +201,6 @@ static int balanced_split(frame *f, int runs)
         else hi = y;
     }
     return (lo + hi) / 2;
-}
-
-/* Median ms of both blur passes with one of the frame's maps (*map: its
-   depth or its raw ambient) replaced by one of a single value; -1 without
-   memory. */
-static double time_blur_with(frame *f, unsigned char **map, int value, int runs)
-{
-    unsigned char *keep = *map, *one = (unsigned char *)malloc((size_t)f->w * (size_t)f->h);
-    double t;
-    if (!one) return -1.0;
-    memset(one, value, (size_t)f->w * (size_t)f->h);
-    *map = one;
-    t = time_passes(f, 1, 2, 1, runs);
-    *map = keep;
-    free(one);
-    return t;
 }
 
 /* The CPU's retired-instruction counter for this thread, user space only
@@ -395,6 +392,7 @@ int main(int argc, char **argv)
     ambs_blur_params bp = ambs_blur_default();
     double t_naive, t_naive_before, t_naive_after, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
     double t_turn_all, t_turn_fused; /* pass by pass and fused, a run of each in turn */
+    double t_turn_plain, t_turn_aware; /* the plain and the depth-aware blur, a run of each in turn */
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
     size_t d_aware, d_f32;
     double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy;
@@ -464,7 +462,12 @@ int main(int argc, char **argv)
     t_all2 = time_passes(&f, 0, 3, 2, runs);
     memcpy(frame_ref, f.final_rgba, 4 * n); /* the pass-by-pass frame */
     t_fused1 = time_passes(&f, 4, 4, 1, runs);
-    time_pair(&f, 0, 3, 4, 4, runs, &t_turn_all, &t_turn_fused); /* and the two in turn */
+    { /* and the two in turn */
+        turn both[2] = {{0, 3, NULL, NULL, NULL, 0.0}, {4, 4, NULL, NULL, NULL, 0.0}};
+        time_in_turn(&f, both, 2, runs);
+        t_turn_all = both[0].ms;
+        t_turn_fused = both[1].ms;
+    }
     f.split = balanced_split(&f, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
     d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
@@ -489,11 +492,26 @@ int main(int argc, char **argv)
         d_aware = count_diff(ref, f.blurred, n);
         count_edge_blocks(&f, f.raw, 0, &edge_shaded[0], &edge_across[0], &edge_pixels[0]);
         count_edge_blocks(&f, f.tmp, 1, &edge_shaded[1], &edge_across[1], &edge_pixels[1]);
-        /* what the depth-aware blur costs where no tap crosses an edge: the same ambient, one depth level */
-        if ((t_aware_level = time_blur_with(&f, &f.depth, 0, runs)) < 0.0) return 1;
+        { /* in turn: the plain blur and this one (the target's ratio); this one where no tap crosses
+             an edge (the same ambient over one depth level); the plain one where every tap is 255
+             (nothing shaded: its flat tests and stores alone) */
+            unsigned char *level = (unsigned char *)malloc(n), *blank = (unsigned char *)malloc(n);
+            turn blurs[4] = {{1, 2, &plain, NULL, NULL, 0.0}, {1, 2, NULL, NULL, NULL, 0.0},
+                             {1, 2, NULL, &f.depth, NULL, 0.0}, {1, 2, &plain, &f.raw, NULL, 0.0}};
+            if (!level || !blank) return 1;
+            memset(level, 0, n);
+            memset(blank, 255, n);
+            blurs[2].with = level;
+            blurs[3].with = blank;
+            time_in_turn(&f, blurs, 4, runs);
+            t_turn_plain = blurs[0].ms;
+            t_turn_aware = blurs[1].ms;
+            t_aware_level = blurs[2].ms;
+            t_blank_blur = blurs[3].ms;
+            free(level);
+            free(blank);
+        }
         f.blur = plain;
-        /* the plain blur where every tap is 255 (nothing shaded): its flat tests and stores alone */
-        if ((t_blank_blur = time_blur_with(&f, &f.raw, 255, runs)) < 0.0) return 1;
     }
     { /* sigma 0, the blur turned off: the identity costs a copy (the blur's
          both passes, src to dst) and the fused call composites the raw rows */
@@ -612,7 +630,8 @@ int main(int argc, char **argv)
             {"exact Gaussian sigma 2, both passes", "<= 1 ms", 0, 1, 0, " ms"},
             {"exact Gaussian sigma 2, both passes, vs the naive seed shader", ">= 300x", 0, 300, 1, "x"},
             {"ambs_shade_rows on 2 threads against 1", ">= 1.8x", 0, 1.8, 1, "x"},
-            {"depth-aware blur against the plain one (what LOW..ULTRA cost for no halo)", "<= 1.5x", 0, 1.5, 0, "x"}};
+            {"depth-aware blur against the plain one, a run of each in turn (what LOW..ULTRA cost for no halo)",
+             "<= 1.5x", 0, 1.5, 0, "x"}};
         int i;
         t[0].got = t_naive / t_amb1;
         t[1].got = t_naive / t_fused1;
@@ -622,7 +641,7 @@ int main(int argc, char **argv)
         t[5].got = t_blur1;
         t[6].got = t_naive / t_blur1;
         t[7].got = t_fused1 / t_fused2;
-        t[8].got = t_aware1 / t_blur1;
+        t[8].got = t_turn_aware / t_turn_plain;
         printf("\n| target (issues 9, 17 and 19, this build) | wanted | measured | |\n|---|---|---|---|\n");
         for (i = 0; i < TARGETS; ++i) {
             double factor = t[i].at_least ? t[i].want / t[i].got : t[i].got / t[i].want;
@@ -644,10 +663,13 @@ int main(int argc, char **argv)
                "in turn (neither follows a run of itself), the target's ratio; %.2f and %.2f ms each repeated "
                "on its own, where the passes find their 2 MB maps in this machine's cache from their own last "
                "run, so fusing saves less. The "
-               "plain blur: %.2f ms, of which %.2f ms are what it costs where nothing is shaded (its flat tests "
-               "and stores); along a row a block of 64 pixels is 7 loads and 28 madds (two taps of one pixel a "
-               "16-bit pair), down the columns 13 loads, 16 zips and 16 madds. The depth-aware blur: %.2f ms; the "
-               "same ambient over one depth level (no tap crosses an edge) %.2f ms, so %.2f ms go to its edge "
+               "plain blur: %.2f ms; along a row a block of 64 pixels is 7 loads and 28 madds (two taps of one "
+               "pixel a 16-bit pair), down the columns 13 loads, 16 zips and 16 madds. The depth-aware blur: %.2f "
+               "ms. Timed a run of each in turn (as what follows here): the plain blur %.2f ms, of which %.2f ms "
+               "are what it costs where nothing is shaded (its flat tests and stores); the depth-aware blur "
+               "%.2f ms, %.2fx the plain one (the target's ratio); over one depth level, the same ambient (no tap "
+               "crosses an edge), %.2f ms, so %.2f ms (a difference of two medians, within the host's noise "
+               "where it is below 0) go to its edge "
                "tests and %.2f ms to the blocks whose taps cross an edge (counted tap by tap: %ld of the %ld "
                "blocks that shade anything along the rows, %ld of %ld down the columns; shade lies at depth edges), "
                "which test each tap's depth, find the kept taps' weights (for two terms' four taps at once in a "
@@ -656,13 +678,13 @@ int main(int argc, char **argv)
                "(%.2f ms for the whole frame) writes only the shaded pixels; into its own out it streams the "
                "colour in and out (%.2f ms pass by pass).\n",
                t_naive_before, t_naive_after, t_worst_amb, t_amb1, t_turn_fused, t_turn_all, t_fused1, t_all1,
-               t_blur1, t_blank_blur, t_aware1,
-               t_aware_level, t_aware_level - t_blur1, t_aware1 - t_aware_level, edge_across[0], edge_shaded[0],
+               t_blur1, t_aware1, t_turn_plain, t_blank_blur, t_turn_aware, t_turn_aware / t_turn_plain,
+               t_aware_level, t_aware_level - t_turn_plain, t_turn_aware - t_aware_level, edge_across[0], edge_shaded[0],
                edge_across[1], edge_shaded[1], t_inplace, t_comp1);
         { /* what 1.5x asks of a block whose taps cross an edge, from what was measured above */
             const double blocks = 2.0 * f.h * ((f.w + 63) / 64), shaded = (double)(edge_shaded[0] + edge_shaded[1]);
             const double across = (double)(edge_across[0] + edge_across[1]);
-            const double plain_block = (t_blur1 - t_blank_blur * (blocks - shaded) / blocks) / shaded; /* ms */
+            const double plain_block = (t_turn_plain - t_blank_blur * (blocks - shaded) / blocks) / shaded; /* ms */
             /* an estimate, by counting vector operations a block of 64 pixels, of what a kernel like
                this one adds to a plain block where a tap crosses an edge: for the 12 taps besides the
                centre (always kept) a depth load and two compares, 36; the kept weights' sum, about 25
@@ -678,20 +700,21 @@ int main(int argc, char **argv)
                    "vector operations (12 depth loads and 24 compares, about 25 for the kept weights' sum, 20 for "
                    "the division) to the plain column block's some 87 (more along a row, whose plain block is "
                    "cheaper): at %.2fx a plain block for each crossing block, %.2f ms, %.2fx the plain blur with "
-                   "the edge tests as measured (%.2fx were they free); this kernel is %.0f%% above that estimate. "
+                   "the edge tests as measured (%.2fx were they free); this kernel is %.0f%% %s that estimate. "
                    "No design "
                    "below it is known here. One that corrects only the pixels within the blur's radius of each "
                    "depth edge (between edges the scene's depth is flat: of the crossing blocks' pixels %.0f%% "
                    "along the rows and %.0f%% down the columns have a tap across one) is untried, and the edge "
                    "tests' %.2f ms is not a floor either.\n",
-                   plain_block * 1e6, shaded, 1.0 + (1.5 * t_blur1 - t_aware_level) / across / plain_block,
-                   1.0 + 0.5 * t_blur1 / across / plain_block, 1.0 + (t_aware1 - t_aware_level) / across / plain_block,
+                   plain_block * 1e6, shaded, 1.0 + (1.5 * t_turn_plain - t_aware_level) / across / plain_block,
+                   1.0 + 0.5 * t_turn_plain / across / plain_block, 1.0 + (t_turn_aware - t_aware_level) / across / plain_block,
                    1.0 + more, t_aware_level + more * across * plain_block,
-                   (t_aware_level + more * across * plain_block) / t_blur1,
-                   (t_blur1 + more * across * plain_block) / t_blur1,
-                   100.0 * (t_aware1 / (t_aware_level + more * across * plain_block) - 1.0),
+                   (t_aware_level + more * across * plain_block) / t_turn_plain,
+                   (t_turn_plain + more * across * plain_block) / t_turn_plain,
+                   100.0 * fabs(t_turn_aware / (t_aware_level + more * across * plain_block) - 1.0),
+                   t_turn_aware >= t_aware_level + more * across * plain_block ? "above" : "below",
                    100.0 * (double)edge_pixels[0] / (64.0 * (double)edge_across[0]),
-                   100.0 * (double)edge_pixels[1] / (64.0 * (double)edge_across[1]), t_aware_level - t_blur1);
+                   100.0 * (double)edge_pixels[1] / (64.0 * (double)edge_across[1]), t_aware_level - t_turn_plain);
         }
     }
     bench_worker_stop();
