@@ -138,11 +138,11 @@ static double time_passes(frame *f, int first, int last, int threads, int runs)
 
 /* Sets of passes (one thread) timed a run of each in turn, each set's
    median into its ms: the host's drift over the runs moves them alike, so
-   their ratios hold (two are targets). A set runs with its own blur plan
-   where it has one (else f's), and with one of f's maps (map: &f->depth
-   or &f->raw) replaced by with where it has one. */
+   their ratios hold (three are targets). A set runs on its threads (1 or
+   2), with its own blur plan where it has one (else f's), and with one of
+   f's maps (map: &f->depth or &f->raw) replaced by with where it has one. */
 typedef struct turn {
-    int first, last;
+    int first, last, threads;
     const ambs_blur_plan *blur;
     unsigned char **map, *with;
     double ms;
@@ -160,7 +160,7 @@ static void time_in_turn(frame *f, turn *set, int sets, int runs)
             f->blur = set[k].blur ? *set[k].blur : own;
             if (set[k].map) *set[k].map = set[k].with;
             t0 = now_ms();
-            run_passes(f, set[k].first, set[k].last, 1);
+            run_passes(f, set[k].first, set[k].last, set[k].threads);
             t[k][i] = now_ms() - t0;
             if (set[k].map) *set[k].map = keep;
         }
@@ -393,6 +393,7 @@ int main(int argc, char **argv)
     double t_naive, t_naive_before, t_naive_after, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
     double t_turn_all, t_turn_fused; /* pass by pass and fused, a run of each in turn */
     double t_turn_plain, t_turn_aware; /* the plain and the depth-aware blur, a run of each in turn */
+    double t_turn_one, t_turn_two; /* the fused call on one thread and on two, a run of each in turn */
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
     size_t d_aware, d_f32;
     double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy;
@@ -463,13 +464,19 @@ int main(int argc, char **argv)
     memcpy(frame_ref, f.final_rgba, 4 * n); /* the pass-by-pass frame */
     t_fused1 = time_passes(&f, 4, 4, 1, runs);
     { /* and the two in turn */
-        turn both[2] = {{0, 3, NULL, NULL, NULL, 0.0}, {4, 4, NULL, NULL, NULL, 0.0}};
+        turn both[2] = {{0, 3, 1, NULL, NULL, NULL, 0.0}, {4, 4, 1, NULL, NULL, NULL, 0.0}};
         time_in_turn(&f, both, 2, runs);
         t_turn_all = both[0].ms;
         t_turn_fused = both[1].ms;
     }
     f.split = balanced_split(&f, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
+    { /* the target's scaling: one thread and two, a run of each in turn */
+        turn threads[2] = {{4, 4, 1, NULL, NULL, NULL, 0.0}, {4, 4, 2, NULL, NULL, NULL, 0.0}};
+        time_in_turn(&f, threads, 2, runs);
+        t_turn_one = threads[0].ms;
+        t_turn_two = threads[1].ms;
+    }
     d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
     memcpy(f.final_rgba, f.colour, 4 * n); /* in place: the frame shaded where it lies, once against the passes */
     run_passes(&f, 5, 5, 1);
@@ -496,8 +503,8 @@ int main(int argc, char **argv)
              an edge (the same ambient over one depth level); the plain one where every tap is 255
              (nothing shaded: its flat tests and stores alone) */
             unsigned char *level = (unsigned char *)malloc(n), *blank = (unsigned char *)malloc(n);
-            turn blurs[4] = {{1, 2, &plain, NULL, NULL, 0.0}, {1, 2, NULL, NULL, NULL, 0.0},
-                             {1, 2, NULL, &f.depth, NULL, 0.0}, {1, 2, &plain, &f.raw, NULL, 0.0}};
+            turn blurs[4] = {{1, 2, 1, &plain, NULL, NULL, 0.0}, {1, 2, 1, NULL, NULL, NULL, 0.0},
+                             {1, 2, 1, NULL, &f.depth, NULL, 0.0}, {1, 2, 1, &plain, &f.raw, NULL, 0.0}};
             if (!level || !blank) return 1;
             memset(level, 0, n);
             memset(blank, 255, n);
@@ -629,7 +636,7 @@ int main(int argc, char **argv)
             {"whole pipeline, random depth, vs the naive seed shader", ">= 60x", 0, 60, 1, "x"},
             {"exact Gaussian sigma 2, both passes", "<= 1 ms", 0, 1, 0, " ms"},
             {"exact Gaussian sigma 2, both passes, vs the naive seed shader", ">= 300x", 0, 300, 1, "x"},
-            {"ambs_shade_rows on 2 threads against 1", ">= 1.8x", 0, 1.8, 1, "x"},
+            {"ambs_shade_rows on 2 threads against 1, a run of each in turn", ">= 1.8x", 0, 1.8, 1, "x"},
             {"depth-aware blur against the plain one, a run of each in turn (what LOW..ULTRA cost for no halo)",
              "<= 1.5x", 0, 1.5, 0, "x"}};
         int i;
@@ -640,7 +647,7 @@ int main(int argc, char **argv)
         t[4].got = t_naive / t_worst_all;
         t[5].got = t_blur1;
         t[6].got = t_naive / t_blur1;
-        t[7].got = t_fused1 / t_fused2;
+        t[7].got = t_turn_one / t_turn_two;
         t[8].got = t_turn_aware / t_turn_plain;
         printf("\n| target (issues 9, 17 and 19, this build) | wanted | measured | |\n|---|---|---|---|\n");
         for (i = 0; i < TARGETS; ++i) {
