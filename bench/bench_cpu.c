@@ -111,7 +111,9 @@ static void run_passes(frame *f, int first, int last, int threads)
         a.pass = pass;
         a.first = 0;
         a.every = threads == 2 && bench_worker.running ? 2 : 1; /* no second thread: every stripe here */
-        if (a.every == 2) {
+        if (threads == 0) {
+            bench_run_there(run_rows_task, &a);
+        } else if (a.every == 2) {
             job b = a;
             b.first = 1;
             bench_run_both(run_rows_task, &a, &b);
@@ -139,7 +141,7 @@ static double time_passes(frame *f, int first, int last, int threads, int runs)
 /* Sets of passes (one thread) timed a run of each in turn, each set's
    median into its ms: the host's drift over the runs moves them alike, so
    their ratios hold (three are targets). A set runs on its threads (1 or
-   2), with its own blur plan where it has one (else f's), and with one of
+   2; 0: one, the second thread, so that its core's speed shows), with its own blur plan where it has one (else f's), and with one of
    f's maps (map: &f->depth or &f->raw) replaced by with where it has one. */
 typedef struct turn {
     int first, last, threads;
@@ -393,7 +395,7 @@ int main(int argc, char **argv)
     double t_naive, t_naive_before, t_naive_after, t_ref, t_amb1, t_amb2, t_blur_ref, t_blur1, t_blur2, t_comp1, t_comp2, t_all1, t_all2;
     double t_turn_all, t_turn_fused; /* pass by pass and fused, a run of each in turn */
     double t_turn_plain, t_turn_aware; /* the plain and the depth-aware blur, a run of each in turn */
-    double t_turn_one, t_turn_two; /* the fused call on one thread and on two, a run of each in turn */
+    double t_turn_one, t_turn_two, t_turn_there; /* the fused call on one thread, on two and on the second alone, in turn */
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
     size_t d_aware, d_f32;
     double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy;
@@ -472,10 +474,12 @@ int main(int argc, char **argv)
     f.split = balanced_split(&f, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
     { /* the target's scaling: one thread and two, a run of each in turn */
-        turn threads[2] = {{4, 4, 1, NULL, NULL, NULL, 0.0}, {4, 4, 2, NULL, NULL, NULL, 0.0}};
-        time_in_turn(&f, threads, 2, runs);
+        turn threads[3] = {{4, 4, 1, NULL, NULL, NULL, 0.0}, {4, 4, 2, NULL, NULL, NULL, 0.0},
+                           {4, 4, 0, NULL, NULL, NULL, 0.0}};
+        time_in_turn(&f, threads, 3, runs);
         t_turn_one = threads[0].ms;
         t_turn_two = threads[1].ms;
+        t_turn_there = threads[2].ms;
     }
     d_fused = count_diff(frame_ref, f.final_rgba, 4 * n);
     memcpy(f.final_rgba, f.colour, 4 * n); /* in place: the frame shaded where it lies, once against the passes */
@@ -683,11 +687,15 @@ int main(int argc, char **argv)
                "16-entry table, but on SSE2, which counts them beside the values) and divide a pixel. The "
                "composite in place "
                "(%.2f ms for the whole frame) writes only the shaded pixels; into its own out it streams the "
-               "colour in and out (%.2f ms pass by pass).\n",
+               "colour in and out (%.2f ms pass by pass). Two threads, a run of each in turn: the fused frame "
+               "%.2f ms on one thread, %.2f ms on two (%.2fx, the target's ratio), and %.2f ms on the second "
+               "thread by itself, %.2fx this one's time (above 1: something else shares its core, and two "
+               "threads gain less).\n",
                t_naive_before, t_naive_after, t_worst_amb, t_amb1, t_turn_fused, t_turn_all, t_fused1, t_all1,
                t_blur1, t_aware1, t_turn_plain, t_blank_blur, t_turn_aware, t_turn_aware / t_turn_plain,
                t_aware_level, t_aware_level - t_turn_plain, t_turn_aware - t_aware_level, edge_across[0], edge_shaded[0],
-               edge_across[1], edge_shaded[1], t_inplace, t_comp1);
+               edge_across[1], edge_shaded[1], t_inplace, t_comp1, t_turn_one, t_turn_two, t_turn_one / t_turn_two,
+               t_turn_there, t_turn_there / t_turn_one);
         { /* what 1.5x asks of a block whose taps cross an edge, from what was measured above */
             const double blocks = 2.0 * f.h * ((f.w + 63) / 64), shaded = (double)(edge_shaded[0] + edge_shaded[1]);
             const double across = (double)(edge_across[0] + edge_across[1]);

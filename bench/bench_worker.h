@@ -109,4 +109,19 @@ static void bench_run_both(bench_task task, void *mine, void *theirs)
     }
 }
 
+/* task(arg) on the worker alone (no worker: here); done on return (inline:
+   bench_quality has no use for it) */
+static inline void bench_run_there(bench_task task, void *arg)
+{
+    unsigned piece;
+    if (!bench_worker.running) {
+        task(arg);
+        return;
+    }
+    bench_worker_post(task, arg, 0);
+    piece = bench_worker.posted;
+    while (__atomic_load_n(&bench_worker.finished, __ATOMIC_ACQUIRE) != piece) {
+    }
+}
+
 #endif
