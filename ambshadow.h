@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.18 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.19 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -431,6 +431,8 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2): its
+                      ambient about twice as fast
      0.18 2026-12-24  the depth-aware blur's kept weights four taps at a time from a 16-entry
                       table (all but SSE2), a symmetric plan's terms two at a time with twins
      0.17 2026-12-21  the vertical blur finds each block's last shaded row and (depth-aware) its
@@ -1535,6 +1537,7 @@ enum { AMBS__a2_LANES = 32 };
 #define ambs__a2_zip8_hi(a, b) _mm256_unpackhi_epi8(a, b)
 #define ambs__a2_table8(p) _mm256_broadcastsi128_si256(_mm_loadu_si128((const __m128i *)(const void *)(p)))
 #define ambs__a2_lookup8(t, i) _mm256_shuffle_epi8(t, i)
+#define ambs__a2_low4(v) _mm256_and_si256(v, _mm256_set1_epi8(15))
 #define ambs__a2_hi16(v) _mm256_unpackhi_epi8(v, _mm256_setzero_si256())
 #define ambs__a2_lo32(v) _mm256_unpacklo_epi16(v, _mm256_setzero_si256())
 #define ambs__a2_hi32(v) _mm256_unpackhi_epi16(v, _mm256_setzero_si256())
@@ -1637,6 +1640,7 @@ enum { AMBS__a5_LANES = 64 };
 #define ambs__a5_zip8_hi(a, b) _mm512_unpackhi_epi8(a, b)
 #define ambs__a5_table8(p) _mm512_maskz_broadcast_i32x4((__mmask16)-1, _mm_loadu_si128((const __m128i *)(const void *)(p)))
 #define ambs__a5_lookup8(t, i) _mm512_shuffle_epi8(t, i)
+#define ambs__a5_low4(v) _mm512_and_si512(v, _mm512_set1_epi8(15))
 #define ambs__a5_hi16(v) _mm512_unpackhi_epi8(v, _mm512_setzero_si512())
 #define ambs__a5_lo32(v) _mm512_unpacklo_epi16(v, _mm512_setzero_si512())
 #define ambs__a5_hi32(v) _mm512_unpackhi_epi16(v, _mm512_setzero_si512())
@@ -1730,6 +1734,7 @@ enum { AMBS__ne_LANES = 16 };
 #define ambs__ne_zip8_lo(a, b) vreinterpretq_u16_u8(vzipq_u8(a, b).val[0])
 #define ambs__ne_zip8_hi(a, b) vreinterpretq_u16_u8(vzipq_u8(a, b).val[1])
 #define ambs__ne_table8(p) vld1q_u8((const uint8_t *)(p))
+#define ambs__ne_low4(v) vandq_u8(v, vdupq_n_u8(15))
 static uint8x16_t ambs__ne_lookup8(uint8x16_t t, uint8x16_t i)
 {
 #ifdef __aarch64__
@@ -1863,6 +1868,7 @@ enum { AMBS__wa_LANES = 16 };
 #define ambs__wa_zip8_hi(a, b) wasm_i8x16_shuffle(a, b, 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31)
 #define ambs__wa_table8(p) wasm_v128_load(p)
 #define ambs__wa_lookup8(t, i) wasm_i8x16_swizzle(t, i)
+#define ambs__wa_low4(v) wasm_v128_and(v, wasm_i8x16_splat(15))
 #define ambs__wa_pack16(lo, hi) wasm_u8x16_narrow_i16x8(lo, hi)
 #define ambs__wa_add16(a, b) wasm_i16x8_add(a, b)
 #define ambs__wa_sub16(a, b) wasm_i16x8_sub(a, b)
@@ -1999,6 +2005,7 @@ static int ambs__cpu_has_avx512(void)
 #define ambs__v_zip8_hi AMBS__V(zip8_hi) /* the same in hi16's */
 #define ambs__v_table8 AMBS__V(table8)   /* the 16 bytes at p in every 128-bit lane */
 #define ambs__v_lookup8 AMBS__V(lookup8) /* byte i (below 16) of table t, a lane */
+#define ambs__v_low4 AMBS__V(low4)       /* each byte's low 4 bits: a lookup8 index */
 #define ambs__v_hi16 AMBS__V(hi16)
 #define ambs__v_lo32 AMBS__V(lo32) /* 16-bit lanes widened, in zip16_lo's order */
 #define ambs__v_hi32 AMBS__V(hi32) /* and zip16_hi's */
@@ -2074,6 +2081,7 @@ typedef struct ambs__kernels {
     int (*ambient_span_flip)(const struct ambs__amb_k *k, const unsigned char *depth, ptrdiff_t row, int x,
                              int x1, unsigned char *dst);
     int (*ambient_f32_span)(const struct ambs__f32_k *k, const float *row, int x, int x1, float *dst); /* or NULL */
+    int (*level_map)(const unsigned char *steps, unsigned char *p, int n); /* or NULL */
     int (*blur_span)(const struct ambs__blur_k *k, const unsigned char *first, int x, int x1, unsigned char *out,
                      const unsigned char *dfirst);
     int (*composite_span)(const struct ambs__comp_k *k, const unsigned char *rgba, const unsigned char *amb, int x,
@@ -2937,6 +2945,42 @@ static AMBS__ATTR int ambs__v_ambient_span_flip(const ambs__amb_k *k, const unsi
 {
     return ambs__v_ambient_span_of(k, depth, row, x, x1, dst, 2);
 }
+
+#if AMBS__TABLE8
+#define ambs__v_level_of AMBS__V(level_of)
+/* A layer table's levels (level_of) of the depths d, from its steps
+   (ambs__level_steps): depth d's level is the sum mod 256 of the steps of
+   its column (d's low 4 bits) in every group of 16 depths up to its own,
+   a lookup and a masked add a group */
+static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_level_of(const unsigned char *steps, ambs__v_V8 d)
+{
+    const ambs__v_V8 i = ambs__v_low4(d);
+    ambs__v_V8 level = ambs__v_lookup8(ambs__v_table8(steps), i);
+    int g;
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
+#pragma GCC unroll 16 /* gcc -O2 kept the groups a loop, each threshold a broadcast from a register: 1.4x slower */
+#endif
+    for (g = 1; g < 16; ++g)
+        level = ambs__v_add_where(level, ambs__v_le8(ambs__v_splat8(16 * g), d),
+                                  ambs__v_lookup8(ambs__v_table8(steps + 16 * g), i));
+    return level;
+}
+
+#define ambs__v_level_map AMBS__V(level_map)
+/* The n depths at p replaced by their levels; n, or 0 (none) where n is
+   below a block. The last block overlaps the one before: it is loaded
+   first, so that it maps the depths and not their levels. */
+static AMBS__ATTR int ambs__v_level_map(const unsigned char *steps, unsigned char *p, int n)
+{
+    ambs__v_V8 last;
+    int x;
+    if (n < AMBS__LANES) return 0;
+    last = ambs__v_load(p + n - AMBS__LANES);
+    for (x = 0; x + AMBS__LANES < n; x += AMBS__LANES) ambs__v_store(p + x, ambs__v_level_of(steps, ambs__v_load(p + x)));
+    ambs__v_store(p + n - AMBS__LANES, ambs__v_level_of(steps, last));
+    return n;
+}
+#endif
 #endif /* AMBS__T */
 #ifndef AMBS__T
 
@@ -3121,10 +3165,21 @@ static void ambs__edge_ring_row(ambs__edge_ring *e, const ambs__amb_k *k, int y,
    pixel, which maps each tap). A reach too wide for the block falls back
    to the reference pixel itself. */
 enum { AMBS__TILE_BYTES = 16384, AMBS__TILE_ROWS = 32 };
+
+/* level_of for the vector kernels (ambs__v_level_of): each group of 16
+   depths' levels less the group's below, mod 256, so that a depth's level
+   is the sum of its column's steps up to its group */
+static void ambs__level_steps(const unsigned char level_of[256], unsigned char steps[256])
+{
+    int d;
+    for (d = 0; d < 256; ++d) steps[d] = (unsigned char)(level_of[d] - (d >= 16 ? level_of[d - 16] : 0));
+}
+
 static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
                                        int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
 {
-    unsigned char tile[AMBS__TILE_BYTES];
+    const ambs__kernels *v = ambs__best_kernels();
+    unsigned char tile[AMBS__TILE_BYTES], steps[256];
     unsigned char flips[256]; /* by depth: bit 0 its layer's origin flips the column parity, bit 1 the row's */
     ambs__amb_k k, kt;
     int reach[4], pad_l, pad_r, pad_t, pad_b, rows = AMBS__TILE_ROWS, tw, ty, tx, x, y, r, i, any_flip = 0;
@@ -3146,6 +3201,7 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
                 k.flip_span[r][k.flip_ranges[r]++] = (unsigned char)(end - i);
             }
     if (any_flip) k.flips = flips;
+    ambs__level_steps(plan->level_of, steps);
     ambs__plan_reach(plan, reach);
     pad_l = -reach[0], pad_r = reach[1], pad_t = -reach[2], pad_b = reach[3];
     while (rows > 1 && (rows + pad_t + pad_b) * (1 + pad_l + pad_r) * 2 > AMBS__TILE_BYTES) rows /= 2;
@@ -3165,7 +3221,7 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
                 unsigned char *t = tile + (size_t)r * (size_t)bs;
                 int c = ambs__clamp(ty - pad_t + r, 0, height - 1);
                 ambs__gather_clamped(t, depth + (size_t)c * ds, width, tx - pad_l, bs);
-                for (x = 0; x < bs; ++x) t[x] = plan->level_of[t[x]];
+                for (x = v && v->level_map ? v->level_map(steps, t, bs) : 0; x < bs; ++x) t[x] = plan->level_of[t[x]];
             }
             kt = k;
             kt.odd = (tx + k.odd) & 1; /* the tile's first column's parity */
@@ -7298,6 +7354,11 @@ static const ambs__kernels AMBS__V(kernels) = {
     ambs__v_runs, ambs__v_ambient_span, ambs__v_ambient_span_il, ambs__v_ambient_span_flip,
 #if AMBS__F32
     ambs__v_ambient_f32_span,
+#else
+    NULL,
+#endif
+#if AMBS__TABLE8
+    ambs__v_level_map,
 #else
     NULL,
 #endif

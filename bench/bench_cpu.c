@@ -138,13 +138,15 @@ static double time_passes(frame *f, int first, int last, int threads, int runs)
     return median_ms(t, runs);
 }
 
-/* Sets of passes (one thread) timed a run of each in turn, each set's
-   median into its ms: the host's drift over the runs moves them alike, so
-   their ratios hold (three are targets). A set runs on its threads (1 or
-   2; 0: one, the second thread, so that its core's speed shows), with its own blur plan where it has one (else f's), and with one of
+/* Sets of passes timed a run of each in turn, each set's median into its
+   ms: the host's drift over the runs moves them alike, so their ratios
+   hold (three are targets). A set runs on its threads (1 or 2; 0: one,
+   the second thread, so that its core's speed shows), with its own
+   ambient and blur plans where it has them (else f's), and with one of
    f's maps (map: &f->depth or &f->raw) replaced by with where it has one. */
 typedef struct turn {
     int first, last, threads;
+    const ambs_ambient_plan *ambient;
     const ambs_blur_plan *blur;
     unsigned char **map, *with;
     double ms;
@@ -152,6 +154,7 @@ typedef struct turn {
 static void time_in_turn(frame *f, turn *set, int sets, int runs)
 {
     enum { MAX_SETS = 4 };
+    const ambs_ambient_plan own_ambient = f->plan;
     const ambs_blur_plan own = f->blur;
     double t[MAX_SETS][MAX_RUNS];
     int i, k;
@@ -159,6 +162,7 @@ static void time_in_turn(frame *f, turn *set, int sets, int runs)
         for (k = 0; k < sets && k < MAX_SETS; ++k) {
             unsigned char *const keep = set[k].map ? *set[k].map : NULL;
             double t0;
+            f->plan = set[k].ambient ? *set[k].ambient : own_ambient;
             f->blur = set[k].blur ? *set[k].blur : own;
             if (set[k].map) *set[k].map = set[k].with;
             t0 = now_ms();
@@ -166,6 +170,7 @@ static void time_in_turn(frame *f, turn *set, int sets, int runs)
             t[k][i] = now_ms() - t0;
             if (set[k].map) *set[k].map = keep;
         }
+    f->plan = own_ambient;
     f->blur = own;
     for (k = 0; k < sets && k < MAX_SETS; ++k) set[k].ms = median_ms(t[k], runs);
 }
@@ -398,7 +403,9 @@ int main(int argc, char **argv)
     double t_turn_one, t_turn_two, t_turn_there; /* the fused call on one thread, on two and on the second alone, in turn */
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
     size_t d_aware, d_f32;
-    double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy;
+    double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy, t_table = 0.0, t_table_plain = 0.0;
+    ambs_ambient_plan table_plan; /* the scene's depths as a layer table */
+    int table_layers = 0;
     double t_inplace, t_aware_level, t_blank_blur, t_warm_4k = 0.0, t_naive_4k = 0.0;
     long edge_shaded[2], edge_across[2]; /* the depth-aware blur's shaded blocks, and those with a tap across an edge */
     long edge_pixels[2];                 /* those blocks' pixels with a tap across an edge */
@@ -466,7 +473,7 @@ int main(int argc, char **argv)
     memcpy(frame_ref, f.final_rgba, 4 * n); /* the pass-by-pass frame */
     t_fused1 = time_passes(&f, 4, 4, 1, runs);
     { /* and the two in turn */
-        turn both[2] = {{0, 3, 1, NULL, NULL, NULL, 0.0}, {4, 4, 1, NULL, NULL, NULL, 0.0}};
+        turn both[2] = {{0, 3, 1, NULL, NULL, NULL, NULL, 0.0}, {4, 4, 1, NULL, NULL, NULL, NULL, 0.0}};
         time_in_turn(&f, both, 2, runs);
         t_turn_all = both[0].ms;
         t_turn_fused = both[1].ms;
@@ -474,8 +481,8 @@ int main(int argc, char **argv)
     f.split = balanced_split(&f, runs);
     t_fused2 = time_passes(&f, 4, 4, 2, runs);
     { /* the target's scaling: one thread and two, a run of each in turn */
-        turn threads[3] = {{4, 4, 1, NULL, NULL, NULL, 0.0}, {4, 4, 2, NULL, NULL, NULL, 0.0},
-                           {4, 4, 0, NULL, NULL, NULL, 0.0}};
+        turn threads[3] = {{4, 4, 1, NULL, NULL, NULL, NULL, 0.0}, {4, 4, 2, NULL, NULL, NULL, NULL, 0.0},
+                           {4, 4, 0, NULL, NULL, NULL, NULL, 0.0}};
         time_in_turn(&f, threads, 3, runs);
         t_turn_one = threads[0].ms;
         t_turn_two = threads[1].ms;
@@ -507,8 +514,8 @@ int main(int argc, char **argv)
              an edge (the same ambient over one depth level); the plain one where every tap is 255
              (nothing shaded: its flat tests and stores alone) */
             unsigned char *level = (unsigned char *)malloc(n), *blank = (unsigned char *)malloc(n);
-            turn blurs[4] = {{1, 2, 1, &plain, NULL, NULL, 0.0}, {1, 2, 1, NULL, NULL, NULL, 0.0},
-                             {1, 2, 1, NULL, &f.depth, NULL, 0.0}, {1, 2, 1, &plain, &f.raw, NULL, 0.0}};
+            turn blurs[4] = {{1, 2, 1, NULL, &plain, NULL, NULL, 0.0}, {1, 2, 1, NULL, NULL, NULL, NULL, 0.0},
+                             {1, 2, 1, NULL, NULL, &f.depth, NULL, 0.0}, {1, 2, 1, NULL, &plain, &f.raw, NULL, 0.0}};
             if (!level || !blank) return 1;
             memset(level, 0, n);
             memset(blank, 255, n);
@@ -551,6 +558,22 @@ int main(int argc, char **argv)
         }
         t_id_fused = time_passes(&f, 4, 4, 1, runs);
         f.blur = plain;
+    }
+    { /* the scene's own depths as a layer table (ambs_depth_layers), as a game with uneven layers has
+         one: the fused frame in turn with the same frame without it */
+        ambs_ambient_params listed = ap;
+        unsigned char levels[256];
+        turn table[2] = {{4, 4, 1, NULL, NULL, NULL, NULL, 0.0}, {4, 4, 1, NULL, NULL, NULL, NULL, 0.0}};
+        if (ambs_depth_layers(ambs_image_make(f.depth, f.w, f.h, 0), levels, &table_layers, NULL) != AMBS_OK)
+            return 1;
+        listed.layers = levels;
+        listed.layer_count = table_layers;
+        if (table_layers <= AMBS_MAX_LAYERS && ambs_ambient_plan_init(&table_plan, &listed) == AMBS_OK) {
+            table[1].ambient = &table_plan;
+            time_in_turn(&f, table, 2, runs);
+            t_table_plain = table[0].ms;
+            t_table = table[1].ms;
+        }
     }
     { /* the float path on the scene's depth as floats: reference and fast, the same floats */
         float *fd = (float *)malloc(n * sizeof(float)), *fa = (float *)malloc(n * sizeof(float)),
@@ -619,6 +642,13 @@ int main(int argc, char **argv)
     printf("| blur sigma 0 (off: the identity), ambs_blur_u8 / a memcpy of the map | %.3f ms / %.3f ms | | | | |\n",
            t_id_blur, t_copy);
     printf("| whole pipeline fused, sigma 0 | %.2f ms | %.0fx | | | |\n", t_id_fused, t_naive / t_id_fused);
+    if (t_table > 0.0)
+        printf("| whole pipeline fused, the scene's %d depths as a layer table (ambs_depth_layers; in turn with the "
+               "frame without it, %.2f ms: %.2fx) | %.2f ms | %.0fx | | | |\n",
+               table_layers, t_table_plain, t_table / t_table_plain, t_table, t_naive / t_table);
+    else
+        printf("| whole pipeline fused, the scene's %d depths as a layer table | not measured (more than "
+               "AMBS_MAX_LAYERS) | | | | |\n", table_layers);
     if (counter >= 0) {
         printf("\nInstructions a pixel (the CPU's counter, one run, one thread, the scene):");
         for (a = 0; a < COUNTED; ++a) printf("%s %s %.2f", a ? "," : "", counted[a].what, ipp[a]);
