@@ -30,7 +30,7 @@
    ======================================================================
    One call, every default (the seed's values, sigma 2 blur, full shade):
 
-       ambs_shade_desc d = {0};
+       ambs_shade_desc d = {0};  // C++: = {} (g++ -Wextra warns of {0}'s missing fields)
        d.depth = depth;  d.colour = colour;  d.out = final_rgba;  // W*H, W*H*4
        d.width = W;  d.height = H;
        d.scratch_size = ambs_shade_scratch_size(NULL, W, 0);
@@ -77,9 +77,9 @@
    then outputs, then rows y0, y1 where a _rows call takes them. No CPU
    call allocates (ambs_ambient_converged, a measuring call, aside); plans
    are plain structs. Stack, for a job system's threads: ambs_shade_rows
-   and the blur run on a thread of 36 KB, the ambient passes on 44 KB,
-   the composite on 12 KB (x86-64, gcc or clang -O2, every level and a
-   layer table; tests/test_stack.c holds it).
+   and the blur run on a thread of 36 KB, the ambient passes on 52 KB,
+   the composite on 12 KB (x86-64, gcc or clang -O2, every level, a layer
+   table and the seed's geometry at 8K; tests/test_stack.c holds it).
 
    Every function, by task:
      set up        ambs_ambient_default, ambs_ambient_seed_shader,
@@ -136,6 +136,10 @@
    depth between two listed layers as its linear share of the gap, rounded;
    below the first as the first, above the last as the last): the same
    bytes as the same layers 4 apart, on every path of the ambient pass.
+   It costs time: the CPU ambient maps every level it reads through the
+   table, in tiles that skip no flat run of rows (docs/bench.md times the
+   scene with and without one); evenly spaced layers want layer_spacing,
+   which costs nothing.
    Two passes still read your map's raw levels, not layers: a half-
    resolution plan's upsample picks the candidate of nearest raw depth,
    and the depth-aware blur compares raw levels within its tolerance
@@ -187,8 +191,8 @@
    No GL header and no loader: hand over a getProcAddress, e.g.
 
        ambs_gl *gl;
-       ambs_gl_desc desc = {0};
-       ambs_gl_passes passes = {0};   // zero = default: seed plan, sigma 2
+       ambs_gl_desc desc = {0};       // C++: = {}
+       ambs_gl_passes passes = {0};   // zero = default: seed plan, sigma 2 (C++: = {})
        desc.get_proc_address = (ambs_gl_loader)glfwGetProcAddress;
        if (ambs_gl_create(&gl, &desc, log, sizeof log) != AMBS_OK) ... log
        ambs_gl_resize(gl, W, H);                     // and on every resize
@@ -1211,19 +1215,19 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_OK:                   return "success";
     case AMBS_ERR_NULL_POINTER:     return "a required pointer is NULL";
     case AMBS_ERR_BAD_SIZE:         return "width or height is not in 1..AMBSHADOW_MAX_DIMENSION (nor above GL_MAX_TEXTURE_SIZE on the GL path), or the images of one call differ in size";
-    case AMBS_ERR_BAD_STRIDE:       return "a stride is negative, shorter than a row, or not a multiple of the pixel size";
+    case AMBS_ERR_BAD_STRIDE:       return "a stride is negative, shorter than a row (its width times 1 byte, 4 for RGBA, 4 for floats), or a float image's not a multiple of 4 bytes";
     case AMBS_ERR_TOO_LARGE:        return "the image extent overflows the address space";
     case AMBS_ERR_MISALIGNED:       return "a float buffer is not aligned to float";
     case AMBS_ERR_BAD_ROWS:         return "the row range is not 0 <= y0 <= y1 <= height";
     case AMBS_ERR_OVERLAP:          return "an output buffer overlaps an input it must not";
     case AMBS_ERR_NOT_FINITE:       return "a parameter is NaN or infinite";
-    case AMBS_ERR_BAD_SAMPLE_COUNT: return "sample_count is not in 1..AMBS_MAX_SAMPLES (1..16 with the seed table)";
+    case AMBS_ERR_BAD_SAMPLE_COUNT: return "sample_count is not in 1..AMBS_MAX_SAMPLES (64) with samples of your own, 1..16 with the seed table; a quarter of that interleaved (1..4 with the seed table: samples holds 4 sample_count points)";
     case AMBS_ERR_BAD_SAMPLES:      return "a sample point lies outside [-1, 1]";
-    case AMBS_ERR_BAD_SPREAD:       return "spread is negative or above AMBS_MAX_SHIFT pixels (256 for ambs_ambient_converged)";
-    case AMBS_ERR_BAD_OFFSET:       return "offset is above AMBS_MAX_SHIFT pixels";
+    case AMBS_ERR_BAD_SPREAD:       return "spread is negative or above AMBS_MAX_SHIFT (65536) pixels (256 for ambs_ambient_converged)";
+    case AMBS_ERR_BAD_OFFSET:       return "offset is not in -AMBS_MAX_SHIFT..AMBS_MAX_SHIFT (65536) pixels (a plan's dx and dy, offset and spread together: within 2 AMBS_MAX_SHIFT + 1)";
     case AMBS_ERR_BAD_THRESHOLD:    return "threshold is not in [0, 1)";
     case AMBS_ERR_BAD_CUTOFF:       return "cutoff is not in (threshold, 1]";
-    case AMBS_ERR_BAD_SIGMA:        return "blur sigma is not in 0..AMBS_MAX_BLUR_RADIUS/3 pixels";
+    case AMBS_ERR_BAD_SIGMA:        return "blur sigma is not in 0..AMBS_MAX_BLUR_RADIUS / 3 (21.3) pixels";
     case AMBS_ERR_BAD_TOLERANCE:    return "depth_tolerance is not in [0, 1]";
     case AMBS_ERR_BAD_STRENGTH:     return "strength is not in (0, 1] (a zeroed ambs_composite_params: start from ambs_composite_default())";
     case AMBS_ERR_BAD_LAYER_SPACING: return "layer_spacing is not in 0..255 levels (0 = the seed's 4)";
@@ -1235,11 +1239,11 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_GL_LINK:          return "a program failed to link (see the log)";
     case AMBS_ERR_GL_FRAMEBUFFER:   return "a framebuffer is incomplete";
     case AMBS_ERR_GL_NOT_SIZED:     return "ambs_gl_resize has not been called";
-    case AMBS_ERR_SCRATCH_TOO_SMALL: return "scratch is NULL or smaller than ambs_shade_scratch_size()";
+    case AMBS_ERR_SCRATCH_TOO_SMALL: return "scratch is NULL or smaller than ambs_shade_scratch_size() for this blur plan (a sigma that animates: size it for the largest)";
     case AMBS_ERR_GL_BAD_NAME:      return "a texture or framebuffer name is not one this GL context knows (never created, or deleted)";
     case AMBS_ERR_BAD_PLAN:         return "a plan breaks the rules beside its struct: an ambient plan's level_min, level_max, cutoff_q, depth_scale or tap_weight differs from what ambs_ambient_plan_init derives from its threshold, cutoff, layer_spacing, count and layer table (level_of included), or it gives a pattern origin (layer_pattern_x/y) to a layer past its table's; a blur plan's radius is not 0..AMBS_MAX_BLUR_RADIUS, its weights are not 0..65536 summing to 65536, depth_aware is not 0 or 1, tolerance_levels is not 0..255, or a depth-aware plan's centre weight is 0";
     case AMBS_ERR_HALF_RESOLUTION:  return "a half-resolution ambient plan where a full-size one is needed (ambs_shade: run ambs_downsample_u8, ambs_ambient_u8 and ambs_upsample_u8, then the blur and composite)";
-    case AMBS_ERR_BAD_LAYERS:       return "a layer table is not 1..AMBS_MAX_LAYERS strictly increasing depth levels, or comes with a layer_spacing other than 0 or 4 (the table replaces the spacing), or a plan's table was edited without ambs_ambient_plan_init";
+    case AMBS_ERR_BAD_LAYERS:       return "a layer table is not 1..AMBS_MAX_LAYERS (64) strictly increasing depth levels, or comes with a layer_spacing other than 0 or 4 (the table replaces the spacing), or a plan's table was edited without ambs_ambient_plan_init";
     case AMBS_RESULT_COUNT:         break;
     }
     return "unknown ambshadow result code";
@@ -1273,15 +1277,32 @@ static ambs_result ambs__check_image(const void *p, int width, int height,
     return AMBS_OK;
 }
 
-/* Whether two validated images' byte ranges [first, last) intersect; a_px
-   and b_px are their bytes per pixel. */
+/* Whether two validated images (width x height, a_px and b_px bytes a
+   pixel) share a byte. Where their strides differ (or pass 2^40): whether
+   their byte ranges [first, last) intersect. With one stride s, exactly:
+   row i of a, [a0 + i s, + aw), meets row j of b where b's row starts
+   less than aw after a's and less than bw before it, that is d + k s in
+   (-bw, aw) for d = b0 - a0 and k = j - i in [-rows, rows]; aw, bw <= s,
+   so only k1, the largest k with d + k s < aw, and k1 - 1 can (two images
+   side by side in one buffer, an atlas, share none). */
 static int ambs__overlap(const void *a, size_t a_stride, int a_px, const void *b,
                          size_t b_stride, int b_px, int width, int height)
 {
     uintptr_t rows = (uintptr_t)(height - 1), w = (uintptr_t)width;
-    uintptr_t a0 = (uintptr_t)a, a1 = a0 + a_stride * rows + w * (uintptr_t)a_px;
-    uintptr_t b0 = (uintptr_t)b, b1 = b0 + b_stride * rows + w * (uintptr_t)b_px;
-    return a0 < b1 && b0 < a1;
+    uintptr_t aw = w * (uintptr_t)a_px, bw = w * (uintptr_t)b_px;
+    uintptr_t a0 = (uintptr_t)a, a1 = a0 + a_stride * rows + aw;
+    uintptr_t b0 = (uintptr_t)b, b1 = b0 + b_stride * rows + bw;
+    long long s, d, top, k, i;
+    if (!(a0 < b1 && b0 < a1)) return 0;
+    if (a_stride != b_stride || a_stride >> 20 >> 20 != 0) return 1;
+    s = (long long)a_stride;
+    d = b0 >= a0 ? (long long)(b0 - a0) : -(long long)(a0 - b0); /* within the ranges: below 2^54 */
+    top = (long long)aw - 1 - d; /* k1 = floor(top / s) */
+    k = top >= 0 ? top / s : -((-top + s - 1) / s);
+    for (i = k - 1; i <= k; ++i)
+        if (i >= -(long long)rows && i <= (long long)rows && d + i * s > -(long long)bw && d + i * s < (long long)aw)
+            return 1;
+    return 0;
 }
 
 /* Whether the n bytes at p meet a validated image. */
@@ -2395,12 +2416,14 @@ AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
                                                  const ambs_ambient_params *params)
 {
     const float *s;
+    unsigned char layers[AMBS_MAX_LAYERS]; /* params->layers may be this plan's own, which the memset clears */
     ambs_result r;
     float scale;
     int i, subsets, n;
     if (!plan || !params) return AMBS_ERR_NULL_POINTER;
     if ((r = ambs__check_ambient_params(params)) != AMBS_OK) return r;
     s = params->samples ? params->samples : ambs__seed_samples;
+    if (params->layers) memcpy(layers, params->layers, (size_t)params->layer_count);
     memset(plan, 0, sizeof *plan);
     n = plan->count = params->sample_count;
     plan->interleave = params->interleave;
@@ -2415,7 +2438,7 @@ AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
     plan->layer_spacing = params->layer_spacing ? params->layer_spacing : AMBS_SEED_LAYER_SPACING;
     if (params->layers) { /* layer i is the seed's level 4 i: the seed's spacing */
         plan->layer_count = params->layer_count;
-        memcpy(plan->layers, params->layers, (size_t)params->layer_count);
+        memcpy(plan->layers, layers, (size_t)params->layer_count);
         plan->layer_spacing = AMBS_SEED_LAYER_SPACING;
     }
     plan->threshold = params->threshold;
@@ -3204,7 +3227,8 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
     ambs__level_steps(plan->level_of, steps);
     ambs__plan_reach(plan, reach);
     pad_l = -reach[0], pad_r = reach[1], pad_t = -reach[2], pad_b = reach[3];
-    while (rows > 1 && (rows + pad_t + pad_b) * (1 + pad_l + pad_r) * 2 > AMBS__TILE_BYTES) rows /= 2;
+    /* in 64 bits: a plan's reach may be 2 AMBS_MAX_SHIFT + 1 each way, whose block overflows an int */
+    while (rows > 1 && (long long)(rows + pad_t + pad_b) * (1 + pad_l + pad_r) * 2 > AMBS__TILE_BYTES) rows /= 2;
     tw = AMBS__TILE_BYTES / (rows + pad_t + pad_b) - pad_l - pad_r;
     if (tw < 1) { /* no tile holds one pixel's taps */
         for (y = y0; y < y1; ++y)
@@ -5303,6 +5327,9 @@ static ambs_result ambs__measure_error(const unsigned char *map, int map_stride,
     if ((r = ambs__check_image(map, width, height, map_stride, 1, 1, &ms)) != AMBS_OK ||
         (r = ambs__check_image(ref, width, height, ref_stride, fs, fs, &rs)) != AMBS_OK)
         return r;
+    if (ambs__overlaps_image(out, sizeof *out, map, ms, 1, width, height) ||
+        ambs__overlaps_image(out, sizeof *out, ref, rs, fs, width, height))
+        return AMBS_ERR_OVERLAP; /* out is written as the maps are read */
     memset(out, 0, sizeof *out);
     for (y = 0; y < height; ++y)
         for (x = 0; x < width; ++x) {

@@ -319,10 +319,16 @@ static int parse_args(int argc, char **argv, options *o)
 }
 
 /* A value as the user gave it, where a flag gave it (so that 1.0000001 is
-   not shown as 1), else as the float in force. */
+   not shown as 1), else as the float in force in its fewest digits that
+   read back as it (0.08, not 0.0799999982). */
 static const char *shown(const char *given, float v, char *buf, size_t n)
 {
+    int digits;
     if (given) return given;
+    for (digits = 1; digits < 9; ++digits) {
+        snprintf(buf, n, "%.*g", digits, (double)v);
+        if (strtof(buf, NULL) == v) return buf;
+    }
     snprintf(buf, n, "%.9g", (double)v);
     return buf;
 }
@@ -336,8 +342,12 @@ static void explain(ambs_result r, const options *o)
     switch (r) {
     case AMBS_ERR_BAD_THRESHOLD: fail("--threshold %s: must be in [0, 1)", shown(o->text.threshold, a->threshold, b1, 64)); break;
     case AMBS_ERR_BAD_CUTOFF:
-        fail("--cutoff %s: must be above the threshold (%s) and at most 1", shown(o->text.cutoff, a->cutoff, b1, 64),
-             shown(o->text.threshold, a->threshold, b2, 64));
+        if (o->text.threshold && !o->text.cutoff) /* the flag given is the one to name */
+            fail("--threshold %s: must be below the cutoff (%s; --cutoff raises it)", o->text.threshold,
+                 shown(NULL, a->cutoff, b1, 64));
+        else
+            fail("--cutoff %s: must be above the threshold (%s) and at most 1", shown(o->text.cutoff, a->cutoff, b1, 64),
+                 shown(o->text.threshold, a->threshold, b2, 64));
         break;
     case AMBS_ERR_BAD_SPREAD: fail("--spread %g,%g: must be 0..%g pixels", a->spread_x, a->spread_y, AMBS_MAX_SHIFT); break;
     case AMBS_ERR_BAD_OFFSET: fail("--offset %g,%g: must be within +-%g pixels", a->offset_x, a->offset_y, AMBS_MAX_SHIFT); break;

@@ -155,6 +155,8 @@ says() {
     if grep -qE -- "$pattern" "$dir/stderr" && ! grep -q 'AMBS_' "$dir/stderr"; then ok; else bad "$name: '$(cat "$dir/stderr")' does not match '$pattern'"; fi
 }
 says "cutoff names both values" '--cutoff 0.1: .*threshold \(0.2\)' --threshold 0.2 --cutoff 0.1 $o "$dir/d.pgm"
+says "threshold alone names itself and the default cutoff" '^ambshadow_cli: --threshold 0.1: must be below the cutoff \(0.08;' --threshold 0.1 $o "$dir/d.pgm"
+says "a default shown in its fewest digits" '--cutoff 2: must be above the threshold \(0.01\)' --cutoff 2 $o "$dir/d.pgm"
 says "blur names the value and range" '--blur 100: must be 0..21.33 pixels' --blur 100 $o "$dir/d.pgm"
 says "unwritable names the file and why" "cannot write $dir/no/such/dir/x.pgm: No such file" --raw "$dir/no/such/dir/x.pgm" "$dir/d.pgm"
 says "16-bit input says how to convert" 'maxval 65535.*pamdepth 255' $o "$dir/deep.pgm"

@@ -57,6 +57,7 @@ int main(int argc, char **argv)
     TEST(test_layer_spacing_float_division);
     TEST(test_layer_table_is_the_seed_look);
     TEST(test_layer_table_tiles);
+    TEST(test_layer_table_from_its_plan);
     TEST(test_layer_patterns);
     TEST(test_blur_layer_table);
     TEST(test_layer_table_between_layers);
@@ -97,5 +98,7 @@ int main(int argc, char **argv)
     TEST(test_bad_composite_and_sprites);
     TEST(test_image_sizes);
     TEST(test_structs_in_outputs);
+    TEST(test_overlap_exact);
+    TEST(test_atlas_images);
     return test_summary(suite);
 }

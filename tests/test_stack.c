@@ -74,12 +74,14 @@ static size_t stack_used(job *j)
 }
 
 /* Every call the manual gives a stack for, on the plans that reach deepest:
-   the defaults, each named level, a layer table, half resolution. */
+   the defaults, each named level, a layer table, half resolution, and the
+   seed shader's geometry for 8K (a reach too wide for the ambient's edge
+   ring, whose edges then gather their own: a hostile trial's 47.6 KB). */
 static void test_stack_claims(void)
 {
     static const unsigned char layers[] = {0, 40, 48, 56, 64, 72, 80, 100, 130};
     static const struct { call what; const char *name; size_t claim_kb; } calls[] = {
-        {SHADE, "ambs_shade_rows", 36}, {AMBIENT, "ambs_ambient_u8", 44}, {BLUR, "ambs_blur_u8", 36},
+        {SHADE, "ambs_shade_rows", 36}, {AMBIENT, "ambs_ambient_u8", 52}, {BLUR, "ambs_blur_u8", 36},
         {COMPOSITE, "ambs_composite", 12}};
     size_t most[4] = {0, 0, 0, 0};
     int c, v;
@@ -91,8 +93,8 @@ static void test_stack_claims(void)
     scratch = (unsigned char *)malloc(3 * (64 + 2 * AMBS_MAX_BLUR_RADIUS) * W + (1 << 16));
     CHECK(scratch != NULL);
     if (!scratch) return;
-    for (v = 0; v < 8; ++v) {
-        ambs_ambient_params ap = ambs_ambient_seed_shader(W, H);
+    for (v = 0; v < 9; ++v) {
+        ambs_ambient_params ap = v == 8 ? ambs_ambient_seed_shader(7680, 4320) : ambs_ambient_seed_shader(W, H);
         ambs_blur_params bp = ambs_blur_default();
         ambs_ambient_plan plan;
         ambs_blur_plan blur;

@@ -293,6 +293,64 @@ static void test_structs_in_outputs(void)
     free(want.b);
 }
 
+/* ambs__overlap against the bytes two images mark, on every small
+   placement (widths 1..4, heights 1..3, 1 and 4 bytes a pixel, strides
+   from a row's bytes to 3 more, offsets 0..15): exactly where the strides
+   are equal, and never "apart" where they share a byte (strides unequal:
+   the byte ranges). */
+static void test_overlap_exact(void)
+{
+    static unsigned char buf[512], mark[512];
+    int w, h, pa, pb, sa, sb, oa, ob, y, x, wrong = 0, shared = 0, apart = 0;
+    for (w = 1; w <= 4; ++w)
+        for (h = 1; h <= 3; ++h)
+            for (pa = 1; pa <= 4; pa += 3)
+                for (pb = 1; pb <= 4; pb += 3)
+                    for (sa = w * pa; sa <= w * pa + 3; ++sa)
+                        for (sb = w * pb; sb <= w * pb + 3; ++sb)
+                            for (oa = 0; oa < 16; ++oa)
+                                for (ob = 0; ob < 16; ++ob) {
+                                    int share = 0, got;
+                                    memset(mark, 0, sizeof mark);
+                                    for (y = 0; y < h; ++y)
+                                        for (x = 0; x < w * pa; ++x) mark[oa + y * sa + x] = 1;
+                                    for (y = 0; y < h; ++y)
+                                        for (x = 0; x < w * pb; ++x) share |= mark[ob + y * sb + x];
+                                    got = ambs__overlap(buf + oa, (size_t)sa, pa, buf + ob, (size_t)sb, pb, w, h);
+                                    wrong += sa == sb ? got != share : got < share;
+                                    shared += sa == sb && share;
+                                    apart += sa == sb && !share && (oa < ob ? ob - oa : oa - ob) < sa * h;
+                                }
+    CHECK_EQ_INT(wrong, 0);
+    CHECK(shared > 0 && apart > 0); /* apart: within each other's rows' reach, equal strides */
+}
+
+/* Two images side by side in one buffer (an atlas: each row's left half
+   one, its right half the other) share no byte and are not refused: the
+   ambient from the left half into the right is the ambient into a buffer
+   of its own. One column more, and they meet. */
+static void test_atlas_images(void)
+{
+    enum { W = 64, H = 24 };
+    static unsigned char atlas[H][2 * W], depth[W * H], want[W * H];
+    ambs_ambient_params ap = ambs_ambient_default();
+    ambs_ambient_plan plan;
+    int y, same = 1;
+    layered_depth(depth, W, H, 3u);
+    for (y = 0; y < H; ++y) memcpy(atlas[y], depth + y * W, W);
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(want, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(&atlas[0][0], W, H, 2 * W),
+        ambs_image_make(&atlas[0][W], W, H, 2 * W)), AMBS_OK);
+    for (y = 0; y < H; ++y) same &= memcmp(&atlas[y][W], want + y * W, W) == 0;
+    CHECK(same);
+    for (y = 0; y < H; ++y) memset(&atlas[y][W], 0xAB, W);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(&atlas[0][0], W, H, 2 * W),
+        ambs_image_make(&atlas[0][W - 1], W, H, 2 * W)), AMBS_ERR_OVERLAP);
+    for (y = 0; y < H; ++y) same &= untouched(&atlas[y][W], W);
+    CHECK(same);
+}
+
 static void test_bad_composite_and_sprites(void)
 {
     enum { W = 4, H = 2 };

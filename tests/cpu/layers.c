@@ -549,6 +549,43 @@ static void test_layer_spacing_float_division(void)
     CHECK_EQ_INT(bad, 0);
 }
 
+/* A plan re-derived from its own table (params.layers = plan.layers, as a
+   game changing one parameter may do): the table is read before the plan
+   is cleared, so it is the plan a table of the caller's gives. And a table
+   with a reach of AMBS_MAX_SHIFT, whose tile's size overflowed an int (a
+   hostile trial's UBSan report), gives the reference's bytes. */
+static void test_layer_table_from_its_plan(void)
+{
+    enum { W = 24, H = 16 };
+    static const unsigned char mine[] = {0, 30, 100, 180, 250};
+    unsigned char depth[W * H], got[W * H], want[W * H];
+    ambs_ambient_params ap = ambs_ambient_default();
+    ambs_ambient_plan plan, fresh;
+    int i;
+    for (i = 0; i < W * H; ++i) depth[i] = mine[hash2((unsigned)i, 9u) % 5];
+    ap.layers = mine;
+    ap.layer_count = 5;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    ap.cutoff = 0.1f;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&fresh, &ap), AMBS_OK);
+    ap.layers = plan.layers;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    CHECK(memcmp(&plan, &fresh, sizeof plan) == 0);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8_reference(&fresh, ambs_image_make(depth, W, H, 0), ambs_image_make(want, W, H, 0)),
+                 AMBS_OK);
+    CHECK(memcmp(got, want, sizeof got) == 0);
+    ap = ambs_ambient_default();
+    ap.layers = mine;
+    ap.layer_count = 5;
+    ap.spread_x = ap.spread_y = (float)AMBS_MAX_SHIFT;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8_reference(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(want, W, H, 0)),
+                 AMBS_OK);
+    CHECK(memcmp(got, want, sizeof got) == 0);
+}
+
 /* Every vector kernel this build has against the reference, on the maps
    that sit on the model's edges: steps at threshold and cutoff, maximal
    casters with 64 samples, offsets beyond the image, flat and random

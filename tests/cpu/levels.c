@@ -274,6 +274,19 @@ static void test_error_blur_levels(void)
     CHECK(fabs(e.psnr_db - 10.0 * log10(255.0 * 255.0 * 4 / (2.5 * 2.5 + 1.0))) < 1e-9);
     CHECK_EQ_INT(ambs_measure_error(ambs_image_make(map, 1, 1, 0), ambs_image_make(ref, 1, 1, 0), &e), AMBS_OK);
     CHECK(e.psnr_db == 999.0 && e.shaded_pixels == 0);
+    {   /* the result over the map or the reference it reads (a hostile trial's): refused, untouched */
+        union { ambs_error e; unsigned char map[sizeof(ambs_error) + 16]; float ref[sizeof(ambs_error) / 4 + 4]; } u;
+        memset(u.map, 100, sizeof u.map);
+        CHECK_EQ_INT(ambs_measure_error(ambs_image_make(u.map, 16, 1, 0), ambs_image_make(ref, 1, 1, 0), &u.e),
+                     AMBS_ERR_BAD_SIZE);
+        CHECK_EQ_INT(ambs_measure_error(ambs_image_make(u.map + 8, 1, 1, 0), ambs_image_make(ref, 1, 1, 0), &u.e),
+                     AMBS_ERR_OVERLAP);
+        CHECK(u.map[8] == 100 && u.map[0] == 100);
+        for (i = 0; i < 4; ++i) u.ref[i] = 250.0f;
+        CHECK_EQ_INT(ambs_measure_error(ambs_image_make(map, 4, 1, 0), ambs_image_make(u.ref, 4, 1, 0), &u.e),
+                     AMBS_ERR_OVERLAP);
+        CHECK(u.ref[0] == 250.0f && u.ref[3] == 250.0f);
+    }
     {   /* a NaN reference pixel, first or later, is never lost */
         float nan_ref[4];
         for (i = 0; i < 4; ++i) {
