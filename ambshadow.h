@@ -137,9 +137,9 @@
    below the first as the first, above the last as the last): the same
    bytes as the same layers 4 apart, on every path of the ambient pass.
    It costs time: the CPU ambient maps every level it reads through the
-   table, in tiles that skip no flat run of rows (docs/bench.md times the
-   scene with and without one); evenly spaced layers want layer_spacing,
-   which costs nothing.
+   table, a tile at a time (a tile of one depth is set whole, but the
+   table-less pass skips more: docs/bench.md times the scene with a table
+   and without); evenly spaced layers want layer_spacing, which is free.
    Two passes still read your map's raw levels, not layers: a half-
    resolution plan's upsample picks the candidate of nearest raw depth,
    and the depth-aware blur compares raw levels within its tolerance
@@ -435,8 +435,8 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
-     0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2): its
-                      ambient about twice as fast
+     0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2), its
+                      tiles of one depth set whole: its ambient about twice as fast
      0.18 2026-12-24  the depth-aware blur's kept weights four taps at a time from a 16-entry
                       table (all but SSE2), a symmetric plan's terms two at a time with twins
      0.17 2026-12-21  the vertical blur finds each block's last shaded row and (depth-aware) its
@@ -3185,8 +3185,9 @@ static void ambs__edge_ring_row(ambs__edge_ring *e, const ambs__amb_k *k, int y,
    level a tile's taps read, clamped at the image's edges as the reference
    clamps them and mapped, is gathered into a small block first, so the
    vector kernel runs on it unclamped (the same integers as the reference
-   pixel, which maps each tap). A reach too wide for the block falls back
-   to the reference pixel itself. */
+   pixel, which maps each tap). A tile whose depths are all one casts
+   nothing and is set whole, unmapped. A reach too wide for the block
+   falls back to the reference pixel itself. */
 enum { AMBS__TILE_BYTES = 16384, AMBS__TILE_ROWS = 32 };
 
 /* level_of for the vector kernels (ambs__v_level_of): each group of 16
@@ -3240,13 +3241,18 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
     for (ty = y0; ty < y1; ty += rows) {
         int th = y1 - ty < rows ? y1 - ty : rows;
         for (tx = 0; tx < width; tx += tw) {
-            int n = width - tx < tw ? width - tx : tw, bs = n + pad_l + pad_r;
+            int n = width - tx < tw ? width - tx : tw, bs = n + pad_l + pad_r, flat = 1, all = (th + pad_t + pad_b) * bs;
             for (r = 0; r < th + pad_t + pad_b; ++r) { /* tile row r: image row ty - pad_t + r, clamped */
                 unsigned char *t = tile + (size_t)r * (size_t)bs;
                 int c = ambs__clamp(ty - pad_t + r, 0, height - 1);
                 ambs__gather_clamped(t, depth + (size_t)c * ds, width, tx - pad_l, bs);
-                for (x = v && v->level_map ? v->level_map(steps, t, bs) : 0; x < bs; ++x) t[x] = plan->level_of[t[x]];
+                flat = flat && !memcmp(t, r ? tile : t + 1, (size_t)(r ? bs : bs - 1)); /* row 0 one depth, each row row 0 */
             }
+            if (flat) { /* every tap one depth: nothing casts (level_min >= 1, as where the sweep's runs go on) */
+                for (y = ty; y < ty + th; ++y) memset(first_out + (size_t)(y - y0) * os + (size_t)tx, 255, (size_t)n);
+                continue;
+            }
+            for (x = v && v->level_map ? v->level_map(steps, tile, all) : 0; x < all; ++x) tile[x] = plan->level_of[tile[x]];
             kt = k;
             kt.odd = (tx + k.odd) & 1; /* the tile's first column's parity */
             for (y = ty; y < ty + th; ++y) {

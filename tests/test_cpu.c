@@ -57,6 +57,7 @@ int main(int argc, char **argv)
     TEST(test_layer_spacing_float_division);
     TEST(test_layer_table_is_the_seed_look);
     TEST(test_layer_table_tiles);
+    TEST(test_layer_table_flat_tiles);
     TEST(test_layer_table_from_its_plan);
     TEST(test_layer_patterns);
     TEST(test_blur_layer_table);

@@ -169,6 +169,65 @@ static void test_layer_table_tiles(void)
     }
 }
 
+/* A layer table's tiles of one depth are set whole (nothing casts there):
+   a flat map with a few single casters, so that many tiles hold none but
+   some read one in their margin (a caster in a tile's last row or column
+   of taps shades its edge), at several reaches: the reference's bytes. */
+static void test_layer_table_flat_tiles(void)
+{
+    enum { W = 1400, H = 100 };
+    static const unsigned char layers[3] = {0, 100, 200};
+    static unsigned char map[W * H], got[W * H], want[W * H];
+    int spread, i, shaded = 0;
+    memset(map, 0, sizeof map);
+    for (i = 0; i < 30; ++i) map[hash2((unsigned)i, 5u) % (W * H)] = (unsigned char)(i & 1 ? 200 : 100);
+    for (spread = 2; spread <= 30; spread += 7) {
+        ambs_ambient_params p = ambs_ambient_default();
+        ambs_ambient_plan plan;
+        p.spread_x = (float)spread;
+        p.spread_y = (float)(spread / 2 + 1);
+        p.cutoff = 0.2f;
+        p.layers = layers;
+        p.layer_count = 3;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, ambs_image_make(map, W, H, 0),
+            ambs_image_make(want, W, H, 0), 0, H), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(map, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
+        CHECK(memcmp(got, want, sizeof want) == 0);
+        for (i = 0; i < W * H; ++i) shaded += want[i] != 255;
+    }
+    CHECK(shaded > 0);
+    {   /* casters in a tile's margin only, where its taps reach farthest: right of the first tile in
+           one of its rows (below the first), then down the whole of the next band's (as the tiles'
+           sizes go), and below the third tile's last row */
+        ambs_ambient_params p = ambs_ambient_default();
+        ambs_ambient_plan plan;
+        int reach[4], rows = AMBS__TILE_ROWS, tw, far = 0, low = 0, y;
+        p.layers = layers;
+        p.layer_count = 3;
+        p.cutoff = 0.2f;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
+        ambs__plan_reach(&plan, reach);
+        while (rows > 1 && (rows - reach[2] + reach[3]) * (1 - reach[0] + reach[1]) * 2 > AMBS__TILE_BYTES) rows /= 2;
+        tw = AMBS__TILE_BYTES / (rows - reach[2] + reach[3]) + reach[0] - reach[1];
+        for (i = 1; i < plan.count; ++i) {
+            far = plan.dx[i] > plan.dx[far] ? i : far;
+            low = plan.dy[i] > plan.dy[low] ? i : low;
+        }
+        CHECK(plan.dx[far] == reach[1] && plan.dy[low] == reach[3] && 3 * tw < W && 2 * rows + reach[3] <= H && rows > 10);
+        memset(map, 0, sizeof map);
+        map[(10 + plan.dy[far]) * W + tw - 1 + reach[1]] = 200;
+        for (y = rows + reach[2]; y < 2 * rows + reach[3]; ++y) map[y * W + tw - 1 + reach[1]] = 200;
+        map[(rows - 1 + reach[3]) * W + 2 * tw + 5 + plan.dx[low]] = 200;
+        CHECK_EQ_INT(ambs_ambient_u8_reference_rows(&plan, ambs_image_make(map, W, H, 0),
+            ambs_image_make(want, W, H, 0), 0, H), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(map, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
+        CHECK(memcmp(got, want, sizeof want) == 0);
+        CHECK(want[10 * W + tw - 1] != 255 && want[(rows + 10) * W + tw - 1] != 255 &&
+              want[(rows - 1) * W + 2 * tw + 5] != 255);
+    }
+}
+
 /* Per-layer pattern origins (plan.layer_pattern_x/y): each pixel takes
    the subset its own layer's origin gives it, so on the pixels of layer i
    the result is that of a plan whose global origin is pattern + layer i's
