@@ -138,8 +138,8 @@
    bytes as the same layers 4 apart, on every path of the ambient pass.
    It costs time: the CPU ambient maps every level it reads through the
    table, a tile at a time (a tile of one depth is set whole, but the
-   table-less pass skips more: docs/bench.md times the scene with a table
-   and without); evenly spaced layers want layer_spacing, which is free.
+   table-less pass skips more: make bench times the scene with a table and
+   without); evenly spaced layers want layer_spacing, which is free.
    Two passes still read your map's raw levels, not layers: a half-
    resolution plan's upsample picks the candidate of nearest raw depth,
    and the depth-aware blur compares raw levels within its tolerance
