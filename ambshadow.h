@@ -1296,7 +1296,7 @@ static int ambs__overlap(const void *a, size_t a_stride, int a_px, const void *b
     if (!(a0 < b1 && b0 < a1)) return 0;
     if (a_stride != b_stride || a_stride >> 20 >> 20 != 0) return 1;
     s = (long long)a_stride;
-    d = b0 >= a0 ? (long long)(b0 - a0) : -(long long)(a0 - b0); /* within the ranges: below 2^54 */
+    d = b0 >= a0 ? (long long)(b0 - a0) : -(long long)(a0 - b0); /* |d|, |i s| <= rows s + aw: s < 2^40 keeps 64 bits */
     top = (long long)aw - 1 - d; /* k1 = floor(top / s) */
     k = top >= 0 ? top / s : -((-top + s - 1) / s);
     for (i = k - 1; i <= k; ++i)

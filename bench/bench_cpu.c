@@ -404,7 +404,6 @@ int main(int argc, char **argv)
     double t_fused1, t_fused2, t_worst_amb, t_worst_blur, t_worst_all, t_aware_ref, t_aware1, t_aware2;
     size_t d_aware, d_f32;
     double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy, t_table = 0.0, t_table_plain = 0.0;
-    ambs_ambient_plan table_plan; /* the scene's depths as a layer table */
     int table_layers = 0;
     double t_inplace, t_aware_level, t_blank_blur, t_warm_4k = 0.0, t_naive_4k = 0.0;
     long edge_shaded[2], edge_across[2]; /* the depth-aware blur's shaded blocks, and those with a tap across an edge */
@@ -562,6 +561,7 @@ int main(int argc, char **argv)
     { /* the scene's own depths as a layer table (ambs_depth_layers), as a game with uneven layers has
          one: the fused frame in turn with the same frame without it */
         ambs_ambient_params listed = ap;
+        ambs_ambient_plan table_plan;
         unsigned char levels[256];
         turn table[2] = {{4, 4, 1, NULL, NULL, NULL, NULL, 0.0}, {4, 4, 1, NULL, NULL, NULL, NULL, 0.0}};
         if (ambs_depth_layers(ambs_image_make(f.depth, f.w, f.h, 0), levels, &table_layers, NULL) != AMBS_OK)
