@@ -349,7 +349,8 @@
    width/height <= 0 or above AMBSHADOW_MAX_DIMENSION, the images of one
    call of different sizes, stride < 0 or smaller than a row, a float
    stride or pointer not aligned to float, extents that overflow size_t,
-   bad row ranges, an output overlapping an input it must not, NaN or
+   bad row ranges, an output sharing a byte with an input it must not
+   (images side by side in one buffer, an atlas, share none), NaN or
    infinite parameters, 0 <= threshold < cutoff <= 1 violated,
    layer_spacing outside 0..255, strength outside (0, 1], sample
    count outside 1..AMBS_MAX_SAMPLES (1..16 with the seed table; a quarter
@@ -436,7 +437,8 @@
    ======================================================================
    (one line each; the commits say the rest)
      0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2), its
-                      tiles of one depth set whole: its ambient about twice as fast
+                      tiles of one depth set whole: its ambient about twice as fast; every
+                      call's overlap test exact for images of one stride (atlases)
      0.18 2026-12-24  the depth-aware blur's kept weights four taps at a time from a 16-entry
                       table (all but SSE2), a symmetric plan's terms two at a time with twins
      0.17 2026-12-21  the vertical blur finds each block's last shaded row and (depth-aware) its
@@ -927,7 +929,8 @@ typedef struct ambs_gl ambs_gl; /* opaque: programs, textures, FBOs */
 typedef struct ambs_gl_desc {
     ambs_gl_loader get_proc_address; /* required unless AMBSHADOW_GL_DIRECT */
     const char    *glsl_version;     /* NULL: "#version 330 core", or
-                                        "#version 300 es" on a GLES context */
+                                        "#version 300 es" on a GLES context;
+                                        below 64 characters */
     int caller_resets_state;         /* 0: every helper restores the GL state
                                         it touches (section 4); nonzero: it
                                         does not, and you reset what you rely
@@ -1230,9 +1233,9 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_BAD_SIGMA:        return "blur sigma is not in 0..AMBS_MAX_BLUR_RADIUS / 3 (21.3) pixels";
     case AMBS_ERR_BAD_TOLERANCE:    return "depth_tolerance is not in [0, 1]";
     case AMBS_ERR_BAD_STRENGTH:     return "strength is not in (0, 1] (a zeroed ambs_composite_params: start from ambs_composite_default())";
-    case AMBS_ERR_BAD_LAYER_SPACING: return "layer_spacing is not in 0..255 levels (0 = the seed's 4)";
+    case AMBS_ERR_BAD_LAYER_SPACING: return "layer_spacing is not in 0..255 levels in the params (0 = the seed's 4), or not 1..255 in a plan";
     case AMBS_ERR_BAD_SPRITE:       return "a sprite has no pixels (CPU) or no texture GL knows (GL), a bad size or stride, a cell (src_*) outside its image, or a flip other than AMBS_FLIP_X | AMBS_FLIP_Y";
-    case AMBS_ERR_BAD_ARGUMENT:     return "an enum argument is out of range";
+    case AMBS_ERR_BAD_ARGUMENT:     return "an argument is not one its field allows: an enum (blur shape, blend, quality level, GL texture id) out of range, a flag (interleave, half_resolution) not 0 or 1, ambs_shade's band_rows not 0..AMBSHADOW_MAX_DIMENSION, a glsl_version of 64 characters or more, or half_resolution with a float depth on GL";
     case AMBS_ERR_OUT_OF_MEMORY:    return "out of memory";
     case AMBS_ERR_GL_LOAD:          return "a required GL function could not be loaded (GL 3.3 or GLES 3.0 needed)";
     case AMBS_ERR_GL_COMPILE:       return "a shader failed to compile (see the log)";
@@ -1277,41 +1280,49 @@ static ambs_result ambs__check_image(const void *p, int width, int height,
     return AMBS_OK;
 }
 
-/* Whether two validated images (width x height, a_px and b_px bytes a
-   pixel) share a byte. Where their strides differ (or pass 2^40): whether
-   their byte ranges [first, last) intersect. With one stride s, exactly:
-   row i of a, [a0 + i s, + aw), meets row j of b where b's row starts
-   less than aw after a's and less than bw before it, that is d + k s in
-   (-bw, aw) for d = b0 - a0 and k = j - i in [-rows, rows]; aw, bw <= s,
-   so only k1, the largest k with d + k s < aw, and k1 - 1 can (two images
-   side by side in one buffer, an atlas, share none). */
-static int ambs__overlap(const void *a, size_t a_stride, int a_px, const void *b,
-                         size_t b_stride, int b_px, int width, int height)
+/* Whether two validated images, a_rows rows of a_row bytes a_stride
+   apart and b's likewise, share a byte. Where their strides differ (or
+   pass 2^40), or a row is longer than the stride (a byte range as one
+   row, ambs__overlaps_image): whether their byte ranges [first, last)
+   intersect, which is exact for a range longer than b's gaps. With one
+   stride s, exactly: row i of a, [a0 + i s, + aw), meets row j of b where
+   b's row starts less than aw after a's and less than bw before it, that
+   is d + k s in (-bw, aw) for d = b0 - a0 and k = j - i in [-(a_rows - 1),
+   b_rows - 1]; aw, bw <= s, so only k1, the largest k with d + k s < aw,
+   and k1 - 1 can (two images side by side in one buffer, an atlas, share
+   none). */
+static int ambs__overlap_rows(const void *a, size_t a_stride, size_t a_row, int a_rows, const void *b,
+                              size_t b_stride, size_t b_row, int b_rows)
 {
-    uintptr_t rows = (uintptr_t)(height - 1), w = (uintptr_t)width;
-    uintptr_t aw = w * (uintptr_t)a_px, bw = w * (uintptr_t)b_px;
-    uintptr_t a0 = (uintptr_t)a, a1 = a0 + a_stride * rows + aw;
-    uintptr_t b0 = (uintptr_t)b, b1 = b0 + b_stride * rows + bw;
+    uintptr_t a0 = (uintptr_t)a, a1 = a0 + a_stride * (uintptr_t)(a_rows - 1) + a_row;
+    uintptr_t b0 = (uintptr_t)b, b1 = b0 + b_stride * (uintptr_t)(b_rows - 1) + b_row;
     long long s, d, top, k, i;
     if (!(a0 < b1 && b0 < a1)) return 0;
-    if (a_stride != b_stride || a_stride >> 20 >> 20 != 0) return 1;
+    if (a_stride != b_stride || a_stride >> 20 >> 20 != 0 || a_row > a_stride || b_row > b_stride) return 1;
     s = (long long)a_stride;
     d = b0 >= a0 ? (long long)(b0 - a0) : -(long long)(a0 - b0); /* |d|, |i s| <= rows s + aw: s < 2^40 keeps 64 bits */
-    top = (long long)aw - 1 - d; /* k1 = floor(top / s) */
+    top = (long long)a_row - 1 - d; /* k1 = floor(top / s) */
     k = top >= 0 ? top / s : -((-top + s - 1) / s);
     for (i = k - 1; i <= k; ++i)
-        if (i >= -(long long)rows && i <= (long long)rows && d + i * s > -(long long)bw && d + i * s < (long long)aw)
+        if (i > -(long long)a_rows && i < (long long)b_rows && d + i * s > -(long long)b_row && d + i * s < (long long)a_row)
             return 1;
     return 0;
 }
 
-/* Whether the n bytes at p meet a validated image. */
+/* The same for two images of one size, a_px and b_px bytes a pixel */
+static int ambs__overlap(const void *a, size_t a_stride, int a_px, const void *b,
+                         size_t b_stride, int b_px, int width, int height)
+{
+    return ambs__overlap_rows(a, a_stride, (size_t)width * (size_t)a_px, height, b, b_stride,
+                              (size_t)width * (size_t)b_px, height);
+}
+
+/* Whether the n bytes at p meet a validated image: the bytes as one row
+   at the image's stride */
 static int ambs__overlaps_image(const void *p, size_t n, const void *img, size_t stride, int px, int width,
                                 int height)
 {
-    uintptr_t a0 = (uintptr_t)p, a1 = a0 + n, b0 = (uintptr_t)img;
-    uintptr_t b1 = b0 + stride * (uintptr_t)(height - 1) + (uintptr_t)width * (uintptr_t)px;
-    return a0 < b1 && b0 < a1;
+    return ambs__overlap_rows(p, stride, n, 1, img, stride, (size_t)width * (size_t)px, height);
 }
 
 static ambs_result ambs__check_rows(int height, int y0, int y1)
@@ -2223,14 +2234,15 @@ static ambs_result ambs__draw_sprites(
         return AMBS_ERR_OVERLAP;
     for (i = 0; i < count; ++i) {
         const ambs_sprite *s = &sprites[i];
-        size_t extent;
+        size_t ss, sw;
         if ((r = ambs__check_sprite(s)) != AMBS_OK) return r;
         /* a sprite read from the target it draws into would read what this
-           call has already drawn: refused, as every other call's overlap */
-        extent = (s->stride ? (size_t)s->stride : (size_t)s->width * 4) * (size_t)(s->height - 1) +
-                 (size_t)s->width * 4; /* the whole image, whatever cell it draws */
-        if ((colour && ambs__overlaps_image(s->rgba, extent, colour, cs, 4, width, height)) ||
-            (depth && ambs__overlaps_image(s->rgba, extent, depth, ds, 1, width, height)))
+           call has already drawn: refused, as every other call's overlap
+           (the whole image, whatever cell it draws) */
+        sw = (size_t)s->width * 4;
+        ss = s->stride ? (size_t)s->stride : sw;
+        if ((colour && ambs__overlap_rows(s->rgba, ss, sw, s->height, colour, cs, (size_t)width * 4, height)) ||
+            (depth && ambs__overlap_rows(s->rgba, ss, sw, s->height, depth, ds, (size_t)width, height)))
             return AMBS_ERR_OVERLAP;
     }
     for (i = 0; i < count; ++i)
@@ -5108,8 +5120,7 @@ static ambs_result ambs__downsample_u8(const unsigned char *depth, int width, in
     if ((r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &ds)) != AMBS_OK ||
         (r = ambs__check_image(half, hw, hh, half_stride, 1, 1, &hs)) != AMBS_OK)
         return r;
-    if (ambs__overlaps_image(half, hs * (size_t)(hh - 1) + (size_t)hw, depth, ds, 1, width, height))
-        return AMBS_ERR_OVERLAP;
+    if (ambs__overlap_rows(half, hs, (size_t)hw, hh, depth, ds, (size_t)width, height)) return AMBS_ERR_OVERLAP;
     for (y = 0; y < hh; ++y)
         for (x = 0; x < hw; ++x) half[(size_t)y * hs + (size_t)x] = depth[(size_t)(2 * y) * ds + (size_t)(2 * x)];
     return AMBS_OK;
@@ -5136,7 +5147,7 @@ static ambs_result ambs__upsample_u8_rows(const unsigned char *half_ambient, int
         (r = ambs__check_rows(height, y0, y1)) != AMBS_OK)
         return r;
     if (ambs__overlap(depth, ds, 1, out, os, 1, width, height) ||
-        ambs__overlaps_image(half_ambient, hs * (size_t)(hh - 1) + (size_t)hw, out, os, 1, width, height))
+        ambs__overlap_rows(half_ambient, hs, (size_t)hw, hh, out, os, (size_t)width, height))
         return AMBS_ERR_OVERLAP;
     for (y = y0; y < y1; ++y) {
         /* the co-located half row first, then the nearer neighbour */

@@ -51,7 +51,8 @@
       "                        (low..ultra blur depth-aware: no halo; docs/bench.md measures\n" \
       "                        each; the other flags override it, wherever they stand)")     \
     X("--samples", "N", "the project's N-point spiral, N = 4, 8, 12, 16, 24, 32 or 64\n"      \
-      "                        (default: the seed's own 16 points)")                          \
+      "                        (default: the seed's own 16 points; interleaved, by a level\n"  \
+      "                        or --interleave, each pixel takes N/4 of them)")              \
     X("--interleave", "", "each pixel of a 2x2 tile takes N/4 taps of its own (N from\n"     \
       "                        --samples, default 16); the blur hides the pattern")           \
     X("--half-res", "", "the ambient at half resolution, upsampled by nearest depth")         \
@@ -719,7 +720,8 @@ static int composite_params_ok(const options *o)
 }
 
 /* Nothing shaded with the default spacing: the option that fits the map's
-   own layers, if it has some (from ambs_depth_layers). */
+   own layers (from ambs_depth_layers), where they are not the seed's 4
+   levels apart already (then the spacing is not why). */
 static void hint_layers(const img *depth)
 {
     unsigned char levels[256];
@@ -731,7 +733,7 @@ static void hint_layers(const img *depth)
     if (spacing && spacing != AMBS_SEED_LAYER_SPACING) {
         printf("ambshadow_cli: hint: nothing is shaded; this map's %d layers are %d levels apart: try --layer-spacing %d\n",
                count, spacing, spacing);
-    } else if (count <= AMBS_MAX_LAYERS) {
+    } else if (!spacing && count <= AMBS_MAX_LAYERS) {
         printf("ambshadow_cli: hint: nothing is shaded; this map has %d layers, unevenly spaced: try --layers ", count);
         for (i = 0; i < count; ++i) printf("%s%d", i ? "," : "", levels[i]);
         printf("\n");
@@ -789,12 +791,12 @@ static int run(const options *o_in)
         o.ambient.offset_y = o.offset[1];
     }
     if (o.quality >= 0) ambs_quality_apply((ambs_quality)o.quality, &o.ambient, &o.blur);
-    if (o.interleave && !o.set) o.set = 16;
-    if (o.set) {
-        o.ambient.samples = ambs_sample_set(o.set);
-        o.ambient.sample_count = o.interleave ? o.set / 4 : o.set;
-    }
     if (o.interleave) o.ambient.interleave = 1;
+    if (o.interleave && !o.set) o.set = 16;
+    if (o.set) { /* interleaved by --interleave or by the level: each pixel a quarter of the set */
+        o.ambient.samples = ambs_sample_set(o.set);
+        o.ambient.sample_count = o.ambient.interleave ? o.set / 4 : o.set;
+    }
     if (o.half) o.ambient.half_resolution = 1;
     if (o.box) o.blur.shape = AMBS_BLUR_BOX;
     if (o.depth_aware) o.blur.depth_aware = o.depth_aware == 1; /* over the level's choice */

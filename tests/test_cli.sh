@@ -82,6 +82,13 @@ if cli --quiet --quality medium --ambient "$dir/e3.pgm" "$dir/edge.pgm" &&
 else bad "--quality medium is depth-aware, --no-depth-aware turns it off"; fi
 if cli --quiet --half-res --samples 12 --blur-approx box --ambient "$dir/h.pgm" "$dir/d.pgm" && [ -s "$dir/h.pgm" ]; then ok; else bad "--half-res"; fi
 if cli --quiet --interleave --samples 32 --blur-approx none --ambient "$dir/i.pgm" "$dir/d.pgm" && [ -s "$dir/i.pgm" ]; then ok; else bad "--interleave"; fi
+# --samples over an interleaved level: a quarter of the set a pixel (MEDIUM is 4 of the 16-point spiral, so
+# --samples 16 gives its bytes; --samples 4 and 64, 1 and 16 a pixel, run)
+if cli --quiet --quality medium --ambient "$dir/m1.pgm" "$dir/edge.pgm" &&
+   cli --quiet --quality medium --samples 16 --ambient "$dir/m2.pgm" "$dir/edge.pgm" && cmp -s "$dir/m1.pgm" "$dir/m2.pgm" &&
+   cli --quiet --quality medium --samples 4 --ambient "$dir/m3.pgm" "$dir/edge.pgm" &&
+   cli --quiet --samples 64 --quality ultra --ambient "$dir/m4.pgm" "$dir/edge.pgm"; then ok
+else bad "--samples over an interleaved level"; fi
 # the hand case's converged reference: 255 - 16 (5222 - 2560) / 256 = 88.625; 89 is 0.375 off
 if cli $one --report --raw "$dir/r.pgm" "$dir/d.pgm" | grep -q 'raw      max 0.4, mean 0.188'; then ok; else bad "--report"; fi
 
@@ -323,6 +330,10 @@ if cli $loud --raw "$dir/h1.pgm" "$dir/uneven.pgm" | grep -q 'hint: .*unevenly s
 printf 'P5\n3 1\n255\n\012\074\156' >"$dir/even50.pgm"
 if cli $loud --raw "$dir/h2.pgm" "$dir/even50.pgm" | grep -q 'hint: .*3 layers are 50 levels apart: try --layer-spacing 50$'; then ok; else bad "hint for even layers"; fi
 if [ -z "$(cli $loud --layer-spacing 4 --raw "$dir/h3.pgm" "$dir/even50.pgm" | grep hint)" ]; then ok; else bad "no hint once a spacing is given"; fi
+# layers 4 apart (the seed's spacing) that a cutoff below their step leaves unshaded: no hint (the spacing is not why)
+printf 'P5\n2 1\n255\n\150\144' >"$dir/four.pgm"
+if cli $loud --cutoff 0.011 --raw "$dir/h4.pgm" "$dir/four.pgm" >"$dir/stdout" && grep -q 'of pixels shaded' "$dir/stdout" &&
+   ! grep -q hint "$dir/stdout"; then ok; else bad "no spacing hint for layers 4 apart: $(cat "$dir/stdout")"; fi
 
 echo "$suite: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -101,5 +101,6 @@ int main(int argc, char **argv)
     TEST(test_structs_in_outputs);
     TEST(test_overlap_exact);
     TEST(test_atlas_images);
+    TEST(test_atlas_other_calls);
     return test_summary(suite);
 }

@@ -293,36 +293,101 @@ static void test_structs_in_outputs(void)
     free(want.b);
 }
 
-/* ambs__overlap against the bytes two images mark, on every small
-   placement (widths 1..4, heights 1..3, 1 and 4 bytes a pixel, strides
-   from a row's bytes to 3 more, offsets 0..15): exactly where the strides
-   are equal, and never "apart" where they share a byte (strides unequal:
-   the byte ranges). */
+/* ambs__overlap_rows against the bytes two images mark, on every small
+   placement (rows of 1..5 bytes, 1..3 rows, each its own; strides from a
+   row's bytes to 3 more; offsets 0..15; and a byte range of 1..12 bytes
+   as one row at b's stride, as ambs__overlaps_image asks): exactly where
+   the strides are equal, and never "apart" where they share a byte
+   (strides unequal: the byte ranges). */
 static void test_overlap_exact(void)
 {
-    static unsigned char buf[512], mark[512];
-    int w, h, pa, pb, sa, sb, oa, ob, y, x, wrong = 0, shared = 0, apart = 0;
-    for (w = 1; w <= 4; ++w)
-        for (h = 1; h <= 3; ++h)
-            for (pa = 1; pa <= 4; pa += 3)
-                for (pb = 1; pb <= 4; pb += 3)
-                    for (sa = w * pa; sa <= w * pa + 3; ++sa)
-                        for (sb = w * pb; sb <= w * pb + 3; ++sb)
+    static unsigned char buf[512];
+    static int mark[512];
+    int ar, ah, br, bh, sa, sb, oa, ob, y, x, gen = 0, wrong = 0, shared = 0, apart = 0;
+    for (ar = 1; ar <= 12; ++ar)
+        for (ah = 1; ah <= 3; ++ah)
+            for (br = 1; br <= 5; ++br)
+                for (bh = 1; bh <= 3; ++bh)
+                    for (sb = br; sb <= br + 3; ++sb)
+                        for (sa = ah == 1 && ar > 5 ? sb : ar; sa <= (ah == 1 && ar > 5 ? sb : ar + 3); ++sa)
                             for (oa = 0; oa < 16; ++oa)
                                 for (ob = 0; ob < 16; ++ob) {
                                     int share = 0, got;
-                                    memset(mark, 0, sizeof mark);
-                                    for (y = 0; y < h; ++y)
-                                        for (x = 0; x < w * pa; ++x) mark[oa + y * sa + x] = 1;
-                                    for (y = 0; y < h; ++y)
-                                        for (x = 0; x < w * pb; ++x) share |= mark[ob + y * sb + x];
-                                    got = ambs__overlap(buf + oa, (size_t)sa, pa, buf + ob, (size_t)sb, pb, w, h);
+                                    ++gen;
+                                    for (y = 0; y < ah; ++y)
+                                        for (x = 0; x < ar; ++x) mark[oa + y * sa + x] = gen;
+                                    for (y = 0; y < bh; ++y)
+                                        for (x = 0; x < br; ++x) share |= mark[ob + y * sb + x] == gen;
+                                    got = ambs__overlap_rows(buf + oa, (size_t)sa, (size_t)ar, ah, buf + ob, (size_t)sb,
+                                                             (size_t)br, bh);
                                     wrong += sa == sb ? got != share : got < share;
                                     shared += sa == sb && share;
-                                    apart += sa == sb && !share && (oa < ob ? ob - oa : oa - ob) < sa * h;
+                                    apart += sa == sb && !share && (oa < ob ? ob - oa : oa - ob) < sa * (ah < bh ? ah : bh);
                                 }
     CHECK_EQ_INT(wrong, 0);
     CHECK(shared > 0 && apart > 0); /* apart: within each other's rows' reach, equal strides */
+}
+
+/* The other calls that read one image and write another, each with the
+   two side by side in one atlas (sharing no byte): accepted, and the
+   bytes of the same call on buffers of their own; the half-size maps of
+   the half-resolution path, a sprite sheet beside its target, and the
+   error measure's result in a map's row padding. One byte more, and they
+   meet. */
+static void test_atlas_other_calls(void)
+{
+    enum { W = 16, H = 8, S = 64 };
+    static unsigned char atlas[S * H], depth[W * H], half[(W / 2) * (H / 2)], up[W * H];
+    static unsigned char sheet[256 * 8], target[W * H * 4], sprite[8 * 8 * 4];
+    ambs_image d = ambs_image_make(atlas, W, H, S), none = ambs_image_make(NULL, 0, 0, 0);
+    ambs_sprite sp = {0};
+    ambs_error e;
+    int y, same = 1;
+    layered_depth(depth, W, H, 5u);
+    for (y = 0; y < H; ++y) memcpy(atlas + y * S, depth + y * W, W);
+    /* the half map at columns 32.., the upsampled one at 16.. (its half map at 40..) */
+    CHECK_EQ_INT(ambs_downsample_u8(ambs_image_make(depth, W, H, 0), ambs_image_make(half, W / 2, H / 2, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_downsample_u8(d, ambs_image_make(atlas + 32, W / 2, H / 2, S)), AMBS_OK);
+    for (y = 0; y < H / 2; ++y) same &= memcmp(atlas + 32 + y * S, half + y * (W / 2), W / 2) == 0;
+    CHECK_EQ_INT(ambs_downsample_u8(d, ambs_image_make(atlas + W - 1, W / 2, H / 2, S)), AMBS_ERR_OVERLAP);
+    for (y = 0; y < H / 2; ++y) memcpy(atlas + 40 + y * S, half + y * (W / 2), W / 2);
+    CHECK_EQ_INT(ambs_upsample_u8(ambs_image_make(half, W / 2, H / 2, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(up, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_upsample_u8(ambs_image_make(atlas + 40, W / 2, H / 2, S), d, ambs_image_make(atlas + W, W, H, S)),
+        AMBS_OK);
+    for (y = 0; y < H; ++y) same &= memcmp(atlas + W + y * S, up + y * W, W) == 0;
+    CHECK_EQ_INT(ambs_upsample_u8(ambs_image_make(atlas + 2 * W - 1, W / 2, H / 2, S), d,
+        ambs_image_make(atlas + W, W, H, S)), AMBS_ERR_OVERLAP);
+    /* a sheet of rows 256 bytes: the target its first 64, the sprite from byte 128 */
+    for (y = 0; y < (int)sizeof sprite; ++y) sprite[y] = (unsigned char)(y * 37 + 255 * ((y & 3) == 3));
+    for (y = 0; y < 8; ++y) memcpy(sheet + 128 + y * 256, sprite + y * 32, 32);
+    sp.width = sp.height = 8;
+    sp.x = 3;
+    sp.y = 1;
+    sp.rgba = sprite;
+    CHECK_EQ_INT(ambs_draw_sprites(&sp, 1, ambs_image_make(target, W, H, 0), none), AMBS_OK);
+    sp.rgba = sheet + 128;
+    sp.stride = 256;
+    CHECK_EQ_INT(ambs_draw_sprites(&sp, 1, ambs_image_make(sheet, W, H, 256), none), AMBS_OK);
+    for (y = 0; y < H; ++y) same &= memcmp(sheet + y * 256, target + y * W * 4, W * 4) == 0;
+    sp.rgba = sheet + W * 4 - 4;
+    CHECK_EQ_INT(ambs_draw_sprites(&sp, 1, ambs_image_make(sheet, W, H, 256), none), AMBS_ERR_OVERLAP);
+    /* the error's struct in the padding of the map's first row (bytes 16..63: the map is 16 wide) */
+    {
+        static float ref[W * H];
+        static double map_store[S * H / 8]; /* aligned for the struct */
+        unsigned char *map = (unsigned char *)map_store;
+        ambs_error want, *in_padding = (ambs_error *)(void *)(map + 16);
+        for (y = 0; y < W * H; ++y) ref[y] = (float)(y % 7) / 7.0f, map[(y / W) * S + y % W] = (unsigned char)(y * 3);
+        CHECK(sizeof e <= S - W);
+        CHECK_EQ_INT(ambs_measure_error(ambs_image_make(map, W, H, S), ambs_image_make(ref, W, H, 0), &want), AMBS_OK);
+        CHECK_EQ_INT(ambs_measure_error(ambs_image_make(map, W, H, S), ambs_image_make(ref, W, H, 0), in_padding), AMBS_OK);
+        memcpy(&e, map + 16, sizeof e);
+        CHECK(memcmp(&e, &want, sizeof e) == 0);
+        CHECK_EQ_INT(ambs_measure_error(ambs_image_make(map, W, H, S), ambs_image_make(ref, W, H, 0),
+            (ambs_error *)(void *)(map + 8)), AMBS_ERR_OVERLAP);
+    }
+    CHECK(same);
 }
 
 /* Two images side by side in one buffer (an atlas: each row's left half
