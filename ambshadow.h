@@ -2156,11 +2156,11 @@ static ambs_result ambs__check_sprite_cell(const ambs_sprite *s)
                ? AMBS_ERR_BAD_SPRITE : AMBS_OK;
 }
 
-static ambs_result ambs__check_sprite(const ambs_sprite *s)
+/* A CPU sprite: pixels, a cell inside its image, a valid image; its stride in bytes into *stride */
+static ambs_result ambs__check_sprite(const ambs_sprite *s, size_t *stride)
 {
-    size_t stride;
     if (!s->rgba || ambs__check_sprite_cell(s) != AMBS_OK) return AMBS_ERR_BAD_SPRITE;
-    return ambs__check_image(s->rgba, s->width, s->height, s->stride, 4, 1, &stride) == AMBS_OK
+    return ambs__check_image(s->rgba, s->width, s->height, s->stride, 4, 1, stride) == AMBS_OK
                ? AMBS_OK : AMBS_ERR_BAD_SPRITE;
 }
 
@@ -2234,13 +2234,12 @@ static ambs_result ambs__draw_sprites(
         return AMBS_ERR_OVERLAP;
     for (i = 0; i < count; ++i) {
         const ambs_sprite *s = &sprites[i];
-        size_t ss, sw;
-        if ((r = ambs__check_sprite(s)) != AMBS_OK) return r;
+        const size_t sw = (size_t)s->width * 4;
+        size_t ss;
+        if ((r = ambs__check_sprite(s, &ss)) != AMBS_OK) return r;
         /* a sprite read from the target it draws into would read what this
            call has already drawn: refused, as every other call's overlap
            (the whole image, whatever cell it draws) */
-        sw = (size_t)s->width * 4;
-        ss = s->stride ? (size_t)s->stride : sw;
         if ((colour && ambs__overlap_rows(s->rgba, ss, sw, s->height, colour, cs, (size_t)width * 4, height)) ||
             (depth && ambs__overlap_rows(s->rgba, ss, sw, s->height, depth, ds, (size_t)width, height)))
             return AMBS_ERR_OVERLAP;
