@@ -112,7 +112,7 @@ static void run_passes(frame *f, int first, int last, int threads)
         a.first = 0;
         a.every = threads == 2 && bench_worker.running ? 2 : 1; /* no second thread: every stripe here */
         if (threads == 0) {
-            bench_run_there(run_rows_task, &a);
+            bench_run_both(run_rows_task, NULL, &a); /* the second thread alone */
         } else if (a.every == 2) {
             job b = a;
             b.first = 1;

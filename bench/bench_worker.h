@@ -93,33 +93,19 @@ static void bench_worker_stop(void)
 }
 
 /* task(mine) on this thread while the worker runs task(theirs); both are
-   done on return (no worker: one after the other, here) */
+   done on return (no worker: one after the other, here). mine NULL: the
+   worker's piece alone, so that its core's speed shows */
 static void bench_run_both(bench_task task, void *mine, void *theirs)
 {
     unsigned piece;
     if (!bench_worker.running) {
-        task(mine);
+        if (mine) task(mine);
         task(theirs);
         return;
     }
     bench_worker_post(task, theirs, 0);
     piece = bench_worker.posted;
-    task(mine);
-    while (__atomic_load_n(&bench_worker.finished, __ATOMIC_ACQUIRE) != piece) {
-    }
-}
-
-/* task(arg) on the worker alone (no worker: here); done on return (inline:
-   bench_quality has no use for it) */
-static inline void bench_run_there(bench_task task, void *arg)
-{
-    unsigned piece;
-    if (!bench_worker.running) {
-        task(arg);
-        return;
-    }
-    bench_worker_post(task, arg, 0);
-    piece = bench_worker.posted;
+    if (mine) task(mine);
     while (__atomic_load_n(&bench_worker.finished, __ATOMIC_ACQUIRE) != piece) {
     }
 }
