@@ -3210,6 +3210,19 @@ static void ambs__level_steps(const unsigned char level_of[256], unsigned char s
     for (d = 0; d < 256; ++d) steps[d] = (unsigned char)(level_of[d] - (d >= 16 ? level_of[d - 16] : 0));
 }
 
+/* The tiles for a plan's reach (ambs__plan_reach): *rows rows (from
+   AMBS__TILE_ROWS, halved until the taps of a tile one pixel wide fill at
+   most half of AMBS__TILE_BYTES), and returned the width in pixels the
+   bytes leave at that height (below 1: no tile holds one pixel's taps) */
+static int ambs__layer_tile(const int reach[4], int *rows)
+{
+    const int pad_x = reach[1] - reach[0], pad_y = reach[3] - reach[2];
+    *rows = AMBS__TILE_ROWS;
+    /* in 64 bits: a plan's reach may be 2 AMBS_MAX_SHIFT + 1 each way, whose block overflows an int */
+    while (*rows > 1 && (long long)(*rows + pad_y) * (1 + pad_x) * 2 > AMBS__TILE_BYTES) *rows /= 2;
+    return AMBS__TILE_BYTES / (*rows + pad_y) - pad_x;
+}
+
 static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsigned char *depth, int width,
                                        int height, size_t ds, int y0, int y1, unsigned char *first_out, size_t os)
 {
@@ -3217,7 +3230,7 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
     unsigned char tile[AMBS__TILE_BYTES], steps[256];
     unsigned char flips[256]; /* by depth: bit 0 its layer's origin flips the column parity, bit 1 the row's */
     ambs__amb_k k, kt;
-    int reach[4], pad_l, pad_r, pad_t, pad_b, rows = AMBS__TILE_ROWS, tw, ty, tx, x, y, r, i, any_flip = 0;
+    int reach[4], pad_l, pad_r, pad_t, pad_b, rows, tw, ty, tx, x, y, r, i, any_flip = 0;
     ambs__amb_k_init(&k, plan);
     for (i = 1; plan->interleave && i < plan->layer_count; ++i) /* an origin of the other parity than layer 0's */
         any_flip |= ((plan->layer_pattern_x[i] ^ plan->layer_pattern_x[0]) |
@@ -3239,9 +3252,7 @@ static void ambs__ambient_rows_layered(const ambs_ambient_plan *plan, const unsi
     ambs__level_steps(plan->level_of, steps);
     ambs__plan_reach(plan, reach);
     pad_l = -reach[0], pad_r = reach[1], pad_t = -reach[2], pad_b = reach[3];
-    /* in 64 bits: a plan's reach may be 2 AMBS_MAX_SHIFT + 1 each way, whose block overflows an int */
-    while (rows > 1 && (long long)(rows + pad_t + pad_b) * (1 + pad_l + pad_r) * 2 > AMBS__TILE_BYTES) rows /= 2;
-    tw = AMBS__TILE_BYTES / (rows + pad_t + pad_b) - pad_l - pad_r;
+    tw = ambs__layer_tile(reach, &rows);
     if (tw < 1) { /* no tile holds one pixel's taps */
         for (y = y0; y < y1; ++y)
             for (x = 0; x < width; ++x)

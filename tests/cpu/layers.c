@@ -202,14 +202,13 @@ static void test_layer_table_flat_tiles(void)
            sizes go), and below the third tile's last row */
         ambs_ambient_params p = ambs_ambient_default();
         ambs_ambient_plan plan;
-        int reach[4], rows = AMBS__TILE_ROWS, tw, far = 0, low = 0, y;
+        int reach[4], rows, tw, far = 0, low = 0, y;
         p.layers = layers;
         p.layer_count = 3;
         p.cutoff = 0.2f;
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &p), AMBS_OK);
         ambs__plan_reach(&plan, reach);
-        while (rows > 1 && (rows - reach[2] + reach[3]) * (1 - reach[0] + reach[1]) * 2 > AMBS__TILE_BYTES) rows /= 2;
-        tw = AMBS__TILE_BYTES / (rows - reach[2] + reach[3]) + reach[0] - reach[1];
+        tw = ambs__layer_tile(reach, &rows);
         for (i = 1; i < plan.count; ++i) {
             far = plan.dx[i] > plan.dx[far] ? i : far;
             low = plan.dy[i] > plan.dy[low] ? i : low;
