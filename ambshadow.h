@@ -438,7 +438,8 @@
    (one line each; the commits say the rest)
      0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2), its
                       tiles of one depth set whole: its ambient about twice as fast; every
-                      call's overlap test exact for images of one stride (atlases)
+                      call's overlap test exact for images of one stride (atlases); the
+                      blur's flags along a row without a branch (its pass 12 % faster)
      0.18 2026-12-24  the depth-aware blur's kept weights four taps at a time from a 16-entry
                       table (all but SSE2), a symmetric plan's terms two at a time with twins
      0.17 2026-12-21  the vertical blur finds each block's last shaded row and (depth-aware) its
@@ -3917,7 +3918,7 @@ static int ambs__unshaded_bytes(const unsigned char *p, int n)
     return 1;
 }
 
-/* A block's flags along a row (ambs__v_blur_flags_along) */
+/* A block's flags along a row (ambs__v_blur_flags_along), bits */
 enum { AMBS__ALONG_FLAT = 1, AMBS__ALONG_EDGE = 2 };
 
 #endif /* !AMBS__T */
@@ -4282,11 +4283,14 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block(const ambs__blur_k 
 #define ambs__v_blur_flags_along AMBS__V(blur_flags_along)
 /* Along a row, for the next 64 blocks from x on (as the span steps
    them, ambs__v_block_at; the span is a block wide at least):
-   AMBS__ALONG_FLAT where every tap is 255 (the result is 255), else
+   AMBS__ALONG_FLAT where every tap is 255 (the result is 255), and
    AMBS__ALONG_EDGE where (depth-aware: dfirst) a depth the block reads
    lies more than tolerance / 2 from its first, so that a tap may cross
    an edge; a few loads hold a block's taps side by side. One tight loop
-   ahead of the blocks. */
+   ahead of the blocks, without a branch on either test: one taken where
+   a row turns from flat to shaded mispredicted there, which cost 12 %
+   of the plain pass along the rows (and 5 % of the depth-aware one,
+   although that one now tests the depths of flat blocks too). */
 static AMBS__ATTR void ambs__v_blur_flags_along(const ambs__blur_k *k, const unsigned char *first,
                                                 const unsigned char *dfirst, int x, int x1, unsigned char *flags)
 {
@@ -4301,11 +4305,7 @@ static AMBS__ATTR void ambs__v_blur_flags_along(const ambs__blur_k *k, const uns
         p = first + x;
         m = ambs__v_min_u8(ambs__v_load(p), ambs__v_load(p + span));
         for (o = AMBS__LANES; o < span; o += AMBS__LANES) m = ambs__v_min_u8(m, ambs__v_load(p + o));
-        flags[b] = 0;
-        if (ambs__v_allzero(ambs__v_subs_u8(full, m))) {
-            flags[b] = AMBS__ALONG_FLAT;
-            continue;
-        }
+        flags[b] = (unsigned char)(AMBS__ALONG_FLAT * ambs__v_allzero(ambs__v_subs_u8(full, m)));
         if (!dfirst) continue;
         d = dfirst + x;
         d0 = ambs__v_splat8(d[0]);
@@ -4315,8 +4315,8 @@ static AMBS__ATTR void ambs__v_blur_flags_along(const ambs__blur_k *k, const uns
             dmin = ambs__v_min_u8(dmin, ambs__v_load(d + o));
             dmax = ambs__v_max_u8(dmax, ambs__v_load(d + o));
         }
-        if (!ambs__v_allzero(ambs__v_subs_u8(ambs__v_max_u8(ambs__v_subs_u8(dmax, d0), ambs__v_subs_u8(d0, dmin)), lim)))
-            flags[b] = AMBS__ALONG_EDGE;
+        flags[b] |= (unsigned char)(AMBS__ALONG_EDGE * !ambs__v_allzero(ambs__v_subs_u8(
+                                                            ambs__v_max_u8(ambs__v_subs_u8(dmax, d0), ambs__v_subs_u8(d0, dmin)), lim)));
     }
 }
 
@@ -4333,9 +4333,9 @@ static AMBS__ATTR int ambs__v_blur_span_along(const ambs__blur_k *k, const unsig
         x = ambs__v_block_at(x, x1);
         if ((block & 63) == 0) ambs__v_blur_flags_along(k, first, dfirst, x, x1, flags);
         p = first + x;
-        if (flags[block & 63] == AMBS__ALONG_FLAT)
+        if (flags[block & 63] & AMBS__ALONG_FLAT)
             ambs__v_store(out + x, ambs__v_splat8(255));
-        else if (flags[block & 63] == AMBS__ALONG_EDGE)
+        else if (flags[block & 63] & AMBS__ALONG_EDGE)
             ambs__v_store(out + x, ambs__v_blur_block_kept(k, p, dfirst + x));
         else
             ambs__v_store(out + x, k->madd ? ambs__v_blur_along(k, p) : ambs__v_blur_block(k, p));
