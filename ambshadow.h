@@ -439,7 +439,8 @@
      0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2), its
                       tiles of one depth set whole: its ambient about twice as fast; every
                       call's overlap test exact for images of one stride (atlases); the
-                      blur's flags along a row without a branch (its pass 12 % faster)
+                      blur's flags along a row without a branch (its pass 12 % faster); on
+                      AVX-512 the composite into its own out untested (12 % faster)
      0.18 2026-12-24  the depth-aware blur's kept weights four taps at a time from a 16-entry
                       table (all but SSE2), a symmetric plan's terms two at a time with twins
      0.17 2026-12-21  the vertical blur finds each block's last shaded row and (depth-aware) its
@@ -4811,8 +4812,14 @@ static AMBS__ATTR int ambs__v_composite_span(const ambs__comp_k *k, const unsign
 {
     for (; x + AMBS__LANES / 4 <= x1; x += AMBS__LANES / 4) {
         ambs__v_V8 c = ambs__v_load(rgba + 4 * x), a = ambs__v_spread(amb + x);
-        if (!k->over && ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), a))) {
-            /* unshaded (every a 255): f = 255, out = c exactly; in place, nothing to write */
+        /* Unshaded (every a 255): f = 255, out = c exactly; in place,
+           nothing to write. Into an out of its own, AVX-512 shades every
+           block untested: the branch on the test mispredicted where shade
+           began and ended, 12 % of the pass and 3 % of ambs_shade (the
+           narrower targets, 8 pixels a block or fewer, measured 2 % slower
+           so: they keep the test). */
+        if ((out == rgba || AMBS__LANES < 64) && !k->over &&
+            ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), a))) {
             if (out != rgba) ambs__v_store(out + 4 * x, c);
             continue;
         }
