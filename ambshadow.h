@@ -439,8 +439,8 @@
      0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2), its
                       tiles of one depth set whole: its ambient about twice as fast; every
                       call's overlap test exact for images of one stride (atlases); the
-                      blur's flags along a row without a branch (its pass 12 % faster); on
-                      AVX-512 the composite into its own out untested (12 % faster)
+                      blur's flags along a row without a branch (the plain blur 7 % faster);
+                      on AVX-512 the composite into its own out untested (13 % faster)
      0.18 2026-12-24  the depth-aware blur's kept weights four taps at a time from a 16-entry
                       table (all but SSE2), a symmetric plan's terms two at a time with twins
      0.17 2026-12-21  the vertical blur finds each block's last shaded row and (depth-aware) its
@@ -2030,7 +2030,7 @@ static int ambs__cpu_has_avx512(void)
 #define ambs__v_add_where AMBS__V(add_where)
 #define ambs__v_add8 AMBS__V(add8)
 #define ambs__v_sub8 AMBS__V(sub8)
-#define ambs__v_allzero AMBS__V(allzero)
+#define ambs__v_allzero AMBS__V(allzero) /* 1 where every byte is 0, else 0 */
 #define ambs__v_sel AMBS__V(sel)
 #define ambs__v_spread AMBS__V(spread)
 #define ambs__v_lo16 AMBS__V(lo16)
@@ -4287,11 +4287,12 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block(const ambs__blur_k 
    AMBS__ALONG_FLAT where every tap is 255 (the result is 255), and
    AMBS__ALONG_EDGE where (depth-aware: dfirst) a depth the block reads
    lies more than tolerance / 2 from its first, so that a tap may cross
-   an edge; a few loads hold a block's taps side by side. One tight loop
-   ahead of the blocks, without a branch on either test: one taken where
-   a row turns from flat to shaded mispredicted there, which cost 12 %
-   of the plain pass along the rows (and 5 % of the depth-aware one,
-   although that one now tests the depths of flat blocks too). */
+   an edge (a flat block may have both: 255 wins); a few loads hold a
+   block's taps side by side. One tight loop ahead of the blocks, whose
+   tests set the bits without branching on them: a branch that skipped
+   a flat block's depth test mispredicted wherever a row turned from
+   flat to shaded, 12 % of the plain pass along the rows and 8 % of the
+   depth-aware one (which now tests the depths of flat blocks too). */
 static AMBS__ATTR void ambs__v_blur_flags_along(const ambs__blur_k *k, const unsigned char *first,
                                                 const unsigned char *dfirst, int x, int x1, unsigned char *flags)
 {
@@ -4334,7 +4335,7 @@ static AMBS__ATTR int ambs__v_blur_span_along(const ambs__blur_k *k, const unsig
         x = ambs__v_block_at(x, x1);
         if ((block & 63) == 0) ambs__v_blur_flags_along(k, first, dfirst, x, x1, flags);
         p = first + x;
-        if (flags[block & 63] & AMBS__ALONG_FLAT)
+        if (flags[block & 63] & AMBS__ALONG_FLAT) /* before EDGE: a flat block's result is 255 */
             ambs__v_store(out + x, ambs__v_splat8(255));
         else if (flags[block & 63] & AMBS__ALONG_EDGE)
             ambs__v_store(out + x, ambs__v_blur_block_kept(k, p, dfirst + x));
@@ -4810,16 +4811,16 @@ static AMBS__ATTR ambs__v_V16 ambs__v_under(ambs__v_V16 d, ambs__v_V16 c)
 static AMBS__ATTR int ambs__v_composite_span(const ambs__comp_k *k, const unsigned char *rgba,
                                              const unsigned char *amb, int x, int x1, unsigned char *out)
 {
+    /* An unshaded block (every a 255): f = 255, out = c exactly; in
+       place, nothing to write. Into an out of its own, AVX-512 shades
+       every block untested: the branch on the test mispredicted where
+       shade began and ended, 13 % of the pass and 5 % of ambs_shade at
+       1080p. AVX2 (8 pixels a block) measured 2 % slower so, and keeps
+       the test, as the narrower targets do (not measured). */
+    const int test_unshaded = !k->over && (out == rgba || AMBS__LANES < 64);
     for (; x + AMBS__LANES / 4 <= x1; x += AMBS__LANES / 4) {
         ambs__v_V8 c = ambs__v_load(rgba + 4 * x), a = ambs__v_spread(amb + x);
-        /* Unshaded (every a 255): f = 255, out = c exactly; in place,
-           nothing to write. Into an out of its own, AVX-512 shades every
-           block untested: the branch on the test mispredicted where shade
-           began and ended, 12 % of the pass and 3 % of ambs_shade (the
-           narrower targets, 8 pixels a block or fewer, measured 2 % slower
-           so: they keep the test). */
-        if ((out == rgba || AMBS__LANES < 64) && !k->over &&
-            ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), a))) {
+        if (test_unshaded && ambs__v_allzero(ambs__v_subs_u8(ambs__v_splat8(255), a))) {
             if (out != rgba) ambs__v_store(out + 4 * x, c);
             continue;
         }
