@@ -193,7 +193,7 @@
        ambs_gl *gl;
        ambs_gl_desc desc = {0};       // C++: = {}
        ambs_gl_passes passes = {0};   // zero = default: seed plan, sigma 2 (C++: = {})
-       desc.get_proc_address = (ambs_gl_loader)glfwGetProcAddress;
+       desc.get_proc_address = glfwGetProcAddress;
        if (ambs_gl_create(&gl, &desc, log, sizeof log) != AMBS_OK) ... log
        ambs_gl_resize(gl, W, H);                     // and on every resize
        passes.ambient = &plan;                       // the CPU path's plans
@@ -250,7 +250,10 @@
    pass give the CPU reference's bytes (tests/test_gl.c reads every pass
    back, on llvmpipe in CI, and in headless Chromium's WebGL2). The colour
    "over" of ambs_gl_draw_sprites and the composite's AMBS_BLEND_OVER are
-   GPU blending: within 1 level of the CPU's. The float ambient pass is
+   GPU blending, each blend within 1 level of the CPU's: a pixel that k
+   translucent sprites covered, within k (the error beneath carries on,
+   scaled by 1 - alpha; opaque and transparent sprites exact; two stacked
+   measured 2 on llvmpipe). The float ambient pass is
    written in 8 bits: within 1 level of the CPU float path rounded to 8 bits.
    GLSL does not promise IEEE NaN or denormals: NaN or infinite float
    depths give the driver's answer on the GPU (the CPU's rule, section 8,
@@ -794,8 +797,10 @@ AMBSHADOW_DEF ambs_result ambs_blur_plan_init(ambs_blur_plan *plan,
                                               const ambs_blur_params *params);
 
 /* Both passes. depth is read only for a depth-aware plan (else may be NULL);
-   tmp holds the horizontal pass (W x H bytes); dst may not overlap src or
-   tmp, tmp may not overlap src. */
+   tmp holds the horizontal pass (W x H bytes; a plan of sigma 0, the
+   identity, copies src to dst and leaves tmp as it was, where GL's
+   BLUR_TMP holds the raw ambient); dst may not overlap src or tmp, tmp
+   may not overlap src. */
 AMBSHADOW_DEF ambs_result ambs_blur_u8(
     const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image tmp, ambs_image dst);
 /* The scalar reference of ambs_blur_u8 (section 8 transcribed tap by tap,
@@ -965,7 +970,9 @@ typedef enum ambs_gl_texture_id {
    default throughout: the window's framebuffer, of the context's size,
    all of it. */
 typedef struct ambs_gl_target {
-    unsigned int framebuffer; /* 0 = the default framebuffer (the window) */
+    unsigned int framebuffer; /* 0 = the default framebuffer (the window;
+                                 a surfaceless EGL context has none: an
+                                 FBO of yours, or AMBS_ERR_GL_FRAMEBUFFER) */
     int fb_width, fb_height;  /* that framebuffer's size; 0 = the context's
                                  (pass the window's, e.g. from
                                  glfwGetFramebufferSize)                 */
@@ -983,7 +990,7 @@ typedef struct ambs_gl_passes {
     unsigned int depth_texture;  /* 0 = the context's DEPTH (DEPTH_F32 when
                                     depth_is_float); else the caller's R8
                                     (or float) texture of the context's size */
-    int          depth_is_float; /* the ambient pass reads float depth    */
+    int          depth_is_float; /* 1: the ambient reads float depth; 0/1 */
     unsigned int colour_texture; /* 0 = the context's COLOUR; else the
                                     caller's RGBA texture of its size      */
     ambs_gl_target target;       /* where the composite draws             */
@@ -1219,7 +1226,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     switch (r) {
     case AMBS_OK:                   return "success";
     case AMBS_ERR_NULL_POINTER:     return "a required pointer is NULL";
-    case AMBS_ERR_BAD_SIZE:         return "width or height is not in 1..AMBSHADOW_MAX_DIMENSION (nor above GL_MAX_TEXTURE_SIZE on the GL path), or the images of one call differ in size";
+    case AMBS_ERR_BAD_SIZE:         return "width or height is not in 1..AMBSHADOW_MAX_DIMENSION (nor above GL_MAX_TEXTURE_SIZE on the GL path), the images of one call differ in size, or a GL target's rectangle is empty or reaches outside its framebuffer";
     case AMBS_ERR_BAD_STRIDE:       return "a stride is negative, shorter than a row (its width times 1 byte, 4 for RGBA, 4 for floats), or a float image's not a multiple of 4 bytes";
     case AMBS_ERR_TOO_LARGE:        return "the image extent overflows the address space";
     case AMBS_ERR_MISALIGNED:       return "a float buffer is not aligned to float";
@@ -1236,8 +1243,8 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_BAD_TOLERANCE:    return "depth_tolerance is not in [0, 1]";
     case AMBS_ERR_BAD_STRENGTH:     return "strength is not in (0, 1] (a zeroed ambs_composite_params: start from ambs_composite_default())";
     case AMBS_ERR_BAD_LAYER_SPACING: return "layer_spacing is not in 0..255 levels in the params (0 = the seed's 4), or not 1..255 in a plan";
-    case AMBS_ERR_BAD_SPRITE:       return "a sprite has no pixels (CPU) or no texture GL knows (GL), a bad size or stride, a cell (src_*) outside its image, or a flip other than AMBS_FLIP_X | AMBS_FLIP_Y";
-    case AMBS_ERR_BAD_ARGUMENT:     return "an argument is not one its field allows: an enum (blur shape, blend, quality level, GL texture id) out of range, a flag (interleave, half_resolution) not 0 or 1, ambs_shade's band_rows not 0..AMBSHADOW_MAX_DIMENSION, a glsl_version of 64 characters or more, or half_resolution with a float depth on GL";
+    case AMBS_ERR_BAD_SPRITE:       return "the sprite count is below 0, or a sprite has no pixels (CPU) or no texture GL knows (GL), a bad size or stride, a cell (src_*) outside its image, or a flip other than AMBS_FLIP_X | AMBS_FLIP_Y";
+    case AMBS_ERR_BAD_ARGUMENT:     return "an argument is not one its field allows: an enum (blur shape, blend, quality level, GL texture id) out of range, a flag (interleave, half_resolution, depth_is_float) not 0 or 1, ambs_shade's band_rows not 0..AMBSHADOW_MAX_DIMENSION, a glsl_version of 64 characters or more, or half_resolution with a float depth on GL";
     case AMBS_ERR_OUT_OF_MEMORY:    return "out of memory";
     case AMBS_ERR_GL_LOAD:          return "a required GL function could not be loaded (GL 3.3 or GLES 3.0 needed)";
     case AMBS_ERR_GL_COMPILE:       return "a shader failed to compile (see the log)";
@@ -7119,14 +7126,16 @@ static ambs_result ambs__gl_chain_init(const ambs_gl *g, const ambs_gl_passes *p
     c->ambient = p->ambient ? p->ambient : &g->default_ambient;
     c->blur = p->blur ? p->blur : &g->default_blur;
     c->composite = p->composite ? *p->composite : ambs_composite_default();
-    c->depth_is_float = p->depth_is_float != 0;
+    c->depth_is_float = p->depth_is_float;
     c->depth8 = p->depth_texture && !c->depth_is_float ? p->depth_texture : g->t.texture[AMBS_GL_DEPTH];
     c->depth = p->depth_texture ? p->depth_texture
                                 : g->t.texture[c->depth_is_float ? AMBS_GL_DEPTH_F32 : AMBS_GL_DEPTH];
     c->colour = p->colour_texture ? p->colour_texture : g->t.texture[AMBS_GL_COLOUR];
     if ((r = ambs__check_plan(c->ambient)) != AMBS_OK || (r = ambs__check_blur_plan(c->blur)) != AMBS_OK ||
         (r = ambs__check_composite(&c->composite)) != AMBS_OK ||
-        (r = c->ambient->half_resolution && c->depth_is_float ? AMBS_ERR_BAD_ARGUMENT : AMBS_OK) != AMBS_OK ||
+        (r = (c->depth_is_float != 0 && c->depth_is_float != 1) || (c->ambient->half_resolution && c->depth_is_float)
+                 ? AMBS_ERR_BAD_ARGUMENT
+                 : AMBS_OK) != AMBS_OK ||
         (r = ambs__gl_check_name(g, p->depth_texture, 0)) != AMBS_OK ||
         (r = ambs__gl_check_name(g, p->colour_texture, 0)) != AMBS_OK)
         return r;

@@ -176,7 +176,7 @@ int main(int argc, char **argv)
 
     /* The library: a context, its targets at the window's size, plans. */
     memset(&desc, 0, sizeof desc);
-    desc.get_proc_address = (ambs_gl_loader)glfwGetProcAddress;
+    desc.get_proc_address = glfwGetProcAddress;
     memset(&g, 0, sizeof g);
     g.ambient = ambs_ambient_default();
     g.ambient.layer_spacing = 64; /* our layers are 64 levels apart */

@@ -100,7 +100,7 @@ int main(void)
     glfwMakeContextCurrent(win);
     glfwSwapInterval(1);
     memset(&desc, 0, sizeof desc);
-    desc.get_proc_address = (ambs_gl_loader)glfwGetProcAddress;
+    desc.get_proc_address = glfwGetProcAddress;
     memset(&d, 0, sizeof d);
     d.ambient = ambs_ambient_seed_shader(W, H);
     d.blur = ambs_blur_default();

@@ -1024,6 +1024,58 @@ static GLuint game_sprite_program(int es)
     return link_program(vs, fs);
 }
 
+/* Translucent sprites stacked: each GPU blend rounds once, so a pixel
+   that k translucent sprites (0 < alpha < 255) covered may be k levels
+   from the CPU's div255 (the error of the colour beneath carries on,
+   scaled by 1 - alpha); opaque and transparent ones exactly. Four
+   sprites, each a column further right, so that the pixels see 0..4 of
+   them; alphas on both sides of 128 and the extremes. */
+static void test_stacked_translucent(ambs_gl *ctx)
+{
+    enum { W = 40, H = 6, SW = 16, N = 4 };
+    static const unsigned char alphas[N] = {200, 127, 128, 1};
+    static unsigned char px[N][SW * H * 4], cpu_c[W * H * 4], cpu_d[W * H], gl_c[W * H * 4];
+    static const unsigned char clear[4] = {90, 10, 250, 255};
+    ambs_sprite sp[N];
+    int i, k, x, y, c, worst[N + 1] = {0}, bad = 0;
+    for (k = 0; k < N; ++k) {
+        for (i = 0; i < SW * H; ++i) {
+            const unsigned h = hash2((unsigned)i, 40u + (unsigned)k);
+            px[k][4 * i] = (unsigned char)h, px[k][4 * i + 1] = (unsigned char)(h >> 8);
+            px[k][4 * i + 2] = (unsigned char)(h >> 16), px[k][4 * i + 3] = alphas[k];
+        }
+        memset(&sp[k], 0, sizeof sp[k]);
+        sp[k].rgba = px[k];
+        sp[k].width = SW;
+        sp[k].height = H;
+        sp[k].x = 6 * k;
+        sp[k].depth = (unsigned char)(50 * k + 20);
+        CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, ambs_image_make(px[k], SW, H, 0), &sp[k].texture), AMBS_OK);
+    }
+    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+    for (i = 0; i < W * H; ++i) memcpy(cpu_c + 4 * i, clear, 4);
+    memset(cpu_d, 0, sizeof cpu_d);
+    CHECK_EQ_INT(ambs_draw_sprites(sp, N, ambs_image_make(cpu_c, W, H, 0), ambs_image_make(cpu_d, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_clear(ctx, clear, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, N, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, gl_c, 0), AMBS_OK);
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x) {
+            int over = 0; /* the translucent sprites on this pixel (all of them are) */
+            for (k = 0; k < N; ++k) over += x >= sp[k].x && x < sp[k].x + SW;
+            for (c = 0; c < 4; ++c) {
+                const int d = abs((int)gl_c[4 * (y * W + x) + c] - (int)cpu_c[4 * (y * W + x) + c]);
+                if (d > worst[over]) worst[over] = d;
+                bad += d > over;
+            }
+        }
+    printf("  stacked translucent sprites: colour at most %d, %d, %d, %d, %d level(s) from the CPU under 0..4 of them\n",
+           worst[0], worst[1], worst[2], worst[3], worst[4]);
+    CHECK_EQ_INT(bad, 0);
+    for (k = 0; k < N; ++k) ambs_gl_delete_texture(ctx, sp[k].texture);
+    CHECK_NO_GL_ERROR();
+}
+
 /* Sheet cells, flipped every way, partly off screen: ambs_gl_draw_sprites
    gives the CPU's depth exactly and its colour within GPU blending's one
    level (exactly where alpha is 0 or 255); a game's own shader drawing the
@@ -1635,6 +1687,17 @@ static void test_errors(int es)
     CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, NULL, 0), AMBS_ERR_NULL_POINTER);
     CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, NULL, 1, 0), AMBS_ERR_NULL_POINTER);
     CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, NULL, -1, 0), AMBS_ERR_BAD_SPRITE);
+    { /* depth_is_float a 0/1 flag as the others: 2 and -1 refused */
+        static const int flags[2] = {2, -1};
+        ambs_gl_passes p;
+        int f;
+        memset(&p, 0, sizeof p);
+        for (f = 0; f < 2; ++f) {
+            p.depth_is_float = flags[f];
+            CHECK_EQ_INT(ambs_gl_ambient(ctx, &p), AMBS_ERR_BAD_ARGUMENT);
+            CHECK_EQ_INT(ambs_gl_run_passes(ctx, &p), AMBS_ERR_BAD_ARGUMENT);
+        }
+    }
     {
         /* names GL does not know: refused, and nothing left in the error queue */
         ambs_sprite ghost;
@@ -1702,6 +1765,7 @@ static void suite_float_path(void) { test_float_path(suite_ctx); }
 static void suite_caller_frame(void) { test_caller_frame(suite_ctx); }
 static void suite_layer_tables(void) { test_layer_tables(suite_ctx); }
 static void suite_sprite_sheets(void) { test_sprite_sheets(suite_ctx, suite_es); }
+static void suite_stacked_translucent(void) { test_stacked_translucent(suite_ctx); }
 static void suite_live_and_prepared(void) { test_live_and_prepared(suite_ctx); }
 /* Every case, unless AMBS_TEST_QUICK is set: the valgrind run, where every
    new plan's program (and every new context's) takes llvmpipe's compiler
@@ -1776,6 +1840,7 @@ static int run_api(int es)
     TEST(suite_caller_frame);
     TEST(suite_layer_tables);
     TEST(suite_sprite_sheets);
+    TEST(suite_stacked_translucent);
     TEST(suite_live_and_prepared);
     TEST(suite_quality_variants);
     TEST(suite_caller_resets_state);
