@@ -1226,7 +1226,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     switch (r) {
     case AMBS_OK:                   return "success";
     case AMBS_ERR_NULL_POINTER:     return "a required pointer is NULL";
-    case AMBS_ERR_BAD_SIZE:         return "width or height is not in 1..AMBSHADOW_MAX_DIMENSION (nor above GL_MAX_TEXTURE_SIZE on the GL path), the images of one call differ in size, or a GL target's rectangle is empty or reaches outside its framebuffer";
+    case AMBS_ERR_BAD_SIZE:         return "width or height (a GL target's framebuffer's and rectangle's too) is not in 1..AMBSHADOW_MAX_DIMENSION (nor above GL_MAX_TEXTURE_SIZE on the GL path), the images of one call differ in size, or a GL target's rectangle starts outside its framebuffer (the rest may lie outside: GL clips it)";
     case AMBS_ERR_BAD_STRIDE:       return "a stride is negative, shorter than a row (its width times 1 byte, 4 for RGBA, 4 for floats), or a float image's not a multiple of 4 bytes";
     case AMBS_ERR_TOO_LARGE:        return "the image extent overflows the address space";
     case AMBS_ERR_MISALIGNED:       return "a float buffer is not aligned to float";
