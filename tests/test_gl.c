@@ -1024,6 +1024,21 @@ static GLuint game_sprite_program(int es)
     return link_program(vs, fs);
 }
 
+/* The same sprites drawn by the CPU (into cpu_c, cpu_d) and by GL over
+   one clear colour and depth, GL's colour read back into gl_c. */
+static void draw_cpu_and_gl(ambs_gl *ctx, const ambs_sprite *sp, int n, int w, int h, const unsigned char clear[4],
+                            unsigned char clear_depth, unsigned char *cpu_c, unsigned char *cpu_d, unsigned char *gl_c)
+{
+    int i;
+    CHECK_EQ_INT(ambs_gl_resize(ctx, w, h), AMBS_OK);
+    for (i = 0; i < w * h; ++i) memcpy(cpu_c + 4 * i, clear, 4);
+    memset(cpu_d, clear_depth, (size_t)w * h);
+    CHECK_EQ_INT(ambs_draw_sprites(sp, n, ambs_image_make(cpu_c, w, h, 0), ambs_image_make(cpu_d, w, h, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_clear(ctx, clear, clear_depth), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, n, 1), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, gl_c, 0), AMBS_OK);
+}
+
 /* Translucent sprites stacked: each GPU blend rounds once, so a pixel
    that k translucent sprites (0 < alpha < 255) covered may be k levels
    from the CPU's div255 (the error of the colour beneath carries on,
@@ -1052,13 +1067,7 @@ static void test_stacked_translucent(ambs_gl *ctx)
         sp[k].depth = (unsigned char)(50 * k + 20);
         CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, ambs_image_make(px[k], SW, H, 0), &sp[k].texture), AMBS_OK);
     }
-    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
-    for (i = 0; i < W * H; ++i) memcpy(cpu_c + 4 * i, clear, 4);
-    memset(cpu_d, 0, sizeof cpu_d);
-    CHECK_EQ_INT(ambs_draw_sprites(sp, N, ambs_image_make(cpu_c, W, H, 0), ambs_image_make(cpu_d, W, H, 0)), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_clear(ctx, clear, 0), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, N, 1), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, gl_c, 0), AMBS_OK);
+    draw_cpu_and_gl(ctx, sp, N, W, H, clear, 0, cpu_c, cpu_d, gl_c);
     for (y = 0; y < H; ++y)
         for (x = 0; x < W; ++x) {
             int over = 0; /* the translucent sprites on this pixel (all of them are) */
@@ -1095,7 +1104,6 @@ static void test_sprite_sheets(ambs_gl *ctx, int es)
     size_t diff;
     for (i = 0; i < SW * SH * 4; ++i) sheet[i] = (unsigned char)hash2((unsigned)i, 21u);
     for (i = 0; i < SW * SH; ++i) sheet[4 * i + 3] = (unsigned char)(i % 5 == 0 ? 0 : i % 7 == 0 ? 90 : 255);
-    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
     CHECK_EQ_INT(ambs_gl_texture_from_rgba(ctx, ambs_image_make(sheet, SW, SH, 0), &tex), AMBS_OK);
     for (i = 0; i < N; ++i) {
         memset(&sp[i], 0, sizeof sp[i]);
@@ -1112,12 +1120,7 @@ static void test_sprite_sheets(ambs_gl *ctx, int es)
         sp[i].y = i == 4 ? H - 4 : 3 + 2 * i;
         sp[i].depth = (unsigned char)(40 * i + 30);
     }
-    for (i = 0; i < W * H; ++i) memcpy(cpu_c + 4 * i, clear, 4);
-    memset(cpu_d, 5, sizeof cpu_d);
-    CHECK_EQ_INT(ambs_draw_sprites(sp, N, ambs_image_make(cpu_c, W, H, 0), ambs_image_make(cpu_d, W, H, 0)), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_clear(ctx, clear, 5), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_draw_sprites(ctx, sp, N, 1), AMBS_OK);
-    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_COLOUR, gl_c, 0), AMBS_OK);
+    draw_cpu_and_gl(ctx, sp, N, W, H, clear, 5, cpu_c, cpu_d, gl_c);
     CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_DEPTH, gl_d, 0), AMBS_OK);
     CHECK_SAME_BYTES("sheet cells and flips, depth", gl_d, cpu_d, (size_t)W * H);
     diff = count_diff(gl_c, cpu_c, (size_t)W * H * 4, &max_diff);
