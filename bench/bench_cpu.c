@@ -406,6 +406,8 @@ int main(int argc, char **argv)
     double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy, t_table = 0.0, t_table_plain = 0.0;
     int table_layers = 0;
     double t_inplace, t_aware_level, t_blank_blur, t_warm_4k = 0.0, t_naive_4k = 0.0;
+    /* each pass by itself (the default build): plain, depth-aware, over one level, nothing shaded */
+    double t_pass_plain[2] = {0, 0}, t_pass_aware[2] = {0, 0}, t_pass_level[2] = {0, 0}, t_pass_blank[2] = {0, 0};
     long edge_shaded[2], edge_across[2]; /* the depth-aware blur's shaded blocks, and those with a tap across an edge */
     long edge_pixels[2];                 /* those blocks' pixels with a tap across an edge */
     size_t d_inplace;
@@ -525,6 +527,20 @@ int main(int argc, char **argv)
             t_turn_aware = blurs[1].ms;
             t_aware_level = blurs[2].ms;
             t_blank_blur = blurs[3].ms;
+            for (a = 0; header && a < 2; ++a) { /* the same four, each pass by itself: along the rows, then
+                                                    down the columns of the depth-aware pass along them (tmp) */
+                turn pass[4] = {{1 + a, 1 + a, 1, NULL, &plain, NULL, NULL, 0.0}, {1 + a, 1 + a, 1, NULL, NULL, NULL, NULL, 0.0},
+                                {1 + a, 1 + a, 1, NULL, NULL, &f.depth, NULL, 0.0}, {1 + a, 1 + a, 1, NULL, &plain, NULL, NULL, 0.0}};
+                pass[2].with = level;
+                pass[3].map = a == 0 ? &f.raw : &f.tmp; /* the pass's source, all 255 */
+                pass[3].with = blank;
+                if (a == 1) run_passes(&f, 1, 1, 1);
+                time_in_turn(&f, pass, 4, runs);
+                t_pass_blank[a] = pass[3].ms;
+                t_pass_plain[a] = pass[0].ms;
+                t_pass_aware[a] = pass[1].ms;
+                t_pass_level[a] = pass[2].ms;
+            }
             free(level);
             free(blank);
         }
@@ -726,40 +742,49 @@ int main(int argc, char **argv)
                t_aware_level, t_aware_level - t_turn_plain, t_turn_aware - t_aware_level, edge_across[0], edge_shaded[0],
                edge_across[1], edge_shaded[1], t_inplace, t_comp1, t_turn_one, t_turn_two, t_turn_one / t_turn_two,
                t_turn_there, t_turn_there / t_turn_one);
-        { /* what 1.5x asks of a block whose taps cross an edge, from what was measured above */
-            const double blocks = 2.0 * f.h * ((f.w + 63) / 64), shaded = (double)(edge_shaded[0] + edge_shaded[1]);
-            const double across = (double)(edge_across[0] + edge_across[1]);
-            const double plain_block = (t_turn_plain - t_blank_blur * (blocks - shaded) / blocks) / shaded; /* ms */
-            /* an estimate, by counting vector operations a block of 64 pixels, of what a kernel like
-               this one adds to a plain block where a tap crosses an edge: for the 12 taps besides the
-               centre (always kept) a depth load and two compares, 36; the kept weights' sum, about 25
-               (a table lookup for each few taps' codes); the division, 5 for each 16 pixels, 20: some
-               80, against the plain column block's some 87 besides its 13 loads (a row's plain block
-               has fewer, 75, while a kept one cannot pair a row's taps in one load: more there) */
-            const double more = 80.0 / 87.0;
-            printf("\nWhat 1.5x asks of the depth-aware blur: a shaded block of the plain blur costs %.1f ns (its "
-                   "time less the flat tests' share, over its %.0f shaded blocks of both passes). For 1.5x a block "
-                   "whose taps cross an edge may cost %.2fx that with the edge tests as measured, %.2fx were they "
-                   "free; it costs %.2fx. An estimate by counting operations: a kernel that tests every tap of all "
-                   "64 pixels against its centre and divides every pixel adds to the plain block's sums some 80 "
-                   "vector operations (12 depth loads and 24 compares, about 25 for the kept weights' sum, 20 for "
-                   "the division) to the plain column block's some 87 (more along a row, whose plain block is "
-                   "cheaper): at %.2fx a plain block for each crossing block, %.2f ms, %.2fx the plain blur with "
-                   "the edge tests as measured (%.2fx were they free); this kernel is %.0f%% %s that estimate. "
-                   "No design "
-                   "below it is known here. One that corrects only the pixels within the blur's radius of each "
-                   "depth edge (between edges the scene's depth is flat: of the crossing blocks' pixels %.0f%% "
-                   "along the rows and %.0f%% down the columns have a tap across one) is untried, and the edge "
-                   "tests' %.2f ms is not a floor either.\n",
-                   plain_block * 1e6, shaded, 1.0 + (1.5 * t_turn_plain - t_aware_level) / across / plain_block,
-                   1.0 + 0.5 * t_turn_plain / across / plain_block, 1.0 + (t_turn_aware - t_aware_level) / across / plain_block,
-                   1.0 + more, t_aware_level + more * across * plain_block,
-                   (t_aware_level + more * across * plain_block) / t_turn_plain,
-                   (t_turn_plain + more * across * plain_block) / t_turn_plain,
-                   100.0 * fabs(t_turn_aware / (t_aware_level + more * across * plain_block) - 1.0),
-                   t_turn_aware >= t_aware_level + more * across * plain_block ? "above" : "below",
+        { /* what 1.5x asks of each pass's blocks whose taps cross an edge, from what was measured above */
+            const double row_blocks = (double)f.h * ((f.w + 63) / 64); /* a pass's blocks of 64 pixels */
+            const double allow = 0.5 * (t_pass_plain[0] + t_pass_plain[1]); /* what 1.5x lets the passes add */
+            const double tests = t_pass_level[0] - t_pass_plain[0] + t_pass_level[1] - t_pass_plain[1];
+            double cross[2], block_ns[2], plain_ns[2], left;
+            for (a = 0; a < 2; ++a) {
+                cross[a] = t_pass_aware[a] - t_pass_level[a];
+                block_ns[a] = edge_across[a] > 0 ? 1e6 * cross[a] / (double)edge_across[a] : 0.0;
+                /* a shaded block of the plain pass: its time less the unshaded blocks' share of the
+                   pass where nothing is shaded */
+                plain_ns[a] = 1e6 * (t_pass_plain[a] - t_pass_blank[a] * (row_blocks - (double)edge_shaded[a]) / row_blocks) /
+                              (double)edge_shaded[a];
+            }
+            left = allow - tests - cross[1]; /* what 1.5x leaves the rows' crossing blocks */
+            printf("\nWhat 1.5x asks of the depth-aware blur, pass by pass (each pass by itself, a run of each in "
+                   "turn; down the columns over the depth-aware pass along the rows): along the rows the plain "
+                   "pass %.3f ms (%.1f ns a shaded block, of %ld), the depth-aware one %.3f ms, and %.3f ms over "
+                   "one depth level, where no tap crosses an edge; down the columns %.3f ms (%.1f ns a shaded "
+                   "block, of %ld), %.3f ms and %.3f ms. For 1.5x the depth-aware passes may take %.3f ms more "
+                   "than the plain ones. Reading the depths and testing them for edges (the passes over one "
+                   "level less the plain ones) takes %.3f ms of that; the blocks whose taps cross an edge take "
+                   "the rest: along the rows %.3f ms (%ld blocks, %.1f ns each), down the columns %.3f ms (%ld "
+                   "blocks, %.1f ns each). The edge tests and the columns' crossing blocks alone take %.0f%% of "
+                   "what 1.5x allows, ",
+                   t_pass_plain[0], plain_ns[0], edge_shaded[0], t_pass_aware[0], t_pass_level[0], t_pass_plain[1],
+                   plain_ns[1], edge_shaded[1], t_pass_aware[1], t_pass_level[1], allow, tests, cross[0],
+                   edge_across[0], block_ns[0], cross[1], edge_across[1], block_ns[1],
+                   100.0 * (tests + cross[1]) / allow);
+            if (left <= 0.0)
+                printf("which leaves the rows' crossing blocks nothing. ");
+            else if (edge_across[0] > 0 && cross[0] > 0.0)
+                printf("which leaves the rows' crossing blocks %.1f ns each, %.0f%% of what they cost. ",
+                       1e6 * left / (double)edge_across[0], 100.0 * left / cross[0]);
+            else
+                printf("which leaves the rows' crossing blocks %.3f ms. ", left);
+            printf("In those blocks the kernel tests each tap but the centre against the centre's depth, sums "
+                   "the kept taps and their weights and divides; of their pixels %.0f%% along the rows and "
+                   "%.0f%% down the columns have a tap across an edge. A kernel that did that work for those "
+                   "pixels alone would still sum the whole block plainly and gather each of their taps (26 "
+                   "vectors: values and depths) into full vectors, down the columns from several blocks; none "
+                   "is built here.\n",
                    100.0 * (double)edge_pixels[0] / (64.0 * (double)edge_across[0]),
-                   100.0 * (double)edge_pixels[1] / (64.0 * (double)edge_across[1]), t_aware_level - t_turn_plain);
+                   100.0 * (double)edge_pixels[1] / (64.0 * (double)edge_across[1]));
         }
     }
     bench_worker_stop();
