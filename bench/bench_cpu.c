@@ -780,11 +780,11 @@ int main(int argc, char **argv)
             printf("In those blocks the kernel tests each tap but the centre against the centre's depth, sums "
                    "the kept taps and their weights and divides; of their pixels %.0f%% along the rows and "
                    "%.0f%% down the columns have a tap across an edge. A kernel that did that work for those "
-                   "pixels alone would still sum the whole block plainly and gather each of their taps (26 "
+                   "pixels alone would still sum the whole block plainly and gather each of their taps (%d "
                    "vectors: values and depths) into full vectors, down the columns from several blocks; none "
                    "is built here.\n",
                    100.0 * (double)edge_pixels[0] / (64.0 * (double)edge_across[0]),
-                   100.0 * (double)edge_pixels[1] / (64.0 * (double)edge_across[1]));
+                   100.0 * (double)edge_pixels[1] / (64.0 * (double)edge_across[1]), 2 * (2 * f.blur.radius + 1));
         }
     }
     bench_worker_stop();
