@@ -12,12 +12,13 @@
    leaves none of them and never removes or truncates a file it did not
    create. Two outputs, or an output and an input, that name one file (by
    device and inode where it exists, by resolved path where it does not)
-   are refused. An output through a symbolic link replaces the file it
-   names; a file with other hard links is replaced under this name only
-   (the other names keep the old bytes), as any write-then-rename does. A
-   run killed by a signal it can catch removes its new files; one killed
-   outright (SIGKILL, a power cut) may leave a .ambs-PID-N.tmp beside an
-   output, never a changed output. */
+   are refused, as is a path of PATH_MAX characters or more (cut short, it
+   could name another file). An output through a symbolic link replaces
+   the file it names; a file with other hard links is replaced under this
+   name only (the other names keep the old bytes), as any write-then-rename
+   does. A run killed by a signal it can catch removes its new files; one
+   killed outright (SIGKILL, a power cut) may leave a .ambs-PID-N.tmp
+   beside an output, never a changed output. */
 #if defined(__unix__) || defined(__APPLE__)
 #define _XOPEN_SOURCE 700 /* POSIX 2008 with realpath: open, fdopen, fchmod, access, getpid */
 #define CLI_POSIX 1
@@ -665,8 +666,19 @@ static int write_outputs(output *outs, int n, int w, int h)
     return ok;
 }
 
+/* Whether a path is too long for the buffers that name its file (file_id,
+   output: PATH_MAX bytes, as the system's own limit), said once: cut short
+   there it would name another file, which a run could then replace. */
+static int too_long(const char *flag, const char *path)
+{
+    const size_t n = strlen(path);
+    if (n < PATH_MAX) return 0;
+    (void)fail("%s: a path of %lu characters: at most %d", flag, (unsigned long)n, PATH_MAX - 1);
+    return 1;
+}
+
 /* An output's name: the file type it writes, a file (not "-"), and no
-   other input's or output's file. */
+   other input's or output's file; every path shorter than PATH_MAX. */
 static int check_outputs(const options *o, output *outs, int n)
 {
     const char *inputs[2];
@@ -674,6 +686,10 @@ static int check_outputs(const options *o, output *outs, int n)
     int i, j;
     inputs[0] = o->depth_path;
     inputs[1] = o->colour_path;
+    for (i = 0; i < 2; ++i)
+        if (inputs[i] && too_long(i ? "the colour image" : "the depth map", inputs[i])) return 2;
+    for (i = 0; i < n; ++i)
+        if (too_long(outs[i].flag, outs[i].path)) return 2;
     for (i = 0; i < 2; ++i)
         if (inputs[i]) identify(inputs[i], &in_ids[i]);
     for (i = 0; i < n; ++i) {

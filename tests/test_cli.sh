@@ -252,6 +252,18 @@ says "a FIFO as output" "cannot write $dir/o/fifo.pgm: not a regular file" --raw
 if [ -p "$dir/o/fifo.pgm" ]; then ok; else bad "the FIFO was replaced"; fi
 long="$dir/o/$(printf '%0245d' 0).pgm"
 if cli $one --raw "$long" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$long"; then ok; else bad "a 249-character file name"; fi
+# A path of PATH_MAX characters or more (4096 with its end: more than the
+# system takes) is refused, not cut short: its first 4095 here name another
+# file, which a cut path would have replaced (its name long enough that the
+# new file beside it, named after the cut path's directory, can be made).
+precious="precious$(printf '%032d' 0).pgm"
+printf 'precious' >"$dir/o/$precious"
+pad=$((4095 - ${#dir} - 3 - ${#precious})) # "/o/", the name
+odd=$(if [ $((pad % 2)) -eq 1 ]; then printf /; fi)
+too_long="$dir/o/$odd$(printf "%$((pad / 2))s" "" | sed 's| |./|g')$precious.new.pgm"
+says "a path too long" "^ambshadow_cli: --raw: a path of ${#too_long} characters: at most 4095\$" --raw "$too_long" "$dir/d.pgm"
+expect_error "a path too long: one line" --raw "$too_long" "$dir/d.pgm"
+if [ "$(cat "$dir/o/$precious")" = precious ]; then ok; else bad "a path cut short replaced another file"; fi
 no_temp "links, FIFOs and long names"
 # A run killed while writing (here by its file-size limit) removes its new files.
 { printf 'P5\n64 64\n255\n'; head -c 4096 /dev/zero; } >"$dir/big.pgm"
