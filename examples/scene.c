@@ -9,11 +9,14 @@
 #include "scene_build.h"
 
 #include <stdio.h>
+#include <string.h>
+
+enum { PATH_BYTES = 4096 }; /* a stage's path: the directory, "/", its name */
 
 static int write_stage(const char *dir, const char *name, const unsigned char *px, int w, int h,
                        int channels)
 {
-    char path[4096];
+    char path[PATH_BYTES];
     snprintf(path, sizeof path, "%s/%s", dir, name);
     if (!img_write_path(path, px, w, h, channels)) {
         fprintf(stderr, "scene: cannot write %s\n", path);
@@ -74,11 +77,22 @@ int main(int argc, char **argv)
              check(ambs_blur_u8(&blur, a, d, t, b), "blur") &&
              check(ambs_composite(&cp, c, b, f), "composite");
     }
-    ok = ok && write_stage(dir, "scene_colour.png", colour, w, h, 4) &&
-         write_stage(dir, "scene_depth.png", depth, w, h, 1) &&
-         write_stage(dir, "scene_raw_ambient.png", raw, w, h, 1) &&
-         write_stage(dir, "scene_blurred_ambient.png", blurred, w, h, 1) &&
-         write_stage(dir, "scene_final.png", final_rgba, w, h, 4);
+    { /* the five stages; first every path's length, so that none is cut short
+         (it would name another file) and none is written where one is */
+        const struct { const char *name; const unsigned char *pixels; int channels; } stage[] = {
+            {"scene_colour.png", colour, 4}, {"scene_depth.png", depth, 1}, {"scene_raw_ambient.png", raw, 1},
+            {"scene_blurred_ambient.png", blurred, 1}, {"scene_final.png", final_rgba, 4}};
+        const size_t stages = sizeof stage / sizeof stage[0];
+        size_t i, longest = 0;
+        for (i = 0; i < stages; ++i)
+            if (strlen(stage[i].name) > longest) longest = strlen(stage[i].name);
+        if (ok && strlen(dir) + 1 + longest >= PATH_BYTES) {
+            fprintf(stderr, "scene: an output directory of %lu characters: at most %lu\n", (unsigned long)strlen(dir),
+                    (unsigned long)(PATH_BYTES - 2 - longest));
+            ok = 0;
+        }
+        for (i = 0; ok && i < stages; ++i) ok = write_stage(dir, stage[i].name, stage[i].pixels, w, h, stage[i].channels);
+    }
     free(colour);
     free(final_rgba);
     free(depth);
