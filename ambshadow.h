@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.19 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.20 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -133,11 +133,11 @@
    (0, 30, 100, 180, 250) take a layer table instead: ambs_ambient_params
    .layers lists them back to front, and a gap counts in layers however
    far apart they are (layer i is compared as the seed's level 4 i; a
-   depth between two listed layers as its linear share of the gap, rounded;
-   below the first as the first, above the last as the last): the same
-   bytes as the same layers 4 apart, on every path of the ambient pass.
-   It costs time: the CPU ambient maps every level it reads through the
-   table, a tile at a time (a tile of one depth is set whole, but the
+   depth between two listed layers as its linear share of the gap, rounded
+   half up; below the first as the first, above the last as the last): the
+   same bytes as the same layers 4 apart, on every path of the ambient
+   pass. It costs time: the CPU ambient maps every level it reads through
+   the table, a tile at a time (a tile of one depth is set whole, but the
    table-less pass skips more: make bench times the scene with a table and
    without); evenly spaced layers want layer_spacing, which is free.
    Two passes still read your map's raw levels, not layers: a half-
@@ -154,9 +154,11 @@
    Quality. The seed's 16 fixed points are one estimate of an average over
    the sample disc; ambs_ambient_converged computes that average itself
    (the converged reference), and docs/bench.md measures every setting's
-   time and its error against it (the seed's own set: about 5 levels mean
-   error over the shaded pixels after the blur, on the 1080p scene). The
-   levels (AMBS_QUALITIES, ambs_quality_apply):
+   time and its error against it, blurred by ambs_blur_f32 with the
+   Gaussian of the same sigma (depth-aware for a depth-aware level; the
+   seed's own set: about 5 levels mean error over the shaded pixels after
+   the blur, on the 1080p scene). The levels (AMBS_QUALITIES,
+   ambs_quality_apply):
      SEED    the seed's points, the defaults: its look exactly, halos
              included (the plain blur darkens a caster's own edge).
      LOW     4 taps a pixel, interleaved, box blur: a quarter of the
@@ -439,6 +441,8 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.20 2026-12-25  ambs_blur_f32 takes the depth and blurs a depth-aware plan depth-aware
+                      (it blurred it plainly): the reference a level's map is measured against
      0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2), its
                       tiles of one depth set whole: its ambient about twice as fast; every
                       call's overlap test exact for images of one stride (atlases); the
@@ -613,7 +617,8 @@ typedef struct ambs_sprite {
 
 /* Draws sprites[0..count-1] in order (back to front) into colour (RGBA8)
    and depth (8-bit); either image may be without pixels ({0}) to skip that
-   target; the caller clears them. Scalar only: it is its own reference. */
+   target (not both: AMBS_ERR_NULL_POINTER); the caller clears them. Scalar
+   only: it is its own reference. */
 AMBSHADOW_DEF ambs_result ambs_draw_sprites(
     const ambs_sprite *sprites, int count, ambs_image colour, ambs_image depth);
 
@@ -707,8 +712,9 @@ typedef struct ambs_ambient_plan {
     unsigned char level_of[256]; /* depth level -> the level the passes
                                    compare: d itself without a table; with
                                    one, layer i's depth -> 4 i, between
-                                   two layers rounded linearly, below the
-                                   first 0, above the last 4 (count - 1)  */
+                                   two layers rounded linearly (half up),
+                                   below the first 0, above the last
+                                   4 (count - 1)                          */
 } ambs_ambient_plan;
 
 AMBSHADOW_DEF ambs_result ambs_ambient_plan_init(ambs_ambient_plan *plan,
@@ -813,11 +819,15 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8_h_rows(
     const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image dst, int y0, int y1);
 AMBSHADOW_DEF ambs_result ambs_blur_u8_v_rows(
     const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image dst, int y0, int y1);
-/* Both passes without rounding (weights q_k / 65536, clamp to edge; a
-   depth-aware plan blurs plainly here): the blur of a float reference,
-   e.g. of ambs_ambient_converged's. Strides in bytes. */
+/* Both passes without rounding (clamp to edge): each pixel the sum of its
+   taps weighted q_k, over the weights' sum (65536; depth-aware, over the
+   kept taps: depth within tolerance_levels of the pixel's own, as
+   ambs_blur_u8), in double, then to float: the blur of a float reference,
+   e.g. of ambs_ambient_converged's, that a level's 8-bit map is measured
+   against. depth (8-bit) as ambs_blur_u8's; src, tmp, dst float, none
+   overlapping another, nor tmp or dst the depth. Strides in bytes. */
 AMBSHADOW_DEF ambs_result ambs_blur_f32(
-    const ambs_blur_plan *plan, ambs_image src, ambs_image tmp, ambs_image dst);
+    const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image tmp, ambs_image dst);
 
 /* ---- quality levels -------------------------------------------------- */
 /* Named settings, chosen from docs/bench.md's measured speed against
@@ -4691,11 +4701,12 @@ AMBSHADOW_DEF ambs_result ambs_blur_u8_reference(
 
 static ambs_result ambs__blur_f32(const ambs_blur_plan *plan,
     const float *src, int width, int height, int src_stride,
+    const unsigned char *depth, int depth_stride,
     float *tmp, int tmp_stride, float *dst, int dst_stride)
 {
     const int fs = (int)sizeof(float);
     ambs_blur_plan own;
-    size_t ss, ts, os;
+    size_t ss, dps = 0, ts, os;
     ambs_result r;
     int pass, x, y, k;
     if (!plan) return AMBS_ERR_NULL_POINTER;
@@ -4703,12 +4714,16 @@ static ambs_result ambs__blur_f32(const ambs_blur_plan *plan,
     plan = &own;
     if ((r = ambs__check_blur_plan(plan)) != AMBS_OK) return r;
     if ((r = ambs__check_image(src, width, height, src_stride, fs, fs, &ss)) != AMBS_OK ||
+        (plan->depth_aware &&
+         (r = ambs__check_image(depth, width, height, depth_stride, 1, 1, &dps)) != AMBS_OK) ||
         (r = ambs__check_image(tmp, width, height, tmp_stride, fs, fs, &ts)) != AMBS_OK ||
         (r = ambs__check_image(dst, width, height, dst_stride, fs, fs, &os)) != AMBS_OK)
         return r;
     if (ambs__overlap(src, ss, fs, tmp, ts, fs, width, height) ||
         ambs__overlap(src, ss, fs, dst, os, fs, width, height) ||
-        ambs__overlap(tmp, ts, fs, dst, os, fs, width, height))
+        ambs__overlap(tmp, ts, fs, dst, os, fs, width, height) ||
+        (plan->depth_aware && (ambs__overlap(depth, dps, 1, tmp, ts, fs, width, height) ||
+                               ambs__overlap(depth, dps, 1, dst, os, fs, width, height))))
         return AMBS_ERR_OVERLAP;
     for (pass = 0; pass < 2; ++pass) { /* horizontal src -> tmp, vertical tmp -> dst */
         const unsigned char *in = pass ? (const unsigned char *)tmp : (const unsigned char *)src;
@@ -4716,25 +4731,31 @@ static ambs_result ambs__blur_f32(const ambs_blur_plan *plan,
         size_t is = pass ? ts : ss, ds = pass ? os : ts;
         for (y = 0; y < height; ++y)
             for (x = 0; x < width; ++x) {
-                double sum = 0.0;
+                const int own_depth = plan->depth_aware ? depth[(size_t)y * dps + (size_t)x] : 0;
+                double sum = 0.0, kept = 0.0;
                 for (k = -plan->radius; k <= plan->radius; ++k) {
                     int tx = pass ? x : ambs__clamp(x + k, 0, width - 1);
                     int ty = pass ? ambs__clamp(y + k, 0, height - 1) : y;
+                    const int dd = plan->depth_aware ? depth[(size_t)ty * dps + (size_t)tx] - own_depth : 0;
+                    if (dd > plan->tolerance_levels || -dd > plan->tolerance_levels) continue; /* across an edge */
                     sum += plan->weight[k + plan->radius] * (double)*ambs__f32_at((const float *)(const void *)in, is, tx, ty);
+                    kept += plan->weight[k + plan->radius];
                 }
-                ((float *)(void *)(to + (size_t)y * ds))[x] = (float)(sum / 65536.0);
+                /* kept: 65536 for a plain plan; above 0 for a depth-aware one (its centre, always kept) */
+                ((float *)(void *)(to + (size_t)y * ds))[x] = (float)(sum / kept);
             }
     }
     return AMBS_OK;
 }
 
 AMBSHADOW_DEF ambs_result ambs_blur_f32(
-    const ambs_blur_plan *plan, ambs_image src, ambs_image tmp, ambs_image dst)
+    const ambs_blur_plan *plan, ambs_image src, ambs_image depth, ambs_image tmp, ambs_image dst)
 {
-    if (!ambs__image_fits(tmp, src, 0) || !ambs__image_fits(dst, src, 0))
+    if (!ambs__image_fits(depth, src, 0) || !ambs__image_fits(tmp, src, 0) || !ambs__image_fits(dst, src, 0))
         return AMBS_ERR_BAD_SIZE;
     return ambs__blur_f32(plan, (const float *)src.pixels, src.width, src.height, src.stride,
-        (float *)tmp.pixels, tmp.stride, (float *)dst.pixels, dst.stride);
+        (const unsigned char *)depth.pixels, depth.stride, (float *)tmp.pixels, tmp.stride, (float *)dst.pixels,
+        dst.stride);
 }
 
 /* ==========================================================================
@@ -5027,7 +5048,8 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, i
     const ambs_ambient_plan *plan;
     const ambs_blur_plan *blur;
     ambs__amb_sweep *sweep;
-    size_t ds, cs, os, need, rows, sweep_at;
+    size_t ds, cs, os, need, rows;
+    uintptr_t sweep_at;
     unsigned char *raw, *tmp, *blurred, *shaded;
     ambs__maybe_shaded last = {0, -1}, in_window, in_band; /* last: absolute rows, none yet */
     ambs_result r;
@@ -5066,7 +5088,7 @@ AMBSHADOW_DEF ambs_result ambs_shade_rows(const ambs_shade_desc *desc, int y0, i
     raw = (unsigned char *)d->scratch;
     tmp = raw + rows * (size_t)w;
     blurred = tmp + rows * (size_t)w;
-    sweep_at = (size_t)((uintptr_t)(blurred + rows * (size_t)w) % (uintptr_t)(AMBS__SWEEP_PAD + 1));
+    sweep_at = (uintptr_t)(blurred + rows * (size_t)w) % (uintptr_t)(AMBS__SWEEP_PAD + 1);
     sweep = (ambs__amb_sweep *)(void *)(blurred + rows * (size_t)w + (sweep_at ? AMBS__SWEEP_PAD + 1 - sweep_at : 0));
     ambs__amb_sweep_init(sweep, plan, d->depth, w, h, ds); /* one sweep down the bands: each row's runs go on */
     for (b0 = y0, done = -1; b0 < y1; b0 += band) {

@@ -224,37 +224,6 @@ typedef struct row {
     int halo_max;      /* levels */
 } row;
 
-/* The depth-aware blur without rounding: each pass the kept taps (depth
-   within the plan's tolerance of the centre's, raw levels, clamp to edge)
-   weighted q_k and divided by their weights' sum, in double; the float
-   reference a depth-aware variant is measured against (ambs_blur_f32
-   blurs plainly). */
-static void blur_f32_depth_aware(const ambs_blur_plan *p, const float *src, const unsigned char *d, int w, int h,
-                                 float *tmp, float *dst)
-{
-    int pass, x, y, k, r = p->radius;
-    for (pass = 0; pass < 2; ++pass) {
-        const float *in = pass ? tmp : src;
-        float *out = pass ? dst : tmp;
-        for (y = 0; y < h; ++y)
-            for (x = 0; x < w; ++x) {
-                size_t c = (size_t)y * (size_t)w + (size_t)x;
-                double sum = 0.0, q = 0.0;
-                for (k = -r; k <= r; ++k) {
-                    int tx = pass ? x : x + k, ty = pass ? y + k : y;
-                    size_t j;
-                    tx = tx < 0 ? 0 : tx >= w ? w - 1 : tx;
-                    ty = ty < 0 ? 0 : ty >= h ? h - 1 : ty;
-                    j = (size_t)ty * (size_t)w + (size_t)tx;
-                    if (abs(d[j] - d[c]) > p->tolerance_levels) continue;
-                    sum += p->weight[k + r] * (double)in[j];
-                    q += p->weight[k + r];
-                }
-                out[c] = (float)(sum / q);
-            }
-    }
-}
-
 /* The halo: of the pixels on the map's nearest layer (its highest depth;
    nothing can shade them), the share darkened after the blur, and by how
    much at most. */
@@ -475,8 +444,8 @@ int main(int argc, char **argv)
            "composite is the same for all), median of %d runs, one thread and two (the bench's "
            "second thread, made once, over the _rows calls); speed-up against the naive per-pixel seed shader timed in "
            "this run. Errors in levels of 255, against the converged reference "
-           "(ambs_ambient_converged, blurred by the exact sigma-2 Gaussian in float; for a depth-aware "
-           "variant by the depth-aware Gaussian in float, the kept taps' weights normalised) and against the "
+           "(ambs_ambient_converged, blurred by the exact sigma-2 Gaussian in float, ambs_blur_f32; for a "
+           "depth-aware variant by its depth-aware form, the kept taps' weights normalised) and against the "
            "seed's 16-point output: max, mean, PSNR, and the mean over the shaded pixels (below 255 in "
            "either map). Shimmer: mean change of the raw ambient when the map scrolls one pixel in x / "
            "in y (the pattern's origin with it), away from the borders. Halo: of the nearest layer's "
@@ -502,11 +471,12 @@ int main(int argc, char **argv)
             make_map(m, d, w, h);
             ambs_blur_plan_init(&gauss, &bp);
             ambs_ambient_converged(&ap, ambs_image_make(d, w, h, 0), ambs_image_make(conv, w, h, 0));
-            ambs_blur_f32(&gauss, ambs_image_make(conv, w, h, 0), ambs_image_make(ft, w, h, 0),
-                ambs_image_make(conv_b, w, h, 0));
+            ambs_blur_f32(&gauss, ambs_image_make(conv, w, h, 0), ambs_image_make(NULL, w, h, 0),
+                ambs_image_make(ft, w, h, 0), ambs_image_make(conv_b, w, h, 0));
             bp.depth_aware = 1;
             ambs_blur_plan_init(&gauss_aware, &bp);
-            blur_f32_depth_aware(&gauss_aware, conv, d, w, h, ft, conv_ba);
+            ambs_blur_f32(&gauss_aware, ambs_image_make(conv, w, h, 0), ambs_image_make(d, w, h, 0),
+                ambs_image_make(ft, w, h, 0), ambs_image_make(conv_ba, w, h, 0));
             printf("\n### %s, %dx%d (naive seed shader: %.1f ms)\n\n", map_names[m], w, h, t_naive);
             printf("| variant | taps/px | 1 thread | 2 threads | vs naive | blurred: shaded mean, mean, max, PSNR | raw: shaded mean, max, PSNR "
                    "| vs seed, blurred: shaded mean, PSNR | shimmer x, y | halo: share, max |\n|---|---|---|---|---|---|---|---|---|---|\n");

@@ -406,8 +406,9 @@ static ambs_result ambient_half(const ambs_ambient_plan *plan, const img *depth,
 }
 
 /* --report's measurement: the error of the raw and blurred maps against
-   the converged reference (blurred by the Gaussian of the chosen sigma: the
-   look every setting approximates). Computed before anything is written,
+   the converged reference (blurred by the Gaussian of the chosen sigma, the
+   look every setting approximates: depth-aware where the run's blur is, as
+   make bench measures each level). Computed before anything is written,
    so that a report that cannot be made leaves no output behind. */
 typedef struct report_data { ambs_error e[2]; } report_data;
 
@@ -418,15 +419,16 @@ static int measure_report(const options *o, const img *depth, const unsigned cha
     size_t n = (size_t)w * (size_t)h;
     float *conv = (float *)malloc(n * sizeof(float)), *tmp = (float *)malloc(n * sizeof(float));
     float *conv_blurred = (float *)malloc(n * sizeof(float));
-    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_params bp = o->blur;
     ambs_blur_plan gauss;
     ambs_result r = AMBS_ERR_OUT_OF_MEMORY;
     bp.sigma = sigma;
+    bp.shape = AMBS_BLUR_GAUSSIAN;
     if (conv && tmp && conv_blurred && (r = ambs_ambient_converged(&o->ambient,
         ambs_image_make(depth->pixels, w, h, 0), ambs_image_make(conv, w, h, 0))) == AMBS_OK &&
         (r = ambs_blur_plan_init(&gauss, &bp)) == AMBS_OK &&
-        (r = ambs_blur_f32(&gauss, ambs_image_make(conv, w, h, 0), ambs_image_make(tmp, w, h, 0),
-            ambs_image_make(conv_blurred, w, h, 0))) == AMBS_OK &&
+        (r = ambs_blur_f32(&gauss, ambs_image_make(conv, w, h, 0), ambs_image_make(depth->pixels, w, h, 0),
+            ambs_image_make(tmp, w, h, 0), ambs_image_make(conv_blurred, w, h, 0))) == AMBS_OK &&
         (r = ambs_measure_error(ambs_image_make(raw, w, h, 0), ambs_image_make(conv, w, h, 0), &rd->e[0])) == AMBS_OK)
         r = ambs_measure_error(ambs_image_make(blurred, w, h, 0), ambs_image_make(conv_blurred, w, h, 0),
             &rd->e[1]);

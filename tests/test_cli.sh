@@ -91,6 +91,14 @@ if cli --quiet --quality medium --ambient "$dir/m1.pgm" "$dir/edge.pgm" &&
 else bad "--samples over an interleaved level"; fi
 # the hand case's converged reference: 255 - 16 (5222 - 2560) / 256 = 88.625; 89 is 0.375 off
 if cli $one --report --raw "$dir/r.pgm" "$dir/d.pgm" | grep -q 'raw      max 0.4, mean 0.188'; then ok; else bad "--report"; fi
+# A depth-aware level's report measures against the depth-aware reference: a
+# square 10 levels nearer than its ground casts, and its own edge, unshaded
+# by a halo-free level, is no error (against the plain Gaussian's halo,
+# HIGH's blurred map measured 39 levels off there; here 4).
+awk 'BEGIN { printf "P5\n48 48\n255\n"; for (y = 0; y < 48; ++y) for (x = 0; x < 48; ++x)
+             printf "%c", (x >= 16 && x < 32 && y >= 16 && y < 32) ? 110 : 100 }' >"$dir/square.pgm"
+worst=$(cli --quality high --report --raw "$dir/r.pgm" "$dir/square.pgm" | sed -n 's/^report:   blurred  max \([0-9.]*\),.*/\1/p')
+if [ -n "$worst" ] && awk "BEGIN { exit !($worst < 10) }"; then ok; else bad "--report of a depth-aware level: blurred max '$worst'"; fi
 
 o="--raw $dir/out.pgm"
 # Bad files.

@@ -70,6 +70,7 @@ int main(int argc, char **argv)
     TEST(test_blur_hand);
     TEST(test_blur_constant_and_identity);
     TEST(test_blur_depth_aware);
+    TEST(test_blur_f32_depth_aware);
     TEST(test_blur_strides);
     TEST(test_blur_fast_matches_reference);
     TEST(test_blur_ties_round_up);

@@ -534,7 +534,7 @@ static void test_image_sizes(void)
         got[6] = ambs_blur_u8_reference(&blur, d, ambs_image_make(amb, w, h, 16), ambs_image_make(tmp, W, H, 16),
                                         ambs_image_make(out, W, H, 16));
         got[7] = ambs_blur_u8_h_rows(&blur, d, none, o8, 0, H);
-        got[8] = ambs_blur_f32(&blur, fd, ft, of);
+        got[8] = ambs_blur_f32(&blur, fd, none, ft, of);
         got[9] = ambs_composite(&cp, c, ambs_image_make(amb, W, H, 16), o32);
         got[10] = ambs_composite_reference(&cp, c, ambs_image_make(amb, w, h, 16), ambs_image_make(out, W, H, 64));
         got[11] = ambs_draw_sprites(&s, 1, o32, d);

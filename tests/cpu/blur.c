@@ -132,6 +132,79 @@ static void test_blur_depth_aware(void)
                  AMBS_ERR_NULL_POINTER);
 }
 
+/* The float blur (ambs_blur_f32), depth-aware: each pass the kept taps'
+   weighted sum over their weights, transcribed here in double; a hand case
+   (each side of an edge keeps its value exactly); one depth level gives the
+   plain float blur; within two roundings of the 8-bit blur; its errors. */
+static void test_blur_f32_depth_aware(void)
+{
+    enum { W = 37, H = 23 };
+    static float src[W * H], tmp[W * H], got[W * H], want[W * H], plain[W * H], pass1[W * H];
+    static unsigned char amb[W * H], depth[W * H], level[W * H], t8[W * H], b8[W * H];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan, plain_plan;
+    int i, x, y, k, pass;
+    bp.sigma = 1.5f;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plain_plan, &bp), AMBS_OK);
+    bp.depth_aware = 1;
+    bp.depth_tolerance = 3.0f / 255.0f;
+    CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+    CHECK_EQ_INT(plan.tolerance_levels, 3);
+    /* an edge: 100 at depth 10 left of x = 18, 200 at depth 50 right of it */
+    for (i = 0; i < W * H; ++i) {
+        src[i] = i % W < 18 ? 100.0f : 200.0f;
+        depth[i] = (unsigned char)(i % W < 18 ? 10 : 50);
+    }
+    CHECK_EQ_INT(ambs_blur_f32(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
+    for (i = 0; i < W * H; ++i) CHECK(got[i] == src[i]);
+    /* random values over a few depths 0..9 apart (some within the tolerance, some not) */
+    for (i = 0; i < W * H; ++i) {
+        amb[i] = (unsigned char)hash2((unsigned)i, 11u);
+        src[i] = (float)amb[i];
+        depth[i] = (unsigned char)(100 + 3 * (int)(hash2((unsigned)(i / 5), 12u) % 4));
+        level[i] = 77;
+    }
+    for (pass = 0; pass < 2; ++pass) {
+        const float *in = pass ? pass1 : src;
+        float *to = pass ? want : pass1;
+        for (y = 0; y < H; ++y)
+            for (x = 0; x < W; ++x) {
+                double sum = 0.0, q = 0.0;
+                for (k = -plan.radius; k <= plan.radius; ++k) {
+                    int tx = pass ? x : x + k, ty = pass ? y + k : y;
+                    tx = tx < 0 ? 0 : tx >= W ? W - 1 : tx;
+                    ty = ty < 0 ? 0 : ty >= H ? H - 1 : ty;
+                    if (abs(depth[ty * W + tx] - depth[y * W + x]) > 3) continue;
+                    sum += plan.weight[k + plan.radius] * (double)in[ty * W + tx];
+                    q += plan.weight[k + plan.radius];
+                }
+                to[y * W + x] = (float)(sum / q);
+            }
+    }
+    CHECK_EQ_INT(ambs_blur_f32(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
+    CHECK(memcmp(got, want, sizeof got) == 0);
+    CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(amb, W, H, 0), ambs_image_make(depth, W, H, 0),
+        ambs_image_make(t8, W, H, 0), ambs_image_make(b8, W, H, 0)), AMBS_OK);
+    for (i = 0; i < W * H; ++i) CHECK(fabs(got[i] - b8[i]) <= 1.0); /* two roundings */
+    CHECK_EQ_INT(ambs_blur_f32(&plain_plan, ambs_image_make(src, W, H, 0), ambs_image_make(NULL, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(plain, W, H, 0)), AMBS_OK);
+    CHECK(memcmp(got, plain, sizeof got) != 0); /* the edges drop taps */
+    CHECK_EQ_INT(ambs_blur_f32(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(level, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
+    CHECK(memcmp(got, plain, sizeof got) == 0); /* one level: every tap kept */
+    /* a depth-aware plan needs the depth, of the map's size, apart from tmp and dst */
+    CHECK_EQ_INT(ambs_blur_f32(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(NULL, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_ERR_NULL_POINTER);
+    CHECK_EQ_INT(ambs_blur_f32(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W - 1, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_ERR_BAD_SIZE);
+    CHECK_EQ_INT(ambs_blur_f32(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(got, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_ERR_OVERLAP);
+    CHECK_EQ_INT(ambs_blur_f32(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(tmp, W, H, 0),
+        ambs_image_make(tmp, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_ERR_OVERLAP);
+}
+
 /* Every buffer of the blur with its own stride: the bytes of the packed run. */
 static void test_blur_strides(void)
 {

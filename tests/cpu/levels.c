@@ -307,8 +307,8 @@ static void test_error_blur_levels(void)
         CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
         CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(src, W, H, 0), ambs_image_make(NULL, W, H, 0),
             ambs_image_make(tmp, W, H, 0), ambs_image_make(dst, W, H, 0)), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_f32(&blur, ambs_image_make(fs, W, H, 0), ambs_image_make(ft, W, H, 0),
-            ambs_image_make(fd, W, H, 0)), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_f32(&blur, ambs_image_make(fs, W, H, 0), ambs_image_make(NULL, W, H, 0),
+            ambs_image_make(ft, W, H, 0), ambs_image_make(fd, W, H, 0)), AMBS_OK);
         for (i = 0; i < W * H; ++i) CHECK(fabs(fd[i] - dst[i]) <= 1.0); /* two roundings */
     }
     CHECK_EQ_INT(blur.radius, 3); /* r (r + 1) / 3 = 4 */
