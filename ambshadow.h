@@ -166,12 +166,18 @@
      MEDIUM  the same 4 taps, the Gaussian.
      HIGH    8 taps interleaved from 32 points.
      ULTRA   16 taps interleaved from 64 points: SEED's taps.
-   LOW..ULTRA blur depth-aware (depth_tolerance 0.01): no halo.
-   docs/bench.md has every level's time, error (against the converged
-   reference blurred the same way) and halo, measured. The
-   interleaved levels need the blur: with sigma 0 take the 16-point
-   spiral instead (ambs_sample_set(16): the seed's cost, a third of its
-   raw error).
+   LOW..ULTRA blur depth-aware (depth_tolerance 0.01): no halo where
+   layers lie more than the tolerance apart (2 levels; the seed's are 4):
+   depths within it count as one surface, and a chain of them (36, 38,
+   40) passes shade along, one pass a step. A depth that changes from
+   pixel to pixel (noise, dithering) leaves the depth-aware blur few taps,
+   and the interleaved pattern shows (there, measured: several times
+   SEED's error): give such a map SEED or a plain blur. docs/bench.md has
+   every level's time, error (against the converged reference blurred by
+   the Gaussian of the same sigma, depth-aware for LOW..ULTRA) and halo,
+   measured. The interleaved levels need the blur: with sigma 0 take the
+   16-point spiral instead (ambs_sample_set(16): the seed's cost, a third
+   of its raw error).
    Interleaved: the 4 pixels of each 2x2 tile take 4 different subsets, and
    the blur averages them; set plan.pattern_x/y to your camera's scroll in
    pixels each frame so the pattern stays on the world (no crawl), and with
@@ -745,9 +751,10 @@ AMBSHADOW_DEF ambs_result ambs_upsample_u8_rows(
 /* The converged ambient: what the estimator gives with infinitely many
    sample points spread uniformly over the disc (section 8), in levels
    0..255 as floats, of params' geometry, threshold, cutoff and spacing
-   (the sample set, interleave and half_resolution are ignored: this is
-   what they all approximate). For measuring error; slow, and the one CPU
-   call that allocates (its table of disc shares; spread at most 256 px). */
+   or layer table (the sample set, interleave and half_resolution are
+   ignored: this is what they all approximate). For measuring error; slow,
+   and the one CPU call that allocates (its table of disc shares; spread
+   at most 256 px). */
 AMBSHADOW_DEF ambs_result ambs_ambient_converged(
     const ambs_ambient_params *params, ambs_image depth, ambs_image out);
 
@@ -834,7 +841,8 @@ AMBSHADOW_DEF ambs_result ambs_blur_f32(
    error (README, "Quality levels": which to pick when). SEED is the seed's own 16 points:
    exactly the defaults. LOW..ULTRA blur depth-aware: no halo (a shadow
    never bleeds onto its own caster, nor onto a layer nothing is nearer
-   than). */
+   than) where layers lie more than the blur's tolerance apart (section
+   3). */
 /*  X(NAME, name, taps a pixel, sample set (0: the seed's), interleave,
       half_resolution, blur shape, depth-aware blur, what it is)           */
 #define AMBS_QUALITIES(X)                                                                  \

@@ -58,8 +58,9 @@
       "                        --samples, default 16); the blur hides the pattern")           \
     X("--half-res", "", "the ambient at half resolution, upsampled by nearest depth")         \
     X("--blur-approx", "KIND", "box (a box of the sigma's variance, fewer taps) or none")     \
-    X("--report", "", "print each pass's time and the error against the converged\n"         \
-      "                        reference (the mean over infinitely many samples; it costs\n"  \
+    X("--report", "", "with an output, print each pass's time and the error against the\n"  \
+      "                        converged reference (the mean over infinitely many samples,\n" \
+      "                        blurred by the Gaussian, depth-aware where the run's blur is;\n" \
       "                        about 4 spread_x spread_y operations a pixel: minutes at 256)") \
     X("--spread", "PX[,PY]", "sample disc radius in pixels (default 5.6,4.2)")                \
     X("--offset", "DX,DY", "drop offset in pixels, +y down (default 0.8,-1.8)")               \
@@ -439,14 +440,15 @@ static int measure_report(const options *o, const img *depth, const unsigned cha
     return r == AMBS_OK;
 }
 
-static void print_report(const options *o, const img *depth, const report_data *rd, double t_ambient,
-                         double t_blur, double t_composite)
+static void print_report(const options *o, const img *depth, const report_data *rd, float reference_sigma,
+                         double t_ambient, double t_blur, double t_composite)
 {
     int k;
     printf("report: %dx%d, %d taps a pixel%s%s (%s); ambient %.2f ms, blur %.2f ms, composite %.2f ms\n",
            depth->width, depth->height, o->ambient.sample_count, o->ambient.interleave ? ", interleaved" : "",
            o->ambient.half_resolution ? ", half resolution" : "", ambs_cpu_path(), t_ambient, t_blur, t_composite);
-    printf("report: error against the converged reference, in levels of 255:\n");
+    printf("report: error against the converged reference (blurred by the sigma %g Gaussian%s), in levels of 255:\n",
+           (double)reference_sigma, o->blur.depth_aware ? ", depth-aware" : "");
     for (k = 0; k < 2; ++k)
         printf("report:   %-8s max %.1f, mean %.3f, PSNR %.1f dB, mean over the %ld shaded pixels %.3f\n",
                k ? "blurred" : "raw", rd->e[k].max_abs, rd->e[k].mean_abs, rd->e[k].psnr_db, rd->e[k].shaded_pixels,
@@ -900,7 +902,7 @@ static int run(const options *o_in)
     /* 5. the files, all or none */
     if (!write_outputs(outs, n_out, w, h)) goto done;
     for (i = 0; i < n; ++i) shaded += blurred[i] < 255;
-    if (o.report) print_report(&o, &depth, &rd, t_ambient, t_blur, t_composite);
+    if (o.report) print_report(&o, &depth, &rd, reference_sigma, t_ambient, t_blur, t_composite);
     if (!o.quiet)
         printf("ambshadow_cli: %s %dx%d: ambient %.1f ms, blur %.1f ms, composite %.1f ms; "
                "%.1f%% of pixels shaded; wrote%s%s%s%s%s%s\n",

@@ -19,10 +19,11 @@ static void layer_table_maps(unsigned char *table_map, unsigned char *numbers, i
         }
 }
 
-/* LOW..ULTRA are halo-free: on the nearest layer (nothing can shade it)
-   every pixel stays 255 after the blur, while the layers behind are
-   shaded; SEED's plain blur darkens the nearest layer's edges (the halo
-   the levels remove, so this test can fail). */
+/* LOW..ULTRA are halo-free where layers lie more than the tolerance apart:
+   on the nearest layer (nothing can shade it) every pixel stays 255 after
+   the blur, while the layers behind are shaded; SEED's plain blur darkens
+   the nearest layer's edges (the halo the levels remove, so this test can
+   fail). Depths within the tolerance of each other do pass shade on. */
 static void test_levels_halo_free(void)
 {
     enum { W = 160, H = 90 };
@@ -52,6 +53,30 @@ static void test_levels_halo_free(void)
         CHECK(shaded > 100);
         if (q == AMBS_QUALITY_SEED) CHECK(halo > 0);
         else CHECK_EQ_INT(halo, 0);
+    }
+    /* what the manual says of depths within the tolerance (2 levels) of
+       each other: one surface, and a chain of them passes shade along. The
+       nearest layer (40, bottom half) casts onto a rim at 36 (right half of
+       row 15, 4 below it) beside one at 38 (left half, within 2 of both):
+       the pass along the rows carries the 36's shade into the 38, the pass
+       down the columns the 38's into the 40 */
+    for (y = 0; y < H; ++y)
+        for (x = 0; x < W; ++x) depth[y * W + x] = (unsigned char)(y > 15 ? 40 : y < 15 ? 0 : x < 80 ? 38 : 36);
+    {
+        ambs_ambient_params ap = ambs_ambient_default();
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_ambient_plan plan;
+        ambs_blur_plan blur;
+        int halo = 0, i;
+        CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_MEDIUM, &ap, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
+        for (i = 0; i < W * H; ++i) CHECK(depth[i] < 40 || raw[i] == 255); /* nothing casts onto it */
+        CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(raw, W, H, 0), ambs_image_make(depth, W, H, 0),
+            ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
+        for (i = 0; i < W * H; ++i) halo += depth[i] == 40 && out[i] < 255;
+        CHECK(halo > 0);
     }
 }
 
