@@ -752,8 +752,9 @@ int main(int argc, char **argv)
                 block_ns[a] = edge_across[a] > 0 ? 1e6 * cross[a] / (double)edge_across[a] : 0.0;
                 /* a shaded block of the plain pass: its time less the unshaded blocks' share of the
                    pass where nothing is shaded */
-                plain_ns[a] = 1e6 * (t_pass_plain[a] - t_pass_blank[a] * (row_blocks - (double)edge_shaded[a]) / row_blocks) /
-                              (double)edge_shaded[a];
+                plain_ns[a] = edge_shaded[a] > 0 ? 1e6 *
+                              (t_pass_plain[a] - t_pass_blank[a] * (row_blocks - (double)edge_shaded[a]) / row_blocks) /
+                              (double)edge_shaded[a] : 0.0;
             }
             left = allow - tests - cross[1]; /* what 1.5x leaves the rows' crossing blocks */
             printf("\nWhat 1.5x asks of the depth-aware blur, pass by pass (each pass by itself, a run of each in "

@@ -110,7 +110,7 @@ static int takes_value(const char *a)
    line. */
 static void one_line(const char *text)
 {
-    char line[8192];
+    char line[16384];
     size_t i;
     snprintf(line, sizeof line, "%s", text);
     for (i = 0; line[i]; ++i)
@@ -121,7 +121,7 @@ static void one_line(const char *text)
 /* One line on stderr; returns the exit status for a bad command line. */
 static int fail(const char *fmt, ...)
 {
-    char text[8192];
+    char text[16384]; /* two paths of PATH_MAX and the words between */
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(text, sizeof text, fmt, ap);
@@ -624,10 +624,13 @@ static int write_temp(output *out, int w, int h)
         return cannot_write(out);
     }
 #else
+    int k;
     snprintf(out->target, sizeof out->target, "%s", out->path);
-    snprintf(out->temp, sizeof out->temp, "%s.ambs-tmp", out->path);
-    errno = 0;
-    f = fopen(out->temp, "wb");
+    for (k = 0, f = NULL; k < 100 && !f; ++k) { /* a name no file has: "x" creates exclusively (C11) */
+        snprintf(out->temp, sizeof out->temp, "%s.ambs-%d.tmp", out->path, k);
+        errno = 0;
+        f = fopen(out->temp, "wbx");
+    }
     if (!f) {
         out->temp[0] = 0;
         return cannot_write(out);
@@ -681,8 +684,8 @@ static int too_long(const char *flag, const char *path)
     return 1;
 }
 
-/* An output's name: the file type it writes, a file (not "-"), and no
-   other input's or output's file; every path shorter than PATH_MAX. */
+/* An output's name: shorter than PATH_MAX, the file type it writes, a file
+   (not "-"), and no other input's or output's file. */
 static int check_outputs(const options *o, output *outs, int n)
 {
     const char *inputs[2];
@@ -690,9 +693,7 @@ static int check_outputs(const options *o, output *outs, int n)
     int i, j;
     inputs[0] = o->depth_path;
     inputs[1] = o->colour_path;
-    for (i = 0; i < 2; ++i)
-        if (inputs[i] && too_long(i ? "the colour image" : "the depth map", inputs[i])) return 2;
-    for (i = 0; i < n; ++i)
+    for (i = 0; i < n; ++i) /* the inputs' were opened: the system took them */
         if (too_long(outs[i].flag, outs[i].path)) return 2;
     for (i = 0; i < 2; ++i)
         if (inputs[i]) identify(inputs[i], &in_ids[i]);

@@ -78,7 +78,7 @@ int main(int argc, char **argv)
              check(ambs_composite(&cp, c, b, f), "composite");
     }
     { /* the five stages; first every path's length, so that none is cut short
-         (it would name another file) and none is written where one is */
+         (it would name another file) and, where one would be, none is written */
         const struct { const char *name; const unsigned char *pixels; int channels; } stage[] = {
             {"scene_colour.png", colour, 4}, {"scene_depth.png", depth, 1}, {"scene_raw_ambient.png", raw, 1},
             {"scene_blurred_ambient.png", blurred, 1}, {"scene_final.png", final_rgba, 4}};

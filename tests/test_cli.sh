@@ -99,6 +99,13 @@ awk 'BEGIN { printf "P5\n48 48\n255\n"; for (y = 0; y < 48; ++y) for (x = 0; x <
              printf "%c", (x >= 16 && x < 32 && y >= 16 && y < 32) ? 110 : 100 }' >"$dir/square.pgm"
 worst=$(cli --quality high --report --raw "$dir/r.pgm" "$dir/square.pgm" | sed -n 's/^report:   blurred  max \([0-9.]*\),.*/\1/p')
 if [ -n "$worst" ] && awk "BEGIN { exit !($worst < 10) }"; then ok; else bad "--report of a depth-aware level: blurred max '$worst'"; fi
+# LOW's box blur is measured against the same Gaussian as MEDIUM: the same
+# pixels shaded in either map (the reference's; a box-blurred one reaches
+# fewer: 718 of them here, against 1115)
+shaded_of() { cli --quality "$1" --report --raw "$dir/r.pgm" "$dir/square.pgm" | sed -n 's/^report:   blurred .* the \([0-9]*\) shaded.*/\1/p'; }
+low=$(shaded_of low)
+medium=$(shaded_of medium)
+if [ -n "$low" ] && [ "$low" = "$medium" ]; then ok; else bad "--report of LOW: '$low' shaded pixels, MEDIUM '$medium'"; fi
 
 o="--raw $dir/out.pgm"
 # Bad files.
@@ -261,17 +268,26 @@ if [ -p "$dir/o/fifo.pgm" ]; then ok; else bad "the FIFO was replaced"; fi
 long="$dir/o/$(printf '%0245d' 0).pgm"
 if cli $one --raw "$long" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$long"; then ok; else bad "a 249-character file name"; fi
 # A path of PATH_MAX characters or more (4096 with its end: more than the
-# system takes) is refused, not cut short: its first 4095 here name another
-# file, which a cut path would have replaced (its name long enough that the
-# new file beside it, named after the cut path's directory, can be made).
-precious="precious$(printf '%032d' 0).pgm"
+# system takes) is refused, not cut short: cut to its first 4095 a path
+# names another file, which the run would replace. A path of 4095 is
+# written (names long enough that the new file beside each, named after
+# the path's directory, fits too). path_of N NAME: a path of N characters
+# in $dir/o ending in NAME.
+path_of() {
+    pad=$(($1 - ${#dir} - 3 - ${#2})) # "/o/", the name
+    odd=$(if [ $((pad % 2)) -eq 1 ]; then printf /; fi)
+    printf '%s' "$dir/o/$odd$(printf "%$((pad / 2))s" "" | sed 's| |./|g')$2"
+}
+precious="precious$(printf '%032d' 0).pg"
 printf 'precious' >"$dir/o/$precious"
-pad=$((4095 - ${#dir} - 3 - ${#precious})) # "/o/", the name
-odd=$(if [ $((pad % 2)) -eq 1 ]; then printf /; fi)
-too_long="$dir/o/$odd$(printf "%$((pad / 2))s" "" | sed 's| |./|g')$precious.new.pgm"
-says "a path too long" "^ambshadow_cli: --raw: a path of ${#too_long} characters: at most 4095\$" --raw "$too_long" "$dir/d.pgm"
-expect_error "a path too long: one line" --raw "$too_long" "$dir/d.pgm"
+for tail in m m.new.pgm; do # 4096 and 4104 characters, the first 4095 $precious
+    p=$(path_of 4095 "$precious")$tail
+    says "a path of ${#p} characters" "^ambshadow_cli: --raw: a path of ${#p} characters: at most 4095\$" --raw "$p" "$dir/d.pgm"
+    expect_error "a path of ${#p} characters: one line" --raw "$p" "$dir/d.pgm"
+done
 if [ "$(cat "$dir/o/$precious")" = precious ]; then ok; else bad "a path cut short replaced another file"; fi
+p=$(path_of 4095 "fits$(printf '%032d' 0).pgm")
+if cli $one --raw "$p" "$dir/d.pgm" && cmp -s "$dir/raw.pgm" "$p"; then ok; else bad "a path of 4095 characters"; fi
 no_temp "links, FIFOs and long names"
 # A run killed while writing (here by its file-size limit) removes its new files.
 { printf 'P5\n64 64\n255\n'; head -c 4096 /dev/zero; } >"$dir/big.pgm"

@@ -17,11 +17,14 @@ done
 # An output directory too long for its longest stage's path (4095
 # characters and the end) is refused before any file: cut short, a path
 # would name another file (here, run from an empty directory, one beside).
+# One at the limit, 4069 characters, writes all five.
 mkdir "$dir/cwd"
-pad=$(printf '%2035s' '' | sed 's| |./|g') # 4070 characters: "." 2035 times
+pad=$(printf '%2035s' '' | sed 's| |./|g') # 4070 characters: "./" 2035 times
 if (cd "$dir/cwd" && "$scene" "$pad" 64 64 >/dev/null 2>"$dir/err"); then fail=$((fail + 1)); echo "FAIL: a directory too long: exit 0" >&2
 elif [ -n "$(ls -A "$dir/cwd")" ]; then fail=$((fail + 1)); echo "FAIL: a directory too long: wrote $(ls -A "$dir/cwd")" >&2
 elif ! grep -q 'an output directory of 4070 characters: at most 4069' "$dir/err"; then fail=$((fail + 1)); echo "FAIL: a directory too long: '$(cat "$dir/err")'" >&2
 else pass=$((pass + 1)); fi
+if (cd "$dir/cwd" && "$scene" "${pad%/}" 64 64 >/dev/null) && [ "$(ls "$dir/cwd" | wc -l)" -eq 5 ]; then pass=$((pass + 1))
+else fail=$((fail + 1)); echo "FAIL: a directory of 4069 characters: $(ls "$dir/cwd")" >&2; fi
 echo "test_scene: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -185,6 +185,18 @@ static void test_blur_f32_depth_aware(void)
     CHECK_EQ_INT(ambs_blur_f32(&plan, ambs_image_make(src, W, H, 0), ambs_image_make(depth, W, H, 0),
         ambs_image_make(tmp, W, H, 0), ambs_image_make(got, W, H, 0)), AMBS_OK);
     CHECK(memcmp(got, want, sizeof got) == 0);
+    { /* every image with its own stride (floats FS apart, the depth DS): the packed run's floats */
+        enum { FS = W + 3, DS = W + 5 };
+        static float src_s[FS * H], tmp_s[(FS + 1) * H], got_s[(FS + 2) * H];
+        static unsigned char depth_s[DS * H];
+        for (y = 0; y < H; ++y) {
+            memcpy(src_s + y * FS, src + y * W, W * sizeof(float));
+            memcpy(depth_s + y * DS, depth + y * W, W);
+        }
+        CHECK_EQ_INT(ambs_blur_f32(&plan, ambs_image_make(src_s, W, H, FS * 4), ambs_image_make(depth_s, W, H, DS),
+            ambs_image_make(tmp_s, W, H, (FS + 1) * 4), ambs_image_make(got_s, W, H, (FS + 2) * 4)), AMBS_OK);
+        for (y = 0; y < H; ++y) CHECK(memcmp(got_s + y * (FS + 2), want + y * W, W * sizeof(float)) == 0);
+    }
     CHECK_EQ_INT(ambs_blur_u8(&plan, ambs_image_make(amb, W, H, 0), ambs_image_make(depth, W, H, 0),
         ambs_image_make(t8, W, H, 0), ambs_image_make(b8, W, H, 0)), AMBS_OK);
     for (i = 0; i < W * H; ++i) CHECK(fabs(got[i] - b8[i]) <= 1.0); /* two roundings */
