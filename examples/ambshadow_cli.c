@@ -693,7 +693,7 @@ static int check_outputs(const options *o, output *outs, int n)
     int i, j;
     inputs[0] = o->depth_path;
     inputs[1] = o->colour_path;
-    for (i = 0; i < n; ++i) /* the inputs' were opened: the system took them */
+    for (i = 0; i < n; ++i) /* (the inputs are open already: the system took their paths) */
         if (too_long(outs[i].flag, outs[i].path)) return 2;
     for (i = 0; i < 2; ++i)
         if (inputs[i]) identify(inputs[i], &in_ids[i]);
