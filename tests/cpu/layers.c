@@ -19,6 +19,24 @@ static void layer_table_maps(unsigned char *table_map, unsigned char *numbers, i
         }
 }
 
+/* Level q's raw ambient (spread: the disc's radius both ways, 0: the
+   level's own) and its blur of it, over a w x h depth map. */
+static void level_shaded(ambs_quality q, float spread, const unsigned char *depth, int w, int h, unsigned char *raw,
+                         unsigned char *tmp, unsigned char *out)
+{
+    ambs_ambient_params ap = ambs_ambient_default();
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_ambient_plan plan;
+    ambs_blur_plan blur;
+    CHECK_EQ_INT(ambs_quality_apply(q, &ap, &bp), AMBS_OK);
+    if (spread > 0.0f) ap.spread_x = ap.spread_y = spread;
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, w, h, 0), ambs_image_make(raw, w, h, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(raw, w, h, 0), ambs_image_make(depth, w, h, 0),
+        ambs_image_make(tmp, w, h, 0), ambs_image_make(out, w, h, 0)), AMBS_OK);
+}
+
 /* LOW..ULTRA are halo-free where layers lie more than the tolerance apart:
    on the nearest layer (nothing can shade it) every pixel stays 255 after
    the blur, while the layers behind are shaded; SEED's plain blur darkens
@@ -28,25 +46,15 @@ static void test_levels_halo_free(void)
 {
     enum { W = 160, H = 90 };
     static unsigned char depth[W * H], raw[W * H], tmp[W * H], out[W * H];
-    int q, x, y;
+    int q, x, y, i, halo;
     for (y = 0; y < H; ++y)
         for (x = 0; x < W; ++x) /* far 40, a mid layer 44, a near one 48 over both */
             depth[y * W + x] = (unsigned char)(x >= 60 && x < 110 && y >= 25 && y < 65 ? 48
                                                : (x / 20 + y / 15) % 2 ? 44 : 40);
     for (q = 0; q < AMBS_QUALITY_COUNT; ++q) {
-        ambs_ambient_params ap = ambs_ambient_default();
-        ambs_blur_params bp = ambs_blur_default();
-        ambs_ambient_plan plan;
-        ambs_blur_plan blur;
-        int halo = 0, shaded = 0, i;
-        CHECK_EQ_INT(ambs_quality_apply((ambs_quality)q, &ap, &bp), AMBS_OK);
-        ap.spread_x = ap.spread_y = 4.0f;
-        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(raw, W, H, 0), ambs_image_make(depth, W, H, 0),
-            ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
-        for (i = 0; i < W * H; ++i) {
+        int shaded = 0;
+        level_shaded((ambs_quality)q, 4.0f, depth, W, H, raw, tmp, out);
+        for (i = 0, halo = 0; i < W * H; ++i) {
             halo += depth[i] == 48 && out[i] < 255;
             shaded += depth[i] < 48 && out[i] < 255;
         }
@@ -62,22 +70,12 @@ static void test_levels_halo_free(void)
        down the columns the 38's into the 40 */
     for (y = 0; y < H; ++y)
         for (x = 0; x < W; ++x) depth[y * W + x] = (unsigned char)(y > 15 ? 40 : y < 15 ? 0 : x < 80 ? 38 : 36);
-    {
-        ambs_ambient_params ap = ambs_ambient_default();
-        ambs_blur_params bp = ambs_blur_default();
-        ambs_ambient_plan plan;
-        ambs_blur_plan blur;
-        int halo = 0, i;
-        CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_MEDIUM, &ap, &bp), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
-        CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
-        CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
-        for (i = 0; i < W * H; ++i) CHECK(depth[i] < 40 || raw[i] == 255); /* nothing casts onto it */
-        CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(raw, W, H, 0), ambs_image_make(depth, W, H, 0),
-            ambs_image_make(tmp, W, H, 0), ambs_image_make(out, W, H, 0)), AMBS_OK);
-        for (i = 0; i < W * H; ++i) halo += depth[i] == 40 && out[i] < 255;
-        CHECK(halo > 0);
+    level_shaded(AMBS_QUALITY_MEDIUM, 0.0f, depth, W, H, raw, tmp, out);
+    for (i = 0, halo = 0; i < W * H; ++i) {
+        CHECK(depth[i] < 40 || raw[i] == 255); /* nothing casts onto it */
+        halo += depth[i] == 40 && out[i] < 255;
     }
+    CHECK(halo > 0);
 }
 
 /* The game trial's layer sets: any listed depths give the bytes of the
