@@ -270,17 +270,23 @@ static double time_reference(frame *f, int blur, int runs)
    how many have a pixel with a tap across a depth edge (more than the
    plan's tolerance from its own depth), counted tap by tap: the blocks
    the depth-aware blur must sum the kept taps of, and how many of those
-   blocks' pixels have such a tap. Along the rows of src (vertical 0) or
-   down its columns; taps clamped as the blur clamps them. */
+   blocks' pixels have such a tap; of those blocks, by_pixels[p] how many
+   have p such pixels (0..64), and runs[n] how many need n runs of 16
+   pixels to cover them (n 1..4, each run from the next such pixel on):
+   what a kernel packing those pixels, or runs of them, into full
+   vectors would compute. Along the rows of src (vertical 0) or down its columns;
+   taps clamped as the blur clamps them. */
 static void count_edge_blocks(const frame *f, const unsigned char *src, int vertical, long *shaded, long *across,
-                              long *pixels_across)
+                              long *pixels_across, long by_pixels[65], long runs[5])
 {
     const int r = f->blur.radius, tol = f->blur.tolerance_levels;
     int x, y, i, t;
     *shaded = *across = *pixels_across = 0;
+    for (i = 0; i <= 64; ++i) by_pixels[i] = 0;
+    for (i = 0; i < 5; ++i) runs[i] = 0;
     for (y = 0; y < f->h; ++y)
         for (x = 0; x < f->w; x += 64) {
-            int lit = 1, cross = 0, pixels = 0;
+            int lit = 1, cross = 0, pixels = 0, run_end = x, block_runs = 0;
             for (i = x; i < x + 64 && i < f->w; ++i) {
                 int own_cross = 0;
                 for (t = -r; t <= r; ++t) {
@@ -294,11 +300,66 @@ static void count_edge_blocks(const frame *f, const unsigned char *src, int vert
                 }
                 cross |= own_cross;
                 pixels += own_cross;
+                if (own_cross && i >= run_end) {
+                    ++block_runs;
+                    run_end = i + 16;
+                }
             }
             *shaded += !lit;
             *across += !lit && cross;
             *pixels_across += !lit && cross ? pixels : 0;
+            by_pixels[pixels] += !lit && cross;
+            runs[block_runs] += !lit && cross;
         }
+}
+
+/* The depth-aware pass along a row, in ns a block of 64 pixels, where
+   every block crosses an edge (depth stripes 8 pixels wide) and every
+   map lies in the first-level cache: a row of 8192 pixels less one of
+   4096 (the row's clamped ends cancel), 200 passes a sample. What a
+   vector of kept results costs the kernel with its inputs at hand. */
+static double kept_block_hot_ns(const ambs_blur_plan *aware, int runs)
+{
+    enum { WIDE = 8192, REPEAT = 200 };
+    unsigned char raw[WIDE], depth[WIDE], out[WIDE];
+    double t[2][MAX_RUNS];
+    int x, r, i, half;
+    for (x = 0; x < WIDE; ++x) {
+        raw[x] = (unsigned char)(40 + x * 7 % 200);
+        depth[x] = (unsigned char)(x / 8 % 2 ? 200 : 0);
+    }
+    for (r = 0; r < runs; ++r)
+        for (half = 0; half < 2; ++half) {
+            const int w = half ? WIDE / 2 : WIDE;
+            const double t0 = now_ms();
+            for (i = 0; i < REPEAT; ++i)
+                ambs_blur_u8_h_rows(aware, ambs_image_make(raw, w, 1, 0), ambs_image_make(depth, w, 1, 0),
+                                    ambs_image_make(out, w, 1, 0), 0, 1);
+            t[half][r] = (now_ms() - t0) / REPEAT;
+        }
+    return 1e6 * (median_ms(t[0], runs) - median_ms(t[1], runs)) / (WIDE / 2 / 64);
+}
+
+/* What a kernel that packs the crossing pixels into full vectors adds to
+   a pass at least, in ms: count[k] blocks (k 1..slots) each need k
+   slots of a vector (runs of 16: 4 slots; pixels: 64), a vector costing
+   vector_ns, and each block takes the cheaper of that and its own kept
+   block (block_ns more than a plain one); *vectors (where given) gains
+   the vectors. */
+static double packed_ms(const long *count, int slots, double vector_ns, double block_ns, double *vectors)
+{
+    double ms = 0.0;
+    int k;
+    for (k = 1; k <= slots; ++k) {
+        const double share = (double)k / slots;
+        if (share * vector_ns < block_ns) {
+            ms += 1e-6 * (double)count[k] * share * vector_ns;
+            if (vectors) *vectors += (double)count[k] * share;
+        } else {
+            ms += 1e-6 * (double)count[k] * block_ns;
+        }
+    }
+    return ms;
 }
 
 static size_t count_diff(const unsigned char *a, const unsigned char *b, size_t n)
@@ -406,10 +467,12 @@ int main(int argc, char **argv)
     double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy, t_table = 0.0, t_table_plain = 0.0;
     int table_layers = 0;
     double t_inplace, t_aware_level, t_blank_blur, t_warm_4k = 0.0, t_naive_4k = 0.0;
+    double t_kept_hot = 0.0; /* ns, a depth-aware block across edges, in cache (kept_block_hot_ns) */
     /* each pass by itself (the default build): plain, depth-aware, over one level, nothing shaded */
     double t_pass_plain[2] = {0, 0}, t_pass_aware[2] = {0, 0}, t_pass_level[2] = {0, 0}, t_pass_blank[2] = {0, 0};
     long edge_shaded[2], edge_across[2]; /* the depth-aware blur's shaded blocks, and those with a tap across an edge */
     long edge_pixels[2];                 /* those blocks' pixels with a tap across an edge */
+    long edge_by_pixels[2][65], edge_runs[2][5]; /* those blocks by their crossing pixels, and the runs of 16 those need */
     size_t d_inplace;
     enum { COUNTED = 4 };
     static const struct { const char *what; int first, last; } counted[COUNTED] = {
@@ -509,8 +572,8 @@ int main(int argc, char **argv)
         t_aware1 = time_passes(&f, 1, 2, 1, runs);
         t_aware2 = time_passes(&f, 1, 2, 2, runs);
         d_aware = count_diff(ref, f.blurred, n);
-        count_edge_blocks(&f, f.raw, 0, &edge_shaded[0], &edge_across[0], &edge_pixels[0]);
-        count_edge_blocks(&f, f.tmp, 1, &edge_shaded[1], &edge_across[1], &edge_pixels[1]);
+        count_edge_blocks(&f, f.raw, 0, &edge_shaded[0], &edge_across[0], &edge_pixels[0], edge_by_pixels[0], edge_runs[0]);
+        count_edge_blocks(&f, f.tmp, 1, &edge_shaded[1], &edge_across[1], &edge_pixels[1], edge_by_pixels[1], edge_runs[1]);
         { /* in turn: the plain blur and this one (the target's ratio); this one where no tap crosses
              an edge (the same ambient over one depth level); the plain one where every tap is 255
              (nothing shaded: its flat tests and stores alone) */
@@ -541,6 +604,7 @@ int main(int argc, char **argv)
                 t_pass_aware[a] = pass[1].ms;
                 t_pass_level[a] = pass[2].ms;
             }
+            if (header) t_kept_hot = kept_block_hot_ns(&f.blur, runs);
             free(level);
             free(blank);
         }
@@ -746,7 +810,8 @@ int main(int argc, char **argv)
             const double row_blocks = (double)f.h * ((f.w + 63) / 64); /* a pass's blocks of 64 pixels */
             const double allow = 0.5 * (t_pass_plain[0] + t_pass_plain[1]); /* what 1.5x lets the passes add */
             const double tests = t_pass_level[0] - t_pass_plain[0] + t_pass_level[1] - t_pass_plain[1];
-            double cross[2], block_ns[2], plain_ns[2], left;
+            double cross[2], block_ns[2], plain_ns[2], by_runs[2], by_pixels[2], left;
+            double vectors_pixels = 0.0; /* packing every crossing pixel: the vectors, both passes */
             for (a = 0; a < 2; ++a) {
                 cross[a] = t_pass_aware[a] - t_pass_level[a];
                 block_ns[a] = edge_across[a] > 0 ? 1e6 * cross[a] / (double)edge_across[a] : 0.0;
@@ -780,12 +845,39 @@ int main(int argc, char **argv)
                 printf("which leaves the rows' crossing blocks %.3f ms. ", left);
             printf("In those blocks the kernel tests each tap but the centre against the centre's depth, sums "
                    "the kept taps and their weights and divides; of their pixels %.0f%% along the rows and "
-                   "%.0f%% down the columns have a tap across an edge. A kernel that did that work for those "
-                   "pixels alone would still sum the whole block plainly and gather each of their taps (%d "
-                   "vectors: values and depths) into full vectors, down the columns from several blocks; none "
-                   "is built here.\n",
+                   "%.0f%% down the columns have a tap across an edge. ",
                    100.0 * (double)edge_pixels[0] / (64.0 * (double)edge_across[0]),
-                   100.0 * (double)edge_pixels[1] / (64.0 * (double)edge_across[1]), 2 * (2 * f.blur.radius + 1));
+                   100.0 * (double)edge_pixels[1] / (64.0 * (double)edge_across[1]));
+            /* A kernel for those pixels alone: the rest of each block still summed plainly, the
+               crossing pixels packed into full vectors, a vector what the kept kernel costs with its
+               inputs in cache, its gathering free */
+            for (a = 0; a < 2; ++a) {
+                by_runs[a] = packed_ms(edge_runs[a], 4, t_kept_hot, block_ns[a], NULL);
+                by_pixels[a] = packed_ms(edge_by_pixels[a], 64, t_kept_hot, block_ns[a], &vectors_pixels);
+            }
+            printf("What a kernel for those pixels alone could save: the rest of each block still needs "
+                   "its plain sum, and a vector of those pixels costs the kept kernel's work, %.1f ns a block "
+                   "where it has its inputs in the first-level cache (a row of depth stripes, every block across "
+                   "edges). With the gathering free and each block taking the "
+                   "cheaper of its own kept block and its pixels' share of vectors, the edge tests and that work "
+                   "add %.3f ms packing runs of 16 four a vector (along the rows %ld, %ld, %ld and %ld of the "
+                   "crossing blocks need 1, 2, 3 and 4 runs; down the columns %ld, %ld, %ld and %ld), %.0f%% of "
+                   "what 1.5x allows; packing every such pixel 64 a vector, %.3f ms, %.0f%%",
+                   t_kept_hot, tests + by_runs[0] + by_runs[1], edge_runs[0][1], edge_runs[0][2],
+                   edge_runs[0][3], edge_runs[0][4], edge_runs[1][1], edge_runs[1][2], edge_runs[1][3],
+                   edge_runs[1][4], 100.0 * (tests + by_runs[0] + by_runs[1]) / allow,
+                   tests + by_pixels[0] + by_pixels[1], 100.0 * (tests + by_pixels[0] + by_pixels[1]) / allow);
+            left = allow - tests - by_pixels[0] - by_pixels[1];
+            if (left <= 0.0)
+                printf(": no packing reaches 1.5x on this machine, before any gathering.\n");
+            else
+                printf(", which leaves %.2f ns a vector (%.0f vectors) to find those pixels and gather the "
+                       "vector's %d vectors of taps (values and depths) from up to 64 places each, a byte permute "
+                       "at least each%s.\n",
+                       1e6 * left / vectors_pixels, vectors_pixels, 2 * (2 * f.blur.radius + 1),
+                       tests + by_runs[0] + by_runs[1] >= allow
+                           ? "; runs of 16 do not reach 1.5x even with their gathering free"
+                           : "");
         }
     }
     bench_worker_stop();
