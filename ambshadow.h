@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.20 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.21 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -447,6 +447,9 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.21 2026-12-25  ambs_gl_resize draws the named levels' ambient and blur passes once, and
+                      ambs_gl_prepare its plans', over a pixel (SEED's first frame on
+                      llvmpipe 1.1-1.6x its steady frames, was 1.6-2.2x)
      0.20 2026-12-25  ambs_blur_f32 takes the depth and blurs a depth-aware plan depth-aware
                       (it blurred it plainly): the reference a level's map is measured against
      0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2), its
@@ -1045,15 +1048,20 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *gl);
    frame compiles nothing. ambs_gl_create compiles the named levels'
    structures (at the default sigma); the first frame of any other
    structure compiles its programs then, unless prepared here first.
+   Where a driver finishes a program's code at its first draw (llvmpipe
+   does), ambs_gl_resize draws the named levels' ambient and blur passes
+   once, over a pixel of the context's maps, and so does this call for
+   its plans.
    Preparing also compiles this plan's values in: a plan that stays as it
    is runs fastest prepared (docs/bench.md measures how much). Where the
    driver refuses such a program (AMBS_ERR_GL_COMPILE here), the general
    program serves with the same bytes, and the refused one is remembered
    (until ambs_gl_destroy): not compiled again, here or in a frame. */
 AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *gl, const ambs_gl_passes *passes);
-/* (Re)creates the screen-sized textures and FBOs; on any error (a size
-   above GL_MAX_TEXTURE_SIZE, no memory, an incomplete framebuffer) the
-   context keeps the ones it had, untouched. */
+/* (Re)creates the screen-sized textures and FBOs, and draws the named
+   levels once (see ambs_gl_prepare); on any error (a size above
+   GL_MAX_TEXTURE_SIZE, no memory, an incomplete framebuffer) the context
+   keeps the ones it had, untouched. */
 AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *gl, int width, int height);
 AMBSHADOW_DEF unsigned int ambs_gl_texture(const ambs_gl *gl, ambs_gl_texture_id id);
 
@@ -6280,6 +6288,7 @@ struct ambs_gl {
     unsigned int levels;                     /* R8 256 x 1: the last layer
                                                 table's level_of (0: none yet) */
     unsigned char levels_held[256];
+    int warming;                             /* draws one pixel a pass (ambs__gl_warm) */
 };
 
 /* The caller's state that a helper may change, saved on entry. */
@@ -6699,10 +6708,14 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *gl)
     AMBSHADOW_FREE(gl);
 }
 
+static void ambs__gl_warm(ambs_gl *g, const ambs_ambient_plan *ambient, const ambs_blur_plan *blur);
+
 /* The structures of the named levels, plain and depth-aware, at the
-   default sigma: compiled once, so a level's first frame compiles nothing.
-   A failure here leaves the uniform programs to serve. */
-static void ambs__gl_prepare_levels(ambs_gl *g)
+   default sigma: compiled once (ambs_gl_create), so a level's first frame
+   compiles nothing, and drawn once at each size (ambs_gl_resize,
+   ambs__gl_warm), so that it finishes nothing either. A failure here
+   leaves the uniform programs to serve. */
+static void ambs__gl_levels(ambs_gl *g, int draw)
 {
     int q, aware;
     for (q = 0; q < AMBS_QUALITY_COUNT; ++q)
@@ -6715,8 +6728,12 @@ static void ambs__gl_prepare_levels(ambs_gl *g)
             if (ambs_quality_apply((ambs_quality)q, &ap, &bp) != AMBS_OK || ambs_ambient_plan_init(&plan, &ap) != AMBS_OK ||
                 ambs_blur_plan_init(&blur, &bp) != AMBS_OK)
                 continue;
-            ambs__gl_special_for(g, &plan, NULL, 0);
-            ambs__gl_special_for(g, NULL, &blur, 0);
+            if (draw) {
+                ambs__gl_warm(g, &plan, &blur);
+            } else {
+                ambs__gl_special_for(g, &plan, NULL, 0);
+                ambs__gl_special_for(g, NULL, &blur, 0);
+            }
         }
 }
 
@@ -6770,7 +6787,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
     g->gl.GetIntegerv(AMBS__GL_MAX_TEXTURE_SIZE, &g->max_size);
     ambs__ambient_or_default(NULL, &g->default_ambient);
     ambs__blur_or_default(NULL, &g->default_blur);
-    ambs__gl_prepare_levels(g);
+    ambs__gl_levels(g, 0);
     *out = g;
     return AMBS_OK;
 }
@@ -6873,6 +6890,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *gl, int width, int height)
         gl->t = old;
     } else {
         ambs__gl_delete_targets(&gl->gl, &old);
+        ambs__gl_levels(gl, 1);
     }
     ambs__gl_end(gl, &s);
     return r;
@@ -6994,7 +7012,7 @@ static void ambs__gl_use(ambs_gl *g, unsigned int program, unsigned int framebuf
 {
     g->gl.UseProgram(program);
     g->gl.BindFramebuffer(AMBS__GL_DRAW_FRAMEBUFFER, framebuffer);
-    g->gl.Viewport(x, y, w, h);
+    g->gl.Viewport(x, y, g->warming ? 1 : w, g->warming ? 1 : h);
 }
 
 static void ambs__gl_pass(ambs_gl *g, int prog, unsigned int framebuffer, int x, int y, int w,
@@ -7360,6 +7378,29 @@ static void ambs__gl_composite_pass(ambs_gl *g, const ambs__gl_chain *c)
     g->gl.Disable(AMBS__GL_BLEND);
 }
 
+/* The chain's ambient and blur passes over one pixel of the context's
+   maps: a driver that compiles a program's code for the state it draws
+   in at its first draw (llvmpipe does) does it now, not in the first
+   frame. The composite draws into the caller's target, so not it. */
+static void ambs__gl_warm_chain(ambs_gl *g, const ambs__gl_chain *c)
+{
+    g->warming = 1;
+    ambs__gl_ambient_pass(g, c);
+    ambs__gl_blur_passes(g, c);
+    g->warming = 0;
+}
+
+/* That for these plans over the context's own depth */
+static void ambs__gl_warm(ambs_gl *g, const ambs_ambient_plan *ambient, const ambs_blur_plan *blur)
+{
+    ambs__gl_chain c;
+    memset(&c, 0, sizeof c);
+    c.ambient = ambient;
+    c.blur = blur;
+    c.depth = c.depth8 = g->t.texture[AMBS_GL_DEPTH];
+    ambs__gl_warm_chain(g, &c);
+}
+
 /* Checks the chain, then runs the passes in mask (1 ambient, 2 blur,
    4 composite) inside one state save. */
 /* The passes one call runs (a mask). */
@@ -7395,6 +7436,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *gl, const ambs_gl_passes *pas
     r = (c.depth_is_float || ambs__gl_special_for(gl, c.ambient, NULL, 0)) && ambs__gl_special_for(gl, NULL, c.blur, 0) &&
                 (c.depth_is_float || ambs__gl_special_for(gl, c.ambient, NULL, 1)) && ambs__gl_special_for(gl, NULL, c.blur, 1)
             ? AMBS_OK : AMBS_ERR_GL_COMPILE;
+    if (r == AMBS_OK) ambs__gl_warm_chain(gl, &c);
     ambs__gl_end(gl, &s);
     return r;
 }

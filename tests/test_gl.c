@@ -1548,6 +1548,8 @@ static void test_state_restored(ambs_gl *ctx, int es)
     KEPT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, depth, 0));
     KEPT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fdepth, 0));
     KEPT(ambs_gl_upload(ctx, AMBS_GL_COLOUR, colour, 0));
+    KEPT(ambs_gl_prepare(ctx, &fpasses)); /* each draws its passes once, a pixel */
+    KEPT(ambs_gl_prepare(ctx, &passes));
     KEPT(ambs_gl_ambient(ctx, &fpasses));
     KEPT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, got, 0));
     CHECK_SAME_BYTES("float ambient under caller state", got, float_raw, (size_t)W * H);
