@@ -447,9 +447,9 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
-     0.21 2026-12-25  ambs_gl_resize draws the named levels' ambient and blur passes once, and
-                      ambs_gl_prepare its plans', over a pixel (SEED's first frame on
-                      llvmpipe 1.1-1.6x its steady frames, was 1.6-2.2x)
+     0.21 2026-12-25  ambs_gl_resize draws the named levels' ambient and blur passes once over
+                      the new maps' first texel (SEED's first frame on llvmpipe 1.1-1.6x its
+                      steady frames, was 1.6-2.2x)
      0.20 2026-12-25  ambs_blur_f32 takes the depth and blurs a depth-aware plan depth-aware
                       (it blurred it plainly): the reference a level's map is measured against
      0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2), its
@@ -1010,7 +1010,9 @@ typedef struct ambs_gl_passes {
     const ambs_composite_params *composite; /* NULL = ambs_composite_default() */
     unsigned int depth_texture;  /* 0 = the context's DEPTH (DEPTH_F32 when
                                     depth_is_float); else the caller's R8
-                                    (or float) texture of the context's size */
+                                    (or float) texture of the context's size;
+                                    a depth-aware blur reads 8-bit DEPTH
+                                    where it is float (ambs_gl_blur) */
     int          depth_is_float; /* 1: the ambient reads float depth; 0/1 */
     unsigned int colour_texture; /* 0 = the context's COLOUR; else the
                                     caller's RGBA texture of its size      */
@@ -1049,19 +1051,23 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *gl);
    structures (at the default sigma); the first frame of any other
    structure compiles its programs then, unless prepared here first.
    Where a driver finishes a program's code at its first draw (llvmpipe
-   does), ambs_gl_resize draws the named levels' ambient and blur passes
-   once, over a pixel of the context's maps, and so does this call for
-   its plans.
+   does), ambs_gl_resize draws the named levels' passes once (its own
+   doc); a prepared plan's first frame pays that.
    Preparing also compiles this plan's values in: a plan that stays as it
    is runs fastest prepared (docs/bench.md measures how much). Where the
    driver refuses such a program (AMBS_ERR_GL_COMPILE here), the general
    program serves with the same bytes, and the refused one is remembered
-   (until ambs_gl_destroy): not compiled again, here or in a frame. */
+   among the 16 structures the context keeps (the least recently used
+   goes first): not compiled again, here or in a frame, while it is. */
 AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *gl, const ambs_gl_passes *passes);
-/* (Re)creates the screen-sized textures and FBOs, and draws the named
-   levels once (see ambs_gl_prepare); on any error (a size above
-   GL_MAX_TEXTURE_SIZE, no memory, an incomplete framebuffer) the context
-   keeps the ones it had, untouched. */
+/* (Re)creates the screen-sized textures and FBOs (what they held is
+   gone), then draws the named levels' ambient and blur passes over the
+   new maps' first texel (4 pixels), with the programs the context holds
+   for them (it compiles nothing here): a driver that finishes a
+   program's code at its first draw (llvmpipe) does it then, not in a
+   level's first frame. On any error (a size above GL_MAX_TEXTURE_SIZE,
+   no memory, an incomplete framebuffer) the context keeps the ones it
+   had, untouched, and draws nothing. */
 AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *gl, int width, int height);
 AMBSHADOW_DEF unsigned int ambs_gl_texture(const ambs_gl *gl, ambs_gl_texture_id id);
 
@@ -1101,7 +1107,8 @@ AMBSHADOW_DEF ambs_result ambs_gl_draw_sprites(ambs_gl *gl, const ambs_sprite *s
    upsamples it into RAW_AMBIENT, the CPU's three calls in one. */
 AMBSHADOW_DEF ambs_result ambs_gl_ambient(ambs_gl *gl, const ambs_gl_passes *passes);
 /* RAW_AMBIENT -> BLUR_TMP -> AMBIENT with passes->blur; a depth-aware plan
-   reads passes->depth_texture (8-bit). */
+   reads 8-bit depth levels: passes->depth_texture, or with depth_is_float
+   the context's DEPTH (upload the levels there too). */
 AMBSHADOW_DEF ambs_result ambs_gl_blur(ambs_gl *gl, const ambs_gl_passes *passes);
 /* colour x AMBIENT into passes->target, nearest-scaled to its rectangle;
    passes->composite->blend says whether it replaces what is there or goes
@@ -1273,7 +1280,7 @@ AMBSHADOW_DEF const char *ambs_result_string(ambs_result r)
     case AMBS_ERR_BAD_ARGUMENT:     return "an argument is not one its field allows: an enum (blur shape, blend, quality level, GL texture id) out of range, a flag (interleave, half_resolution, depth_is_float) not 0 or 1, ambs_shade's band_rows not 0..AMBSHADOW_MAX_DIMENSION, a glsl_version of 64 characters or more, or half_resolution with a float depth on GL";
     case AMBS_ERR_OUT_OF_MEMORY:    return "out of memory";
     case AMBS_ERR_GL_LOAD:          return "a required GL function could not be loaded (GL 3.3 or GLES 3.0 needed)";
-    case AMBS_ERR_GL_COMPILE:       return "a shader failed to compile (see the log)";
+    case AMBS_ERR_GL_COMPILE:       return "a shader failed to compile (ambs_gl_create: its log says why; ambs_gl_prepare: the plan runs on the general program)";
     case AMBS_ERR_GL_LINK:          return "a program failed to link (see the log)";
     case AMBS_ERR_GL_FRAMEBUFFER:   return "a framebuffer is incomplete";
     case AMBS_ERR_GL_NOT_SIZED:     return "ambs_gl_resize has not been called";
@@ -6624,12 +6631,11 @@ static void ambs__gl_special_free(ambs_gl *g, ambs__gl_special *c)
    NULL where a compile failed, now or before (a driver that fails once
    fails again: remembered, not compiled each frame): the uniform program
    serves. */
-static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambient_plan *plan,
-                                                    const ambs_blur_plan *blur, int exact)
+static ambs__gl_special *ambs__gl_special_find(ambs_gl *g, const ambs_ambient_plan *plan,
+                                               const ambs_blur_plan *blur, int exact)
 {
-    char defines[4096];
-    ambs__gl_special *slot = NULL, *found = NULL;
-    int i, dir;
+    ambs__gl_special *found = NULL;
+    int i;
     for (i = 0; i < AMBS__GL_SPECIAL; ++i) {
         ambs__gl_special *c = &g->special[i];
         if ((!c->program[0] && !c->failed) || c->is_blur != (blur != NULL) || (exact && !c->exact) ||
@@ -6639,6 +6645,22 @@ static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambie
             if (!found || found->failed > c->failed || (found->failed == c->failed && c->exact > found->exact))
                 found = c; /* one that compiled first, then a prepared plan's own */
     }
+    return found;
+}
+
+/* Whether the cache holds a program that compiled for this structure */
+static int ambs__gl_special_held(ambs_gl *g, const ambs_ambient_plan *plan, const ambs_blur_plan *blur)
+{
+    const ambs__gl_special *found = ambs__gl_special_find(g, plan, blur, 0);
+    return found && !found->failed;
+}
+
+static const ambs__gl_special *ambs__gl_special_for(ambs_gl *g, const ambs_ambient_plan *plan,
+                                                    const ambs_blur_plan *blur, int exact)
+{
+    char defines[4096];
+    ambs__gl_special *slot = NULL, *found = ambs__gl_special_find(g, plan, blur, exact);
+    int i, dir;
     if (found) {
         found->used = ++g->clock;
         return found->failed ? NULL : found;
@@ -7378,27 +7400,30 @@ static void ambs__gl_composite_pass(ambs_gl *g, const ambs__gl_chain *c)
     g->gl.Disable(AMBS__GL_BLEND);
 }
 
-/* The chain's ambient and blur passes over one pixel of the context's
-   maps: a driver that compiles a program's code for the state it draws
-   in at its first draw (llvmpipe does) does it now, not in the first
-   frame. The composite draws into the caller's target, so not it. */
-static void ambs__gl_warm_chain(ambs_gl *g, const ambs__gl_chain *c)
-{
-    g->warming = 1;
-    ambs__gl_ambient_pass(g, c);
-    ambs__gl_blur_passes(g, c);
-    g->warming = 0;
-}
-
-/* That for these plans over the context's own depth */
+/* The ambient and blur passes of these plans over the first texel of
+   the context's new maps (which hold nothing yet), where their programs
+   are made: a driver that compiles a program's code for the state it
+   draws in at its first draw (llvmpipe does) does it now, not in the
+   first frame. A program the cache has let go is not made again here
+   (so that a resize compiles nothing), and the cache's order is kept.
+   The composite draws into the caller's target, so not it. */
 static void ambs__gl_warm(ambs_gl *g, const ambs_ambient_plan *ambient, const ambs_blur_plan *blur)
 {
+    unsigned long used[AMBS__GL_SPECIAL], clock = g->clock;
     ambs__gl_chain c;
+    int i;
+    if (!ambs__gl_special_held(g, ambient, NULL) || !ambs__gl_special_held(g, NULL, blur)) return;
+    for (i = 0; i < AMBS__GL_SPECIAL; ++i) used[i] = g->special[i].used;
     memset(&c, 0, sizeof c);
     c.ambient = ambient;
     c.blur = blur;
     c.depth = c.depth8 = g->t.texture[AMBS_GL_DEPTH];
-    ambs__gl_warm_chain(g, &c);
+    g->warming = 1;
+    ambs__gl_ambient_pass(g, &c);
+    ambs__gl_blur_passes(g, &c);
+    g->warming = 0;
+    for (i = 0; i < AMBS__GL_SPECIAL; ++i) g->special[i].used = used[i];
+    g->clock = clock;
 }
 
 /* Checks the chain, then runs the passes in mask (1 ambient, 2 blur,
@@ -7436,7 +7461,6 @@ AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *gl, const ambs_gl_passes *pas
     r = (c.depth_is_float || ambs__gl_special_for(gl, c.ambient, NULL, 0)) && ambs__gl_special_for(gl, NULL, c.blur, 0) &&
                 (c.depth_is_float || ambs__gl_special_for(gl, c.ambient, NULL, 1)) && ambs__gl_special_for(gl, NULL, c.blur, 1)
             ? AMBS_OK : AMBS_ERR_GL_COMPILE;
-    if (r == AMBS_OK) ambs__gl_warm_chain(gl, &c);
     ambs__gl_end(gl, &s);
     return r;
 }

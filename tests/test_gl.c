@@ -984,6 +984,72 @@ static void test_refused_program_remembered(void)
     CHECK_NO_GL_ERROR();
 }
 
+/* ambs_gl_resize draws the named levels once with the programs the
+   context holds, and compiles none: not even where other structures
+   prepared since have pushed some of them out of the cache (a resize a
+   frame, a window dragged, would compile them each time). A level's next
+   frame compiles what it lacks and gives the CPU's bytes. And a prepare
+   between two passes of a frame leaves the maps as they were. */
+static void test_resize_compiles_nothing(void)
+{
+    enum { W = 53, H = 31 };
+    static unsigned char depth[W * H], raw[W * H], tmp[W * H], blurred[W * H], gpu[W * H];
+    ambs_gl_desc desc;
+    ambs_gl *ctx = NULL;
+    ambs_ambient_params ap = ambs_ambient_default();
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_ambient_plan plan, other;
+    ambs_blur_plan blur, other_blur;
+    ambs_gl_passes p, q;
+    char log[4096];
+    int k, before;
+    memset(&desc, 0, sizeof desc);
+    desc.get_proc_address = refusing_loader; /* for its count (nothing here is refused) */
+    CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, log, sizeof log), AMBS_OK);
+    if (!ctx) return;
+    hard_depth(depth, W, H, 1);
+    before = shader_texts;
+    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+    CHECK_EQ_INT(shader_texts - before, 0);
+    memset(&p, 0, sizeof p);
+    q = p;
+    for (k = 0; k < 12; ++k) { /* structures of their own: tap counts and radii no level has */
+        ambs_ambient_params op = ambs_ambient_default();
+        ambs_blur_params ob = ambs_blur_default();
+        op.sample_count = 3 + k;
+        ob.sigma = 1.1f + 0.45f * (float)k;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&other, &op), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_plan_init(&other_blur, &ob), AMBS_OK);
+        if (other_blur.radius == 9) continue; /* the loader refuses those */
+        q.ambient = &other;
+        q.blur = &other_blur;
+        CHECK_EQ_INT(ambs_gl_prepare(ctx, &q), AMBS_OK);
+    }
+    before = shader_texts;
+    CHECK_EQ_INT(ambs_gl_resize(ctx, W + 2, H), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+    CHECK_EQ_INT(shader_texts - before, 0);
+    CHECK_EQ_INT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, depth, 0), AMBS_OK);
+    CHECK_EQ_INT(ambs_quality_apply(AMBS_QUALITY_HIGH, &ap, &bp), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_plan_init(&blur, &bp), AMBS_OK);
+    CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
+    CHECK_EQ_INT(ambs_blur_u8(&blur, ambs_image_make(raw, W, H, 0), ambs_image_make(depth, W, H, 0),
+                              ambs_image_make(tmp, W, H, 0), ambs_image_make(blurred, W, H, 0)), AMBS_OK);
+    p.ambient = &plan;
+    p.blur = &blur;
+    CHECK_EQ_INT(ambs_gl_ambient(ctx, &p), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_prepare(ctx, &q), AMBS_OK); /* another plan's, between the passes */
+    CHECK_EQ_INT(ambs_gl_blur(ctx, &p), AMBS_OK);
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_AMBIENT, gpu, 0), AMBS_OK);
+    CHECK_SAME_BYTES("HIGH after the cache let it go, a prepare between its passes", gpu, blurred, (size_t)W * H);
+    CHECK_EQ_INT(ambs_gl_prepare(ctx, &q), AMBS_OK); /* after the frame: its maps as they were */
+    CHECK_EQ_INT(ambs_gl_read(ctx, AMBS_GL_AMBIENT, gpu, 0), AMBS_OK);
+    CHECK_SAME_BYTES("HIGH's map after a prepare", gpu, blurred, (size_t)W * H);
+    ambs_gl_destroy(ctx);
+    CHECK_NO_GL_ERROR();
+}
+
 /* ---- sprite sheets, flips, and a game's own sprite shader ---------------------------- */
 
 /* The test's own program from two shaders' text, linked (checked); the
@@ -1548,7 +1614,7 @@ static void test_state_restored(ambs_gl *ctx, int es)
     KEPT(ambs_gl_upload(ctx, AMBS_GL_DEPTH, depth, 0));
     KEPT(ambs_gl_upload(ctx, AMBS_GL_DEPTH_F32, fdepth, 0));
     KEPT(ambs_gl_upload(ctx, AMBS_GL_COLOUR, colour, 0));
-    KEPT(ambs_gl_prepare(ctx, &fpasses)); /* each draws its passes once, a pixel */
+    KEPT(ambs_gl_prepare(ctx, &fpasses));
     KEPT(ambs_gl_prepare(ctx, &passes));
     KEPT(ambs_gl_ambient(ctx, &fpasses));
     KEPT(ambs_gl_read(ctx, AMBS_GL_RAW_AMBIENT, got, 0));
@@ -1808,6 +1874,7 @@ static void suite_caller_resets_state(void)
 static void suite_state_restored(void) { test_state_restored(suite_ctx, suite_es); }
 static void suite_errors(void) { test_errors(suite_es); }
 static void suite_refused_program_remembered(void) { test_refused_program_remembered(); }
+static void suite_resize_compiles_nothing(void) { test_resize_compiles_nothing(); }
 
 static int run_api(int es)
 {
@@ -1852,6 +1919,7 @@ static int run_api(int es)
     TEST(suite_state_restored);
     TEST(suite_errors);
     TEST(suite_refused_program_remembered);
+    TEST(suite_resize_compiles_nothing);
     ambs_gl_destroy(suite_ctx);
     context_close();
     return 1;
