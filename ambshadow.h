@@ -273,9 +273,11 @@
    and sampler bound on units 0..2, VAO, array, pixel-pack and pixel-unpack
    buffers, all pack/unpack pixel-store values, blend enable, functions and
    equations, depth/stencil/scissor/cull/dither/rasterizer-discard enables
-   and the colour mask; on desktop GL also the SWAP_BYTES and LSB_FIRST
-   pixel-store values, the COLOR_LOGIC_OP enable and the polygon mode
-   (FILL for our draws). The caller's own target keeps what only it can
+   and the colour mask, each draw buffer's own (up to 8; GL 3.0, blend
+   functions GL 4.0, GLES 3.2) and each viewport's own with its scissor
+   enable (up to 16; GL 4.1); on desktop GL also the SWAP_BYTES and
+   LSB_FIRST pixel-store values, the COLOR_LOGIC_OP enable and the
+   polygon mode (FILL for our draws). The caller's own target keeps what only it can
    mean: its sRGB conversion (GL_FRAMEBUFFER_SRGB) and multisampling apply
    to the composite as to any draw there. A name the caller deleted
    meanwhile (e.g. a program deleted while current) is left unbound. The
@@ -449,7 +451,8 @@
    (one line each; the commits say the rest)
      0.21 2026-12-25  ambs_gl_resize draws the named levels' ambient and blur passes once over
                       the new maps' first texel (SEED's first frame on llvmpipe 1.1-1.6x its
-                      steady frames, was 1.6-2.2x)
+                      steady frames, was 1.6-2.2x); the GL state saved per draw buffer and
+                      per viewport too (they all came back as the first's)
      0.20 2026-12-25  ambs_blur_f32 takes the depth and blurs a depth-aware plan depth-aware
                       (it blurred it plainly): the reference a level's map is measured against
      0.19 2026-12-25  a layer table's levels mapped 64 depths at a time (all but SSE2), its
@@ -5543,10 +5546,27 @@ AMBSHADOW_DEF ambs_result ambs_measure_error(ambs_image map, ambs_image ref, amb
 /* Desktop GL's own, absent from GLES: may stay NULL (then unused). */
 #define AMBS__GL_DESKTOP_FUNCTIONS(X) X(void, PolygonMode, (unsigned int face, unsigned int mode))
 
+/* Per draw buffer (GL 3.0; blend functions GL 4.0; GLES 3.2) and per
+   viewport (GL 4.1): may stay NULL, and are called only where the
+   context's version has them (ambs__gl_indexed), so that the caller's
+   state at other buffers and viewports than the first comes back too. */
+#define AMBS__GL_INDEXED_FUNCTIONS(X)                                                      \
+    X(void, GetBooleani_v, (unsigned int target, unsigned int index, unsigned char *data)) \
+    X(void, GetIntegeri_v, (unsigned int target, unsigned int index, int *data))           \
+    X(void, GetFloati_v, (unsigned int target, unsigned int index, float *data))           \
+    X(unsigned char, IsEnabledi, (unsigned int cap, unsigned int index))                   \
+    X(void, Enablei, (unsigned int cap, unsigned int index))                               \
+    X(void, Disablei, (unsigned int cap, unsigned int index))                              \
+    X(void, ColorMaski, (unsigned int buf, unsigned char r, unsigned char g, unsigned char b, unsigned char a)) \
+    X(void, BlendFuncSeparatei, (unsigned int buf, unsigned int sr, unsigned int dr, unsigned int sa, unsigned int da)) \
+    X(void, BlendEquationSeparatei, (unsigned int buf, unsigned int rgb, unsigned int alpha)) \
+    X(void, ViewportIndexedf, (unsigned int index, float x, float y, float w, float h))
+
 #define AMBS__GL_MEMBER(ret, name, args) ret (AMBS__APIENTRY *name) args;
 typedef struct ambs__gl_table {
     AMBS__GL_FUNCTIONS(AMBS__GL_MEMBER)
     AMBS__GL_DESKTOP_FUNCTIONS(AMBS__GL_MEMBER)
+    AMBS__GL_INDEXED_FUNCTIONS(AMBS__GL_MEMBER)
 } ambs__gl_table;
 #undef AMBS__GL_MEMBER
 
@@ -5584,7 +5604,9 @@ enum {
     AMBS__GL_UNPACK_SWAP_BYTES = 0x0CF0, AMBS__GL_UNPACK_LSB_FIRST = 0x0CF1, AMBS__GL_PACK_SWAP_BYTES = 0x0D00,
     AMBS__GL_PACK_LSB_FIRST = 0x0D01, AMBS__GL_FILL = 0x1B02,
     AMBS__GL_COLOR_ATTACHMENT0 = 0x8CE0, AMBS__GL_COLOR_ATTACHMENT1 = 0x8CE1,
-    AMBS__GL_FRAMEBUFFER = 0x8D40, AMBS__GL_RASTERIZER_DISCARD = 0x8C89
+    AMBS__GL_FRAMEBUFFER = 0x8D40, AMBS__GL_RASTERIZER_DISCARD = 0x8C89,
+    /* GL 3.0 / 4.1, GLES 3.0 */
+    AMBS__GL_MAX_DRAW_BUFFERS = 0x8824, AMBS__GL_MAX_VIEWPORTS = 0x825B
 };
 
 /* ---- the shaders -------------------------------------------------------- */
@@ -6296,9 +6318,13 @@ struct ambs_gl {
                                                 table's level_of (0: none yet) */
     unsigned char levels_held[256];
     int warming;                             /* draws one pixel a pass (ambs__gl_warm) */
+    /* the caller's state per draw buffer and per viewport (ambs__gl_indexed):
+       how many of each are saved, 0 where the version lacks the calls */
+    int draw_buffers, blend_buffers, viewports;
 };
 
 /* The caller's state that a helper may change, saved on entry. */
+enum { AMBS__GL_BUFFERS = 8, AMBS__GL_VIEWPORTS = 16 }; /* saved at most */
 typedef struct ambs__gl_state {
     int program, draw_fbo, read_fbo, viewport[4], active, texture[3], sampler[3];
     int vao, array_buffer, unpack_buffer, pack_buffer, unpack[6], pack[4];
@@ -6306,6 +6332,12 @@ typedef struct ambs__gl_state {
     unsigned char enabled[7], mask[4];
     int swap_lsb[4], polygon_mode[2]; /* desktop GL */
     unsigned char logic_op;
+    /* each draw buffer's colour mask, blending and its functions; each
+       viewport and its scissor test */
+    unsigned char buffer_mask[AMBS__GL_BUFFERS][4], buffer_blend[AMBS__GL_BUFFERS];
+    int buffer_func[AMBS__GL_BUFFERS][4], buffer_eq[AMBS__GL_BUFFERS][2];
+    float viewport_at[AMBS__GL_VIEWPORTS][4];
+    unsigned char scissor_at[AMBS__GL_VIEWPORTS];
 } ambs__gl_state;
 
 static const unsigned int ambs__gl_caps[7] = {
@@ -6352,6 +6384,22 @@ static void ambs__gl_save(ambs_gl *g, ambs__gl_state *s)
     gl->GetIntegerv(AMBS__GL_BLEND_EQUATION_ALPHA, &s->blend_eq[1]);
     gl->GetBooleanv(AMBS__GL_COLOR_WRITEMASK, s->mask);
     for (i = 0; i < 7; ++i) s->enabled[i] = gl->IsEnabled(ambs__gl_caps[i]);
+    for (i = 0; i < g->draw_buffers; ++i) {
+        gl->GetBooleani_v(AMBS__GL_COLOR_WRITEMASK, (unsigned int)i, s->buffer_mask[i]);
+        s->buffer_blend[i] = gl->IsEnabledi(AMBS__GL_BLEND, (unsigned int)i);
+    }
+    for (i = 0; i < g->blend_buffers; ++i) {
+        gl->GetIntegeri_v(AMBS__GL_BLEND_SRC_RGB, (unsigned int)i, &s->buffer_func[i][0]);
+        gl->GetIntegeri_v(AMBS__GL_BLEND_DST_RGB, (unsigned int)i, &s->buffer_func[i][1]);
+        gl->GetIntegeri_v(AMBS__GL_BLEND_SRC_ALPHA, (unsigned int)i, &s->buffer_func[i][2]);
+        gl->GetIntegeri_v(AMBS__GL_BLEND_DST_ALPHA, (unsigned int)i, &s->buffer_func[i][3]);
+        gl->GetIntegeri_v(AMBS__GL_BLEND_EQUATION_RGB, (unsigned int)i, &s->buffer_eq[i][0]);
+        gl->GetIntegeri_v(AMBS__GL_BLEND_EQUATION_ALPHA, (unsigned int)i, &s->buffer_eq[i][1]);
+    }
+    for (i = 0; i < g->viewports; ++i) {
+        gl->GetFloati_v(AMBS__GL_VIEWPORT, (unsigned int)i, s->viewport_at[i]);
+        s->scissor_at[i] = gl->IsEnabledi(AMBS__GL_SCISSOR_TEST, (unsigned int)i);
+    }
     if (g->desktop) {
         for (i = 0; i < 4; ++i) gl->GetIntegerv(ambs__gl_swap_lsb[i], &s->swap_lsb[i]);
         s->logic_op = gl->IsEnabled(AMBS__GL_COLOR_LOGIC_OP);
@@ -6416,6 +6464,25 @@ static void ambs__gl_end(ambs_gl *g, const ambs__gl_state *s)
         if (s->enabled[i]) gl->Enable(ambs__gl_caps[i]);
         else gl->Disable(ambs__gl_caps[i]);
     }
+    /* the calls above set every buffer and viewport as the first: each its own again */
+    for (i = 0; i < g->draw_buffers; ++i) {
+        const unsigned char *m = s->buffer_mask[i];
+        gl->ColorMaski((unsigned int)i, m[0], m[1], m[2], m[3]);
+        if (s->buffer_blend[i]) gl->Enablei(AMBS__GL_BLEND, (unsigned int)i);
+        else gl->Disablei(AMBS__GL_BLEND, (unsigned int)i);
+    }
+    for (i = 0; i < g->blend_buffers; ++i) {
+        const int *f = s->buffer_func[i];
+        gl->BlendFuncSeparatei((unsigned int)i, (unsigned int)f[0], (unsigned int)f[1], (unsigned int)f[2],
+                               (unsigned int)f[3]);
+        gl->BlendEquationSeparatei((unsigned int)i, (unsigned int)s->buffer_eq[i][0], (unsigned int)s->buffer_eq[i][1]);
+    }
+    for (i = 0; i < g->viewports; ++i) {
+        const float *v = s->viewport_at[i];
+        gl->ViewportIndexedf((unsigned int)i, v[0], v[1], v[2], v[3]);
+        if (s->scissor_at[i]) gl->Enablei(AMBS__GL_SCISSOR_TEST, (unsigned int)i);
+        else gl->Disablei(AMBS__GL_SCISSOR_TEST, (unsigned int)i);
+    }
     if (g->desktop) {
         for (i = 0; i < 4; ++i) gl->PixelStorei(ambs__gl_swap_lsb[i], s->swap_lsb[i]);
         if (s->logic_op) gl->Enable(AMBS__GL_COLOR_LOGIC_OP);
@@ -6435,6 +6502,10 @@ static ambs_result ambs__gl_load(ambs__gl_table *t, ambs_gl_loader get)
     t->PolygonMode = NULL;
 #endif
 #undef AMBS__GL_DIRECT
+    /* (the caller's headers may not declare them: not used) */
+#define AMBS__GL_DIRECT_NONE(ret, name, args) t->name = NULL;
+    AMBS__GL_INDEXED_FUNCTIONS(AMBS__GL_DIRECT_NONE)
+#undef AMBS__GL_DIRECT_NONE
     (void)get;
     return AMBS_OK;
 #else
@@ -6448,6 +6519,7 @@ static ambs_result ambs__gl_load(ambs__gl_table *t, ambs_gl_loader get)
 #undef AMBS__GL_GET
 #define AMBS__GL_GET_DESKTOP(ret, name, args) t->name = (ret (AMBS__APIENTRY *) args)get("gl" #name);
     AMBS__GL_DESKTOP_FUNCTIONS(AMBS__GL_GET_DESKTOP)
+    AMBS__GL_INDEXED_FUNCTIONS(AMBS__GL_GET_DESKTOP)
 #undef AMBS__GL_GET_DESKTOP
     return AMBS_OK;
 #endif
@@ -6759,6 +6831,34 @@ static void ambs__gl_levels(ambs_gl *g, int draw)
         }
 }
 
+/* How many draw buffers and viewports the state save holds one by one,
+   from the version (version: GL_VERSION): draw buffers' masks and
+   blending from GL 3.0 and GLES 3.2, their blend functions from GL 4.0
+   and GLES 3.2, viewports and their scissor tests from GL 4.1; none
+   where a call is missing (a caller's own loader, AMBSHADOW_GL_DIRECT). */
+static void ambs__gl_indexed(ambs_gl *g, const char *version)
+{
+    const ambs__gl_table *gl = &g->gl;
+    const char *at = version ? strstr(version, "OpenGL ES ") : NULL;
+    int major = 0, minor = 0, n = 0, version10;
+    if (version && sscanf(at ? at + 10 : version, "%d.%d", &major, &minor) != 2) major = minor = 0;
+    version10 = 10 * major + minor;
+    g->draw_buffers = g->blend_buffers = g->viewports = 0;
+    if (!gl->GetBooleani_v || !gl->GetIntegeri_v || !gl->IsEnabledi || !gl->Enablei || !gl->Disablei || !gl->ColorMaski)
+        return;
+    if (g->desktop ? version10 >= 30 : version10 >= 32) {
+        gl->GetIntegerv(AMBS__GL_MAX_DRAW_BUFFERS, &n);
+        g->draw_buffers = n < 0 ? 0 : n > AMBS__GL_BUFFERS ? AMBS__GL_BUFFERS : n;
+    }
+    if ((g->desktop ? version10 >= 40 : version10 >= 32) && gl->BlendFuncSeparatei && gl->BlendEquationSeparatei)
+        g->blend_buffers = g->draw_buffers;
+    if (g->desktop && version10 >= 41 && gl->GetFloati_v && gl->ViewportIndexedf) {
+        n = 0;
+        gl->GetIntegerv(AMBS__GL_MAX_VIEWPORTS, &n);
+        g->viewports = n < 0 ? 0 : n > AMBS__GL_VIEWPORTS ? AMBS__GL_VIEWPORTS : n;
+    }
+}
+
 AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc, char *log,
                                          int log_size)
 {
@@ -6783,6 +6883,7 @@ AMBSHADOW_DEF ambs_result ambs_gl_create(ambs_gl **out, const ambs_gl_desc *desc
     {
         const char *v = (const char *)g->gl.GetString(AMBS__GL_VERSION);
         g->desktop = !v || !strstr(v, "OpenGL ES");
+        ambs__gl_indexed(g, v);
     }
     version = desc->glsl_version ? desc->glsl_version : g->desktop ? "#version 330 core" : "#version 300 es";
     if (strlen(version) >= sizeof g->version) {

@@ -68,8 +68,23 @@ static void *test_malloc(size_t n) { return fail_allocation && --fail_allocation
 #define TEST_GL_DESKTOP_FUNCTIONS(X) X(PFNGLPOLYGONMODEPROC, PolygonMode) X(PFNGLLOGICOPPROC, LogicOp)
 #endif
 
+/* Per draw buffer and per viewport (GL 3.0 / 4.0 / 4.1, GLES 3.2): loaded
+   where they exist, called where the version has them (indexed_level). */
+#ifdef __EMSCRIPTEN__
+#define TEST_GL_INDEXED_FUNCTIONS(X)
+#else
+#define TEST_GL_INDEXED_FUNCTIONS(X)                                                            \
+    X(PFNGLCOLORMASKIPROC, ColorMaski) X(PFNGLENABLEIPROC, Enablei) X(PFNGLDISABLEIPROC, Disablei) \
+    X(PFNGLISENABLEDIPROC, IsEnabledi) X(PFNGLGETBOOLEANI_VPROC, GetBooleani_v)                 \
+    X(PFNGLGETINTEGERI_VPROC, GetIntegeri_v) X(PFNGLGETFLOATI_VPROC, GetFloati_v)               \
+    X(PFNGLBLENDFUNCSEPARATEIPROC, BlendFuncSeparatei)                                          \
+    X(PFNGLBLENDEQUATIONSEPARATEIPROC, BlendEquationSeparatei) X(PFNGLVIEWPORTINDEXEDFPROC, ViewportIndexedf)
+#endif
+
 #define TEST_GL_MEMBER(type, name) type name;
-static struct { TEST_GL_FUNCTIONS(TEST_GL_MEMBER) TEST_GL_DESKTOP_FUNCTIONS(TEST_GL_MEMBER) } gl;
+static struct {
+    TEST_GL_FUNCTIONS(TEST_GL_MEMBER) TEST_GL_DESKTOP_FUNCTIONS(TEST_GL_MEMBER) TEST_GL_INDEXED_FUNCTIONS(TEST_GL_MEMBER)
+} gl;
 static int desktop; /* this context is desktop GL: its extra state is tested too */
 
 /* One GL context at a time: EGL natively, WebGL2 on the page's canvas in a
@@ -113,6 +128,7 @@ static int load_test_gl(void)
     TEST_GL_FUNCTIONS(TEST_GL_LOAD)
 #define TEST_GL_LOAD_DESKTOP(type, name) gl.name = (type)loader("gl" #name);
     TEST_GL_DESKTOP_FUNCTIONS(TEST_GL_LOAD_DESKTOP)
+    TEST_GL_INDEXED_FUNCTIONS(TEST_GL_LOAD_DESKTOP)
     return 1;
 }
 
@@ -1370,7 +1386,50 @@ static void test_layer_tables(ambs_gl *ctx)
 
 /* ---- the caller's GL state -------------------------------------------------------- */
 
-typedef struct gl_snapshot { GLint v[64]; GLboolean mask[4]; GLfloat clear[4]; int n; } gl_snapshot;
+typedef struct gl_snapshot { GLint v[128]; GLboolean mask[4]; GLfloat clear[4]; int n; } gl_snapshot;
+
+/* What this context sets per draw buffer and per viewport: 0 nothing (GLES
+   3.0, WebGL2), 1 masks and blending (GL 3.0), 2 blend functions too (GL
+   4.0, GLES 3.2), 3 viewports and scissor tests too (GL 4.1). */
+#ifndef __EMSCRIPTEN__
+static int indexed_level(void)
+{
+    const char *v = (const char *)gl.GetString(GL_VERSION), *es = strstr(v, "OpenGL ES ");
+    int major = 0, minor = 0, at;
+    if (sscanf(es ? es + 10 : v, "%d.%d", &major, &minor) != 2) return 0;
+    at = 10 * major + minor;
+    if (es) return at >= 32 ? 2 : 0;
+    return at >= 41 ? 3 : at >= 40 ? 2 : at >= 30 ? 1 : 0;
+}
+#endif
+
+/* The caller's own state at draw buffers 1 and 2 and viewports 1 and 2
+   (hostile: masks, blending and viewports unlike the first's) or back to
+   GL's defaults (0). */
+static void indexed_state(int hostile)
+{
+#ifndef __EMSCRIPTEN__
+    const int level = indexed_level();
+    GLuint i;
+    for (i = 1; level >= 1 && i <= 2; ++i) {
+        gl.ColorMaski(i, hostile ? GL_FALSE : GL_TRUE, GL_TRUE, hostile && i == 2 ? GL_FALSE : GL_TRUE, GL_TRUE);
+        if (hostile && i == 1) gl.Enablei(GL_BLEND, i);
+        else gl.Disablei(GL_BLEND, i);
+        if (level >= 2) {
+            gl.BlendFuncSeparatei(i, hostile ? GL_SRC_COLOR : GL_ONE, hostile ? GL_DST_COLOR : GL_ZERO, GL_ONE,
+                                  hostile ? GL_SRC_ALPHA : GL_ZERO);
+            gl.BlendEquationSeparatei(i, hostile ? GL_MAX : GL_FUNC_ADD, hostile ? GL_MIN : GL_FUNC_ADD);
+        }
+        if (level >= 3) {
+            gl.ViewportIndexedf(i, hostile ? 2.0f * (float)i : 0.0f, 1.0f, hostile ? 9.0f : 1.0f, 7.0f);
+            if (hostile && i == 2) gl.Enablei(GL_SCISSOR_TEST, i);
+            else gl.Disablei(GL_SCISSOR_TEST, i);
+        }
+    }
+#else
+    (void)hostile;
+#endif
+}
 
 static void snapshot(gl_snapshot *s)
 {
@@ -1403,6 +1462,30 @@ static void snapshot(gl_snapshot *s)
     gl.ActiveTexture((GLenum)active);
     gl.GetBooleanv(GL_COLOR_WRITEMASK, s->mask);
     gl.GetFloatv(GL_COLOR_CLEAR_VALUE, s->clear);
+#ifndef __EMSCRIPTEN__
+    {
+        const int level = indexed_level();
+        GLuint b;
+        for (b = 1; level >= 1 && b <= 2; ++b) {
+            GLboolean m[4];
+            GLfloat vp[4];
+            int k;
+            gl.GetBooleani_v(GL_COLOR_WRITEMASK, b, m);
+            for (k = 0; k < 4; ++k) s->v[s->n++] = m[k];
+            s->v[s->n++] = gl.IsEnabledi(GL_BLEND, b);
+            if (level >= 2) {
+                static const GLenum blend[] = {GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA,
+                                               GL_BLEND_DST_ALPHA, GL_BLEND_EQUATION_RGB, GL_BLEND_EQUATION_ALPHA};
+                for (k = 0; k < 6; ++k) gl.GetIntegeri_v(blend[k], b, &s->v[s->n++]);
+            }
+            if (level >= 3) {
+                gl.GetFloati_v(GL_VIEWPORT, b, vp);
+                for (k = 0; k < 4; ++k) s->v[s->n++] = (GLint)vp[k];
+                s->v[s->n++] = gl.IsEnabledi(GL_SCISSOR_TEST, b);
+            }
+        }
+    }
+#endif
 #ifndef __EMSCRIPTEN__
     if (desktop) {
         static const GLenum store[] = {GL_UNPACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST, GL_PACK_SWAP_BYTES,
@@ -1499,6 +1582,7 @@ static void set_caller_state(caller_state *c, int es)
     gl.Disable(GL_DITHER);
     gl.Enable(GL_RASTERIZER_DISCARD);
     desktop_state(1);
+    indexed_state(1);
 }
 
 static void clear_caller_state(caller_state *c)
@@ -1540,6 +1624,7 @@ static void clear_caller_state(caller_state *c)
     gl.Viewport(0, 0, 8, 8);
     gl.ActiveTexture(GL_TEXTURE0);
     desktop_state(0);
+    indexed_state(0);
 }
 
 static void check_state_kept(const char *what, const gl_snapshot *before)
