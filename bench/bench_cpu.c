@@ -313,31 +313,31 @@ static void count_edge_blocks(const frame *f, const unsigned char *src, int vert
         }
 }
 
-/* The depth-aware pass along a row, in ns a block of 64 pixels, where
-   every block crosses an edge (depth stripes 8 pixels wide) and every
-   map lies in the first-level cache: a row of 8192 pixels less one of
-   4096 (the row's clamped ends cancel), 200 passes a sample. What a
-   vector of kept results costs the kernel with its inputs at hand. */
-static double kept_block_hot_ns(const ambs_blur_plan *aware, int runs)
+/* The kept kernel's work on a block of 64 pixels with its inputs at hand,
+   in ns: the depth-aware pass along a row of depth stripes 8 pixels wide
+   (every block across edges), less the same pass where every tap is 255
+   (every block flat: the same edge tests, a store), the row and its maps
+   in the first-level cache (not 4 KB apart, which would make their loads
+   wait on each other's stores); 200 passes a sample. */
+static double kept_work_ns(const ambs_blur_plan *aware, int runs)
 {
-    enum { WIDE = 8192, REPEAT = 200 };
-    unsigned char raw[WIDE], depth[WIDE], out[WIDE];
+    enum { WIDE = 8192, REPEAT = 200, BLOCKS = WIDE / 64 };
+    static unsigned char buffer[3 * WIDE + 1024];
+    unsigned char *raw = buffer, *depth = buffer + WIDE + 192, *out = buffer + 2 * WIDE + 448;
     double t[2][MAX_RUNS];
-    int x, r, i, half;
-    for (x = 0; x < WIDE; ++x) {
-        raw[x] = (unsigned char)(40 + x * 7 % 200);
-        depth[x] = (unsigned char)(x / 8 % 2 ? 200 : 0);
-    }
+    int x, r, i, blank;
+    for (x = 0; x < WIDE; ++x) depth[x] = (unsigned char)(x / 8 % 2 ? 200 : 0);
     for (r = 0; r < runs; ++r)
-        for (half = 0; half < 2; ++half) {
-            const int w = half ? WIDE / 2 : WIDE;
-            const double t0 = now_ms();
+        for (blank = 0; blank < 2; ++blank) {
+            double t0;
+            for (x = 0; x < WIDE; ++x) raw[x] = (unsigned char)(blank ? 255 : 40 + x * 7 % 200);
+            t0 = now_ms();
             for (i = 0; i < REPEAT; ++i)
-                ambs_blur_u8_h_rows(aware, ambs_image_make(raw, w, 1, 0), ambs_image_make(depth, w, 1, 0),
-                                    ambs_image_make(out, w, 1, 0), 0, 1);
-            t[half][r] = (now_ms() - t0) / REPEAT;
+                ambs_blur_u8_h_rows(aware, ambs_image_make(raw, WIDE, 1, 0), ambs_image_make(depth, WIDE, 1, 0),
+                                    ambs_image_make(out, WIDE, 1, 0), 0, 1);
+            t[blank][r] = (now_ms() - t0) / REPEAT;
         }
-    return 1e6 * (median_ms(t[0], runs) - median_ms(t[1], runs)) / (WIDE / 2 / 64);
+    return 1e6 * (median_ms(t[0], runs) - median_ms(t[1], runs)) / BLOCKS;
 }
 
 /* What a kernel that packs the crossing pixels into full vectors adds to
@@ -467,7 +467,7 @@ int main(int argc, char **argv)
     double t_f32_ref, t_f32, t_over1, t_id_blur, t_id_fused, t_copy, t_table = 0.0, t_table_plain = 0.0;
     int table_layers = 0;
     double t_inplace, t_aware_level, t_blank_blur, t_warm_4k = 0.0, t_naive_4k = 0.0;
-    double t_kept_hot = 0.0; /* ns, a depth-aware block across edges, in cache (kept_block_hot_ns) */
+    double t_kept_work = 0.0; /* ns, the kept kernel on a block, in cache (kept_work_ns) */
     /* each pass by itself (the default build): plain, depth-aware, over one level, nothing shaded */
     double t_pass_plain[2] = {0, 0}, t_pass_aware[2] = {0, 0}, t_pass_level[2] = {0, 0}, t_pass_blank[2] = {0, 0};
     long edge_shaded[2], edge_across[2]; /* the depth-aware blur's shaded blocks, and those with a tap across an edge */
@@ -604,7 +604,7 @@ int main(int argc, char **argv)
                 t_pass_aware[a] = pass[1].ms;
                 t_pass_level[a] = pass[2].ms;
             }
-            if (header) t_kept_hot = kept_block_hot_ns(&f.blur, runs);
+            if (header) t_kept_work = kept_work_ns(&f.blur, runs);
             free(level);
             free(blank);
         }
@@ -811,7 +811,8 @@ int main(int argc, char **argv)
             const double allow = 0.5 * (t_pass_plain[0] + t_pass_plain[1]); /* what 1.5x lets the passes add */
             const double tests = t_pass_level[0] - t_pass_plain[0] + t_pass_level[1] - t_pass_plain[1];
             double cross[2], block_ns[2], plain_ns[2], by_runs[2], by_pixels[2], left;
-            double vectors_pixels = 0.0; /* packing every crossing pixel: the vectors, both passes */
+            double vectors_runs = 0.0, vectors_pixels = 0.0; /* packed, both passes */
+            double left_runs, left_pixels;                      /* what 1.5x leaves them for their gathering */
             for (a = 0; a < 2; ++a) {
                 cross[a] = t_pass_aware[a] - t_pass_level[a];
                 block_ns[a] = edge_across[a] > 0 ? 1e6 * cross[a] / (double)edge_across[a] : 0.0;
@@ -849,35 +850,37 @@ int main(int argc, char **argv)
                    100.0 * (double)edge_pixels[0] / (64.0 * (double)edge_across[0]),
                    100.0 * (double)edge_pixels[1] / (64.0 * (double)edge_across[1]));
             /* A kernel for those pixels alone: the rest of each block still summed plainly, the
-               crossing pixels packed into full vectors, a vector what the kept kernel costs with its
-               inputs in cache, its gathering free */
+               crossing pixels packed into full vectors, a vector what today's kept kernel costs with
+               its inputs in cache, its gathering free */
             for (a = 0; a < 2; ++a) {
-                by_runs[a] = packed_ms(edge_runs[a], 4, t_kept_hot, block_ns[a], NULL);
-                by_pixels[a] = packed_ms(edge_by_pixels[a], 64, t_kept_hot, block_ns[a], &vectors_pixels);
+                by_runs[a] = packed_ms(edge_runs[a], 4, t_kept_work, block_ns[a], &vectors_runs);
+                by_pixels[a] = packed_ms(edge_by_pixels[a], 64, t_kept_work, block_ns[a], &vectors_pixels);
             }
-            printf("What a kernel for those pixels alone could save: the rest of each block still needs "
-                   "its plain sum, and a vector of those pixels costs the kept kernel's work, %.1f ns a block "
-                   "where it has its inputs in the first-level cache (a row of depth stripes, every block across "
-                   "edges). With the gathering free and each block taking the "
-                   "cheaper of its own kept block and its pixels' share of vectors, the edge tests and that work "
-                   "add %.3f ms packing runs of 16 four a vector (along the rows %ld, %ld, %ld and %ld of the "
-                   "crossing blocks need 1, 2, 3 and 4 runs; down the columns %ld, %ld, %ld and %ld), %.0f%% of "
-                   "what 1.5x allows; packing every such pixel 64 a vector, %.3f ms, %.0f%%",
-                   t_kept_hot, tests + by_runs[0] + by_runs[1], edge_runs[0][1], edge_runs[0][2],
-                   edge_runs[0][3], edge_runs[0][4], edge_runs[1][1], edge_runs[1][2], edge_runs[1][3],
-                   edge_runs[1][4], 100.0 * (tests + by_runs[0] + by_runs[1]) / allow,
-                   tests + by_pixels[0] + by_pixels[1], 100.0 * (tests + by_pixels[0] + by_pixels[1]) / allow);
-            left = allow - tests - by_pixels[0] - by_pixels[1];
-            if (left <= 0.0)
-                printf(": no packing reaches 1.5x on this machine, before any gathering.\n");
+            left_runs = allow - tests - by_runs[0] - by_runs[1];
+            left_pixels = allow - tests - by_pixels[0] - by_pixels[1];
+            printf("What packing the crossing pixels into full vectors would leave, with today's kept kernel: "
+                   "the rest of each block still needs its plain sum, and a vector of those pixels costs the "
+                   "kernel's work, %.1f ns a block (a row of depth stripes in the first-level cache, every block "
+                   "across edges, less the same row with every tap 255). With the gathering free and each block "
+                   "taking the cheaper of its own kept block and its pixels' share of vectors, the edge tests "
+                   "and that work add %.3f ms packing runs of 16, four a vector (along the rows %ld, %ld, %ld "
+                   "and %ld of the crossing blocks need 1, 2, 3 and 4 runs; down the columns %ld, %ld, %ld and "
+                   "%ld), %.0f%% of what 1.5x allows, and %.3f ms packing every such pixel, 64 a vector, %.0f%%. ",
+                   t_kept_work, tests + by_runs[0] + by_runs[1], edge_runs[0][1], edge_runs[0][2], edge_runs[0][3],
+                   edge_runs[0][4], edge_runs[1][1], edge_runs[1][2], edge_runs[1][3], edge_runs[1][4],
+                   100.0 * (allow - left_runs) / allow, allow - left_pixels, 100.0 * (allow - left_pixels) / allow);
+            if (left_pixels <= 0.0)
+                printf("With this kernel no packing reaches 1.5x, before any gathering. ");
             else
-                printf(", which leaves %.2f ns a vector (%.0f vectors) to find those pixels and gather the "
-                       "vector's %d vectors of taps (values and depths) from up to 64 places each, a byte permute "
-                       "at least each%s.\n",
-                       1e6 * left / vectors_pixels, vectors_pixels, 2 * (2 * f.blur.radius + 1),
-                       tests + by_runs[0] + by_runs[1] >= allow
-                           ? "; runs of 16 do not reach 1.5x even with their gathering free"
-                           : "");
+                printf("That leaves %s%.2f ns a vector of 64 pixels (%.0f vectors) packed densely, to find those "
+                       "pixels and gather each vector's %d vectors of taps (values and depths) from up to 64 "
+                       "places. ", left_runs > 0.0 ? "" : "runs of 16 nothing, and ",
+                       1e6 * left_pixels / vectors_pixels, vectors_pixels, 2 * (2 * f.blur.radius + 1));
+            if (left_runs > 0.0)
+                printf("Runs of 16 leave %.2f ns a run (%.0f runs) for gathering theirs. ",
+                       1e6 * left_runs / (4.0 * vectors_runs), 4.0 * vectors_runs);
+            printf("These bound designs built on this kernel; a kernel of fewer instructions moves every figure "
+                   "here.\n");
         }
     }
     bench_worker_stop();
