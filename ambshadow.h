@@ -275,7 +275,9 @@
    equations, depth/stencil/scissor/cull/dither/rasterizer-discard enables
    and the colour mask, each draw buffer's own (up to 8; GL 3.0, blend
    functions GL 4.0, GLES 3.2) and each viewport's own with its scissor
-   enable (up to 16; GL 4.1); on desktop GL also the SWAP_BYTES and
+   enable (up to 16; GL 4.1), by core calls only: with
+   AMBSHADOW_GL_DIRECT, or from GLES 3.0/3.1's and GL 3.3's extensions,
+   those come back as the first's; on desktop GL also the SWAP_BYTES and
    LSB_FIRST pixel-store values, the COLOR_LOGIC_OP enable and the
    polygon mode (FILL for our draws). The caller's own target keeps what only it can
    mean: its sRGB conversion (GL_FRAMEBUFFER_SRGB) and multisampling apply
@@ -1066,9 +1068,9 @@ AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *gl, const ambs_gl_passes *pas
 /* (Re)creates the screen-sized textures and FBOs (what they held is
    gone), then draws the named levels' ambient and blur passes over the
    new maps' first texel (4 pixels), with the programs the context holds
-   for them (it compiles nothing here): a driver that finishes a
-   program's code at its first draw (llvmpipe) does it then, not in a
-   level's first frame. On any error (a size above GL_MAX_TEXTURE_SIZE,
+   for them (it compiles nothing here; SEED's makes the depth window, 4
+   bytes a pixel): a driver that finishes a program's code at its first
+   draw (llvmpipe) does it then, not in a level's first frame. On any error (a size above GL_MAX_TEXTURE_SIZE,
    no memory, an incomplete framebuffer) the context keeps the ones it
    had, untouched, and draws nothing. */
 AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *gl, int width, int height);
@@ -6384,11 +6386,11 @@ static void ambs__gl_save(ambs_gl *g, ambs__gl_state *s)
     gl->GetIntegerv(AMBS__GL_BLEND_EQUATION_ALPHA, &s->blend_eq[1]);
     gl->GetBooleanv(AMBS__GL_COLOR_WRITEMASK, s->mask);
     for (i = 0; i < 7; ++i) s->enabled[i] = gl->IsEnabled(ambs__gl_caps[i]);
-    for (i = 0; i < g->draw_buffers; ++i) {
+    for (i = 1; i < g->draw_buffers; ++i) { /* (the first: the calls above) */
         gl->GetBooleani_v(AMBS__GL_COLOR_WRITEMASK, (unsigned int)i, s->buffer_mask[i]);
         s->buffer_blend[i] = gl->IsEnabledi(AMBS__GL_BLEND, (unsigned int)i);
     }
-    for (i = 0; i < g->blend_buffers; ++i) {
+    for (i = 1; i < g->blend_buffers; ++i) {
         gl->GetIntegeri_v(AMBS__GL_BLEND_SRC_RGB, (unsigned int)i, &s->buffer_func[i][0]);
         gl->GetIntegeri_v(AMBS__GL_BLEND_DST_RGB, (unsigned int)i, &s->buffer_func[i][1]);
         gl->GetIntegeri_v(AMBS__GL_BLEND_SRC_ALPHA, (unsigned int)i, &s->buffer_func[i][2]);
@@ -6396,7 +6398,7 @@ static void ambs__gl_save(ambs_gl *g, ambs__gl_state *s)
         gl->GetIntegeri_v(AMBS__GL_BLEND_EQUATION_RGB, (unsigned int)i, &s->buffer_eq[i][0]);
         gl->GetIntegeri_v(AMBS__GL_BLEND_EQUATION_ALPHA, (unsigned int)i, &s->buffer_eq[i][1]);
     }
-    for (i = 0; i < g->viewports; ++i) {
+    for (i = 1; i < g->viewports; ++i) {
         gl->GetFloati_v(AMBS__GL_VIEWPORT, (unsigned int)i, s->viewport_at[i]);
         s->scissor_at[i] = gl->IsEnabledi(AMBS__GL_SCISSOR_TEST, (unsigned int)i);
     }
@@ -6465,19 +6467,19 @@ static void ambs__gl_end(ambs_gl *g, const ambs__gl_state *s)
         else gl->Disable(ambs__gl_caps[i]);
     }
     /* the calls above set every buffer and viewport as the first: each its own again */
-    for (i = 0; i < g->draw_buffers; ++i) {
+    for (i = 1; i < g->draw_buffers; ++i) {
         const unsigned char *m = s->buffer_mask[i];
         gl->ColorMaski((unsigned int)i, m[0], m[1], m[2], m[3]);
         if (s->buffer_blend[i]) gl->Enablei(AMBS__GL_BLEND, (unsigned int)i);
         else gl->Disablei(AMBS__GL_BLEND, (unsigned int)i);
     }
-    for (i = 0; i < g->blend_buffers; ++i) {
+    for (i = 1; i < g->blend_buffers; ++i) {
         const int *f = s->buffer_func[i];
         gl->BlendFuncSeparatei((unsigned int)i, (unsigned int)f[0], (unsigned int)f[1], (unsigned int)f[2],
                                (unsigned int)f[3]);
         gl->BlendEquationSeparatei((unsigned int)i, (unsigned int)s->buffer_eq[i][0], (unsigned int)s->buffer_eq[i][1]);
     }
-    for (i = 0; i < g->viewports; ++i) {
+    for (i = 1; i < g->viewports; ++i) {
         const float *v = s->viewport_at[i];
         gl->ViewportIndexedf((unsigned int)i, v[0], v[1], v[2], v[3]);
         if (s->scissor_at[i]) gl->Enablei(AMBS__GL_SCISSOR_TEST, (unsigned int)i);
@@ -6804,31 +6806,29 @@ AMBSHADOW_DEF void ambs_gl_destroy(ambs_gl *gl)
 
 static void ambs__gl_warm(ambs_gl *g, const ambs_ambient_plan *ambient, const ambs_blur_plan *blur);
 
-/* The structures of the named levels, plain and depth-aware, at the
-   default sigma: compiled once (ambs_gl_create), so a level's first frame
-   compiles nothing, and drawn once at each size (ambs_gl_resize,
-   ambs__gl_warm), so that it finishes nothing either. A failure here
-   leaves the uniform programs to serve. */
+/* The structures of the named levels (at the default sigma, each its own
+   blur: ambs_quality_apply sets depth_aware): compiled once
+   (ambs_gl_create), so a level's first frame compiles nothing, and drawn
+   once at each size (ambs_gl_resize, ambs__gl_warm), so that it finishes
+   nothing either. A failure here leaves the uniform programs to serve. */
 static void ambs__gl_levels(ambs_gl *g, int draw)
 {
-    int q, aware;
-    for (q = 0; q < AMBS_QUALITY_COUNT; ++q)
-        for (aware = 0; aware < 2; ++aware) {
-            ambs_ambient_params ap = ambs_ambient_default();
-            ambs_blur_params bp = ambs_blur_default();
-            ambs_ambient_plan plan;
-            ambs_blur_plan blur;
-            bp.depth_aware = aware;
-            if (ambs_quality_apply((ambs_quality)q, &ap, &bp) != AMBS_OK || ambs_ambient_plan_init(&plan, &ap) != AMBS_OK ||
-                ambs_blur_plan_init(&blur, &bp) != AMBS_OK)
-                continue;
-            if (draw) {
-                ambs__gl_warm(g, &plan, &blur);
-            } else {
-                ambs__gl_special_for(g, &plan, NULL, 0);
-                ambs__gl_special_for(g, NULL, &blur, 0);
-            }
+    int q;
+    for (q = 0; q < AMBS_QUALITY_COUNT; ++q) {
+        ambs_ambient_params ap = ambs_ambient_default();
+        ambs_blur_params bp = ambs_blur_default();
+        ambs_ambient_plan plan;
+        ambs_blur_plan blur;
+        if (ambs_quality_apply((ambs_quality)q, &ap, &bp) != AMBS_OK || ambs_ambient_plan_init(&plan, &ap) != AMBS_OK ||
+            ambs_blur_plan_init(&blur, &bp) != AMBS_OK)
+            continue;
+        if (draw) {
+            ambs__gl_warm(g, &plan, &blur);
+        } else {
+            ambs__gl_special_for(g, &plan, NULL, 0);
+            ambs__gl_special_for(g, NULL, &blur, 0);
         }
+    }
 }
 
 /* How many draw buffers and viewports the state save holds one by one,
@@ -6836,13 +6836,23 @@ static void ambs__gl_levels(ambs_gl *g, int draw)
    blending from GL 3.0 and GLES 3.2, their blend functions from GL 4.0
    and GLES 3.2, viewports and their scissor tests from GL 4.1; none
    where a call is missing (a caller's own loader, AMBSHADOW_GL_DIRECT). */
+/* GL_VERSION's number times 10 (desktop "4.6.0 NVIDIA ...", GLES "OpenGL
+   ES 3.2 ..."), 0 where it has none */
+static int ambs__gl_version10(const char *version)
+{
+    const char *at = version ? strstr(version, "OpenGL ES ") : NULL;
+    int major = 0, minor = 0;
+    if (!version || sscanf(at ? at + 10 : version, "%d.%d", &major, &minor) != 2 || major < 0 || major > 99 ||
+        minor < 0 || minor > 9)
+        return 0;
+    return 10 * major + minor;
+}
+
 static void ambs__gl_indexed(ambs_gl *g, const char *version)
 {
     const ambs__gl_table *gl = &g->gl;
-    const char *at = version ? strstr(version, "OpenGL ES ") : NULL;
-    int major = 0, minor = 0, n = 0, version10;
-    if (version && sscanf(at ? at + 10 : version, "%d.%d", &major, &minor) != 2) major = minor = 0;
-    version10 = 10 * major + minor;
+    const int version10 = ambs__gl_version10(version);
+    int n = 0;
     g->draw_buffers = g->blend_buffers = g->viewports = 0;
     if (!gl->GetBooleani_v || !gl->GetIntegeri_v || !gl->IsEnabledi || !gl->Enablei || !gl->Disablei || !gl->ColorMaski)
         return;
@@ -7337,8 +7347,9 @@ static void ambs__gl_bind_levels(ambs_gl *g, const ambs_ambient_plan *plan, int 
 }
 
 /* The depth window of this size, made on its first use (only the 8-bit
-   ambient of one subset at full size without a table reads it: 4 bytes a
-   pixel no other plan pays for); 0 where it cannot be (a map within 3
+   ambient of one subset at full size without a table reads it, SEED's:
+   4 bytes a pixel no other plan pays for, but for ambs_gl_resize's draw
+   of SEED, which makes it); 0 where it cannot be (a map within 3
    texels of the driver's limit; no memory, which shows as an incomplete
    framebuffer, as for ambs_gl_resize), and then never tried again at this
    size. */

@@ -337,7 +337,10 @@ static double kept_work_ns(const ambs_blur_plan *aware, int runs)
                                     ambs_image_make(out, WIDE, 1, 0), 0, 1);
             t[blank][r] = (now_ms() - t0) / REPEAT;
         }
-    return 1e6 * (median_ms(t[0], runs) - median_ms(t[1], runs)) / BLOCKS;
+    {
+        const double ns = 1e6 * (median_ms(t[0], runs) - median_ms(t[1], runs)) / BLOCKS;
+        return ns > 0.0 ? ns : 0.0; /* (a difference of two medians: noise may take it below 0) */
+    }
 }
 
 /* What a kernel that packs the crossing pixels into full vectors adds to
@@ -871,12 +874,12 @@ int main(int argc, char **argv)
                    100.0 * (allow - left_runs) / allow, allow - left_pixels, 100.0 * (allow - left_pixels) / allow);
             if (left_pixels <= 0.0)
                 printf("With this kernel no packing reaches 1.5x, before any gathering. ");
-            else
+            else if (vectors_pixels > 0.0)
                 printf("That leaves %s%.2f ns a vector of 64 pixels (%.0f vectors) packed densely, to find those "
                        "pixels and gather each vector's %d vectors of taps (values and depths) from up to 64 "
                        "places. ", left_runs > 0.0 ? "" : "runs of 16 nothing, and ",
                        1e6 * left_pixels / vectors_pixels, vectors_pixels, 2 * (2 * f.blur.radius + 1));
-            if (left_runs > 0.0)
+            if (left_runs > 0.0 && vectors_runs > 0.0)
                 printf("Runs of 16 leave %.2f ns a run (%.0f runs) for gathering theirs. ",
                        1e6 * left_runs / (4.0 * vectors_runs), 4.0 * vectors_runs);
             printf("These bound designs built on this kernel; a kernel of fewer instructions moves every figure "

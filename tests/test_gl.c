@@ -1064,6 +1064,41 @@ static void test_resize_compiles_nothing(void)
     CHECK_SAME_BYTES("HIGH's map after a prepare", gpu, blurred, (size_t)W * H);
     ambs_gl_destroy(ctx);
     CHECK_NO_GL_ERROR();
+    { /* the cache's order: a plan prepared before a resize stays the newest, so the next plans
+         push the levels out before it (a resize that made the levels newest would push it out) */
+        ambs_ambient_params op = ambs_ambient_default();
+        ambs_blur_params ob = ambs_blur_default();
+        ambs_ambient_plan kept_plan;
+        ambs_blur_plan kept_blur;
+        ctx = NULL;
+        CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, log, sizeof log), AMBS_OK);
+        if (!ctx) return;
+        CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
+        op.sample_count = 5;
+        ob.sigma = 1.3f;
+        CHECK_EQ_INT(ambs_ambient_plan_init(&kept_plan, &op), AMBS_OK);
+        CHECK_EQ_INT(ambs_blur_plan_init(&kept_blur, &ob), AMBS_OK);
+        q.ambient = &kept_plan;
+        q.blur = &kept_blur;
+        CHECK_EQ_INT(ambs_gl_prepare(ctx, &q), AMBS_OK);
+        CHECK_EQ_INT(ambs_gl_resize(ctx, W + 1, H), AMBS_OK);
+        for (k = 0; k < 3; ++k) { /* three more plans of their own: 12 programs into the 16 places */
+            op.sample_count = 6 + k;
+            ob.sigma = 1.7f + 0.4f * (float)k;
+            CHECK_EQ_INT(ambs_ambient_plan_init(&other, &op), AMBS_OK);
+            CHECK_EQ_INT(ambs_blur_plan_init(&other_blur, &ob), AMBS_OK);
+            q.ambient = &other;
+            q.blur = &other_blur;
+            CHECK_EQ_INT(ambs_gl_prepare(ctx, &q), AMBS_OK);
+        }
+        q.ambient = &kept_plan;
+        q.blur = &kept_blur;
+        before = shader_texts;
+        CHECK_EQ_INT(ambs_gl_prepare(ctx, &q), AMBS_OK);
+        CHECK_EQ_INT(shader_texts - before, 0);
+        ambs_gl_destroy(ctx);
+        CHECK_NO_GL_ERROR();
+    }
 }
 
 /* ---- sprite sheets, flips, and a game's own sprite shader ---------------------------- */
@@ -1394,14 +1429,31 @@ typedef struct gl_snapshot { GLint v[128]; GLboolean mask[4]; GLfloat clear[4]; 
 #ifndef __EMSCRIPTEN__
 static int indexed_level(void)
 {
-    const char *v = (const char *)gl.GetString(GL_VERSION), *es = strstr(v, "OpenGL ES ");
-    int major = 0, minor = 0, at;
-    if (sscanf(es ? es + 10 : v, "%d.%d", &major, &minor) != 2) return 0;
-    at = 10 * major + minor;
-    if (es) return at >= 32 ? 2 : 0;
+    const char *v = (const char *)gl.GetString(GL_VERSION);
+    const int at = ambs__gl_version10(v); /* held to real strings in test_gl_version */
+    if (strstr(v, "OpenGL ES ")) return at >= 32 ? 2 : 0;
     return at >= 41 ? 3 : at >= 40 ? 2 : at >= 30 ? 1 : 0;
 }
 #endif
+
+/* The version the state save reads from GL_VERSION, on drivers' own
+   strings (hand-read) */
+static void test_gl_version(void)
+{
+    static const struct { const char *version; int want; } cases[] = {
+        {"4.6.0 NVIDIA 535.54.03", 46}, {"4.5 (Core Profile) Mesa 22.3.6", 45},
+        {"3.3 (Compatibility Profile) Mesa 23.0.4", 33}, {"4.6.0 - Build 31.0.101.4502", 46},
+        {"4.1 Metal - 83.1", 41}, {"OpenGL ES 3.2 NVIDIA 535.54.03", 32}, {"OpenGL ES 3.2 Mesa 22.3.6", 32},
+        {"OpenGL ES 3.0 (WebGL 2.0 (OpenGL ES 3.0 Chromium))", 30},
+        {"OpenGL ES 3.1 (ANGLE 2.1.0 git hash: 1a2b3c4d)", 31}, {"OpenGL 4.6", 0}, {"", 0}, {NULL, 0}};
+    size_t i;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        if (ambs__gl_version10(cases[i].version) != cases[i].want)
+            fprintf(stderr, "  GL_VERSION \"%s\": %d, not %d\n", cases[i].version ? cases[i].version : "(null)",
+                    ambs__gl_version10(cases[i].version), cases[i].want);
+        CHECK_EQ_INT(ambs__gl_version10(cases[i].version), cases[i].want);
+    }
+}
 
 /* The caller's own state at draw buffers 1 and 2 and viewports 1 and 2
    (hostile: masks, blending and viewports unlike the first's) or back to
@@ -1486,6 +1538,7 @@ static void snapshot(gl_snapshot *s)
         }
     }
 #endif
+    CHECK(s->n <= (int)(sizeof s->v / sizeof s->v[0]));
 #ifndef __EMSCRIPTEN__
     if (desktop) {
         static const GLenum store[] = {GL_UNPACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST, GL_PACK_SWAP_BYTES,
@@ -1960,6 +2013,7 @@ static void suite_state_restored(void) { test_state_restored(suite_ctx, suite_es
 static void suite_errors(void) { test_errors(suite_es); }
 static void suite_refused_program_remembered(void) { test_refused_program_remembered(); }
 static void suite_resize_compiles_nothing(void) { test_resize_compiles_nothing(); }
+static void suite_gl_version(void) { test_gl_version(); }
 
 static int run_api(int es)
 {
@@ -2005,6 +2059,7 @@ static int run_api(int es)
     TEST(suite_errors);
     TEST(suite_refused_program_remembered);
     TEST(suite_resize_compiles_nothing);
+    TEST(suite_gl_version);
     ambs_gl_destroy(suite_ctx);
     context_close();
     return 1;
