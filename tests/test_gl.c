@@ -929,8 +929,20 @@ static void TEST_APIENTRY refusing_shader_source(GLuint sh, GLsizei n, const GLc
     }
     real_shader_source(sh, n, text, len);
 }
+static PFNGLDRAWARRAYSPROC real_draw_arrays;
+static int draws; /* how many draws the library has made */
+static void TEST_APIENTRY counting_draw_arrays(GLenum mode, GLint first, GLsizei count)
+{
+    ++draws;
+    real_draw_arrays(mode, first, count);
+}
+/* the library's GL: its shader texts refused as above and counted, its draws counted */
 static ambs_gl_proc refusing_loader(const char *name)
 {
+    if (!strcmp(name, "glDrawArrays")) {
+        real_draw_arrays = (PFNGLDRAWARRAYSPROC)loader(name);
+        return (ambs_gl_proc)counting_draw_arrays;
+    }
     if (strcmp(name, "glShaderSource")) return loader(name);
     real_shader_source = (PFNGLSHADERSOURCEPROC)loader(name);
     return (ambs_gl_proc)refusing_shader_source;
@@ -1025,8 +1037,13 @@ static void test_resize_compiles_nothing(void)
     if (!ctx) return;
     hard_depth(depth, W, H, 1);
     before = shader_texts;
+    draws = 0;
     CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
     CHECK_EQ_INT(shader_texts - before, 0);
+    CHECK(draws >= 2 * AMBS_QUALITY_COUNT); /* each level's ambient and blur, once */
+    draws = 0;
+    CHECK_EQ_INT(ambs_gl_resize(ctx, AMBSHADOW_MAX_DIMENSION + 1, H), AMBS_ERR_BAD_SIZE);
+    CHECK_EQ_INT(draws, 0); /* a refused size: nothing drawn */
     memset(&p, 0, sizeof p);
     q = p;
     for (k = 0; k < 12; ++k) { /* structures of their own: tap counts and radii no level has */
