@@ -279,8 +279,8 @@
    AMBSHADOW_GL_DIRECT, or from GLES 3.0/3.1's and GL 3.3's extensions,
    those come back as the first's; on desktop GL also the SWAP_BYTES and
    LSB_FIRST pixel-store values, the COLOR_LOGIC_OP enable and the
-   polygon mode (FILL for our draws). The caller's own target keeps what only it can
-   mean: its sRGB conversion (GL_FRAMEBUFFER_SRGB) and multisampling apply
+   polygon mode (FILL for our draws). The caller's own target keeps what
+   only it can mean: its sRGB conversion (GL_FRAMEBUFFER_SRGB) and multisampling apply
    to the composite as to any draw there. A name the caller deleted
    meanwhile (e.g. a program deleted while current) is left unbound. The
    helpers never call glGetError (that would eat the caller's errors). A chain
@@ -1070,9 +1070,10 @@ AMBSHADOW_DEF ambs_result ambs_gl_prepare(ambs_gl *gl, const ambs_gl_passes *pas
    new maps' first texel (4 pixels), with the programs the context holds
    for them (it compiles nothing here; SEED's makes the depth window, 4
    bytes a pixel): a driver that finishes a program's code at its first
-   draw (llvmpipe) does it then, not in a level's first frame. On any error (a size above GL_MAX_TEXTURE_SIZE,
-   no memory, an incomplete framebuffer) the context keeps the ones it
-   had, untouched, and draws nothing. */
+   draw (llvmpipe) does it then, not in a level's first frame. On any
+   error (a size above GL_MAX_TEXTURE_SIZE, no memory, an incomplete
+   framebuffer) the context keeps the ones it had, untouched, and draws
+   nothing. */
 AMBSHADOW_DEF ambs_result ambs_gl_resize(ambs_gl *gl, int width, int height);
 AMBSHADOW_DEF unsigned int ambs_gl_texture(const ambs_gl *gl, ambs_gl_texture_id id);
 
@@ -6831,11 +6832,6 @@ static void ambs__gl_levels(ambs_gl *g, int draw)
     }
 }
 
-/* How many draw buffers and viewports the state save holds one by one,
-   from the version (version: GL_VERSION): draw buffers' masks and
-   blending from GL 3.0 and GLES 3.2, their blend functions from GL 4.0
-   and GLES 3.2, viewports and their scissor tests from GL 4.1; none
-   where a call is missing (a caller's own loader, AMBSHADOW_GL_DIRECT). */
 /* GL_VERSION's number times 10 (desktop "4.6.0 NVIDIA ...", GLES "OpenGL
    ES 3.2 ..."), 0 where it has none */
 static int ambs__gl_version10(const char *version)
@@ -6848,6 +6844,11 @@ static int ambs__gl_version10(const char *version)
     return 10 * major + minor;
 }
 
+/* How many draw buffers and viewports the state save holds one by one,
+   from the version (version: GL_VERSION): draw buffers' masks and
+   blending from GL 3.0 and GLES 3.2, their blend functions from GL 4.0
+   and GLES 3.2, viewports and their scissor tests from GL 4.1; none
+   where a call is missing (a caller's own loader, AMBSHADOW_GL_DIRECT). */
 static void ambs__gl_indexed(ambs_gl *g, const char *version)
 {
     const ambs__gl_table *gl = &g->gl;
@@ -7521,7 +7522,7 @@ static void ambs__gl_composite_pass(ambs_gl *g, const ambs__gl_chain *c)
    The composite draws into the caller's target, so not it. */
 static void ambs__gl_warm(ambs_gl *g, const ambs_ambient_plan *ambient, const ambs_blur_plan *blur)
 {
-    unsigned long used[AMBS__GL_SPECIAL], clock = g->clock;
+    unsigned long used[AMBS__GL_SPECIAL], then = g->clock;
     ambs__gl_chain c;
     int i;
     if (!ambs__gl_special_held(g, ambient, NULL) || !ambs__gl_special_held(g, NULL, blur)) return;
@@ -7535,7 +7536,7 @@ static void ambs__gl_warm(ambs_gl *g, const ambs_ambient_plan *ambient, const am
     ambs__gl_blur_passes(g, &c);
     g->warming = 0;
     for (i = 0; i < AMBS__GL_SPECIAL; ++i) g->special[i].used = used[i];
-    g->clock = clock;
+    g->clock = then;
 }
 
 /* Checks the chain, then runs the passes in mask (1 ambient, 2 blur,
