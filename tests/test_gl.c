@@ -1999,6 +1999,7 @@ static void suite_live_and_prepared(void) { test_live_and_prepared(suite_ctx); }
    caller's texture (the new code paths), and no second context. */
 static int quick(void) { return getenv("AMBS_TEST_QUICK") != NULL; }
 static void suite_window_limit(void) { if (!quick()) test_window_limit(suite_ctx); }
+static void suite_resize_compiles_nothing(void) { if (!quick()) test_resize_compiles_nothing(); }
 static void suite_quality_variants(void) { test_quality_variants(suite_ctx, !quick()); }
 /* A context whose caller resets state itself: no save and restore, the
    same bytes (the passes set all they rely on). */
@@ -2029,7 +2030,6 @@ static void suite_caller_resets_state(void)
 static void suite_state_restored(void) { test_state_restored(suite_ctx, suite_es); }
 static void suite_errors(void) { test_errors(suite_es); }
 static void suite_refused_program_remembered(void) { test_refused_program_remembered(); }
-static void suite_resize_compiles_nothing(void) { test_resize_compiles_nothing(); }
 static void suite_gl_version(void) { test_gl_version(); }
 
 static int run_api(int es)
