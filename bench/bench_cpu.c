@@ -274,8 +274,8 @@ static double time_reference(frame *f, int blur, int runs)
    have p such pixels (0..64), and runs[n] how many need n runs of 16
    pixels to cover them (n 1..4, each run from the next such pixel on):
    what a kernel packing those pixels, or runs of them, into full
-   vectors would compute. Along the rows of src (vertical 0) or down its columns;
-   taps clamped as the blur clamps them. */
+   vectors would compute. Along the rows of src (vertical 0) or down its
+   columns; taps clamped as the blur clamps them. */
 static void count_edge_blocks(const frame *f, const unsigned char *src, int vertical, long *shaded, long *across,
                               long *pixels_across, long by_pixels[65], long runs[5])
 {

@@ -948,6 +948,18 @@ static ambs_gl_proc refusing_loader(const char *name)
     return (ambs_gl_proc)refusing_shader_source;
 }
 
+/* A context of its own on that GL (checked); NULL where none was made */
+static ambs_gl *counted_context(void)
+{
+    ambs_gl_desc desc;
+    ambs_gl *ctx = NULL;
+    char log[4096];
+    memset(&desc, 0, sizeof desc);
+    desc.get_proc_address = refusing_loader;
+    CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, log, sizeof log), AMBS_OK);
+    return ctx;
+}
+
 /* That structure's compile fails once and is not tried again: not each
    frame, nor by a second ambs_gl_prepare (which says it failed); the
    uniform program serves with the CPU's bytes, frame after frame, while
@@ -956,18 +968,14 @@ static void test_refused_program_remembered(void)
 {
     enum { W = 45, H = 29 };
     static unsigned char depth[W * H], raw[W * H], tmp[W * H], blurred[W * H], gpu[W * H];
-    ambs_gl_desc desc;
-    ambs_gl *ctx = NULL;
+    ambs_gl *ctx = counted_context();
     ambs_ambient_params ap = ambs_ambient_default();
     ambs_blur_params bp = ambs_blur_default();
     ambs_ambient_plan plan;
     ambs_blur_plan blur;
     ambs_gl_passes p;
-    char log[4096], what[64];
+    char what[64];
     int frame, before = 0, first = 0;
-    memset(&desc, 0, sizeof desc);
-    desc.get_proc_address = refusing_loader;
-    CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, log, sizeof log), AMBS_OK);
     if (!ctx) return;
     hard_depth(depth, W, H, 1);
     CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &ap), AMBS_OK);
@@ -1022,18 +1030,13 @@ static void test_resize_compiles_nothing(void)
 {
     enum { W = 53, H = 31 };
     static unsigned char depth[W * H], raw[W * H], tmp[W * H], blurred[W * H], gpu[W * H];
-    ambs_gl_desc desc;
-    ambs_gl *ctx = NULL;
+    ambs_gl *ctx = counted_context(); /* for its counts (nothing here is refused) */
     ambs_ambient_params ap = ambs_ambient_default();
     ambs_blur_params bp = ambs_blur_default();
     ambs_ambient_plan plan, other;
     ambs_blur_plan blur, other_blur;
     ambs_gl_passes p, q;
-    char log[4096];
     int k, before;
-    memset(&desc, 0, sizeof desc);
-    desc.get_proc_address = refusing_loader; /* for its count (nothing here is refused) */
-    CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, log, sizeof log), AMBS_OK);
     if (!ctx) return;
     hard_depth(depth, W, H, 1);
     before = shader_texts;
@@ -1087,8 +1090,7 @@ static void test_resize_compiles_nothing(void)
         ambs_blur_params ob = ambs_blur_default();
         ambs_ambient_plan kept_plan;
         ambs_blur_plan kept_blur;
-        ctx = NULL;
-        CHECK_EQ_INT(ambs_gl_create(&ctx, &desc, log, sizeof log), AMBS_OK);
+        ctx = counted_context();
         if (!ctx) return;
         CHECK_EQ_INT(ambs_gl_resize(ctx, W, H), AMBS_OK);
         op.sample_count = 5;
