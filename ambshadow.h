@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.21 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.22 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -451,6 +451,9 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.22 2026-12-25  the depth-aware blur's kept weights six terms at a time from 64-entry
+                      tables (AVX-512), its kept kernel compiled for sigma 2's radii: about
+                      5% faster (1.79x the plain blur, now about 1.7x); the same bytes
      0.21 2026-12-25  ambs_gl_resize draws the named levels' ambient and blur passes once over
                       the new maps' first texel (SEED's first frame on llvmpipe 1.1-1.6x its
                       steady frames, was 1.6-2.2x); the GL state saved per draw buffer and
@@ -1499,6 +1502,7 @@ enum { AMBS__s2_LANES = 16 };
 #define AMBS__s2_F32 1
 #define AMBS__s2_DIVF 1 /* an IEEE division (ARMv7's NEON has none) */
 #define AMBS__s2_TABLE8 0 /* no byte table lookup (pshufb is SSSE3) */
+#define AMBS__s2_TABLE64 0
 #define AMBS__s2_SUMIX(j) (j) /* where pixel j's 16-bit sum lands: lo16 then hi16, in order */
 #define ambs__s2_load(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #define ambs__s2_store(p, v) _mm_storeu_si128((__m128i *)(void *)(p), v)
@@ -1595,6 +1599,7 @@ enum { AMBS__a2_LANES = 32 };
 #define AMBS__a2_F32 1
 #define AMBS__a2_DIVF 1
 #define AMBS__a2_TABLE8 1
+#define AMBS__a2_TABLE64 0 /* no 16-bit lane permute across the register */
 /* AVX2 widens within 128-bit halves, which swaps bits 3 and 4 of the index */
 #define AMBS__a2_SUMIX(j) (((j) & ~24) | (((j) & 8) << 1) | (((j) & 16) >> 1))
 #define ambs__a2_load(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
@@ -1698,6 +1703,7 @@ enum { AMBS__a5_LANES = 64 };
 #define AMBS__a5_F32 1
 #define AMBS__a5_DIVF 1
 #define AMBS__a5_TABLE8 1
+#define AMBS__a5_TABLE64 1 /* vpermt2w: 64 16-bit entries (AVX-512BW) */
 /* pixel 16 l + 8 h + i (128-bit lane l, half h) at 32 h + 8 l + i */
 #define AMBS__a5_SUMIX(j) (((j) & 7) | (((j) & 8) << 2) | (((j) & 48) >> 1))
 #define ambs__a5_load(p) _mm512_loadu_si512((const void *)(p))
@@ -1720,6 +1726,7 @@ enum { AMBS__a5_LANES = 64 };
 #define ambs__a5_zip8_hi(a, b) _mm512_unpackhi_epi8(a, b)
 #define ambs__a5_table8(p) _mm512_maskz_broadcast_i32x4((__mmask16)-1, _mm_loadu_si128((const __m128i *)(const void *)(p)))
 #define ambs__a5_lookup8(t, i) _mm512_shuffle_epi8(t, i)
+#define ambs__a5_lookup64_16(t0, t1, i) _mm512_permutex2var_epi16(t0, i, t1)
 #define ambs__a5_low4(v) _mm512_and_si512(v, _mm512_set1_epi8(15))
 #define ambs__a5_hi16(v) _mm512_unpackhi_epi8(v, _mm512_setzero_si512())
 #define ambs__a5_lo32(v) _mm512_unpacklo_epi16(v, _mm512_setzero_si512())
@@ -1870,6 +1877,7 @@ static uint16x8_t ambs__ne_alpha16(uint16x8_t v)
     return vreinterpretq_u16_u64(vorrq_u64(x, vshlq_n_u64(x, 32)));
 }
 #define AMBS__ne_TABLE8 1
+#define AMBS__ne_TABLE64 0
 #ifdef __aarch64__ /* ARMv7's NEON flushes denormal floats to zero: no float ambient kernel there
                       (the blur's division, which meets no denormal, runs on both) */
 #define AMBS__ne_F32 1
@@ -1924,6 +1932,7 @@ enum { AMBS__wa_LANES = 16 };
 #define AMBS__wa_F32 1
 #define AMBS__wa_DIVF 1
 #define AMBS__wa_TABLE8 1
+#define AMBS__wa_TABLE64 0
 #define AMBS__wa_SUMIX(j) (j)
 #define ambs__wa_load(p) wasm_v128_load(p)
 #define ambs__wa_store(p, v) wasm_v128_store(p, v)
@@ -2058,6 +2067,7 @@ static int ambs__cpu_has_avx512(void)
 #define AMBS__F32 AMBS__VC(F32)
 #define AMBS__DIVF AMBS__VC(DIVF)
 #define AMBS__TABLE8 AMBS__VC(TABLE8)
+#define AMBS__TABLE64 AMBS__VC(TABLE64)
 #define ambs__v_V8 AMBS__V(V8)     /* bytes */
 #define ambs__v_M AMBS__V(M)       /* a mask of byte lanes */
 #define ambs__v_V16 AMBS__V(V16)   /* 16-bit lanes */
@@ -2086,6 +2096,8 @@ static int ambs__cpu_has_avx512(void)
 #define ambs__v_table8 AMBS__V(table8)   /* the 16 bytes at p in every 128-bit lane */
 #define ambs__v_lookup8 AMBS__V(lookup8) /* byte i (below 16) of table t, a lane */
 #define ambs__v_low4 AMBS__V(low4)       /* each byte's low 4 bits: a lookup8 index */
+/* where AMBS__TABLE64 (AVX-512BW): */
+#define ambs__v_lookup64_16 AMBS__V(lookup64_16) /* 16-bit entry i (below 64) of t0's 32, then t1's */
 #define ambs__v_hi16 AMBS__V(hi16)
 #define ambs__v_lo32 AMBS__V(lo32) /* 16-bit lanes widened, in zip16_lo's order */
 #define ambs__v_hi32 AMBS__V(hi32) /* and zip16_hi's */
@@ -3880,8 +3892,11 @@ typedef struct ambs__blur_k {
     int radius, tolerance, symmetric;
     /* depth-aware, symmetric, madd: the kept weights of terms 2g and
        2g + 1 off the centre by which of their taps are kept (bit 0: term
-       2g's tap, 1: its twin, 2 and 3: term 2g + 1's), low and high bytes */
+       2g's tap, 1: its twin, 2 and 3: term 2g + 1's), low and high bytes;
+       and (AMBS__TABLE64) the kept weights of terms 6g .. 6g + 5 by which
+       of their taps, or of their twins, are kept (bit i: term 6g + i's) */
     unsigned char kept_lo[AMBS_MAX_BLUR_RADIUS / 2][16], kept_hi[AMBS_MAX_BLUR_RADIUS / 2][16];
+    unsigned short kept64[(AMBS_MAX_BLUR_RADIUS + 5) / 6][64];
     struct ambs__blur_swept *swept; /* the vertical pass's, else NULL */
 } ambs__blur_k;
 
@@ -3945,6 +3960,14 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
             const unsigned sum = (code & 1) * w0 + (code >> 1 & 1) * w0 + (code >> 2 & 1) * w1 + (code >> 3) * w1;
             k->kept_lo[t / 2][code] = (unsigned char)(sum & 255);
             k->kept_hi[t / 2][code] = (unsigned char)(sum >> 8);
+        }
+    }
+    for (t = 0; symmetric && k->madd && plan->depth_aware && t < r; t += 6) {
+        unsigned code, i;
+        for (code = 0; code < 64; ++code) { /* below 65536 - the centre's weight: 16 bits */
+            unsigned sum = 0;
+            for (i = 0; i < 6 && t + (int)i < r; ++i) sum += (code >> i & 1) * (unsigned)k->weight[t + (int)i];
+            k->kept64[t / 6][code] = (unsigned short)sum;
         }
     }
     for (t = 0; t <= r; ++t) { /* the taps' own weights, q_{-1} = q_{2R+1} = 0 */
@@ -4127,18 +4150,42 @@ static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept_weights(const ambs__blur_k
 #endif
 }
 
-#define ambs__v_blur_block_kept AMBS__V(blur_block_kept)
+#define ambs__v_blur_kept64 AMBS__V(blur_kept64)
+/* AMBS__TABLE64: the kept weights of a table's six terms (k->kept64[g])
+   by the codes of their kept taps and of their kept twins, added to the
+   16-bit sums w16 (lo16 and hi16 order) */
+static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept64(const ambs__blur_k *k, int g, ambs__v_V8 taps,
+                                                        ambs__v_V8 twins, ambs__v_V16 *w16)
+{
+#if AMBS__TABLE64
+    const ambs__v_V16 t0 = ambs__v_load16(k->kept64[g]), t1 = ambs__v_load16(k->kept64[g] + 32);
+    w16[0] = ambs__v_add16(w16[0], ambs__v_add16(ambs__v_lookup64_16(t0, t1, ambs__v_lo16(taps)),
+                                                 ambs__v_lookup64_16(t0, t1, ambs__v_lo16(twins))));
+    w16[1] = ambs__v_add16(w16[1], ambs__v_add16(ambs__v_lookup64_16(t0, t1, ambs__v_hi16(taps)),
+                                                 ambs__v_lookup64_16(t0, t1, ambs__v_hi16(twins))));
+#else
+    (void)k, (void)g, (void)taps, (void)twins, (void)w16;
+#endif
+}
+
+#define ambs__v_blur_block_kept_r AMBS__V(blur_block_kept_r)
 /* A block whose taps may cross a depth edge: the sums of the kept taps
    and of their weights, then the division; the block's 8-bit results.
-   A symmetric plan (madd) takes its terms off the centre two at a time,
-   each with its twin (codes 1, 2 and 4, 8 for the table); any other
-   term by term, counting. Out of line, so that the plain blur's loop
-   stays as tight as without it */
-static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__blur_k *k, const unsigned char *p,
-                                                                    const unsigned char *dp)
+   r is k->radius, and along whether its taps lie side by side (tap i at
+   p + i, its depth at dp + i): the callers pass both as constants where
+   they can, so that the compiler unrolls the taps and folds their
+   offsets (with the 64-entry tables, a block along a row in cache went
+   from 22.4 to 20.6 ns on the AVX-512 machine of docs/bench.md). A symmetric
+   plan (madd) takes its terms off the centre with their twins: with
+   AMBS__TABLE64 one at a time, bit t % 6 of two codes (the taps', the
+   twins') looking up six terms' kept weights at once; else two at a time
+   (codes 1, 2 and 4, 8 for the table); any other plan term by term,
+   counting. */
+static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__blur_k *k, const unsigned char *p,
+                                                                    const unsigned char *dp, const int r,
+                                                                    const int along)
 {
-    const int r = k->radius;
-    const ambs__v_V8 c = ambs__v_load(dp + k->dtap[r]), tol = ambs__v_splat8(k->tolerance);
+    const ambs__v_V8 c = ambs__v_load(dp + (along ? r : k->dtap[r])), tol = ambs__v_splat8(k->tolerance);
     const ambs__v_V8 full = ambs__v_splat8(255), lo_d = ambs__v_subs_u8(c, tol);
     const ambs__v_V8 range = ambs__v_sub8(ambs__v_sub8(full, ambs__v_subs_u8(ambs__v_sub8(full, c), tol)), lo_d);
     const ambs__v_V8 one = ambs__v_splat8(1), two = ambs__v_splat8(AMBS__TABLE8 ? 2 : 1);
@@ -4151,7 +4198,39 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
     a[0] = a[1] = a[2] = a[3] = ambs__v_splat32(0);
     q[0] = q[1] = q[2] = q[3] = ambs__v_splat32(k->weight[r]); /* the centre's, always kept */
     w16[0] = w16[1] = z16;
-    if (k->madd && k->symmetric) {
+    if (AMBS__TABLE64 && k->madd && k->symmetric) {
+        ambs__v_V8 taps = ambs__v_zero(), twins = ambs__v_zero();
+        ambs__v_V16 lo_t[2], hi_t[2];
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
+#pragma GCC unroll 16
+#endif
+        for (t = 0; t < r; ++t) {
+            const ambs__v_V8 bit = ambs__v_splat8(1 << (t % 6));
+            const ambs__v_V8 v = ambs__v_blur_tap_kept(p + (along ? t : k->tap[t]), dp + (along ? t : k->dtap[t]),
+                                                       lo_d, range, bit, &taps);
+            const ambs__v_V8 u = ambs__v_blur_tap_kept(p + (along ? 2 * r - t : k->twin[t]),
+                                                       dp + (along ? 2 * r - t : k->dtwin[t]), lo_d, range, bit, &twins);
+            lo_t[t & 1] = ambs__v_add16(ambs__v_lo16(v), ambs__v_lo16(u));
+            hi_t[t & 1] = ambs__v_add16(ambs__v_hi16(v), ambs__v_hi16(u));
+            if (t & 1) ambs__v_blur_madd(a, lo_t[0], hi_t[0], lo_t[1], hi_t[1], ambs__v_splat32(k->pair[t / 2]));
+            if (t % 6 == 5 || t == r - 1) { /* a table's last term */
+                ambs__v_blur_kept64(k, t / 6, taps, twins, w16);
+                taps = twins = ambs__v_zero();
+            }
+        }
+        ambs__v_blur_term(k, p, r, &lo2, &hi2); /* the centre, with term R - 1 where R is odd */
+        if (r & 1)
+            ambs__v_blur_madd(a, lo_t[0], hi_t[0], lo2, hi2, ambs__v_splat32(k->pair[r / 2]));
+        else
+            ambs__v_blur_madd(a, lo2, hi2, z16, z16, ambs__v_splat32(k->pair[r / 2]));
+        q[0] = ambs__v_add32(q[0], ambs__v_lo32(w16[0]));
+        q[1] = ambs__v_add32(q[1], ambs__v_hi32(w16[0]));
+        q[2] = ambs__v_add32(q[2], ambs__v_lo32(w16[1]));
+        q[3] = ambs__v_add32(q[3], ambs__v_hi32(w16[1]));
+    } else if (k->madd && k->symmetric) {
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
+#pragma GCC unroll 16
+#endif
         for (t = 0; t + 2 <= r; t += 2) {
             m = m2 = ambs__v_zero();
             ambs__v_blur_twins_kept(k, p, t, dp, lo_d, range, one, two, &lo, &hi, &m);
@@ -4195,6 +4274,20 @@ static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__
     }
     return ambs__v_pack16(ambs__v_pack32(ambs__v_blur_divide(a[0], q[0]), ambs__v_blur_divide(a[1], q[1])),
                           ambs__v_pack32(ambs__v_blur_divide(a[2], q[2]), ambs__v_blur_divide(a[3], q[3])));
+}
+
+#define ambs__v_blur_block_kept AMBS__V(blur_block_kept)
+/* ambs__v_blur_block_kept_r down the columns, out of line (so that the
+   plain blur's loop stays as tight as without it): the radii of sigma
+   2's Gaussian (the default) and box (LOW's) compiled as constants */
+static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__blur_k *k, const unsigned char *p,
+                                                                    const unsigned char *dp)
+{
+    switch (k->radius) {
+    case 6: return ambs__v_blur_block_kept_r(k, p, dp, 6, 0);
+    case 3: return ambs__v_blur_block_kept_r(k, p, dp, 3, 0);
+    default: return ambs__v_blur_block_kept_r(k, p, dp, k->radius, 0);
+    }
 }
 
 #define ambs__v_blur_crosses AMBS__V(blur_crosses)
@@ -4368,11 +4461,13 @@ static AMBS__ATTR void ambs__v_blur_flags_along(const ambs__blur_k *k, const uns
     }
 }
 
-#define ambs__v_blur_span_along AMBS__V(blur_span_along)
+#define ambs__v_blur_span_along_r AMBS__V(blur_span_along_r)
 /* ambs__v_blur_span along a row (a block wide at least): the blocks'
-   flags 64 at a time, then each block 255, over its kept taps, or plain */
-static AMBS__ATTR int ambs__v_blur_span_along(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
-                                              unsigned char *out, const unsigned char *dfirst)
+   flags 64 at a time, then each block 255, over its kept taps (inline:
+   r, k->radius, a constant where the caller has one), or plain */
+static AMBS__INLINE AMBS__ATTR int ambs__v_blur_span_along_r(const ambs__blur_k *k, const unsigned char *first, int x,
+                                                             int x1, unsigned char *out, const unsigned char *dfirst,
+                                                             const int r)
 {
     unsigned char flags[64];
     int block = 0;
@@ -4383,12 +4478,24 @@ static AMBS__ATTR int ambs__v_blur_span_along(const ambs__blur_k *k, const unsig
         p = first + x;
         if (flags[block & 63] & AMBS__ALONG_FLAT) /* before EDGE: a flat block's result is 255 */
             ambs__v_store(out + x, ambs__v_splat8(255));
-        else if (flags[block & 63] & AMBS__ALONG_EDGE)
-            ambs__v_store(out + x, ambs__v_blur_block_kept(k, p, dfirst + x));
+        else if (dfirst && (flags[block & 63] & AMBS__ALONG_EDGE)) /* (a plain pass compiles no kept block) */
+            ambs__v_store(out + x, ambs__v_blur_block_kept_r(k, p, dfirst + x, r, 1));
         else
             ambs__v_store(out + x, k->madd ? ambs__v_blur_along(k, p) : ambs__v_blur_block(k, p));
     }
     return x;
+}
+
+#define ambs__v_blur_span_along AMBS__V(blur_span_along)
+/* the plain pass, and the depth-aware one at the radii of sigma 2's
+   Gaussian (the default) and box (LOW's), as constants */
+static AMBS__ATTR int ambs__v_blur_span_along(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
+                                              unsigned char *out, const unsigned char *dfirst)
+{
+    if (!dfirst) return ambs__v_blur_span_along_r(k, first, x, x1, out, NULL, k->radius);
+    if (k->radius == 6) return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, 6);
+    if (k->radius == 3) return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, 3);
+    return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, k->radius);
 }
 
 #define ambs__v_blur_span AMBS__V(blur_span)
@@ -7785,9 +7892,10 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    apart) the same kernel over the kept taps and their weights (for a
    symmetric plan with every weight below 32768, every sigma from about
    0.8, the kept weights of two terms' four taps at once from a 16-entry
-   table of their sums indexed by which of them are kept; on SSE2, which
-   has no byte table lookup, and for any other plan, each term's count of
-   kept taps times its weight), with the division above per lane in
+   table of their sums indexed by which of them are kept, on AVX-512 six
+   terms' taps at once and their twins at once from 64-entry tables; on
+   SSE2, which has no byte table lookup, and for any other plan, each
+   term's count of kept taps times its weight), with the division above per lane in
    floats, exactly (the target's division;
    ARMv7's NEON, which has none, a reciprocal and one integer step),
    ambs_blur_u8_reference the transcription above, held to the same bytes
