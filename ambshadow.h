@@ -452,8 +452,9 @@
    ======================================================================
    (one line each; the commits say the rest)
      0.22 2026-12-25  the depth-aware blur's kept weights six terms at a time from 64-entry
-                      tables (AVX-512), its kept kernel compiled for sigma 2's radii: about
-                      5% faster (1.79x the plain blur, now about 1.7x); the same bytes
+                      tables (AVX-512), its kept kernel compiled for sigma 2's radii there:
+                      about 5% faster (1.79x the plain blur, now about 1.7x), the same bytes;
+                      11% more code at gcc -O2 (the AVX-512 kernel's copies)
      0.21 2026-12-25  ambs_gl_resize draws the named levels' ambient and blur passes once over
                       the new maps' first texel (SEED's first frame on llvmpipe 1.1-1.6x its
                       steady frames, was 1.6-2.2x); the GL state saved per draw buffer and
@@ -3890,15 +3891,21 @@ typedef struct ambs__blur_k {
     ptrdiff_t at[2 * AMBS_MAX_BLUR_RADIUS + 1], dat[2 * AMBS_MAX_BLUR_RADIUS + 1];
     ptrdiff_t step, dstep;
     int radius, tolerance, symmetric;
-    /* depth-aware, symmetric, madd: the kept weights of terms 2g and
-       2g + 1 off the centre by which of their taps are kept (bit 0: term
-       2g's tap, 1: its twin, 2 and 3: term 2g + 1's), low and high bytes;
-       and (AMBS__TABLE64) the kept weights of terms 6g .. 6g + 5 by which
-       of their taps, or of their twins, are kept (bit i: term 6g + i's) */
-    unsigned char kept_lo[AMBS_MAX_BLUR_RADIUS / 2][16], kept_hi[AMBS_MAX_BLUR_RADIUS / 2][16];
-    unsigned short kept64[(AMBS_MAX_BLUR_RADIUS + 5) / 6][64];
-    struct ambs__blur_swept *swept; /* the vertical pass's, else NULL */
+    const struct ambs__blur_kept_tables *kept; /* depth-aware, symmetric, madd: the pass's; else NULL */
+    struct ambs__blur_swept *swept;            /* the vertical pass's, else NULL */
 } ambs__blur_k;
+
+/* A depth-aware, symmetric, madd plan's kept weights by which taps are
+   kept, for the kept kernel's lookups: of terms 2g and 2g + 1 off the
+   centre (bit 0: term 2g's tap, 1: its twin, 2 and 3: term 2g + 1's),
+   low and high bytes (AMBS__TABLE8); of terms 6g .. 6g + 5 by which of
+   their taps, or of their twins, are kept (bit i: term 6g + i's;
+   AMBS__TABLE64). One a pass (2.4 KB), which the border rows' copies of
+   its kernel share. */
+typedef struct ambs__blur_kept_tables {
+    unsigned char two_lo[AMBS_MAX_BLUR_RADIUS / 2][16], two_hi[AMBS_MAX_BLUR_RADIUS / 2][16];
+    unsigned short six[(AMBS_MAX_BLUR_RADIUS + 5) / 6][64];
+} ambs__blur_kept_tables;
 
 /* The vertical pass, row after row: for each block of the row (the first
    AMBS__SWEPT_BLOCKS), the last row, up to upto, that holds a value
@@ -3929,7 +3936,7 @@ static void ambs__blur_k_terms(ambs__blur_k *k)
 }
 
 static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int symmetric, ptrdiff_t step,
-                              ptrdiff_t dstep)
+                              ptrdiff_t dstep, ambs__blur_kept_tables *kept)
 {
     int r = plan->radius, t;
     k->radius = r;
@@ -3952,22 +3959,23 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
     k->weight[k->terms] = 0; /* an odd count pairs the last term with nothing */
     for (t = 0; t < k->terms; t += 2)
         k->pair[t / 2] = (int)((unsigned)k->weight[t] | ((unsigned)k->weight[t + 1] << 16));
-    for (t = 0; symmetric && k->madd && plan->depth_aware && t < r; t += 2) { /* the plans that read them */
+    k->kept = symmetric && k->madd && plan->depth_aware ? kept : NULL; /* the plans that read them */
+    for (t = 0; k->kept && t < r; t += 2) {
         /* below 65536 - the centre's weight: 16 bits */
         const unsigned w0 = (unsigned)k->weight[t], w1 = t + 1 < r ? (unsigned)k->weight[t + 1] : 0u;
         unsigned code;
         for (code = 0; code < 16; ++code) {
             const unsigned sum = (code & 1) * w0 + (code >> 1 & 1) * w0 + (code >> 2 & 1) * w1 + (code >> 3) * w1;
-            k->kept_lo[t / 2][code] = (unsigned char)(sum & 255);
-            k->kept_hi[t / 2][code] = (unsigned char)(sum >> 8);
+            kept->two_lo[t / 2][code] = (unsigned char)(sum & 255);
+            kept->two_hi[t / 2][code] = (unsigned char)(sum >> 8);
         }
     }
-    for (t = 0; symmetric && k->madd && plan->depth_aware && t < r; t += 6) {
+    for (t = 0; k->kept && t < r; t += 6) {
         unsigned code, i;
         for (code = 0; code < 64; ++code) { /* below 65536 - the centre's weight: 16 bits */
             unsigned sum = 0;
             for (i = 0; i < 6 && t + (int)i < r; ++i) sum += (code >> i & 1) * (unsigned)k->weight[t + (int)i];
-            k->kept64[t / 6][code] = (unsigned short)sum;
+            kept->six[t / 6][code] = (unsigned short)sum;
         }
     }
     for (t = 0; t <= r; ++t) { /* the taps' own weights, q_{-1} = q_{2R+1} = 0 */
@@ -4130,7 +4138,7 @@ static AMBS__ATTR ambs__v_V32 ambs__v_blur_divide(ambs__v_V32 s, ambs__v_V32 q)
 #define ambs__v_blur_kept_weights AMBS__V(blur_kept_weights)
 /* The kept weights of terms t and t + 1, from which of their taps are
    kept (m term t's, m2 term t + 1's): with a table lookup (AMBS__TABLE8;
-   codes 1, 2 and 4, 8) k->kept_lo and kept_hi's entries into the 16-bit
+   codes 1, 2 and 4, 8) k->kept's two_lo and two_hi entries into the 16-bit
    sums w16 (lo16 and hi16 order; below 65536 less the centre's weight);
    else (codes 1: counts) the counts times the terms' weights into q */
 static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept_weights(const ambs__blur_k *k, int t, ambs__v_V8 m,
@@ -4138,8 +4146,8 @@ static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept_weights(const ambs__blur_k
 {
 #if AMBS__TABLE8
     const ambs__v_V8 i = ambs__v_add8(m, m2);
-    const ambs__v_V8 l = ambs__v_lookup8(ambs__v_table8(k->kept_lo[t / 2]), i);
-    const ambs__v_V8 h = ambs__v_lookup8(ambs__v_table8(k->kept_hi[t / 2]), i);
+    const ambs__v_V8 l = ambs__v_lookup8(ambs__v_table8(k->kept->two_lo[t / 2]), i);
+    const ambs__v_V8 h = ambs__v_lookup8(ambs__v_table8(k->kept->two_hi[t / 2]), i);
     w16[0] = ambs__v_add16(w16[0], ambs__v_zip8_lo(l, h));
     w16[1] = ambs__v_add16(w16[1], ambs__v_zip8_hi(l, h));
     (void)q;
@@ -4150,23 +4158,32 @@ static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept_weights(const ambs__blur_k
 #endif
 }
 
+#define ambs__v_blur_add_w16 AMBS__V(blur_add_w16)
+/* the table lookups' 16-bit kept weights w16 (lo16 and hi16 order) into
+   the 32-bit sums q[0..3] */
+static AMBS__INLINE AMBS__ATTR void ambs__v_blur_add_w16(ambs__v_V32 *q, const ambs__v_V16 *w16)
+{
+    q[0] = ambs__v_add32(q[0], ambs__v_lo32(w16[0]));
+    q[1] = ambs__v_add32(q[1], ambs__v_hi32(w16[0]));
+    q[2] = ambs__v_add32(q[2], ambs__v_lo32(w16[1]));
+    q[3] = ambs__v_add32(q[3], ambs__v_hi32(w16[1]));
+}
+
+#if AMBS__TABLE64
 #define ambs__v_blur_kept64 AMBS__V(blur_kept64)
-/* AMBS__TABLE64: the kept weights of a table's six terms (k->kept64[g])
-   by the codes of their kept taps and of their kept twins, added to the
-   16-bit sums w16 (lo16 and hi16 order) */
+/* The kept weights of a table's six terms (k->kept->six[g]) by the
+   codes of their kept taps and of their kept twins, added to the 16-bit
+   sums w16 (lo16 and hi16 order) */
 static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept64(const ambs__blur_k *k, int g, ambs__v_V8 taps,
                                                         ambs__v_V8 twins, ambs__v_V16 *w16)
 {
-#if AMBS__TABLE64
-    const ambs__v_V16 t0 = ambs__v_load16(k->kept64[g]), t1 = ambs__v_load16(k->kept64[g] + 32);
+    const ambs__v_V16 t0 = ambs__v_load16(k->kept->six[g]), t1 = ambs__v_load16(k->kept->six[g] + 32);
     w16[0] = ambs__v_add16(w16[0], ambs__v_add16(ambs__v_lookup64_16(t0, t1, ambs__v_lo16(taps)),
                                                  ambs__v_lookup64_16(t0, t1, ambs__v_lo16(twins))));
     w16[1] = ambs__v_add16(w16[1], ambs__v_add16(ambs__v_lookup64_16(t0, t1, ambs__v_hi16(taps)),
                                                  ambs__v_lookup64_16(t0, t1, ambs__v_hi16(twins))));
-#else
-    (void)k, (void)g, (void)taps, (void)twins, (void)w16;
-#endif
 }
+#endif
 
 #define ambs__v_blur_block_kept_r AMBS__V(blur_block_kept_r)
 /* A block whose taps may cross a depth edge: the sums of the kept taps
@@ -4174,9 +4191,8 @@ static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept64(const ambs__blur_k *k, i
    r is k->radius, and along whether its taps lie side by side (tap i at
    p + i, its depth at dp + i): the callers pass both as constants where
    they can, so that the compiler unrolls the taps and folds their
-   offsets (with the 64-entry tables, a block along a row in cache went
-   from 22.4 to 20.6 ns on the AVX-512 machine of docs/bench.md). A symmetric
-   plan (madd) takes its terms off the centre with their twins: with
+   offsets (with the 64-entry tables, about 8 % of a kept block's time
+   along a row on AVX-512). A symmetric plan (madd) takes its terms off the centre with their twins: with
    AMBS__TABLE64 one at a time, bit t % 6 of two codes (the taps', the
    twins') looking up six terms' kept weights at once; else two at a time
    (codes 1, 2 and 4, 8 for the table); any other plan term by term,
@@ -4198,11 +4214,12 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__
     a[0] = a[1] = a[2] = a[3] = ambs__v_splat32(0);
     q[0] = q[1] = q[2] = q[3] = ambs__v_splat32(k->weight[r]); /* the centre's, always kept */
     w16[0] = w16[1] = z16;
-    if (AMBS__TABLE64 && k->madd && k->symmetric) {
+#if AMBS__TABLE64
+    if (k->madd && k->symmetric) {
         ambs__v_V8 taps = ambs__v_zero(), twins = ambs__v_zero();
         ambs__v_V16 lo_t[2], hi_t[2];
 #if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
-#pragma GCC unroll 16
+#pragma GCC unroll 6 /* whole for sigma 2's radii (gcc -O2 left r = 6 a loop, 13 % slower); 6 ways elsewhere */
 #endif
         for (t = 0; t < r; ++t) {
             const ambs__v_V8 bit = ambs__v_splat8(1 << (t % 6));
@@ -4223,14 +4240,10 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__
             ambs__v_blur_madd(a, lo_t[0], hi_t[0], lo2, hi2, ambs__v_splat32(k->pair[r / 2]));
         else
             ambs__v_blur_madd(a, lo2, hi2, z16, z16, ambs__v_splat32(k->pair[r / 2]));
-        q[0] = ambs__v_add32(q[0], ambs__v_lo32(w16[0]));
-        q[1] = ambs__v_add32(q[1], ambs__v_hi32(w16[0]));
-        q[2] = ambs__v_add32(q[2], ambs__v_lo32(w16[1]));
-        q[3] = ambs__v_add32(q[3], ambs__v_hi32(w16[1]));
-    } else if (k->madd && k->symmetric) {
-#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
-#pragma GCC unroll 16
+        ambs__v_blur_add_w16(q, w16);
+    } else
 #endif
+    if (k->madd && k->symmetric) {
         for (t = 0; t + 2 <= r; t += 2) {
             m = m2 = ambs__v_zero();
             ambs__v_blur_twins_kept(k, p, t, dp, lo_d, range, one, two, &lo, &hi, &m);
@@ -4248,10 +4261,7 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__
             ambs__v_blur_madd(a, lo2, hi2, z16, z16, ambs__v_splat32(k->pair[t / 2]));
         }
 #if AMBS__TABLE8
-        q[0] = ambs__v_add32(q[0], ambs__v_lo32(w16[0]));
-        q[1] = ambs__v_add32(q[1], ambs__v_hi32(w16[0]));
-        q[2] = ambs__v_add32(q[2], ambs__v_lo32(w16[1]));
-        q[3] = ambs__v_add32(q[3], ambs__v_hi32(w16[1]));
+        ambs__v_blur_add_w16(q, w16);
 #endif
     } else if (k->madd) {
         for (t = 0; t < k->terms; t += 2) {
@@ -4277,17 +4287,17 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__
 }
 
 #define ambs__v_blur_block_kept AMBS__V(blur_block_kept)
-/* ambs__v_blur_block_kept_r down the columns, out of line (so that the
-   plain blur's loop stays as tight as without it): the radii of sigma
+/* ambs__v_blur_block_kept_r out of line, so that the plain blur's loop
+   stays as tight as without it; with AMBS__TABLE64 the radii of sigma
    2's Gaussian (the default) and box (LOW's) compiled as constants */
 static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__blur_k *k, const unsigned char *p,
                                                                     const unsigned char *dp)
 {
-    switch (k->radius) {
-    case 6: return ambs__v_blur_block_kept_r(k, p, dp, 6, 0);
-    case 3: return ambs__v_blur_block_kept_r(k, p, dp, 3, 0);
-    default: return ambs__v_blur_block_kept_r(k, p, dp, k->radius, 0);
-    }
+#if AMBS__TABLE64
+    if (k->radius == 6) return ambs__v_blur_block_kept_r(k, p, dp, 6, 0);
+    if (k->radius == 3) return ambs__v_blur_block_kept_r(k, p, dp, 3, 0);
+#endif
+    return ambs__v_blur_block_kept_r(k, p, dp, k->radius, 0);
 }
 
 #define ambs__v_blur_crosses AMBS__V(blur_crosses)
@@ -4463,8 +4473,10 @@ static AMBS__ATTR void ambs__v_blur_flags_along(const ambs__blur_k *k, const uns
 
 #define ambs__v_blur_span_along_r AMBS__V(blur_span_along_r)
 /* ambs__v_blur_span along a row (a block wide at least): the blocks'
-   flags 64 at a time, then each block 255, over its kept taps (inline:
-   r, k->radius, a constant where the caller has one), or plain */
+   flags 64 at a time, then each block 255, over its kept taps, or
+   plain. r: k->radius as a constant, for the kept block inline (the taps
+   and their depths side by side, k->step = k->dstep = 1: along); 0, the
+   kept block out of line */
 static AMBS__INLINE AMBS__ATTR int ambs__v_blur_span_along_r(const ambs__blur_k *k, const unsigned char *first, int x,
                                                              int x1, unsigned char *out, const unsigned char *dfirst,
                                                              const int r)
@@ -4479,7 +4491,8 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_blur_span_along_r(const ambs__blur_k 
         if (flags[block & 63] & AMBS__ALONG_FLAT) /* before EDGE: a flat block's result is 255 */
             ambs__v_store(out + x, ambs__v_splat8(255));
         else if (dfirst && (flags[block & 63] & AMBS__ALONG_EDGE)) /* (a plain pass compiles no kept block) */
-            ambs__v_store(out + x, ambs__v_blur_block_kept_r(k, p, dfirst + x, r, 1));
+            ambs__v_store(out + x, r ? ambs__v_blur_block_kept_r(k, p, dfirst + x, r, 1)
+                                     : ambs__v_blur_block_kept(k, p, dfirst + x));
         else
             ambs__v_store(out + x, k->madd ? ambs__v_blur_along(k, p) : ambs__v_blur_block(k, p));
     }
@@ -4487,15 +4500,18 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_blur_span_along_r(const ambs__blur_k 
 }
 
 #define ambs__v_blur_span_along AMBS__V(blur_span_along)
-/* the plain pass, and the depth-aware one at the radii of sigma 2's
-   Gaussian (the default) and box (LOW's), as constants */
+/* With AMBS__TABLE64 the kept block inline at the radii of sigma 2's
+   Gaussian (the default) and box (LOW's), as constants (the plain pass
+   apart, without it); elsewhere, and at other radii, out of line */
 static AMBS__ATTR int ambs__v_blur_span_along(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
                                               unsigned char *out, const unsigned char *dfirst)
 {
-    if (!dfirst) return ambs__v_blur_span_along_r(k, first, x, x1, out, NULL, k->radius);
+#if AMBS__TABLE64
+    if (!dfirst) return ambs__v_blur_span_along_r(k, first, x, x1, out, NULL, 0);
     if (k->radius == 6) return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, 6);
     if (k->radius == 3) return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, 3);
-    return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, k->radius);
+#endif
+    return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, 0);
 }
 
 #define ambs__v_blur_span AMBS__V(blur_span)
@@ -4681,6 +4697,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
     ambs_blur_plan own;
     size_t ss, ds = 0, os;
     ambs__blur_k bk;
+    ambs__blur_kept_tables kept;
     ambs__blur_swept swept;
     int x, y, r, simd, symmetric = 1, checked, shaded;
     ambs_result res;
@@ -4705,7 +4722,7 @@ static ambs_result ambs__blur_pass(const ambs_blur_plan *plan,
         symmetric &= plan->weight[x] == plan->weight[2 * r - x];
     }
     simd &= r > 0 && ambs__best_kernels() != NULL; /* radius 0 is the identity: weight 65536 */
-    ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1, vertical ? (ptrdiff_t)ds : 1);
+    ambs__blur_k_init(&bk, plan, symmetric, vertical ? (ptrdiff_t)ss : 1, vertical ? (ptrdiff_t)ds : 1, &kept);
     if (simd && vertical) {
         for (x = 0; x < AMBS__SWEPT_BLOCKS; ++x) swept.shaded[x] = swept.stepped[x] = -2; /* nothing read yet (rows are >= 0) */
         swept.upto = -2;
@@ -7892,9 +7909,9 @@ AMBSHADOW_DEF const char *ambs_cpu_path(void)
    apart) the same kernel over the kept taps and their weights (for a
    symmetric plan with every weight below 32768, every sigma from about
    0.8, the kept weights of two terms' four taps at once from a 16-entry
-   table of their sums indexed by which of them are kept, on AVX-512 six
-   terms' taps at once and their twins at once from 64-entry tables; on
-   SSE2, which has no byte table lookup, and for any other plan, each
+   table of their sums indexed by which of them are kept (on AVX-512
+   instead six terms' taps, then their twins, from one 64-entry table);
+   on SSE2, which has no byte table lookup, and for any other plan, each
    term's count of kept taps times its weight), with the division above per lane in
    floats, exactly (the target's division;
    ARMv7's NEON, which has none, a reciprocal and one integer step),
