@@ -3970,13 +3970,13 @@ static void ambs__blur_k_init(ambs__blur_k *k, const ambs_blur_plan *plan, int s
             kept->two_hi[t / 2][code] = (unsigned char)(sum >> 8);
         }
     }
-    for (t = 0; k->kept && t < r; t += 6) {
+    for (t = 0; k->kept && t < r; t += 6) { /* each code from the one without its top bit */
+        unsigned short *six = kept->six[t / 6];
         unsigned code, i;
-        for (code = 0; code < 64; ++code) { /* below 65536 - the centre's weight: 16 bits */
-            unsigned sum = 0;
-            for (i = 0; i < 6 && t + (int)i < r; ++i) sum += (code >> i & 1) * (unsigned)k->weight[t + (int)i];
-            kept->six[t / 6][code] = (unsigned short)sum;
-        }
+        six[0] = 0;
+        for (i = 0; i < 6; ++i)
+            for (code = 0; code < 1u << i; ++code) /* below 65536 - the centre's weight: 16 bits */
+                six[code | 1u << i] = (unsigned short)(six[code] + (t + (int)i < r ? (unsigned)k->weight[t + (int)i] : 0u));
     }
     for (t = 0; t <= r; ++t) { /* the taps' own weights, q_{-1} = q_{2R+1} = 0 */
         unsigned before = t > 0 ? (unsigned)plan->weight[2 * t - 1] : 0u;
@@ -4192,11 +4192,11 @@ static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept64(const ambs__blur_k *k, i
    p + i, its depth at dp + i): the callers pass both as constants where
    they can, so that the compiler unrolls the taps and folds their
    offsets (with the 64-entry tables, about 8 % of a kept block's time
-   along a row on AVX-512). A symmetric plan (madd) takes its terms off the centre with their twins: with
-   AMBS__TABLE64 one at a time, bit t % 6 of two codes (the taps', the
-   twins') looking up six terms' kept weights at once; else two at a time
-   (codes 1, 2 and 4, 8 for the table); any other plan term by term,
-   counting. */
+   along a row on AVX-512). A symmetric plan (madd) takes its terms off
+   the centre with their twins: with AMBS__TABLE64 one at a time, bit
+   t % 6 of two codes (the taps', the twins') looking up six terms' kept
+   weights at once; else two at a time (codes 1, 2 and 4, 8 for the
+   table); any other plan term by term, counting. */
 static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__blur_k *k, const unsigned char *p,
                                                                     const unsigned char *dp, const int r,
                                                                     const int along)
@@ -4219,7 +4219,7 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__
         ambs__v_V8 taps = ambs__v_zero(), twins = ambs__v_zero();
         ambs__v_V16 lo_t[2], hi_t[2];
 #if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
-#pragma GCC unroll 6 /* whole for sigma 2's radii (gcc -O2 left r = 6 a loop, 13 % slower); 6 ways elsewhere */
+#pragma GCC unroll 6 /* whole at sigma 2's radii (else gcc -O2 kept r = 6 a loop: 12-30 % slower) */
 #endif
         for (t = 0; t < r; ++t) {
             const ambs__v_V8 bit = ambs__v_splat8(1 << (t % 6));
