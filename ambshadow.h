@@ -3917,6 +3917,11 @@ typedef struct ambs__blur_kept_tables {
    for all the row's blocks (ambs__v_blur_sweep), in one tight loop: a
    block reads one new row and tests it once, not 2R + 1. */
 enum { AMBS__SWEPT_BLOCKS = 512 };
+
+/* The radii whose kept block AVX-512 (AMBS__TABLE64) compiles with the
+   radius a constant (ambs__v_blur_block_kept, ambs__v_blur_span_along):
+   sigma 2's Gaussian (the default) and box (LOW's) */
+#define AMBS__CONSTANT_RADII(X) X(6) X(3)
 typedef struct ambs__blur_swept {
     int row;   /* the row being blurred */
     int upto;  /* the rows known up to here */
@@ -4219,7 +4224,7 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__
         ambs__v_V8 taps = ambs__v_zero(), twins = ambs__v_zero();
         ambs__v_V16 lo_t[2], hi_t[2];
 #if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
-#pragma GCC unroll 6 /* whole at sigma 2's radii (else gcc -O2 kept r = 6 a loop: 12-30 % slower) */
+#pragma GCC unroll 6 /* whole at AMBS__CONSTANT_RADII, all <= 6 (else gcc -O2 kept r = 6 a loop: 12-30 % slower) */
 #endif
         for (t = 0; t < r; ++t) {
             const ambs__v_V8 bit = ambs__v_splat8(1 << (t % 6));
@@ -4288,14 +4293,15 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__
 
 #define ambs__v_blur_block_kept AMBS__V(blur_block_kept)
 /* ambs__v_blur_block_kept_r out of line, so that the plain blur's loop
-   stays as tight as without it; with AMBS__TABLE64 the radii of sigma
-   2's Gaussian (the default) and box (LOW's) compiled as constants */
+   stays as tight as without it; with AMBS__TABLE64 AMBS__CONSTANT_RADII
+   compiled as constants */
 static AMBS__NOINLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept(const ambs__blur_k *k, const unsigned char *p,
                                                                     const unsigned char *dp)
 {
 #if AMBS__TABLE64
-    if (k->radius == 6) return ambs__v_blur_block_kept_r(k, p, dp, 6, 0);
-    if (k->radius == 3) return ambs__v_blur_block_kept_r(k, p, dp, 3, 0);
+#define AMBS__KEPT_AT(n) if (k->radius == n) return ambs__v_blur_block_kept_r(k, p, dp, n, 0);
+    AMBS__CONSTANT_RADII(AMBS__KEPT_AT)
+#undef AMBS__KEPT_AT
 #endif
     return ambs__v_blur_block_kept_r(k, p, dp, k->radius, 0);
 }
@@ -4500,16 +4506,17 @@ static AMBS__INLINE AMBS__ATTR int ambs__v_blur_span_along_r(const ambs__blur_k 
 }
 
 #define ambs__v_blur_span_along AMBS__V(blur_span_along)
-/* With AMBS__TABLE64 the kept block inline at the radii of sigma 2's
-   Gaussian (the default) and box (LOW's), as constants (the plain pass
-   apart, without it); elsewhere, and at other radii, out of line */
+/* With AMBS__TABLE64 the kept block inline at AMBS__CONSTANT_RADII, as
+   constants (the plain pass apart, without it); elsewhere, and at other
+   radii, out of line */
 static AMBS__ATTR int ambs__v_blur_span_along(const ambs__blur_k *k, const unsigned char *first, int x, int x1,
                                               unsigned char *out, const unsigned char *dfirst)
 {
 #if AMBS__TABLE64
     if (!dfirst) return ambs__v_blur_span_along_r(k, first, x, x1, out, NULL, 0);
-    if (k->radius == 6) return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, 6);
-    if (k->radius == 3) return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, 3);
+#define AMBS__SPAN_AT(n) if (k->radius == n) return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, n);
+    AMBS__CONSTANT_RADII(AMBS__SPAN_AT)
+#undef AMBS__SPAN_AT
 #endif
     return ambs__v_blur_span_along_r(k, first, x, x1, out, dfirst, 0);
 }
