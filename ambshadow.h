@@ -1,4 +1,4 @@
-/* ambshadow.h - v0.22 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
+/* ambshadow.h - v0.23 - 2D ambient shadows for layered 2D scenes - MIT licence, see end of file
 
    Layers and sprites that stand in front of others cast soft, slightly
    dropped shadows onto what lies behind them: the 2D cousin of screen-space
@@ -451,6 +451,10 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
+     0.23 2026-12-25  down the columns the blur's blocks fall on whole vectors of the maps'
+                      addresses (a row's second block at the first): no tap's load crosses
+                      two cache lines where malloc's 16-byte alignment had every one do so;
+                      the depth-aware blur about 4% faster, the same bytes
      0.22 2026-12-25  the depth-aware blur's kept weights six terms at a time from 64-entry
                       tables (AVX-512), its kept kernel compiled for sigma 2's radii there:
                       about 5% faster (1.79x the plain blur, now about 1.7x), the same bytes;
@@ -4376,10 +4380,26 @@ static AMBS__ATTR int ambs__v_unshaded(const unsigned char *p, int n)
    span narrower than a block has none (the callers' scalar pixels). */
 static AMBS__ATTR int ambs__v_block_at(int x, int x1) { return x + AMBS__LANES > x1 ? x1 - AMBS__LANES : x; }
 
+#define ambs__v_block_lead AMBS__V(block_lead)
+/* Down the columns, how far a span's second block lies from its first:
+   at the first address a whole vector from the row's start, where the
+   rows lie a whole number of vectors apart (so every row's blocks fall
+   alike, as the sweep's records need), else a block on. Then each of a
+   block's loads lies in one cache line: a row of 16-byte-aligned maps
+   had every load of its 2R + 1 taps (and their depths) cross two, and a
+   depth-aware block taking them cost 5.2 ns more, a plain one 1.3 (on
+   AVX-512, the maps in cache), for one block more a row. */
+static AMBS__ATTR int ambs__v_block_lead(const ambs__blur_k *k, const unsigned char *first, int x, int x1)
+{
+    const int off = (int)((uintptr_t)(first + x) % AMBS__LANES);
+    return off && k->step % AMBS__LANES == 0 && x1 - x > AMBS__LANES ? AMBS__LANES - off : AMBS__LANES;
+}
+
 #define ambs__v_blur_sweep AMBS__V(blur_sweep)
 /* The vertical pass's shaded rows and depth steps (ambs__blur_swept) of
    the rows new to row y's window, for the blocks the span [x, x1) has (a
-   block wide at least, stepped as ambs__v_block_at): the window's top row
+   block wide at least, the second ambs__v_block_lead on, the last
+   ambs__v_block_at): the window's top row
    at first (a row k->step bytes), its depths at dfirst (NULL: plain).
    The sweep goes on from the last row swept, or, where that lies above
    the window (rows skipped), from the window's top: a row recorded
@@ -4392,12 +4412,13 @@ static AMBS__ATTR void ambs__v_blur_sweep(const ambs__blur_k *k, const unsigned 
     const int r = k->radius, y = sw->row;
     const ambs__v_V8 full = ambs__v_splat8(255), lim = ambs__v_splat8(k->tolerance / r);
     const ptrdiff_t step = k->step, dstep = k->dstep;
-    int row = sw->upto + 1 > y - r ? sw->upto + 1 : y - r, block, at;
+    const int lead = ambs__v_block_lead(k, first, x, x1);
+    int row = sw->upto + 1 > y - r ? sw->upto + 1 : y - r, block, at, next;
     for (; row <= y + r; ++row) {
         const unsigned char *v = first + (ptrdiff_t)(row - y + r) * step;
         /* the depths: not for the window's top row, whose row above lies outside it */
         const unsigned char *d1 = dfirst && row > y - r ? dfirst + (ptrdiff_t)(row - y + r) * dstep : NULL;
-        for (at = x, block = 0; at < x1 && block < AMBS__SWEPT_BLOCKS; at += AMBS__LANES, ++block) {
+        for (at = x, block = 0, next = lead; at < x1 && block < AMBS__SWEPT_BLOCKS; at += next, next = AMBS__LANES, ++block) {
             at = ambs__v_block_at(at, x1);
             if (!ambs__v_allzero(ambs__v_subs_u8(full, ambs__v_load(v + at)))) sw->shaded[block] = row;
             if (d1 && !ambs__v_allzero(ambs__v_subs_u8(
@@ -4529,11 +4550,11 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
        alias anything, so read through k they would be read again a block */
     ambs__blur_swept *const sw = k->swept;
     const int r = k->radius, y = sw ? sw->row : 0;
-    int block = 0, t;
+    int block = 0, t, next;
     if (x1 - x < AMBS__LANES) return x; /* no block: the caller's scalar pixels */
     if (k->step == 1) return ambs__v_blur_span_along(k, first, x, x1, out, dfirst);
     if (sw) ambs__v_blur_sweep(k, first, dfirst, x, x1);
-    for (; x < x1; x += AMBS__LANES, ++block) {
+    for (next = ambs__v_block_lead(k, first, x, x1); x < x1; x += next, next = AMBS__LANES, ++block) {
         const unsigned char *p;
         x = ambs__v_block_at(x, x1);
         p = first + x;

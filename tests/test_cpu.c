@@ -80,6 +80,7 @@ int main(int argc, char **argv)
     TEST(test_blur_depth_steps);
     TEST(test_blur_along_every_position);
     TEST(test_blur_columns_every_position);
+    TEST(test_blur_columns_every_alignment);
     TEST(test_unshaded_rows);
     TEST(test_levels_halo_free);
     TEST(test_composite_rounding_exhaustive);

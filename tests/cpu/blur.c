@@ -593,6 +593,55 @@ static void test_blur_columns_every_position(void)
     CHECK_EQ_INT(bad, 0);
 }
 
+/* Down the columns the second block of a row starts at the first
+   address a whole vector from the row's start (where the rows lie whole
+   vectors apart), so the blocks fall with the maps' addresses: the maps at
+   every byte offset from a 64-byte boundary, the depths and the output at
+   other offsets than the values, rows a multiple of 64 bytes apart and
+   not, widths from one block to a few; one shaded pixel in an image of
+   255 (found by the sweep a block at a time), one depth above the rest
+   under a shaded image, and depth stripes under texture; plain and
+   depth-aware, the vertical pass against the reference's. */
+static void test_blur_columns_every_alignment(void)
+{
+    enum { H = 24, SPAN = 320 * (H + 2) + 256 };
+    static const int widths[] = {64, 65, 130, 200}, strides[] = {0, 3}; /* stride: the width rounded up to 64, + this */
+    static unsigned char srcb[SPAN], depthb[SPAN], fastb[SPAN], refb[SPAN];
+    ambs_blur_params bp = ambs_blur_default();
+    ambs_blur_plan plan;
+    int bad = 0, o, wi, si, what, aware, x, y;
+    for (aware = 0; aware < 2; ++aware) {
+        bp.depth_aware = aware;
+        CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
+        for (wi = 0; wi < 4; ++wi)
+            for (si = 0; si < 2; ++si)
+                for (o = 0; o < 64; ++o)
+                    for (what = 0; what < 3; ++what) {
+                        const int w = widths[wi], stride = (w + 63) / 64 * 64 + strides[si];
+                        const uintptr_t base = (64 - (uintptr_t)srcb % 64) % 64; /* srcb + base: 64-byte aligned */
+                        unsigned char *src = srcb + base + o, *depth = depthb + (64 - (uintptr_t)depthb % 64) % 64 + (o * 7) % 64;
+                        unsigned char *fast = fastb + (64 - (uintptr_t)fastb % 64) % 64 + (o * 13) % 64;
+                        unsigned char *ref = refb + (64 - (uintptr_t)refb % 64) % 64 + (o * 13) % 64;
+                        const int at_x = (o * 5) % w, at_y = H / 2;
+                        for (y = 0; y < H; ++y)
+                            for (x = 0; x < w; ++x) {
+                                const int i = y * stride + x, spot = x == at_x && y == at_y;
+                                src[i] = (unsigned char)(what == 0 ? (spot ? 0 : 255) : 40 + (x * 7 + y * 3) % 150);
+                                depth[i] = (unsigned char)(what == 1 ? (spot ? 200 : 50) : what == 2 ? (y / 3 + x / 50) % 3 * 60 : 50);
+                            }
+                        memset(fast, 7, (size_t)(H * stride));
+                        memset(ref, 7, (size_t)(H * stride));
+                        CHECK_EQ_INT(ambs__blur_pass(&plan, src, w, H, stride, depth, stride, ref, stride, 0, H, 1, 1,
+                                                     ambs__any_row), AMBS_OK);
+                        CHECK_EQ_INT(ambs_blur_u8_v_rows(&plan, ambs_image_make(src, w, H, stride),
+                                                         ambs_image_make(depth, w, H, stride),
+                                                         ambs_image_make(fast, w, H, stride), 0, H), AMBS_OK);
+                        bad += memcmp(fast, ref, (size_t)(H * stride)) != 0;
+                    }
+    }
+    CHECK_EQ_INT(bad, 0);
+}
+
 /* Rows whose taps are all 255 are set whole (the blur) or copied (the
    composite) after a test of the row: one shaded pixel anywhere in a
    row of 255, at a block's first or last byte or in the row's last
