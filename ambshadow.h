@@ -454,7 +454,8 @@
      0.23 2026-12-25  down the columns the blur's blocks fall on whole vectors of the maps'
                       addresses (a row's second block at the first): no tap's load crosses
                       two cache lines where malloc's 16-byte alignment had every one do so;
-                      the depth-aware blur about 4% faster, the same bytes
+                      on AVX-512 the kept kernel sums each tap with its twin as a byte pair
+                      (pairsum8); the depth-aware blur about 5% faster, the same bytes
      0.22 2026-12-25  the depth-aware blur's kept weights six terms at a time from 64-entry
                       tables (AVX-512), its kept kernel compiled for sigma 2's radii there:
                       about 5% faster (1.79x the plain blur, now about 1.7x), the same bytes;
@@ -1732,6 +1733,7 @@ enum { AMBS__a5_LANES = 64 };
 #define ambs__a5_table8(p) _mm512_maskz_broadcast_i32x4((__mmask16)-1, _mm_loadu_si128((const __m128i *)(const void *)(p)))
 #define ambs__a5_lookup8(t, i) _mm512_shuffle_epi8(t, i)
 #define ambs__a5_lookup64_16(t0, t1, i) _mm512_permutex2var_epi16(t0, i, t1)
+#define ambs__a5_pairsum8(v) _mm512_maddubs_epi16(v, _mm512_set1_epi8(1))
 #define ambs__a5_low4(v) _mm512_and_si512(v, _mm512_set1_epi8(15))
 #define ambs__a5_hi16(v) _mm512_unpackhi_epi8(v, _mm512_setzero_si512())
 #define ambs__a5_lo32(v) _mm512_unpacklo_epi16(v, _mm512_setzero_si512())
@@ -2103,6 +2105,7 @@ static int ambs__cpu_has_avx512(void)
 #define ambs__v_low4 AMBS__V(low4)       /* each byte's low 4 bits: a lookup8 index */
 /* where AMBS__TABLE64 (AVX-512BW): */
 #define ambs__v_lookup64_16 AMBS__V(lookup64_16) /* 16-bit entry i (below 64) of t0's 32, then t1's */
+#define ambs__v_pairsum8 AMBS__V(pairsum8)       /* 16-bit lanes: each the sum of its two bytes */
 #define ambs__v_hi16 AMBS__V(hi16)
 #define ambs__v_lo32 AMBS__V(lo32) /* 16-bit lanes widened, in zip16_lo's order */
 #define ambs__v_hi32 AMBS__V(hi32) /* and zip16_hi's */
@@ -4192,6 +4195,25 @@ static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept64(const ambs__blur_k *k, i
     w16[1] = ambs__v_add16(w16[1], ambs__v_add16(ambs__v_lookup64_16(t0, t1, ambs__v_hi16(taps)),
                                                  ambs__v_lookup64_16(t0, t1, ambs__v_hi16(twins))));
 }
+
+#define ambs__v_blur_madd_twins AMBS__V(blur_madd_twins)
+/* Two terms, their taps' bytes v0, v1 and their twins' u0, u1 (kept or
+   0), into the sums a[0..3] (w: their weights paired): each tap beside
+   its twin (zip8) and two terms' pairs side by side (zip16), so that one
+   pairsum8 adds each tap to its twin and one madd16 weighs both terms.
+   Against widening each tap (ambs__v_lo16, ambs__v_hi16) and adding, a
+   term takes two shuffles fewer and two pairsum8 for its two 16-bit adds:
+   a kept block 4 % faster along a row, 3 % down the columns. */
+static AMBS__INLINE AMBS__ATTR void ambs__v_blur_madd_twins(ambs__v_V32 *a, ambs__v_V8 v0, ambs__v_V8 u0, ambs__v_V8 v1,
+                                                            ambs__v_V8 u1, ambs__v_V32 w)
+{
+    const ambs__v_V8 lo0 = ambs__v_zip8_lo(v0, u0), hi0 = ambs__v_zip8_hi(v0, u0);
+    const ambs__v_V8 lo1 = ambs__v_zip8_lo(v1, u1), hi1 = ambs__v_zip8_hi(v1, u1);
+    a[0] = ambs__v_add32(a[0], ambs__v_madd16(ambs__v_pairsum8(ambs__v_zip16_lo(lo0, lo1)), w));
+    a[1] = ambs__v_add32(a[1], ambs__v_madd16(ambs__v_pairsum8(ambs__v_zip16_hi(lo0, lo1)), w));
+    a[2] = ambs__v_add32(a[2], ambs__v_madd16(ambs__v_pairsum8(ambs__v_zip16_lo(hi0, hi1)), w));
+    a[3] = ambs__v_add32(a[3], ambs__v_madd16(ambs__v_pairsum8(ambs__v_zip16_hi(hi0, hi1)), w));
+}
 #endif
 
 #define ambs__v_blur_block_kept_r AMBS__V(blur_block_kept_r)
@@ -4225,8 +4247,7 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__
     w16[0] = w16[1] = z16;
 #if AMBS__TABLE64
     if (k->madd && k->symmetric) {
-        ambs__v_V8 taps = ambs__v_zero(), twins = ambs__v_zero();
-        ambs__v_V16 lo_t[2], hi_t[2];
+        ambs__v_V8 taps = ambs__v_zero(), twins = ambs__v_zero(), v_t[2], u_t[2];
 #if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
 #pragma GCC unroll 6 /* whole at AMBS__CONSTANT_RADII, all <= 6 (else gcc -O2 kept r = 6 a loop: 12-30 % slower) */
 #endif
@@ -4236,19 +4257,21 @@ static AMBS__INLINE AMBS__ATTR ambs__v_V8 ambs__v_blur_block_kept_r(const ambs__
                                                        lo_d, range, bit, &taps);
             const ambs__v_V8 u = ambs__v_blur_tap_kept(p + (along ? 2 * r - t : k->twin[t]),
                                                        dp + (along ? 2 * r - t : k->dtwin[t]), lo_d, range, bit, &twins);
-            lo_t[t & 1] = ambs__v_add16(ambs__v_lo16(v), ambs__v_lo16(u));
-            hi_t[t & 1] = ambs__v_add16(ambs__v_hi16(v), ambs__v_hi16(u));
-            if (t & 1) ambs__v_blur_madd(a, lo_t[0], hi_t[0], lo_t[1], hi_t[1], ambs__v_splat32(k->pair[t / 2]));
+            v_t[t & 1] = v;
+            u_t[t & 1] = u;
+            if (t & 1) ambs__v_blur_madd_twins(a, v_t[0], u_t[0], v_t[1], u_t[1], ambs__v_splat32(k->pair[t / 2]));
             if (t % 6 == 5 || t == r - 1) { /* a table's last term */
                 ambs__v_blur_kept64(k, t / 6, taps, twins, w16);
                 taps = twins = ambs__v_zero();
             }
         }
-        ambs__v_blur_term(k, p, r, &lo2, &hi2); /* the centre, with term R - 1 where R is odd */
-        if (r & 1)
-            ambs__v_blur_madd(a, lo_t[0], hi_t[0], lo2, hi2, ambs__v_splat32(k->pair[r / 2]));
-        else
-            ambs__v_blur_madd(a, lo2, hi2, z16, z16, ambs__v_splat32(k->pair[r / 2]));
+        { /* the centre (no twin), with term R - 1 where R is odd */
+            const ambs__v_V8 centre = ambs__v_load(p + (along ? r : k->tap[r])), z = ambs__v_zero();
+            if (r & 1)
+                ambs__v_blur_madd_twins(a, v_t[0], u_t[0], centre, z, ambs__v_splat32(k->pair[r / 2]));
+            else
+                ambs__v_blur_madd_twins(a, centre, z, z, z, ambs__v_splat32(k->pair[r / 2]));
+        }
         ambs__v_blur_add_w16(q, w16);
     } else
 #endif
