@@ -451,9 +451,10 @@
    10. REVISIONS
    ======================================================================
    (one line each; the commits say the rest)
-     0.23 2026-12-25  down the columns the blur's blocks fall on whole vectors of the maps'
-                      addresses (a row's second block at the first): no tap's load crosses
-                      two cache lines where malloc's 16-byte alignment had every one do so;
+     0.23 2026-12-25  down the columns the blur's blocks fall on whole vectors of the source's
+                      addresses (a row's second block at the first): with malloc's 16-byte
+                      alignment every tap's load had crossed two cache lines, now only the
+                      first and last blocks' do;
                       on AVX-512 the kept kernel sums each tap with its twin as a byte pair
                       (pairsum8); the depth-aware blur about 5% faster, the same bytes
      0.22 2026-12-25  the depth-aware blur's kept weights six terms at a time from 64-entry
@@ -4200,10 +4201,10 @@ static AMBS__INLINE AMBS__ATTR void ambs__v_blur_kept64(const ambs__blur_k *k, i
 /* Two terms, their taps' bytes v0, v1 and their twins' u0, u1 (kept or
    0), into the sums a[0..3] (w: their weights paired): each tap beside
    its twin (zip8) and two terms' pairs side by side (zip16), so that one
-   pairsum8 adds each tap to its twin and one madd16 weighs both terms.
-   Against widening each tap (ambs__v_lo16, ambs__v_hi16) and adding, a
-   term takes two shuffles fewer and two pairsum8 for its two 16-bit adds:
-   a kept block 4 % faster along a row, 3 % down the columns. */
+   pairsum8 adds each tap to its twin and one madd16 weighs both terms: a
+   term two shuffles fewer than widening each tap (ambs__v_lo16,
+   ambs__v_hi16) and adding, a kept block 4 % faster along a row, 2 %
+   down the columns. */
 static AMBS__INLINE AMBS__ATTR void ambs__v_blur_madd_twins(ambs__v_V32 *a, ambs__v_V8 v0, ambs__v_V8 u0, ambs__v_V8 v1,
                                                             ambs__v_V8 u1, ambs__v_V32 w)
 {
@@ -4405,25 +4406,27 @@ static AMBS__ATTR int ambs__v_block_at(int x, int x1) { return x + AMBS__LANES >
 
 #define ambs__v_block_lead AMBS__V(block_lead)
 /* Down the columns, how far a span's second block lies from its first:
-   at the first address a whole vector from the row's start, where the
-   rows lie a whole number of vectors apart (so every row's blocks fall
-   alike, as the sweep's records need), else a block on. Then each of a
-   block's loads lies in one cache line: a row of 16-byte-aligned maps
-   had every load of its 2R + 1 taps (and their depths) cross two, and a
-   depth-aware block taking them cost 5.2 ns more, a plain one 1.3 (on
-   AVX-512, the maps in cache), for one block more a row. */
+   at the first address after first + x that is a multiple of AMBS__LANES,
+   where the rows lie a whole number of vectors apart (so every row's
+   blocks fall alike, as the sweep's records need), else a block on. The
+   blocks between the first and the last then load the source's taps
+   (and the depths, where their map lies alike) each from one cache
+   line: with malloc's 16-byte alignment every load of a block's 2R + 1
+   taps crossed two, and a depth-aware block cost 5.2 ns more, a plain
+   one 1.3 (AVX-512, the maps in cache). The price is one block more a
+   row, so not for spans under two blocks, which it would not help. */
 static AMBS__ATTR int ambs__v_block_lead(const ambs__blur_k *k, const unsigned char *first, int x, int x1)
 {
     const int off = (int)((uintptr_t)(first + x) % AMBS__LANES);
-    return off && k->step % AMBS__LANES == 0 && x1 - x > AMBS__LANES ? AMBS__LANES - off : AMBS__LANES;
+    return off && k->step % AMBS__LANES == 0 && x1 - x >= 2 * AMBS__LANES ? AMBS__LANES - off : AMBS__LANES;
 }
 
 #define ambs__v_blur_sweep AMBS__V(blur_sweep)
 /* The vertical pass's shaded rows and depth steps (ambs__blur_swept) of
    the rows new to row y's window, for the blocks the span [x, x1) has (a
    block wide at least, the second ambs__v_block_lead on, the last
-   ambs__v_block_at): the window's top row
-   at first (a row k->step bytes), its depths at dfirst (NULL: plain).
+   ambs__v_block_at, as the span steps them): the window's top row at
+   first (a row k->step bytes), its depths at dfirst (NULL: plain).
    The sweep goes on from the last row swept, or, where that lies above
    the window (rows skipped), from the window's top: a row recorded
    before it lies above the window then (a step counts from the window's

@@ -605,7 +605,7 @@ static void test_blur_columns_every_position(void)
 static void test_blur_columns_every_alignment(void)
 {
     enum { H = 24, SPAN = 320 * (H + 2) + 256 };
-    static const int widths[] = {64, 65, 130, 200}, strides[] = {0, 3}; /* stride: the width rounded up to 64, + this */
+    static const int widths[] = {64, 65, 128, 130, 200}, pads[] = {0, 3}; /* stride: the width rounded up to 64, + a pad */
     static unsigned char srcb[SPAN], depthb[SPAN], fastb[SPAN], refb[SPAN];
     ambs_blur_params bp = ambs_blur_default();
     ambs_blur_plan plan;
@@ -613,11 +613,11 @@ static void test_blur_columns_every_alignment(void)
     for (aware = 0; aware < 2; ++aware) {
         bp.depth_aware = aware;
         CHECK_EQ_INT(ambs_blur_plan_init(&plan, &bp), AMBS_OK);
-        for (wi = 0; wi < 4; ++wi)
+        for (wi = 0; wi < (int)(sizeof widths / sizeof widths[0]); ++wi)
             for (si = 0; si < 2; ++si)
                 for (o = 0; o < 64; ++o)
                     for (what = 0; what < 3; ++what) {
-                        const int w = widths[wi], stride = (w + 63) / 64 * 64 + strides[si];
+                        const int w = widths[wi], stride = (w + 63) / 64 * 64 + pads[si];
                         const uintptr_t base = (64 - (uintptr_t)srcb % 64) % 64; /* srcb + base: 64-byte aligned */
                         unsigned char *src = srcb + base + o, *depth = depthb + (64 - (uintptr_t)depthb % 64) % 64 + (o * 7) % 64;
                         unsigned char *fast = fastb + (64 - (uintptr_t)fastb % 64) % 64 + (o * 13) % 64;

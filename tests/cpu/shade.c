@@ -6,13 +6,16 @@
 
 /* ambs_shade against the three calls one by one: every band size (1, 2, 7,
    the default, larger than the image), row splits, depth-aware and plain,
-   OVER onto what out holds, in place (out = colour), odd strides. */
-static void test_shade_matches_passes(void)
+   OVER onto what out holds, in place (out = colour), odd strides; an odd
+   width, and one of whole vectors (128), whose band maps at the scratch's
+   odd addresses have the vertical blur's second block start at the first
+   aligned address (ambs__v_block_lead). */
+static void shade_matches_passes(const int W)
 {
-    enum { W = 97, H = 61 };
+    enum { WMAX = 128, H = 61 };
     static const int bands[] = {1, 2, 7, 0, 500};
-    static unsigned char depth[W * H], colour[(W + 3) * 4 * H], raw[W * H], tmp[W * H], blurred[W * H];
-    static unsigned char want[(W + 3) * 4 * H], got[(W + 3) * 4 * H], scratch[SHADE_SCRATCH(500 + 2 * 64, W) + 64];
+    static unsigned char depth[WMAX * H], colour[(WMAX + 3) * 4 * H], raw[WMAX * H], tmp[WMAX * H], blurred[WMAX * H];
+    static unsigned char want[(WMAX + 3) * 4 * H], got[(WMAX + 3) * 4 * H], scratch[SHADE_SCRATCH(500 + 2 * 64, WMAX) + 64];
     ambs_ambient_params ap = ambs_ambient_default();
     ambs_blur_params bp = ambs_blur_default();
     ambs_ambient_plan plan;
@@ -57,10 +60,10 @@ static void test_shade_matches_passes(void)
     CHECK_EQ_INT(bad, 0);
     /* in place, and every default (seed plan, sigma 2, default composite) */
     {
-        static unsigned char inplace[W * 4 * H];
+        static unsigned char inplace[WMAX * 4 * H];
         ambs_ambient_params dap = ambs_ambient_default();
         ambs_blur_params dbp = ambs_blur_default();
-        memcpy(inplace, colour, sizeof inplace);
+        memcpy(inplace, colour, (size_t)W * 4 * H);
         CHECK_EQ_INT(ambs_ambient_plan_init(&plan, &dap), AMBS_OK);
         CHECK_EQ_INT(ambs_blur_plan_init(&blur, &dbp), AMBS_OK);
         CHECK_EQ_INT(ambs_ambient_u8(&plan, ambs_image_make(depth, W, H, 0), ambs_image_make(raw, W, H, 0)), AMBS_OK);
@@ -72,8 +75,14 @@ static void test_shade_matches_passes(void)
         d = shade_desc(depth, inplace, inplace, W, H, NULL, NULL, scratch, sizeof scratch);
         for (i = 0; i < H; ++i) memcpy(inplace + i * W * 4, colour + i * cs, (size_t)W * 4);
         CHECK_EQ_INT(ambs_shade(&d), AMBS_OK);
-        CHECK(memcmp(inplace, want, sizeof inplace) == 0);
+        CHECK(memcmp(inplace, want, (size_t)W * 4 * H) == 0);
     }
+}
+
+static void test_shade_matches_passes(void)
+{
+    shade_matches_passes(97);
+    shade_matches_passes(128);
 }
 
 /* Rows all 255 (a frame's sky): the fused call tests each raw row once
