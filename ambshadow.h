@@ -4424,21 +4424,20 @@ static AMBS__ATTR int ambs__v_block_lead(const ambs__blur_k *k, const unsigned c
 #define ambs__v_blur_sweep AMBS__V(blur_sweep)
 /* The vertical pass's shaded rows and depth steps (ambs__blur_swept) of
    the rows new to row y's window, for the blocks the span [x, x1) has (a
-   block wide at least, the second ambs__v_block_lead on, the last
-   ambs__v_block_at, as the span steps them): the window's top row at
-   first (a row k->step bytes), its depths at dfirst (NULL: plain).
+   block wide at least, the second lead bytes on, ambs__v_block_lead's
+   as the span passes it, the last ambs__v_block_at): the window's top
+   row at first (a row k->step bytes), its depths at dfirst (NULL: plain).
    The sweep goes on from the last row swept, or, where that lies above
    the window (rows skipped), from the window's top: a row recorded
    before it lies above the window then (a step counts from the window's
    second row, the first whose row above is inside). */
 static AMBS__ATTR void ambs__v_blur_sweep(const ambs__blur_k *k, const unsigned char *first, const unsigned char *dfirst,
-                                          int x, int x1)
+                                          int x, int x1, const int lead)
 {
     ambs__blur_swept *const sw = k->swept;
     const int r = k->radius, y = sw->row;
     const ambs__v_V8 full = ambs__v_splat8(255), lim = ambs__v_splat8(k->tolerance / r);
     const ptrdiff_t step = k->step, dstep = k->dstep;
-    const int lead = ambs__v_block_lead(k, first, x, x1);
     int row = sw->upto + 1 > y - r ? sw->upto + 1 : y - r, block, at, next;
     for (; row <= y + r; ++row) {
         const unsigned char *v = first + (ptrdiff_t)(row - y + r) * step;
@@ -4579,8 +4578,9 @@ static AMBS__ATTR int ambs__v_blur_span(const ambs__blur_k *k, const unsigned ch
     int block = 0, t, next;
     if (x1 - x < AMBS__LANES) return x; /* no block: the caller's scalar pixels */
     if (k->step == 1) return ambs__v_blur_span_along(k, first, x, x1, out, dfirst);
-    if (sw) ambs__v_blur_sweep(k, first, dfirst, x, x1);
-    for (next = ambs__v_block_lead(k, first, x, x1); x < x1; x += next, next = AMBS__LANES, ++block) {
+    next = ambs__v_block_lead(k, first, x, x1); /* the sweep's blocks are these */
+    if (sw) ambs__v_blur_sweep(k, first, dfirst, x, x1, next);
+    for (; x < x1; x += next, next = AMBS__LANES, ++block) {
         const unsigned char *p;
         x = ambs__v_block_at(x, x1);
         p = first + x;

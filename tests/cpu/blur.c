@@ -594,14 +594,20 @@ static void test_blur_columns_every_position(void)
 }
 
 /* Down the columns the second block of a row starts at the first
-   address a whole vector from the row's start (where the rows lie whole
-   vectors apart), so the blocks fall with the maps' addresses: the maps at
+   address after the first block's that is a multiple of the vector
+   (where the rows lie whole vectors apart), so the blocks fall with the
+   maps' addresses (ambs__v_block_lead): the maps at
    every byte offset from a 64-byte boundary, the depths and the output at
    other offsets than the values, rows a multiple of 64 bytes apart and
    not, widths from one block to a few; one shaded pixel in an image of
    255 (found by the sweep a block at a time), one depth above the rest
    under a shaded image, and depth stripes under texture; plain and
    depth-aware, the vertical pass against the reference's. */
+static unsigned char *at_64(unsigned char *p, int offset) /* offset bytes past p's first 64-byte boundary */
+{
+    return p + (64 - (uintptr_t)p % 64) % 64 + offset;
+}
+
 static void test_blur_columns_every_alignment(void)
 {
     enum { H = 24, SPAN = 320 * (H + 2) + 256 };
@@ -618,10 +624,8 @@ static void test_blur_columns_every_alignment(void)
                 for (o = 0; o < 64; ++o)
                     for (what = 0; what < 3; ++what) {
                         const int w = widths[wi], stride = (w + 63) / 64 * 64 + pads[si];
-                        const uintptr_t base = (64 - (uintptr_t)srcb % 64) % 64; /* srcb + base: 64-byte aligned */
-                        unsigned char *src = srcb + base + o, *depth = depthb + (64 - (uintptr_t)depthb % 64) % 64 + (o * 7) % 64;
-                        unsigned char *fast = fastb + (64 - (uintptr_t)fastb % 64) % 64 + (o * 13) % 64;
-                        unsigned char *ref = refb + (64 - (uintptr_t)refb % 64) % 64 + (o * 13) % 64;
+                        unsigned char *src = at_64(srcb, o), *depth = at_64(depthb, o * 7 % 64);
+                        unsigned char *fast = at_64(fastb, o * 13 % 64), *ref = at_64(refb, o * 13 % 64);
                         const int at_x = (o * 5) % w, at_y = H / 2;
                         for (y = 0; y < H; ++y)
                             for (x = 0; x < w; ++x) {
